@@ -1,0 +1,11 @@
+# The kinsynth tool, one static library per stage:
+# parse -> model -> kinematics (numeric) -> symbolic (GiNaC) -> analysis ->
+# synthesis -> codegen, and the command-line front end in cli/.
+add_subdirectory(model)
+add_subdirectory(parse)
+add_subdirectory(kinematics)
+add_subdirectory(symbolic)
+add_subdirectory(analysis)
+add_subdirectory(synthesis)
+add_subdirectory(codegen)
+add_subdirectory(cli)

@@ -1,0 +1,1 @@
+# kinsynth_analysis: not yet built.

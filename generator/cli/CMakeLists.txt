@@ -1,0 +1,31 @@
+find_package(CLI11 REQUIRED)
+
+# The reference robots are compiled in, so `kinsynth demo` and
+# `kinsynth show puma560` work without the model files at hand.
+set(KINSYNTH_BUILTIN_ROBOTS planar2r scara puma560 stanford arm7)
+set(builtin_entries "")
+foreach(robot IN LISTS KINSYNTH_BUILTIN_ROBOTS)
+  set(robot_file "${PROJECT_SOURCE_DIR}/examples/robots/${robot}.kin")
+  file(READ "${robot_file}" robot_text)
+  string(APPEND builtin_entries "    {\"${robot}\", R\"kin(${robot_text})kin\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${robot_file}")
+endforeach()
+configure_file(builtin_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp @ONLY)
+
+add_library(kinsynth_cli STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp
+  model_argument.cpp
+  quantity_list.cpp
+  report.cpp
+  cmd_show.cpp
+  cmd_fk.cpp
+  cmd_demo.cpp
+  commands.cpp)
+target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics CLI11::CLI11 fmt::fmt)
+kinsynth_warnings(kinsynth_cli)
+
+add_executable(kinsynth main.cpp)
+target_link_libraries(kinsynth PRIVATE kinsynth_cli)
+kinsynth_warnings(kinsynth)
+install(TARGETS kinsynth RUNTIME DESTINATION bin)

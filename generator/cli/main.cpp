@@ -1,0 +1,34 @@
+// kinsynth: kinematic models fit for calibration, and code that identifies them.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "model/model_builder.hpp"
+#include "parse/parse_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"kinsynth: analyse, synthesise and generate code for kinematic calibration models"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "kinsynth 0.1.0");
+  kinsynth::cli::register_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const kinsynth::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const kinsynth::cli::CommandError& e) {
+    std::cerr << "kinsynth: error: " << e.what() << "\n";
+    return 1;
+  } catch (const kinsynth::ModelError& e) {
+    std::cerr << "kinsynth: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "kinsynth: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,23 @@
+// Plain-text blocks shared by the commands' reports.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "model/model.hpp"
+
+namespace kinsynth::cli {
+
+// The model's joints and its parameters grouped by role, each line
+// prefixed with "# " so that the text stays a valid model file.
+std::string describe_model(const Model& model);
+
+// A 4x4 homogeneous matrix, then position and rotation (matrix, axis-angle
+// and roll-pitch-yaw about fixed x, y, z).
+std::string describe_pose(const Eigen::Isometry3d& pose);
+
+// A value in the parameter's own unit: "0.4318 m" or "1.5708 rad (90 deg)".
+std::string format_value(double v, Motion dimension);
+
+}  // namespace kinsynth::cli

@@ -1,0 +1,1 @@
+# kinsynth_codegen: not yet built.

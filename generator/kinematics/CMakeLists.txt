@@ -1,0 +1,3 @@
+add_library(kinsynth_kinematics STATIC forward.cpp jacobian.cpp)
+target_link_libraries(kinsynth_kinematics PUBLIC kinsynth_model)
+kinsynth_warnings(kinsynth_kinematics)

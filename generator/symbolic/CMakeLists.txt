@@ -1,0 +1,1 @@
+# kinsynth_symbolic: not yet built.

@@ -1,0 +1,1 @@
+# kinsynth_synthesis: not yet built.

@@ -1,0 +1,1 @@
+# tests for kinsynth_analysis: not yet built.

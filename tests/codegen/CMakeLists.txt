@@ -1,0 +1,1 @@
+# tests for kinsynth_codegen: not yet built.

@@ -1,0 +1,1 @@
+# tests for kinsynth_symbolic: not yet built.

@@ -1,0 +1,1 @@
+# tests for kinsynth_synthesis: not yet built.
