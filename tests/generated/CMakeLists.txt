@@ -1,0 +1,1 @@
+# generated tests: not yet built.

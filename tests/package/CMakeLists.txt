@@ -1,0 +1,1 @@
+# package tests: not yet built.

@@ -1,0 +1,1 @@
+# runtime tests: not yet built.
