@@ -1,0 +1,3 @@
+add_library(kinsynth_estimation STATIC axis_identification.cpp experiment_design.cpp least_squares.cpp plan_comparison.cpp)
+target_link_libraries(kinsynth_estimation PUBLIC kinsynth_kinematics kinsynth_analysis)
+kinsynth_warnings(kinsynth_estimation)

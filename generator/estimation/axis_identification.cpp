@@ -1,0 +1,83 @@
+#include "estimation/axis_identification.hpp"
+
+#include <stdexcept>
+
+#include <Eigen/SVD>
+
+#include "analysis/block_decomposition.hpp"
+#include "model/model_builder.hpp"
+
+namespace kinsynth {
+
+IdentifiedAxis identify_axis(const AxisObservations& obs) {
+  const auto m = static_cast<Eigen::Index>(obs.q.size());
+  if (m < 3) throw std::invalid_argument("axis identification needs at least three readings");
+  if (obs.points.cols() != m)
+    throw std::invalid_argument("axis identification: " + std::to_string(obs.points.cols()) +
+                                " points for " + std::to_string(m) + " joint readings");
+  const bool revolute = obs.type == JointType::Revolute;
+  Eigen::Matrix3Xd p(3, m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double q = obs.q[static_cast<std::size_t>(i)];
+    p.col(i) = revolute ? Eigen::Vector3d(obs.radius_guess * std::cos(q), obs.radius_guess * std::sin(q), 0.0)
+                        : Eigen::Vector3d(0.0, 0.0, q);
+  }
+  const Eigen::Vector3d p_mean = p.rowwise().mean();
+  const Eigen::Vector3d g_mean = obs.points.rowwise().mean();
+  const Eigen::Matrix3Xd pc = p.colwise() - p_mean;  // eq. (12)
+  const Eigen::Matrix3Xd gc = obs.points.colwise() - g_mean;
+  const double pp = pc.squaredNorm();
+  if (pp < 1e-24) throw std::invalid_argument("axis identification: the joint readings do not move the joint");
+
+  // eq. (15): S = sum p^ g^T = U S V^T, R = V U^T maximises trace(R S).
+  const Eigen::Matrix3d S = pc * gc.transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  // A reflection is no rotation: flip the direction of the weakest
+  // singular pair (zero for collinear or planar images, so no fit is lost).
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
+  Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  if (!revolute) {
+    // Collinear images leave the rotation about the line free; fix it so
+    // that the frame is well defined (x as close as possible to the
+    // measuring frame's x).
+    const Eigen::Vector3d z = R.col(2);
+    Eigen::Vector3d x = Eigen::Vector3d::UnitX() - z * z.x();
+    if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - z * z.y();
+    x.normalize();
+    R.col(0) = x;
+    R.col(1) = z.cross(x);
+  }
+  const double mu = (gc.cwiseProduct(R * pc)).sum() / pp;  // eq. (13)
+  const Eigen::Vector3d t = g_mean - mu * R * p_mean;        // eq. (11)
+
+  IdentifiedAxis out;
+  out.frame.linear() = R;
+  out.frame.translation() = t;
+  out.scale = mu;
+  out.radius = revolute ? mu * obs.radius_guess : 0.0;
+  const Eigen::Matrix3Xd residual = (obs.points - mu * R * p).colwise() - t;
+  out.rms_residual = std::sqrt(residual.squaredNorm() / static_cast<double>(m));
+  return out;
+}
+
+Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const std::vector<JointType>& types,
+                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name) {
+  if (axes.empty() || axes.size() != types.size())
+    throw std::invalid_argument("model_from_axes: one joint type per identified axis is needed");
+  ModelBuilder b(name);
+  Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    // eq. (16): the constant transform from the previous axis frame to this one.
+    const BlockValues block = decompose_block(previous.inverse() * axes[i].frame);
+    for (int k = 0; k < 6; ++k)
+      b.add_parameter(elementary_from_index(k), static_cast<int>(i), block[static_cast<std::size_t>(k)]);
+    const Elementary joint{types[i] == JointType::Revolute ? Motion::Rotation : Motion::Translation, Axis::Z};
+    b.add_joint(joint, "q" + std::to_string(i + 1));
+    previous = axes[i].frame;
+  }
+  b.set_tool_point(previous.inverse() * tool_point_at_zero);
+  return std::move(b).build();
+}
+
+}  // namespace kinsynth

@@ -1,0 +1,47 @@
+// Closed-form identification of one joint axis (paper section 5.2).
+//
+// Moving one joint alone, the tool point traces a circle (revolute) or a
+// line (prismatic). With images p_i = [r cos q_i, r sin q_i, 0] or
+// [0, 0, q_i] of the joint readings, the measured points satisfy
+// g_i = mu R p_i + t (eq. 9); R, t and mu follow from an SVD of the centred
+// cross-covariance (eq. 11-15), without nominal parameters, the measuring
+// system's placement or the exact tool point.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "model/model.hpp"
+
+namespace kinsynth {
+
+struct AxisObservations {
+  JointType type = JointType::Revolute;
+  std::vector<double> q;         // joint readings
+  Eigen::Matrix3Xd points;       // measured tool points g_i, one per column
+  double radius_guess = 1.0;     // r of the images (revolute only); mu absorbs its error
+};
+
+struct IdentifiedAxis {
+  // Frame of the axis in the measuring frame: z along the axis, origin at
+  // the circle's centre (revolute) or at the line's point for q = 0
+  // (prismatic); for a revolute joint x points at the tool point at q = 0.
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  double scale = 1.0;            // mu of eq. (9)
+  double radius = 0.0;           // mu * r: the circle's radius (revolute)
+  double rms_residual = 0.0;     // sqrt(F / m) at the optimum, metres
+};
+
+// Throws std::invalid_argument when fewer than three readings are given or
+// the readings do not span the motion (all equal).
+IdentifiedAxis identify_axis(const AxisObservations& obs);
+
+// The model of eq. (16)-(17) from axis frames identified with the other
+// joints at zero: the base block holds frame 1, block i the transform from
+// axis i to axis i+1, and the tool point the measured point in the last
+// axis frame. Blocks are [Tx Ty Tz Rx Ry Rz] with R = Rx Ry Rz.
+Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const std::vector<JointType>& types,
+                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name = "identified");
+
+}  // namespace kinsynth

@@ -1,0 +1,3 @@
+kinsynth_test(test_estimation main.cpp axis_identification_test.cpp experiment_design_test.cpp
+              least_squares_test.cpp plan_comparison_test.cpp)
+target_link_libraries(test_estimation PRIVATE kinsynth_estimation kinsynth_parse)
