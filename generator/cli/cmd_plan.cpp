@@ -9,7 +9,7 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/quantity_list.hpp"
+#include "cli/option_values.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
 #include "kinematics/forward.hpp"
@@ -51,18 +51,9 @@ double rotation_radius(const Model& model, std::size_t j, const Eigen::VectorXd&
 void run(const PlanOptions& o) {
   const Model model = load_model_argument(o.model);
   if (o.per_axis < 2) throw CommandError("--per-axis: at least 2 readings per joint, got " + std::to_string(o.per_axis));
-  Measurement m;
-  if (o.measure == "position") {
-    m = Measurement::Position;
-  } else if (o.measure == "pose") {
-    m = Measurement::Pose;
-  } else {
-    throw CommandError("--measure: unknown measurement '" + o.measure + "' (expected position or pose)");
-  }
-  const auto sigma_values = parse_quantity_list(o.sigma, "--sigma");
-  if (sigma_values.size() != 1 || sigma_values[0].dimension == Motion::Rotation || !(sigma_values[0].value > 0))
-    throw CommandError("--sigma: one positive length expected, e.g. 0.2mm");
-  const double sigma = sigma_values[0].value * sigma_values[0].to_si;
+  const Measurement m = parse_pose_or_position(o.measure, "--measure");
+  const double sigma = parse_single_quantity(o.sigma, Motion::Translation, "--sigma");
+  if (!(sigma > 0)) throw CommandError("--sigma: must be positive, e.g. 0.2mm");
 
   const auto n = static_cast<Eigen::Index>(model.dof());
   Eigen::VectorXd reference(n);

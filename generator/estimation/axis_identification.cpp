@@ -17,17 +17,20 @@ IdentifiedAxis identify_axis(const AxisObservations& obs) {
                                 " points for " + std::to_string(m) + " joint readings");
   const bool revolute = obs.type == JointType::Revolute;
   Eigen::Matrix3Xd p(3, m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const double q = obs.q[static_cast<std::size_t>(i)];
-    p.col(i) = revolute ? Eigen::Vector3d(obs.radius_guess * std::cos(q), obs.radius_guess * std::sin(q), 0.0)
-                        : Eigen::Vector3d(0.0, 0.0, q);
-  }
+  for (Eigen::Index i = 0; i < m; ++i) p.col(i) = axis_image(obs.type, obs.q[static_cast<std::size_t>(i)], obs.radius_guess);
   const Eigen::Vector3d p_mean = p.rowwise().mean();
   const Eigen::Vector3d g_mean = obs.points.rowwise().mean();
   const Eigen::Matrix3Xd pc = p.colwise() - p_mean;  // eq. (12)
   const Eigen::Matrix3Xd gc = obs.points.colwise() - g_mean;
   const double pp = pc.squaredNorm();
   if (pp < 1e-24) throw std::invalid_argument("axis identification: the joint readings do not move the joint");
+  // A circle needs three distinct readings: with two, the centred images
+  // are collinear and the plane of the circle, hence the axis, is free.
+  if (revolute) {
+    const Eigen::Matrix2d spread = pc.topRows<2>() * pc.topRows<2>().transpose();
+    if (spread.determinant() <= 1e-12 * spread.trace() * spread.trace())
+      throw std::invalid_argument("axis identification: a revolute joint needs at least three distinct readings");
+  }
 
   // eq. (15): S = sum p^ g^T = U S V^T, R = V U^T maximises trace(R S).
   const Eigen::Matrix3d S = pc * gc.transpose();
@@ -61,10 +64,15 @@ IdentifiedAxis identify_axis(const AxisObservations& obs) {
   return out;
 }
 
-Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const std::vector<JointType>& types,
+Eigen::Vector3d axis_image(JointType type, double q, double radius) {
+  return type == JointType::Revolute ? Eigen::Vector3d(radius * std::cos(q), radius * std::sin(q), 0.0)
+                                     : Eigen::Vector3d(0.0, 0.0, q);
+}
+
+Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& joints,
                       const Eigen::Vector3d& tool_point_at_zero, const std::string& name) {
-  if (axes.empty() || axes.size() != types.size())
-    throw std::invalid_argument("model_from_axes: one joint type per identified axis is needed");
+  if (axes.empty() || axes.size() != joints.dof())
+    throw std::invalid_argument("model_from_axes: one identified axis per joint is needed");
   ModelBuilder b(name);
   Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -72,8 +80,9 @@ Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const std::vector
     const BlockValues block = decompose_block(previous.inverse() * axes[i].frame);
     for (int k = 0; k < 6; ++k)
       b.add_parameter(elementary_from_index(k), static_cast<int>(i), block[static_cast<std::size_t>(k)]);
-    const Elementary joint{types[i] == JointType::Revolute ? Motion::Rotation : Motion::Translation, Axis::Z};
-    b.add_joint(joint, "q" + std::to_string(i + 1));
+    const Joint& joint = joints.joints[i];
+    const Elementary e{joint.type == JointType::Revolute ? Motion::Rotation : Motion::Translation, Axis::Z};
+    b.set_limits(b.add_joint(e, joint.variable), joint.lower, joint.upper);
     previous = axes[i].frame;
   }
   b.set_tool_point(previous.inverse() * tool_point_at_zero);

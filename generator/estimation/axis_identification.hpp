@@ -37,11 +37,15 @@ struct IdentifiedAxis {
 // the readings do not span the motion (all equal).
 IdentifiedAxis identify_axis(const AxisObservations& obs);
 
+// The image p(q) of a joint reading: [r cos q, r sin q, 0] or [0, 0, q].
+Eigen::Vector3d axis_image(JointType type, double q, double radius);
+
 // The model of eq. (16)-(17) from axis frames identified with the other
 // joints at zero: the base block holds frame 1, block i the transform from
 // axis i to axis i+1, and the tool point the measured point in the last
-// axis frame. Blocks are [Tx Ty Tz Rx Ry Rz] with R = Rx Ry Rz.
-Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const std::vector<JointType>& types,
-                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name = "identified");
+// axis frame. Blocks are [Tx Ty Tz Rx Ry Rz] with R = Rx Ry Rz. Joint
+// variables, types and limits are those of `joints` (one axis per joint).
+Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& joints,
+                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name);
 
 }  // namespace kinsynth

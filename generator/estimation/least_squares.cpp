@@ -1,5 +1,6 @@
 #include "estimation/least_squares.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -42,6 +43,19 @@ Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen:
   return J;
 }
 
+namespace {
+
+// The normal matrix must be definite for the estimate to be unique; its
+// LDLT pivots measure that independently of the damping.
+void require_identifiable(const Eigen::MatrixXd& normal) {
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 1e-14 * ldlt.vectorD().maxCoeff())
+    throw std::invalid_argument(
+        "the estimated parameters are not identifiable from these configurations (singular normal matrix)");
+}
+
+}  // namespace
+
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
                                       int max_iterations, double step_tolerance) {
   EstimationSummary s;
@@ -49,25 +63,50 @@ EstimationSummary estimate_parameters(const Model& model, Measurement m, const O
   s.estimated = model.free_parameters();
   Eigen::VectorXd r = residual(model, m, obs, s.parameters);
   s.initial_cost = s.final_cost = 0.5 * r.squaredNorm();
-  for (s.iterations = 0; s.iterations < max_iterations;) {
-    const Eigen::MatrixXd J = stacked_jacobian(model, m, obs.configurations, s.parameters);
-    const Eigen::LDLT<Eigen::MatrixXd> normal(J.transpose() * J);
-    if (normal.info() != Eigen::Success || normal.vectorD().minCoeff() <= 1e-14 * normal.vectorD().maxCoeff())
-      throw std::invalid_argument(
-          "the estimated parameters are not identifiable from these configurations (singular normal matrix)");
-    const Eigen::VectorXd step = normal.solve(J.transpose() * r);  // eq. (19)
+  Eigen::MatrixXd J = stacked_jacobian(model, m, obs.configurations, s.parameters);
+  require_identifiable(J.transpose() * J);
+  // Levenberg-Marquardt: Gauss-Newton steps (eq. 19) damped by lambda times
+  // the diagonal of J^T J, so that a poorly conditioned model (a tool point
+  // close to an axis, say) cannot throw the iterate far from the data.
+  double lambda = 1e-6;
+  while (s.iterations < max_iterations) {
+    const Eigen::MatrixXd normal = J.transpose() * J;
+    const Eigen::VectorXd gradient = J.transpose() * r;
+    Eigen::MatrixXd damped = normal;
+    damped.diagonal() *= 1.0 + lambda;
+    const Eigen::VectorXd step = damped.ldlt().solve(gradient);
+    Eigen::VectorXd trial = s.parameters;
     for (std::size_t c = 0; c < s.estimated.size(); ++c)
-      s.parameters[static_cast<Eigen::Index>(s.estimated[c])] += step[static_cast<Eigen::Index>(c)];
+      trial[static_cast<Eigen::Index>(s.estimated[c])] += step[static_cast<Eigen::Index>(c)];
+    const Eigen::VectorXd r_trial = residual(model, m, obs, trial);
+    const double cost = 0.5 * r_trial.squaredNorm();
     ++s.iterations;
-    r = residual(model, m, obs, s.parameters);
-    s.final_cost = 0.5 * r.squaredNorm();
-    if (step.norm() <= step_tolerance * s.parameters.norm() + 1e-12) {
-      s.converged = true;
-      break;
+    // Converged when the step is at working precision, or when an accepted
+    // step lowers the cost by less than 1e-9 of itself: with up to 1e5
+    // residuals that is below 1e-3 in chi-square units, statistically
+    // nothing, while a poorly conditioned direction could creep on for many
+    // iterations.
+    const bool small_step = step.norm() <= step_tolerance * trial.norm() + 1e-12 ||
+                            (cost <= s.final_cost && s.final_cost - cost <= 1e-9 * s.final_cost);
+    if (cost <= s.final_cost || small_step) {
+      s.parameters = trial;
+      r = r_trial;
+      s.final_cost = std::min(cost, s.final_cost);
+      lambda = std::max(lambda / 10, 1e-12);
+      if (small_step) {
+        s.converged = true;
+        break;
+      }
+      J = stacked_jacobian(model, m, obs.configurations, s.parameters);
+    } else {
+      lambda *= 10;
+      if (lambda > 1e12) break;  // no descent left: stationary to working precision
     }
   }
-  s.message = s.converged ? "converged: step below tolerance after " + std::to_string(s.iterations) + " iterations"
-                          : "stopped: iteration limit " + std::to_string(max_iterations) + " reached";
+  require_identifiable(J.transpose() * J);
+  s.message = s.converged ? "converged: step or relative cost change below tolerance after " + std::to_string(s.iterations) + " iterations"
+              : lambda > 1e12 ? "stopped: no step lowers the cost any more (after " + std::to_string(s.iterations) + " iterations)"
+                              : "stopped: iteration limit " + std::to_string(max_iterations) + " reached";
   return s;
 }
 

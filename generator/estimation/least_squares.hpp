@@ -28,12 +28,14 @@ struct EstimationSummary {
   std::string message;
 };
 
-// Gauss-Newton from the nominal values on the model's non-fixed parameters.
+// Levenberg-Marquardt (damped Gauss-Newton, eq. 19) from the nominal values
+// on the model's non-fixed parameters.
 // For Pose, the orientation residual is the rotation vector of
 // R_measured * R_model^T. Converges when the step is below `step_tolerance`
 // relative to the parameter norm (plus 1e-12 absolute). Throws
 // std::invalid_argument when the normal matrix is singular (the parameter
-// set is not identifiable from these configurations).
+// set is not identifiable from these configurations). Converges also when
+// an accepted step lowers the cost by less than 1e-9 relative.
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
                                       int max_iterations = 20, double step_tolerance = 1e-12);
 

@@ -75,7 +75,6 @@ TEST_CASE("axes identified joint by joint give a model that reproduces the true 
     const Eigen::VectorXd truth = perturbed(nominal, rng);
     const auto n = static_cast<Eigen::Index>(nominal.dof());
     std::vector<IdentifiedAxis> axes;
-    std::vector<JointType> types;
     for (Eigen::Index j = 0; j < n; ++j) {
       AxisObservations obs;
       obs.type = nominal.joints[static_cast<std::size_t>(j)].type;
@@ -87,9 +86,8 @@ TEST_CASE("axes identified joint by joint give a model that reproduces the true 
         obs.points.col(i) = tool(nominal, q, truth);
       }
       axes.push_back(identify_axis(obs));
-      types.push_back(obs.type);
     }
-    const Model identified = model_from_axes(axes, types, tool(nominal, Eigen::VectorXd::Zero(n), truth));
+    const Model identified = model_from_axes(axes, nominal, tool(nominal, Eigen::VectorXd::Zero(n), truth), "identified");
     std::uniform_real_distribution<double> u(-1.5, 1.5);
     for (int trial = 0; trial < 20; ++trial) {
       Eigen::VectorXd q(n);
@@ -108,4 +106,12 @@ TEST_CASE("axis identification rejects unusable readings") {
   obs.q = {0.1, 0.1, 0.1};
   obs.points = Eigen::Matrix3Xd::Random(3, 3);
   CHECK_THROWS_AS(identify_axis(obs), std::invalid_argument);
+}
+
+TEST_CASE("two distinct readings cannot fix a revolute axis") {
+  AxisObservations obs;
+  obs.q = {-1.0, 1.0, -1.0, 1.0};
+  obs.points.resize(3, 4);
+  for (int i = 0; i < 4; ++i) obs.points.col(i) = Eigen::Vector3d(std::cos(obs.q[static_cast<std::size_t>(i)]), std::sin(obs.q[static_cast<std::size_t>(i)]), 0);
+  CHECK_THROWS_WITH_AS(identify_axis(obs), doctest::Contains("three distinct readings"), std::invalid_argument);
 }

@@ -6,6 +6,7 @@
 
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
+#include "estimation/simulation.hpp"
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
 
@@ -18,19 +19,9 @@ Model planar_with_base() {
   return parse_model("chain [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 250 mm\nTx2 = 160 mm\n");
 }
 
-Observations simulate(const Model& m, Measurement kind, const Eigen::MatrixXd& plan, const Eigen::VectorXd& truth) {
-  Observations obs;
-  obs.configurations = plan;
-  obs.measured.resize(measurement_rows(kind), plan.cols());
-  for (Eigen::Index i = 0; i < plan.cols(); ++i) {
-    const MeasuredPose pose = measured_pose(m, plan.col(i), truth);
-    obs.measured.col(i).head<3>() = pose.position;
-    if (kind == Measurement::Pose) {
-      const Eigen::AngleAxisd aa(pose.rotation);
-      obs.measured.col(i).tail<3>() = aa.angle() * aa.axis();
-    }
-  }
-  return obs;
+Observations noise_free(const Model& m, Measurement kind, const Eigen::MatrixXd& plan, const Eigen::VectorXd& truth) {
+  std::mt19937_64 unused(0);
+  return simulate_observations(m, kind, plan, truth, 0.0, unused);
 }
 
 }  // namespace
@@ -40,7 +31,7 @@ TEST_CASE("noise-free measurements give back the true parameters") {
   Eigen::VectorXd truth = m.nominal_parameters();
   truth += Eigen::VectorXd::LinSpaced(truth.size(), -2e-3, 3e-3);
   const Eigen::MatrixXd plan = product_plan({{-1.5, 0.0, 1.5}, {-1.0, 0.5, 2.0}});
-  const EstimationSummary s = estimate_parameters(m, Measurement::Position, simulate(m, Measurement::Position, plan, truth));
+  const EstimationSummary s = estimate_parameters(m, Measurement::Position, noise_free(m, Measurement::Position, plan, truth));
   CHECK(s.converged);
   CHECK(s.final_cost < 1e-24);
   // Gauss-Newton converges quadratically on a zero-residual problem:
@@ -62,7 +53,7 @@ TEST_CASE("full-pose refinement of a perturbed PUMA-560 reduced to identifiable 
   for (std::size_t i : m.free_parameters()) truth[static_cast<Eigen::Index>(i)] += 1e-3 * u(rng);
   // Identifiability of this set is checked by the estimator itself: it
   // refuses a singular normal matrix, so convergence here also means rank.
-  const EstimationSummary s = estimate_parameters(m, Measurement::Pose, simulate(m, Measurement::Pose, plan, truth));
+  const EstimationSummary s = estimate_parameters(m, Measurement::Pose, noise_free(m, Measurement::Pose, plan, truth));
   CHECK(s.converged);
   CHECK((s.parameters - truth).cwiseAbs().maxCoeff() < 1e-10);
 }
@@ -72,7 +63,7 @@ TEST_CASE("an unidentifiable parameter set is refused with a reason") {
   const Model m = parse_model("chain [Rz]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 0.25\nTx2 = 0.16\n");
   const Eigen::MatrixXd plan = product_plan({{-1.0, 0.0, 1.0}, {-1.0, 0.5, 2.0}});
   CHECK_THROWS_WITH_AS(estimate_parameters(m, Measurement::Position,
-                                           simulate(m, Measurement::Position, plan, m.nominal_parameters())),
+                                           noise_free(m, Measurement::Position, plan, m.nominal_parameters())),
                        doctest::Contains("not identifiable"), std::invalid_argument);
 }
 
@@ -86,7 +77,7 @@ TEST_CASE("the covariance predicts the spread of noisy estimates") {
   const int runs = 400;
   Eigen::VectorXd sq = Eigen::VectorXd::Zero(cov.rows());
   for (int r = 0; r < runs; ++r) {
-    Observations obs = simulate(m, Measurement::Position, plan, m.nominal_parameters());
+    Observations obs = noise_free(m, Measurement::Position, plan, m.nominal_parameters());
     for (Eigen::Index i = 0; i < obs.measured.size(); ++i) obs.measured.data()[i] += noise(rng);
     const EstimationSummary s = estimate_parameters(m, Measurement::Position, obs);
     sq += (s.parameters - m.nominal_parameters()).cwiseAbs2();

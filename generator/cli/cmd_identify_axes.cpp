@@ -1,0 +1,73 @@
+// kinsynth identify-axes MODEL --data FILE: closed-form identification of
+// every joint axis from measurements that move one joint at a time (paper
+// 5.2), and the first-approximation model (eq. 17) built from them.
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_argument.hpp"
+#include "cli/output_file.hpp"
+#include "estimation/axis_experiment.hpp"
+#include "estimation/measurement_file.hpp"
+#include "parse/printer.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+struct AxesOptions {
+  std::string model, data, out;
+  bool force = false;
+};
+
+void run(const AxesOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const MeasurementTable table = load_measurements(model, o.data);
+  AxisExperiment e;
+  try {
+    e = identify_axes(model, table.observations);
+  } catch (const std::invalid_argument& err) {
+    throw CommandError(o.data + ": " + err.what());
+  }
+  std::cout << "axes in the measuring frame (point on the axis, direction), fit residual:\n";
+  for (std::size_t j = 0; j < e.axes.size(); ++j) {
+    const IdentifiedAxis& a = e.axes[j];
+    const Eigen::Vector3d p = a.frame.translation(), d = a.frame.linear().col(2);
+    std::cout << fmt::format("  {:<4} ({:9.5f}, {:9.5f}, {:9.5f}) m  ({:8.5f}, {:8.5f}, {:8.5f})  rms {:.3g} mm", model.joints[j].variable,
+                             p.x(), p.y(), p.z(), d.x(), d.y(), d.z(), a.rms_residual * 1e3);
+    if (model.joints[j].type == JointType::Revolute) std::cout << fmt::format("  radius {:.5f} m", a.radius);
+    std::cout << "\n";
+  }
+  if (e.axes.size() > 1) {
+    std::cout << "angles between consecutive axes:\n";
+    for (std::size_t j = 1; j < e.axes.size(); ++j) {
+      const double c = e.axes[j - 1].frame.linear().col(2).dot(e.axes[j].frame.linear().col(2));
+      std::cout << fmt::format("  {}-{}: {:.4f} deg\n", model.joints[j - 1].variable, model.joints[j].variable,
+                               std::acos(std::clamp(c, -1.0, 1.0)) * 180 / std::numbers::pi);
+    }
+  }
+  std::cout << "\nfirst-approximation model (eq. 17):\n" << format_chain(e.model) << "\n";
+  if (!o.out.empty()) {
+    write_output_file(o.out, print_model(e.model), o.force);
+    std::cout << "wrote it to " << o.out << "\n";
+  }
+}
+
+}  // namespace
+
+void register_identify_axes(CLI::App& app) {
+  auto opt = std::make_shared<AxesOptions>();
+  CLI::App* cmd = app.add_subcommand("identify-axes",
+                                     "Identify every joint axis in closed form from measurements moving one joint at a time");
+  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name: its joints and their types")->required();
+  cmd->add_option("--data", opt->data, "measurement file; each row moves one joint, the others at zero")->required();
+  cmd->add_option("--out", opt->out, "write the identified model to this file");
+  cmd->add_flag("--force", opt->force, "replace an existing output file");
+  cmd->callback([opt] { run(*opt); });
+}
+
+}  // namespace kinsynth::cli

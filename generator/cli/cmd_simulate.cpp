@@ -1,0 +1,86 @@
+// kinsynth simulate MODEL --out FILE: measurements of a simulated arm whose
+// geometry is off nominal, to try identification without a rig.
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_argument.hpp"
+#include "cli/option_values.hpp"
+#include "cli/output_file.hpp"
+#include "estimation/axis_experiment.hpp"
+#include "estimation/experiment_design.hpp"
+#include "estimation/measurement_file.hpp"
+#include "estimation/simulation.hpp"
+#include "parse/printer.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string model, out, truth_out, measure = "position", noise = "0.05mm";
+  std::string length_error = "1mm", angle_error = "0.05deg";
+  int configurations = 0, per_axis = 0, axes = 0;
+  std::uint64_t seed = 1;
+  bool force = false;
+};
+
+void run(const SimulateOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const Measurement kind = parse_pose_or_position(o.measure, "--measure");
+  const double noise = parse_single_quantity(o.noise, Motion::Translation, "--noise");
+  const double length_error = parse_single_quantity(o.length_error, Motion::Translation, "--length-error");
+  const double angle_error = parse_single_quantity(o.angle_error, Motion::Rotation, "--angle-error");
+  if ((o.configurations > 0) + (o.per_axis > 0) + (o.axes > 0) != 1)
+    throw CommandError("choose one plan: --configurations N (random), --per-axis n (D-optimal product) or --axes n "
+                       "(one joint at a time)");
+  std::mt19937_64 rng(o.seed);
+  const Eigen::VectorXd truth = perturbed_parameters(model, length_error, angle_error, rng);
+  Eigen::MatrixXd plan;
+  if (o.configurations > 0) plan = random_configurations(model, o.configurations, rng);
+  if (o.axes > 0) plan = axis_experiment_plan(model, o.axes);
+  if (o.per_axis > 0) {
+    std::vector<std::vector<double>> per_joint;
+    for (const Joint& j : model.joints) per_joint.push_back(optimal_axis_readings(j.type, o.per_axis, j.lower, j.upper));
+    plan = product_plan(per_joint);
+  }
+  MeasurementTable table;
+  table.kind = kind;
+  table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
+  const std::string comment = fmt::format("simulated {} measurements of {}: noise {} m, seed {}", plan.cols(),
+                                          model.name.empty() ? "the model" : model.name, format_number(noise), o.seed);
+  write_output_file(o.out, format_measurements(model, table, comment), o.force);
+  std::cout << fmt::format("wrote {} {} measurements to {}\n", plan.cols(), o.measure, o.out);
+  if (!o.truth_out.empty()) {
+    Model true_model = model;
+    for (std::size_t i = 0; i < true_model.parameters.size(); ++i)
+      true_model.parameters[i].nominal = truth[static_cast<Eigen::Index>(i)];
+    write_output_file(o.truth_out, print_model(true_model), o.force);
+    std::cout << "wrote the simulated arm's true parameters to " << o.truth_out << "\n";
+  }
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Write measurements of a simulated arm whose geometry is off nominal");
+  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  cmd->add_option("--out", opt->out, "measurement file to write")->required();
+  cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
+  cmd->add_option("--measure", opt->measure, "position (default) or pose");
+  cmd->add_option("--configurations", opt->configurations, "N random configurations within the joint limits");
+  cmd->add_option("--per-axis", opt->per_axis, "product of n D-optimal readings per joint");
+  cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings");
+  cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
+  cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
+  cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
+  cmd->add_option("--seed", opt->seed, "random seed (default 1)");
+  cmd->add_flag("--force", opt->force, "replace existing output files");
+  cmd->callback([opt] { run(*opt); });
+}
+
+}  // namespace kinsynth::cli

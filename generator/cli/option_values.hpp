@@ -1,0 +1,18 @@
+// Single-value options with units, shared by several commands.
+#pragma once
+
+#include <string>
+
+#include "kinematics/jacobian.hpp"
+#include "model/model.hpp"
+
+namespace kinsynth::cli {
+
+// One non-negative value of the given dimension ("0.2mm", "0.05deg"; SI
+// without a unit). Throws CommandError naming `option`.
+double parse_single_quantity(const std::string& text, Motion dimension, const std::string& option);
+
+// "position" or "pose". Throws CommandError naming `option`.
+Measurement parse_pose_or_position(const std::string& text, const std::string& option);
+
+}  // namespace kinsynth::cli

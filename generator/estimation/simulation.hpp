@@ -1,0 +1,29 @@
+// Simulated measurements, for planning, studies and trying the tool
+// without a measuring rig.
+#pragma once
+
+#include <random>
+
+#include <Eigen/Core>
+
+#include "estimation/least_squares.hpp"
+#include "model/model.hpp"
+
+namespace kinsynth {
+
+// Measurements of the model with parameter values `params` at the plan's
+// configurations, with Gaussian noise of standard deviation `sigma` on every
+// coordinate (metres; for Pose also radians of a small rotation applied on
+// the left).
+Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                   const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng);
+
+// Nominal values plus normal errors of the given spreads on every non-fixed
+// parameter: `length_error` metres for translations, `angle_error` radians
+// for rotations.
+Eigen::VectorXd perturbed_parameters(const Model& model, double length_error, double angle_error, std::mt19937_64& rng);
+
+// Configurations drawn uniformly within the joint limits, one per column.
+Eigen::MatrixXd random_configurations(const Model& model, int count, std::mt19937_64& rng);
+
+}  // namespace kinsynth

@@ -1,0 +1,67 @@
+// Measurement files: exact round trip and errors with their place.
+#include <doctest/doctest.h>
+
+#include <numbers>
+
+#include "estimation/measurement_file.hpp"
+#include "estimation/simulation.hpp"
+#include "parse/parse_error.hpp"
+#include "parse/parser.hpp"
+
+using namespace kinsynth;
+
+namespace {
+
+const Model& planar() {
+  static const Model m = parse_model("chain Rz(q1) [Tx]_1 Tz(q2) [Tx]_2\nTx1 = 0.25\nTx2 = 0.16\n");
+  return m;
+}
+
+void check_error(const std::string& text, int line, int column, const std::string& fragment) {
+  CAPTURE(text);
+  try {
+    parse_measurements(planar(), text, "data.csv");
+    FAIL("no error");
+  } catch (const ParseError& e) {
+    CHECK(e.where().file == "data.csv");
+    CHECK(e.where().line == line);
+    CHECK(e.where().column == column);
+    CHECK(e.message().find(fragment) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("measurements read back exactly what was written") {
+  std::mt19937_64 rng(1);
+  for (Measurement kind : {Measurement::Position, Measurement::Pose}) {
+    MeasurementTable t;
+    t.kind = kind;
+    t.observations = simulate_observations(planar(), kind, random_configurations(planar(), 7, rng),
+                                           planar().nominal_parameters(), 1e-4, rng);
+    const MeasurementTable back = parse_measurements(planar(), format_measurements(planar(), t, "test"), "x.csv");
+    CHECK(back.kind == kind);
+    CHECK(back.observations.configurations == t.observations.configurations);
+    CHECK(back.observations.measured == t.observations.measured);
+  }
+}
+
+TEST_CASE("columns may come in any order and values may carry units") {
+  const MeasurementTable t = parse_measurements(planar(), "# c\nx, q2, y, z, q1\n1mm, 20mm, 2, 3, 90deg\n", "d.csv");
+  CHECK(t.observations.configurations(0, 0) == doctest::Approx(std::numbers::pi / 2));
+  CHECK(t.observations.configurations(1, 0) == doctest::Approx(0.02));
+  CHECK(t.observations.measured(0, 0) == doctest::Approx(0.001));
+  CHECK(t.observations.measured(1, 0) == 2);
+}
+
+TEST_CASE("malformed measurement files name the place") {
+  check_error("q1, q2, x, y, w\n", 1, 15, "unknown column 'w'");
+  check_error("q1, x, y, z\n", 1, 1, "missing column for joint 'q2'");
+  check_error("q1, q2, x, y, z\n0, 0, 1, 2\n", 2, 11, "5 values expected, found 4");
+  check_error("q1, q2, x, y, z\n0, 0, 1, 2, 3, 4\n", 2, 16, "more values");
+  check_error("q1, q2, x, y, z\n0, 0, 1, 2, 3furlong\n", 2, 14, "unknown unit");
+  check_error("q1, q2, x, y, z\n0, 5deg, 1, 2, 3\n", 2, 5, "lengths");
+  check_error("q1, q2, x, y, z\n0, 0, 1.2.3, 2, 3\n", 2, 7, "bad number");
+  check_error("q1, q2, x, y, z, rx\n", 1, 1, "rx, ry and rz");
+  check_error("q1, q2, x, y, z\n", 1, 1, "no measurements");
+}
