@@ -26,6 +26,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 
 add_subdirectory(generator)
+# Install rules, find_package(kinsynth) support and kinsynth_add_model().
+include(KinsynthPackage)
+# The checked-in generated/ code and its update-generated target.
+include(KinsynthGenerated)
 
 if(KINSYNTH_BUILD_TESTS)
   enable_testing()

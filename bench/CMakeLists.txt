@@ -1,2 +1,86 @@
 # Benchmarks (Google Benchmark); each reports ratios against a baseline
 # measured in the same run.
+
+# bench_puma560: generated code vs KDL, the generic chain and finite differences.
+# Forward kinematics and the joint Jacobian use the DH model (the one KDL
+# builds too), with its parameters free and with all of them fixed at
+# nominal (puma560_nominal.kin); the identification Jacobian uses the reduced
+# position model that `kinsynth synthesize` makes of it, generated at build
+# time as well.
+set(bench_puma560_model_file "${PROJECT_SOURCE_DIR}/examples/robots/puma560.kin")
+set(puma560_reduced_model "${CMAKE_CURRENT_BINARY_DIR}/puma560_reduced_position.kin")
+add_custom_command(
+  OUTPUT "${puma560_reduced_model}"
+  # Through a temporary file, so a failed synthesis leaves no output that a
+  # later build would take as up to date.
+  COMMAND kinsynth::kinsynth synthesize "${bench_puma560_model_file}" --measure position > "${puma560_reduced_model}.tmp"
+  COMMAND "${CMAKE_COMMAND}" -E rename "${puma560_reduced_model}.tmp" "${puma560_reduced_model}"
+  DEPENDS "${bench_puma560_model_file}" kinsynth::kinsynth
+  COMMENT "kinsynth: synthesizing the PUMA-560's reduced position model"
+  VERBATIM)
+kinsynth_add_model(bench_puma560_dh_model MODEL "${bench_puma560_model_file}" MEASURE position NAME puma560_dh_position)
+kinsynth_add_model(bench_puma560_nominal_model
+  MODEL puma560_nominal.kin MEASURE position NAME puma560_nominal_position)
+kinsynth_add_model(bench_puma560_reduced_model
+  MODEL "${puma560_reduced_model}" MEASURE position NAME puma560_reduced_position)
+
+find_package(orocos_kdl QUIET)
+set(bench_puma560_sources
+  puma560_bench_main.cpp puma560_inputs.cpp ratio_reporter.cpp generic_benchmarks.cpp generated_benchmarks.cpp)
+if(orocos_kdl_FOUND)
+  list(APPEND bench_puma560_sources kdl_benchmarks.cpp kdl_puma560.cpp)
+else()
+  message(STATUS "Orocos KDL not found: bench_puma560 runs without the KDL baseline")
+  list(APPEND bench_puma560_sources kdl_unavailable.cpp)
+endif()
+add_executable(bench_puma560 ${bench_puma560_sources})
+target_link_libraries(bench_puma560 PRIVATE
+  bench_puma560_dh_model bench_puma560_nominal_model bench_puma560_reduced_model kinsynth_parse kinsynth_kinematics benchmark::benchmark)
+target_compile_definitions(bench_puma560 PRIVATE
+  KINSYNTH_PUMA560_MODEL="${bench_puma560_model_file}"
+  KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")
+if(orocos_kdl_FOUND)
+  target_include_directories(bench_puma560 PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_puma560 PRIVATE ${orocos_kdl_LIBRARIES})
+endif()
+kinsynth_warnings(bench_puma560)
+# Not a measurement: a minimal run only keeps the program from rotting
+# (it still checks every implementation against the generic chain first).
+if(KINSYNTH_BUILD_TESTS)
+  add_test(NAME bench_puma560_smoke COMMAND bench_puma560 --benchmark_min_time=0.001)
+endif()
+
+# bench_analysis: the identifiability analysis of a 48-parameter complete
+# model over 500 configurations against its 100 ms budget.
+add_executable(bench_analysis analysis_bench.cpp ratio_reporter.cpp)
+target_link_libraries(bench_analysis PRIVATE kinsynth_analysis kinsynth_parse benchmark::benchmark)
+target_compile_definitions(bench_analysis PRIVATE
+  KINSYNTH_PUMA560_MODEL="${PROJECT_SOURCE_DIR}/examples/robots/puma560.kin")
+kinsynth_warnings(bench_analysis)
+if(KINSYNTH_BUILD_TESTS)
+  add_test(NAME bench_analysis_smoke COMMAND bench_analysis --benchmark_min_time=0.001)
+endif()
+
+# bench_synthesis: reduced models by rules and by columns, with their rank
+# proofs, for the PUMA-560 and the 7-axis arm, against a 500 ms budget.
+add_executable(bench_synthesis synthesis_bench.cpp ratio_reporter.cpp)
+target_link_libraries(bench_synthesis PRIVATE kinsynth_synthesis kinsynth_parse benchmark::benchmark)
+target_compile_definitions(bench_synthesis PRIVATE
+  KINSYNTH_PUMA560_MODEL="${PROJECT_SOURCE_DIR}/examples/robots/puma560.kin"
+  KINSYNTH_ARM7_MODEL="${PROJECT_SOURCE_DIR}/examples/robots/arm7.kin")
+kinsynth_warnings(bench_synthesis)
+if(KINSYNTH_BUILD_TESTS)
+  add_test(NAME bench_synthesis_smoke COMMAND bench_synthesis --benchmark_min_time=0.001)
+endif()
+
+# bench_runtime: runtime/ identification on the generated PUMA-560 reduced
+# position model against the generic identification on the Model.
+include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
+add_executable(bench_runtime runtime_bench.cpp ratio_reporter.cpp)
+target_link_libraries(bench_runtime PRIVATE
+  bench_puma560_reduced_model kinsynth_runtime kinsynth_estimation kinsynth_parse benchmark::benchmark)
+target_compile_definitions(bench_runtime PRIVATE KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")
+kinsynth_warnings(bench_runtime)
+if(KINSYNTH_BUILD_TESTS)
+  add_test(NAME bench_runtime_smoke COMMAND bench_runtime --benchmark_min_time=0.001)
+endif()

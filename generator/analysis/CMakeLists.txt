@@ -1,1 +1,20 @@
-# kinsynth_analysis: not yet built.
+# The identifiability analysis of section 3 of the paper: complete model,
+# aggregated Jacobian, rank decision, classification, relations, closed forms
+# and the report.
+add_library(kinsynth_analysis STATIC
+  measurement.cpp
+  block_decomposition.cpp
+  complete_model.cpp
+  joint_sampling.cpp
+  aggregated_jacobian.cpp
+  rank.cpp
+  relations.cpp
+  classification.cpp
+  closed_form.cpp
+  measuring_frame.cpp
+  identifiability.cpp
+  json_writer.cpp
+  report_text.cpp
+  report_json.cpp)
+target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics PRIVATE kinsynth_parse fmt::fmt)
+kinsynth_warnings(kinsynth_analysis)

@@ -36,4 +36,8 @@ struct AggregatedJacobian {
 AggregatedJacobian aggregated_jacobian(const Model& model, const MeasurementSpec& measurement,
                                        const SamplingOptions& sampling);
 
+// The m that aggregated_jacobian() uses: sampling.samples, or when that is 0
+// the default max(200, 10 x columns).
+int resolved_sample_count(const Model& model, const MeasurementSpec& measurement, const SamplingOptions& sampling);
+
 }  // namespace kinsynth

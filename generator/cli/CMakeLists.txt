@@ -19,13 +19,24 @@ add_library(kinsynth_cli STATIC
   report.cpp
   cmd_show.cpp
   cmd_fk.cpp
+  cmd_complete.cpp
+  cmd_analyze.cpp
+  cmd_plan.cpp
+  cmd_simulate.cpp
+  cmd_identify_axes.cpp
+  cmd_identify.cpp
+  option_values.cpp
+  output_file.cpp
+  cmd_synthesize.cpp
+  synthesis_report.cpp
+  cmd_generate.cpp
   cmd_demo.cpp
   commands.cpp)
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics CLI11::CLI11 fmt::fmt)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)
 
 add_executable(kinsynth main.cpp)
 target_link_libraries(kinsynth PRIVATE kinsynth_cli)
 kinsynth_warnings(kinsynth)
-install(TARGETS kinsynth RUNTIME DESTINATION bin)
+# Installed, with the package configuration, by cmake/KinsynthPackage.cmake.

@@ -8,6 +8,14 @@ void register_commands(CLI::App& app) {
   register_demo(app);
   register_show(app);
   register_fk(app);
+  register_complete(app);
+  register_analyze(app);
+  register_synthesize(app);
+  register_plan(app);
+  register_simulate(app);
+  register_identify_axes(app);
+  register_identify(app);
+  register_generate(app);
 }
 
 }  // namespace kinsynth::cli

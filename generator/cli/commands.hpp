@@ -10,6 +10,14 @@ namespace kinsynth::cli {
 
 void register_show(CLI::App& app);
 void register_fk(CLI::App& app);
+void register_complete(CLI::App& app);
+void register_analyze(CLI::App& app);
+void register_plan(CLI::App& app);
+void register_simulate(CLI::App& app);
+void register_identify_axes(CLI::App& app);
+void register_identify(CLI::App& app);
+void register_synthesize(CLI::App& app);
+void register_generate(CLI::App& app);
 void register_demo(CLI::App& app);
 
 // All of the above, in the order --help lists them.

@@ -13,6 +13,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "kinsynth 0.1.0");
   kinsynth::cli::register_commands(app);
+  // CLI11 would answer an unknown command with "a subcommand is required";
+  // name the word that was not understood instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(argv[1]);
+    if (!known) {
+      std::cerr << "kinsynth: error: unknown command '" << argv[1] << "' (see kinsynth --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

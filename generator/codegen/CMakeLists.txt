@@ -1,1 +1,28 @@
-# kinsynth_codegen: not yet built.
+# kinsynth_codegen: straight-line C++ from the symbolic model, through the
+# template files of templates/ (compiled in, so the generator needs no data
+# files at run time).
+file(GLOB KINSYNTH_TEMPLATE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/templates/*.in")
+set(template_entries "")
+foreach(template_file IN LISTS KINSYNTH_TEMPLATE_FILES)
+  get_filename_component(template_name "${template_file}" NAME)
+  file(READ "${template_file}" template_body)
+  string(FIND "${template_body}" ")ks_template\"" delimiter_clash)
+  if(NOT delimiter_clash EQUAL -1)
+    message(FATAL_ERROR "${template_file} contains the raw-string delimiter )ks_template\"")
+  endif()
+  string(APPEND template_entries "    {\"${template_name}\", R\"ks_template(${template_body})ks_template\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${template_file}")
+endforeach()
+configure_file(embedded_templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp @ONLY)
+
+add_library(kinsynth_codegen STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
+  template_engine.cpp
+  cpp_printer.cpp
+  straight_line_code.cpp
+  kinematics_code.cpp
+  generate_code.cpp)
+target_include_directories(kinsynth_codegen PUBLIC ${PROJECT_SOURCE_DIR}/generator)
+target_compile_definitions(kinsynth_codegen PRIVATE KINSYNTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(kinsynth_codegen PUBLIC kinsynth_symbolic kinsynth_kinematics)
+kinsynth_warnings(kinsynth_codegen)

@@ -20,23 +20,35 @@ void factor_column(const Eigen::Isometry3d& frame, Elementary e, const Eigen::Ve
   }
 }
 
+// Every motion factor's column, written to the column `column_of` assigns
+// it (or skipped when that is negative).
+template <class ColumnOf>
+void motion_columns(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& params, Measurement m,
+                    Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws, ColumnOf column_of) {
+  chain_frames(model, q, params, ws.frames);
+  out.setZero();
+  const Eigen::Isometry3d end = ws.frames.empty() ? Eigen::Isometry3d::Identity() : ws.frames.back();
+  const Eigen::Vector3d tool = end * model.tool_point_or_origin();
+  for (std::size_t k = 0; k < model.factors.size(); ++k) {
+    const Eigen::Index column = column_of(model.factors[k]);
+    if (column >= 0) factor_column(ws.frames[k], model.factors[k].motion, tool, m, out.col(column));
+  }
+}
+
 }  // namespace
 
 void identification_jacobian(const Model& model, const Eigen::VectorXd& q,
                              const Eigen::VectorXd& params, Measurement m,
                              Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws) {
-  chain_frames(model, q, params, ws.frames);
-  out.setZero();
-  const Eigen::Isometry3d end =
-      ws.frames.empty() ? Eigen::Isometry3d::Identity() : ws.frames.back();
-  const Eigen::Vector3d tool = end * model.tool_point_or_origin();
-  for (std::size_t k = 0; k < model.factors.size(); ++k) {
-    const Factor& f = model.factors[k];
-    if (f.kind == Factor::Kind::Constant) continue;
-    const std::size_t column =
-        f.kind == Factor::Kind::Parameter ? f.index : model.joints[f.index].offset;
-    factor_column(ws.frames[k], f.motion, tool, m, out.col(static_cast<Eigen::Index>(column)));
-  }
+  // A joint factor's value is q + dq, so the joint's column is its offset's.
+  motion_columns(model, q, params, m, out, ws, [&](const Factor& f) -> Eigen::Index {
+    switch (f.kind) {
+      case Factor::Kind::Parameter: return static_cast<Eigen::Index>(f.index);
+      case Factor::Kind::Joint: return static_cast<Eigen::Index>(model.joints[f.index].offset);
+      case Factor::Kind::Constant: return -1;
+    }
+    return -1;
+  });
 }
 
 Eigen::MatrixXd identification_jacobian(const Model& model, const Eigen::VectorXd& q,
@@ -49,16 +61,9 @@ Eigen::MatrixXd identification_jacobian(const Model& model, const Eigen::VectorX
 
 void joint_jacobian(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& params,
                     Measurement m, Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws) {
-  chain_frames(model, q, params, ws.frames);
-  out.setZero();
-  const Eigen::Isometry3d end =
-      ws.frames.empty() ? Eigen::Isometry3d::Identity() : ws.frames.back();
-  const Eigen::Vector3d tool = end * model.tool_point_or_origin();
-  for (std::size_t k = 0; k < model.factors.size(); ++k) {
-    const Factor& f = model.factors[k];
-    if (f.kind != Factor::Kind::Joint) continue;
-    factor_column(ws.frames[k], f.motion, tool, m, out.col(static_cast<Eigen::Index>(f.index)));
-  }
+  motion_columns(model, q, params, m, out, ws, [](const Factor& f) -> Eigen::Index {
+    return f.kind == Factor::Kind::Joint ? static_cast<Eigen::Index>(f.index) : -1;
+  });
 }
 
 Eigen::MatrixXd joint_jacobian(const Model& model, const Eigen::VectorXd& q,

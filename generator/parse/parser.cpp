@@ -350,10 +350,14 @@ class Parser {
 
   void close_table() {
     if (dh_->rows.empty()) throw ParseError(dh_->opened_at, "DH table has no rows");
-    try {
-      append_dh_table(builder_, dh_->convention, dh_->rows, max_block_);
-    } catch (const ModelError& err) {
-      throw ParseError(dh_->opened_at, err.what());
+    // Row by row, so that a duplicate name is reported at the row that
+    // brings it; each row advances the block index by one.
+    for (std::size_t r = 0; r < dh_->rows.size(); ++r) {
+      try {
+        append_dh_table(builder_, dh_->convention, {dh_->rows[r]}, max_block_ + static_cast<int>(r));
+      } catch (const ModelError& err) {
+        throw ParseError(dh_->row_at[r], err.what());
+      }
     }
     for (const Parameter& p : builder_.peek().parameters)
       if (p.role != ParameterRole::JointOffset) max_block_ = std::max(max_block_, p.block);

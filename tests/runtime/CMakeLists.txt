@@ -1,1 +1,26 @@
-# runtime tests: not yet built.
+# runtime/: identification on top of a generated model's Kinematics struct,
+# tested with the planar arm written by hand in closed form.
+include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
+
+kinsynth_test(test_runtime
+  main.cpp
+  closed_form_fixture_test.cpp
+  identification_test.cpp
+  covariance_test.cpp)
+target_link_libraries(test_runtime PRIVATE kinsynth_runtime)
+
+# Its own program: it replaces the global allocation functions and makes
+# Eigen report every heap allocation.
+kinsynth_test(test_runtime_allocations allocation_test.cpp allocation_counter.cpp)
+target_link_libraries(test_runtime_allocations PRIVATE kinsynth_runtime)
+
+# The same on code written by `kinsynth generate` at build time.
+if(COMMAND kinsynth_add_model)
+  kinsynth_add_model(runtime_paper_reduced_model
+    MODEL ${CMAKE_CURRENT_SOURCE_DIR}/paper_reduced_model.kin MEASURE pose NAME paper_reduced)
+  kinsynth_add_model(runtime_planar2r_model
+    MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position NAME planar2r_position)
+  kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
+  target_link_libraries(test_runtime_generated PRIVATE
+    kinsynth_runtime runtime_paper_reduced_model runtime_planar2r_model)
+endif()

@@ -1,0 +1,93 @@
+#include "ratio_reporter.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <utility>
+
+#include <unistd.h>
+
+namespace kinsynth::bench {
+namespace {
+
+// The median over repetitions, so one disturbed repetition on a shared
+// machine does not decide the ratio.
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+// GetAdjustedCPUTime() is in the run's display unit.
+double to_nanoseconds(double value, benchmark::TimeUnit unit) {
+  switch (unit) {
+    case benchmark::kNanosecond: return value;
+    case benchmark::kMicrosecond: return value * 1e3;
+    case benchmark::kMillisecond: return value * 1e6;
+    case benchmark::kSecond: return value * 1e9;
+  }
+  return value;
+}
+
+// Colour only on a terminal, so that a saved report is plain text.
+benchmark::ConsoleReporter::OutputOptions console_options() {
+  return ::isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_ColorTabular
+                                    : benchmark::ConsoleReporter::OO_Tabular;
+}
+
+}  // namespace
+
+RatioReporter::RatioReporter(std::vector<SpeedupTarget> targets)
+    : ConsoleReporter(console_options()), targets_(std::move(targets)) {}
+
+void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
+  ConsoleReporter::ReportRuns(runs);
+  for (const Run& run : runs) {
+    if (run.error_occurred) continue;
+    // Single repetitions, or the median aggregate when only aggregates are
+    // reported (--benchmark_report_aggregates_only).
+    const bool repetition = run.run_type == Run::RT_Iteration;
+    const bool median_aggregate = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+    if (!repetition && !median_aggregate) continue;
+    // CPU time, not wall time: on a shared machine the wall clock also counts
+    // the time other processes hold the core.
+    const double per_iteration = to_nanoseconds(run.GetAdjustedCPUTime(), run.time_unit);
+    // A batch benchmark evaluates "poses" poses per iteration; its time per
+    // pose is what compares with a one-pose call.
+    const auto poses = run.counters.find("poses");
+    const double per_pose = poses == run.counters.end() ? per_iteration : per_iteration / poses->second.value;
+    (repetition ? nanoseconds_ : median_nanoseconds_)[run.run_name.function_name].push_back(per_pose);
+  }
+}
+
+std::optional<double> RatioReporter::median_time(const std::string& benchmark) const {
+  if (const auto found = nanoseconds_.find(benchmark); found != nanoseconds_.end()) return median(found->second);
+  if (const auto found = median_nanoseconds_.find(benchmark); found != median_nanoseconds_.end())
+    return found->second.front();
+  return std::nullopt;
+}
+
+void RatioReporter::Finalize() {
+  ConsoleReporter::Finalize();
+  std::FILE* out = stdout;
+  std::fprintf(out, "\nSpeed-ups measured in this run (median CPU time per call, per pose for batches):\n");
+  std::fprintf(out, "%-62s %12s %12s %9s %8s  %s\n", "comparison", "baseline ns", "candidate ns", "ratio",
+               "target", "");
+  for (const SpeedupTarget& t : targets_) {
+    const std::optional<double> base_ns = median_time(t.baseline);
+    const std::optional<double> cand_ns = median_time(t.candidate);
+    if (!base_ns || !cand_ns) {
+      std::fprintf(out, "%-62s %12s %12s %9s %7.0fx  not measured\n", t.label.c_str(), "-", "-", "-",
+                   t.at_least);
+      continue;
+    }
+    const double ratio = *base_ns / *cand_ns;
+    const bool met = ratio >= t.at_least;
+    all_met_ = all_met_ && met;
+    std::fprintf(out, "%-62s %12.1f %12.1f %8.1fx %7.0fx  %s\n", t.label.c_str(), *base_ns, *cand_ns, ratio,
+                 t.at_least, met ? "met" : "NOT met");
+  }
+  std::fflush(out);
+}
+
+}  // namespace kinsynth::bench

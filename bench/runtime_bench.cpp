@@ -1,0 +1,123 @@
+// bench_runtime: identification of the PUMA-560's reduced position model
+// (25 parameters, from `kinsynth synthesize`) from m = 100 measurements,
+// by runtime/ on the code `kinsynth generate` writes for it, against the
+// generic numeric identification on the Model (generator/estimation) as the
+// baseline. Both start from the nominal values and must reach the same
+// estimate before anything is timed.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "estimation/least_squares.hpp"
+#include "kinsynth/runtime/runtime.hpp"
+#include "parse/parser.hpp"
+#include "puma560_reduced_position.hpp"
+#include "ratio_reporter.hpp"
+
+namespace kinsynth::bench {
+namespace {
+
+using K = generated::puma560_reduced_position::Kinematics;
+constexpr int kMeasurements = 100;
+// Position noise of a laser tracker, so that the fit has a real residual.
+constexpr double kNoise = 50e-6;
+
+struct Experiment {
+  Model model;
+  Observations observations;                 // for the generic identification
+  runtime::JointSamples<K> q;                 // the same data for runtime/
+  runtime::MeasurementSamples<K> g;
+  runtime::ParameterVector<K> nominal, truth;
+};
+
+const Experiment& experiment() {
+  static const Experiment e = [] {
+    Experiment x;
+    x.model = load_model(KINSYNTH_PUMA560_REDUCED_MODEL);
+    std::mt19937 rng(2024);
+    x.nominal = Eigen::Map<const runtime::ParameterVector<K>>(K::nominal_parameters.data());
+    std::uniform_real_distribution<double> error(-1e-3, 1e-3);
+    x.truth = x.nominal;
+    for (int i = 0; i < K::parameter_count; ++i) x.truth[i] += error(rng);
+    x.q.resize(K::dof, kMeasurements);
+    for (int i = 0; i < kMeasurements; ++i)
+      for (int j = 0; j < K::dof; ++j)
+        x.q(j, i) = std::uniform_real_distribution<double>(K::joint_lower[static_cast<std::size_t>(j)],
+                                                           K::joint_upper[static_cast<std::size_t>(j)])(rng);
+    x.g.resize(K::measurement_size, kMeasurements);
+    std::normal_distribution<double> noise(0.0, kNoise);
+    for (int i = 0; i < kMeasurements; ++i) {
+      K::measure(x.q.col(i).data(), x.truth.data(), x.g.col(i).data(), static_cast<double*>(nullptr));
+      for (int r = 0; r < K::measurement_size; ++r) x.g(r, i) += noise(rng);
+    }
+    x.observations.configurations = x.q;
+    x.observations.measured = x.g;
+    return x;
+  }();
+  return e;
+}
+
+runtime::ParameterVector<K> runtime_estimate(runtime::IdentificationWorkspace<K>& ws,
+                                             runtime::IdentificationSummary* summary = nullptr) {
+  const Experiment& e = experiment();
+  runtime::ParameterVector<K> p = e.nominal;
+  const auto s = runtime::identify_parameters<K>(e.q, e.g, p, ws);
+  if (summary) *summary = s;
+  return p;
+}
+
+void BM_GenericIdentification(benchmark::State& state) {
+  const Experiment& e = experiment();
+  for (auto _ : state) benchmark::DoNotOptimize(estimate_parameters(e.model, Measurement::Position, e.observations));
+}
+
+void BM_RuntimeIdentification(benchmark::State& state) {
+  auto ws = std::make_unique<runtime::IdentificationWorkspace<K>>();
+  for (auto _ : state) benchmark::DoNotOptimize(runtime_estimate(*ws));
+}
+
+BENCHMARK(BM_GenericIdentification)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RuntimeIdentification)->Unit(benchmark::kMillisecond);
+
+// Both methods minimise the same cost from the same start: their estimates
+// must agree far below the noise-induced error (~1e-5), here to 1e-8.
+bool estimates_agree() {
+  const Experiment& e = experiment();
+  if (e.model.free_parameters().size() != static_cast<std::size_t>(K::parameter_count)) {
+    std::printf("the model file and the generated code disagree on the parameter count\n");
+    return false;
+  }
+  const EstimationSummary generic = estimate_parameters(e.model, Measurement::Position, e.observations);
+  auto ws = std::make_unique<runtime::IdentificationWorkspace<K>>();
+  runtime::IdentificationSummary summary;
+  const runtime::ParameterVector<K> fast = runtime_estimate(*ws, &summary);
+  double difference = 0, error = 0;
+  for (int i = 0; i < K::parameter_count; ++i) {
+    const double g = generic.parameters[static_cast<Eigen::Index>(generic.estimated[static_cast<std::size_t>(i)])];
+    difference = std::max(difference, std::abs(g - fast[i]));
+    error = std::max(error, std::abs(fast[i] - e.truth[i]));
+  }
+  std::printf("runtime: %s\ngeneric: %s\nlargest difference between the estimates %.3g, largest error %.3g\n",
+              summary.message().c_str(), generic.message.c_str(), difference, error);
+  return summary.converged() && generic.converged && difference < 1e-8;
+}
+
+}  // namespace
+}  // namespace kinsynth::bench
+
+int main(int argc, char** argv) {
+  using namespace kinsynth::bench;
+  benchmark::Initialize(&argc, argv);
+  if (!estimates_agree()) return 1;
+  // 3.6x to 4.1x measured on a loaded 2-core machine; 2x leaves room for
+  // the noise of a short smoke run.
+  RatioReporter reporter({{"identification, 25 parameters, 100 positions: generic vs runtime/",
+                           "BM_GenericIdentification", "BM_RuntimeIdentification", 2.0}});
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return reporter.all_targets_met() ? 0 : 1;
+}

@@ -1,0 +1,85 @@
+# kinsynth_add_model(<target> MODEL <file.kin> MEASURE position|pose
+#                    [STRATEGY <strategy>] [NAME <name>])
+#
+# Generates the specialised C++ of a kinematic model at build time and makes
+# it available as the INTERFACE library <target>, whose include directory
+# holds <name>.hpp (namespace kinsynth::generated::<name>).
+#
+# The code is regenerated whenever the model file or the kinsynth executable
+# (which carries its templates) changes, so a build never uses stale code.
+#
+# The generator is the executable target kinsynth::kinsynth: the imported one
+# of an installed package (find_package(kinsynth)), or the alias of the
+# in-tree target inside kinsynth's own build.
+include_guard(GLOBAL)
+
+function(kinsynth_add_model target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MODEL;MEASURE;STRATEGY;NAME" "")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): unexpected arguments: ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  if(arg_KEYWORDS_MISSING_VALUES)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): no value given for ${arg_KEYWORDS_MISSING_VALUES}")
+  endif()
+  if(NOT arg_MODEL)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): MODEL <file.kin> is required")
+  endif()
+  if(NOT arg_MEASURE)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE position|pose is required")
+  endif()
+  if(NOT arg_MEASURE MATCHES "^(position|pose)$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE must be position or pose, got '${arg_MEASURE}'")
+  endif()
+  if(NOT TARGET kinsynth::kinsynth)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::kinsynth executable; "
+                        "call find_package(kinsynth) first")
+  endif()
+
+  get_filename_component(model_file "${arg_MODEL}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+  # A model may itself be built (e.g. by `kinsynth synthesize` in a custom
+  # command of this directory); only a missing source file is an error.
+  get_source_file_property(model_is_generated "${model_file}" GENERATED)
+  if(NOT EXISTS "${model_file}" AND NOT model_is_generated)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): model file '${model_file}' does not exist")
+  endif()
+
+  # The name becomes a C++ namespace and a file name, so it must be an identifier.
+  if(arg_NAME)
+    set(name "${arg_NAME}")
+    set(name_origin "NAME")
+    set(name_hint "")
+  else()
+    get_filename_component(name "${model_file}" NAME_WE)
+    set(name_origin "the model file's stem")
+    set(name_hint "; give NAME")
+  endif()
+  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): ${name_origin} '${name}' is not a C++ identifier${name_hint}")
+  endif()
+
+  set(strategy_option "")
+  if(arg_STRATEGY)
+    set(strategy_option --strategy "${arg_STRATEGY}")
+  endif()
+
+  # One directory per target, so that two targets may share a NAME.
+  set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/kinsynth_models/${target}")
+  set(header "${out_dir}/${name}.hpp")
+
+  add_custom_command(
+    OUTPUT "${header}"
+    COMMAND kinsynth::kinsynth generate "${model_file}" --measure "${arg_MEASURE}" ${strategy_option}
+            --name "${name}" --out "${out_dir}"
+    # The generator compiles its templates in, so depending on the executable
+    # also covers a change of template.
+    DEPENDS "${model_file}" kinsynth::kinsynth
+    COMMENT "kinsynth: generating ${name}.hpp (${arg_MEASURE}) from ${model_file}"
+    VERBATIM)
+  add_custom_target(${target}_generate DEPENDS "${header}")
+
+  add_library(${target} INTERFACE)
+  target_include_directories(${target} INTERFACE "${out_dir}")
+  target_compile_features(${target} INTERFACE cxx_std_20)
+  # Followed transitively by everything that links ${target} (CMake >= 3.19).
+  add_dependencies(${target} ${target}_generate)
+endfunction()

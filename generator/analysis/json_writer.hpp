@@ -1,0 +1,40 @@
+// A small streaming JSON writer: objects, arrays, strings, numbers, booleans
+// and null, with commas and escaping handled; enough for the reports.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace kinsynth {
+
+class JsonWriter {
+ public:
+  JsonWriter& begin_object();
+  JsonWriter& end_object();
+  JsonWriter& begin_array();
+  JsonWriter& end_array();
+  // The next value's name inside an object.
+  JsonWriter& key(std::string_view name);
+  JsonWriter& value(std::string_view s);
+  JsonWriter& value(const char* s) { return value(std::string_view(s)); }
+  // Shortest form that reads back to the same double; null when not finite
+  // (JSON has no infinity or NaN).
+  JsonWriter& value(double v);
+  JsonWriter& value(int v);
+  JsonWriter& value(long v);
+  JsonWriter& value(bool v);
+  JsonWriter& null();
+
+  // The document; throws std::logic_error when an object or array is open.
+  const std::string& str() const;
+
+ private:
+  void before_value();
+  std::string out_;
+  // One entry per open container: whether it already holds an element.
+  std::vector<bool> has_element_;
+  bool after_key_ = false;
+};
+
+}  // namespace kinsynth

@@ -1,0 +1,82 @@
+// kinsynth analyze MODEL --measure ...: which geometric parameters a
+// measuring rig can identify, with the evidence (paper sections 3, 5.4, 5.5).
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "analysis/identifiability.hpp"
+#include "analysis/report_json.hpp"
+#include "analysis/report_text.hpp"
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_argument.hpp"
+#include "cli/quantity_list.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string model;
+  std::string measure = "pose";
+  std::string tool_point;
+  int samples = 0;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool as_written = false;
+};
+
+MeasurementSpec measurement_from(const AnalyzeOptions& opt, const Model& model) {
+  const auto kind = parse_measurement_name(opt.measure);
+  if (!kind)
+    throw CommandError("--measure: unknown measurement '" + opt.measure +
+                       "' (expected pose, position, relative-pose or relative-position)");
+  MeasurementSpec spec{*kind, std::nullopt};
+  if (!opt.tool_point.empty()) spec.tool_point = parse_point(opt.tool_point, "--tool-point");
+  // Without a tool point the origin of the end frame would be measured
+  // silently; for a position-only rig that choice decides the result (it sets
+  // s), so it has to be made explicitly.
+  if (observed_quantity(*kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
+    throw CommandError("--measure " + opt.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
+                       " has no tool point; give the measured point with --tool-point x,y,z");
+  return spec;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& app) {
+  auto opt = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze",
+      "Identifiability analysis: how many geometric parameters a measuring rig identifies, which ones, and the "
+      "relations binding the others (SVD of the aggregated Jacobian)");
+  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  cmd->add_option("--measure", opt->measure,
+                  "what the rig measures: pose, position, relative-pose or relative-position (default pose)");
+  cmd->add_option("--tool-point", opt->tool_point,
+                  "the measured point x,y,z in the end frame, metres unless a unit is given (default: the model's)");
+  cmd->add_option("--samples", opt->samples,
+                  "number m of random configurations (default max(200, 10 x columns))")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt->seed, "seed of the random configurations (default 1)");
+  cmd->add_flag("--json", opt->json, "write the result as one JSON object");
+  cmd->add_flag("--as-written", opt->as_written,
+                "analyse the model's own parameters instead of its complete model (for models written with "
+                "explicit blocks, e.g. a reduced model)");
+  cmd->callback([opt] {
+    const Model model = load_model_argument(opt->model);
+    const MeasurementSpec spec = measurement_from(*opt, model);
+    AnalysisOptions options;
+    options.sampling = {opt->samples, opt->seed};
+    options.as_written = opt->as_written;
+    IdentifiabilityAnalysis analysis;
+    try {
+      analysis = analyze_identifiability(model, spec, options);
+    } catch (const std::invalid_argument& e) {
+      throw CommandError(e.what());
+    }
+    std::cout << (opt->json ? analysis_report_json(analysis) : analysis_report_text(analysis));
+  });
+}
+
+}  // namespace kinsynth::cli

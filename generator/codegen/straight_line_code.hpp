@@ -1,0 +1,56 @@
+// Straight-line C++ from bound definitions: only the definitions that the
+// outputs need, in evaluation order, each as `const T name = ...;`, then
+// the output assignments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "codegen/cpp_printer.hpp"
+#include "symbolic/definition_list.hpp"
+
+namespace kinsynth {
+
+struct Assignment {
+  std::string target;  // "position[0]"
+  GiNaC::ex value;
+};
+
+// Assignments emitted together, optionally under a condition such as
+// "rotation != nullptr", with raw lines before and after them.
+struct OutputBlock {
+  std::string condition;
+  std::string comment;
+  std::vector<std::string> lines_before;
+  std::vector<Assignment> assignments;
+  std::vector<std::string> lines_after;
+};
+
+struct EmittedCode {
+  std::string text;
+  OperationCount count;
+};
+
+// `indent` is prepended to every line. Definitions print with a comment
+// line naming their origin (the factor they belong to) whenever it changes.
+EmittedCode emit_straight_line(const std::vector<symbolic::Definition>& definitions,
+                               const std::vector<OutputBlock>& blocks, const CppPrinter& printer,
+                               const std::string& indent);
+
+// The definitions selected by `selected`, as `const T name = value;` with
+// a comment line naming their origin whenever it changes.
+std::string emit_definitions(const std::vector<symbolic::Definition>& definitions, const std::vector<bool>& selected,
+                             const CppPrinter& printer, const std::string& indent, OperationCount& count);
+
+// The blocks' assignments and raw lines.
+std::string emit_blocks(const std::vector<OutputBlock>& blocks, const CppPrinter& printer, const std::string& indent,
+                        OperationCount& count);
+
+// The definitions (of `definitions`) that the blocks' values depend on,
+// directly or through other definitions.
+std::vector<bool> needed_definitions(const std::vector<symbolic::Definition>& definitions,
+                                     const std::vector<OutputBlock>& blocks);
+
+}  // namespace kinsynth

@@ -1,0 +1,43 @@
+// The nominal geometry the synthesis rules reason about: the line of every
+// joint axis and of every parameter's elementary motion, in the base frame at
+// q = 0 and nominal parameter values.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/model.hpp"
+
+namespace kinsynth {
+
+// A line (rotation) or a direction (translation).
+struct MotionLine {
+  Motion motion = Motion::Rotation;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();       // on the line (rotations)
+};
+
+struct ChainGeometry {
+  // blocks[k]: the parameters between joint k and joint k+1 in chain order
+  // (k = 0: before the first joint; k = dof: after the last).
+  std::vector<std::vector<std::size_t>> blocks;
+  std::vector<MotionLine> parameter_line;  // per parameter; joint offsets get their joint's line
+  std::vector<MotionLine> joint_line;      // per joint
+  Eigen::Vector3d tool_point = Eigen::Vector3d::Zero();
+};
+
+ChainGeometry nominal_chain_geometry(const Model& model);
+
+// Tolerance of the parallel / perpendicular decisions on unit vectors: the
+// nominal geometry of a design is exact up to rounding (about 1e-16), so
+// 1e-9 separates "parallel by design" from any real inclination.
+inline constexpr double axis_tolerance = 1e-9;
+// Below this distance (metres) two parallel lines count as the same line.
+inline constexpr double coincidence_tolerance = 1e-9;
+
+bool are_parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+bool are_perpendicular(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+}  // namespace kinsynth

@@ -1,0 +1,48 @@
+// Model synthesis (paper section 4): from any nominal model to a complete,
+// irreducible calibration model for a given measuring rig.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/aggregated_jacobian.hpp"
+#include "analysis/measurement.hpp"
+#include "model/model.hpp"
+#include "synthesis/rank_proof.hpp"
+#include "synthesis/reduced_model.hpp"
+
+namespace kinsynth {
+
+enum class SynthesisMethod { Rules, Columns };
+
+struct SynthesisOptions {
+  SynthesisMethod method = SynthesisMethod::Rules;
+  std::string strategy = "L";  // columns method only (column_strategy.hpp)
+  SamplingOptions sampling;
+};
+
+struct SynthesisResult {
+  Model complete;  // the paper's eq. (5) for the nominal model
+  Model reduced;   // complete and irreducible for the rig
+  std::vector<EliminatedParameter> eliminated;  // in chain order, with reasons
+  RankProof proof;
+  // Columns method: the strategy as applied (the implied J included).
+  std::string strategy_applied;
+  // Rules method: eliminations the rules do not reach and the numeric
+  // selection found (paper 5.4, tool point on the last axis); 0 otherwise.
+  int numerically_completed = 0;
+  // Evidence of the numeric selection (columns method, and the rules' guard):
+  // the smallest residual of a kept unit-scaled column and the largest of a
+  // rejected one (0 when none was rejected).
+  double smallest_kept_residual = 0.0;
+  double largest_rejected_residual = 0.0;
+};
+
+// Throws SynthesisError (rules on oblique axes, bad strategy, a reduction
+// whose rank proof fails) or std::invalid_argument (sampling).
+SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement,
+                           const SynthesisOptions& options);
+
+std::string_view method_name(SynthesisMethod m);
+
+}  // namespace kinsynth

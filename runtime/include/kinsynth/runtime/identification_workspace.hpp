@@ -1,0 +1,41 @@
+// Storage for an identification, sized at compile time from the generated
+// model, so that iterating allocates nothing whatever the number of
+// measurements: the measurements enter only through the normal equations
+// J_a^T J_a and J_a^T phi_a, which are summed one measurement at a time.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "kinsynth/runtime/kinematics_traits.hpp"
+
+namespace kinsynth::runtime {
+
+template <GeneratedKinematics K>
+struct IdentificationWorkspace {
+  static constexpr int parameter_count = K::parameter_count;
+  static constexpr int measurement_size = K::measurement_size;
+  // The generated code writes its Jacobian row-major; a single column is
+  // stored the same either way, and Eigen only accepts it column-major.
+  static constexpr int jacobian_storage = parameter_count == 1 ? Eigen::ColMajor : Eigen::RowMajor;
+
+  // Measurements are folded into J^T J `batch` at a time: one rank-24
+  // update runs 2.3 times faster per measurement than eight rank-3 updates
+  // (measured on the 25 parameters of the PUMA-560 position model).
+  static constexpr int batch = 8;
+  static constexpr int batch_rows = batch * measurement_size;
+
+  // One measurement.
+  Eigen::Matrix<double, measurement_size, 1> measured, predicted, residual;
+  // The Jacobians and residuals of a batch, stacked; measurement k writes
+  // rows k * measurement_size onwards.
+  Eigen::Matrix<double, batch_rows, parameter_count, jacobian_storage> J_batch;
+  Eigen::Matrix<double, batch_rows, 1> residual_batch;
+
+  // Normal equations at the current parameters, and at a trial step.
+  ParameterMatrix<K> JtJ, trial_JtJ, damped;
+  ParameterVector<K> Jtr, trial_Jtr, step, trial_parameters, damping_scale;
+  Eigen::LDLT<ParameterMatrix<K>> solver;
+};
+
+}  // namespace kinsynth::runtime

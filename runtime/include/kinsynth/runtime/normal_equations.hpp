@@ -1,0 +1,86 @@
+// The linearised identification problem (paper eq. 2 and 19), summed
+// measurement by measurement: cost F = sum r_i^T r_i (eq. 18),
+// J^T J = sum J_i^T J_i and J^T r = sum J_i^T r_i.
+#pragma once
+
+#include "kinsynth/runtime/identification_workspace.hpp"
+#include "kinsynth/runtime/measurement_residual.hpp"
+
+namespace kinsynth::runtime {
+
+namespace detail {
+
+// Where measurement `slot` of the batch writes its Jacobian rows.
+template <GeneratedKinematics K>
+double* batch_jacobian_rows(IdentificationWorkspace<K>& ws, int slot) {
+  return ws.J_batch.data() + static_cast<Eigen::Index>(slot) * K::measurement_size * K::parameter_count;
+}
+
+// Adds the first `filled` measurements of the batch to J^T J (lower
+// triangle) and, when Jtr is given, to J^T r. Unused rows are zeroed, so
+// the update keeps its fixed size.
+template <GeneratedKinematics K>
+void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterMatrix<K>& JtJ, ParameterVector<K>* Jtr) {
+  const Eigen::Index used = static_cast<Eigen::Index>(filled) * K::measurement_size;
+  if (used < ws.batch_rows) {
+    ws.J_batch.bottomRows(ws.batch_rows - used).setZero();
+    ws.residual_batch.tail(ws.batch_rows - used).setZero();
+  }
+  JtJ.template selfadjointView<Eigen::Lower>().rankUpdate(ws.J_batch.transpose());
+  if (Jtr) Jtr->noalias() += ws.J_batch.transpose() * ws.residual_batch;
+}
+
+}  // namespace detail
+
+// Cost at `params`; with `JtJ` and `Jtr` non-null also the normal equations.
+template <GeneratedKinematics K>
+double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
+                                 const Eigen::Ref<const MeasurementSamples<K>>& g_measured,
+                                 const ParameterVector<K>& params, IdentificationWorkspace<K>& ws,
+                                 ParameterMatrix<K>* JtJ, ParameterVector<K>* Jtr) {
+  constexpr int m = K::measurement_size;
+  const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
+  if (with_jacobian) {
+    JtJ->setZero();
+    Jtr->setZero();
+  }
+  double cost = 0.0;
+  int filled = 0;
+  for (Eigen::Index i = 0; i < q.cols(); ++i) {
+    K::template measure<double>(q.col(i).data(), params.data(), ws.predicted.data(),
+                                with_jacobian ? detail::batch_jacobian_rows(ws, filled) : nullptr);
+    ws.measured = g_measured.col(i);
+    measurement_residual(ws.measured, ws.predicted, ws.residual);
+    cost += ws.residual.squaredNorm();
+    if (!with_jacobian) continue;
+    ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(filled) * m) = ws.residual;
+    if (++filled == ws.batch) {
+      detail::fold_batch(ws, filled, *JtJ, Jtr);
+      filled = 0;
+    }
+  }
+  if (with_jacobian) {
+    if (filled > 0) detail::fold_batch(ws, filled, *JtJ, Jtr);
+    *JtJ = JtJ->template selfadjointView<Eigen::Lower>();
+  }
+  return cost;
+}
+
+// J_a^T J_a alone (the information matrix), for the covariance.
+template <GeneratedKinematics K>
+void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
+                                 IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
+  JtJ.setZero();
+  int filled = 0;
+  for (Eigen::Index i = 0; i < q.cols(); ++i) {
+    K::template measure<double>(q.col(i).data(), params.data(), nullptr, detail::batch_jacobian_rows(ws, filled));
+    if (++filled == ws.batch) {
+      detail::fold_batch<K>(ws, filled, JtJ, nullptr);
+      filled = 0;
+    }
+  }
+  if (filled > 0) detail::fold_batch<K>(ws, filled, JtJ, nullptr);
+  JtJ = JtJ.template selfadjointView<Eigen::Lower>();
+}
+
+}  // namespace kinsynth::runtime

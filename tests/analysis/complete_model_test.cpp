@@ -1,0 +1,122 @@
+// The complete redundant model (paper eq. 5) reproduces the nominal
+// kinematics and has the paper's structure.
+#include <doctest/doctest.h>
+
+#include <numbers>
+#include <random>
+
+#include "analysis/block_decomposition.hpp"
+#include "analysis/complete_model.hpp"
+#include "analysis_fixtures.hpp"
+#include "kinematics/forward.hpp"
+#include "model/model_builder.hpp"
+#include "support/random_model.hpp"
+
+using namespace kinsynth;
+
+namespace {
+
+// Largest entry of the difference of two transforms; with lengths below 2 m
+// a correct decomposition agrees to rounding, so 1e-12 has ample margin.
+double transform_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST_CASE("planar 2R: the paper's model (5) with 20 parameters and Tx1 = 0.25, Tx2 = 0.16") {
+  const Model complete = complete_model(testing::reference_robot("planar2r"));
+  REQUIRE(complete.parameter_count() == 20);
+  const std::vector<std::string> names{"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "Rz0", "dq1", "Tx1", "Ty1", "Tz1",
+                                       "Rx1", "Ry1", "Rz1", "dq2", "Tx2", "Ty2", "Tz2", "Rx2", "Ry2", "Rz2"};
+  for (std::size_t i = 0; i < names.size(); ++i) CHECK(complete.parameters[i].name == names[i]);
+  for (const Parameter& p : complete.parameters) {
+    const double expected = p.name == "Tx1" ? 0.25 : p.name == "Tx2" ? 0.16 : 0.0;
+    CHECK(p.nominal == doctest::Approx(expected).epsilon(1e-15));
+    CHECK_FALSE(p.fixed);
+  }
+  CHECK(complete.parameters[*complete.find_parameter("Tz0")].role == ParameterRole::Base);
+  CHECK(complete.parameters[*complete.find_parameter("Rz2")].role == ParameterRole::Tool);
+}
+
+TEST_CASE("PUMA-560: 48 parameters, same kinematics, limits and tool point") {
+  const Model nominal = testing::reference_robot("puma560");
+  const Model complete = complete_model(nominal);
+  CHECK(complete.parameter_count() == 48);
+  REQUIRE(complete.dof() == 6);
+  for (std::size_t j = 0; j < 6; ++j) {
+    CHECK(complete.joints[j].lower == nominal.joints[j].lower);
+    CHECK(complete.joints[j].upper == nominal.joints[j].upper);
+    CHECK(complete.joints[j].variable == nominal.joints[j].variable);
+  }
+  CHECK(complete.tool_point == nominal.tool_point);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = testing::random_joint_values(nominal, rng);
+    CHECK(transform_difference(forward_kinematics(nominal, q, nominal.nominal_parameters()),
+                               forward_kinematics(complete, q, complete.nominal_parameters())) < 1e-12);
+  }
+}
+
+TEST_CASE("random models of every form: the complete model reproduces their kinematics") {
+  std::mt19937 rng(2024);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Model nominal = testing::random_model(rng);
+    const Model complete = complete_model(nominal);
+    CHECK(complete.parameter_count() == 6 * (nominal.dof() + 1) + nominal.dof());
+    CHECK(complete.free_parameters().size() == complete.parameter_count());
+    const Eigen::VectorXd q = testing::random_joint_values(nominal, rng);
+    CHECK(transform_difference(forward_kinematics(nominal, q, nominal.nominal_parameters()),
+                               forward_kinematics(complete, q, complete.nominal_parameters())) < 1e-12);
+  }
+}
+
+TEST_CASE("a complete model is its own complete model") {
+  const Model once = complete_model(testing::reference_robot("stanford"));
+  const Model twice = complete_model(once);
+  REQUIRE(twice.parameter_count() == once.parameter_count());
+  for (std::size_t i = 0; i < once.parameter_count(); ++i) {
+    CHECK(twice.parameters[i].name == once.parameters[i].name);
+    CHECK(twice.parameters[i].nominal == doctest::Approx(once.parameters[i].nominal).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("block decomposition: closed-form cases, round trips and the degenerate Ry = 90 deg") {
+  constexpr double pi = std::numbers::pi;
+  // Rx(90 deg) then Rz(-90 deg): the Stanford arm's second block, by hand.
+  const Eigen::Isometry3d t = elementary_transform({Motion::Translation, Axis::X}, 0.5) *
+                              elementary_transform({Motion::Rotation, Axis::X}, pi / 2) *
+                              elementary_transform({Motion::Rotation, Axis::Z}, -pi / 2);
+  const BlockValues v = decompose_block(t);
+  CHECK(v[0] == doctest::Approx(0.5));
+  CHECK(v[1] == 0.0);
+  CHECK(v[2] == 0.0);
+  CHECK(v[3] == doctest::Approx(pi / 2));
+  CHECK(v[4] == 0.0);
+  CHECK(v[5] == doctest::Approx(-pi / 2));
+
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), length(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
+    r.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    r.translation() = Eigen::Vector3d(length(rng), length(rng), length(rng));
+    CHECK(transform_difference(compose_block(decompose_block(r)), r) < 1e-12);
+  }
+  CHECK_THROWS_AS(decompose_block(Eigen::Isometry3d(elementary_transform({Motion::Rotation, Axis::Y}, pi / 2))),
+                  ModelError);
+
+  // The same through complete_model(): the message names the block.
+  ModelBuilder b("bent");
+  b.add_joint({Motion::Rotation, Axis::Z}, "q1");
+  b.add_parameter({Motion::Rotation, Axis::Y}, 1, pi / 2);
+  b.add_joint({Motion::Rotation, Axis::Z}, "q2");
+  const Model bent = std::move(b).build();
+  try {
+    (void)complete_model(bent);
+    FAIL("expected an error");
+  } catch (const ModelError& e) {
+    CHECK(std::string(e.what()).find("block 1") != std::string::npos);
+    CHECK(std::string(e.what()).find("Ry = +90 deg") != std::string::npos);
+  }
+}

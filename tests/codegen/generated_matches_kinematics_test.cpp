@@ -1,0 +1,274 @@
+// The generated header of one robot and measurement type (chosen by the
+// build: KINSYNTH_GENERATED_HEADER, _NAMESPACE, KINSYNTH_MODEL_PATH,
+// KINSYNTH_MEASURE_POSE) against the generator's numeric kinematics and
+// against central finite differences, at random joint values and random
+// non-nominal parameter values, in double and in float.
+#include <doctest/doctest.h>
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include KINSYNTH_GENERATED_HEADER
+#include "kinematics/forward.hpp"
+#include "kinematics/jacobian.hpp"
+#include "parse/parser.hpp"
+
+namespace gen = kinsynth::generated::KINSYNTH_GENERATED_NAMESPACE;
+
+namespace kinsynth {
+namespace {
+
+constexpr Measurement measurement = KINSYNTH_MEASURE_POSE ? Measurement::Pose : Measurement::Position;
+
+// Both sides evaluate the same products of ~30 factors in double in a
+// different order: 1e-12 is a thousand times the round-off on values of
+// order 1 m or 1 rad.
+constexpr double exact_tolerance = 1e-12;
+// Central differences with h = 1e-6: truncation error ~h^2 = 1e-12 and
+// round-off ~eps/h = 2e-10 on values of order 1.
+constexpr double step = 1e-6;
+constexpr double difference_tolerance = 1e-8;
+// float: ~100 roundings of 6e-8 on values of order 1.
+constexpr double float_tolerance = 1e-4;
+
+struct Point {
+  Eigen::VectorXd q;
+  Eigen::VectorXd all_params;   // Model::parameters order; fixed ones at nominal
+  Eigen::VectorXd free_params;  // the generated params array
+};
+
+const Model& robot() {
+  static const Model model = load_model(KINSYNTH_MODEL_PATH);
+  return model;
+}
+
+std::vector<Point> random_points() {
+  const Model& model = robot();
+  const std::vector<std::size_t> free = model.free_parameters();
+  std::mt19937 rng(5);
+  std::vector<Point> points;
+  for (int n = 0; n < 20; ++n) {
+    Point p;
+    p.q.resize(static_cast<Eigen::Index>(model.dof()));
+    for (std::size_t j = 0; j < model.dof(); ++j)
+      p.q[static_cast<Eigen::Index>(j)] =
+          std::uniform_real_distribution<double>(model.joints[j].lower, model.joints[j].upper)(rng);
+    // Fixed parameters stay at nominal: the generated code has them as numbers.
+    p.all_params = model.nominal_parameters();
+    p.free_params.resize(static_cast<Eigen::Index>(free.size()));
+    for (std::size_t c = 0; c < free.size(); ++c) {
+      // 0.05 m or rad away from nominal: far from the nominal values that
+      // folding could have baked in, still a realistic geometric error.
+      p.all_params[static_cast<Eigen::Index>(free[c])] += std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
+      p.free_params[static_cast<Eigen::Index>(c)] = p.all_params[static_cast<Eigen::Index>(free[c])];
+    }
+    points.push_back(p);
+  }
+  return points;
+}
+
+Eigen::MatrixXd free_columns(const Eigen::MatrixXd& all) {
+  const std::vector<std::size_t> free = robot().free_parameters();
+  Eigen::MatrixXd out(all.rows(), static_cast<Eigen::Index>(free.size()));
+  for (std::size_t c = 0; c < free.size(); ++c) out.col(static_cast<Eigen::Index>(c)) = all.col(static_cast<Eigen::Index>(free[c]));
+  return out;
+}
+
+double max_abs(const Eigen::MatrixXd& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
+
+struct Pose {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d position;
+};
+
+Pose generated_pose(const double* q, const double* params) {
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R;
+  Eigen::Vector3d p;
+  gen::forward_kinematics(q, params, R.data(), p.data());
+  return {R, p};
+}
+
+// Position and small-rotation derivative of the generated pose along one
+// input, by central differences of generated forward_kinematics.
+Eigen::Matrix<double, 6, 1> difference_column(Eigen::VectorXd q, Eigen::VectorXd params, bool of_joint,
+                                              Eigen::Index index) {
+  Eigen::VectorXd& x = of_joint ? q : params;
+  const double x0 = x[index];
+  x[index] = x0 + step;
+  const Pose plus = generated_pose(q.data(), params.data());
+  x[index] = x0 - step;
+  const Pose minus = generated_pose(q.data(), params.data());
+  x[index] = x0;
+  const Pose centre = generated_pose(q.data(), params.data());
+  Eigen::Matrix<double, 6, 1> column;
+  column.head<3>() = (plus.position - minus.position) / (2 * step);
+  const Eigen::Matrix3d w = (plus.rotation - minus.rotation) / (2 * step) * centre.rotation.transpose();
+  column.tail<3>() << w(2, 1), w(0, 2), w(1, 0);
+  return column;
+}
+
+TEST_CASE("sizes, names and nominal values describe the model") {
+  const Model& model = robot();
+  const std::vector<std::size_t> free = model.free_parameters();
+  CHECK(gen::dof == static_cast<int>(model.dof()));
+  CHECK(gen::parameter_count == static_cast<int>(free.size()));
+  CHECK(gen::measurement_size == measurement_rows(measurement));
+  CHECK(gen::Kinematics::parameter_count == gen::parameter_count);
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    CHECK(gen::parameter_names[c] == model.parameters[free[c]].name);
+    CHECK(gen::nominal_parameters[c] == model.parameters[free[c]].nominal);
+  }
+  for (std::size_t j = 0; j < model.dof(); ++j) {
+    CHECK(gen::joint_is_revolute[j] == (model.joints[j].type == JointType::Revolute));
+    CHECK(gen::joint_lower[j] == model.joints[j].lower);
+    CHECK(gen::joint_upper[j] == model.joints[j].upper);
+  }
+}
+
+TEST_CASE("generated pose equals the numeric forward kinematics") {
+  for (const Point& p : random_points()) {
+    const Eigen::Isometry3d expected = forward_kinematics(robot(), p.q, p.all_params);
+    const Pose actual = generated_pose(p.q.data(), p.free_params.data());
+    CHECK(max_abs(actual.rotation - expected.linear()) < exact_tolerance);
+    CHECK(max_abs(actual.position - expected * robot().tool_point_or_origin()) < exact_tolerance);
+    // The rotation may be skipped.
+    Eigen::Vector3d position_only;
+    gen::forward_kinematics(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), position_only.data());
+    CHECK(max_abs(position_only - actual.position) == 0.0);
+  }
+}
+
+TEST_CASE("generated joint Jacobian equals the analytic one and central differences") {
+  for (const Point& p : random_points()) {
+    Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> J(6, gen::dof);
+    gen::joint_jacobian(p.q.data(), p.free_params.data(), J.data());
+    CHECK(max_abs(J - joint_jacobian(robot(), p.q, p.all_params, Measurement::Pose)) < exact_tolerance);
+    for (Eigen::Index j = 0; j < gen::dof; ++j)
+      CHECK(max_abs(J.col(j) - difference_column(p.q, p.free_params, true, j)) < difference_tolerance);
+    // The combined entry point gives the same bytes as the two separate ones.
+    Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> J_both(6, gen::dof);
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_both;
+    Eigen::Vector3d position_both;
+    gen::pose_and_joint_jacobian(p.q.data(), p.free_params.data(), R_both.data(), position_both.data(), J_both.data());
+    const Pose pose = generated_pose(p.q.data(), p.free_params.data());
+    CHECK(max_abs(J_both - J) == 0.0);
+    CHECK(max_abs(R_both - pose.rotation) == 0.0);
+    CHECK(max_abs(position_both - pose.position) == 0.0);
+  }
+}
+
+TEST_CASE("generated measurement and identification Jacobian equal the numeric ones") {
+  for (const Point& p : random_points()) {
+    Eigen::VectorXd g(gen::measurement_size);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(gen::measurement_size,
+                                                                              gen::parameter_count);
+    gen::measure(p.q.data(), p.free_params.data(), g.data(), J.data());
+    const MeasuredPose expected = measured_pose(robot(), p.q, p.all_params);
+    CHECK(max_abs(g.head<3>() - expected.position) < exact_tolerance);
+    if (measurement == Measurement::Pose) {
+      // An independent rotation vector: Eigen's angle-axis of the rotation.
+      const Eigen::AngleAxisd aa(expected.rotation);
+      CHECK(max_abs(g.tail<3>() - aa.angle() * aa.axis()) < 1e-9);
+    }
+    CHECK(max_abs(J - free_columns(identification_jacobian(robot(), p.q, p.all_params, measurement))) <
+          exact_tolerance);
+    for (Eigen::Index c = 0; c < gen::parameter_count; ++c) {
+      const auto column = difference_column(p.q, p.free_params, false, c);
+      CHECK(max_abs(J.col(c) - column.head(gen::measurement_size)) < difference_tolerance);
+    }
+    // Either output may be skipped, without changing the other.
+    Eigen::VectorXd g_only(gen::measurement_size);
+    gen::measure(p.q.data(), p.free_params.data(), g_only.data(), static_cast<double*>(nullptr));
+    CHECK(max_abs(g_only - g) == 0.0);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_only(gen::measurement_size,
+                                                                                   gen::parameter_count);
+    gen::Kinematics::measure(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), J_only.data());
+    CHECK(max_abs(J_only - J) == 0.0);
+  }
+}
+
+// The batch entry points differ from the single-pose functions only in
+// their sines and cosines (a polynomial within 2 ulp of std::sin/cos, see
+// test_codegen_properties), which moves results by a few 1e-16.
+constexpr double batch_tolerance = 1e-13;
+
+template <class T>
+void check_batch_equals_single(double tolerance) {
+  const std::vector<Point> points = random_points();
+  // 19 poses: two full blocks of 8 and a partial one.
+  const int count = 19;
+  std::vector<T> q, params;
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < gen::dof; ++j) q.push_back(static_cast<T>(points[static_cast<std::size_t>(i)].q[j]));
+  for (int c = 0; c < gen::parameter_count; ++c) params.push_back(static_cast<T>(points[0].free_params[c]));
+  const int m = gen::measurement_size, p = gen::parameter_count, n = gen::dof;
+  std::vector<T> R(9 * count), pos(3 * count), J_q(6 * n * count), g(m * count), J(m * p * count);
+  gen::forward_kinematics_batch(count, q.data(), params.data(), R.data(), pos.data());
+  gen::joint_jacobian_batch(count, q.data(), params.data(), J_q.data());
+  gen::Kinematics::measure_batch(count, q.data(), params.data(), g.data(), J.data());
+  std::vector<T> R_both(9 * count), pos_both(3 * count), J_both(6 * n * count);
+  gen::Kinematics::pose_and_joint_jacobian_batch(count, q.data(), params.data(), R_both.data(), pos_both.data(),
+                                                 J_both.data());
+  std::vector<T> g_only(m * count), pos_only(3 * count);
+  gen::measure_batch(count, q.data(), params.data(), g_only.data(), static_cast<T*>(nullptr));
+  gen::forward_kinematics_batch(count, q.data(), params.data(), static_cast<T*>(nullptr), pos_only.data());
+  double worst = 0;
+  const auto compare = [&](const T* batch, const T* single, int size) {
+    for (int k = 0; k < size; ++k) worst = std::max(worst, std::abs(static_cast<double>(batch[k] - single[k])));
+  };
+  for (int i = 0; i < count; ++i) {
+    T R1[9], pos1[3], J_q1[6 * gen::dof], g1[gen::measurement_size], J1[gen::measurement_size * gen::parameter_count + 1];
+    const T* qi = q.data() + i * n;
+    gen::forward_kinematics(qi, params.data(), R1, pos1);
+    gen::joint_jacobian(qi, params.data(), J_q1);
+    gen::measure(qi, params.data(), g1, J1);
+    compare(R.data() + 9 * i, R1, 9);
+    compare(pos.data() + 3 * i, pos1, 3);
+    compare(pos_only.data() + 3 * i, pos1, 3);
+    compare(J_q.data() + 6 * n * i, J_q1, 6 * n);
+    compare(R_both.data() + 9 * i, R1, 9);
+    compare(pos_both.data() + 3 * i, pos1, 3);
+    compare(J_both.data() + 6 * n * i, J_q1, 6 * n);
+    compare(g.data() + m * i, g1, m);
+    compare(g_only.data() + m * i, g1, m);
+    compare(J.data() + m * p * i, J1, m * p);
+  }
+  CHECK(worst < tolerance);
+}
+
+TEST_CASE("batch entry points equal the single-pose functions") {
+  check_batch_equals_single<double>(batch_tolerance);
+  // float rounds each operation to 6e-8 either way.
+  check_batch_equals_single<float>(float_tolerance);
+}
+
+TEST_CASE("the float instantiation agrees with the double kinematics") {
+  for (const Point& p : random_points()) {
+    const Eigen::VectorXf q = p.q.cast<float>();
+    const Eigen::VectorXf params = p.free_params.cast<float>();
+    Eigen::Matrix<float, 3, 3, Eigen::RowMajor> R;
+    Eigen::Vector3f position;
+    gen::forward_kinematics(q.data(), params.data(), R.data(), position.data());
+    const Eigen::Isometry3d expected = forward_kinematics(robot(), p.q, p.all_params);
+    CHECK(max_abs(R.cast<double>() - expected.linear()) < float_tolerance);
+    CHECK(max_abs(position.cast<double>() - expected * robot().tool_point_or_origin()) < float_tolerance);
+
+    Eigen::Matrix<float, 6, Eigen::Dynamic, Eigen::RowMajor> J_q(6, gen::dof);
+    gen::joint_jacobian(q.data(), params.data(), J_q.data());
+    CHECK(max_abs(J_q.cast<double>() - joint_jacobian(robot(), p.q, p.all_params, Measurement::Pose)) <
+          float_tolerance);
+
+    Eigen::VectorXf g(gen::measurement_size);
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(gen::measurement_size,
+                                                                             gen::parameter_count);
+    gen::measure(q.data(), params.data(), g.data(), J.data());
+    CHECK(max_abs(g.head<3>().cast<double>() - expected * robot().tool_point_or_origin()) < float_tolerance);
+    CHECK(max_abs(J.cast<double>() -
+                  free_columns(identification_jacobian(robot(), p.q, p.all_params, measurement))) < float_tolerance);
+  }
+}
+
+}  // namespace
+}  // namespace kinsynth
