@@ -18,11 +18,14 @@ add_custom_command(
   DEPENDS "${bench_puma560_model_file}" kinsynth::kinsynth
   COMMENT "kinsynth: synthesizing the PUMA-560's reduced position model"
   VERBATIM)
-kinsynth_add_model(bench_puma560_dh_model MODEL "${bench_puma560_model_file}" MEASURE position NAME puma560_dh_position)
+# AS_WRITTEN: each header is the model file's own, so the baselines, which
+# load the same files, compute exactly the same quantities.
+kinsynth_add_model(bench_puma560_dh_model
+  MODEL "${bench_puma560_model_file}" MEASURE position AS_WRITTEN NAME puma560_dh_position)
 kinsynth_add_model(bench_puma560_nominal_model
-  MODEL puma560_nominal.kin MEASURE position NAME puma560_nominal_position)
+  MODEL puma560_nominal.kin MEASURE position AS_WRITTEN NAME puma560_nominal_position)
 kinsynth_add_model(bench_puma560_reduced_model
-  MODEL "${puma560_reduced_model}" MEASURE position NAME puma560_reduced_position)
+  MODEL "${puma560_reduced_model}" MEASURE position AS_WRITTEN NAME puma560_reduced_position)
 
 find_package(orocos_kdl QUIET)
 set(bench_puma560_sources

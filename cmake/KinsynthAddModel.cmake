@@ -1,9 +1,14 @@
 # kinsynth_add_model(<target> MODEL <file.kin> MEASURE position|pose
-#                    [STRATEGY <strategy>] [NAME <name>])
+#                    [STRATEGY <strategy> | AS_WRITTEN] [NAME <name>])
 #
 # Generates the specialised C++ of a kinematic model at build time and makes
 # it available as the INTERFACE library <target>, whose include directory
 # holds <name>.hpp (namespace kinsynth::generated::<name>).
+#
+# By default the code is that of the model `kinsynth generate` synthesises
+# for the measurement (complete and irreducible); STRATEGY chooses the
+# column-selection strategy of that synthesis, AS_WRITTEN skips it and keeps
+# the model file's own non-fixed parameters.
 #
 # The code is regenerated whenever the model file or the kinsynth executable
 # (which carries its templates) changes, so a build never uses stale code.
@@ -14,7 +19,7 @@
 include_guard(GLOBAL)
 
 function(kinsynth_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MODEL;MEASURE;STRATEGY;NAME" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "AS_WRITTEN" "MODEL;MEASURE;STRATEGY;NAME" "")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kinsynth_add_model(${target}): unexpected arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -29,6 +34,10 @@ function(kinsynth_add_model target)
   endif()
   if(NOT arg_MEASURE MATCHES "^(position|pose)$")
     message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE must be position or pose, got '${arg_MEASURE}'")
+  endif()
+  if(arg_AS_WRITTEN AND arg_STRATEGY)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): STRATEGY chooses how the model is synthesised; "
+                        "it does not go with AS_WRITTEN")
   endif()
   if(NOT TARGET kinsynth::kinsynth)
     message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::kinsynth executable; "
@@ -57,9 +66,11 @@ function(kinsynth_add_model target)
     message(FATAL_ERROR "kinsynth_add_model(${target}): ${name_origin} '${name}' is not a C++ identifier${name_hint}")
   endif()
 
-  set(strategy_option "")
+  set(synthesis_options "")
   if(arg_STRATEGY)
-    set(strategy_option --strategy "${arg_STRATEGY}")
+    set(synthesis_options --strategy "${arg_STRATEGY}")
+  elseif(arg_AS_WRITTEN)
+    set(synthesis_options --as-written)
   endif()
 
   # One directory per target, so that two targets may share a NAME.
@@ -68,7 +79,7 @@ function(kinsynth_add_model target)
 
   add_custom_command(
     OUTPUT "${header}"
-    COMMAND kinsynth::kinsynth generate "${model_file}" --measure "${arg_MEASURE}" ${strategy_option}
+    COMMAND kinsynth::kinsynth generate "${model_file}" --measure "${arg_MEASURE}" ${synthesis_options}
             --name "${name}" --out "${out_dir}"
     # The generator compiles its templates in, so depending on the executable
     # also covers a change of template.

@@ -9,7 +9,7 @@
 #include <type_traits>
 
 // Kinematics of planar2r for pose measurements:
-//   T = Rz(q1) Tx1 Rz(q2) Tx2
+//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Ty2 Rx2 Ry2
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -19,15 +19,15 @@ namespace kinsynth::generated::planar2r_pose {
 
 inline constexpr int dof = 2;
 // Identification parameters: the model's parameters that are not fixed.
-inline constexpr int parameter_count = 4;
+inline constexpr int parameter_count = 14;
 inline constexpr int measurement_size = 6;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true};
 inline constexpr std::array<double, dof> joint_lower = {-3.141592653589793, -3.141592653589793};
 inline constexpr std::array<double, dof> joint_upper = {3.141592653589793, 3.141592653589793};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"dq1", "Tx1", "dq2", "Tx2"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.25, 0.0, 0.16};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2", "Ty2", "Rx2", "Ry2"};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0};
 
 namespace detail {
 
@@ -114,247 +114,621 @@ void sincos(T x, T& s, T& c) noexcept {
 
 // End pose at joint values q (dof) and parameters params (parameter_count):
 // rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 4 sin/cos, 12 multiplications, 11 additions.
+// Cost: 16 sin/cos, 83 multiplications, 50 additions.
 template <class T>
 void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // Ty2
+  const T p12_0 = R10_01 * params[11] + p11_0;
+  const T p12_1 = R10_11 * params[11] + p11_1;
+  const T p12_2 = R10_21 * params[11] + p11_2;
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
+  const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+  const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+  const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+  const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+  const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+  const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R3_00;
-    rotation[1] = R3_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R3_10;
-    rotation[4] = R3_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R14_00;
+    rotation[1] = R13_01;
+    rotation[2] = R14_02;
+    rotation[3] = R14_10;
+    rotation[4] = R13_11;
+    rotation[5] = R14_12;
+    rotation[6] = R14_20;
+    rotation[7] = R13_21;
+    rotation[8] = R14_22;
   }
   // tool point in the base frame
-  position[0] = p4_0;
-  position[1] = p4_1;
-  position[2] = T(0.0);
+  position[0] = p12_0;
+  position[1] = p12_1;
+  position[2] = p12_2;
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 4 sin/cos, 8 multiplications, 12 additions.
+// Cost: 12 sin/cos, 71 multiplications, 50 additions.
 template <class T>
 void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // Ty2
+  const T p12_0 = R10_01 * params[11] + p11_0;
+  const T p12_1 = R10_11 * params[11] + p11_1;
+  const T p12_2 = R10_21 * params[11] + p11_2;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p12_0 - params[0];
+  const T lever6_1 = p12_1 - params[1];
+  const T lever6_2 = p12_2 - params[2];
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p12_0 - p7_0;
+  const T lever10_1 = p12_1 - p7_1;
+  const T lever10_2 = p12_2 - p7_2;
   // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = -p4_1;
-  J_pose_q[1] = -lever3_1;
-  J_pose_q[2] = p4_0;
-  J_pose_q[3] = lever3_0;
-  J_pose_q[4] = T(0.0);
-  J_pose_q[5] = T(0.0);
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(1.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[6] = s_Ry0;
+  J_pose_q[7] = R9_02;
+  J_pose_q[8] = R5_12;
+  J_pose_q[9] = R9_12;
+  J_pose_q[10] = R5_22;
+  J_pose_q[11] = R9_22;
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
 // (rotation may be nullptr).
-// Cost: 4 sin/cos, 12 multiplications, 15 additions.
+// Cost: 16 sin/cos, 95 multiplications, 62 additions.
 template <class T>
 void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // Ty2
+  const T p12_0 = R10_01 * params[11] + p11_0;
+  const T p12_1 = R10_11 * params[11] + p11_1;
+  const T p12_2 = R10_21 * params[11] + p11_2;
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
+  const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+  const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+  const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+  const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+  const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+  const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p12_0 - params[0];
+  const T lever6_1 = p12_1 - params[1];
+  const T lever6_2 = p12_2 - params[2];
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p12_0 - p7_0;
+  const T lever10_1 = p12_1 - p7_1;
+  const T lever10_2 = p12_2 - p7_2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R3_00;
-    rotation[1] = R3_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R3_10;
-    rotation[4] = R3_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R14_00;
+    rotation[1] = R13_01;
+    rotation[2] = R14_02;
+    rotation[3] = R14_10;
+    rotation[4] = R13_11;
+    rotation[5] = R14_12;
+    rotation[6] = R14_20;
+    rotation[7] = R13_21;
+    rotation[8] = R14_22;
   }
   // tool point in the base frame
-  position[0] = p4_0;
-  position[1] = p4_1;
-  position[2] = T(0.0);
+  position[0] = p12_0;
+  position[1] = p12_1;
+  position[2] = p12_2;
   // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = -p4_1;
-  J_pose_q[1] = -lever3_1;
-  J_pose_q[2] = p4_0;
-  J_pose_q[3] = lever3_0;
-  J_pose_q[4] = T(0.0);
-  J_pose_q[5] = T(0.0);
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(1.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[6] = s_Ry0;
+  J_pose_q[7] = R9_02;
+  J_pose_q[8] = R5_12;
+  J_pose_q[9] = R9_12;
+  J_pose_q[10] = R5_22;
+  J_pose_q[11] = R9_22;
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 4 sin/cos, 12 multiplications, 15 additions; without: 4 sin/cos, 12 multiplications, 11 additions.
+// Cost with the Jacobian: 16 sin/cos, 111 multiplications, 82 additions; without: 16 sin/cos, 83 multiplications, 50 additions.
 template <class T>
 void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   if (J_g_params == nullptr) {
     if (g == nullptr) return;
+    // Rx0
+    const T c_Rx0 = cos(params[3]);
+    const T s_Rx0 = sin(params[3]);
+    // Ry0
+    const T c_Ry0 = cos(params[4]);
+    const T s_Ry0 = sin(params[4]);
+    const T R5_10 = s_Rx0 * s_Ry0;
+    const T R5_12 = -c_Ry0 * s_Rx0;
+    const T R5_20 = -c_Rx0 * s_Ry0;
+    const T R5_22 = c_Rx0 * c_Ry0;
     // Rz(q1)
-    const T c_q1 = cos(params[0] + q[0]);
-    const T s_q1 = sin(params[0] + q[0]);
+    const T c_q1 = cos(params[5] + q[0]);
+    const T s_q1 = sin(params[5] + q[0]);
+    const T R6_00 = c_Ry0 * c_q1;
+    const T R6_01 = -c_Ry0 * s_q1;
+    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
     // Tx1
-    const T p2_0 = c_q1 * params[1];
-    const T p2_1 = params[1] * s_q1;
+    const T p7_0 = R6_00 * params[6] + params[0];
+    const T p7_1 = R6_10 * params[6] + params[1];
+    const T p7_2 = R6_20 * params[6] + params[2];
+    // Rx1
+    const T c_Rx1 = cos(params[7]);
+    const T s_Rx1 = sin(params[7]);
+    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+    // Ry1
+    const T c_Ry1 = cos(params[8]);
+    const T s_Ry1 = sin(params[8]);
+    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+    const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+    const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+    const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
     // Rz(q2)
-    const T c_q2 = cos(params[2] + q[1]);
-    const T s_q2 = sin(params[2] + q[1]);
-    const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-    const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-    const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-    const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+    const T c_q2 = cos(params[9] + q[1]);
+    const T s_q2 = sin(params[9] + q[1]);
+    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
     // Tx2
-    const T p4_0 = R3_00 * params[3] + p2_0;
-    const T p4_1 = R3_10 * params[3] + p2_1;
+    const T p11_0 = R10_00 * params[10] + p7_0;
+    const T p11_1 = R10_10 * params[10] + p7_1;
+    const T p11_2 = R10_20 * params[10] + p7_2;
+    // Ty2
+    const T p12_0 = R10_01 * params[11] + p11_0;
+    const T p12_1 = R10_11 * params[11] + p11_1;
+    const T p12_2 = R10_21 * params[11] + p11_2;
+    // Rx2
+    const T c_Rx2 = cos(params[12]);
+    const T s_Rx2 = sin(params[12]);
+    const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+    const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+    const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+    const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+    const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+    const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+    // Ry2
+    const T c_Ry2 = cos(params[13]);
+    const T s_Ry2 = sin(params[13]);
+    const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+    const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+    const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+    const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+    const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+    const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
     // measurement: tool point, then rotation vector of the end frame
     if (g != nullptr) {
       T end_rotation[9];
-      g[0] = p4_0;
-      g[1] = p4_1;
-      g[2] = T(0.0);
-      end_rotation[0] = R3_00;
-      end_rotation[1] = R3_01;
-      end_rotation[2] = T(0.0);
-      end_rotation[3] = R3_10;
-      end_rotation[4] = R3_11;
-      end_rotation[5] = T(0.0);
-      end_rotation[6] = T(0.0);
-      end_rotation[7] = T(0.0);
-      end_rotation[8] = T(1.0);
+      g[0] = p12_0;
+      g[1] = p12_1;
+      g[2] = p12_2;
+      end_rotation[0] = R14_00;
+      end_rotation[1] = R13_01;
+      end_rotation[2] = R14_02;
+      end_rotation[3] = R14_10;
+      end_rotation[4] = R13_11;
+      end_rotation[5] = R14_12;
+      end_rotation[6] = R14_20;
+      end_rotation[7] = R13_21;
+      end_rotation[8] = R14_22;
       detail::rotation_vector(end_rotation, g + 3);
     }
     return;
   }
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // Ty2
+  const T p12_0 = R10_01 * params[11] + p11_0;
+  const T p12_1 = R10_11 * params[11] + p11_1;
+  const T p12_2 = R10_21 * params[11] + p11_2;
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
+  const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+  const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+  const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+  const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+  const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+  const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
+  // tool point relative to the frame after Rx0
+  const T lever4_1 = p12_1 - params[1];
+  const T lever4_2 = p12_2 - params[2];
+  // tool point relative to the frame after Ry0
+  const T lever5_0 = p12_0 - params[0];
+  const T lever5_1 = p12_1 - params[1];
+  const T lever5_2 = p12_2 - params[2];
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p12_0 - params[0];
+  const T lever6_1 = p12_1 - params[1];
+  const T lever6_2 = p12_2 - params[2];
+  // tool point relative to the frame after Rx1
+  const T lever8_0 = p12_0 - p7_0;
+  const T lever8_1 = p12_1 - p7_1;
+  const T lever8_2 = p12_2 - p7_2;
+  // tool point relative to the frame after Ry1
+  const T lever9_0 = p12_0 - p7_0;
+  const T lever9_1 = p12_1 - p7_1;
+  const T lever9_2 = p12_2 - p7_2;
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p12_0 - p7_0;
+  const T lever10_1 = p12_1 - p7_1;
+  const T lever10_2 = p12_2 - p7_2;
   // measurement: tool point, then rotation vector of the end frame
   if (g != nullptr) {
     T end_rotation[9];
-    g[0] = p4_0;
-    g[1] = p4_1;
-    g[2] = T(0.0);
-    end_rotation[0] = R3_00;
-    end_rotation[1] = R3_01;
-    end_rotation[2] = T(0.0);
-    end_rotation[3] = R3_10;
-    end_rotation[4] = R3_11;
-    end_rotation[5] = T(0.0);
-    end_rotation[6] = T(0.0);
-    end_rotation[7] = T(0.0);
-    end_rotation[8] = T(1.0);
+    g[0] = p12_0;
+    g[1] = p12_1;
+    g[2] = p12_2;
+    end_rotation[0] = R14_00;
+    end_rotation[1] = R13_01;
+    end_rotation[2] = R14_02;
+    end_rotation[3] = R14_10;
+    end_rotation[4] = R13_11;
+    end_rotation[5] = R14_12;
+    end_rotation[6] = R14_20;
+    end_rotation[7] = R13_21;
+    end_rotation[8] = R14_22;
     detail::rotation_vector(end_rotation, g + 3);
   }
-  // identification Jacobian, 6 x 4, row-major
-  J_g_params[0] = -p4_1;
-  J_g_params[1] = c_q1;
-  J_g_params[2] = -lever3_1;
-  J_g_params[3] = R3_00;
-  J_g_params[4] = p4_0;
-  J_g_params[5] = s_q1;
-  J_g_params[6] = lever3_0;
-  J_g_params[7] = R3_10;
-  J_g_params[8] = T(0.0);
-  J_g_params[9] = T(0.0);
-  J_g_params[10] = T(0.0);
-  J_g_params[11] = T(0.0);
+  // identification Jacobian, 6 x 14, row-major
+  J_g_params[0] = T(1.0);
+  J_g_params[1] = T(0.0);
+  J_g_params[2] = T(0.0);
+  J_g_params[3] = T(0.0);
+  J_g_params[4] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+  J_g_params[5] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_g_params[6] = R6_00;
+  J_g_params[7] = R6_10 * lever8_2 - R6_20 * lever8_1;
+  J_g_params[8] = R8_11 * lever9_2 - R8_21 * lever9_1;
+  J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_g_params[10] = R10_00;
+  J_g_params[11] = R10_01;
   J_g_params[12] = T(0.0);
   J_g_params[13] = T(0.0);
   J_g_params[14] = T(0.0);
-  J_g_params[15] = T(0.0);
+  J_g_params[15] = T(1.0);
   J_g_params[16] = T(0.0);
-  J_g_params[17] = T(0.0);
-  J_g_params[18] = T(0.0);
-  J_g_params[19] = T(0.0);
-  J_g_params[20] = T(1.0);
-  J_g_params[21] = T(0.0);
-  J_g_params[22] = T(1.0);
-  J_g_params[23] = T(0.0);
+  J_g_params[17] = -lever4_2;
+  J_g_params[18] = lever5_0 * s_Rx0;
+  J_g_params[19] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_g_params[20] = R6_10;
+  J_g_params[21] = R6_20 * lever8_0 - R6_00 * lever8_2;
+  J_g_params[22] = R8_21 * lever9_0 - R8_01 * lever9_2;
+  J_g_params[23] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_g_params[24] = R10_10;
+  J_g_params[25] = R10_11;
+  J_g_params[26] = T(0.0);
+  J_g_params[27] = T(0.0);
+  J_g_params[28] = T(0.0);
+  J_g_params[29] = T(0.0);
+  J_g_params[30] = T(1.0);
+  J_g_params[31] = lever4_1;
+  J_g_params[32] = -c_Rx0 * lever5_0;
+  J_g_params[33] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_g_params[34] = R6_20;
+  J_g_params[35] = R6_00 * lever8_1 - R6_10 * lever8_0;
+  J_g_params[36] = R8_01 * lever9_1 - R8_11 * lever9_0;
+  J_g_params[37] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_g_params[38] = R10_20;
+  J_g_params[39] = R10_21;
+  J_g_params[40] = T(0.0);
+  J_g_params[41] = T(0.0);
+  J_g_params[42] = T(0.0);
+  J_g_params[43] = T(0.0);
+  J_g_params[44] = T(0.0);
+  J_g_params[45] = T(1.0);
+  J_g_params[46] = T(0.0);
+  J_g_params[47] = s_Ry0;
+  J_g_params[48] = T(0.0);
+  J_g_params[49] = R6_00;
+  J_g_params[50] = R8_01;
+  J_g_params[51] = R9_02;
+  J_g_params[52] = T(0.0);
+  J_g_params[53] = T(0.0);
+  J_g_params[54] = R10_00;
+  J_g_params[55] = R13_01;
+  J_g_params[56] = T(0.0);
+  J_g_params[57] = T(0.0);
+  J_g_params[58] = T(0.0);
+  J_g_params[59] = T(0.0);
+  J_g_params[60] = c_Rx0;
+  J_g_params[61] = R5_12;
+  J_g_params[62] = T(0.0);
+  J_g_params[63] = R6_10;
+  J_g_params[64] = R8_11;
+  J_g_params[65] = R9_12;
+  J_g_params[66] = T(0.0);
+  J_g_params[67] = T(0.0);
+  J_g_params[68] = R10_10;
+  J_g_params[69] = R13_11;
+  J_g_params[70] = T(0.0);
+  J_g_params[71] = T(0.0);
+  J_g_params[72] = T(0.0);
+  J_g_params[73] = T(0.0);
+  J_g_params[74] = s_Rx0;
+  J_g_params[75] = R5_22;
+  J_g_params[76] = T(0.0);
+  J_g_params[77] = R6_20;
+  J_g_params[78] = R8_21;
+  J_g_params[79] = R9_22;
+  J_g_params[80] = T(0.0);
+  J_g_params[81] = T(0.0);
+  J_g_params[82] = R10_20;
+  J_g_params[83] = R13_21;
 }
 
 // Batch entry points (float and double): `count` poses in one call, all with
@@ -364,12 +738,35 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
 // nullptr skips an optional output as above. What depends only on the
 // parameters is computed once per call, and the joint sines and cosines come
 // from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 4 sin/cos, 12 multiplications, 9 additions.
+// Cost per pose: 4 sin/cos, 79 multiplications, 46 additions.
 template <class T>
 void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -382,33 +779,82 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
-      out_0[k] = R3_00;
-      out_1[k] = R3_01;
-      out_2[k] = R3_10;
-      out_3[k] = R3_11;
-      out_4[k] = p4_0;
-      out_5[k] = p4_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // Ty2
+      const T p12_0 = R10_01 * params[11] + p11_0;
+      const T p12_1 = R10_11 * params[11] + p11_1;
+      const T p12_2 = R10_21 * params[11] + p11_2;
+      // Rx2
+      const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+      const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+      const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+      const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+      const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+      const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
+      out_0[k] = R14_00;
+      out_1[k] = R13_01;
+      out_2[k] = R14_02;
+      out_3[k] = R14_10;
+      out_4[k] = R13_11;
+      out_5[k] = R14_12;
+      out_6[k] = R14_20;
+      out_7[k] = R13_21;
+      out_8[k] = R14_22;
+      out_9[k] = p12_0;
+      out_10[k] = p12_1;
+      out_11[k] = p12_2;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -417,28 +863,45 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = T(0.0);
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 10 additions.
+// Cost per pose: 4 sin/cos, 67 multiplications, 46 additions.
 template <class T>
 void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -451,32 +914,76 @@ void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) n
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // Ty2
+      const T p12_0 = R10_01 * params[11] + p11_0;
+      const T p12_1 = R10_11 * params[11] + p11_1;
+      const T p12_2 = R10_21 * params[11] + p11_2;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p12_0 - params[0];
+      const T lever6_1 = p12_1 - params[1];
+      const T lever6_2 = p12_2 - params[2];
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = -p4_1;
-      out_1[k] = -lever3_1;
-      out_2[k] = p4_0;
-      out_3[k] = lever3_0;
+      const T lever10_0 = p12_0 - p7_0;
+      const T lever10_1 = p12_1 - p7_1;
+      const T lever10_2 = p12_2 - p7_2;
+      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_2[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_3[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_4[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_5[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_6[k] = s_Ry0;
+      out_7[k] = R9_02;
+      out_8[k] = R5_12;
+      out_9[k] = R9_12;
+      out_10[k] = R5_22;
+      out_11[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const J_pose = J_pose_q + (start + k) * 6 * dof;
@@ -485,25 +992,48 @@ void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) n
       J_pose[1] = out_1[k];
       J_pose[2] = out_2[k];
       J_pose[3] = out_3[k];
-      J_pose[4] = T(0.0);
-      J_pose[5] = T(0.0);
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(1.0);
+      J_pose[4] = out_4[k];
+      J_pose[5] = out_5[k];
+      J_pose[6] = out_6[k];
+      J_pose[7] = out_7[k];
+      J_pose[8] = out_8[k];
+      J_pose[9] = out_9[k];
+      J_pose[10] = out_10[k];
+      J_pose[11] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 12 multiplications, 13 additions.
+// Cost per pose: 4 sin/cos, 91 multiplications, 58 additions.
 template <class T>
 void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
                                    T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -516,39 +1046,102 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // Ty2
+      const T p12_0 = R10_01 * params[11] + p11_0;
+      const T p12_1 = R10_11 * params[11] + p11_1;
+      const T p12_2 = R10_21 * params[11] + p11_2;
+      // Rx2
+      const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+      const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+      const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+      const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+      const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+      const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p12_0 - params[0];
+      const T lever6_1 = p12_1 - params[1];
+      const T lever6_2 = p12_2 - params[2];
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = R3_00;
-      out_1[k] = R3_01;
-      out_2[k] = R3_10;
-      out_3[k] = R3_11;
-      out_4[k] = p4_0;
-      out_5[k] = p4_1;
-      out_6[k] = -p4_1;
-      out_7[k] = -lever3_1;
-      out_8[k] = lever3_0;
+      const T lever10_0 = p12_0 - p7_0;
+      const T lever10_1 = p12_1 - p7_1;
+      const T lever10_2 = p12_2 - p7_2;
+      out_0[k] = R14_00;
+      out_1[k] = R13_01;
+      out_2[k] = R14_02;
+      out_3[k] = R14_10;
+      out_4[k] = R13_11;
+      out_5[k] = R14_12;
+      out_6[k] = R14_20;
+      out_7[k] = R13_21;
+      out_8[k] = R14_22;
+      out_9[k] = p12_0;
+      out_10[k] = p12_1;
+      out_11[k] = p12_2;
+      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_14[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_15[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_16[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_17[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_18[k] = s_Ry0;
+      out_19[k] = R9_02;
+      out_20[k] = R5_12;
+      out_21[k] = R9_12;
+      out_22[k] = R5_22;
+      out_23[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -558,41 +1151,64 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = T(0.0);
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
       // joint Jacobian, 6 x 2, row-major
-      J_pose[0] = out_6[k];
-      J_pose[1] = out_7[k];
-      J_pose[2] = out_4[k];
-      J_pose[3] = out_8[k];
-      J_pose[4] = T(0.0);
-      J_pose[5] = T(0.0);
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(1.0);
+      J_pose[0] = out_12[k];
+      J_pose[1] = out_13[k];
+      J_pose[2] = out_14[k];
+      J_pose[3] = out_15[k];
+      J_pose[4] = out_16[k];
+      J_pose[5] = out_17[k];
+      J_pose[6] = out_18[k];
+      J_pose[7] = out_19[k];
+      J_pose[8] = out_20[k];
+      J_pose[9] = out_21[k];
+      J_pose[10] = out_22[k];
+      J_pose[11] = out_23[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 12 multiplications, 13 additions.
+// Cost per pose: 4 sin/cos, 107 multiplications, 78 additions.
 template <class T>
 void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  // Rx2
+  const T c_Rx2 = cos(params[12]);
+  const T s_Rx2 = sin(params[12]);
+  // Ry2
+  const T c_Ry2 = cos(params[13]);
+  const T s_Ry2 = sin(params[13]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -605,41 +1221,142 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // Ty2
+      const T p12_0 = R10_01 * params[11] + p11_0;
+      const T p12_1 = R10_11 * params[11] + p11_1;
+      const T p12_2 = R10_21 * params[11] + p11_2;
+      // Rx2
+      const T R13_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R13_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R13_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R13_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R13_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R13_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R14_00 = R10_00 * c_Ry2 - R13_02 * s_Ry2;
+      const T R14_02 = R10_00 * s_Ry2 + R13_02 * c_Ry2;
+      const T R14_10 = R10_10 * c_Ry2 - R13_12 * s_Ry2;
+      const T R14_12 = R10_10 * s_Ry2 + R13_12 * c_Ry2;
+      const T R14_20 = R10_20 * c_Ry2 - R13_22 * s_Ry2;
+      const T R14_22 = R10_20 * s_Ry2 + R13_22 * c_Ry2;
+      // tool point relative to the frame after Rx0
+      const T lever4_1 = p12_1 - params[1];
+      const T lever4_2 = p12_2 - params[2];
+      // tool point relative to the frame after Ry0
+      const T lever5_0 = p12_0 - params[0];
+      const T lever5_1 = p12_1 - params[1];
+      const T lever5_2 = p12_2 - params[2];
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p12_0 - params[0];
+      const T lever6_1 = p12_1 - params[1];
+      const T lever6_2 = p12_2 - params[2];
+      // tool point relative to the frame after Rx1
+      const T lever8_0 = p12_0 - p7_0;
+      const T lever8_1 = p12_1 - p7_1;
+      const T lever8_2 = p12_2 - p7_2;
+      // tool point relative to the frame after Ry1
+      const T lever9_0 = p12_0 - p7_0;
+      const T lever9_1 = p12_1 - p7_1;
+      const T lever9_2 = p12_2 - p7_2;
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = p4_0;
-      out_1[k] = p4_1;
-      out_2[k] = R3_00;
-      out_3[k] = R3_01;
-      out_4[k] = R3_10;
-      out_5[k] = R3_11;
-      out_6[k] = -p4_1;
-      out_7[k] = c_q1;
-      out_8[k] = -lever3_1;
-      out_9[k] = s_q1;
-      out_10[k] = lever3_0;
+      const T lever10_0 = p12_0 - p7_0;
+      const T lever10_1 = p12_1 - p7_1;
+      const T lever10_2 = p12_2 - p7_2;
+      out_0[k] = p12_0;
+      out_1[k] = p12_1;
+      out_2[k] = p12_2;
+      out_3[k] = R14_00;
+      out_4[k] = R13_01;
+      out_5[k] = R14_02;
+      out_6[k] = R14_10;
+      out_7[k] = R13_11;
+      out_8[k] = R14_12;
+      out_9[k] = R14_20;
+      out_10[k] = R13_21;
+      out_11[k] = R14_22;
+      out_12[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+      out_13[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_14[k] = R6_00;
+      out_15[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      out_16[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      out_17[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_18[k] = R10_00;
+      out_19[k] = R10_01;
+      out_20[k] = -lever4_2;
+      out_21[k] = lever5_0 * s_Rx0;
+      out_22[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_23[k] = R6_10;
+      out_24[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      out_25[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      out_26[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_27[k] = R10_10;
+      out_28[k] = R10_11;
+      out_29[k] = lever4_1;
+      out_30[k] = -c_Rx0 * lever5_0;
+      out_31[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_32[k] = R6_20;
+      out_33[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      out_34[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      out_35[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_36[k] = R10_20;
+      out_37[k] = R10_21;
+      out_38[k] = s_Ry0;
+      out_39[k] = R8_01;
+      out_40[k] = R9_02;
+      out_41[k] = c_Rx0;
+      out_42[k] = R5_12;
+      out_43[k] = R8_11;
+      out_44[k] = R9_12;
+      out_45[k] = s_Rx0;
+      out_46[k] = R5_22;
+      out_47[k] = R8_21;
+      out_48[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
@@ -649,44 +1366,104 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
         T end_rotation[9];
         g_pose[0] = out_0[k];
         g_pose[1] = out_1[k];
-        g_pose[2] = T(0.0);
-        end_rotation[0] = out_2[k];
-        end_rotation[1] = out_3[k];
-        end_rotation[2] = T(0.0);
-        end_rotation[3] = out_4[k];
-        end_rotation[4] = out_5[k];
-        end_rotation[5] = T(0.0);
-        end_rotation[6] = T(0.0);
-        end_rotation[7] = T(0.0);
-        end_rotation[8] = T(1.0);
+        g_pose[2] = out_2[k];
+        end_rotation[0] = out_3[k];
+        end_rotation[1] = out_4[k];
+        end_rotation[2] = out_5[k];
+        end_rotation[3] = out_6[k];
+        end_rotation[4] = out_7[k];
+        end_rotation[5] = out_8[k];
+        end_rotation[6] = out_9[k];
+        end_rotation[7] = out_10[k];
+        end_rotation[8] = out_11[k];
         detail::rotation_vector(end_rotation, g_pose + 3);
       }
-      // identification Jacobian, 6 x 4, row-major
+      // identification Jacobian, 6 x 14, row-major
       if (J_pose != nullptr) {
-        J_pose[0] = out_6[k];
-        J_pose[1] = out_7[k];
-        J_pose[2] = out_8[k];
-        J_pose[3] = out_2[k];
-        J_pose[4] = out_0[k];
-        J_pose[5] = out_9[k];
-        J_pose[6] = out_10[k];
-        J_pose[7] = out_4[k];
-        J_pose[8] = T(0.0);
-        J_pose[9] = T(0.0);
-        J_pose[10] = T(0.0);
-        J_pose[11] = T(0.0);
+        J_pose[0] = T(1.0);
+        J_pose[1] = T(0.0);
+        J_pose[2] = T(0.0);
+        J_pose[3] = T(0.0);
+        J_pose[4] = out_12[k];
+        J_pose[5] = out_13[k];
+        J_pose[6] = out_14[k];
+        J_pose[7] = out_15[k];
+        J_pose[8] = out_16[k];
+        J_pose[9] = out_17[k];
+        J_pose[10] = out_18[k];
+        J_pose[11] = out_19[k];
         J_pose[12] = T(0.0);
         J_pose[13] = T(0.0);
         J_pose[14] = T(0.0);
-        J_pose[15] = T(0.0);
+        J_pose[15] = T(1.0);
         J_pose[16] = T(0.0);
-        J_pose[17] = T(0.0);
-        J_pose[18] = T(0.0);
-        J_pose[19] = T(0.0);
-        J_pose[20] = T(1.0);
-        J_pose[21] = T(0.0);
-        J_pose[22] = T(1.0);
-        J_pose[23] = T(0.0);
+        J_pose[17] = out_20[k];
+        J_pose[18] = out_21[k];
+        J_pose[19] = out_22[k];
+        J_pose[20] = out_23[k];
+        J_pose[21] = out_24[k];
+        J_pose[22] = out_25[k];
+        J_pose[23] = out_26[k];
+        J_pose[24] = out_27[k];
+        J_pose[25] = out_28[k];
+        J_pose[26] = T(0.0);
+        J_pose[27] = T(0.0);
+        J_pose[28] = T(0.0);
+        J_pose[29] = T(0.0);
+        J_pose[30] = T(1.0);
+        J_pose[31] = out_29[k];
+        J_pose[32] = out_30[k];
+        J_pose[33] = out_31[k];
+        J_pose[34] = out_32[k];
+        J_pose[35] = out_33[k];
+        J_pose[36] = out_34[k];
+        J_pose[37] = out_35[k];
+        J_pose[38] = out_36[k];
+        J_pose[39] = out_37[k];
+        J_pose[40] = T(0.0);
+        J_pose[41] = T(0.0);
+        J_pose[42] = T(0.0);
+        J_pose[43] = T(0.0);
+        J_pose[44] = T(0.0);
+        J_pose[45] = T(1.0);
+        J_pose[46] = T(0.0);
+        J_pose[47] = out_38[k];
+        J_pose[48] = T(0.0);
+        J_pose[49] = out_14[k];
+        J_pose[50] = out_39[k];
+        J_pose[51] = out_40[k];
+        J_pose[52] = T(0.0);
+        J_pose[53] = T(0.0);
+        J_pose[54] = out_18[k];
+        J_pose[55] = out_4[k];
+        J_pose[56] = T(0.0);
+        J_pose[57] = T(0.0);
+        J_pose[58] = T(0.0);
+        J_pose[59] = T(0.0);
+        J_pose[60] = out_41[k];
+        J_pose[61] = out_42[k];
+        J_pose[62] = T(0.0);
+        J_pose[63] = out_23[k];
+        J_pose[64] = out_43[k];
+        J_pose[65] = out_44[k];
+        J_pose[66] = T(0.0);
+        J_pose[67] = T(0.0);
+        J_pose[68] = out_27[k];
+        J_pose[69] = out_7[k];
+        J_pose[70] = T(0.0);
+        J_pose[71] = T(0.0);
+        J_pose[72] = T(0.0);
+        J_pose[73] = T(0.0);
+        J_pose[74] = out_45[k];
+        J_pose[75] = out_46[k];
+        J_pose[76] = T(0.0);
+        J_pose[77] = out_32[k];
+        J_pose[78] = out_47[k];
+        J_pose[79] = out_48[k];
+        J_pose[80] = T(0.0);
+        J_pose[81] = T(0.0);
+        J_pose[82] = out_36[k];
+        J_pose[83] = out_10[k];
       }
     }
   }

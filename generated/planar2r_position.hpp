@@ -9,7 +9,7 @@
 #include <type_traits>
 
 // Kinematics of planar2r for position measurements:
-//   T = Rz(q1) Tx1 Rz(q2) Tx2
+//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -19,15 +19,15 @@ namespace kinsynth::generated::planar2r_position {
 
 inline constexpr int dof = 2;
 // Identification parameters: the model's parameters that are not fixed.
-inline constexpr int parameter_count = 4;
+inline constexpr int parameter_count = 11;
 inline constexpr int measurement_size = 3;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true};
 inline constexpr std::array<double, dof> joint_lower = {-3.141592653589793, -3.141592653589793};
 inline constexpr std::array<double, dof> joint_upper = {3.141592653589793, 3.141592653589793};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"dq1", "Tx1", "dq2", "Tx2"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.25, 0.0, 0.16};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2"};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16};
 
 namespace detail {
 
@@ -114,209 +114,444 @@ void sincos(T x, T& s, T& c) noexcept {
 
 // End pose at joint values q (dof) and parameters params (parameter_count):
 // rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 4 sin/cos, 12 multiplications, 11 additions.
+// Cost: 12 sin/cos, 56 multiplications, 35 additions.
 template <class T>
 void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R3_00;
-    rotation[1] = R3_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R3_10;
-    rotation[4] = R3_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R10_00;
+    rotation[1] = R10_01;
+    rotation[2] = R9_02;
+    rotation[3] = R10_10;
+    rotation[4] = R10_11;
+    rotation[5] = R9_12;
+    rotation[6] = R10_20;
+    rotation[7] = R10_21;
+    rotation[8] = R9_22;
   }
   // tool point in the base frame
-  position[0] = p4_0;
-  position[1] = p4_1;
-  position[2] = T(0.0);
+  position[0] = p11_0;
+  position[1] = p11_1;
+  position[2] = p11_2;
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 4 sin/cos, 8 multiplications, 12 additions.
+// Cost: 12 sin/cos, 62 multiplications, 44 additions.
 template <class T>
 void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p11_0 - params[0];
+  const T lever6_1 = p11_1 - params[1];
+  const T lever6_2 = p11_2 - params[2];
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p11_0 - p7_0;
+  const T lever10_1 = p11_1 - p7_1;
+  const T lever10_2 = p11_2 - p7_2;
   // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = -p4_1;
-  J_pose_q[1] = -lever3_1;
-  J_pose_q[2] = p4_0;
-  J_pose_q[3] = lever3_0;
-  J_pose_q[4] = T(0.0);
-  J_pose_q[5] = T(0.0);
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(1.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[6] = s_Ry0;
+  J_pose_q[7] = R9_02;
+  J_pose_q[8] = R5_12;
+  J_pose_q[9] = R9_12;
+  J_pose_q[10] = R5_22;
+  J_pose_q[11] = R9_22;
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
 // (rotation may be nullptr).
-// Cost: 4 sin/cos, 12 multiplications, 15 additions.
+// Cost: 12 sin/cos, 68 multiplications, 47 additions.
 template <class T>
 void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p11_0 - params[0];
+  const T lever6_1 = p11_1 - params[1];
+  const T lever6_2 = p11_2 - params[2];
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p11_0 - p7_0;
+  const T lever10_1 = p11_1 - p7_1;
+  const T lever10_2 = p11_2 - p7_2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R3_00;
-    rotation[1] = R3_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R3_10;
-    rotation[4] = R3_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R10_00;
+    rotation[1] = R10_01;
+    rotation[2] = R9_02;
+    rotation[3] = R10_10;
+    rotation[4] = R10_11;
+    rotation[5] = R9_12;
+    rotation[6] = R10_20;
+    rotation[7] = R10_21;
+    rotation[8] = R9_22;
   }
   // tool point in the base frame
-  position[0] = p4_0;
-  position[1] = p4_1;
-  position[2] = T(0.0);
+  position[0] = p11_0;
+  position[1] = p11_1;
+  position[2] = p11_2;
   // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = -p4_1;
-  J_pose_q[1] = -lever3_1;
-  J_pose_q[2] = p4_0;
-  J_pose_q[3] = lever3_0;
-  J_pose_q[4] = T(0.0);
-  J_pose_q[5] = T(0.0);
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(1.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[6] = s_Ry0;
+  J_pose_q[7] = R9_02;
+  J_pose_q[8] = R5_12;
+  J_pose_q[9] = R9_12;
+  J_pose_q[10] = R5_22;
+  J_pose_q[11] = R9_22;
 }
 
 // Measurement g (measurement_size: tool point) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 4 sin/cos, 8 multiplications, 12 additions; without: 4 sin/cos, 8 multiplications, 8 additions.
+// Cost with the Jacobian: 12 sin/cos, 78 multiplications, 64 additions; without: 12 sin/cos, 44 multiplications, 29 additions.
 template <class T>
 void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   if (J_g_params == nullptr) {
     if (g == nullptr) return;
+    // Rx0
+    const T c_Rx0 = cos(params[3]);
+    const T s_Rx0 = sin(params[3]);
+    // Ry0
+    const T c_Ry0 = cos(params[4]);
+    const T s_Ry0 = sin(params[4]);
+    const T R5_10 = s_Rx0 * s_Ry0;
+    const T R5_12 = -c_Ry0 * s_Rx0;
+    const T R5_20 = -c_Rx0 * s_Ry0;
+    const T R5_22 = c_Rx0 * c_Ry0;
     // Rz(q1)
-    const T c_q1 = cos(params[0] + q[0]);
-    const T s_q1 = sin(params[0] + q[0]);
+    const T c_q1 = cos(params[5] + q[0]);
+    const T s_q1 = sin(params[5] + q[0]);
+    const T R6_00 = c_Ry0 * c_q1;
+    const T R6_01 = -c_Ry0 * s_q1;
+    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
     // Tx1
-    const T p2_0 = c_q1 * params[1];
-    const T p2_1 = params[1] * s_q1;
+    const T p7_0 = R6_00 * params[6] + params[0];
+    const T p7_1 = R6_10 * params[6] + params[1];
+    const T p7_2 = R6_20 * params[6] + params[2];
+    // Rx1
+    const T c_Rx1 = cos(params[7]);
+    const T s_Rx1 = sin(params[7]);
+    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+    // Ry1
+    const T c_Ry1 = cos(params[8]);
+    const T s_Ry1 = sin(params[8]);
+    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
     // Rz(q2)
-    const T c_q2 = cos(params[2] + q[1]);
-    const T s_q2 = sin(params[2] + q[1]);
-    const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-    const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+    const T c_q2 = cos(params[9] + q[1]);
+    const T s_q2 = sin(params[9] + q[1]);
+    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
     // Tx2
-    const T p4_0 = R3_00 * params[3] + p2_0;
-    const T p4_1 = R3_10 * params[3] + p2_1;
+    const T p11_0 = R10_00 * params[10] + p7_0;
+    const T p11_1 = R10_10 * params[10] + p7_1;
+    const T p11_2 = R10_20 * params[10] + p7_2;
     // measurement: tool point
     if (g != nullptr) {
-      g[0] = p4_0;
-      g[1] = p4_1;
-      g[2] = T(0.0);
+      g[0] = p11_0;
+      g[1] = p11_1;
+      g[2] = p11_2;
     }
     return;
   }
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[0] + q[0]);
-  const T s_q1 = sin(params[0] + q[0]);
+  const T c_q1 = cos(params[5] + q[0]);
+  const T s_q1 = sin(params[5] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p2_0 = c_q1 * params[1];
-  const T p2_1 = params[1] * s_q1;
+  const T p7_0 = R6_00 * params[6] + params[0];
+  const T p7_1 = R6_10 * params[6] + params[1];
+  const T p7_2 = R6_20 * params[6] + params[2];
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[2] + q[1]);
-  const T s_q2 = sin(params[2] + q[1]);
-  const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[9] + q[1]);
+  const T s_q2 = sin(params[9] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
   // Tx2
-  const T p4_0 = R3_00 * params[3] + p2_0;
-  const T p4_1 = R3_10 * params[3] + p2_1;
+  const T p11_0 = R10_00 * params[10] + p7_0;
+  const T p11_1 = R10_10 * params[10] + p7_1;
+  const T p11_2 = R10_20 * params[10] + p7_2;
+  // tool point relative to the frame after Rx0
+  const T lever4_1 = p11_1 - params[1];
+  const T lever4_2 = p11_2 - params[2];
+  // tool point relative to the frame after Ry0
+  const T lever5_0 = p11_0 - params[0];
+  const T lever5_1 = p11_1 - params[1];
+  const T lever5_2 = p11_2 - params[2];
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = p11_0 - params[0];
+  const T lever6_1 = p11_1 - params[1];
+  const T lever6_2 = p11_2 - params[2];
+  // tool point relative to the frame after Rx1
+  const T lever8_0 = p11_0 - p7_0;
+  const T lever8_1 = p11_1 - p7_1;
+  const T lever8_2 = p11_2 - p7_2;
+  // tool point relative to the frame after Ry1
+  const T lever9_0 = p11_0 - p7_0;
+  const T lever9_1 = p11_1 - p7_1;
+  const T lever9_2 = p11_2 - p7_2;
   // tool point relative to the frame after Rz(q2)
-  const T lever3_0 = p4_0 - p2_0;
-  const T lever3_1 = p4_1 - p2_1;
+  const T lever10_0 = p11_0 - p7_0;
+  const T lever10_1 = p11_1 - p7_1;
+  const T lever10_2 = p11_2 - p7_2;
   // measurement: tool point
   if (g != nullptr) {
-    g[0] = p4_0;
-    g[1] = p4_1;
-    g[2] = T(0.0);
+    g[0] = p11_0;
+    g[1] = p11_1;
+    g[2] = p11_2;
   }
-  // identification Jacobian, 3 x 4, row-major
-  J_g_params[0] = -p4_1;
-  J_g_params[1] = c_q1;
-  J_g_params[2] = -lever3_1;
-  J_g_params[3] = R3_00;
-  J_g_params[4] = p4_0;
-  J_g_params[5] = s_q1;
-  J_g_params[6] = lever3_0;
-  J_g_params[7] = R3_10;
-  J_g_params[8] = T(0.0);
-  J_g_params[9] = T(0.0);
-  J_g_params[10] = T(0.0);
+  // identification Jacobian, 3 x 11, row-major
+  J_g_params[0] = T(1.0);
+  J_g_params[1] = T(0.0);
+  J_g_params[2] = T(0.0);
+  J_g_params[3] = T(0.0);
+  J_g_params[4] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+  J_g_params[5] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_g_params[6] = R6_00;
+  J_g_params[7] = R6_10 * lever8_2 - R6_20 * lever8_1;
+  J_g_params[8] = R8_11 * lever9_2 - R8_21 * lever9_1;
+  J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_g_params[10] = R10_00;
   J_g_params[11] = T(0.0);
+  J_g_params[12] = T(1.0);
+  J_g_params[13] = T(0.0);
+  J_g_params[14] = -lever4_2;
+  J_g_params[15] = lever5_0 * s_Rx0;
+  J_g_params[16] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_g_params[17] = R6_10;
+  J_g_params[18] = R6_20 * lever8_0 - R6_00 * lever8_2;
+  J_g_params[19] = R8_21 * lever9_0 - R8_01 * lever9_2;
+  J_g_params[20] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_g_params[21] = R10_10;
+  J_g_params[22] = T(0.0);
+  J_g_params[23] = T(0.0);
+  J_g_params[24] = T(1.0);
+  J_g_params[25] = lever4_1;
+  J_g_params[26] = -c_Rx0 * lever5_0;
+  J_g_params[27] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_g_params[28] = R6_20;
+  J_g_params[29] = R6_00 * lever8_1 - R6_10 * lever8_0;
+  J_g_params[30] = R8_01 * lever9_1 - R8_11 * lever9_0;
+  J_g_params[31] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_g_params[32] = R10_20;
 }
 
 // Batch entry points (float and double): `count` poses in one call, all with
@@ -326,12 +561,29 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
 // nullptr skips an optional output as above. What depends only on the
 // parameters is computed once per call, and the joint sines and cosines come
 // from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 4 sin/cos, 12 multiplications, 9 additions.
+// Cost per pose: 4 sin/cos, 52 multiplications, 31 additions.
 template <class T>
 void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -344,33 +596,64 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
-      out_0[k] = R3_00;
-      out_1[k] = R3_01;
-      out_2[k] = R3_10;
-      out_3[k] = R3_11;
-      out_4[k] = p4_0;
-      out_5[k] = p4_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      out_0[k] = R10_00;
+      out_1[k] = R10_01;
+      out_2[k] = R9_02;
+      out_3[k] = R10_10;
+      out_4[k] = R10_11;
+      out_5[k] = R9_12;
+      out_6[k] = R10_20;
+      out_7[k] = R10_21;
+      out_8[k] = R9_22;
+      out_9[k] = p11_0;
+      out_10[k] = p11_1;
+      out_11[k] = p11_2;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -379,28 +662,45 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = T(0.0);
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 10 additions.
+// Cost per pose: 4 sin/cos, 58 multiplications, 40 additions.
 template <class T>
 void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -413,32 +713,69 @@ void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) n
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p11_0 - params[0];
+      const T lever6_1 = p11_1 - params[1];
+      const T lever6_2 = p11_2 - params[2];
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = -p4_1;
-      out_1[k] = -lever3_1;
-      out_2[k] = p4_0;
-      out_3[k] = lever3_0;
+      const T lever10_0 = p11_0 - p7_0;
+      const T lever10_1 = p11_1 - p7_1;
+      const T lever10_2 = p11_2 - p7_2;
+      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_2[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_3[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_4[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_5[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_6[k] = s_Ry0;
+      out_7[k] = R9_02;
+      out_8[k] = R5_12;
+      out_9[k] = R9_12;
+      out_10[k] = R5_22;
+      out_11[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const J_pose = J_pose_q + (start + k) * 6 * dof;
@@ -447,25 +784,42 @@ void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) n
       J_pose[1] = out_1[k];
       J_pose[2] = out_2[k];
       J_pose[3] = out_3[k];
-      J_pose[4] = T(0.0);
-      J_pose[5] = T(0.0);
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(1.0);
+      J_pose[4] = out_4[k];
+      J_pose[5] = out_5[k];
+      J_pose[6] = out_6[k];
+      J_pose[7] = out_7[k];
+      J_pose[8] = out_8[k];
+      J_pose[9] = out_9[k];
+      J_pose[10] = out_10[k];
+      J_pose[11] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 12 multiplications, 13 additions.
+// Cost per pose: 4 sin/cos, 64 multiplications, 43 additions.
 template <class T>
 void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
                                    T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -478,39 +832,81 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R3_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p11_0 - params[0];
+      const T lever6_1 = p11_1 - params[1];
+      const T lever6_2 = p11_2 - params[2];
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = R3_00;
-      out_1[k] = R3_01;
-      out_2[k] = R3_10;
-      out_3[k] = R3_11;
-      out_4[k] = p4_0;
-      out_5[k] = p4_1;
-      out_6[k] = -p4_1;
-      out_7[k] = -lever3_1;
-      out_8[k] = lever3_0;
+      const T lever10_0 = p11_0 - p7_0;
+      const T lever10_1 = p11_1 - p7_1;
+      const T lever10_2 = p11_2 - p7_2;
+      out_0[k] = R10_00;
+      out_1[k] = R10_01;
+      out_2[k] = R9_02;
+      out_3[k] = R10_10;
+      out_4[k] = R10_11;
+      out_5[k] = R9_12;
+      out_6[k] = R10_20;
+      out_7[k] = R10_21;
+      out_8[k] = R9_22;
+      out_9[k] = p11_0;
+      out_10[k] = p11_1;
+      out_11[k] = p11_2;
+      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_14[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_15[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_16[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_17[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_18[k] = s_Ry0;
+      out_19[k] = R5_12;
+      out_20[k] = R5_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -520,41 +916,58 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = T(0.0);
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
       // joint Jacobian, 6 x 2, row-major
-      J_pose[0] = out_6[k];
-      J_pose[1] = out_7[k];
-      J_pose[2] = out_4[k];
-      J_pose[3] = out_8[k];
-      J_pose[4] = T(0.0);
-      J_pose[5] = T(0.0);
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(1.0);
+      J_pose[0] = out_12[k];
+      J_pose[1] = out_13[k];
+      J_pose[2] = out_14[k];
+      J_pose[3] = out_15[k];
+      J_pose[4] = out_16[k];
+      J_pose[5] = out_17[k];
+      J_pose[6] = out_18[k];
+      J_pose[7] = out_2[k];
+      J_pose[8] = out_19[k];
+      J_pose[9] = out_5[k];
+      J_pose[10] = out_20[k];
+      J_pose[11] = out_8[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 10 additions.
+// Cost per pose: 4 sin/cos, 74 multiplications, 60 additions.
 template <class T>
 void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[3]);
+  const T s_Rx0 = sin(params[3]);
+  // Ry0
+  const T c_Ry0 = cos(params[4]);
+  const T s_Ry0 = sin(params[4]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[7]);
+  const T s_Rx1 = sin(params[7]);
+  // Ry1
+  const T c_Ry1 = cos(params[8]);
+  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -567,37 +980,98 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[0], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[2], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p2_0 = c_q1 * params[1];
-      const T p2_1 = params[1] * s_q1;
+      const T p7_0 = R6_00 * params[6] + params[0];
+      const T p7_1 = R6_10 * params[6] + params[1];
+      const T p7_2 = R6_20 * params[6] + params[2];
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R3_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R3_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
       // Tx2
-      const T p4_0 = R3_00 * params[3] + p2_0;
-      const T p4_1 = R3_10 * params[3] + p2_1;
+      const T p11_0 = R10_00 * params[10] + p7_0;
+      const T p11_1 = R10_10 * params[10] + p7_1;
+      const T p11_2 = R10_20 * params[10] + p7_2;
+      // tool point relative to the frame after Rx0
+      const T lever4_1 = p11_1 - params[1];
+      const T lever4_2 = p11_2 - params[2];
+      // tool point relative to the frame after Ry0
+      const T lever5_0 = p11_0 - params[0];
+      const T lever5_1 = p11_1 - params[1];
+      const T lever5_2 = p11_2 - params[2];
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = p11_0 - params[0];
+      const T lever6_1 = p11_1 - params[1];
+      const T lever6_2 = p11_2 - params[2];
+      // tool point relative to the frame after Rx1
+      const T lever8_0 = p11_0 - p7_0;
+      const T lever8_1 = p11_1 - p7_1;
+      const T lever8_2 = p11_2 - p7_2;
+      // tool point relative to the frame after Ry1
+      const T lever9_0 = p11_0 - p7_0;
+      const T lever9_1 = p11_1 - p7_1;
+      const T lever9_2 = p11_2 - p7_2;
       // tool point relative to the frame after Rz(q2)
-      const T lever3_0 = p4_0 - p2_0;
-      const T lever3_1 = p4_1 - p2_1;
-      out_0[k] = p4_0;
-      out_1[k] = p4_1;
-      out_2[k] = -p4_1;
-      out_3[k] = c_q1;
-      out_4[k] = -lever3_1;
-      out_5[k] = R3_00;
-      out_6[k] = s_q1;
-      out_7[k] = lever3_0;
-      out_8[k] = R3_10;
+      const T lever10_0 = p11_0 - p7_0;
+      const T lever10_1 = p11_1 - p7_1;
+      const T lever10_2 = p11_2 - p7_2;
+      out_0[k] = p11_0;
+      out_1[k] = p11_1;
+      out_2[k] = p11_2;
+      out_3[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+      out_4[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_5[k] = R6_00;
+      out_6[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      out_7[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      out_8[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_9[k] = R10_00;
+      out_10[k] = -lever4_2;
+      out_11[k] = lever5_0 * s_Rx0;
+      out_12[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_13[k] = R6_10;
+      out_14[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      out_15[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      out_16[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_17[k] = R10_10;
+      out_18[k] = lever4_1;
+      out_19[k] = -c_Rx0 * lever5_0;
+      out_20[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_21[k] = R6_20;
+      out_22[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      out_23[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      out_24[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_25[k] = R10_20;
     }
     for (int k = 0; k < poses; ++k) {
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
@@ -606,22 +1080,43 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       if (g_pose != nullptr) {
         g_pose[0] = out_0[k];
         g_pose[1] = out_1[k];
-        g_pose[2] = T(0.0);
+        g_pose[2] = out_2[k];
       }
-      // identification Jacobian, 3 x 4, row-major
+      // identification Jacobian, 3 x 11, row-major
       if (J_pose != nullptr) {
-        J_pose[0] = out_2[k];
-        J_pose[1] = out_3[k];
-        J_pose[2] = out_4[k];
-        J_pose[3] = out_5[k];
-        J_pose[4] = out_0[k];
-        J_pose[5] = out_6[k];
-        J_pose[6] = out_7[k];
-        J_pose[7] = out_8[k];
-        J_pose[8] = T(0.0);
-        J_pose[9] = T(0.0);
-        J_pose[10] = T(0.0);
+        J_pose[0] = T(1.0);
+        J_pose[1] = T(0.0);
+        J_pose[2] = T(0.0);
+        J_pose[3] = T(0.0);
+        J_pose[4] = out_3[k];
+        J_pose[5] = out_4[k];
+        J_pose[6] = out_5[k];
+        J_pose[7] = out_6[k];
+        J_pose[8] = out_7[k];
+        J_pose[9] = out_8[k];
+        J_pose[10] = out_9[k];
         J_pose[11] = T(0.0);
+        J_pose[12] = T(1.0);
+        J_pose[13] = T(0.0);
+        J_pose[14] = out_10[k];
+        J_pose[15] = out_11[k];
+        J_pose[16] = out_12[k];
+        J_pose[17] = out_13[k];
+        J_pose[18] = out_14[k];
+        J_pose[19] = out_15[k];
+        J_pose[20] = out_16[k];
+        J_pose[21] = out_17[k];
+        J_pose[22] = T(0.0);
+        J_pose[23] = T(0.0);
+        J_pose[24] = T(1.0);
+        J_pose[25] = out_18[k];
+        J_pose[26] = out_19[k];
+        J_pose[27] = out_20[k];
+        J_pose[28] = out_21[k];
+        J_pose[29] = out_22[k];
+        J_pose[30] = out_23[k];
+        J_pose[31] = out_24[k];
+        J_pose[32] = out_25[k];
       }
     }
   }

@@ -9,7 +9,7 @@
 #include <type_traits>
 
 // Kinematics of scara for pose measurements:
-//   T = Tz0 Rz(q1) Tx1 Rz(q2) Tx2 Tz(q3) Rz(q4)
+//   T = Tx0 Ty0 Tz0(fixed) Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Rx2 Ry2 Tz(q3) Rx3 Ry3 Rz(q4) Tx4 Ty4 Rx4 Ry4
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -19,15 +19,15 @@ namespace kinsynth::generated::scara_pose {
 
 inline constexpr int dof = 4;
 // Identification parameters: the model's parameters that are not fixed.
-inline constexpr int parameter_count = 7;
+inline constexpr int parameter_count = 20;
 inline constexpr int measurement_size = 6;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q3", "q4"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true, false, true};
 inline constexpr std::array<double, dof> joint_lower = {-2.6179938779914944, -2.530727415391778, -0.2, -6.283185307179586};
 inline constexpr std::array<double, dof> joint_upper = {2.6179938779914944, 2.530727415391778, 0.0, 6.283185307179586};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tz0", "dq1", "Tx1", "dq2", "Tx2", "dq3", "dq4"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.4, 0.0, 0.25, 0.0, 0.16, 0.0, 0.0};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Rx3", "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "Ry4"};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 namespace detail {
 
@@ -114,333 +114,1014 @@ void sincos(T x, T& s, T& c) noexcept {
 
 // End pose at joint values q (dof) and parameters params (parameter_count):
 // rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 6 sin/cos, 20 multiplications, 20 additions.
+// Cost: 26 sin/cos, 152 multiplications, 94 additions.
 template <class T>
 void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(params[6] + q[3]);
-  const T s_q4 = sin(params[6] + q[3]);
-  const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-  const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-  const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-  const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+  const T c_q4 = cos(params[15] + q[3]);
+  const T s_q4 = sin(params[15] + q[3]);
+  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+  // Tx4
+  const T p18_0 = R17_00 * params[16] + p14_0;
+  const T p18_1 = R17_10 * params[16] + p14_1;
+  const T p18_2 = R17_20 * params[16] + p14_2;
+  // Ty4
+  const T p19_0 = R17_01 * params[17] + p18_0;
+  const T p19_1 = R17_11 * params[17] + p18_1;
+  const T p19_2 = R17_21 * params[17] + p18_2;
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
+  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p19_0 - T(0.05) * R21_02;
+  const T tool_1 = p19_1 - T(0.05) * R21_12;
+  const T tool_2 = p19_2 - T(0.05) * R21_22;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R7_00;
-    rotation[1] = R7_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R7_10;
-    rotation[4] = R7_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R21_00;
+    rotation[1] = R20_01;
+    rotation[2] = R21_02;
+    rotation[3] = R21_10;
+    rotation[4] = R20_11;
+    rotation[5] = R21_12;
+    rotation[6] = R21_20;
+    rotation[7] = R20_21;
+    rotation[8] = R21_22;
   }
   // tool point in the base frame
-  position[0] = p5_0;
-  position[1] = p5_1;
+  position[0] = tool_0;
+  position[1] = tool_1;
   position[2] = tool_2;
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 4 sin/cos, 8 multiplications, 12 additions.
+// Cost: 26 sin/cos, 158 multiplications, 106 additions.
 template <class T>
 void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+  // Tz(q3)
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
+  // Rz(q4)
+  const T c_q4 = cos(params[15] + q[3]);
+  const T s_q4 = sin(params[15] + q[3]);
+  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+  // Tx4
+  const T p18_0 = R17_00 * params[16] + p14_0;
+  const T p18_1 = R17_10 * params[16] + p14_1;
+  const T p18_2 = R17_20 * params[16] + p14_2;
+  // Ty4
+  const T p19_0 = R17_01 * params[17] + p18_0;
+  const T p19_1 = R17_11 * params[17] + p18_1;
+  const T p19_2 = R17_21 * params[17] + p18_2;
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
+  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
+  // tool point
+  const T tool_0 = p19_0 - T(0.05) * R21_02;
+  const T tool_1 = p19_1 - T(0.05) * R21_12;
+  const T tool_2 = p19_2 - T(0.05) * R21_22;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rz(q4)
+  const T lever17_0 = tool_0 - p14_0;
+  const T lever17_1 = tool_1 - p14_1;
+  const T lever17_2 = tool_2 - p14_2;
   // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = -p5_1;
-  J_pose_q[1] = -lever4_1;
-  J_pose_q[2] = T(0.0);
-  J_pose_q[3] = T(0.0);
-  J_pose_q[4] = p5_0;
-  J_pose_q[5] = lever4_0;
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(0.0);
-  J_pose_q[12] = T(0.0);
-  J_pose_q[13] = T(0.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R13_02;
+  J_pose_q[3] = R16_12 * lever17_2 - R16_22 * lever17_1;
+  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[6] = R13_12;
+  J_pose_q[7] = R16_22 * lever17_0 - R16_02 * lever17_2;
+  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[10] = R13_22;
+  J_pose_q[11] = R16_02 * lever17_1 - R16_12 * lever17_0;
+  J_pose_q[12] = s_Ry0;
+  J_pose_q[13] = R9_02;
   J_pose_q[14] = T(0.0);
-  J_pose_q[15] = T(0.0);
-  J_pose_q[16] = T(0.0);
-  J_pose_q[17] = T(0.0);
+  J_pose_q[15] = R16_02;
+  J_pose_q[16] = R5_12;
+  J_pose_q[17] = R9_12;
   J_pose_q[18] = T(0.0);
-  J_pose_q[19] = T(0.0);
-  J_pose_q[20] = T(1.0);
-  J_pose_q[21] = T(1.0);
+  J_pose_q[19] = R16_12;
+  J_pose_q[20] = R5_22;
+  J_pose_q[21] = R9_22;
   J_pose_q[22] = T(0.0);
-  J_pose_q[23] = T(1.0);
+  J_pose_q[23] = R16_22;
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
 // (rotation may be nullptr).
-// Cost: 6 sin/cos, 20 multiplications, 24 additions.
+// Cost: 26 sin/cos, 170 multiplications, 112 additions.
 template <class T>
 void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(params[6] + q[3]);
-  const T s_q4 = sin(params[6] + q[3]);
-  const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-  const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-  const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-  const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+  const T c_q4 = cos(params[15] + q[3]);
+  const T s_q4 = sin(params[15] + q[3]);
+  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+  // Tx4
+  const T p18_0 = R17_00 * params[16] + p14_0;
+  const T p18_1 = R17_10 * params[16] + p14_1;
+  const T p18_2 = R17_20 * params[16] + p14_2;
+  // Ty4
+  const T p19_0 = R17_01 * params[17] + p18_0;
+  const T p19_1 = R17_11 * params[17] + p18_1;
+  const T p19_2 = R17_21 * params[17] + p18_2;
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
+  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p19_0 - T(0.05) * R21_02;
+  const T tool_1 = p19_1 - T(0.05) * R21_12;
+  const T tool_2 = p19_2 - T(0.05) * R21_22;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rz(q4)
+  const T lever17_0 = tool_0 - p14_0;
+  const T lever17_1 = tool_1 - p14_1;
+  const T lever17_2 = tool_2 - p14_2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R7_00;
-    rotation[1] = R7_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R7_10;
-    rotation[4] = R7_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R21_00;
+    rotation[1] = R20_01;
+    rotation[2] = R21_02;
+    rotation[3] = R21_10;
+    rotation[4] = R20_11;
+    rotation[5] = R21_12;
+    rotation[6] = R21_20;
+    rotation[7] = R20_21;
+    rotation[8] = R21_22;
   }
   // tool point in the base frame
-  position[0] = p5_0;
-  position[1] = p5_1;
+  position[0] = tool_0;
+  position[1] = tool_1;
   position[2] = tool_2;
   // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = -p5_1;
-  J_pose_q[1] = -lever4_1;
-  J_pose_q[2] = T(0.0);
-  J_pose_q[3] = T(0.0);
-  J_pose_q[4] = p5_0;
-  J_pose_q[5] = lever4_0;
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(0.0);
-  J_pose_q[12] = T(0.0);
-  J_pose_q[13] = T(0.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R13_02;
+  J_pose_q[3] = R16_12 * lever17_2 - R16_22 * lever17_1;
+  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[6] = R13_12;
+  J_pose_q[7] = R16_22 * lever17_0 - R16_02 * lever17_2;
+  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[10] = R13_22;
+  J_pose_q[11] = R16_02 * lever17_1 - R16_12 * lever17_0;
+  J_pose_q[12] = s_Ry0;
+  J_pose_q[13] = R9_02;
   J_pose_q[14] = T(0.0);
-  J_pose_q[15] = T(0.0);
-  J_pose_q[16] = T(0.0);
-  J_pose_q[17] = T(0.0);
+  J_pose_q[15] = R16_02;
+  J_pose_q[16] = R5_12;
+  J_pose_q[17] = R9_12;
   J_pose_q[18] = T(0.0);
-  J_pose_q[19] = T(0.0);
-  J_pose_q[20] = T(1.0);
-  J_pose_q[21] = T(1.0);
+  J_pose_q[19] = R16_12;
+  J_pose_q[20] = R5_22;
+  J_pose_q[21] = R9_22;
   J_pose_q[22] = T(0.0);
-  J_pose_q[23] = T(1.0);
+  J_pose_q[23] = R16_22;
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 6 sin/cos, 20 multiplications, 24 additions; without: 6 sin/cos, 20 multiplications, 20 additions.
+// Cost with the Jacobian: 26 sin/cos, 222 multiplications, 168 additions; without: 26 sin/cos, 152 multiplications, 94 additions.
 template <class T>
 void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   if (J_g_params == nullptr) {
     if (g == nullptr) return;
+    // Rx0
+    const T c_Rx0 = cos(params[2]);
+    const T s_Rx0 = sin(params[2]);
+    // Ry0
+    const T c_Ry0 = cos(params[3]);
+    const T s_Ry0 = sin(params[3]);
+    const T R5_10 = s_Rx0 * s_Ry0;
+    const T R5_12 = -c_Ry0 * s_Rx0;
+    const T R5_20 = -c_Rx0 * s_Ry0;
+    const T R5_22 = c_Rx0 * c_Ry0;
     // Rz(q1)
-    const T c_q1 = cos(params[1] + q[0]);
-    const T s_q1 = sin(params[1] + q[0]);
+    const T c_q1 = cos(params[4] + q[0]);
+    const T s_q1 = sin(params[4] + q[0]);
+    const T R6_00 = c_Ry0 * c_q1;
+    const T R6_01 = -c_Ry0 * s_q1;
+    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
     // Tx1
-    const T p3_0 = c_q1 * params[2];
-    const T p3_1 = params[2] * s_q1;
+    const T p7_0 = R6_00 * params[5] + params[0];
+    const T p7_1 = R6_10 * params[5] + params[1];
+    const T p7_2 = R6_20 * params[5] + T(0.4);
+    // Rx1
+    const T c_Rx1 = cos(params[6]);
+    const T s_Rx1 = sin(params[6]);
+    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+    // Ry1
+    const T c_Ry1 = cos(params[7]);
+    const T s_Ry1 = sin(params[7]);
+    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+    const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+    const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+    const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
     // Rz(q2)
-    const T c_q2 = cos(params[3] + q[1]);
-    const T s_q2 = sin(params[3] + q[1]);
-    const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-    const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-    const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-    const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+    const T c_q2 = cos(params[8] + q[1]);
+    const T s_q2 = sin(params[8] + q[1]);
+    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
     // Tx2
-    const T p5_0 = R4_00 * params[4] + p3_0;
-    const T p5_1 = R4_10 * params[4] + p3_1;
+    const T p11_0 = R10_00 * params[9] + p7_0;
+    const T p11_1 = R10_10 * params[9] + p7_1;
+    const T p11_2 = R10_20 * params[9] + p7_2;
+    // Rx2
+    const T c_Rx2 = cos(params[10]);
+    const T s_Rx2 = sin(params[10]);
+    const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+    const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+    const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+    const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+    const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+    const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+    // Ry2
+    const T c_Ry2 = cos(params[11]);
+    const T s_Ry2 = sin(params[11]);
+    const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+    const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+    const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+    const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+    const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+    const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
     // Tz(q3)
-    const T p6_2 = params[0] + params[5] + q[2];
+    const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+    const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+    const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+    // Rx3
+    const T c_Rx3 = cos(params[13]);
+    const T s_Rx3 = sin(params[13]);
+    const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+    const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+    const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+    const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+    const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+    const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+    // Ry3
+    const T c_Ry3 = cos(params[14]);
+    const T s_Ry3 = sin(params[14]);
+    const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+    const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+    const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+    const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+    const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+    const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
     // Rz(q4)
-    const T c_q4 = cos(params[6] + q[3]);
-    const T s_q4 = sin(params[6] + q[3]);
-    const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-    const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-    const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-    const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+    const T c_q4 = cos(params[15] + q[3]);
+    const T s_q4 = sin(params[15] + q[3]);
+    const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+    const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+    const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+    const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+    const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+    const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+    // Tx4
+    const T p18_0 = R17_00 * params[16] + p14_0;
+    const T p18_1 = R17_10 * params[16] + p14_1;
+    const T p18_2 = R17_20 * params[16] + p14_2;
+    // Ty4
+    const T p19_0 = R17_01 * params[17] + p18_0;
+    const T p19_1 = R17_11 * params[17] + p18_1;
+    const T p19_2 = R17_21 * params[17] + p18_2;
+    // Rx4
+    const T c_Rx4 = cos(params[18]);
+    const T s_Rx4 = sin(params[18]);
+    const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+    const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+    const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+    const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+    const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+    const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+    // Ry4
+    const T c_Ry4 = cos(params[19]);
+    const T s_Ry4 = sin(params[19]);
+    const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+    const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+    const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+    const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+    const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+    const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
     // tool point
-    const T tool_2 = p6_2 - T(0.05);
+    const T tool_0 = p19_0 - T(0.05) * R21_02;
+    const T tool_1 = p19_1 - T(0.05) * R21_12;
+    const T tool_2 = p19_2 - T(0.05) * R21_22;
     // measurement: tool point, then rotation vector of the end frame
     if (g != nullptr) {
       T end_rotation[9];
-      g[0] = p5_0;
-      g[1] = p5_1;
+      g[0] = tool_0;
+      g[1] = tool_1;
       g[2] = tool_2;
-      end_rotation[0] = R7_00;
-      end_rotation[1] = R7_01;
-      end_rotation[2] = T(0.0);
-      end_rotation[3] = R7_10;
-      end_rotation[4] = R7_11;
-      end_rotation[5] = T(0.0);
-      end_rotation[6] = T(0.0);
-      end_rotation[7] = T(0.0);
-      end_rotation[8] = T(1.0);
+      end_rotation[0] = R21_00;
+      end_rotation[1] = R20_01;
+      end_rotation[2] = R21_02;
+      end_rotation[3] = R21_10;
+      end_rotation[4] = R20_11;
+      end_rotation[5] = R21_12;
+      end_rotation[6] = R21_20;
+      end_rotation[7] = R20_21;
+      end_rotation[8] = R21_22;
       detail::rotation_vector(end_rotation, g + 3);
     }
     return;
   }
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(params[6] + q[3]);
-  const T s_q4 = sin(params[6] + q[3]);
-  const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-  const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-  const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-  const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+  const T c_q4 = cos(params[15] + q[3]);
+  const T s_q4 = sin(params[15] + q[3]);
+  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+  // Tx4
+  const T p18_0 = R17_00 * params[16] + p14_0;
+  const T p18_1 = R17_10 * params[16] + p14_1;
+  const T p18_2 = R17_20 * params[16] + p14_2;
+  // Ty4
+  const T p19_0 = R17_01 * params[17] + p18_0;
+  const T p19_1 = R17_11 * params[17] + p18_1;
+  const T p19_2 = R17_21 * params[17] + p18_2;
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
+  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p19_0 - T(0.05) * R21_02;
+  const T tool_1 = p19_1 - T(0.05) * R21_12;
+  const T tool_2 = p19_2 - T(0.05) * R21_22;
+  // tool point relative to the frame after Rx0
+  const T lever4_1 = tool_1 - params[1];
+  const T lever4_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Ry0
+  const T lever5_0 = tool_0 - params[0];
+  const T lever5_1 = tool_1 - params[1];
+  const T lever5_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Rx1
+  const T lever8_0 = tool_0 - p7_0;
+  const T lever8_1 = tool_1 - p7_1;
+  const T lever8_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Ry1
+  const T lever9_0 = tool_0 - p7_0;
+  const T lever9_1 = tool_1 - p7_1;
+  const T lever9_2 = tool_2 - p7_2;
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rx2
+  const T lever12_0 = tool_0 - p11_0;
+  const T lever12_1 = tool_1 - p11_1;
+  const T lever12_2 = tool_2 - p11_2;
+  // tool point relative to the frame after Ry2
+  const T lever13_0 = tool_0 - p11_0;
+  const T lever13_1 = tool_1 - p11_1;
+  const T lever13_2 = tool_2 - p11_2;
+  // tool point relative to the frame after Rx3
+  const T lever15_0 = tool_0 - p14_0;
+  const T lever15_1 = tool_1 - p14_1;
+  const T lever15_2 = tool_2 - p14_2;
+  // tool point relative to the frame after Ry3
+  const T lever16_0 = tool_0 - p14_0;
+  const T lever16_1 = tool_1 - p14_1;
+  const T lever16_2 = tool_2 - p14_2;
+  // tool point relative to the frame after Rz(q4)
+  const T lever17_0 = tool_0 - p14_0;
+  const T lever17_1 = tool_1 - p14_1;
+  const T lever17_2 = tool_2 - p14_2;
+  // tool point relative to the frame after Rx4
+  const T lever20_0 = tool_0 - p19_0;
+  const T lever20_1 = tool_1 - p19_1;
+  const T lever20_2 = tool_2 - p19_2;
+  // tool point relative to the frame after Ry4
+  const T lever21_0 = tool_0 - p19_0;
+  const T lever21_1 = tool_1 - p19_1;
+  const T lever21_2 = tool_2 - p19_2;
   // measurement: tool point, then rotation vector of the end frame
   if (g != nullptr) {
     T end_rotation[9];
-    g[0] = p5_0;
-    g[1] = p5_1;
+    g[0] = tool_0;
+    g[1] = tool_1;
     g[2] = tool_2;
-    end_rotation[0] = R7_00;
-    end_rotation[1] = R7_01;
-    end_rotation[2] = T(0.0);
-    end_rotation[3] = R7_10;
-    end_rotation[4] = R7_11;
-    end_rotation[5] = T(0.0);
-    end_rotation[6] = T(0.0);
-    end_rotation[7] = T(0.0);
-    end_rotation[8] = T(1.0);
+    end_rotation[0] = R21_00;
+    end_rotation[1] = R20_01;
+    end_rotation[2] = R21_02;
+    end_rotation[3] = R21_10;
+    end_rotation[4] = R20_11;
+    end_rotation[5] = R21_12;
+    end_rotation[6] = R21_20;
+    end_rotation[7] = R20_21;
+    end_rotation[8] = R21_22;
     detail::rotation_vector(end_rotation, g + 3);
   }
-  // identification Jacobian, 6 x 7, row-major
-  J_g_params[0] = T(0.0);
-  J_g_params[1] = -p5_1;
-  J_g_params[2] = c_q1;
-  J_g_params[3] = -lever4_1;
-  J_g_params[4] = R4_00;
-  J_g_params[5] = T(0.0);
-  J_g_params[6] = T(0.0);
-  J_g_params[7] = T(0.0);
-  J_g_params[8] = p5_0;
-  J_g_params[9] = s_q1;
-  J_g_params[10] = lever4_0;
-  J_g_params[11] = R4_10;
-  J_g_params[12] = T(0.0);
-  J_g_params[13] = T(0.0);
-  J_g_params[14] = T(1.0);
-  J_g_params[15] = T(0.0);
-  J_g_params[16] = T(0.0);
-  J_g_params[17] = T(0.0);
-  J_g_params[18] = T(0.0);
-  J_g_params[19] = T(1.0);
+  // identification Jacobian, 6 x 20, row-major
+  J_g_params[0] = T(1.0);
+  J_g_params[1] = T(0.0);
+  J_g_params[2] = T(0.0);
+  J_g_params[3] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+  J_g_params[4] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_g_params[5] = R6_00;
+  J_g_params[6] = R6_10 * lever8_2 - R6_20 * lever8_1;
+  J_g_params[7] = R8_11 * lever9_2 - R8_21 * lever9_1;
+  J_g_params[8] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_g_params[9] = R10_00;
+  J_g_params[10] = R10_10 * lever12_2 - R10_20 * lever12_1;
+  J_g_params[11] = R12_11 * lever13_2 - R12_21 * lever13_1;
+  J_g_params[12] = R13_02;
+  J_g_params[13] = R13_10 * lever15_2 - R13_20 * lever15_1;
+  J_g_params[14] = R15_11 * lever16_2 - R15_21 * lever16_1;
+  J_g_params[15] = R16_12 * lever17_2 - R16_22 * lever17_1;
+  J_g_params[16] = R17_00;
+  J_g_params[17] = R17_01;
+  J_g_params[18] = R17_10 * lever20_2 - R17_20 * lever20_1;
+  J_g_params[19] = R20_11 * lever21_2 - R20_21 * lever21_1;
   J_g_params[20] = T(0.0);
-  J_g_params[21] = T(0.0);
-  J_g_params[22] = T(0.0);
-  J_g_params[23] = T(0.0);
-  J_g_params[24] = T(0.0);
-  J_g_params[25] = T(0.0);
-  J_g_params[26] = T(0.0);
-  J_g_params[27] = T(0.0);
-  J_g_params[28] = T(0.0);
-  J_g_params[29] = T(0.0);
-  J_g_params[30] = T(0.0);
-  J_g_params[31] = T(0.0);
-  J_g_params[32] = T(0.0);
-  J_g_params[33] = T(0.0);
-  J_g_params[34] = T(0.0);
-  J_g_params[35] = T(0.0);
-  J_g_params[36] = T(1.0);
-  J_g_params[37] = T(0.0);
-  J_g_params[38] = T(1.0);
-  J_g_params[39] = T(0.0);
+  J_g_params[21] = T(1.0);
+  J_g_params[22] = -lever4_2;
+  J_g_params[23] = lever5_0 * s_Rx0;
+  J_g_params[24] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_g_params[25] = R6_10;
+  J_g_params[26] = R6_20 * lever8_0 - R6_00 * lever8_2;
+  J_g_params[27] = R8_21 * lever9_0 - R8_01 * lever9_2;
+  J_g_params[28] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_g_params[29] = R10_10;
+  J_g_params[30] = R10_20 * lever12_0 - R10_00 * lever12_2;
+  J_g_params[31] = R12_21 * lever13_0 - R12_01 * lever13_2;
+  J_g_params[32] = R13_12;
+  J_g_params[33] = R13_20 * lever15_0 - R13_00 * lever15_2;
+  J_g_params[34] = R15_21 * lever16_0 - R15_01 * lever16_2;
+  J_g_params[35] = R16_22 * lever17_0 - R16_02 * lever17_2;
+  J_g_params[36] = R17_10;
+  J_g_params[37] = R17_11;
+  J_g_params[38] = R17_20 * lever20_0 - R17_00 * lever20_2;
+  J_g_params[39] = R20_21 * lever21_0 - R20_01 * lever21_2;
   J_g_params[40] = T(0.0);
-  J_g_params[41] = T(1.0);
+  J_g_params[41] = T(0.0);
+  J_g_params[42] = lever4_1;
+  J_g_params[43] = -c_Rx0 * lever5_0;
+  J_g_params[44] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_g_params[45] = R6_20;
+  J_g_params[46] = R6_00 * lever8_1 - R6_10 * lever8_0;
+  J_g_params[47] = R8_01 * lever9_1 - R8_11 * lever9_0;
+  J_g_params[48] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_g_params[49] = R10_20;
+  J_g_params[50] = R10_00 * lever12_1 - R10_10 * lever12_0;
+  J_g_params[51] = R12_01 * lever13_1 - R12_11 * lever13_0;
+  J_g_params[52] = R13_22;
+  J_g_params[53] = R13_00 * lever15_1 - R13_10 * lever15_0;
+  J_g_params[54] = R15_01 * lever16_1 - R15_11 * lever16_0;
+  J_g_params[55] = R16_02 * lever17_1 - R16_12 * lever17_0;
+  J_g_params[56] = R17_20;
+  J_g_params[57] = R17_21;
+  J_g_params[58] = R17_00 * lever20_1 - R17_10 * lever20_0;
+  J_g_params[59] = R20_01 * lever21_1 - R20_11 * lever21_0;
+  J_g_params[60] = T(0.0);
+  J_g_params[61] = T(0.0);
+  J_g_params[62] = T(1.0);
+  J_g_params[63] = T(0.0);
+  J_g_params[64] = s_Ry0;
+  J_g_params[65] = T(0.0);
+  J_g_params[66] = R6_00;
+  J_g_params[67] = R8_01;
+  J_g_params[68] = R9_02;
+  J_g_params[69] = T(0.0);
+  J_g_params[70] = R10_00;
+  J_g_params[71] = R12_01;
+  J_g_params[72] = T(0.0);
+  J_g_params[73] = R13_00;
+  J_g_params[74] = R15_01;
+  J_g_params[75] = R16_02;
+  J_g_params[76] = T(0.0);
+  J_g_params[77] = T(0.0);
+  J_g_params[78] = R17_00;
+  J_g_params[79] = R20_01;
+  J_g_params[80] = T(0.0);
+  J_g_params[81] = T(0.0);
+  J_g_params[82] = T(0.0);
+  J_g_params[83] = c_Rx0;
+  J_g_params[84] = R5_12;
+  J_g_params[85] = T(0.0);
+  J_g_params[86] = R6_10;
+  J_g_params[87] = R8_11;
+  J_g_params[88] = R9_12;
+  J_g_params[89] = T(0.0);
+  J_g_params[90] = R10_10;
+  J_g_params[91] = R12_11;
+  J_g_params[92] = T(0.0);
+  J_g_params[93] = R13_10;
+  J_g_params[94] = R15_11;
+  J_g_params[95] = R16_12;
+  J_g_params[96] = T(0.0);
+  J_g_params[97] = T(0.0);
+  J_g_params[98] = R17_10;
+  J_g_params[99] = R20_11;
+  J_g_params[100] = T(0.0);
+  J_g_params[101] = T(0.0);
+  J_g_params[102] = T(0.0);
+  J_g_params[103] = s_Rx0;
+  J_g_params[104] = R5_22;
+  J_g_params[105] = T(0.0);
+  J_g_params[106] = R6_20;
+  J_g_params[107] = R8_21;
+  J_g_params[108] = R9_22;
+  J_g_params[109] = T(0.0);
+  J_g_params[110] = R10_20;
+  J_g_params[111] = R12_21;
+  J_g_params[112] = T(0.0);
+  J_g_params[113] = R13_20;
+  J_g_params[114] = R15_21;
+  J_g_params[115] = R16_22;
+  J_g_params[116] = T(0.0);
+  J_g_params[117] = T(0.0);
+  J_g_params[118] = R17_20;
+  J_g_params[119] = R20_21;
 }
 
 // Batch entry points (float and double): `count` poses in one call, all with
@@ -450,12 +1131,47 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
 // nullptr skips an optional output as above. What depends only on the
 // parameters is computed once per call, and the joint sines and cosines come
 // from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 6 sin/cos, 20 multiplications, 17 additions.
+// Cost per pose: 6 sin/cos, 148 multiplications, 89 additions.
 template <class T>
 void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -470,12 +1186,12 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[6], table_s_q4[k], table_c_q4[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -483,33 +1199,119 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T s_q2 = table_s_q2[k];
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rx3
+      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+      // Ry3
+      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
       // Rz(q4)
-      const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-      const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-      const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-      const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+      // Tx4
+      const T p18_0 = R17_00 * params[16] + p14_0;
+      const T p18_1 = R17_10 * params[16] + p14_1;
+      const T p18_2 = R17_20 * params[16] + p14_2;
+      // Ty4
+      const T p19_0 = R17_01 * params[17] + p18_0;
+      const T p19_1 = R17_11 * params[17] + p18_1;
+      const T p19_2 = R17_21 * params[17] + p18_2;
+      // Rx4
+      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+      // Ry4
+      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
-      out_0[k] = R7_00;
-      out_1[k] = R7_01;
-      out_2[k] = R7_10;
-      out_3[k] = R7_11;
-      out_4[k] = p5_0;
-      out_5[k] = p5_1;
-      out_6[k] = tool_2;
+      const T tool_0 = p19_0 - T(0.05) * R21_02;
+      const T tool_1 = p19_1 - T(0.05) * R21_12;
+      const T tool_2 = p19_2 - T(0.05) * R21_22;
+      out_0[k] = R21_00;
+      out_1[k] = R20_01;
+      out_2[k] = R21_02;
+      out_3[k] = R21_10;
+      out_4[k] = R20_11;
+      out_5[k] = R21_12;
+      out_6[k] = R21_20;
+      out_7[k] = R20_21;
+      out_8[k] = R21_22;
+      out_9[k] = tool_0;
+      out_10[k] = tool_1;
+      out_11[k] = tool_2;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -518,105 +1320,292 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = out_6[k];
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 10 additions.
+// Cost per pose: 6 sin/cos, 154 multiplications, 101 additions.
 template <class T>
 void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
+    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
     for (int k = 0; k < poses; ++k) {
       joint_values_0[k] = q[(start + k) * dof + 0];
       joint_values_1[k] = q[(start + k) * dof + 1];
+      joint_values_2[k] = q[(start + k) * dof + 2];
+      joint_values_3[k] = q[(start + k) * dof + 3];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
+    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      const T c_q4 = table_c_q4[k];
+      const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+      // Tz(q3)
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rx3
+      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+      // Ry3
+      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
+      // Rz(q4)
+      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+      // Tx4
+      const T p18_0 = R17_00 * params[16] + p14_0;
+      const T p18_1 = R17_10 * params[16] + p14_1;
+      const T p18_2 = R17_20 * params[16] + p14_2;
+      // Ty4
+      const T p19_0 = R17_01 * params[17] + p18_0;
+      const T p19_1 = R17_11 * params[17] + p18_1;
+      const T p19_2 = R17_21 * params[17] + p18_2;
+      // Rx4
+      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+      // Ry4
+      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
+      // tool point
+      const T tool_0 = p19_0 - T(0.05) * R21_02;
+      const T tool_1 = p19_1 - T(0.05) * R21_12;
+      const T tool_2 = p19_2 - T(0.05) * R21_22;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = -p5_1;
-      out_1[k] = -lever4_1;
-      out_2[k] = p5_0;
-      out_3[k] = lever4_0;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rz(q4)
+      const T lever17_0 = tool_0 - p14_0;
+      const T lever17_1 = tool_1 - p14_1;
+      const T lever17_2 = tool_2 - p14_2;
+      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_2[k] = R13_02;
+      out_3[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
+      out_4[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_5[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_6[k] = R13_12;
+      out_7[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
+      out_8[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_9[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_10[k] = R13_22;
+      out_11[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
+      out_12[k] = s_Ry0;
+      out_13[k] = R9_02;
+      out_14[k] = R16_02;
+      out_15[k] = R5_12;
+      out_16[k] = R9_12;
+      out_17[k] = R16_12;
+      out_18[k] = R5_22;
+      out_19[k] = R9_22;
+      out_20[k] = R16_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const J_pose = J_pose_q + (start + k) * 6 * dof;
       // joint Jacobian, 6 x 4, row-major
       J_pose[0] = out_0[k];
       J_pose[1] = out_1[k];
-      J_pose[2] = T(0.0);
-      J_pose[3] = T(0.0);
-      J_pose[4] = out_2[k];
-      J_pose[5] = out_3[k];
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(0.0);
-      J_pose[12] = T(0.0);
-      J_pose[13] = T(0.0);
+      J_pose[2] = out_2[k];
+      J_pose[3] = out_3[k];
+      J_pose[4] = out_4[k];
+      J_pose[5] = out_5[k];
+      J_pose[6] = out_6[k];
+      J_pose[7] = out_7[k];
+      J_pose[8] = out_8[k];
+      J_pose[9] = out_9[k];
+      J_pose[10] = out_10[k];
+      J_pose[11] = out_11[k];
+      J_pose[12] = out_12[k];
+      J_pose[13] = out_13[k];
       J_pose[14] = T(0.0);
-      J_pose[15] = T(0.0);
-      J_pose[16] = T(0.0);
-      J_pose[17] = T(0.0);
+      J_pose[15] = out_14[k];
+      J_pose[16] = out_15[k];
+      J_pose[17] = out_16[k];
       J_pose[18] = T(0.0);
-      J_pose[19] = T(0.0);
-      J_pose[20] = T(1.0);
-      J_pose[21] = T(1.0);
+      J_pose[19] = out_17[k];
+      J_pose[20] = out_18[k];
+      J_pose[21] = out_19[k];
       J_pose[22] = T(0.0);
-      J_pose[23] = T(1.0);
+      J_pose[23] = out_20[k];
     }
   }
 }
 
-// Cost per pose: 6 sin/cos, 20 multiplications, 21 additions.
+// Cost per pose: 6 sin/cos, 166 multiplications, 107 additions.
 template <class T>
 void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
                                    T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -631,12 +1620,12 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[6], table_s_q4[k], table_c_q4[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -644,39 +1633,152 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       const T s_q2 = table_s_q2[k];
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rx3
+      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+      // Ry3
+      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
       // Rz(q4)
-      const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-      const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-      const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-      const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+      // Tx4
+      const T p18_0 = R17_00 * params[16] + p14_0;
+      const T p18_1 = R17_10 * params[16] + p14_1;
+      const T p18_2 = R17_20 * params[16] + p14_2;
+      // Ty4
+      const T p19_0 = R17_01 * params[17] + p18_0;
+      const T p19_1 = R17_11 * params[17] + p18_1;
+      const T p19_2 = R17_21 * params[17] + p18_2;
+      // Rx4
+      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+      // Ry4
+      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
+      const T tool_0 = p19_0 - T(0.05) * R21_02;
+      const T tool_1 = p19_1 - T(0.05) * R21_12;
+      const T tool_2 = p19_2 - T(0.05) * R21_22;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = R7_00;
-      out_1[k] = R7_01;
-      out_2[k] = R7_10;
-      out_3[k] = R7_11;
-      out_4[k] = p5_0;
-      out_5[k] = p5_1;
-      out_6[k] = tool_2;
-      out_7[k] = -p5_1;
-      out_8[k] = -lever4_1;
-      out_9[k] = lever4_0;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rz(q4)
+      const T lever17_0 = tool_0 - p14_0;
+      const T lever17_1 = tool_1 - p14_1;
+      const T lever17_2 = tool_2 - p14_2;
+      out_0[k] = R21_00;
+      out_1[k] = R20_01;
+      out_2[k] = R21_02;
+      out_3[k] = R21_10;
+      out_4[k] = R20_11;
+      out_5[k] = R21_12;
+      out_6[k] = R21_20;
+      out_7[k] = R20_21;
+      out_8[k] = R21_22;
+      out_9[k] = tool_0;
+      out_10[k] = tool_1;
+      out_11[k] = tool_2;
+      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_14[k] = R13_02;
+      out_15[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
+      out_16[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_17[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_18[k] = R13_12;
+      out_19[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
+      out_20[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_21[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_22[k] = R13_22;
+      out_23[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
+      out_24[k] = s_Ry0;
+      out_25[k] = R9_02;
+      out_26[k] = R16_02;
+      out_27[k] = R5_12;
+      out_28[k] = R9_12;
+      out_29[k] = R16_12;
+      out_30[k] = R5_22;
+      out_31[k] = R9_22;
+      out_32[k] = R16_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -686,53 +1788,88 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = out_6[k];
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
       // joint Jacobian, 6 x 4, row-major
-      J_pose[0] = out_7[k];
-      J_pose[1] = out_8[k];
-      J_pose[2] = T(0.0);
-      J_pose[3] = T(0.0);
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_9[k];
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(0.0);
-      J_pose[12] = T(0.0);
-      J_pose[13] = T(0.0);
+      J_pose[0] = out_12[k];
+      J_pose[1] = out_13[k];
+      J_pose[2] = out_14[k];
+      J_pose[3] = out_15[k];
+      J_pose[4] = out_16[k];
+      J_pose[5] = out_17[k];
+      J_pose[6] = out_18[k];
+      J_pose[7] = out_19[k];
+      J_pose[8] = out_20[k];
+      J_pose[9] = out_21[k];
+      J_pose[10] = out_22[k];
+      J_pose[11] = out_23[k];
+      J_pose[12] = out_24[k];
+      J_pose[13] = out_25[k];
       J_pose[14] = T(0.0);
-      J_pose[15] = T(0.0);
-      J_pose[16] = T(0.0);
-      J_pose[17] = T(0.0);
+      J_pose[15] = out_26[k];
+      J_pose[16] = out_27[k];
+      J_pose[17] = out_28[k];
       J_pose[18] = T(0.0);
-      J_pose[19] = T(0.0);
-      J_pose[20] = T(1.0);
-      J_pose[21] = T(1.0);
+      J_pose[19] = out_29[k];
+      J_pose[20] = out_30[k];
+      J_pose[21] = out_31[k];
       J_pose[22] = T(0.0);
-      J_pose[23] = T(1.0);
+      J_pose[23] = out_32[k];
     }
   }
 }
 
-// Cost per pose: 6 sin/cos, 20 multiplications, 21 additions.
+// Cost per pose: 6 sin/cos, 218 multiplications, 163 additions.
 template <class T>
 void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  // Rx3
+  const T c_Rx3 = cos(params[13]);
+  const T s_Rx3 = sin(params[13]);
+  // Ry3
+  const T c_Ry3 = cos(params[14]);
+  const T s_Ry3 = sin(params[14]);
+  // Rx4
+  const T c_Rx4 = cos(params[18]);
+  const T s_Rx4 = sin(params[18]);
+  // Ry4
+  const T c_Ry4 = cos(params[19]);
+  const T s_Ry4 = sin(params[19]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -747,12 +1884,12 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[6], table_s_q4[k], table_c_q4[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block], out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block], out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block], out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block], out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block], out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block], out_85[block], out_86[block], out_87[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -760,43 +1897,246 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       const T s_q2 = table_s_q2[k];
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rx3
+      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
+      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
+      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
+      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
+      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
+      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+      // Ry3
+      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
+      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
+      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
+      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
+      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
+      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
       // Rz(q4)
-      const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-      const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-      const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-      const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+      // Tx4
+      const T p18_0 = R17_00 * params[16] + p14_0;
+      const T p18_1 = R17_10 * params[16] + p14_1;
+      const T p18_2 = R17_20 * params[16] + p14_2;
+      // Ty4
+      const T p19_0 = R17_01 * params[17] + p18_0;
+      const T p19_1 = R17_11 * params[17] + p18_1;
+      const T p19_2 = R17_21 * params[17] + p18_2;
+      // Rx4
+      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
+      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
+      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
+      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
+      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
+      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+      // Ry4
+      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
+      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
+      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
+      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
+      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
+      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
+      const T tool_0 = p19_0 - T(0.05) * R21_02;
+      const T tool_1 = p19_1 - T(0.05) * R21_12;
+      const T tool_2 = p19_2 - T(0.05) * R21_22;
+      // tool point relative to the frame after Rx0
+      const T lever4_1 = tool_1 - params[1];
+      const T lever4_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Ry0
+      const T lever5_0 = tool_0 - params[0];
+      const T lever5_1 = tool_1 - params[1];
+      const T lever5_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Rx1
+      const T lever8_0 = tool_0 - p7_0;
+      const T lever8_1 = tool_1 - p7_1;
+      const T lever8_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Ry1
+      const T lever9_0 = tool_0 - p7_0;
+      const T lever9_1 = tool_1 - p7_1;
+      const T lever9_2 = tool_2 - p7_2;
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = p5_0;
-      out_1[k] = p5_1;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rx2
+      const T lever12_0 = tool_0 - p11_0;
+      const T lever12_1 = tool_1 - p11_1;
+      const T lever12_2 = tool_2 - p11_2;
+      // tool point relative to the frame after Ry2
+      const T lever13_0 = tool_0 - p11_0;
+      const T lever13_1 = tool_1 - p11_1;
+      const T lever13_2 = tool_2 - p11_2;
+      // tool point relative to the frame after Rx3
+      const T lever15_0 = tool_0 - p14_0;
+      const T lever15_1 = tool_1 - p14_1;
+      const T lever15_2 = tool_2 - p14_2;
+      // tool point relative to the frame after Ry3
+      const T lever16_0 = tool_0 - p14_0;
+      const T lever16_1 = tool_1 - p14_1;
+      const T lever16_2 = tool_2 - p14_2;
+      // tool point relative to the frame after Rz(q4)
+      const T lever17_0 = tool_0 - p14_0;
+      const T lever17_1 = tool_1 - p14_1;
+      const T lever17_2 = tool_2 - p14_2;
+      // tool point relative to the frame after Rx4
+      const T lever20_0 = tool_0 - p19_0;
+      const T lever20_1 = tool_1 - p19_1;
+      const T lever20_2 = tool_2 - p19_2;
+      // tool point relative to the frame after Ry4
+      const T lever21_0 = tool_0 - p19_0;
+      const T lever21_1 = tool_1 - p19_1;
+      const T lever21_2 = tool_2 - p19_2;
+      out_0[k] = tool_0;
+      out_1[k] = tool_1;
       out_2[k] = tool_2;
-      out_3[k] = R7_00;
-      out_4[k] = R7_01;
-      out_5[k] = R7_10;
-      out_6[k] = R7_11;
-      out_7[k] = -p5_1;
-      out_8[k] = c_q1;
-      out_9[k] = -lever4_1;
-      out_10[k] = R4_00;
-      out_11[k] = s_q1;
-      out_12[k] = lever4_0;
-      out_13[k] = R4_10;
+      out_3[k] = R21_00;
+      out_4[k] = R20_01;
+      out_5[k] = R21_02;
+      out_6[k] = R21_10;
+      out_7[k] = R20_11;
+      out_8[k] = R21_12;
+      out_9[k] = R21_20;
+      out_10[k] = R20_21;
+      out_11[k] = R21_22;
+      out_12[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+      out_13[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_14[k] = R6_00;
+      out_15[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      out_16[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      out_17[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_18[k] = R10_00;
+      out_19[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+      out_20[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+      out_21[k] = R13_02;
+      out_22[k] = R13_10 * lever15_2 - R13_20 * lever15_1;
+      out_23[k] = R15_11 * lever16_2 - R15_21 * lever16_1;
+      out_24[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
+      out_25[k] = R17_00;
+      out_26[k] = R17_01;
+      out_27[k] = R17_10 * lever20_2 - R17_20 * lever20_1;
+      out_28[k] = R20_11 * lever21_2 - R20_21 * lever21_1;
+      out_29[k] = -lever4_2;
+      out_30[k] = lever5_0 * s_Rx0;
+      out_31[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_32[k] = R6_10;
+      out_33[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      out_34[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      out_35[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_36[k] = R10_10;
+      out_37[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+      out_38[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+      out_39[k] = R13_12;
+      out_40[k] = R13_20 * lever15_0 - R13_00 * lever15_2;
+      out_41[k] = R15_21 * lever16_0 - R15_01 * lever16_2;
+      out_42[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
+      out_43[k] = R17_10;
+      out_44[k] = R17_11;
+      out_45[k] = R17_20 * lever20_0 - R17_00 * lever20_2;
+      out_46[k] = R20_21 * lever21_0 - R20_01 * lever21_2;
+      out_47[k] = lever4_1;
+      out_48[k] = -c_Rx0 * lever5_0;
+      out_49[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_50[k] = R6_20;
+      out_51[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      out_52[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      out_53[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_54[k] = R10_20;
+      out_55[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+      out_56[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+      out_57[k] = R13_22;
+      out_58[k] = R13_00 * lever15_1 - R13_10 * lever15_0;
+      out_59[k] = R15_01 * lever16_1 - R15_11 * lever16_0;
+      out_60[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
+      out_61[k] = R17_20;
+      out_62[k] = R17_21;
+      out_63[k] = R17_00 * lever20_1 - R17_10 * lever20_0;
+      out_64[k] = R20_01 * lever21_1 - R20_11 * lever21_0;
+      out_65[k] = s_Ry0;
+      out_66[k] = R8_01;
+      out_67[k] = R9_02;
+      out_68[k] = R12_01;
+      out_69[k] = R13_00;
+      out_70[k] = R15_01;
+      out_71[k] = R16_02;
+      out_72[k] = c_Rx0;
+      out_73[k] = R5_12;
+      out_74[k] = R8_11;
+      out_75[k] = R9_12;
+      out_76[k] = R12_11;
+      out_77[k] = R13_10;
+      out_78[k] = R15_11;
+      out_79[k] = R16_12;
+      out_80[k] = s_Rx0;
+      out_81[k] = R5_22;
+      out_82[k] = R8_21;
+      out_83[k] = R9_22;
+      out_84[k] = R12_21;
+      out_85[k] = R13_20;
+      out_86[k] = R15_21;
+      out_87[k] = R16_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
@@ -809,59 +2149,137 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
         g_pose[2] = out_2[k];
         end_rotation[0] = out_3[k];
         end_rotation[1] = out_4[k];
-        end_rotation[2] = T(0.0);
-        end_rotation[3] = out_5[k];
-        end_rotation[4] = out_6[k];
-        end_rotation[5] = T(0.0);
-        end_rotation[6] = T(0.0);
-        end_rotation[7] = T(0.0);
-        end_rotation[8] = T(1.0);
+        end_rotation[2] = out_5[k];
+        end_rotation[3] = out_6[k];
+        end_rotation[4] = out_7[k];
+        end_rotation[5] = out_8[k];
+        end_rotation[6] = out_9[k];
+        end_rotation[7] = out_10[k];
+        end_rotation[8] = out_11[k];
         detail::rotation_vector(end_rotation, g_pose + 3);
       }
-      // identification Jacobian, 6 x 7, row-major
+      // identification Jacobian, 6 x 20, row-major
       if (J_pose != nullptr) {
-        J_pose[0] = T(0.0);
-        J_pose[1] = out_7[k];
-        J_pose[2] = out_8[k];
-        J_pose[3] = out_9[k];
-        J_pose[4] = out_10[k];
-        J_pose[5] = T(0.0);
-        J_pose[6] = T(0.0);
-        J_pose[7] = T(0.0);
-        J_pose[8] = out_0[k];
-        J_pose[9] = out_11[k];
-        J_pose[10] = out_12[k];
-        J_pose[11] = out_13[k];
-        J_pose[12] = T(0.0);
-        J_pose[13] = T(0.0);
-        J_pose[14] = T(1.0);
-        J_pose[15] = T(0.0);
-        J_pose[16] = T(0.0);
-        J_pose[17] = T(0.0);
-        J_pose[18] = T(0.0);
-        J_pose[19] = T(1.0);
+        J_pose[0] = T(1.0);
+        J_pose[1] = T(0.0);
+        J_pose[2] = T(0.0);
+        J_pose[3] = out_12[k];
+        J_pose[4] = out_13[k];
+        J_pose[5] = out_14[k];
+        J_pose[6] = out_15[k];
+        J_pose[7] = out_16[k];
+        J_pose[8] = out_17[k];
+        J_pose[9] = out_18[k];
+        J_pose[10] = out_19[k];
+        J_pose[11] = out_20[k];
+        J_pose[12] = out_21[k];
+        J_pose[13] = out_22[k];
+        J_pose[14] = out_23[k];
+        J_pose[15] = out_24[k];
+        J_pose[16] = out_25[k];
+        J_pose[17] = out_26[k];
+        J_pose[18] = out_27[k];
+        J_pose[19] = out_28[k];
         J_pose[20] = T(0.0);
-        J_pose[21] = T(0.0);
-        J_pose[22] = T(0.0);
-        J_pose[23] = T(0.0);
-        J_pose[24] = T(0.0);
-        J_pose[25] = T(0.0);
-        J_pose[26] = T(0.0);
-        J_pose[27] = T(0.0);
-        J_pose[28] = T(0.0);
-        J_pose[29] = T(0.0);
-        J_pose[30] = T(0.0);
-        J_pose[31] = T(0.0);
-        J_pose[32] = T(0.0);
-        J_pose[33] = T(0.0);
-        J_pose[34] = T(0.0);
-        J_pose[35] = T(0.0);
-        J_pose[36] = T(1.0);
-        J_pose[37] = T(0.0);
-        J_pose[38] = T(1.0);
-        J_pose[39] = T(0.0);
+        J_pose[21] = T(1.0);
+        J_pose[22] = out_29[k];
+        J_pose[23] = out_30[k];
+        J_pose[24] = out_31[k];
+        J_pose[25] = out_32[k];
+        J_pose[26] = out_33[k];
+        J_pose[27] = out_34[k];
+        J_pose[28] = out_35[k];
+        J_pose[29] = out_36[k];
+        J_pose[30] = out_37[k];
+        J_pose[31] = out_38[k];
+        J_pose[32] = out_39[k];
+        J_pose[33] = out_40[k];
+        J_pose[34] = out_41[k];
+        J_pose[35] = out_42[k];
+        J_pose[36] = out_43[k];
+        J_pose[37] = out_44[k];
+        J_pose[38] = out_45[k];
+        J_pose[39] = out_46[k];
         J_pose[40] = T(0.0);
-        J_pose[41] = T(1.0);
+        J_pose[41] = T(0.0);
+        J_pose[42] = out_47[k];
+        J_pose[43] = out_48[k];
+        J_pose[44] = out_49[k];
+        J_pose[45] = out_50[k];
+        J_pose[46] = out_51[k];
+        J_pose[47] = out_52[k];
+        J_pose[48] = out_53[k];
+        J_pose[49] = out_54[k];
+        J_pose[50] = out_55[k];
+        J_pose[51] = out_56[k];
+        J_pose[52] = out_57[k];
+        J_pose[53] = out_58[k];
+        J_pose[54] = out_59[k];
+        J_pose[55] = out_60[k];
+        J_pose[56] = out_61[k];
+        J_pose[57] = out_62[k];
+        J_pose[58] = out_63[k];
+        J_pose[59] = out_64[k];
+        J_pose[60] = T(0.0);
+        J_pose[61] = T(0.0);
+        J_pose[62] = T(1.0);
+        J_pose[63] = T(0.0);
+        J_pose[64] = out_65[k];
+        J_pose[65] = T(0.0);
+        J_pose[66] = out_14[k];
+        J_pose[67] = out_66[k];
+        J_pose[68] = out_67[k];
+        J_pose[69] = T(0.0);
+        J_pose[70] = out_18[k];
+        J_pose[71] = out_68[k];
+        J_pose[72] = T(0.0);
+        J_pose[73] = out_69[k];
+        J_pose[74] = out_70[k];
+        J_pose[75] = out_71[k];
+        J_pose[76] = T(0.0);
+        J_pose[77] = T(0.0);
+        J_pose[78] = out_25[k];
+        J_pose[79] = out_4[k];
+        J_pose[80] = T(0.0);
+        J_pose[81] = T(0.0);
+        J_pose[82] = T(0.0);
+        J_pose[83] = out_72[k];
+        J_pose[84] = out_73[k];
+        J_pose[85] = T(0.0);
+        J_pose[86] = out_32[k];
+        J_pose[87] = out_74[k];
+        J_pose[88] = out_75[k];
+        J_pose[89] = T(0.0);
+        J_pose[90] = out_36[k];
+        J_pose[91] = out_76[k];
+        J_pose[92] = T(0.0);
+        J_pose[93] = out_77[k];
+        J_pose[94] = out_78[k];
+        J_pose[95] = out_79[k];
+        J_pose[96] = T(0.0);
+        J_pose[97] = T(0.0);
+        J_pose[98] = out_43[k];
+        J_pose[99] = out_7[k];
+        J_pose[100] = T(0.0);
+        J_pose[101] = T(0.0);
+        J_pose[102] = T(0.0);
+        J_pose[103] = out_80[k];
+        J_pose[104] = out_81[k];
+        J_pose[105] = T(0.0);
+        J_pose[106] = out_50[k];
+        J_pose[107] = out_82[k];
+        J_pose[108] = out_83[k];
+        J_pose[109] = T(0.0);
+        J_pose[110] = out_54[k];
+        J_pose[111] = out_84[k];
+        J_pose[112] = T(0.0);
+        J_pose[113] = out_85[k];
+        J_pose[114] = out_86[k];
+        J_pose[115] = out_87[k];
+        J_pose[116] = T(0.0);
+        J_pose[117] = T(0.0);
+        J_pose[118] = out_61[k];
+        J_pose[119] = out_10[k];
       }
     }
   }

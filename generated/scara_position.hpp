@@ -9,7 +9,7 @@
 #include <type_traits>
 
 // Kinematics of scara for position measurements:
-//   T = Tz0 Rz(q1) Tx1 Rz(q2) Tx2 Tz(q3) Rz(q4)
+//   T = Tx0 Ty0 Tz0(fixed) Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Rx2 Ry2 Tz(q3) Rz(q4) Tx4 Ty4
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -19,15 +19,15 @@ namespace kinsynth::generated::scara_position {
 
 inline constexpr int dof = 4;
 // Identification parameters: the model's parameters that are not fixed.
-inline constexpr int parameter_count = 7;
+inline constexpr int parameter_count = 15;
 inline constexpr int measurement_size = 3;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q3", "q4"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true, false, true};
 inline constexpr std::array<double, dof> joint_lower = {-2.6179938779914944, -2.530727415391778, -0.2, -6.283185307179586};
 inline constexpr std::array<double, dof> joint_upper = {2.6179938779914944, 2.530727415391778, 0.0, 6.283185307179586};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tz0", "dq1", "Tx1", "dq2", "Tx2", "dq3", "dq4"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.4, 0.0, 0.25, 0.0, 0.16, 0.0, 0.0};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Tx4", "Ty4"};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 namespace detail {
 
@@ -114,272 +114,723 @@ void sincos(T x, T& s, T& c) noexcept {
 
 // End pose at joint values q (dof) and parameters params (parameter_count):
 // rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 6 sin/cos, 20 multiplications, 20 additions.
+// Cost: 18 sin/cos, 104 multiplications, 68 additions.
 template <class T>
 void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
   // Rz(q4)
-  const T c_q4 = cos(params[6] + q[3]);
-  const T s_q4 = sin(params[6] + q[3]);
-  const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-  const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-  const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-  const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+  const T c_q4 = cos(q[3]);
+  const T s_q4 = sin(q[3]);
+  const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+  const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+  const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+  const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+  const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+  const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+  // Tx4
+  const T p16_0 = R15_00 * params[13] + p14_0;
+  const T p16_1 = R15_10 * params[13] + p14_1;
+  const T p16_2 = R15_20 * params[13] + p14_2;
+  // Ty4
+  const T p17_0 = R15_01 * params[14] + p16_0;
+  const T p17_1 = R15_11 * params[14] + p16_1;
+  const T p17_2 = R15_21 * params[14] + p16_2;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p17_0 - T(0.05) * R13_02;
+  const T tool_1 = p17_1 - T(0.05) * R13_12;
+  const T tool_2 = p17_2 - T(0.05) * R13_22;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R7_00;
-    rotation[1] = R7_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R7_10;
-    rotation[4] = R7_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R15_00;
+    rotation[1] = R15_01;
+    rotation[2] = R13_02;
+    rotation[3] = R15_10;
+    rotation[4] = R15_11;
+    rotation[5] = R13_12;
+    rotation[6] = R15_20;
+    rotation[7] = R15_21;
+    rotation[8] = R13_22;
   }
   // tool point in the base frame
-  position[0] = p5_0;
-  position[1] = p5_1;
+  position[0] = tool_0;
+  position[1] = tool_1;
   position[2] = tool_2;
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 4 sin/cos, 8 multiplications, 12 additions.
+// Cost: 18 sin/cos, 122 multiplications, 86 additions.
 template <class T>
 void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+  // Tz(q3)
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rz(q4)
+  const T c_q4 = cos(q[3]);
+  const T s_q4 = sin(q[3]);
+  const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+  const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+  const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+  const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+  const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+  const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+  // Tx4
+  const T p16_0 = R15_00 * params[13] + p14_0;
+  const T p16_1 = R15_10 * params[13] + p14_1;
+  const T p16_2 = R15_20 * params[13] + p14_2;
+  // Ty4
+  const T p17_0 = R15_01 * params[14] + p16_0;
+  const T p17_1 = R15_11 * params[14] + p16_1;
+  const T p17_2 = R15_21 * params[14] + p16_2;
+  // tool point
+  const T tool_0 = p17_0 - T(0.05) * R13_02;
+  const T tool_1 = p17_1 - T(0.05) * R13_12;
+  const T tool_2 = p17_2 - T(0.05) * R13_22;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rz(q4)
+  const T lever15_0 = tool_0 - p14_0;
+  const T lever15_1 = tool_1 - p14_1;
+  const T lever15_2 = tool_2 - p14_2;
   // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = -p5_1;
-  J_pose_q[1] = -lever4_1;
-  J_pose_q[2] = T(0.0);
-  J_pose_q[3] = T(0.0);
-  J_pose_q[4] = p5_0;
-  J_pose_q[5] = lever4_0;
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(0.0);
-  J_pose_q[12] = T(0.0);
-  J_pose_q[13] = T(0.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R13_02;
+  J_pose_q[3] = R13_12 * lever15_2 - R13_22 * lever15_1;
+  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[6] = R13_12;
+  J_pose_q[7] = R13_22 * lever15_0 - R13_02 * lever15_2;
+  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[10] = R13_22;
+  J_pose_q[11] = R13_02 * lever15_1 - R13_12 * lever15_0;
+  J_pose_q[12] = s_Ry0;
+  J_pose_q[13] = R9_02;
   J_pose_q[14] = T(0.0);
-  J_pose_q[15] = T(0.0);
-  J_pose_q[16] = T(0.0);
-  J_pose_q[17] = T(0.0);
+  J_pose_q[15] = R13_02;
+  J_pose_q[16] = R5_12;
+  J_pose_q[17] = R9_12;
   J_pose_q[18] = T(0.0);
-  J_pose_q[19] = T(0.0);
-  J_pose_q[20] = T(1.0);
-  J_pose_q[21] = T(1.0);
+  J_pose_q[19] = R13_12;
+  J_pose_q[20] = R5_22;
+  J_pose_q[21] = R9_22;
   J_pose_q[22] = T(0.0);
-  J_pose_q[23] = T(1.0);
+  J_pose_q[23] = R13_22;
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
 // (rotation may be nullptr).
-// Cost: 6 sin/cos, 20 multiplications, 24 additions.
+// Cost: 18 sin/cos, 122 multiplications, 86 additions.
 template <class T>
 void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-  const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
   // Rz(q4)
-  const T c_q4 = cos(params[6] + q[3]);
-  const T s_q4 = sin(params[6] + q[3]);
-  const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-  const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-  const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-  const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+  const T c_q4 = cos(q[3]);
+  const T s_q4 = sin(q[3]);
+  const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+  const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+  const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+  const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+  const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+  const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+  // Tx4
+  const T p16_0 = R15_00 * params[13] + p14_0;
+  const T p16_1 = R15_10 * params[13] + p14_1;
+  const T p16_2 = R15_20 * params[13] + p14_2;
+  // Ty4
+  const T p17_0 = R15_01 * params[14] + p16_0;
+  const T p17_1 = R15_11 * params[14] + p16_1;
+  const T p17_2 = R15_21 * params[14] + p16_2;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p17_0 - T(0.05) * R13_02;
+  const T tool_1 = p17_1 - T(0.05) * R13_12;
+  const T tool_2 = p17_2 - T(0.05) * R13_22;
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rz(q4)
+  const T lever15_0 = tool_0 - p14_0;
+  const T lever15_1 = tool_1 - p14_1;
+  const T lever15_2 = tool_2 - p14_2;
   // end-frame rotation, row-major
   if (rotation != nullptr) {
-    rotation[0] = R7_00;
-    rotation[1] = R7_01;
-    rotation[2] = T(0.0);
-    rotation[3] = R7_10;
-    rotation[4] = R7_11;
-    rotation[5] = T(0.0);
-    rotation[6] = T(0.0);
-    rotation[7] = T(0.0);
-    rotation[8] = T(1.0);
+    rotation[0] = R15_00;
+    rotation[1] = R15_01;
+    rotation[2] = R13_02;
+    rotation[3] = R15_10;
+    rotation[4] = R15_11;
+    rotation[5] = R13_12;
+    rotation[6] = R15_20;
+    rotation[7] = R15_21;
+    rotation[8] = R13_22;
   }
   // tool point in the base frame
-  position[0] = p5_0;
-  position[1] = p5_1;
+  position[0] = tool_0;
+  position[1] = tool_1;
   position[2] = tool_2;
   // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = -p5_1;
-  J_pose_q[1] = -lever4_1;
-  J_pose_q[2] = T(0.0);
-  J_pose_q[3] = T(0.0);
-  J_pose_q[4] = p5_0;
-  J_pose_q[5] = lever4_0;
-  J_pose_q[6] = T(0.0);
-  J_pose_q[7] = T(0.0);
-  J_pose_q[8] = T(0.0);
-  J_pose_q[9] = T(0.0);
-  J_pose_q[10] = T(1.0);
-  J_pose_q[11] = T(0.0);
-  J_pose_q[12] = T(0.0);
-  J_pose_q[13] = T(0.0);
+  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_pose_q[2] = R13_02;
+  J_pose_q[3] = R13_12 * lever15_2 - R13_22 * lever15_1;
+  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_pose_q[6] = R13_12;
+  J_pose_q[7] = R13_22 * lever15_0 - R13_02 * lever15_2;
+  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_pose_q[10] = R13_22;
+  J_pose_q[11] = R13_02 * lever15_1 - R13_12 * lever15_0;
+  J_pose_q[12] = s_Ry0;
+  J_pose_q[13] = R9_02;
   J_pose_q[14] = T(0.0);
-  J_pose_q[15] = T(0.0);
-  J_pose_q[16] = T(0.0);
-  J_pose_q[17] = T(0.0);
+  J_pose_q[15] = R13_02;
+  J_pose_q[16] = R5_12;
+  J_pose_q[17] = R9_12;
   J_pose_q[18] = T(0.0);
-  J_pose_q[19] = T(0.0);
-  J_pose_q[20] = T(1.0);
-  J_pose_q[21] = T(1.0);
+  J_pose_q[19] = R13_12;
+  J_pose_q[20] = R5_22;
+  J_pose_q[21] = R9_22;
   J_pose_q[22] = T(0.0);
-  J_pose_q[23] = T(1.0);
+  J_pose_q[23] = R13_22;
 }
 
 // Measurement g (measurement_size: tool point) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 4 sin/cos, 8 multiplications, 15 additions; without: 4 sin/cos, 8 multiplications, 11 additions.
+// Cost with the Jacobian: 18 sin/cos, 144 multiplications, 112 additions; without: 18 sin/cos, 104 multiplications, 68 additions.
 template <class T>
 void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   if (J_g_params == nullptr) {
     if (g == nullptr) return;
+    // Rx0
+    const T c_Rx0 = cos(params[2]);
+    const T s_Rx0 = sin(params[2]);
+    // Ry0
+    const T c_Ry0 = cos(params[3]);
+    const T s_Ry0 = sin(params[3]);
+    const T R5_10 = s_Rx0 * s_Ry0;
+    const T R5_12 = -c_Ry0 * s_Rx0;
+    const T R5_20 = -c_Rx0 * s_Ry0;
+    const T R5_22 = c_Rx0 * c_Ry0;
     // Rz(q1)
-    const T c_q1 = cos(params[1] + q[0]);
-    const T s_q1 = sin(params[1] + q[0]);
+    const T c_q1 = cos(params[4] + q[0]);
+    const T s_q1 = sin(params[4] + q[0]);
+    const T R6_00 = c_Ry0 * c_q1;
+    const T R6_01 = -c_Ry0 * s_q1;
+    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
     // Tx1
-    const T p3_0 = c_q1 * params[2];
-    const T p3_1 = params[2] * s_q1;
+    const T p7_0 = R6_00 * params[5] + params[0];
+    const T p7_1 = R6_10 * params[5] + params[1];
+    const T p7_2 = R6_20 * params[5] + T(0.4);
+    // Rx1
+    const T c_Rx1 = cos(params[6]);
+    const T s_Rx1 = sin(params[6]);
+    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+    // Ry1
+    const T c_Ry1 = cos(params[7]);
+    const T s_Ry1 = sin(params[7]);
+    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+    const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+    const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+    const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
     // Rz(q2)
-    const T c_q2 = cos(params[3] + q[1]);
-    const T s_q2 = sin(params[3] + q[1]);
-    const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-    const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+    const T c_q2 = cos(params[8] + q[1]);
+    const T s_q2 = sin(params[8] + q[1]);
+    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
     // Tx2
-    const T p5_0 = R4_00 * params[4] + p3_0;
-    const T p5_1 = R4_10 * params[4] + p3_1;
+    const T p11_0 = R10_00 * params[9] + p7_0;
+    const T p11_1 = R10_10 * params[9] + p7_1;
+    const T p11_2 = R10_20 * params[9] + p7_2;
+    // Rx2
+    const T c_Rx2 = cos(params[10]);
+    const T s_Rx2 = sin(params[10]);
+    const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+    const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+    const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+    const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+    const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+    const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+    // Ry2
+    const T c_Ry2 = cos(params[11]);
+    const T s_Ry2 = sin(params[11]);
+    const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+    const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+    const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+    const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+    const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+    const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
     // Tz(q3)
-    const T p6_2 = params[0] + params[5] + q[2];
+    const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+    const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+    const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+    // Rz(q4)
+    const T c_q4 = cos(q[3]);
+    const T s_q4 = sin(q[3]);
+    const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+    const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+    const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+    const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+    const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+    const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+    // Tx4
+    const T p16_0 = R15_00 * params[13] + p14_0;
+    const T p16_1 = R15_10 * params[13] + p14_1;
+    const T p16_2 = R15_20 * params[13] + p14_2;
+    // Ty4
+    const T p17_0 = R15_01 * params[14] + p16_0;
+    const T p17_1 = R15_11 * params[14] + p16_1;
+    const T p17_2 = R15_21 * params[14] + p16_2;
     // tool point
-    const T tool_2 = p6_2 - T(0.05);
+    const T tool_0 = p17_0 - T(0.05) * R13_02;
+    const T tool_1 = p17_1 - T(0.05) * R13_12;
+    const T tool_2 = p17_2 - T(0.05) * R13_22;
     // measurement: tool point
     if (g != nullptr) {
-      g[0] = p5_0;
-      g[1] = p5_1;
+      g[0] = tool_0;
+      g[1] = tool_1;
       g[2] = tool_2;
     }
     return;
   }
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[1] + q[0]);
-  const T s_q1 = sin(params[1] + q[0]);
+  const T c_q1 = cos(params[4] + q[0]);
+  const T s_q1 = sin(params[4] + q[0]);
+  const T R6_00 = c_Ry0 * c_q1;
+  const T R6_01 = -c_Ry0 * s_q1;
+  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
   // Tx1
-  const T p3_0 = c_q1 * params[2];
-  const T p3_1 = params[2] * s_q1;
+  const T p7_0 = R6_00 * params[5] + params[0];
+  const T p7_1 = R6_10 * params[5] + params[1];
+  const T p7_2 = R6_20 * params[5] + T(0.4);
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[3] + q[1]);
-  const T s_q2 = sin(params[3] + q[1]);
-  const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-  const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+  const T c_q2 = cos(params[8] + q[1]);
+  const T s_q2 = sin(params[8] + q[1]);
+  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p5_0 = R4_00 * params[4] + p3_0;
-  const T p5_1 = R4_10 * params[4] + p3_1;
+  const T p11_0 = R10_00 * params[9] + p7_0;
+  const T p11_1 = R10_10 * params[9] + p7_1;
+  const T p11_2 = R10_20 * params[9] + p7_2;
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
+  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
   // Tz(q3)
-  const T p6_2 = params[0] + params[5] + q[2];
+  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  // Rz(q4)
+  const T c_q4 = cos(q[3]);
+  const T s_q4 = sin(q[3]);
+  const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+  const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+  const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+  const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+  const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+  const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+  // Tx4
+  const T p16_0 = R15_00 * params[13] + p14_0;
+  const T p16_1 = R15_10 * params[13] + p14_1;
+  const T p16_2 = R15_20 * params[13] + p14_2;
+  // Ty4
+  const T p17_0 = R15_01 * params[14] + p16_0;
+  const T p17_1 = R15_11 * params[14] + p16_1;
+  const T p17_2 = R15_21 * params[14] + p16_2;
   // tool point
-  const T tool_2 = p6_2 - T(0.05);
+  const T tool_0 = p17_0 - T(0.05) * R13_02;
+  const T tool_1 = p17_1 - T(0.05) * R13_12;
+  const T tool_2 = p17_2 - T(0.05) * R13_22;
+  // tool point relative to the frame after Rx0
+  const T lever4_1 = tool_1 - params[1];
+  const T lever4_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Ry0
+  const T lever5_0 = tool_0 - params[0];
+  const T lever5_1 = tool_1 - params[1];
+  const T lever5_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Rz(q1)
+  const T lever6_0 = tool_0 - params[0];
+  const T lever6_1 = tool_1 - params[1];
+  const T lever6_2 = tool_2 - T(0.4);
+  // tool point relative to the frame after Rx1
+  const T lever8_0 = tool_0 - p7_0;
+  const T lever8_1 = tool_1 - p7_1;
+  const T lever8_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Ry1
+  const T lever9_0 = tool_0 - p7_0;
+  const T lever9_1 = tool_1 - p7_1;
+  const T lever9_2 = tool_2 - p7_2;
   // tool point relative to the frame after Rz(q2)
-  const T lever4_0 = p5_0 - p3_0;
-  const T lever4_1 = p5_1 - p3_1;
+  const T lever10_0 = tool_0 - p7_0;
+  const T lever10_1 = tool_1 - p7_1;
+  const T lever10_2 = tool_2 - p7_2;
+  // tool point relative to the frame after Rx2
+  const T lever12_0 = tool_0 - p11_0;
+  const T lever12_1 = tool_1 - p11_1;
+  const T lever12_2 = tool_2 - p11_2;
+  // tool point relative to the frame after Ry2
+  const T lever13_0 = tool_0 - p11_0;
+  const T lever13_1 = tool_1 - p11_1;
+  const T lever13_2 = tool_2 - p11_2;
   // measurement: tool point
   if (g != nullptr) {
-    g[0] = p5_0;
-    g[1] = p5_1;
+    g[0] = tool_0;
+    g[1] = tool_1;
     g[2] = tool_2;
   }
-  // identification Jacobian, 3 x 7, row-major
-  J_g_params[0] = T(0.0);
-  J_g_params[1] = -p5_1;
-  J_g_params[2] = c_q1;
-  J_g_params[3] = -lever4_1;
-  J_g_params[4] = R4_00;
-  J_g_params[5] = T(0.0);
-  J_g_params[6] = T(0.0);
-  J_g_params[7] = T(0.0);
-  J_g_params[8] = p5_0;
-  J_g_params[9] = s_q1;
-  J_g_params[10] = lever4_0;
-  J_g_params[11] = R4_10;
-  J_g_params[12] = T(0.0);
-  J_g_params[13] = T(0.0);
-  J_g_params[14] = T(1.0);
+  // identification Jacobian, 3 x 15, row-major
+  J_g_params[0] = T(1.0);
+  J_g_params[1] = T(0.0);
+  J_g_params[2] = T(0.0);
+  J_g_params[3] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+  J_g_params[4] = R5_12 * lever6_2 - R5_22 * lever6_1;
+  J_g_params[5] = R6_00;
+  J_g_params[6] = R6_10 * lever8_2 - R6_20 * lever8_1;
+  J_g_params[7] = R8_11 * lever9_2 - R8_21 * lever9_1;
+  J_g_params[8] = R9_12 * lever10_2 - R9_22 * lever10_1;
+  J_g_params[9] = R10_00;
+  J_g_params[10] = R10_10 * lever12_2 - R10_20 * lever12_1;
+  J_g_params[11] = R12_11 * lever13_2 - R12_21 * lever13_1;
+  J_g_params[12] = R13_02;
+  J_g_params[13] = R15_00;
+  J_g_params[14] = R15_01;
   J_g_params[15] = T(0.0);
-  J_g_params[16] = T(0.0);
-  J_g_params[17] = T(0.0);
-  J_g_params[18] = T(0.0);
-  J_g_params[19] = T(1.0);
-  J_g_params[20] = T(0.0);
+  J_g_params[16] = T(1.0);
+  J_g_params[17] = -lever4_2;
+  J_g_params[18] = lever5_0 * s_Rx0;
+  J_g_params[19] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+  J_g_params[20] = R6_10;
+  J_g_params[21] = R6_20 * lever8_0 - R6_00 * lever8_2;
+  J_g_params[22] = R8_21 * lever9_0 - R8_01 * lever9_2;
+  J_g_params[23] = R9_22 * lever10_0 - R9_02 * lever10_2;
+  J_g_params[24] = R10_10;
+  J_g_params[25] = R10_20 * lever12_0 - R10_00 * lever12_2;
+  J_g_params[26] = R12_21 * lever13_0 - R12_01 * lever13_2;
+  J_g_params[27] = R13_12;
+  J_g_params[28] = R15_10;
+  J_g_params[29] = R15_11;
+  J_g_params[30] = T(0.0);
+  J_g_params[31] = T(0.0);
+  J_g_params[32] = lever4_1;
+  J_g_params[33] = -c_Rx0 * lever5_0;
+  J_g_params[34] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+  J_g_params[35] = R6_20;
+  J_g_params[36] = R6_00 * lever8_1 - R6_10 * lever8_0;
+  J_g_params[37] = R8_01 * lever9_1 - R8_11 * lever9_0;
+  J_g_params[38] = R9_02 * lever10_1 - R9_12 * lever10_0;
+  J_g_params[39] = R10_20;
+  J_g_params[40] = R10_00 * lever12_1 - R10_10 * lever12_0;
+  J_g_params[41] = R12_01 * lever13_1 - R12_11 * lever13_0;
+  J_g_params[42] = R13_22;
+  J_g_params[43] = R15_20;
+  J_g_params[44] = R15_21;
 }
 
 // Batch entry points (float and double): `count` poses in one call, all with
@@ -389,12 +840,35 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
 // nullptr skips an optional output as above. What depends only on the
 // parameters is computed once per call, and the joint sines and cosines come
 // from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 6 sin/cos, 20 multiplications, 17 additions.
+// Cost per pose: 6 sin/cos, 100 multiplications, 64 additions.
 template <class T>
 void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -409,12 +883,12 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[6], table_s_q4[k], table_c_q4[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -422,33 +896,91 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T s_q2 = table_s_q2[k];
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
       // Rz(q4)
-      const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-      const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-      const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-      const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+      const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+      const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+      const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+      const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+      const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+      const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+      // Tx4
+      const T p16_0 = R15_00 * params[13] + p14_0;
+      const T p16_1 = R15_10 * params[13] + p14_1;
+      const T p16_2 = R15_20 * params[13] + p14_2;
+      // Ty4
+      const T p17_0 = R15_01 * params[14] + p16_0;
+      const T p17_1 = R15_11 * params[14] + p16_1;
+      const T p17_2 = R15_21 * params[14] + p16_2;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
-      out_0[k] = R7_00;
-      out_1[k] = R7_01;
-      out_2[k] = R7_10;
-      out_3[k] = R7_11;
-      out_4[k] = p5_0;
-      out_5[k] = p5_1;
-      out_6[k] = tool_2;
+      const T tool_0 = p17_0 - T(0.05) * R13_02;
+      const T tool_1 = p17_1 - T(0.05) * R13_12;
+      const T tool_2 = p17_2 - T(0.05) * R13_22;
+      out_0[k] = R15_00;
+      out_1[k] = R15_01;
+      out_2[k] = R13_02;
+      out_3[k] = R15_10;
+      out_4[k] = R15_11;
+      out_5[k] = R13_12;
+      out_6[k] = R15_20;
+      out_7[k] = R15_21;
+      out_8[k] = R13_22;
+      out_9[k] = tool_0;
+      out_10[k] = tool_1;
+      out_11[k] = tool_2;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -457,105 +989,243 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = out_6[k];
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 10 additions.
+// Cost per pose: 6 sin/cos, 118 multiplications, 82 additions.
 template <class T>
 void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
+    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
     for (int k = 0; k < poses; ++k) {
       joint_values_0[k] = q[(start + k) * dof + 0];
       joint_values_1[k] = q[(start + k) * dof + 1];
+      joint_values_2[k] = q[(start + k) * dof + 2];
+      joint_values_3[k] = q[(start + k) * dof + 3];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
+    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      const T c_q4 = table_c_q4[k];
+      const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+      // Tz(q3)
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rz(q4)
+      const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+      const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+      const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+      const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+      const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+      const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+      // Tx4
+      const T p16_0 = R15_00 * params[13] + p14_0;
+      const T p16_1 = R15_10 * params[13] + p14_1;
+      const T p16_2 = R15_20 * params[13] + p14_2;
+      // Ty4
+      const T p17_0 = R15_01 * params[14] + p16_0;
+      const T p17_1 = R15_11 * params[14] + p16_1;
+      const T p17_2 = R15_21 * params[14] + p16_2;
+      // tool point
+      const T tool_0 = p17_0 - T(0.05) * R13_02;
+      const T tool_1 = p17_1 - T(0.05) * R13_12;
+      const T tool_2 = p17_2 - T(0.05) * R13_22;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = -p5_1;
-      out_1[k] = -lever4_1;
-      out_2[k] = p5_0;
-      out_3[k] = lever4_0;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rz(q4)
+      const T lever15_0 = tool_0 - p14_0;
+      const T lever15_1 = tool_1 - p14_1;
+      const T lever15_2 = tool_2 - p14_2;
+      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_2[k] = R13_02;
+      out_3[k] = R13_12 * lever15_2 - R13_22 * lever15_1;
+      out_4[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_5[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_6[k] = R13_12;
+      out_7[k] = R13_22 * lever15_0 - R13_02 * lever15_2;
+      out_8[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_9[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_10[k] = R13_22;
+      out_11[k] = R13_02 * lever15_1 - R13_12 * lever15_0;
+      out_12[k] = s_Ry0;
+      out_13[k] = R9_02;
+      out_14[k] = R5_12;
+      out_15[k] = R9_12;
+      out_16[k] = R5_22;
+      out_17[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const J_pose = J_pose_q + (start + k) * 6 * dof;
       // joint Jacobian, 6 x 4, row-major
       J_pose[0] = out_0[k];
       J_pose[1] = out_1[k];
-      J_pose[2] = T(0.0);
-      J_pose[3] = T(0.0);
-      J_pose[4] = out_2[k];
-      J_pose[5] = out_3[k];
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(0.0);
-      J_pose[12] = T(0.0);
-      J_pose[13] = T(0.0);
+      J_pose[2] = out_2[k];
+      J_pose[3] = out_3[k];
+      J_pose[4] = out_4[k];
+      J_pose[5] = out_5[k];
+      J_pose[6] = out_6[k];
+      J_pose[7] = out_7[k];
+      J_pose[8] = out_8[k];
+      J_pose[9] = out_9[k];
+      J_pose[10] = out_10[k];
+      J_pose[11] = out_11[k];
+      J_pose[12] = out_12[k];
+      J_pose[13] = out_13[k];
       J_pose[14] = T(0.0);
-      J_pose[15] = T(0.0);
-      J_pose[16] = T(0.0);
-      J_pose[17] = T(0.0);
+      J_pose[15] = out_2[k];
+      J_pose[16] = out_14[k];
+      J_pose[17] = out_15[k];
       J_pose[18] = T(0.0);
-      J_pose[19] = T(0.0);
-      J_pose[20] = T(1.0);
-      J_pose[21] = T(1.0);
+      J_pose[19] = out_6[k];
+      J_pose[20] = out_16[k];
+      J_pose[21] = out_17[k];
       J_pose[22] = T(0.0);
-      J_pose[23] = T(1.0);
+      J_pose[23] = out_10[k];
     }
   }
 }
 
-// Cost per pose: 6 sin/cos, 20 multiplications, 21 additions.
+// Cost per pose: 6 sin/cos, 118 multiplications, 82 additions.
 template <class T>
 void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
                                    T* J_pose_q) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -570,12 +1240,12 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[6], table_s_q4[k], table_c_q4[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -583,39 +1253,118 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       const T s_q2 = table_s_q2[k];
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_01 = -c_q1 * s_q2 - c_q2 * s_q1;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
-      const T R4_11 = c_q1 * c_q2 - s_q1 * s_q2;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
       // Rz(q4)
-      const T R7_00 = R4_00 * c_q4 + R4_01 * s_q4;
-      const T R7_01 = R4_01 * c_q4 - R4_00 * s_q4;
-      const T R7_10 = R4_10 * c_q4 + R4_11 * s_q4;
-      const T R7_11 = R4_11 * c_q4 - R4_10 * s_q4;
+      const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+      const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+      const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+      const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+      const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+      const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+      // Tx4
+      const T p16_0 = R15_00 * params[13] + p14_0;
+      const T p16_1 = R15_10 * params[13] + p14_1;
+      const T p16_2 = R15_20 * params[13] + p14_2;
+      // Ty4
+      const T p17_0 = R15_01 * params[14] + p16_0;
+      const T p17_1 = R15_11 * params[14] + p16_1;
+      const T p17_2 = R15_21 * params[14] + p16_2;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
+      const T tool_0 = p17_0 - T(0.05) * R13_02;
+      const T tool_1 = p17_1 - T(0.05) * R13_12;
+      const T tool_2 = p17_2 - T(0.05) * R13_22;
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = R7_00;
-      out_1[k] = R7_01;
-      out_2[k] = R7_10;
-      out_3[k] = R7_11;
-      out_4[k] = p5_0;
-      out_5[k] = p5_1;
-      out_6[k] = tool_2;
-      out_7[k] = -p5_1;
-      out_8[k] = -lever4_1;
-      out_9[k] = lever4_0;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rz(q4)
+      const T lever15_0 = tool_0 - p14_0;
+      const T lever15_1 = tool_1 - p14_1;
+      const T lever15_2 = tool_2 - p14_2;
+      out_0[k] = R15_00;
+      out_1[k] = R15_01;
+      out_2[k] = R13_02;
+      out_3[k] = R15_10;
+      out_4[k] = R15_11;
+      out_5[k] = R13_12;
+      out_6[k] = R15_20;
+      out_7[k] = R15_21;
+      out_8[k] = R13_22;
+      out_9[k] = tool_0;
+      out_10[k] = tool_1;
+      out_11[k] = tool_2;
+      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_14[k] = R13_12 * lever15_2 - R13_22 * lever15_1;
+      out_15[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_16[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_17[k] = R13_22 * lever15_0 - R13_02 * lever15_2;
+      out_18[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_19[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_20[k] = R13_02 * lever15_1 - R13_12 * lever15_0;
+      out_21[k] = s_Ry0;
+      out_22[k] = R9_02;
+      out_23[k] = R5_12;
+      out_24[k] = R9_12;
+      out_25[k] = R5_22;
+      out_26[k] = R9_22;
     }
     for (int k = 0; k < poses; ++k) {
       T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
@@ -625,102 +1374,248 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* ro
       if (rotation_pose != nullptr) {
         rotation_pose[0] = out_0[k];
         rotation_pose[1] = out_1[k];
-        rotation_pose[2] = T(0.0);
-        rotation_pose[3] = out_2[k];
-        rotation_pose[4] = out_3[k];
-        rotation_pose[5] = T(0.0);
-        rotation_pose[6] = T(0.0);
-        rotation_pose[7] = T(0.0);
-        rotation_pose[8] = T(1.0);
+        rotation_pose[2] = out_2[k];
+        rotation_pose[3] = out_3[k];
+        rotation_pose[4] = out_4[k];
+        rotation_pose[5] = out_5[k];
+        rotation_pose[6] = out_6[k];
+        rotation_pose[7] = out_7[k];
+        rotation_pose[8] = out_8[k];
       }
       // tool point in the base frame
-      position_pose[0] = out_4[k];
-      position_pose[1] = out_5[k];
-      position_pose[2] = out_6[k];
+      position_pose[0] = out_9[k];
+      position_pose[1] = out_10[k];
+      position_pose[2] = out_11[k];
       // joint Jacobian, 6 x 4, row-major
-      J_pose[0] = out_7[k];
-      J_pose[1] = out_8[k];
-      J_pose[2] = T(0.0);
-      J_pose[3] = T(0.0);
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_9[k];
-      J_pose[6] = T(0.0);
-      J_pose[7] = T(0.0);
-      J_pose[8] = T(0.0);
-      J_pose[9] = T(0.0);
-      J_pose[10] = T(1.0);
-      J_pose[11] = T(0.0);
-      J_pose[12] = T(0.0);
-      J_pose[13] = T(0.0);
+      J_pose[0] = out_12[k];
+      J_pose[1] = out_13[k];
+      J_pose[2] = out_2[k];
+      J_pose[3] = out_14[k];
+      J_pose[4] = out_15[k];
+      J_pose[5] = out_16[k];
+      J_pose[6] = out_5[k];
+      J_pose[7] = out_17[k];
+      J_pose[8] = out_18[k];
+      J_pose[9] = out_19[k];
+      J_pose[10] = out_8[k];
+      J_pose[11] = out_20[k];
+      J_pose[12] = out_21[k];
+      J_pose[13] = out_22[k];
       J_pose[14] = T(0.0);
-      J_pose[15] = T(0.0);
-      J_pose[16] = T(0.0);
-      J_pose[17] = T(0.0);
+      J_pose[15] = out_2[k];
+      J_pose[16] = out_23[k];
+      J_pose[17] = out_24[k];
       J_pose[18] = T(0.0);
-      J_pose[19] = T(0.0);
-      J_pose[20] = T(1.0);
-      J_pose[21] = T(1.0);
+      J_pose[19] = out_5[k];
+      J_pose[20] = out_25[k];
+      J_pose[21] = out_26[k];
       J_pose[22] = T(0.0);
-      J_pose[23] = T(1.0);
+      J_pose[23] = out_8[k];
     }
   }
 }
 
-// Cost per pose: 4 sin/cos, 8 multiplications, 13 additions.
+// Cost per pose: 6 sin/cos, 140 multiplications, 108 additions.
 template <class T>
 void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
+  // Once per call: what depends only on the parameters.
+  // Rx0
+  const T c_Rx0 = cos(params[2]);
+  const T s_Rx0 = sin(params[2]);
+  // Ry0
+  const T c_Ry0 = cos(params[3]);
+  const T s_Ry0 = sin(params[3]);
+  const T R5_10 = s_Rx0 * s_Ry0;
+  const T R5_12 = -c_Ry0 * s_Rx0;
+  const T R5_20 = -c_Rx0 * s_Ry0;
+  const T R5_22 = c_Rx0 * c_Ry0;
+  // Rx1
+  const T c_Rx1 = cos(params[6]);
+  const T s_Rx1 = sin(params[6]);
+  // Ry1
+  const T c_Ry1 = cos(params[7]);
+  const T s_Ry1 = sin(params[7]);
+  // Rx2
+  const T c_Rx2 = cos(params[10]);
+  const T s_Rx2 = sin(params[10]);
+  // Ry2
+  const T c_Ry2 = cos(params[11]);
+  const T s_Ry2 = sin(params[11]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {};
+    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
     for (int k = 0; k < poses; ++k) {
       joint_values_0[k] = q[(start + k) * dof + 0];
       joint_values_1[k] = q[(start + k) * dof + 1];
       joint_values_2[k] = q[(start + k) * dof + 2];
+      joint_values_3[k] = q[(start + k) * dof + 3];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
+    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[1], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[3], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
+      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
+      detail::sincos(joint_values_3[k], table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
+      const T c_q4 = table_c_q4[k];
+      const T s_q4 = table_s_q4[k];
+      // Rz(q1)
+      const T R6_00 = c_Ry0 * c_q1;
+      const T R6_01 = -c_Ry0 * s_q1;
+      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
+      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
+      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
       // Tx1
-      const T p3_0 = c_q1 * params[2];
-      const T p3_1 = params[2] * s_q1;
+      const T p7_0 = R6_00 * params[5] + params[0];
+      const T p7_1 = R6_10 * params[5] + params[1];
+      const T p7_2 = R6_20 * params[5] + T(0.4);
+      // Rx1
+      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
+      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
+      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
+      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
+      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
+      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      // Ry1
+      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
+      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
+      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
+      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
+      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
+      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
       // Rz(q2)
-      const T R4_00 = c_q1 * c_q2 - s_q1 * s_q2;
-      const T R4_10 = c_q1 * s_q2 + c_q2 * s_q1;
+      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p5_0 = R4_00 * params[4] + p3_0;
-      const T p5_1 = R4_10 * params[4] + p3_1;
+      const T p11_0 = R10_00 * params[9] + p7_0;
+      const T p11_1 = R10_10 * params[9] + p7_1;
+      const T p11_2 = R10_20 * params[9] + p7_2;
+      // Rx2
+      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
+      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
+      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
+      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
+      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
+      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      // Ry2
+      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
+      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
+      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
+      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
+      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
+      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
       // Tz(q3)
-      const T p6_2 = joint_values_2[k] + params[0] + params[5];
+      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      // Rz(q4)
+      const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+      const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+      const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+      const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+      const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+      const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+      // Tx4
+      const T p16_0 = R15_00 * params[13] + p14_0;
+      const T p16_1 = R15_10 * params[13] + p14_1;
+      const T p16_2 = R15_20 * params[13] + p14_2;
+      // Ty4
+      const T p17_0 = R15_01 * params[14] + p16_0;
+      const T p17_1 = R15_11 * params[14] + p16_1;
+      const T p17_2 = R15_21 * params[14] + p16_2;
       // tool point
-      const T tool_2 = p6_2 - T(0.05);
+      const T tool_0 = p17_0 - T(0.05) * R13_02;
+      const T tool_1 = p17_1 - T(0.05) * R13_12;
+      const T tool_2 = p17_2 - T(0.05) * R13_22;
+      // tool point relative to the frame after Rx0
+      const T lever4_1 = tool_1 - params[1];
+      const T lever4_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Ry0
+      const T lever5_0 = tool_0 - params[0];
+      const T lever5_1 = tool_1 - params[1];
+      const T lever5_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Rz(q1)
+      const T lever6_0 = tool_0 - params[0];
+      const T lever6_1 = tool_1 - params[1];
+      const T lever6_2 = tool_2 - T(0.4);
+      // tool point relative to the frame after Rx1
+      const T lever8_0 = tool_0 - p7_0;
+      const T lever8_1 = tool_1 - p7_1;
+      const T lever8_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Ry1
+      const T lever9_0 = tool_0 - p7_0;
+      const T lever9_1 = tool_1 - p7_1;
+      const T lever9_2 = tool_2 - p7_2;
       // tool point relative to the frame after Rz(q2)
-      const T lever4_0 = p5_0 - p3_0;
-      const T lever4_1 = p5_1 - p3_1;
-      out_0[k] = p5_0;
-      out_1[k] = p5_1;
+      const T lever10_0 = tool_0 - p7_0;
+      const T lever10_1 = tool_1 - p7_1;
+      const T lever10_2 = tool_2 - p7_2;
+      // tool point relative to the frame after Rx2
+      const T lever12_0 = tool_0 - p11_0;
+      const T lever12_1 = tool_1 - p11_1;
+      const T lever12_2 = tool_2 - p11_2;
+      // tool point relative to the frame after Ry2
+      const T lever13_0 = tool_0 - p11_0;
+      const T lever13_1 = tool_1 - p11_1;
+      const T lever13_2 = tool_2 - p11_2;
+      out_0[k] = tool_0;
+      out_1[k] = tool_1;
       out_2[k] = tool_2;
-      out_3[k] = -p5_1;
-      out_4[k] = c_q1;
-      out_5[k] = -lever4_1;
-      out_6[k] = R4_00;
-      out_7[k] = s_q1;
-      out_8[k] = lever4_0;
-      out_9[k] = R4_10;
+      out_3[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
+      out_4[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
+      out_5[k] = R6_00;
+      out_6[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      out_7[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      out_8[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      out_9[k] = R10_00;
+      out_10[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+      out_11[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+      out_12[k] = R13_02;
+      out_13[k] = R15_00;
+      out_14[k] = R15_01;
+      out_15[k] = -lever4_2;
+      out_16[k] = lever5_0 * s_Rx0;
+      out_17[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
+      out_18[k] = R6_10;
+      out_19[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      out_20[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      out_21[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      out_22[k] = R10_10;
+      out_23[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+      out_24[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+      out_25[k] = R13_12;
+      out_26[k] = R15_10;
+      out_27[k] = R15_11;
+      out_28[k] = lever4_1;
+      out_29[k] = -c_Rx0 * lever5_0;
+      out_30[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
+      out_31[k] = R6_20;
+      out_32[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      out_33[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      out_34[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      out_35[k] = R10_20;
+      out_36[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+      out_37[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+      out_38[k] = R13_22;
+      out_39[k] = R15_20;
+      out_40[k] = R15_21;
     }
     for (int k = 0; k < poses; ++k) {
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
@@ -731,29 +1626,53 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
         g_pose[1] = out_1[k];
         g_pose[2] = out_2[k];
       }
-      // identification Jacobian, 3 x 7, row-major
+      // identification Jacobian, 3 x 15, row-major
       if (J_pose != nullptr) {
-        J_pose[0] = T(0.0);
-        J_pose[1] = out_3[k];
-        J_pose[2] = out_4[k];
-        J_pose[3] = out_5[k];
-        J_pose[4] = out_6[k];
-        J_pose[5] = T(0.0);
-        J_pose[6] = T(0.0);
-        J_pose[7] = T(0.0);
-        J_pose[8] = out_0[k];
-        J_pose[9] = out_7[k];
-        J_pose[10] = out_8[k];
-        J_pose[11] = out_9[k];
-        J_pose[12] = T(0.0);
-        J_pose[13] = T(0.0);
-        J_pose[14] = T(1.0);
+        J_pose[0] = T(1.0);
+        J_pose[1] = T(0.0);
+        J_pose[2] = T(0.0);
+        J_pose[3] = out_3[k];
+        J_pose[4] = out_4[k];
+        J_pose[5] = out_5[k];
+        J_pose[6] = out_6[k];
+        J_pose[7] = out_7[k];
+        J_pose[8] = out_8[k];
+        J_pose[9] = out_9[k];
+        J_pose[10] = out_10[k];
+        J_pose[11] = out_11[k];
+        J_pose[12] = out_12[k];
+        J_pose[13] = out_13[k];
+        J_pose[14] = out_14[k];
         J_pose[15] = T(0.0);
-        J_pose[16] = T(0.0);
-        J_pose[17] = T(0.0);
-        J_pose[18] = T(0.0);
-        J_pose[19] = T(1.0);
-        J_pose[20] = T(0.0);
+        J_pose[16] = T(1.0);
+        J_pose[17] = out_15[k];
+        J_pose[18] = out_16[k];
+        J_pose[19] = out_17[k];
+        J_pose[20] = out_18[k];
+        J_pose[21] = out_19[k];
+        J_pose[22] = out_20[k];
+        J_pose[23] = out_21[k];
+        J_pose[24] = out_22[k];
+        J_pose[25] = out_23[k];
+        J_pose[26] = out_24[k];
+        J_pose[27] = out_25[k];
+        J_pose[28] = out_26[k];
+        J_pose[29] = out_27[k];
+        J_pose[30] = T(0.0);
+        J_pose[31] = T(0.0);
+        J_pose[32] = out_28[k];
+        J_pose[33] = out_29[k];
+        J_pose[34] = out_30[k];
+        J_pose[35] = out_31[k];
+        J_pose[36] = out_32[k];
+        J_pose[37] = out_33[k];
+        J_pose[38] = out_34[k];
+        J_pose[39] = out_35[k];
+        J_pose[40] = out_36[k];
+        J_pose[41] = out_37[k];
+        J_pose[42] = out_38[k];
+        J_pose[43] = out_39[k];
+        J_pose[44] = out_40[k];
       }
     }
   }

@@ -1,5 +1,7 @@
-# A project that uses an installed kinsynth: the PUMA-560's specialised code
-# is generated at build time and linked as an ordinary library.
+# A project that uses an installed kinsynth: the specialised code of the
+# PUMA-560's calibration model for position measurements (synthesised by
+# `kinsynth generate`, 25 parameters) is generated at build time and linked
+# as an ordinary library.
 #
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<kinsynth install prefix>
 #   cmake --build build && build/print_pose 0 -0.5 1 0 0.3 0

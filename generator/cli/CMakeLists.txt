@@ -26,6 +26,7 @@ add_library(kinsynth_cli STATIC
   cmd_identify_axes.cpp
   cmd_identify.cpp
   option_values.cpp
+  rig_options.cpp
   output_file.cpp
   cmd_synthesize.cpp
   synthesis_report.cpp

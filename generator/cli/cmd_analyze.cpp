@@ -11,33 +11,25 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/quantity_list.hpp"
+#include "cli/rig_options.hpp"
 
 namespace kinsynth::cli {
 namespace {
 
 struct AnalyzeOptions {
   std::string model;
-  std::string measure = "pose";
-  std::string tool_point;
-  int samples = 0;
-  std::uint64_t seed = 1;
+  RigArguments rig;
   bool json = false;
   bool as_written = false;
 };
 
 MeasurementSpec measurement_from(const AnalyzeOptions& opt, const Model& model) {
-  const auto kind = parse_measurement_name(opt.measure);
-  if (!kind)
-    throw CommandError("--measure: unknown measurement '" + opt.measure +
-                       "' (expected pose, position, relative-pose or relative-position)");
-  MeasurementSpec spec{*kind, std::nullopt};
-  if (!opt.tool_point.empty()) spec.tool_point = parse_point(opt.tool_point, "--tool-point");
+  const MeasurementSpec spec = measurement_spec(opt.rig);
   // Without a tool point the origin of the end frame would be measured
   // silently; for a position-only rig that choice decides the result (it sets
   // s), so it has to be made explicitly.
-  if (observed_quantity(*kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
-    throw CommandError("--measure " + opt.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
+  if (observed_quantity(spec.kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
+    throw CommandError("--measure " + opt.rig.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
                        " has no tool point; give the measured point with --tool-point x,y,z");
   return spec;
 }
@@ -51,14 +43,7 @@ void register_analyze(CLI::App& app) {
       "Identifiability analysis: how many geometric parameters a measuring rig identifies, which ones, and the "
       "relations binding the others (SVD of the aggregated Jacobian)");
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
-  cmd->add_option("--measure", opt->measure,
-                  "what the rig measures: pose, position, relative-pose or relative-position (default pose)");
-  cmd->add_option("--tool-point", opt->tool_point,
-                  "the measured point x,y,z in the end frame, metres unless a unit is given (default: the model's)");
-  cmd->add_option("--samples", opt->samples,
-                  "number m of random configurations (default max(200, 10 x columns))")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", opt->seed, "seed of the random configurations (default 1)");
+  add_rig_options(*cmd, opt->rig, "pose, position, relative-pose or relative-position");
   cmd->add_flag("--json", opt->json, "write the result as one JSON object");
   cmd->add_flag("--as-written", opt->as_written,
                 "analyse the model's own parameters instead of its complete model (for models written with "
@@ -67,7 +52,7 @@ void register_analyze(CLI::App& app) {
     const Model model = load_model_argument(opt->model);
     const MeasurementSpec spec = measurement_from(*opt, model);
     AnalysisOptions options;
-    options.sampling = {opt->samples, opt->seed};
+    options.sampling = sampling_options(opt->rig);
     options.as_written = opt->as_written;
     IdentifiabilityAnalysis analysis;
     try {

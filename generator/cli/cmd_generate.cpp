@@ -1,7 +1,8 @@
 // kinsynth generate MODEL --measure position|pose --name NAME --out DIR:
-// writes the model's straight-line C++ header (docs/codegen.md).
+// synthesises the model's complete, irreducible calibration model for the
+// rig (or takes the model as written) and writes its straight-line C++
+// header (docs/codegen.md).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -10,34 +11,36 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/output_file.hpp"
+#include "cli/rig_options.hpp"
+#include "cli/synthesis_report.hpp"
 #include "codegen/generate_code.hpp"
+#include "parse/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {
 
 struct GenerateOptions {
   std::string model;
-  std::string measure;
+  RigArguments rig;
+  SynthesisArguments synthesis;
   std::string name;
   std::string out;
+  bool as_written = false;
   bool force = false;
 };
 
-bool starts_with_marker(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string first_line;
-  std::getline(in, first_line);
-  return first_line.rfind(generated_marker, 0) == 0;
-}
-
-void write_file(const std::filesystem::path& path, const std::string& contents, bool force) {
-  if (std::filesystem::exists(path) && !force && !starts_with_marker(path))
-    throw CommandError("refusing to overwrite '" + path.string() +
-                       "': it was not written by kinsynth (no generated-file preamble); use --force to replace it");
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << contents;
-  out.close();
-  if (!out) throw CommandError("cannot write '" + path.string() + "'");
+// The command as a user would retype it, for the preamble: the model's file
+// name only, so the output does not depend on the directory it ran in.
+std::string command_line(const GenerateOptions& o, const std::string& name) {
+  std::string c = "kinsynth generate " + std::filesystem::path(o.model).filename().string() + " --measure " + o.rig.measure;
+  if (o.as_written) c += " --as-written";
+  if (!o.synthesis.method.empty()) c += " --method " + o.synthesis.method;
+  if (!o.synthesis.strategy.empty()) c += " --strategy " + o.synthesis.strategy;
+  if (!o.rig.tool_point.empty()) c += " --tool-point " + o.rig.tool_point;
+  if (o.rig.samples != 0) c += " --samples " + std::to_string(o.rig.samples);
+  if (o.rig.seed != 1) c += " --seed " + std::to_string(o.rig.seed);
+  return c + " --name " + name;
 }
 
 }  // namespace
@@ -46,29 +49,40 @@ void register_generate(CLI::App& app) {
   auto opt = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Write specialised, allocation-free C++ for a model");
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
-  cmd->add_option("--measure", opt->measure, "what is measured: position (tool point) or pose")
-      ->required()
-      ->check(CLI::IsMember({"position", "pose"}));
+  add_rig_options(*cmd, opt->rig, "position (the tool point) or pose");
+  add_synthesis_options(*cmd, opt->synthesis);
+  cmd->add_flag("--as-written", opt->as_written,
+                "generate for the model as written (its non-fixed parameters) instead of synthesising its "
+                "complete, irreducible model for the rig");
   cmd->add_option("--name", opt->name,
                   "namespace kinsynth::generated::NAME and file NAME.hpp (default: the model's robot name)");
   cmd->add_option("--out", opt->out, "output directory (created if missing)")->required();
   cmd->add_flag("--force", opt->force, "overwrite files even if kinsynth did not write them");
   cmd->callback([opt] {
-    const Model model = load_model_argument(opt->model);
-    const Measurement measurement = opt->measure == "pose" ? Measurement::Pose : Measurement::Position;
+    const Model nominal = load_model_argument(opt->model);
+    MeasurementSpec spec = measurement_spec(opt->rig);
+    if (is_relative(spec.kind))
+      throw CommandError("--measure " + opt->rig.measure +
+                         ": generated code measures in the base frame; use position or pose");
+    Model model = nominal;
+    if (spec.tool_point) model.tool_point = spec.tool_point;
+    if (!opt->as_written) {
+      const SynthesisResult reduced = synthesize(nominal, spec, synthesis_options(opt->synthesis, opt->rig));
+      model = reduced.reduced;
+      std::cout << "reduced model: " << format_chain(model) << "\nproof: " << proof_line(reduced.proof) << "\n";
+    } else if (!opt->synthesis.method.empty() || !opt->synthesis.strategy.empty()) {
+      throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
+    }
     CodegenOptions options;
     options.name = opt->name.empty() ? model.name : opt->name;
-    // The model's file name only, so the preamble does not depend on the
-    // directory the command ran in.
-    options.command = "kinsynth generate " + std::filesystem::path(opt->model).filename().string() +
-                      " --measure " + opt->measure + " --name " + options.name;
-    const std::vector<GeneratedFile> files = generate_code(model, measurement, options);
+    options.command = command_line(*opt, options.name);
+    const std::vector<GeneratedFile> files = generate_code(model, observed_quantity(spec.kind), options);
     const std::filesystem::path dir(opt->out);
     std::error_code error;
     std::filesystem::create_directories(dir, error);
     if (error) throw CommandError("cannot create directory '" + dir.string() + "': " + error.message());
     for (const GeneratedFile& f : files) {
-      write_file(dir / f.name, f.contents, opt->force);
+      write_generated_file(dir / f.name, f.contents, opt->force, generated_marker);
       std::cout << "wrote " << (dir / f.name).string() << "\n";
     }
   });

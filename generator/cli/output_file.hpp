@@ -3,11 +3,17 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace kinsynth::cli {
 
 // Writes `text` to `path`. An existing file is replaced only with `force`;
 // otherwise CommandError names the file and the flag that allows it.
 void write_output_file(const std::filesystem::path& path, const std::string& text, bool force);
+
+// The same for generated code: an existing file is also replaced when its
+// first line begins with `marker`, i.e. when kinsynth wrote it.
+void write_generated_file(const std::filesystem::path& path, const std::string& text, bool force,
+                          std::string_view marker);
 
 }  // namespace kinsynth::cli

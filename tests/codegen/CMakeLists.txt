@@ -10,7 +10,7 @@ set(robots_dir ${PROJECT_SOURCE_DIR}/examples/robots)
 function(kinsynth_test_header model_file measure name)
   add_custom_command(
     OUTPUT ${generated_dir}/${name}.hpp
-    COMMAND kinsynth generate ${model_file} --measure ${measure} --name ${name} --out ${generated_dir} --force
+    COMMAND kinsynth generate ${model_file} --measure ${measure} --as-written --name ${name} --out ${generated_dir} --force
     DEPENDS kinsynth ${model_file}
     COMMENT "Generating ${name}.hpp"
     VERBATIM)

@@ -13,8 +13,8 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 
 sed 's|^tool .*|tool 50mm 20mm 100mm|' "$robots/puma560.kin" > puma.kin
-"$kinsynth" synthesize puma.kin --measure position --method rules > reduced.txt
-sed -n '/^robot/,$p' reduced.txt > reduced.kin
+# The report is itself a model file: its lines of evidence are comments.
+"$kinsynth" synthesize puma.kin --measure position --method rules > reduced.kin
 "$kinsynth" simulate reduced.kin --per-axis 3 --noise 0.02mm --out data.csv --truth-out truth.kin
 "$kinsynth" identify reduced.kin --data data.csv --out calibrated.kin | tee identify.txt
 grep -q "^converged" identify.txt

@@ -2,8 +2,13 @@
 # outside project consuming an installed kinsynth through find_package().
 kinsynth_add_model(package_planar2r_model
   MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position NAME planar2r)
+kinsynth_add_model(package_planar2r_bjl_model
+  MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE pose STRATEGY BJL NAME planar2r_bjl)
+kinsynth_add_model(package_planar2r_as_written_model
+  MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_as_written)
 kinsynth_test(in_tree_model_test in_tree_model_test.cpp)
-target_link_libraries(in_tree_model_test PRIVATE package_planar2r_model)
+target_link_libraries(in_tree_model_test PRIVATE
+  package_planar2r_model package_planar2r_bjl_model package_planar2r_as_written_model)
 
 # The example is also built with Clang when it is installed (empty otherwise).
 find_program(KINSYNTH_CLANG_COMPILER NAMES clang++ DOC "Clang, for a second build of the example project")

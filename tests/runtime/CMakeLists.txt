@@ -17,9 +17,9 @@ target_link_libraries(test_runtime_allocations PRIVATE kinsynth_runtime)
 # The same on code written by `kinsynth generate` at build time.
 if(COMMAND kinsynth_add_model)
   kinsynth_add_model(runtime_paper_reduced_model
-    MODEL ${CMAKE_CURRENT_SOURCE_DIR}/paper_reduced_model.kin MEASURE pose NAME paper_reduced)
+    MODEL ${CMAKE_CURRENT_SOURCE_DIR}/paper_reduced_model.kin MEASURE pose AS_WRITTEN NAME paper_reduced)
   kinsynth_add_model(runtime_planar2r_model
-    MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position NAME planar2r_position)
+    MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
   kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
   target_link_libraries(test_runtime_generated PRIVATE
     kinsynth_runtime runtime_paper_reduced_model runtime_planar2r_model)

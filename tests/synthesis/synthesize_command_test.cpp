@@ -52,7 +52,7 @@ TEST_CASE("bad input exits non-zero with the offending value") {
       {"synthesize puma560 --measure sideways", "unknown measurement 'sideways'"},
       {"synthesize puma560 --method guess", "unknown method 'guess'"},
       {"synthesize puma560 --method columns --strategy BQ", "unknown letter 'Q' at position 2"},
-      {"synthesize puma560 --strategy BJL", "applies to --method columns only"},
+      {"synthesize puma560 --method rules --strategy BJL", "applies to --method columns only"},
       {"synthesize puma560 --method columns --strategy Base", "relative measurement"},
       {"synthesize puma560 --samples 5", "too few samples"},
       {"synthesize puma560 --tool-point 1,2", "--tool-point"},
