@@ -3,7 +3,6 @@
 # and the report.
 add_library(kinsynth_analysis STATIC
   measurement.cpp
-  block_decomposition.cpp
   complete_model.cpp
   joint_sampling.cpp
   aggregated_jacobian.cpp

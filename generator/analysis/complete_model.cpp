@@ -1,6 +1,6 @@
 #include "analysis/complete_model.hpp"
 
-#include "analysis/block_decomposition.hpp"
+#include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
 

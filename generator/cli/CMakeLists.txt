@@ -3,13 +3,11 @@ find_package(CLI11 REQUIRED)
 # The reference robots are compiled in, so `kinsynth demo` and
 # `kinsynth show puma560` work without the model files at hand.
 set(KINSYNTH_BUILTIN_ROBOTS planar2r scara puma560 stanford arm7)
-set(builtin_entries "")
+set(named_robots "")
 foreach(robot IN LISTS KINSYNTH_BUILTIN_ROBOTS)
-  set(robot_file "${PROJECT_SOURCE_DIR}/examples/robots/${robot}.kin")
-  file(READ "${robot_file}" robot_text)
-  string(APPEND builtin_entries "    {\"${robot}\", R\"kin(${robot_text})kin\"},\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${robot_file}")
+  list(APPEND named_robots "${robot}" "${PROJECT_SOURCE_DIR}/examples/robots/${robot}.kin")
 endforeach()
+kinsynth_text_entries(builtin_entries kin ${named_robots})
 configure_file(builtin_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp @ONLY)
 
 add_library(kinsynth_cli STATIC

@@ -2,17 +2,12 @@
 # template files of templates/ (compiled in, so the generator needs no data
 # files at run time).
 file(GLOB KINSYNTH_TEMPLATE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/templates/*.in")
-set(template_entries "")
+set(named_templates "")
 foreach(template_file IN LISTS KINSYNTH_TEMPLATE_FILES)
   get_filename_component(template_name "${template_file}" NAME)
-  file(READ "${template_file}" template_body)
-  string(FIND "${template_body}" ")ks_template\"" delimiter_clash)
-  if(NOT delimiter_clash EQUAL -1)
-    message(FATAL_ERROR "${template_file} contains the raw-string delimiter )ks_template\"")
-  endif()
-  string(APPEND template_entries "    {\"${template_name}\", R\"ks_template(${template_body})ks_template\"},\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${template_file}")
+  list(APPEND named_templates "${template_name}" "${template_file}")
 endforeach()
+kinsynth_text_entries(template_entries ks_template ${named_templates})
 configure_file(embedded_templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp @ONLY)
 
 add_library(kinsynth_codegen STATIC

@@ -4,7 +4,7 @@
 
 #include <Eigen/SVD>
 
-#include "analysis/block_decomposition.hpp"
+#include "kinematics/block_decomposition.hpp"
 #include "model/model_builder.hpp"
 
 namespace kinsynth {

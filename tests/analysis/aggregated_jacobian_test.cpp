@@ -7,7 +7,7 @@
 #include <string>
 
 #include "analysis/aggregated_jacobian.hpp"
-#include "analysis/block_decomposition.hpp"
+#include "kinematics/block_decomposition.hpp"
 #include "analysis/complete_model.hpp"
 #include "analysis_fixtures.hpp"
 #include "kinematics/forward.hpp"

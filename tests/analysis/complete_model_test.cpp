@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "analysis/block_decomposition.hpp"
+#include "kinematics/block_decomposition.hpp"
 #include "analysis/complete_model.hpp"
 #include "analysis_fixtures.hpp"
 #include "kinematics/forward.hpp"

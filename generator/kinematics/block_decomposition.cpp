@@ -1,4 +1,4 @@
-#include "analysis/block_decomposition.hpp"
+#include "kinematics/block_decomposition.hpp"
 
 #include <algorithm>
 #include <cmath>
