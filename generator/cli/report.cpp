@@ -1,5 +1,6 @@
 #include "cli/report.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -40,17 +41,25 @@ std::string describe_model(const Model& model) {
   return out;
 }
 
+namespace {
+
+// Rounding leaves -1e-17 where 0 is meant; at six decimals print it as 0,
+// not "-0.000000".
+double shown(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
+
+}  // namespace
+
 std::string describe_pose(const Eigen::Isometry3d& pose) {
   std::string out = "transform:\n";
-  const Eigen::Matrix4d m = pose.matrix();
+  const Eigen::Matrix4d m = pose.matrix().unaryExpr([](double v) { return shown(v); });
   for (int r = 0; r < 4; ++r)
     out += fmt::format("  [{:>12.6f} {:>12.6f} {:>12.6f} {:>12.6f}]\n", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
-  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Vector3d p = pose.translation().unaryExpr([](double v) { return shown(v); });
   out += fmt::format("position: x = {:.6f} m, y = {:.6f} m, z = {:.6f} m\n", p.x(), p.y(), p.z());
   const Eigen::AngleAxisd aa(pose.linear());
   const Eigen::Vector3d axis = aa.axis();
   out += fmt::format("rotation: angle {:.6f} deg about ({:.6f}, {:.6f}, {:.6f})\n",
-                     aa.angle() * 180.0 / std::numbers::pi, axis.x(), axis.y(), axis.z());
+                     aa.angle() * 180.0 / std::numbers::pi, shown(axis.x()), shown(axis.y()), shown(axis.z()));
   // R = Rz(yaw) Ry(pitch) Rx(roll)
   const Eigen::Matrix3d& r = pose.linear();
   const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
@@ -58,7 +67,7 @@ std::string describe_pose(const Eigen::Isometry3d& pose) {
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   constexpr double deg = 180.0 / std::numbers::pi;
   out += fmt::format("roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)): {:.6f} {:.6f} {:.6f} deg\n",
-                     roll * deg, pitch * deg, yaw * deg);
+                     shown(roll * deg), shown(pitch * deg), shown(yaw * deg));
   return out;
 }
 
