@@ -2,7 +2,6 @@
 // (48 parameters) over m = 500 configurations, against the budget of 100 ms,
 // and the rank decision's SVD against Eigen's one-sided Jacobi SVD as the
 // textbook baseline (decide_rank reduces J_a by a QR first).
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -14,6 +13,7 @@
 #include "analysis/identifiability.hpp"
 #include "analysis/rank.hpp"
 #include "parse/parser.hpp"
+#include "best_time.hpp"
 #include "ratio_reporter.hpp"
 
 namespace kinsynth::bench {
@@ -76,13 +76,9 @@ BENCHMARK(BM_JacobiSvd)->Unit(benchmark::kMillisecond);
 double best_analysis_milliseconds() {
   AnalysisOptions options;
   options.sampling = {kSamples, 1};
-  double best = 1e300;
-  for (int i = 0; i < 10; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(analyze_identifiability(puma_nominal(), {MeasurementKind::Pose, std::nullopt}, options));
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  return best;
+  return best_milliseconds(10, [&] {
+    return analyze_identifiability(puma_nominal(), {MeasurementKind::Pose, std::nullopt}, options);
+  });
 }
 
 }  // namespace

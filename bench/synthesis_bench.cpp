@@ -3,7 +3,6 @@
 // 500 ms for the largest case; the aggregated Jacobian of the complete model
 // is the baseline: every synthesis builds three such Jacobians (the
 // selection or the rules' guard, then the two of the proof).
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -13,6 +12,7 @@
 #include "analysis/aggregated_jacobian.hpp"
 #include "analysis/complete_model.hpp"
 #include "parse/parser.hpp"
+#include "best_time.hpp"
 #include "ratio_reporter.hpp"
 #include "synthesis/synthesize.hpp"
 
@@ -64,13 +64,9 @@ BENCHMARK(BM_Arm7_RelativePose_Columns)->Unit(benchmark::kMillisecond);
 double best_arm7_milliseconds() {
   SynthesisOptions options;
   options.method = SynthesisMethod::Columns;
-  double best = 1e300;
-  for (int i = 0; i < 5; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(synthesize(robot(KINSYNTH_ARM7_MODEL), {MeasurementKind::RelativePose, std::nullopt}, options));
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  return best;
+  return best_milliseconds(5, [&] {
+    return synthesize(robot(KINSYNTH_ARM7_MODEL), {MeasurementKind::RelativePose, std::nullopt}, options);
+  });
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ class JsonWriter {
   JsonWriter& value(bool v);
   JsonWriter& null();
 
+  // `s` as a JSON string literal, quotes and escapes included.
+  static std::string quote(std::string_view s);
+
   // The document; throws std::logic_error when an object or array is open.
   const std::string& str() const;
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/json_writer.hpp"
 #include "cli/report.hpp"
 #include "parse/printer.hpp"
 
@@ -27,22 +28,7 @@ std::string method_text(const SynthesisResult& r, const SynthesisOptions& o) {
              : std::string("rules");
 }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-          out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-        else
-          out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string json_string(std::string_view s) { return JsonWriter::quote(s); }
 
 std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
 
