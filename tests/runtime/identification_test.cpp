@@ -7,6 +7,7 @@
 // ~1e-16 m, amplified by the condition of J_a, ~1e3).
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <random>
 
 #include "kinsynth/runtime/runtime.hpp"
@@ -110,7 +111,7 @@ TEST_CASE("the iteration limit is reported as not converged") {
   CHECK(summary.message().starts_with("stopped after 1 iterations"));
 }
 
-TEST_CASE("semi-identifiable parameters: Gauss-Newton refuses, Levenberg-Marquardt still fits the data") {
+TEST_CASE("semi-identifiable parameters: Gauss-Newton refuses, Levenberg-Marquardt fits the data but claims no convergence") {
   std::mt19937 rng(66);
   using K = testing::RedundantPlanar2r;
   runtime::ParameterVector<K> nominal;
@@ -133,7 +134,13 @@ TEST_CASE("semi-identifiable parameters: Gauss-Newton refuses, Levenberg-Marquar
     auto estimate = nominal;
     const auto summary = runtime::identify_parameters<K>(q, g, estimate, ws);
     INFO(summary.message());
-    CHECK(summary.converged());
+    // The data are fitted, but the estimate is not unique: the rank rule
+    // finds J_a of rank 6 of 7, so no convergence is claimed.
+    CHECK_FALSE(summary.converged());
+    CHECK(summary.reason == StopReason::NotIdentifiable);
+    CHECK(summary.rank.rank == 6);
+    CHECK(summary.fault() == runtime::Fault::Model);
+    CHECK(summary.message().find("rank 6 of 7") != std::string::npos);
     CHECK(summary.final_cost < 1e-20);
     // Only the sum Rz0 + dq1 is determined, and it is right.
     CHECK(std::abs((estimate[2] + estimate[3]) - (truth[2] + truth[3])) < 1e-9);
@@ -164,7 +171,28 @@ TEST_CASE("invalid input is reported, not iterated on") {
     g(1, 3) = std::nan("");
     const auto summary = runtime::identify_parameters<K>(q, g, estimate, ws);
     CHECK(summary.reason == StopReason::InvalidInput);
-    CHECK(summary.message().find("not finite") != std::string::npos);
+    CHECK(summary.bad_measurement == 3);
+    CHECK(summary.fault() == runtime::Fault::Data);
+    CHECK(summary.message().find("measurement 4: a joint value or a measured coordinate is not finite") !=
+          std::string::npos);
+  }
+  SUBCASE("a finite measurement whose squared residual overflows") {
+    runtime::MeasurementSamples<K> g = runtime::MeasurementSamples<K>::Zero(3, 5);
+    g(0, 2) = 1e308;
+    const auto summary = runtime::identify_parameters<K>(q, g, estimate, ws);
+    CHECK(summary.reason == StopReason::InvalidInput);
+    CHECK_FALSE(summary.converged());
+    CHECK(summary.bad_measurement == 2);
+    CHECK(summary.message().find("measurement 3: its residual at the starting parameters is not finite") !=
+          std::string::npos);
+  }
+  SUBCASE("a starting value that is not finite") {
+    estimate[1] = std::numeric_limits<double>::infinity();
+    const auto summary = runtime::identify_parameters<K>(q, runtime::MeasurementSamples<K>::Zero(3, 5), estimate, ws);
+    CHECK(summary.reason == StopReason::InvalidStart);
+    CHECK(summary.fault() == runtime::Fault::StartingModel);
+    CHECK(summary.message().find("starting parameter 2") != std::string::npos);
+    estimate = testing::nominal<K>();
   }
   CHECK(estimate == testing::nominal<K>());
 }

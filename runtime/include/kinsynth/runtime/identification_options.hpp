@@ -12,20 +12,29 @@ enum class Method {
   GaussNewton,
 };
 
+// The stop rule recognises an optimum in three ways; each is checked with
+// the undamped (Gauss-Newton) step at the current parameters, so a heavily
+// damped short step far from the optimum never counts as convergence.
 struct IdentificationOptions {
   Method method = Method::LevenbergMarquardt;
   int max_iterations = 100;
-  // Converged when the largest entry of J^T r is at most this (the cost is
-  // stationary), ...
-  double gradient_tolerance = 1e-20;
-  // ... or the step is at most step_tolerance * (|Pi| + step_tolerance) ...
+  // Gradient at rounding level: every column of J is orthogonal to the
+  // residual, |J_i^T r| <= gradient_tolerance |J_i| |r|. Rounding leaves a
+  // cosine of about 1e-16 sqrt(rows); 1e-10 is far above that and far below
+  // anything a step could still improve.
+  double gradient_tolerance = 1e-10;
+  // The Gauss-Newton step is below step_sigma_tolerance x the parameter's
+  // standard deviation sigma_i = s sqrt((J^T J)^-1_ii), s^2 = F / (n - p):
+  // the remaining change is statistically nothing (a fit at the noise floor).
+  double step_sigma_tolerance = 1e-3;
+  // ... or below step_tolerance x (|Pi_i| + 1) (SI units: 1e-12 m or rad at
+  // least): working precision, for noise-free data whose sigma_i is itself
+  // at rounding level.
   double step_tolerance = 1e-12;
-  // ... or an accepted step lowers the cost by at most this fraction: with
-  // noisy data that point is reached within a few Gauss-Newton steps, and a
-  // further 1e-10 of the cost is far below what the noise can resolve.
-  // Noise-free data are unaffected: their cost keeps falling by orders of
-  // magnitude until the step criterion stops them.
-  double cost_tolerance = 1e-10;
+  // An accepted step lowered the cost by at most this fraction and the
+  // Gauss-Newton step is within stall_sigma_tolerance x sigma_i.
+  double cost_tolerance = 1e-12;
+  double stall_sigma_tolerance = 0.1;
   // Starting damping mu, relative to diag(J^T J).
   double initial_damping = 1e-4;
 };

@@ -6,8 +6,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "kinsynth/runtime/kinematics_traits.hpp"
+#include "kinsynth/runtime/levenberg_marquardt.hpp"
 
 namespace kinsynth::runtime {
 
@@ -32,10 +34,12 @@ struct IdentificationWorkspace {
   Eigen::Matrix<double, batch_rows, parameter_count, jacobian_storage> J_batch;
   Eigen::Matrix<double, batch_rows, 1> residual_batch;
 
-  // Normal equations at the current parameters, and at a trial step.
-  ParameterMatrix<K> JtJ, trial_JtJ, damped;
-  ParameterVector<K> Jtr, trial_Jtr, step, trial_parameters, damping_scale;
-  Eigen::LDLT<ParameterMatrix<K>> solver;
+  // The solver's own storage (normal equations, steps, covariance).
+  SolverWorkspace<parameter_count> solver;
+  // The triangular factor R of J_a, built batch by batch: the QR of
+  // [R; J_batch] gives the next R (information_factor.hpp).
+  Eigen::Matrix<double, parameter_count + batch_rows, parameter_count> stacked;
+  Eigen::HouseholderQR<Eigen::Matrix<double, parameter_count + batch_rows, parameter_count>> qr;
 };
 
 }  // namespace kinsynth::runtime

@@ -11,12 +11,16 @@
 //   kinsynth::runtime::parameter_covariance<K>(q, p, sigma, ws, cov);
 #pragma once
 
+#include "kinsynth/runtime/covariance.hpp"
 #include "kinsynth/runtime/identification_options.hpp"
 #include "kinsynth/runtime/identification_summary.hpp"
 #include "kinsynth/runtime/identification_workspace.hpp"
 #include "kinsynth/runtime/identify_parameters.hpp"
+#include "kinsynth/runtime/information_factor.hpp"
 #include "kinsynth/runtime/kinematics_traits.hpp"
+#include "kinsynth/runtime/levenberg_marquardt.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
 #include "kinsynth/runtime/normal_equations.hpp"
 #include "kinsynth/runtime/parameter_covariance.hpp"
+#include "kinsynth/runtime/rank_rule.hpp"
 #include "kinsynth/runtime/singular_normal_equations.hpp"

@@ -1,5 +1,7 @@
-// When J_a^T J_a counts as singular: some parameters are not identifiable
-// from the measurements at hand.
+// When the normal equations J_a^T J_a cannot be solved for an undamped
+// (Gauss-Newton) step. This guards the linear solve only; whether the
+// parameters are identifiable is decided by the rank rule (rank_rule.hpp)
+// on J_a itself, as the analysis decides it.
 #pragma once
 
 #include <Eigen/Cholesky>

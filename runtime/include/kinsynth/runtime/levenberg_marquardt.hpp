@@ -1,0 +1,234 @@
+// The one Levenberg-Marquardt solver of kinsynth, used by the tool's
+// `identify` on the numeric model and by the runtime on generated code.
+//
+// In the manner of Ceres' TinySolver it is templated on the problem and on
+// the parameter count (fixed, or Eigen::Dynamic for sizes known at run
+// time), keeps all storage in a workspace sized once, so that iterating
+// allocates nothing, and returns a summary with the reason it stopped.
+// It sees the measurements only through the normal equations, so how the
+// problem evaluates them (one at a time, batched, prepared) is its own
+// business. A Problem provides:
+//
+//   static constexpr int parameters;                  // N, or Eigen::Dynamic
+//   Eigen::Index parameter_count() const;
+//   long measurement_count() const;
+//   Eigen::Index residual_count() const;              // scalar residuals
+//   // nullptr when the data are usable; else what is wrong, with the
+//   // 0-based measurement in *measurement (or -1).
+//   const char* data_problem(long* measurement) const;
+//   // Cost F = sum r^T r at x; with JtJ and Jtr non-null also J^T J and
+//   // J^T r. May return inf or NaN: the solver rejects such points.
+//   double evaluate(const Vector& x, Matrix* JtJ, Vector* Jtr);
+//   // The first measurement whose residual at x is not finite, or -1.
+//   long first_nonfinite_measurement(const Vector& x);
+//   // Upper-triangular R with R^T R = J^T J at x (the R of a QR of J).
+//   void information_factor(const Vector& x, Matrix& R);
+//   // Brings x to its canonical form (angles into (-pi, pi]); may do nothing.
+//   void normalize(Vector& x) const;
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "kinsynth/runtime/identification_options.hpp"
+#include "kinsynth/runtime/identification_summary.hpp"
+#include "kinsynth/runtime/covariance.hpp"
+#include "kinsynth/runtime/singular_normal_equations.hpp"
+
+namespace kinsynth::runtime {
+
+template <int N>
+struct SolverWorkspace {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+  Matrix JtJ, trial_JtJ, damped, inverse, R, covariance;
+  Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale;
+  Eigen::LDLT<Matrix> solver;
+  CovarianceWorkspace<N> covariance_workspace;
+
+  // Sizes everything for n parameters; needed only when N is Dynamic.
+  void resize(Eigen::Index n) {
+    for (Matrix* m : {&JtJ, &trial_JtJ, &damped, &inverse, &R, &covariance}) m->resize(n, n);
+    for (Vector* v : {&Jtr, &trial_Jtr, &step, &gauss_newton_step, &trial, &damping_scale}) v->resize(n);
+    solver = Eigen::LDLT<Matrix>(n);
+    covariance_workspace.resize(n);
+  }
+};
+
+namespace detail {
+
+// max_i |J_i^T r| / (|J_i| |r|): the cosine between the residual and each
+// column of J; zero at a stationary point whatever the units.
+template <int N>
+double gradient_cosine(const Eigen::Matrix<double, N, N>& JtJ, const Eigen::Matrix<double, N, 1>& Jtr, double cost) {
+  if (cost == 0.0) return 0.0;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < Jtr.size(); ++i) {
+    const double column = std::sqrt(JtJ(i, i));
+    if (column > 0.0) worst = std::max(worst, std::abs(Jtr[i]) / (column * std::sqrt(cost)));
+  }
+  return worst;
+}
+
+// The Gauss-Newton step at the current point measured against the
+// parameters' standard deviations (and against working precision): the
+// largest |step_i| / max(sigma_i, step_tolerance (|x_i| + 1)).
+// Infinity when J^T J is singular.
+template <int N>
+double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<double, N, 1>& x, double cost,
+                                    double redundancy, double step_tolerance) {
+  ws.solver.compute(ws.JtJ);
+  if (is_singular(ws.solver)) return std::numeric_limits<double>::infinity();
+  ws.gauss_newton_step = ws.solver.solve(ws.Jtr);
+  ws.inverse.setIdentity();
+  ws.solver.solveInPlace(ws.inverse);
+  const double s2 = redundancy > 0 ? cost / redundancy : 0.0;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double sigma = std::sqrt(std::max(0.0, s2 * ws.inverse(i, i)));
+    const double precision = step_tolerance * (std::abs(x[i]) + 1.0);
+    worst = std::max(worst, std::abs(ws.gauss_newton_step[i]) / std::max(sigma, precision));
+  }
+  return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace detail
+
+// Minimises the problem's cost from x (in: the start; out: the estimate).
+// The estimate is only ever claimed converged at a finite cost where the
+// gradient vanishes or the Gauss-Newton step is negligible, and where the
+// rank rule finds J_a of full rank; ws.covariance then holds
+// s^2 (J^T J)^-1 with s = summary.residual_sigma.
+template <class Problem>
+IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double, Problem::parameters, 1>& x,
+                                          SolverWorkspace<Problem::parameters>& ws,
+                                          const IdentificationOptions& options = {}) {
+  IdentificationSummary s;
+  s.measurements = problem.measurement_count();
+  const Eigen::Index p = problem.parameter_count();
+  const double redundancy = static_cast<double>(problem.residual_count() - p);
+  if (problem.residual_count() < p) {
+    s.reason = StopReason::InvalidInput;
+    s.input_problem = "fewer measured coordinates than parameters";
+    return s;
+  }
+  if (const char* problem_text = problem.data_problem(&s.bad_measurement)) {
+    s.reason = StopReason::InvalidInput;
+    s.input_problem = problem_text;
+    return s;
+  }
+  for (Eigen::Index i = 0; i < p; ++i) {
+    if (!std::isfinite(x[i])) {
+      s.reason = StopReason::InvalidStart;
+      s.bad_parameter = static_cast<long>(i);
+      s.input_problem = "the value is not finite";
+      return s;
+    }
+  }
+  problem.normalize(x);
+  double cost = problem.evaluate(x, &ws.JtJ, &ws.Jtr);
+  s.evaluations = 1;
+  s.initial_cost = cost;
+  if (!std::isfinite(cost) || !ws.JtJ.allFinite() || !ws.Jtr.allFinite()) {
+    // Finite data whose residual is not: values so large that their squares
+    // overflow (1e308), or a start at which the model is undefined.
+    s.reason = StopReason::InvalidInput;
+    s.bad_measurement = problem.first_nonfinite_measurement(x);
+    s.input_problem = "its residual at the starting parameters is not finite (a value too large, or a unit far off)";
+    return s;
+  }
+  const bool damped = options.method == Method::LevenbergMarquardt;
+  double mu = options.initial_damping;
+  double mu_growth = 2.0;
+  bool stalled = false;
+  s.reason = StopReason::MaxIterations;
+  for (;;) {
+    s.gradient_norm = detail::gradient_cosine(ws.JtJ, ws.Jtr, cost);
+    s.step_over_sigma = detail::gauss_newton_step_over_sigma(ws, x, cost, redundancy, options.step_tolerance);
+    if (s.gradient_norm <= options.gradient_tolerance) {
+      s.reason = StopReason::GradientSmall;
+      break;
+    }
+    if (s.step_over_sigma <= options.step_sigma_tolerance) {
+      s.reason = StopReason::StepSmall;
+      break;
+    }
+    if (stalled && s.step_over_sigma <= options.stall_sigma_tolerance) {
+      s.reason = StopReason::CostStalled;
+      break;
+    }
+    if (s.iterations >= options.max_iterations) {
+      s.reason = StopReason::MaxIterations;
+      break;
+    }
+    ++s.iterations;
+    if (damped) {
+      // Marquardt's scaling by diag(J^T J) makes the damping independent of
+      // the parameters' units; the floor keeps a parameter the measurements
+      // do not see (a zero column) from making the system singular.
+      const double floor = 1e-12 * std::max(ws.JtJ.diagonal().maxCoeff(), 1e-300);
+      ws.damping_scale = ws.JtJ.diagonal().cwiseMax(floor);
+      ws.damped = ws.JtJ;
+      ws.damped.diagonal() += mu * ws.damping_scale;
+      ws.solver.compute(ws.damped);
+      ws.step = ws.solver.solve(ws.Jtr);
+    } else {
+      if (!std::isfinite(s.step_over_sigma)) {
+        s.reason = StopReason::SingularNormalEquations;
+        break;
+      }
+      ws.step = ws.gauss_newton_step;
+    }
+    if (!ws.step.allFinite()) {
+      s.reason = damped ? StopReason::NoDescent : StopReason::SingularNormalEquations;
+      break;
+    }
+    ws.trial = x + ws.step;
+    problem.normalize(ws.trial);
+    const double trial_cost = problem.evaluate(ws.trial, &ws.trial_JtJ, &ws.trial_Jtr);
+    ++s.evaluations;
+    const bool finite = std::isfinite(trial_cost) && ws.trial_JtJ.allFinite() && ws.trial_Jtr.allFinite();
+    if (finite && trial_cost < cost) {
+      // Gain ratio: actual over predicted decrease of the linearised cost,
+      // dPi^T (mu D dPi + J^T r); it steers the damping (Nielsen's rule).
+      const double predicted = damped ? ws.step.dot(mu * ws.damping_scale.cwiseProduct(ws.step) + ws.Jtr)
+                                      : ws.step.dot(ws.Jtr);
+      const double rho = predicted > 0 ? (cost - trial_cost) / predicted : 1.0;
+      stalled = cost - trial_cost <= options.cost_tolerance * cost;
+      x = ws.trial;
+      std::swap(ws.JtJ, ws.trial_JtJ);
+      std::swap(ws.Jtr, ws.trial_Jtr);
+      cost = trial_cost;
+      mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+      mu_growth = 2.0;
+    } else if (!damped) {
+      s.reason = StopReason::CostIncreased;
+      break;
+    } else {
+      mu *= mu_growth;
+      mu_growth *= 2.0;
+      if (mu > 1e30) {
+        // No step lowers the cost: an optimum to working precision when the
+        // Gauss-Newton step is within a fraction of sigma (rounding in a
+        // zero-residual fit), otherwise a point that is not stationary.
+        s.reason = s.step_over_sigma <= options.stall_sigma_tolerance ? StopReason::CostStalled : StopReason::NoDescent;
+        break;
+      }
+    }
+  }
+  s.final_cost = cost;
+  if (redundancy > 0) s.residual_sigma = std::sqrt(cost / redundancy);
+  // The estimate is unique only where J_a has full rank; the same rule as
+  // the analysis decides it. A rank-deficient optimum is no convergence.
+  problem.information_factor(x, ws.R);
+  s.rank = covariance_from_factor<Problem::parameters>(ws.R, std::isfinite(s.residual_sigma) ? s.residual_sigma : 0.0,
+                                                       ws.covariance_workspace, ws.covariance);
+  if (!s.rank.full() && (s.converged() || s.reason == StopReason::NoDescent)) s.reason = StopReason::NotIdentifiable;
+  return s;
+}
+
+}  // namespace kinsynth::runtime
