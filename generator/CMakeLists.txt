@@ -2,6 +2,9 @@
 # parse -> model -> kinematics (numeric) -> symbolic (GiNaC) -> analysis ->
 # synthesis -> codegen; estimation (axis identification, least squares,
 # experiment design) on the numeric model; and the command-line front end in cli/.
+# The runtime's header-only solver, covariance and rank rule serve the tool
+# too: one of each.
+include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
 add_subdirectory(model)
 add_subdirectory(parse)
 add_subdirectory(kinematics)

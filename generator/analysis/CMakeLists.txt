@@ -15,5 +15,5 @@ add_library(kinsynth_analysis STATIC
   json_writer.cpp
   report_text.cpp
   report_json.cpp)
-target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics PRIVATE kinsynth_parse fmt::fmt)
+target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics kinsynth_runtime PRIVATE kinsynth_parse fmt::fmt)
 kinsynth_warnings(kinsynth_analysis)

@@ -19,7 +19,7 @@ RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm) {
   d.column_scale = Eigen::VectorXd::Zero(p);
   std::vector<Eigen::Index> kept;
   for (Eigen::Index c = 0; c < p; ++c) {
-    if (largest > 0.0 && norms[c] > RankDecision::zero_column_tolerance * largest) {
+    if (!runtime::RankRule::is_zero_column(norms[c], largest)) {
       kept.push_back(c);
       d.column_scale[c] = 1.0 / norms[c];
     } else {
@@ -52,8 +52,8 @@ RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm) {
   }
   for (std::size_t z = 0; z < d.zero_columns.size(); ++z) d.V(d.zero_columns[z], k + static_cast<Eigen::Index>(z)) = 1.0;
 
-  d.threshold = k > 0 ? RankDecision::relative_threshold * d.singular_values[0] : 0.0;
-  while (d.rank < k && d.singular_values[d.rank] > d.threshold) ++d.rank;
+  d.threshold = k > 0 ? runtime::RankRule::threshold(d.singular_values[0]) : 0.0;
+  d.rank = runtime::RankRule::rank(d.singular_values, k);
   // The gap is measured among the columns that entered the SVD: the zero
   // columns left out are exact zeros and decide nothing.
   if (d.rank == k)

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "kinsynth/runtime/rank_rule.hpp"
+
 namespace kinsynth {
 
 struct RankDecision {
@@ -23,9 +25,11 @@ struct RankDecision {
   bool decisive() const { return gap >= decisive_gap; }
   int nonzero_columns() const { return static_cast<int>(column_scale.size()) - static_cast<int>(zero_columns.size()); }
 
-  static constexpr double zero_column_tolerance = 1e-9;
-  static constexpr double relative_threshold = 1e-10;  // threshold = relative_threshold x sigma_1
-  static constexpr double decisive_gap = 1e4;
+  // The one rank rule (kinsynth/runtime/rank_rule.hpp), which identify and
+  // the runtime apply too.
+  static constexpr double zero_column_tolerance = runtime::RankRule::zero_column_tolerance;
+  static constexpr double relative_threshold = runtime::RankRule::relative_threshold;
+  static constexpr double decisive_gap = runtime::RankRule::decisive_gap;
 };
 
 // Columns are scaled to unit Euclidean norm before the SVD, which makes the

@@ -13,6 +13,10 @@ configure_file(builtin_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.
 add_library(kinsynth_cli STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp
   model_argument.cpp
+  placement_text.cpp
+  measurement_kind.cpp
+  validation_report.cpp
+  cmd_validate.cpp
   quantity_list.cpp
   report.cpp
   cmd_show.cpp

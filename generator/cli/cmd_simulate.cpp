@@ -11,7 +11,9 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
+#include "cli/placement_text.hpp"
 #include "estimation/axis_experiment.hpp"
+#include "estimation/calibration.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/measurement_file.hpp"
 #include "estimation/simulation.hpp"
@@ -21,7 +23,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct SimulateOptions {
-  std::string model, out, truth_out, measure = "position", noise = "0.05mm";
+  std::string model, out, truth_out, measure = "position", noise = "0.05mm", placement;
   std::string length_error = "1mm", angle_error = "0.05deg";
   int configurations = 0, per_axis = 0, axes = 0;
   std::uint64_t seed = 1;
@@ -30,7 +32,19 @@ struct SimulateOptions {
 
 void run(const SimulateOptions& o) {
   const Model model = load_model_argument(o.model);
-  const Measurement kind = parse_pose_or_position(o.measure, "--measure");
+  const auto rig = parse_measurement_name(o.measure);
+  if (!rig)
+    throw CommandError("--measure: unknown measurement '" + o.measure +
+                       "' (expected position, pose, relative-position or relative-pose)");
+  const Measurement kind = observed_quantity(*rig);
+  if (is_relative(*rig) && o.placement.empty())
+    throw CommandError("--measure " + o.measure +
+                       ": give the measuring system's place with --placement x,y,z,rx,ry,rz (the robot base in the "
+                       "measuring frame, e.g. 1.2m,-0.4m,0.3m,0deg,0deg,145deg)");
+  if (!is_relative(*rig) && !o.placement.empty())
+    throw CommandError("--placement: only for --measure relative-position or relative-pose");
+  const std::optional<BlockValues> placement =
+      o.placement.empty() ? std::nullopt : std::optional<BlockValues>(parse_placement(o.placement, "--placement"));
   const double noise = parse_single_quantity(o.noise, Motion::Translation, "--noise");
   const double length_error = parse_single_quantity(o.length_error, Motion::Translation, "--length-error");
   const double angle_error = parse_single_quantity(o.angle_error, Motion::Rotation, "--angle-error");
@@ -49,7 +63,16 @@ void run(const SimulateOptions& o) {
   }
   MeasurementTable table;
   table.kind = kind;
-  table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
+  if (placement) {
+    // The rig measures M p: the truth is the robot with the measuring
+    // frame's block in front, at the given placement.
+    const Model rigged = with_measuring_frame(model, *placement);
+    Eigen::VectorXd rigged_truth = rigged.nominal_parameters();
+    rigged_truth.head(truth.size()) = truth;
+    table.observations = simulate_observations(rigged, kind, plan, rigged_truth, noise, rng);
+  } else {
+    table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
+  }
   const std::string comment = fmt::format("simulated {} measurements of {}: noise {} m, seed {}", plan.cols(),
                                           model.name.empty() ? "the model" : model.name, format_number(noise), o.seed);
   write_output_file(o.out, format_measurements(model, table, comment), o.force);
@@ -58,7 +81,9 @@ void run(const SimulateOptions& o) {
     Model true_model = model;
     for (std::size_t i = 0; i < true_model.parameters.size(); ++i)
       true_model.parameters[i].nominal = truth[static_cast<Eigen::Index>(i)];
-    write_output_file(o.truth_out, print_model(true_model), o.force);
+    std::string text = print_model(true_model);
+    if (placement) text += "# placement: " + format_placement(*placement) + "\n";
+    write_output_file(o.truth_out, text, o.force);
     std::cout << "wrote the simulated arm's true parameters to " << o.truth_out << "\n";
   }
 }
@@ -71,7 +96,12 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
   cmd->add_option("--out", opt->out, "measurement file to write")->required();
   cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
-  cmd->add_option("--measure", opt->measure, "position (default) or pose");
+  cmd->add_option("--measure", opt->measure,
+                  "position (default), pose, or relative-position / relative-pose: measured in a frame at "
+                  "--placement");
+  cmd->add_option("--placement", opt->placement,
+                  "relative rigs: the robot base's pose in the measuring frame, x,y,z,rx,ry,rz (block Tx Ty Tz Rx Ry "
+                  "Rz; every value with its unit, or none for metres and radians)");
   cmd->add_option("--configurations", opt->configurations, "N random configurations within the joint limits");
   cmd->add_option("--per-axis", opt->per_axis, "product of n D-optimal readings per joint");
   cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings");

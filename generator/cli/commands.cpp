@@ -15,6 +15,7 @@ void register_commands(CLI::App& app) {
   register_simulate(app);
   register_identify_axes(app);
   register_identify(app);
+  register_validate(app);
   register_generate(app);
 }
 

@@ -16,6 +16,7 @@ void register_plan(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_identify_axes(CLI::App& app);
 void register_identify(CLI::App& app);
+void register_validate(CLI::App& app);
 void register_synthesize(CLI::App& app);
 void register_generate(CLI::App& app);
 void register_demo(CLI::App& app);

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include <Eigen/SVD>
 
+#include "estimation/point_registration.hpp"
 #include "kinematics/block_decomposition.hpp"
 #include "model/model_builder.hpp"
 
@@ -18,28 +18,18 @@ IdentifiedAxis identify_axis(const AxisObservations& obs) {
   const bool revolute = obs.type == JointType::Revolute;
   Eigen::Matrix3Xd p(3, m);
   for (Eigen::Index i = 0; i < m; ++i) p.col(i) = axis_image(obs.type, obs.q[static_cast<std::size_t>(i)], obs.radius_guess);
-  const Eigen::Vector3d p_mean = p.rowwise().mean();
-  const Eigen::Vector3d g_mean = obs.points.rowwise().mean();
-  const Eigen::Matrix3Xd pc = p.colwise() - p_mean;  // eq. (12)
-  const Eigen::Matrix3Xd gc = obs.points.colwise() - g_mean;
-  const double pp = pc.squaredNorm();
-  if (pp < 1e-24) throw std::invalid_argument("axis identification: the joint readings do not move the joint");
   // A circle needs three distinct readings: with two, the centred images
   // are collinear and the plane of the circle, hence the axis, is free.
+  const Eigen::Matrix3Xd pc = p.colwise() - p.rowwise().mean();
+  if (pc.squaredNorm() < 1e-24) throw std::invalid_argument("axis identification: the joint readings do not move the joint");
   if (revolute) {
     const Eigen::Matrix2d spread = pc.topRows<2>() * pc.topRows<2>().transpose();
     if (spread.determinant() <= 1e-12 * spread.trace() * spread.trace())
       throw std::invalid_argument("axis identification: a revolute joint needs at least three distinct readings");
   }
-
-  // eq. (15): S = sum p^ g^T = U S V^T, R = V U^T maximises trace(R S).
-  const Eigen::Matrix3d S = pc * gc.transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  // A reflection is no rotation: flip the direction of the weakest
-  // singular pair (zero for collinear or planar images, so no fit is lost).
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
-  Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  // eq. (11)-(15), with the scale mu absorbing the error of the radius guess.
+  const PointRegistration fit = register_points(p, obs.points, true);
+  Eigen::Matrix3d R = fit.rotation;
   if (!revolute) {
     // Collinear images leave the rotation about the line free; fix it so
     // that the frame is well defined (x as close as possible to the
@@ -50,9 +40,10 @@ IdentifiedAxis identify_axis(const AxisObservations& obs) {
     x.normalize();
     R.col(0) = x;
     R.col(1) = z.cross(x);
+    // The line's direction is unchanged, so mu and t stay optimal.
   }
-  const double mu = (gc.cwiseProduct(R * pc)).sum() / pp;  // eq. (13)
-  const Eigen::Vector3d t = g_mean - mu * R * p_mean;        // eq. (11)
+  const double mu = fit.scale;
+  const Eigen::Vector3d t = fit.translation;
 
   IdentifiedAxis out;
   out.frame.linear() = R;

@@ -1,29 +1,151 @@
 #include "estimation/least_squares.hpp"
 
-#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <fmt/format.h>
+
+#include "kinsynth/runtime/covariance.hpp"
+#include "kinsynth/runtime/levenberg_marquardt.hpp"
+#include "kinsynth/runtime/measurement_residual.hpp"
 
 namespace kinsynth {
+
+double wrapped_angle(double radians) {
+  const double w = std::remainder(radians, 2.0 * std::numbers::pi);
+  return w <= -std::numbers::pi ? w + 2.0 * std::numbers::pi : w;
+}
+
 namespace {
 
-Eigen::VectorXd residual(const Model& model, Measurement m, const Observations& obs, const Eigen::VectorXd& params) {
-  const Eigen::Index rows = measurement_rows(m);
-  Eigen::VectorXd r(rows * obs.configurations.cols());
-  for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
-    const MeasuredPose pose = measured_pose(model, obs.configurations.col(i), params);
-    r.segment<3>(rows * i) = obs.measured.col(i).head<3>() - pose.position;
-    if (m == Measurement::Pose) {
-      const Eigen::Vector3d w = obs.measured.col(i).tail<3>();
-      const Eigen::Matrix3d measured_rotation =
-          w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
-      const Eigen::AngleAxisd err(measured_rotation * pose.rotation.transpose());
-      r.segment<3>(rows * i + 3) = err.angle() * err.axis();
+// The upper-triangular R of a QR of J (R^T R = J^T J).
+Eigen::MatrixXd triangular_factor(const Eigen::MatrixXd& J) {
+  const Eigen::Index p = J.cols();
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(p, p);
+  if (J.rows() == 0) return R;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::Index k = std::min(J.rows(), p);
+  R.topRows(k) = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+  return R;
+}
+
+// The solver's view of measurements of the numeric model: x holds the
+// non-fixed parameters, the fixed ones stay at nominal.
+class ModelProblem {
+ public:
+  static constexpr int parameters = Eigen::Dynamic;
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::MatrixXd;
+
+  ModelProblem(const Model& model, Measurement m, const Observations& obs)
+      : model_(model),
+        kind_(m),
+        obs_(obs),
+        free_(model.free_parameters()),
+        rows_(measurement_rows(m)),
+        full_(model.nominal_parameters()),
+        J_all_(rows_, static_cast<Eigen::Index>(model.parameter_count())),
+        J_(rows_, static_cast<Eigen::Index>(free_.size())),
+        r_(rows_) {}
+
+  Eigen::Index parameter_count() const { return static_cast<Eigen::Index>(free_.size()); }
+  long measurement_count() const { return static_cast<long>(obs_.configurations.cols()); }
+  Eigen::Index residual_count() const { return obs_.configurations.cols() * rows_; }
+
+  const char* data_problem(long* measurement) const {
+    *measurement = -1;
+    if (obs_.configurations.cols() != obs_.measured.cols()) return "the joint samples and the measurements differ in number";
+    if (obs_.measured.rows() != rows_) return "the measurements have the wrong number of coordinates";
+    for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
+      if (!obs_.configurations.col(i).allFinite() || !obs_.measured.col(i).allFinite()) {
+        *measurement = static_cast<long>(i);
+        return "a joint value or a measured coordinate is not finite";
+      }
+    }
+    return nullptr;
+  }
+
+  double evaluate(const Vector& x, Matrix* JtJ, Vector* Jtr) {
+    set(x);
+    const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
+    if (with_jacobian) {
+      JtJ->setZero();
+      Jtr->setZero();
+    }
+    double cost = 0.0;
+    for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
+      residual(i);
+      cost += r_.squaredNorm();
+      if (!with_jacobian) continue;
+      jacobian(i);
+      JtJ->selfadjointView<Eigen::Lower>().rankUpdate(J_.transpose());
+      Jtr->noalias() += J_.transpose() * r_;
+    }
+    if (with_jacobian) *JtJ = JtJ->selfadjointView<Eigen::Lower>();
+    return cost;
+  }
+
+  long first_nonfinite_measurement(const Vector& x) {
+    set(x);
+    for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
+      residual(i);
+      if (!std::isfinite(r_.squaredNorm())) return static_cast<long>(i);
+    }
+    return -1;
+  }
+
+  void information_factor(const Vector& x, Matrix& R) {
+    set(x);
+    R = triangular_factor(stacked_jacobian(model_, kind_, obs_.configurations, full_));
+  }
+
+  void normalize(Vector& x) const {
+    for (std::size_t c = 0; c < free_.size(); ++c)
+      if (model_.parameters[free_[c]].motion.motion == Motion::Rotation)
+        x[static_cast<Eigen::Index>(c)] = wrapped_angle(x[static_cast<Eigen::Index>(c)]);
+  }
+
+  const Eigen::VectorXd& full_parameters() const { return full_; }
+
+  void set(const Vector& x) {
+    for (std::size_t c = 0; c < free_.size(); ++c) full_[static_cast<Eigen::Index>(free_[c])] = x[static_cast<Eigen::Index>(c)];
+  }
+
+ private:
+  void residual(Eigen::Index i) {
+    const MeasuredPose pose = measured_pose(model_, obs_.configurations.col(i), full_);
+    r_.head<3>() = obs_.measured.col(i).head<3>() - pose.position;
+    if (kind_ == Measurement::Pose) {
+      const Eigen::Matrix3d measured_rotation = runtime::rotation_from_vector(obs_.measured.col(i).tail<3>());
+      r_.tail<3>() = runtime::rotation_vector(measured_rotation * pose.rotation.transpose());
     }
   }
-  return r;
+  void jacobian(Eigen::Index i) {
+    identification_jacobian(model_, obs_.configurations.col(i), full_, kind_, J_all_, ws_);
+    for (std::size_t c = 0; c < free_.size(); ++c)
+      J_.col(static_cast<Eigen::Index>(c)) = J_all_.col(static_cast<Eigen::Index>(free_[c]));
+  }
+
+  const Model& model_;
+  Measurement kind_;
+  const Observations& obs_;
+  std::vector<std::size_t> free_;
+  Eigen::Index rows_;
+  Eigen::VectorXd full_;
+  Eigen::MatrixXd J_all_, J_;
+  Eigen::VectorXd r_;
+  KinematicsWorkspace ws_;
+};
+
+std::string rank_problem(const runtime::RankVerdict& v) {
+  return fmt::format(
+      "the estimated parameters are not identifiable from these configurations: rank {} of {} by the rank rule "
+      "(smallest scaled singular value {:.3g} of the largest, threshold {:.0e}{})",
+      v.rank, v.parameters, v.smallest_singular_value, v.threshold,
+      v.zero_columns > 0 ? fmt::format("; {} parameters the measurements do not see", v.zero_columns) : "");
 }
 
 }  // namespace
@@ -43,81 +165,53 @@ Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen:
   return J;
 }
 
-namespace {
-
-// The normal matrix must be definite for the estimate to be unique; its
-// LDLT pivots measure that independently of the damping.
-void require_identifiable(const Eigen::MatrixXd& normal) {
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
-  if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 1e-14 * ldlt.vectorD().maxCoeff())
-    throw std::invalid_argument(
-        "the estimated parameters are not identifiable from these configurations (singular normal matrix)");
-}
-
-}  // namespace
-
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
-                                      int max_iterations, double step_tolerance) {
+                                      const runtime::IdentificationOptions& options) {
   EstimationSummary s;
-  s.parameters = model.nominal_parameters();
   s.estimated = model.free_parameters();
-  Eigen::VectorXd r = residual(model, m, obs, s.parameters);
-  s.initial_cost = s.final_cost = 0.5 * r.squaredNorm();
-  Eigen::MatrixXd J = stacked_jacobian(model, m, obs.configurations, s.parameters);
-  require_identifiable(J.transpose() * J);
-  // Levenberg-Marquardt: Gauss-Newton steps (eq. 19) damped by lambda times
-  // the diagonal of J^T J, so that a poorly conditioned model (a tool point
-  // close to an axis, say) cannot throw the iterate far from the data.
-  double lambda = 1e-6;
-  while (s.iterations < max_iterations) {
-    const Eigen::MatrixXd normal = J.transpose() * J;
-    const Eigen::VectorXd gradient = J.transpose() * r;
-    Eigen::MatrixXd damped = normal;
-    damped.diagonal() *= 1.0 + lambda;
-    const Eigen::VectorXd step = damped.ldlt().solve(gradient);
-    Eigen::VectorXd trial = s.parameters;
-    for (std::size_t c = 0; c < s.estimated.size(); ++c)
-      trial[static_cast<Eigen::Index>(s.estimated[c])] += step[static_cast<Eigen::Index>(c)];
-    const Eigen::VectorXd r_trial = residual(model, m, obs, trial);
-    const double cost = 0.5 * r_trial.squaredNorm();
-    ++s.iterations;
-    // Converged when the step is at working precision, or when an accepted
-    // step lowers the cost by less than 1e-9 of itself: with up to 1e5
-    // residuals that is below 1e-3 in chi-square units, statistically
-    // nothing, while a poorly conditioned direction could creep on for many
-    // iterations.
-    const bool small_step = step.norm() <= step_tolerance * trial.norm() + 1e-12 ||
-                            (cost <= s.final_cost && s.final_cost - cost <= 1e-9 * s.final_cost);
-    if (cost <= s.final_cost || small_step) {
-      s.parameters = trial;
-      r = r_trial;
-      s.final_cost = std::min(cost, s.final_cost);
-      lambda = std::max(lambda / 10, 1e-12);
-      if (small_step) {
-        s.converged = true;
-        break;
-      }
-      J = stacked_jacobian(model, m, obs.configurations, s.parameters);
-    } else {
-      lambda *= 10;
-      if (lambda > 1e12) break;  // no descent left: stationary to working precision
-    }
+  const auto p = static_cast<Eigen::Index>(s.estimated.size());
+  ModelProblem problem(model, m, obs);
+  runtime::SolverWorkspace<Eigen::Dynamic> ws;
+  ws.resize(p);
+  Eigen::VectorXd x(p);
+  const Eigen::VectorXd nominal = model.nominal_parameters();
+  for (Eigen::Index c = 0; c < p; ++c) x[c] = nominal[static_cast<Eigen::Index>(s.estimated[static_cast<std::size_t>(c)])];
+  // A parameter set the configurations cannot separate is refused before
+  // iterating, by the same rank rule as the analysis.
+  long bad = -1;
+  if (problem.data_problem(&bad) == nullptr && x.allFinite() && problem.residual_count() >= p) {
+    problem.information_factor(x, ws.R);
+    runtime::CovarianceWorkspace<Eigen::Dynamic> cw;
+    cw.resize(p);
+    const runtime::RankVerdict start = runtime::covariance_from_factor<Eigen::Dynamic>(ws.R, 1.0, cw, ws.covariance);
+    if (!start.full() && ws.R.allFinite()) throw std::invalid_argument(rank_problem(start));
   }
-  require_identifiable(J.transpose() * J);
-  s.message = s.converged ? "converged: step or relative cost change below tolerance after " + std::to_string(s.iterations) + " iterations"
-              : lambda > 1e12 ? "stopped: no step lowers the cost any more (after " + std::to_string(s.iterations) + " iterations)"
-                              : "stopped: iteration limit " + std::to_string(max_iterations) + " reached";
+  s.solver = runtime::solve_least_squares(problem, x, ws, options);
+  problem.set(x);
+  s.parameters = problem.full_parameters();
+  s.converged = s.solver.converged();
+  s.iterations = s.solver.iterations;
+  s.initial_cost = s.solver.initial_cost;
+  s.final_cost = s.solver.final_cost;
+  const auto coordinates = static_cast<double>(problem.residual_count());
+  s.rms_before = std::sqrt(s.initial_cost / coordinates);
+  s.rms_after = std::sqrt(s.final_cost / coordinates);
+  s.residual_sigma = s.solver.residual_sigma;
+  if (s.solver.rank.full()) s.covariance = ws.covariance;
+  s.message = s.solver.message();
   return s;
 }
 
 Eigen::MatrixXd parameter_covariance(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                      double sigma) {
   const Eigen::MatrixXd J = stacked_jacobian(model, m, configurations, model.nominal_parameters());
-  const Eigen::MatrixXd info = J.transpose() * J;
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
-  if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 1e-14 * ldlt.vectorD().maxCoeff())
-    throw std::invalid_argument("the covariance does not exist: the parameters are not identifiable from this plan");
-  return sigma * sigma * ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols()));
+  const Eigen::Index p = J.cols();
+  runtime::CovarianceWorkspace<Eigen::Dynamic> cw;
+  cw.resize(p);
+  Eigen::MatrixXd cov(p, p);
+  const runtime::RankVerdict v = runtime::covariance_from_factor<Eigen::Dynamic>(triangular_factor(J), sigma, cw, cov);
+  if (!v.full()) throw std::invalid_argument("the covariance does not exist: " + rank_problem(v));
+  return cov;
 }
 
 }  // namespace kinsynth

@@ -1,6 +1,8 @@
 // Refinement of geometric parameters by nonlinear least squares (paper
 // section 5.3, eq. 18-19) on the numeric model, and their covariance
-// (section 6.2, eq. 28).
+// (section 6.2, eq. 28), with the one solver, covariance and rank rule of
+// kinsynth/runtime (the same as the runtime on generated code and as the
+// analysis).
 #pragma once
 
 #include <string>
@@ -9,6 +11,8 @@
 #include <Eigen/Core>
 
 #include "kinematics/jacobian.hpp"
+#include "kinsynth/runtime/identification_options.hpp"
+#include "kinsynth/runtime/identification_summary.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -19,33 +23,40 @@ struct Observations {
 };
 
 struct EstimationSummary {
-  Eigen::VectorXd parameters;      // all model parameters, estimated ones updated
+  Eigen::VectorXd parameters;          // all model parameters, estimated ones updated
   std::vector<std::size_t> estimated;  // indices into Model::parameters
+  runtime::IdentificationSummary solver;
+  bool converged = false;              // solver.converged(): a verified optimum of full rank
   int iterations = 0;
-  double initial_cost = 0;         // 0.5 * |residual|^2
+  double initial_cost = 0;             // F = sum of squared residuals (eq. 18)
   double final_cost = 0;
-  bool converged = false;
+  double rms_before = 0, rms_after = 0;  // sqrt(F / coordinates)
+  double residual_sigma = 0;             // sqrt(F / (coordinates - estimated))
+  // cov = s^2 (J^T J)^-1 over the estimated parameters, s = residual_sigma;
+  // empty when J_a is rank-deficient.
+  Eigen::MatrixXd covariance;
   std::string message;
 };
 
-// Levenberg-Marquardt (damped Gauss-Newton, eq. 19) from the nominal values
-// on the model's non-fixed parameters.
-// For Pose, the orientation residual is the rotation vector of
-// R_measured * R_model^T. Converges when the step is below `step_tolerance`
-// relative to the parameter norm (plus 1e-12 absolute). Throws
-// std::invalid_argument when the normal matrix is singular (the parameter
-// set is not identifiable from these configurations). Converges also when
-// an accepted step lowers the cost by less than 1e-9 relative.
+// Levenberg-Marquardt from the model's nominal values on its non-fixed
+// parameters. For Pose, the orientation residual is the rotation vector of
+// R_measured * R_model^T. Angles are kept in (-180 deg, 180 deg]. Throws
+// std::invalid_argument, naming the singular values, when the estimated
+// parameters are not identifiable from these configurations at the start.
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
-                                      int max_iterations = 20, double step_tolerance = 1e-12);
+                                      const runtime::IdentificationOptions& options = {});
 
 // The stacked identification Jacobian over given configurations, columns of
 // the model's non-fixed parameters.
 Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                  const Eigen::VectorXd& params);
 
-// cov = sigma^2 (J^T J)^-1 (eq. 28) for the non-fixed parameters.
+// cov = sigma^2 (J^T J)^-1 (eq. 28) for the non-fixed parameters at their
+// nominal values. Throws std::invalid_argument when J_a is rank-deficient.
 Eigen::MatrixXd parameter_covariance(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                      double sigma);
+
+// An angle brought into (-pi, pi].
+double wrapped_angle(double radians);
 
 }  // namespace kinsynth

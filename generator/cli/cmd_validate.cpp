@@ -1,0 +1,66 @@
+// kinsynth validate MODEL --data FILE: how well a model predicts
+// measurements (typically ones it was not fitted to).
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "cli/measurement_kind.hpp"
+#include "cli/model_argument.hpp"
+#include "cli/placement_text.hpp"
+#include "cli/validation_report.hpp"
+#include "estimation/measurement_file.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+struct ValidateOptions {
+  std::string model, data, measure, nominal;
+  bool per_pose = false;
+};
+
+ModelValidation validated(const Model& model, MeasurementKind kind, const Observations& obs) {
+  try {
+    return validate_model(model, kind, obs);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(std::string("validate: ") + e.what());
+  }
+}
+
+void run(const ValidateOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const MeasurementTable table = load_measurements(model, o.data);
+  const MeasurementKind kind = measurement_kind(o.measure, table.kind, o.data);
+  std::vector<NamedValidation> models;
+  if (!o.nominal.empty()) {
+    const Model nominal = load_model_argument(o.nominal);
+    if (nominal.joints.size() != model.joints.size())
+      throw CommandError("--nominal: the model has " + std::to_string(nominal.dof()) + " joints, " + o.model + " has " +
+                         std::to_string(model.dof()));
+    models.push_back({"nominal", validated(nominal, kind, table.observations)});
+  }
+  models.push_back({o.nominal.empty() ? "model" : "calibrated", validated(model, kind, table.observations)});
+  std::cout << validation_report(models, o.per_pose);
+  if (models.back().validation.placement)
+    std::cout << "measuring-frame placement fitted to these data: " << format_placement(*models.back().validation.placement)
+              << "\n";
+}
+
+}  // namespace
+
+void register_validate(CLI::App& app) {
+  auto opt = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "Position (and orientation) errors of a model against measurements");
+  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name, e.g. a calibrated model")->required();
+  cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
+  cmd->add_option("--measure", opt->measure,
+                  "position, pose (default: what the file holds), or relative-position / relative-pose (the "
+                  "measuring frame's placement is fitted to the data first, the robot held fixed)");
+  cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
+  cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
+  cmd->callback([opt] { run(*opt); });
+}
+
+}  // namespace kinsynth::cli

@@ -1,0 +1,119 @@
+#include "estimation/calibration.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "estimation/point_registration.hpp"
+#include "kinematics/forward.hpp"
+#include "model/model_builder.hpp"
+
+namespace kinsynth {
+
+Model with_measuring_frame(const Model& robot, const BlockValues& placement) {
+  Model m = robot;
+  std::vector<Factor> front;
+  for (int k = 0; k < 6; ++k) {
+    if (m.find_parameter(placement_parameter_names[k]))
+      throw ModelError(fmt::format("the model already has a parameter named {}, the name of the measuring frame's",
+                                   placement_parameter_names[k]));
+    Parameter p;
+    p.name = placement_parameter_names[k];
+    p.motion = elementary_from_index(k);
+    p.block = -1;
+    p.nominal = placement[static_cast<std::size_t>(k)];
+    front.push_back({Factor::Kind::Parameter, p.motion, m.parameters.size(), 0.0});
+    m.parameters.push_back(p);
+  }
+  m.factors.insert(m.factors.begin(), front.begin(), front.end());
+  assign_roles(m);
+  return m;
+}
+
+BlockValues placement_of(const Model& augmented, const Eigen::VectorXd& params) {
+  BlockValues v{};
+  for (int k = 0; k < 6; ++k)
+    v[static_cast<std::size_t>(k)] = params[static_cast<Eigen::Index>(*augmented.find_parameter(placement_parameter_names[k]))];
+  return v;
+}
+
+BlockValues register_measuring_frame(const Model& robot, const Observations& obs, double* rms_residual) {
+  const Eigen::Index m = obs.configurations.cols();
+  Eigen::Matrix3Xd nominal(3, m);
+  const Eigen::VectorXd params = robot.nominal_parameters();
+  for (Eigen::Index i = 0; i < m; ++i) nominal.col(i) = measured_pose(robot, obs.configurations.col(i), params).position;
+  const PointRegistration fit = register_points(nominal, obs.measured.topRows<3>(), false);
+  if (rms_residual) *rms_residual = fit.rms_residual;
+  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+  M.linear() = fit.rotation;
+  M.translation() = fit.translation;
+  return decompose_block(M);
+}
+
+namespace {
+
+bool is_placement(const std::string& name) {
+  for (const char* n : placement_parameter_names)
+    if (name == n) return true;
+  return false;
+}
+
+void add_warnings(CalibrationResult& r, const CalibrationOptions& o) {
+  for (const ParameterEstimate& p : r.parameters) {
+    const bool length = p.motion == Motion::Translation;
+    const double scale = length ? 1e3 : 180.0 / std::numbers::pi;
+    const char* unit = length ? "mm" : "deg";
+    if (!p.placement) {
+      const double change = p.motion == Motion::Rotation ? wrapped_angle(p.estimate - p.nominal) : p.estimate - p.nominal;
+      const double bound = length ? o.length_bound : o.angle_bound;
+      if (std::abs(change) > bound)
+        r.warnings.push_back(fmt::format("{} moved {:.4g} {} from nominal, beyond the plausible {:.4g} {}: check the "
+                                         "model, the data's units, or start nearer the truth",
+                                         p.name, change * scale, unit, bound * scale, unit));
+    }
+    // A sigma at least half the value itself: the parameter is barely
+    // determined (only for values clear of zero; a zero nominal carries no
+    // scale to compare with).
+    if (std::isfinite(p.sigma) && std::abs(p.estimate) > (length ? 1e-4 : 1e-4) && p.sigma > 0.5 * std::abs(p.estimate))
+      r.warnings.push_back(fmt::format("{} = {:.6g} {} has a standard deviation of {:.4g} {}, large against its value",
+                                       p.name, p.estimate * scale, unit, p.sigma * scale, unit));
+  }
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Observations& obs,
+                            const CalibrationOptions& options) {
+  CalibrationResult r;
+  r.kind = kind;
+  const Measurement observed = observed_quantity(kind);
+  r.fitted = robot;
+  if (is_relative(kind)) {
+    r.placement_start = register_measuring_frame(robot, obs, &r.registration_rms);
+    r.fitted = with_measuring_frame(robot, *r.placement_start);
+  }
+  r.estimation = estimate_parameters(r.fitted, observed, obs, options.solver);
+  const EstimationSummary& s = r.estimation;
+  r.calibrated = robot;
+  for (std::size_t i = 0; i < robot.parameters.size(); ++i)
+    r.calibrated.parameters[i].nominal = s.parameters[static_cast<Eigen::Index>(i)];
+  if (is_relative(kind)) r.placement = placement_of(r.fitted, s.parameters);
+  for (std::size_t c = 0; c < s.estimated.size(); ++c) {
+    const Parameter& p = r.fitted.parameters[s.estimated[c]];
+    ParameterEstimate e;
+    e.name = p.name;
+    e.motion = p.motion.motion;
+    e.nominal = p.nominal;
+    e.estimate = s.parameters[static_cast<Eigen::Index>(s.estimated[c])];
+    const auto i = static_cast<Eigen::Index>(c);
+    e.sigma = s.covariance.size() > 0 ? std::sqrt(s.covariance(i, i)) : NAN;
+    e.placement = is_placement(p.name);
+    r.parameters.push_back(e);
+  }
+  add_warnings(r, options);
+  return r;
+}
+
+}  // namespace kinsynth

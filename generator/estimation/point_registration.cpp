@@ -1,0 +1,40 @@
+#include "estimation/point_registration.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/SVD>
+
+namespace kinsynth {
+
+PointRegistration register_points(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& g, bool fit_scale) {
+  const Eigen::Index m = p.cols();
+  if (g.cols() != m)
+    throw std::invalid_argument("point registration: " + std::to_string(g.cols()) + " points for " + std::to_string(m) +
+                                " images");
+  if (m < 3) throw std::invalid_argument("point registration needs at least three points");
+  if (!p.allFinite() || !g.allFinite()) throw std::invalid_argument("point registration: a point is not finite");
+  const Eigen::Vector3d p_mean = p.rowwise().mean();
+  const Eigen::Vector3d g_mean = g.rowwise().mean();
+  const Eigen::Matrix3Xd pc = p.colwise() - p_mean;  // eq. (12)
+  const Eigen::Matrix3Xd gc = g.colwise() - g_mean;
+  const double pp = pc.squaredNorm();
+  if (!(pp > 1e-24)) throw std::invalid_argument("point registration: the points do not spread (all equal)");
+
+  // eq. (15): S = sum p^ g^T = U S V^T, R = V U^T maximises trace(R S).
+  const Eigen::Matrix3d S = pc * gc.transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
+  PointRegistration out;
+  out.rotation = svd.matrixV() * D * svd.matrixU().transpose();
+  out.singular_values = svd.singularValues();
+  out.scale = fit_scale ? (gc.cwiseProduct(out.rotation * pc)).sum() / pp : 1.0;  // eq. (13)
+  out.translation = g_mean - out.scale * out.rotation * p_mean;                // eq. (11)
+  const Eigen::Matrix3Xd residual = (g - out.scale * out.rotation * p).colwise() - out.translation;
+  out.rms_residual = std::sqrt(residual.squaredNorm() / static_cast<double>(m));
+  return out;
+}
+
+}  // namespace kinsynth

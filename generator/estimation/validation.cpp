@@ -1,0 +1,72 @@
+#include "estimation/validation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "estimation/calibration.hpp"
+#include "kinsynth/runtime/measurement_residual.hpp"
+
+namespace kinsynth {
+
+ErrorStatistics error_statistics(const std::vector<double>& errors) {
+  ErrorStatistics s;
+  if (errors.empty()) return s;
+  double sum = 0, squares = 0;
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    sum += errors[i];
+    squares += errors[i] * errors[i];
+    if (s.worst < 0 || errors[i] > s.max) {
+      s.max = errors[i];
+      s.worst = static_cast<long>(i);
+    }
+  }
+  const auto n = static_cast<double>(errors.size());
+  s.mean = sum / n;
+  s.rms = std::sqrt(squares / n);
+  return s;
+}
+
+Observations select_observations(const Observations& obs, const std::vector<Eigen::Index>& columns) {
+  Observations out;
+  out.configurations.resize(obs.configurations.rows(), static_cast<Eigen::Index>(columns.size()));
+  out.measured.resize(obs.measured.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    out.configurations.col(static_cast<Eigen::Index>(k)) = obs.configurations.col(columns[k]);
+    out.measured.col(static_cast<Eigen::Index>(k)) = obs.measured.col(columns[k]);
+  }
+  return out;
+}
+
+ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs) {
+  if (obs.configurations.cols() == 0) throw std::invalid_argument("no measurements to validate against");
+  if (!obs.configurations.allFinite() || !obs.measured.allFinite())
+    throw std::invalid_argument("a joint value or a measured coordinate is not finite");
+  ModelValidation v;
+  v.poses = static_cast<long>(obs.configurations.cols());
+  v.has_orientation = observed_quantity(kind) == Measurement::Pose;
+  Model predicting = robot;
+  Eigen::VectorXd params = robot.nominal_parameters();
+  if (is_relative(kind)) {
+    // Only the placement is fitted: the robot is what is being validated.
+    Model fixed = robot;
+    for (Parameter& p : fixed.parameters) p.fixed = true;
+    predicting = with_measuring_frame(fixed, register_measuring_frame(robot, obs));
+    const EstimationSummary fit = estimate_parameters(predicting, observed_quantity(kind), obs);
+    if (!fit.converged) throw std::invalid_argument("the measuring frame's placement could not be fitted: " + fit.message);
+    params = fit.parameters;
+    v.placement = placement_of(predicting, params);
+  }
+  for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
+    const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
+    v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
+    if (v.has_orientation) {
+      const Eigen::Matrix3d measured = runtime::rotation_from_vector(obs.measured.col(i).tail<3>());
+      v.orientation_error.push_back(runtime::rotation_vector(measured * pose.rotation.transpose()).norm());
+    }
+  }
+  v.position = error_statistics(v.position_error);
+  v.orientation = error_statistics(v.orientation_error);
+  return v;
+}
+
+}  // namespace kinsynth

@@ -1,0 +1,43 @@
+// How well a model predicts measurements it was not fitted to: the
+// distance between each measured tool point and the model's (and for pose
+// data the angle between the orientations), per pose and overall.
+//
+// For a relative rig the measuring frame's placement belongs to the rig,
+// not to the robot, so it is fitted to the validation data first (closed
+// form, then refined with the robot held fixed); the errors are what is
+// left after that fit.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "analysis/measurement.hpp"
+#include "estimation/least_squares.hpp"
+#include "kinematics/block_decomposition.hpp"
+
+namespace kinsynth {
+
+struct ErrorStatistics {
+  double mean = 0, rms = 0, max = 0;
+  long worst = -1;  // 0-based pose of the maximum
+};
+
+struct ModelValidation {
+  long poses = 0;
+  std::vector<double> position_error;     // metres, per pose
+  std::vector<double> orientation_error;  // radians, per pose (pose data only)
+  ErrorStatistics position, orientation;
+  bool has_orientation = false;
+  std::optional<BlockValues> placement;   // relative rigs: the fitted placement
+};
+
+ErrorStatistics error_statistics(const std::vector<double>& errors);
+
+// Throws std::invalid_argument when the data are empty or not finite, or a
+// relative rig's placement cannot be fitted.
+ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs);
+
+// The measurements at the given columns.
+Observations select_observations(const Observations& obs, const std::vector<Eigen::Index>& columns);
+
+}  // namespace kinsynth
