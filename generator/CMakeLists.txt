@@ -1,7 +1,9 @@
 # The kinsynth tool, one static library per stage:
 # parse -> model -> kinematics (numeric) -> symbolic (GiNaC) -> analysis ->
 # synthesis -> codegen; estimation (axis identification, least squares,
-# experiment design) on the numeric model; and the command-line front end in cli/.
+# experiment design) on the numeric model; the file formats (io/) and the
+# reports (report/) on top of the stages, which never include them; and the
+# command-line front end in cli/.
 add_subdirectory(model)
 add_subdirectory(parse)
 add_subdirectory(kinematics)
@@ -10,4 +12,6 @@ add_subdirectory(analysis)
 add_subdirectory(synthesis)
 add_subdirectory(estimation)
 add_subdirectory(codegen)
+add_subdirectory(io)
+add_subdirectory(report)
 add_subdirectory(cli)

@@ -1,6 +1,6 @@
 # The identifiability analysis of section 3 of the paper: complete model,
 # aggregated Jacobian, rank decision, classification, relations, closed forms
-# and the report.
+# (their reports are in generator/report).
 add_library(kinsynth_analysis STATIC
   measurement.cpp
   complete_model.cpp
@@ -11,9 +11,6 @@ add_library(kinsynth_analysis STATIC
   classification.cpp
   closed_form.cpp
   measuring_frame.cpp
-  identifiability.cpp
-  json_writer.cpp
-  report_text.cpp
-  report_json.cpp)
-target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics PRIVATE kinsynth_parse fmt::fmt)
+  identifiability.cpp)
+target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics PRIVATE fmt::fmt)
 kinsynth_warnings(kinsynth_analysis)

@@ -14,7 +14,6 @@ add_library(kinsynth_cli STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp
   model_argument.cpp
   quantity_list.cpp
-  report.cpp
   cmd_show.cpp
   cmd_fk.cpp
   cmd_complete.cpp
@@ -27,12 +26,11 @@ add_library(kinsynth_cli STATIC
   rig_options.cpp
   output_file.cpp
   cmd_synthesize.cpp
-  synthesis_report.cpp
   cmd_generate.cpp
   cmd_demo.cpp
   commands.cpp)
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen CLI11::CLI11 fmt::fmt)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)
 
 add_executable(kinsynth main.cpp)

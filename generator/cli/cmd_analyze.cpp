@@ -6,8 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/identifiability.hpp"
-#include "analysis/report_json.hpp"
-#include "analysis/report_text.hpp"
+#include "report/analysis_json.hpp"
+#include "report/analysis_text.hpp"
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"

@@ -8,8 +8,8 @@
 #include "analysis/complete_model.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/report.hpp"
-#include "parse/printer.hpp"
+#include "report/describe.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 

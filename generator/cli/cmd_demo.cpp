@@ -16,10 +16,10 @@
 #include "estimation/simulation.hpp"
 #include "parse/parser.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/report.hpp"
+#include "report/describe.hpp"
 #include "kinematics/forward.hpp"
-#include "cli/synthesis_report.hpp"
-#include "parse/printer.hpp"
+#include "report/synthesis_report.hpp"
+#include "io/printer.hpp"
 #include "synthesis/synthesize.hpp"
 
 namespace kinsynth::cli {

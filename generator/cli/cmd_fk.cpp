@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/quantity_list.hpp"
-#include "cli/report.hpp"
+#include "report/describe.hpp"
 #include "kinematics/forward.hpp"
 
 namespace kinsynth::cli {

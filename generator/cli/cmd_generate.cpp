@@ -13,9 +13,9 @@
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
 #include "cli/rig_options.hpp"
-#include "cli/synthesis_report.hpp"
+#include "report/synthesis_report.hpp"
 #include "codegen/generate_code.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

@@ -13,10 +13,10 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
-#include "cli/report.hpp"
+#include "report/describe.hpp"
 #include "estimation/least_squares.hpp"
-#include "estimation/measurement_file.hpp"
-#include "parse/printer.hpp"
+#include "io/measurement_file.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

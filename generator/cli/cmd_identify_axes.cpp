@@ -13,8 +13,8 @@
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/axis_experiment.hpp"
-#include "estimation/measurement_file.hpp"
-#include "parse/printer.hpp"
+#include "io/measurement_file.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

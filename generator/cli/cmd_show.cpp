@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/report.hpp"
-#include "parse/printer.hpp"
+#include "report/describe.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 

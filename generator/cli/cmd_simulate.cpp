@@ -13,9 +13,9 @@
 #include "cli/output_file.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "estimation/experiment_design.hpp"
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "estimation/simulation.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

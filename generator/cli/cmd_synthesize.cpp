@@ -9,7 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/rig_options.hpp"
-#include "cli/synthesis_report.hpp"
+#include "report/synthesis_report.hpp"
 
 namespace kinsynth::cli {
 namespace {

@@ -1,11 +1,11 @@
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include "parse/lexer.hpp"
 #include "parse/parse_error.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "parse/units.hpp"
 
 namespace kinsynth {

@@ -1,4 +1,4 @@
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 #include <charconv>
 

@@ -1,7 +1,7 @@
-#include "analysis/report_json.hpp"
+#include "report/analysis_json.hpp"
 
-#include "analysis/json_writer.hpp"
-#include "parse/printer.hpp"
+#include "report/json_writer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth {
 namespace {

@@ -1,10 +1,10 @@
-#include "analysis/report_text.hpp"
+#include "report/analysis_text.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/report.hpp"
+#include "report/describe.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "analysis/json_writer.hpp"
+#include "report/json_writer.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,12 +1,12 @@
-#include "cli/synthesis_report.hpp"
+#include "report/synthesis_report.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "analysis/json_writer.hpp"
-#include "cli/report.hpp"
-#include "parse/printer.hpp"
+#include "report/json_writer.hpp"
+#include "report/describe.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

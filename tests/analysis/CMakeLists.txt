@@ -11,7 +11,6 @@ kinsynth_test(test_analysis
   classification_test.cpp
   reference_ranks_test.cpp
   random_arms_test.cpp
-  json_writer_test.cpp
   ../support/random_model.cpp)
 target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_analysis PRIVATE kinsynth_analysis kinsynth_parse)

@@ -14,7 +14,7 @@
 
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "tool_runner.hpp"
 
 namespace kinsynth {

@@ -3,7 +3,7 @@
 
 #include <numbers>
 
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "estimation/simulation.hpp"
 #include "parse/parse_error.hpp"
 #include "parse/parser.hpp"

@@ -8,4 +8,4 @@ kinsynth_test(test_kinematics
   jacobian_test.cpp
   ../support/random_model.cpp)
 target_include_directories(test_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_kinematics PRIVATE kinsynth_parse kinsynth_kinematics)
+target_link_libraries(test_kinematics PRIVATE kinsynth_parse kinsynth_io kinsynth_kinematics)

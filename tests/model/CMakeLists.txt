@@ -11,4 +11,4 @@ kinsynth_test(test_model_language
   malformed_soup_test.cpp
   ../support/random_model.cpp)
 target_include_directories(test_model_language PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_model_language PRIVATE kinsynth_parse)
+target_link_libraries(test_model_language PRIVATE kinsynth_parse kinsynth_io)

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "support/random_model.hpp"
 
 namespace kinsynth {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analysis/json_writer.hpp"
+#include "report/json_writer.hpp"
 
 using namespace kinsynth;
 

@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "synthesis/synthesize.hpp"
 
 using namespace kinsynth;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "synthesis/synthesize.hpp"
 
 using namespace kinsynth;

@@ -8,7 +8,7 @@
 
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "synthesis/synthesize.hpp"
 
 using namespace kinsynth;

@@ -1,0 +1,11 @@
+# kinsynth_report: the text and JSON reports of the analysis and the
+# synthesis, the model and pose descriptions of the commands, and the JSON
+# writer they share. The algorithm stages never include it.
+add_library(kinsynth_report STATIC
+  json_writer.cpp
+  analysis_text.cpp
+  analysis_json.cpp
+  describe.cpp
+  synthesis_report.cpp)
+target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis PRIVATE kinsynth_io fmt::fmt)
+kinsynth_warnings(kinsynth_report)
