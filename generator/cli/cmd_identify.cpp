@@ -7,13 +7,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <Eigen/Cholesky>
-
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
 #include "report/describe.hpp"
+#include "estimation/estimate_uncertainty.hpp"
 #include "estimation/least_squares.hpp"
 #include "io/measurement_file.hpp"
 #include "io/printer.hpp"
@@ -36,18 +35,14 @@ void run(const IdentifyOptions& o) {
   if (rows <= static_cast<double>(estimated))
     throw CommandError(fmt::format("{} measured values cannot determine {} parameters", obs.measured.size(), estimated));
   EstimationSummary s;
+  Eigen::MatrixXd cov;  // eq. (28), with the noise level the residual implies
   try {
     s = estimate_parameters(model, table.kind, obs, o.max_iterations);
+    cov = estimate_uncertainty(model, table.kind, obs, s).covariance;
   } catch (const std::invalid_argument& e) {
     throw CommandError(std::string(e.what()) + "; reduce the model first (kinsynth synthesize) or measure more varied configurations");
   }
-  // Noise level estimated from the residual, then the covariance of eq. (28).
-  const double sigma = std::sqrt(2.0 * s.final_cost / (rows - static_cast<double>(estimated)));
-  Model calibrated = model;
-  for (std::size_t i = 0; i < calibrated.parameters.size(); ++i)
-    calibrated.parameters[i].nominal = s.parameters[static_cast<Eigen::Index>(i)];
-  const Eigen::MatrixXd J = stacked_jacobian(calibrated, table.kind, obs.configurations, s.parameters);
-  const Eigen::MatrixXd cov = sigma * sigma * (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
+  const Model calibrated = calibrated_model(model, s);
 
   std::cout << fmt::format("{} {} measurements, {} estimated parameters\n{}\n", obs.configurations.cols(),
                            table.kind == Measurement::Pose ? "pose" : "position", estimated, s.message);

@@ -10,9 +10,9 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
+#include "estimation/axis_radius.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
-#include "kinematics/forward.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -32,20 +32,6 @@ std::string readings_text(const std::vector<double>& q, JointType type) {
     out += type == JointType::Revolute ? fmt::format("{:.1f}", v * 180 / std::numbers::pi) : fmt::format("{:.4f}", v);
   }
   return out + (type == JointType::Revolute ? " deg" : " m");
-}
-
-// Radius of the tool point's circle about joint j's axis at the reference
-// configuration (joint values at mid-range): the r of eq. (25).
-double rotation_radius(const Model& model, std::size_t j, const Eigen::VectorXd& q) {
-  std::vector<Eigen::Isometry3d> frames;
-  chain_frames(model, q, model.nominal_parameters(), frames);
-  std::size_t factor = 0;
-  for (std::size_t k = 0; k < model.factors.size(); ++k)
-    if (model.factors[k].kind == Factor::Kind::Joint && model.factors[k].index == j) factor = k;
-  const Eigen::Isometry3d& f = frames[factor];
-  const Eigen::Vector3d axis = f.linear().col(static_cast<int>(model.joints[j].axis));
-  const Eigen::Vector3d d = frames.back() * model.tool_point_or_origin() - f.translation();
-  return (d - axis * axis.dot(d)).norm();
 }
 
 void run(const PlanOptions& o) {
@@ -69,7 +55,8 @@ void run(const PlanOptions& o) {
     uniform.push_back(uniform_axis_readings(o.per_axis, joint.lower, joint.upper));
     std::cout << fmt::format("{}: D-optimal  {}\n{}  uniform    {}\n", joint.variable, readings_text(optimal.back(), joint.type),
                              std::string(joint.variable.size(), ' '), readings_text(uniform.back(), joint.type));
-    const double r = joint.type == JointType::Revolute ? rotation_radius(model, j, reference) : 0.0;
+    // r of eq. (25) at the reference configuration (joint values at mid-range).
+    const double r = joint.type == JointType::Revolute ? tool_point_axis_radius(model, j, reference) : 0.0;
     if (joint.type == JointType::Revolute && r < 1e-9) {
       std::cout << "    the tool point lies on this axis: its direction cannot be identified from the tool point\n";
       continue;

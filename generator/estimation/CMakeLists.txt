@@ -1,3 +1,3 @@
-add_library(kinsynth_estimation STATIC axis_identification.cpp experiment_design.cpp least_squares.cpp plan_comparison.cpp simulation.cpp axis_experiment.cpp)
+add_library(kinsynth_estimation STATIC axis_identification.cpp experiment_design.cpp least_squares.cpp plan_comparison.cpp simulation.cpp estimate_uncertainty.cpp axis_radius.cpp axis_experiment.cpp)
 target_link_libraries(kinsynth_estimation PUBLIC kinsynth_kinematics)
 kinsynth_warnings(kinsynth_estimation)

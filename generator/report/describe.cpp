@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace kinsynth::cli {
+namespace kinsynth {
 
 std::string format_value(double v, Motion dimension) {
   if (dimension == Motion::Translation) return fmt::format("{:.6g} m", v);
@@ -71,4 +71,4 @@ std::string describe_pose(const Eigen::Isometry3d& pose) {
   return out;
 }
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

@@ -7,7 +7,7 @@
 
 #include "model/model.hpp"
 
-namespace kinsynth::cli {
+namespace kinsynth {
 
 // The model's joints and its parameters grouped by role, each line
 // prefixed with "# " so that the text stays a valid model file.
@@ -20,4 +20,4 @@ std::string describe_pose(const Eigen::Isometry3d& pose);
 // A value in the parameter's own unit: "0.4318 m" or "1.5708 rad (90 deg)".
 std::string format_value(double v, Motion dimension);
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

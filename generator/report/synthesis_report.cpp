@@ -8,7 +8,7 @@
 #include "report/describe.hpp"
 #include "io/printer.hpp"
 
-namespace kinsynth::cli {
+namespace kinsynth {
 namespace {
 
 std::string gap_text(double gap) { return std::isinf(gap) ? "full rank" : fmt::format("gap {:.2e}", gap); }
@@ -104,4 +104,4 @@ std::string synthesis_json_report(const SynthesisResult& r, const MeasurementSpe
   return out;
 }
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

@@ -8,7 +8,7 @@
 #include "analysis/measurement.hpp"
 #include "synthesis/synthesize.hpp"
 
-namespace kinsynth::cli {
+namespace kinsynth {
 
 std::string synthesis_text_report(const SynthesisResult& result, const MeasurementSpec& measurement,
                                   const SynthesisOptions& options);
@@ -18,4 +18,4 @@ std::string synthesis_json_report(const SynthesisResult& result, const Measureme
 // "12 parameters = rank 12 of the reduced model = rank 12 of the complete model (...)".
 std::string proof_line(const RankProof& proof);
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth
