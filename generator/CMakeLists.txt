@@ -1,7 +1,9 @@
 # The kinsynth tool, one static library per stage:
 # parse -> model -> kinematics (numeric) -> symbolic (GiNaC) -> analysis ->
 # synthesis -> codegen; estimation (axis identification, least squares,
-# experiment design) on the numeric model; and the command-line front end in cli/.
+# experiment design) on the numeric model; the file formats (io/) and the
+# reports (report/) on top of the stages, which never include them; and the
+# command-line front end in cli/.
 # The runtime's header-only solver, covariance and rank rule serve the tool
 # too: one of each.
 include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
@@ -13,4 +15,6 @@ add_subdirectory(analysis)
 add_subdirectory(synthesis)
 add_subdirectory(estimation)
 add_subdirectory(codegen)
+add_subdirectory(io)
+add_subdirectory(report)
 add_subdirectory(cli)

@@ -18,9 +18,9 @@
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
 #include "estimation/calibration.hpp"
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "estimation/validation.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {

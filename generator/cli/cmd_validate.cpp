@@ -11,7 +11,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 
 namespace kinsynth::cli {
 namespace {

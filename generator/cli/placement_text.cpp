@@ -6,7 +6,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/quantity_list.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth::cli {
 
