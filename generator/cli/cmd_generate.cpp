@@ -15,6 +15,7 @@
 #include "cli/rig_options.hpp"
 #include "report/synthesis_report.hpp"
 #include "codegen/generate_code.hpp"
+#include "estimation/calibration.hpp"
 #include "io/printer.hpp"
 
 namespace kinsynth::cli {
@@ -49,7 +50,9 @@ void register_generate(CLI::App& app) {
   auto opt = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Write specialised, allocation-free C++ for a model");
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
-  add_rig_options(*cmd, opt->rig, "position (the tool point) or pose");
+  add_rig_options(*cmd, opt->rig,
+                  "position (the tool point), pose, or relative-position / relative-pose (the measuring frame's "
+                  "six placement parameters come last)");
   add_synthesis_options(*cmd, opt->synthesis);
   cmd->add_flag("--as-written", opt->as_written,
                 "generate for the model as written (its non-fixed parameters) instead of synthesising its "
@@ -61,9 +64,6 @@ void register_generate(CLI::App& app) {
   cmd->callback([opt] {
     const Model nominal = load_model_argument(opt->model);
     MeasurementSpec spec = measurement_spec(opt->rig);
-    if (is_relative(spec.kind))
-      throw CommandError("--measure " + opt->rig.measure +
-                         ": generated code measures in the base frame; use position or pose");
     Model model = nominal;
     if (spec.tool_point) model.tool_point = spec.tool_point;
     if (!opt->as_written) {
@@ -73,6 +73,11 @@ void register_generate(CLI::App& app) {
     } else if (!opt->synthesis.method.empty() || !opt->synthesis.strategy.empty()) {
       throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
     }
+    // A relative rig measures M p: the code carries the measuring frame's
+    // block in front of the robot, its six parameters (mTx .. mRz) last,
+    // nominally the identity; start them from a registration of the nominal
+    // tool points onto the measured ones (kinsynth identify prints one).
+    if (is_relative(spec.kind)) model = with_measuring_frame(model, BlockValues{});
     CodegenOptions options;
     options.name = opt->name.empty() ? model.name : opt->name;
     options.command = command_line(*opt, options.name);

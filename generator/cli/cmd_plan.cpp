@@ -11,6 +11,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "estimation/axis_radius.hpp"
+#include "estimation/calibration.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
 
@@ -37,7 +38,16 @@ std::string readings_text(const std::vector<double>& q, JointType type) {
 void run(const PlanOptions& o) {
   const Model model = load_model_argument(o.model);
   if (o.per_axis < 2) throw CommandError("--per-axis: at least 2 readings per joint, got " + std::to_string(o.per_axis));
-  const Measurement m = parse_pose_or_position(o.measure, "--measure");
+  const auto rig = parse_measurement_name(o.measure);
+  if (!rig)
+    throw CommandError("--measure: unknown measurement '" + o.measure +
+                       "' (expected position, pose, relative-position or relative-pose)");
+  const Measurement m = observed_quantity(*rig);
+  // A relative rig adds the measuring frame's six parameters; the robot's
+  // standard deviations do not depend on where that frame stands (a rigid
+  // move of the frame turns isotropic noise into isotropic noise), so the
+  // identity placement serves.
+  const Model planned = is_relative(*rig) ? with_measuring_frame(model, BlockValues{}) : model;
   const double sigma = parse_single_quantity(o.sigma, Motion::Translation, "--sigma");
   if (!(sigma > 0)) throw CommandError("--sigma: must be positive, e.g. 0.2mm");
 
@@ -76,12 +86,12 @@ void run(const PlanOptions& o) {
     return;
   }
   try {
-    const Eigen::VectorXd s_opt = parameter_covariance(model, m, product_plan(optimal), sigma).diagonal().cwiseSqrt();
-    const Eigen::VectorXd s_uni = parameter_covariance(model, m, product_plan(uniform), sigma).diagonal().cwiseSqrt();
+    const Eigen::VectorXd s_opt = parameter_covariance(planned, m, product_plan(optimal), sigma).diagonal().cwiseSqrt();
+    const Eigen::VectorXd s_uni = parameter_covariance(planned, m, product_plan(uniform), sigma).diagonal().cwiseSqrt();
     std::cout << "predicted standard deviation of each estimated parameter (eq. 28):\n";
-    const std::vector<std::size_t> free = model.free_parameters();
+    const std::vector<std::size_t> free = planned.free_parameters();
     for (std::size_t c = 0; c < free.size(); ++c) {
-      const Parameter& p = model.parameters[free[c]];
+      const Parameter& p = planned.parameters[free[c]];
       const bool length = p.motion.motion == Motion::Translation;
       const auto i = static_cast<Eigen::Index>(c);
       std::cout << fmt::format("  {:<6} {:>10.4g} {} (D-optimal)  {:>10.4g} {} (uniform)  {:.2f}x\n", p.name,
@@ -101,7 +111,7 @@ void register_plan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan", "D-optimal measurement plans per axis and for the geometric parameters");
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
   cmd->add_option("--per-axis", opt->per_axis, "readings per joint (default 4)");
-  cmd->add_option("--measure", opt->measure, "what is measured of the tool: position (default) or pose");
+  cmd->add_option("--measure", opt->measure, "what is measured of the tool: position (default), pose, relative-position or relative-pose (a measuring frame at an unknown place, whose six parameters are estimated too)");
   cmd->add_option("--sigma", opt->sigma, "measurement noise per coordinate (default 0.2mm)");
   cmd->add_option("--max-configurations", opt->max_configurations, "largest product plan to evaluate (default 20000)");
   cmd->callback([opt] { run(*opt); });

@@ -94,6 +94,22 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
     r.placement_start = register_measuring_frame(robot, obs, &r.registration_rms);
     r.fitted = with_measuring_frame(robot, *r.placement_start);
   }
+  // A file in other units than the model shows as a scale between the
+  // measured and the nominal tool points: mm read as metres gives 1000.
+  try {
+    Eigen::Matrix3Xd nominal(3, obs.configurations.cols());
+    const Eigen::VectorXd params = robot.nominal_parameters();
+    for (Eigen::Index i = 0; i < nominal.cols(); ++i)
+      nominal.col(i) = measured_pose(robot, obs.configurations.col(i), params).position;
+    const double scale = register_points(nominal, obs.measured.topRows<3>(), true).scale;
+    if (scale > 3.0 || scale < 1.0 / 3.0)
+      r.warnings.push_back(fmt::format(
+          "the measured points spread {:.4g} times as far as the model's: the measurement file's units may be wrong "
+          "(values without a unit are metres; write 412.5mm, or convert the file)",
+          scale));
+  } catch (const std::invalid_argument&) {
+    // Too few or non-finite points: the estimation below says what is wrong.
+  }
   r.estimation = estimate_parameters(r.fitted, observed, obs, options.solver);
   const EstimationSummary& s = r.estimation;
   r.calibrated = robot;

@@ -25,6 +25,20 @@ if "$kinsynth" identify reduced.kin --data data.csv --out calibrated.kin 2> err.
 fi
 grep -q -- "--force" err.txt
 
+# A fit that starts at its optimum converges and is written.
+"$kinsynth" identify calibrated.kin --data data.csv --out again.kin | tee again.txt
+grep -q "^converged" again.txt
+test -s again.kin
+
+# A value whose square overflows is refused, naming the measurement, and
+# nothing is written.
+awk -F', ' 'NR == 5 { $7 = "1e308" } { print }' OFS=', ' data.csv > overflow.csv
+if "$kinsynth" identify reduced.kin --data overflow.csv --out overflow.kin 2> overflow.txt; then
+  echo "identify accepted a value of 1e308"; exit 1
+fi
+grep -q "measurement [0-9]*: its residual at the starting parameters is not finite" overflow.txt
+test ! -e overflow.kin
+
 tool() { "$kinsynth" fk "$1" --q "0.3, -0.5, 1, 0.2, 0.4, 0.1" | sed -n 's/^tool point: x = \(.*\) m, y = \(.*\) m, z = \(.*\) m$/\1 \2 \3/p'; }
 read -r tx ty tz <<< "$(tool truth.kin)"
 read -r cx cy cz <<< "$(tool calibrated.kin)"

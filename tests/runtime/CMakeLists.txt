@@ -22,5 +22,5 @@ if(COMMAND kinsynth_add_model)
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
   kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
   target_link_libraries(test_runtime_generated PRIVATE
-    kinsynth_runtime runtime_paper_reduced_model runtime_planar2r_model)
+    kinsynth_runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
 endif()
