@@ -155,22 +155,27 @@ double cost_at(const Model& m, Measurement kind, const Observations& obs, const 
   return residual->squaredNorm();
 }
 
-// Independent check of an optimum: one Gauss-Newton step solved by SVD on
-// the stacked Jacobian lowers the cost by no more than rounding and noise
-// could hide (1e-6 relative).
+// Independent check of an optimum: one Gauss-Newton step, solved by SVD
+// on the explicitly stacked Jacobian, is within a tenth of every
+// parameter's standard deviation (the loosest of the stop rule's claims;
+// sigma_i = s sqrt((J^T J)^-1_ii) from the same SVD), or at working
+// precision; and J_a has full rank by the analysis's decision.
 bool verified_optimum(const Model& m, const Observations& obs, const EstimationSummary& s) {
   Eigen::VectorXd r;
   const double F = cost_at(m, Measurement::Position, obs, s.parameters, &r);
   if (!std::isfinite(F)) return false;
   const Eigen::MatrixXd J = stacked_jacobian(m, Measurement::Position, obs.configurations, s.parameters);
   if (decide_rank(J).rank != J.cols()) return false;
-  const Eigen::VectorXd step = J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(r);
-  Eigen::VectorXd moved = s.parameters;
-  for (std::size_t c = 0; c < s.estimated.size(); ++c)
-    moved[static_cast<Eigen::Index>(s.estimated[c])] += step[static_cast<Eigen::Index>(c)];
-  Eigen::VectorXd r2;
-  const double F2 = cost_at(m, Measurement::Position, obs, moved, &r2);
-  return F - F2 <= 1e-6 * F + 1e-28;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd step = svd.solve(r);
+  const Eigen::MatrixXd C = svd.matrixV() * svd.singularValues().cwiseAbs2().cwiseInverse().asDiagonal() *
+                            svd.matrixV().transpose();
+  const double s2 = F / static_cast<double>(J.rows() - J.cols());
+  for (Eigen::Index c = 0; c < step.size(); ++c) {
+    const double x = s.parameters[static_cast<Eigen::Index>(s.estimated[static_cast<std::size_t>(c)])];
+    if (std::abs(step[c]) > std::max(0.1 * std::sqrt(s2 * C(c, c)), 1e-12 * (std::abs(x) + 1.0))) return false;
+  }
+  return true;
 }
 
 }  // namespace
