@@ -91,6 +91,8 @@ TEST_CASE("relative rigs at random placements: robot within 3 sigma, placement r
     INFO(file);
     const Model robot = reduced_for(file, MeasurementKind::RelativePosition);
     const Recovery r = relative_recovery(robot, 100, 25e-6);
+    MESSAGE(fmt::format("{}: {} runs, {} converged, {} placements recovered, {} of {} robot estimates within 3 sigma",
+                        file, r.runs, r.converged, r.placements, r.within, r.parameters));
     CHECK(r.runs >= 95);
     CHECK(r.converged == r.runs);
     CHECK(r.placements == r.converged);
@@ -238,6 +240,7 @@ TEST_CASE("estimation never claims what it did not reach") {
     }
   }
   // The property was exercised both ways.
+  MESSAGE(fmt::format("{} estimations claimed convergence (all verified), {} refused", claimed, refused));
   CHECK(claimed > 5);
   CHECK(refused > 5);
 }
