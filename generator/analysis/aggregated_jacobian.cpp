@@ -43,6 +43,20 @@ int resolved_sample_count(const Model& model, const MeasurementSpec& measurement
 
 AggregatedJacobian aggregated_jacobian(const Model& nominal, const MeasurementSpec& measurement,
                                        const SamplingOptions& sampling) {
+  const Eigen::Index columns = static_cast<Eigen::Index>(nominal.free_parameters().size()) +
+                               (is_relative(measurement.kind) ? 6 : 0);
+  if (sampling.samples < 0) throw std::invalid_argument(fmt::format("sample count {} is negative", sampling.samples));
+  const int m = resolved_sample_count(nominal, measurement, sampling);
+  if (m < columns)
+    throw std::invalid_argument(fmt::format(
+        "too few samples: m = {} configurations for {} unknown columns; at least {} are needed "
+        "(the paper asks for m well above the parameter count)",
+        m, columns, columns));
+  return aggregated_jacobian_at(nominal, measurement, sample_configurations(nominal, m, sampling.seed));
+}
+
+AggregatedJacobian aggregated_jacobian_at(const Model& nominal, const MeasurementSpec& measurement,
+                                          const Eigen::MatrixXd& configurations) {
   Model model = nominal;
   if (measurement.tool_point) model.tool_point = *measurement.tool_point;
   const Measurement observed = observed_quantity(measurement.kind);
@@ -50,17 +64,13 @@ AggregatedJacobian aggregated_jacobian(const Model& nominal, const MeasurementSp
   const std::vector<std::size_t> free = model.free_parameters();
   const int frame_columns = is_relative(measurement.kind) ? 6 : 0;
   const Eigen::Index columns = static_cast<Eigen::Index>(free.size()) + frame_columns;
-
-  if (sampling.samples < 0) throw std::invalid_argument(fmt::format("sample count {} is negative", sampling.samples));
-  const int m = resolved_sample_count(model, measurement, sampling);
-  if (m < columns)
-    throw std::invalid_argument(fmt::format(
-        "too few samples: m = {} configurations for {} unknown columns; at least {} are needed "
-        "(the paper asks for m well above the parameter count)",
-        m, columns, columns));
+  if (configurations.rows() != static_cast<Eigen::Index>(model.dof()))
+    throw std::invalid_argument(fmt::format("configurations have {} joint values each, the model has {} joints",
+                                            configurations.rows(), model.dof()));
+  const Eigen::Index m = configurations.cols();
 
   AggregatedJacobian a;
-  a.configurations = sample_configurations(model, m, sampling.seed);
+  a.configurations = configurations;
   a.measuring_frame_columns = frame_columns;
   for (std::size_t p : free) {
     a.parameter_of_column.push_back(static_cast<int>(p));

@@ -36,6 +36,11 @@ struct AggregatedJacobian {
 AggregatedJacobian aggregated_jacobian(const Model& model, const MeasurementSpec& measurement,
                                        const SamplingOptions& sampling);
 
+// The same at given configurations (dof x m, one per column): the
+// identification Jacobian of a measurement plan, whatever the rig measures.
+AggregatedJacobian aggregated_jacobian_at(const Model& model, const MeasurementSpec& measurement,
+                                          const Eigen::MatrixXd& configurations);
+
 // The m that aggregated_jacobian() uses: sampling.samples, or when that is 0
 // the default max(200, 10 x columns).
 int resolved_sample_count(const Model& model, const MeasurementSpec& measurement, const SamplingOptions& sampling);

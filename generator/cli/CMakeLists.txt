@@ -20,6 +20,8 @@ add_library(kinsynth_cli STATIC
   cmd_complete.cpp
   cmd_analyze.cpp
   cmd_plan.cpp
+  plan_poses.cpp
+  cmd_derive.cpp
   cmd_simulate.cpp
   cmd_identify_axes.cpp
   cmd_identify.cpp
@@ -32,7 +34,7 @@ add_library(kinsynth_cli STATIC
   cmd_demo.cpp
   commands.cpp)
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen CLI11::CLI11 fmt::fmt)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)
 
 add_executable(kinsynth main.cpp)

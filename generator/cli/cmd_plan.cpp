@@ -1,4 +1,7 @@
-// kinsynth plan MODEL: D-optimal measurement plans (paper section 6).
+// kinsynth plan MODEL: measurement plans (paper section 6). Per-axis
+// D-optimal readings and their product plan, or with --poses N a plan of N
+// poses chosen from candidates (plan_poses.cpp).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -10,20 +13,15 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
+#include "cli/plan_options.hpp"
+#include "cli/synthesis_report.hpp"
 #include "estimation/experiment_design.hpp"
-#include "estimation/least_squares.hpp"
+#include "estimation/plan_quality.hpp"
 #include "kinematics/forward.hpp"
+#include "parse/printer.hpp"
 
 namespace kinsynth::cli {
 namespace {
-
-struct PlanOptions {
-  std::string model;
-  int per_axis = 4;
-  std::string measure = "position";
-  std::string sigma = "0.2mm";
-  int max_configurations = 20000;
-};
 
 std::string readings_text(const std::vector<double>& q, JointType type) {
   std::string out;
@@ -48,12 +46,28 @@ double rotation_radius(const Model& model, std::size_t j, const Eigen::VectorXd&
   return (d - axis * axis.dot(d)).norm();
 }
 
-void run(const PlanOptions& o) {
-  const Model model = load_model_argument(o.model);
-  if (o.per_axis < 2) throw CommandError("--per-axis: at least 2 readings per joint, got " + std::to_string(o.per_axis));
-  const Measurement m = parse_pose_or_position(o.measure, "--measure");
-  const double sigma = parse_single_quantity(o.sigma, Motion::Translation, "--sigma");
-  if (!(sigma > 0)) throw CommandError("--sigma: must be positive, e.g. 0.2mm");
+// The rank evidence of a plan that does not identify its model.
+std::string rank_evidence(const PlanQuality& q) {
+  std::string s = fmt::format("rank {} of {} columns (singular values of J with unit-norm columns above {:.3g} count;",
+                              q.rank.rank, q.column_names.size(), q.rank.threshold);
+  const Eigen::Index n = q.rank.singular_values.size();
+  for (Eigen::Index k = std::max<Eigen::Index>(0, q.rank.rank - 2); k < n; ++k)
+    s += fmt::format(" s{} = {:.3g}", k + 1, q.rank.singular_values[k]);
+  return s + ")";
+}
+
+void run_axis_plans(const PlanOptions& o, const PlanSetting& setting) {
+  const Model& model = setting.model;
+  const double sigma = setting.sigma;
+  // The size of the product is known from the counts alone: refuse before
+  // any per-axis plan is optimised.
+  const std::vector<std::size_t> sizes(model.dof(), static_cast<std::size_t>(o.per_axis));
+  if (!product_plan_size(sizes, o.max_configurations))
+    throw CommandError(fmt::format(
+        "--per-axis {}: the product plan would have {}^{} = {:.3g} configurations, more than --max-configurations {}; "
+        "use fewer readings per joint, or --poses N",
+        o.per_axis, o.per_axis, model.dof(), std::pow(static_cast<double>(o.per_axis), static_cast<double>(model.dof())),
+        o.max_configurations));
 
   const auto n = static_cast<Eigen::Index>(model.dof());
   Eigen::VectorXd reference(n);
@@ -66,7 +80,7 @@ void run(const PlanOptions& o) {
   for (std::size_t j = 0; j < model.dof(); ++j) {
     const Joint& joint = model.joints[j];
     optimal.push_back(optimal_axis_readings(joint.type, o.per_axis, joint.lower, joint.upper));
-    uniform.push_back(uniform_axis_readings(o.per_axis, joint.lower, joint.upper));
+    uniform.push_back(uniform_axis_readings(joint.type, o.per_axis, joint.lower, joint.upper));
     std::cout << fmt::format("{}: D-optimal  {}\n{}  uniform    {}\n", joint.variable, readings_text(optimal.back(), joint.type),
                              std::string(joint.variable.size(), ' '), readings_text(uniform.back(), joint.type));
     const double r = joint.type == JointType::Revolute ? rotation_radius(model, j, reference) : 0.0;
@@ -81,42 +95,94 @@ void run(const PlanOptions& o) {
                              joint.type == JointType::Revolute ? fmt::format(", radius {:.3f} m", r) : "");
   }
 
-  double count = 1;
-  for (const auto& s : optimal) count *= static_cast<double>(s.size());
-  std::cout << fmt::format("\n== Product plan for the geometric parameters (paper 6.2): {:.0f} configurations\n", count);
-  if (count > o.max_configurations) {
-    std::cout << fmt::format("more than --max-configurations = {}: use fewer readings per joint\n", o.max_configurations);
+  const Eigen::MatrixXd opt_plan = product_plan(optimal, o.max_configurations);
+  const Eigen::MatrixXd uni_plan = product_plan(uniform, o.max_configurations);
+  std::cout << fmt::format("\n== Product plan for the geometric parameters (paper 6.2): {} configurations\n", opt_plan.cols());
+  const AggregatedJacobian probe = aggregated_jacobian_at(model, setting.spec, opt_plan.leftCols(1));
+  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(probe.J.cols());
+  const PlanQuality q_opt = assess_plan(model, setting.spec, opt_plan, DesignCriterion::D, unit, sigma);
+  const PlanQuality q_uni = assess_plan(model, setting.spec, uni_plan, DesignCriterion::D, unit, sigma);
+  for (const auto* q : {&q_opt, &q_uni}) {
+    if (q->identifiable) continue;
+    std::cout << fmt::format("the {} product plan does not identify every parameter: {}\n",
+                             q == &q_opt ? "D-optimal" : "uniform", rank_evidence(*q));
+  }
+  if (!q_opt.identifiable || !q_uni.identifiable) {
+    std::cout << (o.as_written ? "the model as written has redundant parameters, or the plan is too small: plan for "
+                                 "its reduced model (drop --as-written), or use more readings per joint\n"
+                               : "use more readings per joint, or --poses N\n");
+    if (!q_opt.identifiable) return;
+  }
+  std::cout << fmt::format("condition number (unit-norm columns): {:.4g} (D-optimal){}\n", q_opt.condition,
+                           q_uni.identifiable ? fmt::format(", {:.4g} (uniform)", q_uni.condition) : "");
+  std::cout << "predicted standard deviation of each estimated parameter (eq. 28):\n";
+  for (std::size_t c = 0; c < q_opt.column_names.size(); ++c) {
+    const auto i = static_cast<Eigen::Index>(c);
+    const char* unit_name = q_opt.column_is_length[c] ? "mm  " : "mrad";
+    std::string line = fmt::format("  {:<6} {:>10.4g} {} (D-optimal)", q_opt.column_names[c], q_opt.sigma[i] * 1e3, unit_name);
+    if (q_uni.identifiable)
+      line += fmt::format("  {:>10.4g} {} (uniform)  {:.2f}x", q_uni.sigma[i] * 1e3, unit_name, q_uni.sigma[i] / q_opt.sigma[i]);
+    std::cout << line << "\n";
+  }
+}
+
+void run(const PlanOptions& o) {
+  const Model nominal = load_model_argument(o.model);
+  if (o.per_axis < 2) throw CommandError("--per-axis: at least 2 readings per joint, got " + std::to_string(o.per_axis));
+  if (o.max_configurations < 1)
+    throw CommandError("--max-configurations: must be positive, got " + std::to_string(o.max_configurations));
+  PlanSetting setting;
+  setting.spec = measurement_spec(o.rig);
+  setting.sigma = parse_single_quantity(o.sigma, Motion::Translation, "--sigma");
+  if (!(setting.sigma > 0)) throw CommandError("--sigma: must be positive, e.g. 0.2mm");
+  setting.model = nominal;
+  if (setting.spec.tool_point) setting.model.tool_point = setting.spec.tool_point;
+  if (!o.as_written) {
+    // As generate does: plan for the complete, irreducible model of the rig,
+    // whose parameters have a covariance.
+    const SynthesisResult reduced = synthesize(nominal, setting.spec, synthesis_options(o.synthesis, o.rig));
+    setting.model = reduced.reduced;
+    std::cout << "reduced model: " << format_chain(setting.model) << "\nproof: " << proof_line(reduced.proof) << "\n\n";
+  } else if (!o.synthesis.method.empty() || !o.synthesis.strategy.empty()) {
+    throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
+  }
+  if (o.poses > 0) {
+    run_pose_plan(o, setting);
     return;
   }
-  try {
-    const Eigen::VectorXd s_opt = parameter_covariance(model, m, product_plan(optimal), sigma).diagonal().cwiseSqrt();
-    const Eigen::VectorXd s_uni = parameter_covariance(model, m, product_plan(uniform), sigma).diagonal().cwiseSqrt();
-    std::cout << "predicted standard deviation of each estimated parameter (eq. 28):\n";
-    const std::vector<std::size_t> free = model.free_parameters();
-    for (std::size_t c = 0; c < free.size(); ++c) {
-      const Parameter& p = model.parameters[free[c]];
-      const bool length = p.motion.motion == Motion::Translation;
-      const auto i = static_cast<Eigen::Index>(c);
-      std::cout << fmt::format("  {:<6} {:>10.4g} {} (D-optimal)  {:>10.4g} {} (uniform)  {:.2f}x\n", p.name,
-                               s_opt[i] * (length ? 1e3 : 1e3), length ? "mm  " : "mrad", s_uni[i] * 1e3,
-                               length ? "mm  " : "mrad", s_uni[i] / s_opt[i]);
-    }
-  } catch (const std::invalid_argument& e) {
-    std::cout << "no covariance: " << e.what()
-              << ";\nthe model has redundant parameters: plan for a reduced model (kinsynth synthesize) instead\n";
-  }
+  if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
+  run_axis_plans(o, setting);
 }
 
 }  // namespace
 
 void register_plan(CLI::App& app) {
   auto opt = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "D-optimal measurement plans per axis and for the geometric parameters");
+  opt->rig.measure = "position";
+  CLI::App* cmd = app.add_subcommand("plan", "Measurement plans: D-optimal readings per axis and their product, or N "
+                                             "poses chosen from candidates (--poses)");
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
-  cmd->add_option("--per-axis", opt->per_axis, "readings per joint (default 4)");
-  cmd->add_option("--measure", opt->measure, "what is measured of the tool: position (default) or pose");
+  add_rig_options(*cmd, opt->rig, "position, pose, relative-position or relative-pose");
+  add_synthesis_options(*cmd, opt->synthesis);
+  cmd->add_flag("--as-written", opt->as_written,
+                "plan for the model as written instead of synthesising its complete, irreducible model for the rig");
+  cmd->add_option("--per-axis", opt->per_axis, "readings per joint of the axis and product plans (default 4)");
   cmd->add_option("--sigma", opt->sigma, "measurement noise per coordinate (default 0.2mm)");
-  cmd->add_option("--max-configurations", opt->max_configurations, "largest product plan to evaluate (default 20000)");
+  cmd->add_option("--max-configurations", opt->max_configurations,
+                  "largest product plan to evaluate (default 20000); checked before any plan is computed");
+  cmd->add_option("--poses", opt->poses, "choose N poses from the candidates (greedy D-optimal start, then exchanges)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--candidates", opt->candidates,
+                  "with --poses: a count M of random poses within the joint limits (default max(1000, 20 N)), or a "
+                  "file of reachable poses in the measurement-file format (joint columns; x, y, z optional)");
+  cmd->add_option("--criterion", opt->criterion,
+                  "with --poses: d (maximise det of the information: smallest confidence volume, default), a "
+                  "(minimise the sum of the scaled variances), e (maximise the smallest eigenvalue: best worst "
+                  "direction); see docs/estimation.md");
+  cmd->add_option("--max-sweeps", opt->max_sweeps, "with --poses: exchange sweeps at most (default 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
+  cmd->add_flag("--force", opt->force, "replace an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }
 

@@ -1,5 +1,6 @@
 // kinsynth simulate MODEL --out FILE: measurements of a simulated arm whose
 // geometry is off nominal, to try identification without a rig.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -21,9 +22,10 @@ namespace kinsynth::cli {
 namespace {
 
 struct SimulateOptions {
-  std::string model, out, truth_out, measure = "position", noise = "0.05mm";
+  std::string model, out, truth_out, plan, measure = "position", noise = "0.05mm";
   std::string length_error = "1mm", angle_error = "0.05deg";
   int configurations = 0, per_axis = 0, axes = 0;
+  int max_configurations = 100000;
   std::uint64_t seed = 1;
   bool force = false;
 };
@@ -34,9 +36,19 @@ void run(const SimulateOptions& o) {
   const double noise = parse_single_quantity(o.noise, Motion::Translation, "--noise");
   const double length_error = parse_single_quantity(o.length_error, Motion::Translation, "--length-error");
   const double angle_error = parse_single_quantity(o.angle_error, Motion::Rotation, "--angle-error");
-  if ((o.configurations > 0) + (o.per_axis > 0) + (o.axes > 0) != 1)
-    throw CommandError("choose one plan: --configurations N (random), --per-axis n (D-optimal product) or --axes n "
-                       "(one joint at a time)");
+  if ((o.configurations > 0) + (o.per_axis > 0) + (o.axes > 0) + !o.plan.empty() != 1)
+    throw CommandError("choose one plan: --configurations N (random), --per-axis n (D-optimal product), --axes n "
+                       "(one joint at a time) or --plan FILE");
+  if (o.configurations > o.max_configurations)
+    throw CommandError(fmt::format("--configurations {}: more than --max-configurations {}", o.configurations,
+                                   o.max_configurations));
+  if (o.per_axis > 0 &&
+      !product_plan_size(std::vector<std::size_t>(model.dof(), static_cast<std::size_t>(o.per_axis)), o.max_configurations))
+    throw CommandError(fmt::format("--per-axis {}: the product plan has {}^{} = {:.3g} configurations, more than "
+                                   "--max-configurations {}",
+                                   o.per_axis, o.per_axis, model.dof(),
+                                   std::pow(static_cast<double>(o.per_axis), static_cast<double>(model.dof())),
+                                   o.max_configurations));
   std::mt19937_64 rng(o.seed);
   const Eigen::VectorXd truth = perturbed_parameters(model, length_error, angle_error, rng);
   Eigen::MatrixXd plan;
@@ -45,8 +57,9 @@ void run(const SimulateOptions& o) {
   if (o.per_axis > 0) {
     std::vector<std::vector<double>> per_joint;
     for (const Joint& j : model.joints) per_joint.push_back(optimal_axis_readings(j.type, o.per_axis, j.lower, j.upper));
-    plan = product_plan(per_joint);
+    plan = product_plan(per_joint, o.max_configurations);
   }
+  if (!o.plan.empty()) plan = load_configurations(model, o.plan);
   MeasurementTable table;
   table.kind = kind;
   table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
@@ -75,6 +88,9 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--configurations", opt->configurations, "N random configurations within the joint limits");
   cmd->add_option("--per-axis", opt->per_axis, "product of n D-optimal readings per joint");
   cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings");
+  cmd->add_option("--plan", opt->plan, "the configurations of a plan file (kinsynth plan --poses N --out FILE)");
+  cmd->add_option("--max-configurations", opt->max_configurations, "largest plan to simulate (default 100000)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");

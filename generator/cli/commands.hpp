@@ -18,6 +18,7 @@ void register_identify_axes(CLI::App& app);
 void register_identify(CLI::App& app);
 void register_synthesize(CLI::App& app);
 void register_generate(CLI::App& app);
+void register_derive(CLI::App& app);
 void register_demo(CLI::App& app);
 
 // All of the above, in the order --help lists them.

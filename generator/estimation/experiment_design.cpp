@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -57,10 +58,14 @@ std::vector<double> optimise_in_range(std::vector<double> q, double lower, doubl
 
 }  // namespace
 
-std::vector<double> uniform_axis_readings(int m, double lower, double upper) {
+std::vector<double> uniform_axis_readings(JointType type, int m, double lower, double upper) {
   check(m, lower, upper);
   std::vector<double> q(static_cast<std::size_t>(m));
-  for (int i = 0; i < m; ++i) q[static_cast<std::size_t>(i)] = lower + (upper - lower) * i / (m - 1);
+  constexpr double turn = 2.0 * std::numbers::pi;
+  // 1e-9 rad below a full turn the two ends are still distinct angles.
+  const bool full_turn = type == JointType::Revolute && upper - lower >= turn - 1e-9;
+  for (int i = 0; i < m; ++i)
+    q[static_cast<std::size_t>(i)] = full_turn ? lower + turn * i / m : lower + (upper - lower) * i / (m - 1);
   return q;
 }
 
@@ -78,7 +83,7 @@ std::vector<double> optimal_axis_readings(JointType type, int m, double lower, d
   const double start = 0.5 * (lower + upper) - 0.5 * span;
   for (int i = 0; i < m; ++i) q[static_cast<std::size_t>(i)] = start + step * i;
   if (span <= upper - lower) return q;  // eq. (26'): the equally spaced set fits
-  return optimise_in_range(uniform_axis_readings(m, lower, upper), lower, upper);
+  return optimise_in_range(uniform_axis_readings(type, m, lower, upper), lower, upper);
 }
 
 double axis_orientation_error(JointType type, const std::vector<double>& readings, double radius, double sigma) {
@@ -107,9 +112,29 @@ double axis_orientation_error(JointType type, const std::vector<double>& reading
   return sigma * std::sqrt(trace);
 }
 
-Eigen::MatrixXd product_plan(const std::vector<std::vector<double>>& per_joint) {
+std::optional<Eigen::Index> product_plan_size(const std::vector<std::size_t>& sizes, Eigen::Index limit) {
   Eigen::Index count = 1;
-  for (const auto& s : per_joint) count *= static_cast<Eigen::Index>(s.size());
+  for (std::size_t s : sizes) {
+    if (s == 0) return 0;
+    // count * s > limit, tested without forming the product.
+    if (static_cast<std::size_t>(count) > static_cast<std::size_t>(limit) / s) return std::nullopt;
+    count *= static_cast<Eigen::Index>(s);
+  }
+  return count;
+}
+
+Eigen::MatrixXd product_plan(const std::vector<std::vector<double>>& per_joint, Eigen::Index limit) {
+  std::vector<std::size_t> sizes;
+  std::string product;
+  for (const auto& s : per_joint) {
+    sizes.push_back(s.size());
+    product += (product.empty() ? "" : " x ") + std::to_string(s.size());
+  }
+  const std::optional<Eigen::Index> size = product_plan_size(sizes, limit);
+  if (!size)
+    throw std::invalid_argument("the product plan of " + product + " readings has more than " + std::to_string(limit) +
+                                " configurations");
+  const Eigen::Index count = *size;
   const auto n = static_cast<Eigen::Index>(per_joint.size());
   Eigen::MatrixXd plan(n, count);
   for (Eigen::Index c = 0; c < count; ++c) {

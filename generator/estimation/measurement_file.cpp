@@ -19,7 +19,10 @@ struct Column {
 
 class TableReader {
  public:
-  TableReader(const Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+  // With `joints_only`, the measured columns x, y, z (rx, ry, rz) may be
+  // absent: a plan or a set of candidate poses.
+  TableReader(const Model& model, std::string file, bool joints_only = false)
+      : model_(model), file_(std::move(file)), joints_only_(joints_only) {}
 
   MeasurementTable read(std::string_view text) {
     std::istringstream in{std::string(text)};
@@ -42,7 +45,7 @@ class TableReader {
     t.kind = has_rotation_ ? Measurement::Pose : Measurement::Position;
     const auto m = static_cast<Eigen::Index>(rows.size());
     t.observations.configurations.resize(static_cast<Eigen::Index>(model_.dof()), m);
-    t.observations.measured.resize(measurement_rows(t.kind), m);
+    t.observations.measured.resize(position_seen_ ? measurement_rows(t.kind) : 0, m);
     for (Eigen::Index i = 0; i < m; ++i) {
       const Eigen::VectorXd& r = rows[static_cast<std::size_t>(i)];
       for (std::size_t c = 0; c < columns_.size(); ++c) {
@@ -84,10 +87,12 @@ class TableReader {
     }
     for (std::size_t j = 0; j < model_.dof(); ++j)
       if (!joint_seen[j]) throw ParseError({file_, line, 1}, "missing column for joint '" + model_.joints[j].variable + "'");
+    if (joints_only_ && position_seen == 0 && rotation_seen == 0) return;
     if (position_seen != 3) throw ParseError({file_, line, 1}, "the header needs the columns x, y and z once each");
     if (rotation_seen != 0 && rotation_seen != 3)
       throw ParseError({file_, line, 1}, "a pose needs all of rx, ry and rz");
     has_rotation_ = rotation_seen == 3;
+    position_seen_ = true;
   }
 
   Eigen::VectorXd row(const std::vector<Token>& tokens, int line) {
@@ -129,7 +134,9 @@ class TableReader {
   const Model& model_;
   std::string file_;
   std::vector<Column> columns_;
+  bool joints_only_ = false;
   bool has_rotation_ = false;
+  bool position_seen_ = false;
 };
 
 }  // namespace
@@ -144,6 +151,29 @@ MeasurementTable load_measurements(const Model& model, const std::filesystem::pa
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_measurements(model, ss.str(), path.string());
+}
+
+Eigen::MatrixXd parse_configurations(const Model& model, std::string_view text, const std::string& file) {
+  return TableReader(model, file, true).read(text).observations.configurations;
+}
+
+Eigen::MatrixXd load_configurations(const Model& model, const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError({path.string(), 0, 0}, "cannot open the configuration file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_configurations(model, ss.str(), path.string());
+}
+
+std::string format_configurations(const Model& model, const Eigen::MatrixXd& configurations, const std::string& comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + comment + "\n";
+  for (std::size_t j = 0; j < model.joints.size(); ++j)
+    out += model.joints[j].variable + (j + 1 < model.joints.size() ? ", " : "\n");
+  for (Eigen::Index i = 0; i < configurations.cols(); ++i)
+    for (Eigen::Index j = 0; j < configurations.rows(); ++j)
+      out += format_number(configurations(j, i)) + (j + 1 < configurations.rows() ? ", " : "\n");
+  return out;
 }
 
 std::string format_measurements(const Model& model, const MeasurementTable& table, const std::string& comment) {

@@ -29,6 +29,13 @@ struct MeasurementTable {
 MeasurementTable parse_measurements(const Model& model, std::string_view text, const std::string& file);
 MeasurementTable load_measurements(const Model& model, const std::filesystem::path& path);
 
+// Plans and candidate poses: the same format with only the joint columns
+// required; measured columns, when present, are checked and left out.
+Eigen::MatrixXd parse_configurations(const Model& model, std::string_view text, const std::string& file);
+Eigen::MatrixXd load_configurations(const Model& model, const std::filesystem::path& path);
+// The joint columns only, one configuration per line, numbers that read back exactly.
+std::string format_configurations(const Model& model, const Eigen::MatrixXd& configurations, const std::string& comment);
+
 // The file text for `table`, with numbers that read back exactly.
 std::string format_measurements(const Model& model, const MeasurementTable& table, const std::string& comment);
 

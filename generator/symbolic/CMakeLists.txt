@@ -6,6 +6,7 @@ add_library(kinsynth_symbolic STATIC
   elementary_matrix.cpp
   symbolic_chain.cpp
   numeric_evaluation.cpp
-  chain_derivative.cpp)
+  chain_derivative.cpp
+  information_matrix.cpp)
 target_link_libraries(kinsynth_symbolic PUBLIC kinsynth_model PkgConfig::GINAC)
 kinsynth_warnings(kinsynth_symbolic)

@@ -2,7 +2,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include "estimation/experiment_design.hpp"
 
@@ -58,7 +60,7 @@ TEST_CASE("the proposed prismatic plan lowers the axis error 1.4-1.6x against a 
   // sqrt(3) (m-1) / m for odd m: 1.39 at m = 5 up to 1.65 at m = 20, the
   // paper's "1.4-1.6x" read off its Fig. 1.
   for (int m = 5; m <= 20; ++m) {
-    const double uniform = axis_orientation_error(JointType::Prismatic, uniform_axis_readings(m, 0.0, 0.4), 0, 1e-4);
+    const double uniform = axis_orientation_error(JointType::Prismatic, uniform_axis_readings(JointType::Prismatic, m, 0.0, 0.4), 0, 1e-4);
     const double optimal =
         axis_orientation_error(JointType::Prismatic, optimal_axis_readings(JointType::Prismatic, m, 0.0, 0.4), 0, 1e-4);
     const double ratio = uniform / optimal;
@@ -76,7 +78,7 @@ TEST_CASE("the revolute axis error of the proposed plan is sigma sqrt(5 / (r^2 m
   for (int m : {3, 5, 8, 13}) {
     const double eps = axis_orientation_error(JointType::Revolute, optimal_axis_readings(JointType::Revolute, m, -pi, pi), 0.4, 2e-4);
     CHECK(eps == doctest::Approx(2e-4 * std::sqrt(5.0 / (0.16 * m))).epsilon(1e-10));
-    const double uniform = axis_orientation_error(JointType::Revolute, uniform_axis_readings(m, -pi / 2, pi / 2), 0.4, 2e-4);
+    const double uniform = axis_orientation_error(JointType::Revolute, uniform_axis_readings(JointType::Revolute, m, -pi / 2, pi / 2), 0.4, 2e-4);
     CHECK(uniform > eps);
   }
 }
@@ -90,7 +92,7 @@ TEST_CASE("in a limited range the optimised readings stay in range and beat the 
       CHECK(v <= hi + 1e-12);
     }
     CHECK(axis_orientation_error(JointType::Revolute, q, 0.3, 1e-4) <
-          axis_orientation_error(JointType::Revolute, uniform_axis_readings(m, lo, hi), 0.3, 1e-4));
+          axis_orientation_error(JointType::Revolute, uniform_axis_readings(JointType::Revolute, m, lo, hi), 0.3, 1e-4));
   }
 }
 
@@ -107,5 +109,51 @@ TEST_CASE("product plans enumerate every combination") {
 
 TEST_CASE("bad plan requests are refused") {
   CHECK_THROWS_AS(optimal_axis_readings(JointType::Revolute, 1, -1, 1), std::invalid_argument);
-  CHECK_THROWS_AS(uniform_axis_readings(5, 1, 1), std::invalid_argument);
+  CHECK_THROWS_AS(uniform_axis_readings(JointType::Revolute, 5, 1, 1), std::invalid_argument);
+}
+
+TEST_CASE("over a full turn or more the uniform readings are distinct angles") {
+  // -180 deg and 180 deg are one angle: a uniform plan over [-pi, pi] with
+  // both ends included measures one direction twice, and with m = 3 only two
+  // directions, which leaves the axis error unbounded.
+  for (const double half : {pi, 2 * pi}) {
+    for (int m : {3, 4, 5, 8}) {
+      CAPTURE(m);
+      CAPTURE(half);
+      const auto q = uniform_axis_readings(JointType::Revolute, m, -half, half);
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        CHECK(q[i] >= -half);
+        CHECK(q[i] <= half);
+        for (std::size_t k = 0; k < i; ++k) {
+          const double apart = std::remainder(q[i] - q[k], 2 * pi);
+          CHECK(std::abs(apart) > 2 * pi / m - 1e-9);
+        }
+      }
+      // Equally spaced over the turn, the uniform set meets eq. (26') as well:
+      // the two plans are equally good, and both errors are the closed form.
+      const double uniform = axis_orientation_error(JointType::Revolute, q, 0.4, 2e-4);
+      const double optimal =
+          axis_orientation_error(JointType::Revolute, optimal_axis_readings(JointType::Revolute, m, -half, half), 0.4, 2e-4);
+      CHECK(uniform == doctest::Approx(2e-4 * std::sqrt(5.0 / (0.16 * m))).epsilon(1e-10));
+      CHECK(optimal == doctest::Approx(uniform).epsilon(1e-10));
+    }
+  }
+  // A prismatic stroke keeps both ends.
+  const auto line = uniform_axis_readings(JointType::Prismatic, 3, -pi, pi);
+  CHECK(line.front() == -pi);
+  CHECK(line.back() == pi);
+}
+
+TEST_CASE("a product plan larger than its limit is refused before it is built") {
+  // 1000 readings on each of 7 joints is 1e21 configurations: more than an
+  // Eigen::Index holds, so a plain product overflows.
+  const std::vector<std::size_t> sizes(7, 1000);
+  CHECK_FALSE(product_plan_size(sizes, std::numeric_limits<Eigen::Index>::max()).has_value());
+  CHECK(product_plan_size({2, 3, 4}, 24) == std::optional<Eigen::Index>(24));
+  CHECK_FALSE(product_plan_size({2, 3, 4}, 23).has_value());
+  CHECK(product_plan_size({}, 10) == std::optional<Eigen::Index>(1));
+  const std::vector<std::vector<double>> big(7, std::vector<double>(1000, 0.0));
+  CHECK_THROWS_WITH_AS(product_plan(big), doctest::Contains("more than 1000000 configurations"), std::invalid_argument);
+  CHECK(product_plan({{1, 2}, {3, 4}}, 4).cols() == 4);
+  CHECK_THROWS_AS(product_plan({{1, 2}, {3, 4}}, 3), std::invalid_argument);
 }

@@ -7,6 +7,7 @@ kinsynth_test(test_symbolic
   symbolic_equals_numeric_test.cpp
   symbolic_derivative_test.cpp
   tractability_test.cpp
+  information_matrix_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/random_model.cpp)
 target_include_directories(test_symbolic PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_symbolic PRIVATE kinsynth_symbolic kinsynth_kinematics kinsynth_parse)

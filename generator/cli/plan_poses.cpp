@@ -1,0 +1,194 @@
+// kinsynth plan MODEL --poses N: N poses chosen from candidates for the
+// chosen design criterion, compared with N random candidates and with the
+// per-axis product plan, and optionally written as a plan file.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <numeric>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "analysis/joint_sampling.hpp"
+#include "cli/command_error.hpp"
+#include "cli/output_file.hpp"
+#include "cli/plan_options.hpp"
+#include "estimation/experiment_design.hpp"
+#include "estimation/measurement_file.hpp"
+#include "estimation/plan_quality.hpp"
+#include "estimation/pose_selection.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+// --candidates: a positive count, or else a file.
+Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model) {
+  const std::string& c = o.candidates;
+  const bool count = !c.empty() && std::all_of(c.begin(), c.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (c.empty() || count) {
+    long m = c.empty() ? std::max(1000L, 20L * o.poses) : std::strtol(c.c_str(), nullptr, 10);
+    if (c.size() > 7 || m > 1'000'000)
+      throw CommandError("--candidates " + c + ": at most 1000000 random candidates");
+    if (m < o.poses) throw CommandError(fmt::format("--candidates {}: fewer candidates than --poses {}", m, o.poses));
+    return sample_configurations(model, static_cast<int>(m), o.rig.seed);
+  }
+  const Eigen::MatrixXd q = load_configurations(model, c);
+  if (q.cols() < o.poses)
+    throw CommandError(fmt::format("--candidates {}: {} poses, fewer than --poses {}", c, q.cols(), o.poses));
+  return q;
+}
+
+Eigen::MatrixXd columns_of(const Eigen::MatrixXd& q, const std::vector<Eigen::Index>& which) {
+  Eigen::MatrixXd out(q.rows(), static_cast<Eigen::Index>(which.size()));
+  for (std::size_t k = 0; k < which.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = q.col(which[k]);
+  return out;
+}
+
+// Prints the criterion as it improves: the greedy start, each sweep's end,
+// and exchanges at most once a second so that long runs show progress.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(std::string_view criterion) : name_(criterion), last_(Clock::now()) {}
+  void operator()(const PoseSelectionProgress& p) {
+    using P = PoseSelectionProgress::Phase;
+    if (p.phase == P::Greedy) {
+      std::cout << fmt::format("greedy D-optimal start: {} poses, {} = {:.6g}\n", p.poses, name_, p.value);
+    } else if (p.phase == P::SweepDone) {
+      std::cout << fmt::format("exchange sweep {}: {} exchanges so far, {} = {:.6g}\n", p.sweep, p.exchanges, name_,
+                               p.value);
+    } else if (Clock::now() - last_ > std::chrono::seconds(1)) {
+      std::cout << fmt::format("  sweep {}, pose {}/{}: {} exchanges, {} = {:.6g}\n", p.sweep, p.slot + 1, p.poses,
+                               p.exchanges, name_, p.value);
+    } else {
+      return;
+    }
+    std::cout.flush();
+    last_ = Clock::now();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string name_;
+  Clock::time_point last_;
+};
+
+std::string sigma_text(const PlanQuality& q, std::size_t c) {
+  if (!q.identifiable) return fmt::format("{:>12}", "-");
+  return fmt::format("{:>12.4g}", q.sigma[static_cast<Eigen::Index>(c)] * 1e3);
+}
+
+
+}  // namespace
+
+void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
+  const auto criterion = parse_design_criterion(o.criterion);
+  if (!criterion) throw CommandError("--criterion: unknown criterion '" + o.criterion + "' (expected d, a or e)");
+  const Model& model = s.model;
+  const Eigen::MatrixXd candidates = candidate_poses(o, model);
+  const AggregatedJacobian cj = aggregated_jacobian_at(model, s.spec, candidates);
+  const Eigen::Index rows = measurement_rows(observed_quantity(s.spec.kind));
+  const RankDecision candidate_rank = decide_rank(cj.J);
+  if (candidate_rank.rank < cj.J.cols())
+    throw CommandError(fmt::format(
+        "the {} candidates do not identify the model's {} unknowns: rank {} (threshold {:.3g} on singular values of "
+        "J with unit-norm columns, smallest {:.3g}); give other candidates or reduce the model",
+        candidates.cols(), cj.J.cols(), candidate_rank.rank, candidate_rank.threshold,
+        candidate_rank.singular_values[candidate_rank.singular_values.size() - 1]));
+  Eigen::VectorXd scale;
+  try {
+    scale = reference_column_scale(cj.J, rows);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(e.what());
+  }
+
+  std::cout << fmt::format("== {} poses from {} candidates, {} measured, criterion {}\n   {}\n", o.poses,
+                           candidates.cols(), measurement_name(s.spec.kind), design_criterion_name(*criterion),
+                           design_criterion_meaning(*criterion));
+  PoseSelectionOptions options;
+  options.poses = o.poses;
+  options.criterion = *criterion;
+  options.max_sweeps = o.max_sweeps;
+  ProgressPrinter printer(design_criterion_name(*criterion));
+  options.progress = std::ref(printer);
+  PoseSelection selection;
+  try {
+    selection = select_poses(cj.J, rows, scale, options);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(std::string("--poses: ") + e.what());
+  }
+  std::cout << fmt::format("{} after {} sweeps and {} exchanges: {} = {:.6g} (greedy start {:.6g})\n",
+                           selection.converged ? "no exchange improves" : "sweep limit reached", selection.sweeps,
+                           selection.exchanges, design_criterion_name(*criterion), selection.value,
+                           selection.greedy_value);
+  const Eigen::MatrixXd plan = columns_of(candidates, selection.chosen);
+
+  // N random candidates, and the per-axis product plan when it is small enough.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(candidates.cols()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::mt19937_64 rng(o.rig.seed + 1);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(static_cast<std::size_t>(o.poses));
+  const Eigen::MatrixXd random = columns_of(candidates, order);
+
+  const PlanQuality chosen = assess_plan(model, s.spec, plan, *criterion, scale, s.sigma);
+  const PlanQuality baseline = assess_plan(model, s.spec, random, *criterion, scale, s.sigma);
+  std::optional<PlanQuality> product;
+  std::string product_note;
+  const std::vector<std::size_t> sizes(model.dof(), static_cast<std::size_t>(o.per_axis));
+  if (product_plan_size(sizes, o.max_configurations)) {
+    std::vector<std::vector<double>> per_joint;
+    for (const Joint& j : model.joints) per_joint.push_back(optimal_axis_readings(j.type, o.per_axis, j.lower, j.upper));
+    product = assess_plan(model, s.spec, product_plan(per_joint, o.max_configurations), *criterion, scale, s.sigma);
+  } else {
+    product_note = fmt::format("product plan of {} readings per joint: more than --max-configurations {}, not evaluated\n",
+                               o.per_axis, o.max_configurations);
+  }
+
+  std::cout << fmt::format("\n{:<22} {:>8} {:>14} {:>14} {:>10}\n", "plan", "poses", design_criterion_name(*criterion),
+                           "cond", "rank");
+  auto row = [&](const std::string& name, const PlanQuality& q) {
+    std::cout << fmt::format("{:<22} {:>8} {:>14.6g} {:>14.4g} {:>6}/{}\n", name, q.configurations, q.criterion,
+                             q.condition, q.rank.rank, q.column_names.size());
+  };
+  row("chosen", chosen);
+  row("random", baseline);
+  if (product) row(fmt::format("product {}^{}", o.per_axis, model.dof()), *product);
+  std::cout << product_note;
+  if (!chosen.identifiable) throw CommandError("the chosen poses do not identify the model: choose more poses");
+
+  std::cout << fmt::format("\npredicted standard deviation (eq. 28, sigma = {:.3g} mm), mm or mrad:\n", s.sigma * 1e3);
+  // The product plan has more poses; scaled by sqrt(M / N) its sigma is what
+  // N poses of the same kind would give, which compares plans per pose.
+  const double per_pose = product ? std::sqrt(static_cast<double>(product->configurations) / o.poses) : 1.0;
+  std::cout << fmt::format("  {:<8} {:>12} {:>12}{}\n", "param", "chosen", "random",
+                           product ? fmt::format(" {:>12} {:>14}", "product", fmt::format("product@{}", o.poses)) : "");
+  for (std::size_t c = 0; c < chosen.column_names.size(); ++c) {
+    std::string line = fmt::format("  {:<8} {} {}", chosen.column_names[c], sigma_text(chosen, c), sigma_text(baseline, c));
+    if (product) {
+      line += " " + sigma_text(*product, c);
+      line += product->identifiable
+                  ? fmt::format(" {:>14.4g}", product->sigma[static_cast<Eigen::Index>(c)] * 1e3 * per_pose)
+                  : fmt::format(" {:>14}", "-");
+    }
+    std::cout << line << "\n";
+  }
+  if (product) std::cout << fmt::format("  (product@{}: the product plan's sigma x sqrt({} / {}), per pose)\n", o.poses,
+                                        product->configurations, o.poses);
+  if (baseline.identifiable)
+    std::cout << fmt::format("worst sigma: chosen {:.4g}, random {:.4g}; random/chosen per parameter {:.2f}x to {:.2f}x\n",
+                             chosen.sigma.maxCoeff() * 1e3, baseline.sigma.maxCoeff() * 1e3,
+                             baseline.sigma.cwiseQuotient(chosen.sigma).minCoeff(),
+                             baseline.sigma.cwiseQuotient(chosen.sigma).maxCoeff());
+
+  if (!o.out.empty()) {
+    const std::string comment = fmt::format("kinsynth plan: {} poses for {} measurements of {}, criterion {} = {:.6g}",
+                                            o.poses, measurement_name(s.spec.kind),
+                                            model.name.empty() ? "the model" : model.name,
+                                            design_criterion_name(*criterion), selection.value);
+    write_output_file(o.out, format_configurations(model, plan, comment), o.force);
+    std::cout << "wrote the plan's " << o.poses << " poses to " << o.out << "\n";
+  }
+}
+
+}  // namespace kinsynth::cli
