@@ -6,9 +6,10 @@ kinsynth_test(test_cli
   show_test.cpp
   fk_test.cpp
   command_errors_test.cpp
+  plan_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_kinematics)
+target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_kinematics kinsynth_estimation)
 target_compile_definitions(test_cli PRIVATE
   KINSYNTH_TOOL="$<TARGET_FILE:kinsynth>"
   KINSYNTH_CLI_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")

@@ -27,13 +27,14 @@ Eigen::MatrixXd rows_of(const Eigen::MatrixXd& J, Eigen::Index rows, const std::
   return out;
 }
 
-// A SCARA-like position model with lengths and angles mixed, so that the
-// column scaling matters for A and E.
+// A SCARA-like arm with lengths and angles mixed, so that the column
+// scaling matters for A and E: its reduced model for position measurements.
 Model small_model() {
-  return parse_model(
-      "chain [Tx Ty Rx Ry]_0 Rz(q1) [Tx Rx Ry]_1 Rz(q2) [Tx Ty]_2\nTx1 = 0.25 m\nTx2 = 0.16 m\n"
-      "limits q1 -150deg 150deg\nlimits q2 -120deg 120deg\n",
+  const Model nominal = parse_model(
+      "chain [Tz]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2 Tz(q3)\nTz0 = 0.4 m\nTx1 = 0.25 m\nTx2 = 0.16 m\n"
+      "limits q1 -150deg 150deg\nlimits q2 -120deg 120deg\nlimits q3 -0.2 m 0 m\ntool 0.03 0 -0.05 m\n",
       "small");
+  return synthesize(nominal, MeasurementSpec{MeasurementKind::Position, std::nullopt}, SynthesisOptions{}).reduced;
 }
 
 }  // namespace
@@ -52,6 +53,7 @@ TEST_CASE("the exchange never lowers the criterion, and ends where no single exc
     std::vector<double> reported;
     o.progress = [&](const PoseSelectionProgress& p) { reported.push_back(p.value); };
     const PoseSelection s = select_poses(a.J, 3, scale, o);
+    REQUIRE(std::isfinite(s.value));
     REQUIRE(s.converged);
     REQUIRE(s.chosen.size() == 8);
     for (std::size_t k = 1; k < s.history.size(); ++k) CHECK(s.history[k] > s.history[k - 1]);
@@ -108,6 +110,7 @@ TEST_CASE("the predicted sigma equals sigma sqrt(diag((J^T J)^-1)) and the crite
   const AggregatedJacobian a = aggregated_jacobian_at(model, spec, plan);
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(a.J.cols());
   const PlanQuality q = assess_plan(model, spec, plan, DesignCriterion::D, ones, 0.1);
+  REQUIRE(q.identifiable);
   const Eigen::MatrixXd info = a.J.transpose() * a.J;
   const Eigen::MatrixXd cov = 0.01 * info.inverse();
   for (Eigen::Index c = 0; c < cov.rows(); ++c) CHECK(q.sigma[c] == doctest::Approx(std::sqrt(cov(c, c))).epsilon(1e-8));
