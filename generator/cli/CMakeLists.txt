@@ -22,6 +22,8 @@ add_library(kinsynth_cli STATIC
   cmd_plan.cpp
   plan_poses.cpp
   cmd_derive.cpp
+  cmd_study.cpp
+  gnuplot.cpp
   cmd_simulate.cpp
   cmd_identify_axes.cpp
   cmd_identify.cpp

@@ -13,6 +13,7 @@ void register_commands(CLI::App& app) {
   register_synthesize(app);
   register_plan(app);
   register_derive(app);
+  register_study(app);
   register_simulate(app);
   register_identify_axes(app);
   register_identify(app);

@@ -19,6 +19,7 @@ void register_identify(CLI::App& app);
 void register_synthesize(CLI::App& app);
 void register_generate(CLI::App& app);
 void register_derive(CLI::App& app);
+void register_study(CLI::App& app);
 void register_demo(CLI::App& app);
 
 // All of the above, in the order --help lists them.

@@ -1,3 +1,3 @@
-add_library(kinsynth_estimation STATIC axis_identification.cpp experiment_design.cpp design_criterion.cpp pose_selection.cpp plan_quality.cpp least_squares.cpp plan_comparison.cpp measurement_file.cpp simulation.cpp axis_experiment.cpp)
+add_library(kinsynth_estimation STATIC axis_identification.cpp experiment_design.cpp design_criterion.cpp pose_selection.cpp plan_quality.cpp studies.cpp least_squares.cpp plan_comparison.cpp measurement_file.cpp simulation.cpp axis_experiment.cpp)
 target_link_libraries(kinsynth_estimation PUBLIC kinsynth_kinematics kinsynth_analysis kinsynth_parse)
 kinsynth_warnings(kinsynth_estimation)

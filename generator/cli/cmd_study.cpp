@@ -1,0 +1,147 @@
+// kinsynth study fig1|fig2: the paper's simulation studies (sections 6.1, 7)
+// as a table, CSV data and a gnuplot figure.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/command_error.hpp"
+#include "cli/commands.hpp"
+#include "cli/gnuplot.hpp"
+#include "cli/output_file.hpp"
+#include "estimation/studies.hpp"
+#include "parse/printer.hpp"
+
+namespace kinsynth::cli {
+namespace {
+
+struct StudyOptions {
+  std::string which;
+  int runs = -1;  // default per study
+  std::uint64_t seed = 1;
+  std::string out;
+  bool force = false;
+};
+
+std::filesystem::path output_dir(const StudyOptions& o) {
+  const std::filesystem::path dir(o.out);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw CommandError("--out: cannot create directory '" + o.out + "': " + error.message());
+  return dir;
+}
+
+void fig1(const StudyOptions& o) {
+  AxisStudyOptions a;
+  a.seed = o.seed;
+  if (o.runs >= 0) a.runs = o.runs;
+  std::cout << fmt::format(
+      "== Fig. 1: axis direction error eps_w (x 1e3 rad) against the number of readings n (paper 6.1)\n"
+      "assumed (the scan does not give them): Rz(q) within [{:.0f}, {:.0f}] deg with the tool point at r = {} m;\n"
+      "Tz(q) over a stroke of [{}, {}] m; sigma = {} mm per coordinate; known = uniform over the range, ends "
+      "included;\nproposed = eq. (26') / half of the readings at each end. Predicted by eq. (25, 27); 'sim' = RMS over "
+      "{} simulated axis identifications (seed {}).\n",
+      a.revolute_lower * 180 / std::numbers::pi, a.revolute_upper * 180 / std::numbers::pi, a.radius,
+      a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs, a.seed);
+  const std::vector<AxisStudyRow> rows = axis_plan_study(a);
+  std::cout << fmt::format("{:>3} | {:>8} {:>8} {:>6} {:>8} {:>8} | {:>8} {:>8} {:>6} {:>8} {:>8}\n", "n", "Rz known",
+                           "proposed", "gain", "sim kn.", "sim pr.", "Tz known", "proposed", "gain", "sim kn.", "sim pr.");
+  std::string csv =
+      "# kinsynth study fig1: eps_w in rad\nn, rz_known, rz_proposed, rz_known_sim, rz_proposed_sim, tz_known, "
+      "tz_proposed, tz_known_sim, tz_proposed_sim\n";
+  for (const AxisStudyRow& r : rows) {
+    std::cout << fmt::format("{:>3} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f}\n",
+                             r.n, r.revolute_known * 1e3, r.revolute_proposed * 1e3, r.revolute_known / r.revolute_proposed,
+                             r.revolute_known_sim * 1e3, r.revolute_proposed_sim * 1e3, r.prismatic_known * 1e3,
+                             r.prismatic_proposed * 1e3, r.prismatic_known / r.prismatic_proposed,
+                             r.prismatic_known_sim * 1e3, r.prismatic_proposed_sim * 1e3);
+    csv += fmt::format("{}, {}, {}, {}, {}, {}, {}, {}, {}\n", r.n, format_number(r.revolute_known),
+                       format_number(r.revolute_proposed), format_number(r.revolute_known_sim),
+                       format_number(r.revolute_proposed_sim), format_number(r.prismatic_known),
+                       format_number(r.prismatic_proposed), format_number(r.prismatic_known_sim),
+                       format_number(r.prismatic_proposed_sim));
+  }
+  if (o.out.empty()) return;
+  const std::filesystem::path dir = output_dir(o);
+  write_output_file(dir / "fig1.csv", csv, o.force);
+  plot_svg(dir / "fig1.svg",
+           "set datafile separator ','\nset key top right\nset grid\nset xlabel 'number of readings n'\n"
+           "set ylabel 'eps_{/Symbol w} x 10^3'\nset title 'Fig. 1: axis direction error, known (1) vs proposed (2) plan'\n"
+           "plot 'fig1.csv' using 1:($2*1e3) with linespoints title 'Rz(q) known (1)', "
+           "'' using 1:($3*1e3) with linespoints title 'Rz(q) proposed (2)', "
+           "'' using 1:($6*1e3) with linespoints title 'Tz(q) known (1)', "
+           "'' using 1:($7*1e3) with linespoints title 'Tz(q) proposed (2)', "
+           "'' using 1:($3*1e3):(0) with points pt 6 notitle\n");
+  std::cout << "wrote " << (dir / "fig1.csv").string() << " and " << (dir / "fig1.svg").string() << "\n";
+}
+
+void fig2(const StudyOptions& o) {
+  ScaraStudyOptions s;
+  s.seed = o.seed;
+  if (o.runs >= 0) s.runs = o.runs;
+  if (s.runs < 2) throw CommandError("--runs: fig2 needs at least 2 runs");
+  std::cout << fmt::format(
+      "== Fig. 2: RMS estimation error of the SCARA's six parameters (paper 7), {} runs, seed {}\n"
+      "planar RzRz, a1 = 250 mm, a2 = 160 mm, base offsets x0 (Tx0), y0 (Ty0); 16 position measurements, sigma = {} "
+      "mm;\nplan A (known): {{0,30,60,90}}^2 deg; plan B (proposed): {{+90,-90}}^2 deg, each combination 4 times.\n"
+      "'offset' columns: the same runs with a constant ({}, {}) mm added to every measurement.\n",
+      s.runs, s.seed, s.sigma * 1e3, s.offset.x() * 1e3, s.offset.y() * 1e3);
+  const ScaraStudy r = scara_plan_study(s);
+  std::cout << fmt::format("{:<5} {:>10} {:>10} {:>7} | {:>10} {:>10} {:>7} | {:>10} {:>10}\n", "param", "RMS A", "RMS B",
+                           "A/B", "pred. A", "pred. B", "A/B", "A offset", "B offset");
+  std::string csv = "# kinsynth study fig2: RMS errors in m and rad\nparameter, rms_a, rms_b, predicted_a, predicted_b, "
+                    "rms_a_offset, rms_b_offset\n";
+  for (std::size_t c = 0; c < r.names.size(); ++c) {
+    const auto i = static_cast<Eigen::Index>(c);
+    const bool length = r.names[c][0] == 'T';
+    const double u = 1e3;  // mm or mrad
+    std::cout << fmt::format("{:<5} {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {}\n",
+                             r.names[c], r.rms_known[i] * u, r.rms_proposed[i] * u, r.rms_known[i] / r.rms_proposed[i],
+                             r.predicted_known[i] * u, r.predicted_proposed[i] * u,
+                             r.predicted_known[i] / r.predicted_proposed[i], r.rms_known_offset[i] * u,
+                             r.rms_proposed_offset[i] * u, length ? "mm" : "mrad");
+    csv += fmt::format("{}, {}, {}, {}, {}, {}, {}\n", r.names[c], format_number(r.rms_known[i]),
+                       format_number(r.rms_proposed[i]), format_number(r.predicted_known[i]),
+                       format_number(r.predicted_proposed[i]), format_number(r.rms_known_offset[i]),
+                       format_number(r.rms_proposed_offset[i]));
+  }
+  std::cout << fmt::format(
+      "constant offset: the robot parameters (dq1, Tx1, dq2, Tx2) changed by at most {:.3g} (m or rad) over all runs;\n"
+      "the base offsets took it up: mean change of Tx0 {:.4f} mm, Ty0 {:.4f} mm\n",
+      r.largest_robot_change, r.base_change.x() * 1e3, r.base_change.y() * 1e3);
+  if (o.out.empty()) return;
+  const std::filesystem::path dir = output_dir(o);
+  write_output_file(dir / "fig2.csv", csv, o.force);
+  plot_svg(dir / "fig2.svg",
+           "set datafile separator ','\nset style data histograms\nset style histogram clustered gap 1\n"
+           "set style fill solid 0.8 border -1\nset key top left\nset grid ytics\nset ylabel 'RMS error (mm or mrad)'\n"
+           "set title 'Fig. 2: parameter estimation error, plan A (known) vs plan B (proposed)'\n"
+           "plot 'fig2.csv' using ($2*1e3):xtic(1) title 'plan A (known)', '' using ($3*1e3) title 'plan B (proposed)'\n");
+  std::cout << "wrote " << (dir / "fig2.csv").string() << " and " << (dir / "fig2.svg").string() << "\n";
+}
+
+}  // namespace
+
+void register_study(CLI::App& app) {
+  auto opt = std::make_shared<StudyOptions>();
+  CLI::App* cmd = app.add_subcommand("study", "The paper's simulation studies: fig1 (axis plans) or fig2 (SCARA plans)");
+  cmd->add_option("WHICH", opt->which, "fig1 or fig2")->required();
+  cmd->add_option("--runs", opt->runs, "simulated runs (default 200 per point for fig1, 100 for fig2)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt->seed, "random seed (default 1)");
+  cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
+  cmd->add_flag("--force", opt->force, "replace existing CSV files");
+  cmd->callback([opt] {
+    if (opt->which == "fig1")
+      fig1(*opt);
+    else if (opt->which == "fig2")
+      fig2(*opt);
+    else
+      throw CommandError("study: unknown study '" + opt->which + "' (expected fig1 or fig2)");
+  });
+}
+
+}  // namespace kinsynth::cli
