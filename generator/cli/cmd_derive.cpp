@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "symbolic/information_matrix.hpp"
 
 namespace kinsynth::cli {
@@ -39,6 +39,17 @@ std::string tex(const T& e) {
   return s.str();
 }
 
+// One row per line, entries separated by " | ".
+std::string rows_text(const GiNaC::matrix& m) {
+  std::string out;
+  for (unsigned r = 0; r < m.rows(); ++r) {
+    out += "  [ ";
+    for (unsigned c = 0; c < m.cols(); ++c) out += (c ? " | " : "") + text(m(r, c));
+    out += " ]\n";
+  }
+  return out;
+}
+
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
@@ -61,8 +72,8 @@ void print_text(const Model& model, const DeriveOptions& o, const symbolic::Deri
               << (o.normalise ? "; length errors normalised (dL / L), so they enter like angles" : "") << "\n";
   }
   std::cout << "sums over the plan: m = number of configurations, sum(f) = sum over i of f at configuration i\n\n";
-  std::cout << "J(q) at nominal =\n  " << text(d.jacobian) << "\n\n";
-  std::cout << "J_a^T J_a =\n  " << text(d.information) << "\n\n";
+  std::cout << "J(q) at nominal, columns " << joined(d.parameters) << " =\n" << rows_text(d.jacobian) << "\n";
+  std::cout << "J_a^T J_a =\n" << rows_text(d.information) << "\n";
   std::cout << "det(J_a^T J_a) = " << text(d.factored) << "\n";
   if (!d.centred.empty()) {
     std::cout << "with the centred moments S(u,v) = sum(u*v) - sum(u) sum(v) / m:\n";

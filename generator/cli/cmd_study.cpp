@@ -13,7 +13,8 @@
 #include "cli/gnuplot.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/studies.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
+#include "parse/parser.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -89,7 +90,7 @@ void fig2(const StudyOptions& o) {
       "mm;\nplan A (known): {{0,30,60,90}}^2 deg; plan B (proposed): {{+90,-90}}^2 deg, each combination 4 times.\n"
       "'offset' columns: the same runs with a constant ({}, {}) mm added to every measurement.\n",
       s.runs, s.seed, s.sigma * 1e3, s.offset.x() * 1e3, s.offset.y() * 1e3);
-  const ScaraStudy r = scara_plan_study(s);
+  const ScaraStudy r = scara_plan_study(parse_model(scara_planar_model_text, "section 7"), s);
   std::cout << fmt::format("{:<5} {:>10} {:>10} {:>7} | {:>10} {:>10} {:>7} | {:>10} {:>10}\n", "param", "RMS A", "RMS B",
                            "A/B", "pred. A", "pred. B", "A/B", "A offset", "B offset");
   std::string csv = "# kinsynth study fig2: RMS errors in m and rad\nparameter, rms_a, rms_b, predicted_a, predicted_b, "

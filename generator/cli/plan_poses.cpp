@@ -15,7 +15,7 @@
 #include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
 #include "estimation/experiment_design.hpp"
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
 #include "estimation/pose_selection.hpp"
 

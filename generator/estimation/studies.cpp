@@ -11,7 +11,6 @@
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
 #include "estimation/simulation.hpp"
-#include "parse/parser.hpp"
 
 namespace kinsynth {
 namespace {
@@ -74,9 +73,7 @@ std::vector<AxisStudyRow> axis_plan_study(const AxisStudyOptions& o) {
   return rows;
 }
 
-ScaraStudy scara_plan_study(const ScaraStudyOptions& o) {
-  const Model m = parse_model("robot scara_planar\nchain [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 250 mm\nTx2 = 160 mm\n",
-                              "section 7");
+ScaraStudy scara_plan_study(const Model& m, const ScaraStudyOptions& o) {
   constexpr double deg = std::numbers::pi / 180;
   const Eigen::MatrixXd known = product_plan({{0, 30 * deg, 60 * deg, 90 * deg}, {0, 30 * deg, 60 * deg, 90 * deg}});
   const Eigen::MatrixXd once = product_plan({{90 * deg, -90 * deg}, {90 * deg, -90 * deg}});

@@ -21,6 +21,8 @@
 
 #include <Eigen/Core>
 
+#include "model/model.hpp"
+
 namespace kinsynth {
 
 struct AxisStudyOptions {
@@ -62,6 +64,12 @@ struct ScaraStudy {
   Eigen::Vector2d base_change = Eigen::Vector2d::Zero();
 };
 
-ScaraStudy scara_plan_study(const ScaraStudyOptions& options);
+// `planar` is the arm [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2 with a1, a2 as
+// nominal Tx1, Tx2 (the caller reads it; see scara_planar_model_text).
+ScaraStudy scara_plan_study(const Model& planar, const ScaraStudyOptions& options);
+
+// The model text of the section-7 arm.
+inline constexpr const char* scara_planar_model_text =
+    "robot scara_planar\nchain [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 250 mm\nTx2 = 160 mm\n";
 
 }  // namespace kinsynth

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "parse/parser.hpp"
 #include "tool_runner.hpp"
 
