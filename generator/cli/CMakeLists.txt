@@ -22,7 +22,6 @@ add_library(kinsynth_cli STATIC
   plan_poses.cpp
   cmd_derive.cpp
   cmd_study.cpp
-  gnuplot.cpp
   cmd_simulate.cpp
   cmd_identify_axes.cpp
   cmd_identify.cpp

@@ -14,6 +14,7 @@
 #include "estimation/least_squares.hpp"
 #include "estimation/plan_comparison.hpp"
 #include "estimation/simulation.hpp"
+#include "estimation/studies.hpp"
 #include "parse/parser.hpp"
 #include "cli/model_argument.hpp"
 #include "report/describe.hpp"
@@ -51,12 +52,9 @@ void demo_calibration(const Model& reduced) {
       "largest tool position error over 200 other configurations: nominal model {:.3f} mm, calibrated {:.4f} mm\n",
       plan.cols(), sigma * 1e3, s.message, nominal_error * 1e3, calibrated_error * 1e3);
 
-  const Model scara = parse_model("chain [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 250 mm\nTx2 = 160 mm\n", "section 7");
-  constexpr double deg = std::numbers::pi / 180.0;
-  const Eigen::MatrixXd known = product_plan({{0, 30 * deg, 60 * deg, 90 * deg}, {0, 30 * deg, 60 * deg, 90 * deg}});
-  Eigen::MatrixXd proposed(2, 16);
-  for (int k = 0; k < 4; ++k) proposed.middleCols(4 * k, 4) = product_plan({{90 * deg, -90 * deg}, {90 * deg, -90 * deg}});
-  const PlanComparison c = compare_plans(scara, Measurement::Position, known, proposed, PlanComparisonOptions{});
+  const Model scara = parse_model(scara_planar_model_text, "section 7");
+  const Section7Plans plans = section7_plans();
+  const PlanComparison c = compare_plans(scara, Measurement::Position, plans.known, plans.proposed, PlanComparisonOptions{});
   std::cout << "\n== Experiment design, the paper's SCARA study (section 7; `kinsynth plan`)\n"
                "16 measurements, sigma 0.2 mm: known plan {0,30,60,90}^2 deg vs proposed {+90,-90}^2 deg;\n"
                "error gain per parameter, predicted by the covariance (eq. 28) / over 100 simulated identifications:\n";

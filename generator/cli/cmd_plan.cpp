@@ -137,6 +137,7 @@ void run(const PlanOptions& o) {
     return;
   }
   if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
+  if (!o.report.empty()) throw CommandError("--report writes the report of a plan of --poses N; give --poses");
   run_axis_plans(o, setting);
 }
 
@@ -168,6 +169,8 @@ void register_plan(CLI::App& app) {
   cmd->add_option("--max-sweeps", opt->max_sweeps, "with --poses: exchange sweeps at most (default 50)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
+  cmd->add_option("--report", opt->report,
+                  "with --poses: write an HTML report with plots (gnuplot) and its JSON into this directory");
   cmd->add_flag("--force", opt->force, "replace an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }

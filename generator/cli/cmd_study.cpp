@@ -10,7 +10,8 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
-#include "cli/gnuplot.hpp"
+#include "report/gnuplot.hpp"
+#include "report/html_report.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/studies.hpp"
 #include "io/printer.hpp"
@@ -24,8 +25,19 @@ struct StudyOptions {
   int runs = -1;  // default per study
   std::uint64_t seed = 1;
   std::string out;
+  std::string report;
   bool force = false;
 };
+
+void write_report(const StudyOptions& o, const HtmlReport& r) {
+  if (o.report.empty()) return;
+  try {
+    r.write(o.report);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(std::string("--report: ") + e.what());
+  }
+  std::cout << "wrote the report " << (std::filesystem::path(o.report) / "index.html").string() << "\n";
+}
 
 std::filesystem::path output_dir(const StudyOptions& o) {
   const std::filesystem::path dir(o.out);
@@ -64,6 +76,37 @@ void fig1(const StudyOptions& o) {
                        format_number(r.revolute_proposed_sim), format_number(r.prismatic_known),
                        format_number(r.prismatic_proposed), format_number(r.prismatic_known_sim),
                        format_number(r.prismatic_proposed_sim));
+  }
+  if (!o.report.empty()) {
+    HtmlReport r("kinsynth study fig1: axis direction error against the number of readings");
+    r.paragraph(fmt::format("Rz(q) within [{:.0f}, {:.0f}] deg, r = {} m; Tz(q) over [{}, {}] m; sigma = {} mm; {} "
+                            "simulated identifications per point (seed {}). eps_w x 1e3 rad.",
+                            a.revolute_lower * 180 / std::numbers::pi, a.revolute_upper * 180 / std::numbers::pi,
+                            a.radius, a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs, a.seed));
+    ReportTable t{{"n", "Rz known", "Rz proposed", "Rz sim known", "Rz sim proposed", "Tz known", "Tz proposed",
+                   "Tz sim known", "Tz sim proposed"},
+                  {}};
+    std::string data;
+    for (const AxisStudyRow& x : rows) {
+      const std::vector<double> v{x.revolute_known, x.revolute_proposed, x.revolute_known_sim, x.revolute_proposed_sim,
+                                  x.prismatic_known, x.prismatic_proposed, x.prismatic_known_sim, x.prismatic_proposed_sim};
+      std::vector<std::string> cells{std::to_string(x.n)};
+      data += std::to_string(x.n);
+      for (double e : v) {
+        cells.push_back(report_number(e * 1e3));
+        data += " " + report_number(e * 1e3);
+      }
+      data += "\n";
+      t.rows.push_back(cells);
+    }
+    r.table(t);
+    r.figure({"fig1", "Predicted (lines) and simulated (points) eps_w, known (1) against proposed (2) plans.", data,
+              "set grid\nset key top right\nset xlabel 'number of readings n'\nset ylabel 'eps_w x 10^3'\n"
+              "plot 'fig1.dat' using 1:2 with lines lw 2 title 'Rz known (1)', '' using 1:3 with lines lw 2 title "
+              "'Rz proposed (2)', '' using 1:6 with lines lw 2 title 'Tz known (1)', '' using 1:7 with lines lw 2 "
+              "title 'Tz proposed (2)', '' using 1:4 with points pt 1 title 'simulated', '' using 1:5 with points pt 1 "
+              "notitle, '' using 1:8 with points pt 1 notitle, '' using 1:9 with points pt 1 notitle\n"});
+    write_report(o, r);
   }
   if (o.out.empty()) return;
   const std::filesystem::path dir = output_dir(o);
@@ -113,6 +156,37 @@ void fig2(const StudyOptions& o) {
       "constant offset: the robot parameters (dq1, Tx1, dq2, Tx2) changed by at most {:.3g} (m or rad) over all runs;\n"
       "the base offsets took it up: mean change of Tx0 {:.4f} mm, Ty0 {:.4f} mm\n",
       r.largest_robot_change, r.base_change.x() * 1e3, r.base_change.y() * 1e3);
+  if (!o.report.empty()) {
+    HtmlReport rep("kinsynth study fig2: SCARA parameter errors, plans A and B");
+    rep.paragraph(fmt::format("{} runs, seed {}, sigma = {} mm, 16 position measurements per plan. Plan A (known) "
+                              "{{0,30,60,90}}^2 deg, plan B (proposed) {{+90,-90}}^2 deg. Errors in mm or mrad. A "
+                              "constant offset of ({}, {}) mm changed the robot parameters by at most {:.3g}.",
+                              s.runs, s.seed, s.sigma * 1e3, s.offset.x() * 1e3, s.offset.y() * 1e3,
+                              r.largest_robot_change));
+    ReportTable t{{"parameter", "RMS A", "RMS B", "A/B", "predicted A", "predicted B", "A/B predicted", "A offset",
+                   "B offset"},
+                  {}};
+    std::string data;
+    for (std::size_t c = 0; c < r.names.size(); ++c) {
+      const auto i = static_cast<Eigen::Index>(c);
+      t.rows.push_back({r.names[c], report_number(r.rms_known[i] * 1e3), report_number(r.rms_proposed[i] * 1e3),
+                        report_number(r.rms_known[i] / r.rms_proposed[i]), report_number(r.predicted_known[i] * 1e3),
+                        report_number(r.predicted_proposed[i] * 1e3),
+                        report_number(r.predicted_known[i] / r.predicted_proposed[i]),
+                        report_number(r.rms_known_offset[i] * 1e3), report_number(r.rms_proposed_offset[i] * 1e3)});
+      data += fmt::format("{} {} {} {} {}\n", r.names[c], report_number(r.predicted_known[i] * 1e3),
+                          report_number(r.rms_known[i] * 1e3), report_number(r.predicted_proposed[i] * 1e3),
+                          report_number(r.rms_proposed[i] * 1e3));
+    }
+    rep.table(t);
+    rep.figure({"fig2", "Predicted (eq. 28) against empirical (RMS over the runs) accuracy of every parameter, plans A and B.",
+                data,
+                "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+                "set grid ytics\nset key top left\nset ylabel 'error (mm or mrad)'\n"
+                "plot 'fig2.dat' using 2:xtic(1) title 'A predicted', '' using 3 title 'A empirical', '' using 4 title "
+                "'B predicted', '' using 5 title 'B empirical'\n"});
+    write_report(o, rep);
+  }
   if (o.out.empty()) return;
   const std::filesystem::path dir = output_dir(o);
   write_output_file(dir / "fig2.csv", csv, o.force);
@@ -134,6 +208,7 @@ void register_study(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
   cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
+  cmd->add_option("--report", opt->report, "write an HTML report with plots (gnuplot) and its JSON into this directory");
   cmd->add_flag("--force", opt->force, "replace existing CSV files");
   cmd->callback([opt] {
     if (opt->which == "fig1")

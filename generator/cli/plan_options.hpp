@@ -24,6 +24,7 @@ struct PlanOptions {
   std::string criterion = "d";
   int max_sweeps = 50;
   std::string out;
+  std::string report;  // --report DIR
   bool force = false;
 };
 

@@ -3,6 +3,7 @@
 // per-axis product plan, and optionally written as a plan file.
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <numeric>
@@ -18,6 +19,8 @@
 #include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
 #include "estimation/pose_selection.hpp"
+#include "io/printer.hpp"
+#include "report/html_report.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -78,6 +81,67 @@ std::string sigma_text(const PlanQuality& q, std::size_t c) {
   return fmt::format("{:>12.4g}", q.sigma[static_cast<Eigen::Index>(c)] * 1e3);
 }
 
+
+// Singular values of J with unit-norm columns, chosen and random plans,
+// and the rank threshold; the predicted sigma of every parameter.
+void write_report(const PlanOptions& o, const PlanSetting& s, const PoseSelection& selection, const PlanQuality& chosen,
+                  const PlanQuality& random, const std::optional<PlanQuality>& product) {
+  HtmlReport r(fmt::format("kinsynth plan {}: {} poses, criterion {}", o.model, o.poses, o.criterion));
+  r.paragraph(fmt::format("Model {} ({} measured), {} estimated quantities. {} The greedy D-optimal start reached {:.6g}; "
+                          "{} exchanges in {} sweeps reached {:.6g}.",
+                          format_chain(s.model), measurement_name(s.spec.kind), chosen.column_names.size(),
+                          design_criterion_meaning(*parse_design_criterion(o.criterion)), selection.greedy_value,
+                          selection.exchanges, selection.sweeps, selection.value));
+  ReportTable plans{{"plan", "poses", "criterion " + o.criterion, "condition number", "rank"}, {}};
+  auto row = [&](const std::string& name, const PlanQuality& q) {
+    plans.rows.push_back({name, std::to_string(q.configurations), report_number(q.criterion), report_number(q.condition),
+                          fmt::format("{}/{}", q.rank.rank, q.column_names.size())});
+  };
+  row("chosen", chosen);
+  row("random", random);
+  if (product) row("product", *product);
+  r.heading("Plans compared");
+  r.table(plans);
+
+  std::string sv;
+  const Eigen::Index n = chosen.rank.singular_values.size();
+  for (Eigen::Index k = 0; k < n; ++k)
+    sv += fmt::format("{} {} {} {}\n", k + 1, report_number(chosen.rank.singular_values[k]),
+                      report_number(random.rank.singular_values[k]), report_number(chosen.rank.threshold));
+  r.heading("Singular values");
+  r.figure({"singular_values",
+            "Singular values of the identification Jacobian with unit-norm columns, log scale; a value counts "
+            "towards the rank above the threshold (1e-10 of the largest).",
+            sv,
+            "set logscale y\nset grid\nset key bottom left\nset xlabel 'index'\nset ylabel 'singular value'\n"
+            "plot 'singular_values.dat' using 1:2 with linespoints title 'chosen', '' using 1:3 with linespoints "
+            "title 'random', '' using 1:4 with lines dashtype 2 title 'rank threshold (chosen)'\n"});
+
+  ReportTable sigmas{{"parameter", "chosen", "random", "unit"}, {}};
+  std::string data;
+  for (std::size_t c = 0; c < chosen.column_names.size(); ++c) {
+    const auto i = static_cast<Eigen::Index>(c);
+    const double rs = random.identifiable ? random.sigma[i] : std::nan("");
+    sigmas.rows.push_back({chosen.column_names[c], report_number(chosen.sigma[i] * 1e3), report_number(rs * 1e3),
+                           chosen.column_is_length[c] ? "mm" : "mrad"});
+    data += fmt::format("{} {} {}\n", chosen.column_names[c], report_number(chosen.sigma[i] * 1e3), report_number(rs * 1e3));
+  }
+  r.heading("Predicted accuracy (eq. 28)");
+  r.table(sigmas);
+  r.figure({"predicted_sigma",
+            fmt::format("Predicted standard deviation of every parameter, sigma = {:.3g} mm (mm or mrad), log scale.",
+                        s.sigma * 1e3),
+            data,
+            "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+            "set logscale y\nset grid ytics\nset xtics rotate by -60\nset ylabel 'sigma (mm or mrad)'\n"
+            "plot 'predicted_sigma.dat' using 2:xtic(1) title 'chosen', '' using 3 title 'random'\n"});
+  try {
+    r.write(o.report);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(std::string("--report: ") + e.what());
+  }
+  std::cout << "wrote the report " << (std::filesystem::path(o.report) / "index.html").string() << "\n";
+}
 
 }  // namespace
 
@@ -181,6 +245,7 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
                              baseline.sigma.cwiseQuotient(chosen.sigma).minCoeff(),
                              baseline.sigma.cwiseQuotient(chosen.sigma).maxCoeff());
 
+  if (!o.report.empty()) write_report(o, s, selection, chosen, baseline, product);
   if (!o.out.empty()) {
     const std::string comment = fmt::format("kinsynth plan: {} poses for {} measurements of {}, criterion {} = {:.6g}",
                                             o.poses, measurement_name(s.spec.kind),

@@ -73,12 +73,20 @@ std::vector<AxisStudyRow> axis_plan_study(const AxisStudyOptions& o) {
   return rows;
 }
 
-ScaraStudy scara_plan_study(const Model& m, const ScaraStudyOptions& o) {
+Section7Plans section7_plans() {
   constexpr double deg = std::numbers::pi / 180;
-  const Eigen::MatrixXd known = product_plan({{0, 30 * deg, 60 * deg, 90 * deg}, {0, 30 * deg, 60 * deg, 90 * deg}});
+  Section7Plans p;
+  p.known = product_plan({{0, 30 * deg, 60 * deg, 90 * deg}, {0, 30 * deg, 60 * deg, 90 * deg}});
   const Eigen::MatrixXd once = product_plan({{90 * deg, -90 * deg}, {90 * deg, -90 * deg}});
-  Eigen::MatrixXd proposed(2, 16);
-  for (int k = 0; k < 4; ++k) proposed.middleCols(4 * k, 4) = once;
+  p.proposed.resize(2, 16);
+  for (int k = 0; k < 4; ++k) p.proposed.middleCols(4 * k, 4) = once;
+  return p;
+}
+
+ScaraStudy scara_plan_study(const Model& m, const ScaraStudyOptions& o) {
+  const Section7Plans plans = section7_plans();
+  const Eigen::MatrixXd& known = plans.known;
+  const Eigen::MatrixXd& proposed = plans.proposed;
 
   ScaraStudy s;
   const std::vector<std::size_t> free = m.free_parameters();

@@ -64,6 +64,13 @@ struct ScaraStudy {
   Eigen::Vector2d base_change = Eigen::Vector2d::Zero();
 };
 
+// The two plans of section 7, one configuration per column: known
+// {0,30,60,90}^2 deg, proposed {+90,-90}^2 deg with each combination 4 times.
+struct Section7Plans {
+  Eigen::MatrixXd known, proposed;
+};
+Section7Plans section7_plans();
+
 // `planar` is the arm [Tx Ty]_0 Rz(q1) [Tx]_1 Rz(q2) [Tx]_2 with a1, a2 as
 // nominal Tx1, Tx2 (the caller reads it; see scara_planar_model_text).
 ScaraStudy scara_plan_study(const Model& planar, const ScaraStudyOptions& options);

@@ -6,6 +6,8 @@ add_library(kinsynth_report STATIC
   analysis_text.cpp
   analysis_json.cpp
   describe.cpp
-  synthesis_report.cpp)
+  synthesis_report.cpp
+  gnuplot.cpp
+  html_report.cpp)
 target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis PRIVATE kinsynth_io fmt::fmt)
 kinsynth_warnings(kinsynth_report)

@@ -187,3 +187,39 @@ TEST_CASE("plan --poses with a candidate file and every criterion, also for a re
 }
 
 }  // namespace kinsynth
+
+namespace kinsynth {
+
+TEST_CASE("study fig2 and fig1 write their table, CSV and gnuplot SVG") {
+  const std::filesystem::path dir = std::filesystem::path(KINSYNTH_CLI_SCRATCH_DIR) / "study";
+  std::filesystem::remove_all(dir);
+  for (const char* which : {"fig1", "fig2"}) {
+    CAPTURE(which);
+    const auto r = testing::run_kinsynth({"study", which, "--runs", "5", "--out", dir.string()});
+    INFO(r.output);
+    REQUIRE(r.exit_status == 0);
+    const std::filesystem::path svg = dir / (std::string(which) + ".svg");
+    REQUIRE(std::filesystem::exists(svg));
+    CHECK(std::filesystem::file_size(svg) > 1000);
+    CHECK(std::filesystem::exists(dir / (std::string(which) + ".csv")));
+  }
+  const auto bad = testing::run_kinsynth({"study", "fig3"});
+  CHECK(bad.exit_status == 1);
+  CHECK(bad.output.find("unknown study 'fig3'") != std::string::npos);
+}
+
+TEST_CASE("derive prints the determinant and its conditions, as text and LaTeX") {
+  const auto r = testing::run_kinsynth({"derive", "planar2r", "--normalise"});
+  INFO(r.output);
+  REQUIRE(r.exit_status == 0);
+  CHECK(r.output.find("det(J_a^T J_a) = ") != std::string::npos);
+  CHECK(r.output.find("sum(c_q2) = 0") != std::string::npos);
+  const auto latex = testing::run_kinsynth({"derive", "planar2r", "--normalise", "--latex"});
+  CHECK(latex.exit_status == 0);
+  CHECK(latex.output.find("\\begin{align}") != std::string::npos);
+  const auto big = testing::run_kinsynth({"derive", "puma560"});
+  CHECK(big.exit_status == 1);
+  CHECK(big.output.find("more than 10") != std::string::npos);
+}
+
+}  // namespace kinsynth

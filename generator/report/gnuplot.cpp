@@ -1,11 +1,11 @@
-#include "cli/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 
 #include <cstdlib>
 #include <fstream>
 
-#include "cli/command_error.hpp"
+#include <stdexcept>
 
-namespace kinsynth::cli {
+namespace kinsynth {
 namespace {
 
 std::string quoted(const std::string& s) {
@@ -24,14 +24,14 @@ void plot_svg(const std::filesystem::path& svg, const std::string& script) {
     out << "set terminal svg size 720,480 dynamic enhanced font 'sans,12' background rgb 'white'\n"
         << "set output '" << svg.filename().string() << "'\n"
         << script;
-    if (!out) throw CommandError("cannot write " + gp.string());
+    if (!out) throw std::runtime_error("cannot write " + gp.string());
   }
   const std::string dir = svg.parent_path().empty() ? "." : svg.parent_path().string();
   const std::string command = "cd " + quoted(dir) + " && gnuplot " + quoted(gp.filename().string()) + " 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0)
-    throw CommandError("gnuplot failed on " + gp.string() + " (exit " + std::to_string(status) +
+    throw std::runtime_error("gnuplot failed on " + gp.string() + " (exit " + std::to_string(status) +
                        "); is gnuplot installed? (Debian: gnuplot-nox; .ci/install-deps installs it)");
 }
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <string>
 
-namespace kinsynth::cli {
+namespace kinsynth {
 
 // Writes `script` to `<svg without extension>.gp`, prefixed with the SVG
 // terminal and output lines, and runs gnuplot on it in the svg's directory.
-// Throws CommandError when gnuplot is missing or fails.
+// Throws std::runtime_error when gnuplot is missing or fails.
 void plot_svg(const std::filesystem::path& svg, const std::string& script);
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Renders kinsynth's HTML reports in headless Chromium: every image the page
+# references exists, the JSON twin parses, and the screenshot is not blank
+# (far larger than the screenshot of an empty page of the same size, whose
+# PNG of one colour compresses to almost nothing).
+# Usage: report_render.sh KINSYNTH [SCREENSHOT_COPY]
+set -euo pipefail
+kinsynth=$1
+copy=${2:-}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+"$kinsynth" plan scara --poses 20 --candidates 400 --per-axis 2 --report plan_report > plan.txt
+"$kinsynth" study fig2 --runs 5 --report study_report > study.txt
+for dir in plan_report study_report; do
+  test -s "$dir/index.html"
+  python3 -m json.tool "$dir/report.json" > /dev/null
+  # Every <img src=...> names a file of the report.
+  refs=$(grep -o '<img src="[^"]*"' "$dir/index.html" | sed 's/<img src="//; s/"$//')
+  test -n "$refs"
+  for f in $refs; do
+    test -s "$dir/$f" || { echo "$dir/index.html references $f, which does not exist"; exit 1; }
+    grep -q "<svg" "$dir/$f" || { echo "$dir/$f is not an SVG"; exit 1; }
+  done
+done
+
+shot() {  # URL PNG
+  timeout 120 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$work/profile" \
+    --window-size=1000,1400 --screenshot="$2" "$1" > /dev/null 2>&1 || true
+  test -s "$2" || { echo "chromium wrote no screenshot of $1"; exit 1; }
+  head -c 8 "$2" | od -An -tx1 | grep -q "89 50 4e 47 0d 0a 1a 0a" || { echo "$2 is not a PNG"; exit 1; }
+}
+printf '<!DOCTYPE html><html><body></body></html>\n' > blank.html
+shot "file://$work/blank.html" blank.png
+shot "file://$work/plan_report/index.html" plan.png
+shot "file://$work/study_report/index.html" study.png
+blank=$(stat -c %s blank.png)
+for png in plan.png study.png; do
+  size=$(stat -c %s "$png")
+  echo "$png: $size bytes (blank page: $blank bytes)"
+  if [ "$size" -lt $((blank * 10)) ]; then echo "$png looks blank"; exit 1; fi
+done
+if [ -n "$copy" ]; then cp plan.png "$copy"; fi
