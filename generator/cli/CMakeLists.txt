@@ -22,6 +22,7 @@ add_library(kinsynth_cli STATIC
   plan_poses.cpp
   cmd_derive.cpp
   cmd_study.cpp
+  identify_report.cpp
   cmd_simulate.cpp
   cmd_identify_axes.cpp
   cmd_identify.cpp

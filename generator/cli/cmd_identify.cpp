@@ -10,6 +10,7 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/identify_report.hpp"
 #include "cli/output_file.hpp"
 #include "report/describe.hpp"
 #include "estimation/estimate_uncertainty.hpp"
@@ -21,7 +22,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct IdentifyOptions {
-  std::string model, data, out;
+  std::string model, data, out, report;
   int max_iterations = 30;
   bool force = false;
 };
@@ -59,6 +60,8 @@ void run(const IdentifyOptions& o) {
                              est * scale, unit, (est - p.nominal) * scale, unit,
                              std::sqrt(cov(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(c))) * scale, unit);
   }
+  if (!o.report.empty())
+    write_identify_report(o.report, "kinsynth identify " + o.model + " --data " + o.data, model, table.kind, obs, s, cov);
   if (!s.converged) throw CommandError("the estimation did not converge: " + s.message);
   if (!o.out.empty()) {
     write_output_file(o.out, print_model(calibrated), o.force);
@@ -75,6 +78,9 @@ void register_identify(CLI::App& app) {
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--out", opt->out, "write the calibrated model to this file");
   cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit (default 30)");
+  cmd->add_option("--report", opt->report,
+                  "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "
+                  "and its JSON into this directory");
   cmd->add_flag("--force", opt->force, "replace an existing output file");
   cmd->callback([opt] { run(*opt); });
 }

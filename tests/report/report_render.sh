@@ -13,7 +13,10 @@ cd "$work"
 
 "$kinsynth" plan scara --poses 20 --candidates 400 --per-axis 2 --report plan_report > plan.txt
 "$kinsynth" study fig2 --runs 5 --report study_report > study.txt
-for dir in plan_report study_report; do
+"$kinsynth" synthesize scara --measure position > reduced.kin
+"$kinsynth" simulate reduced.kin --configurations 60 --out data.csv > /dev/null
+"$kinsynth" identify reduced.kin --data data.csv --report identify_report > identify.txt
+for dir in plan_report study_report identify_report; do
   test -s "$dir/index.html"
   python3 -m json.tool "$dir/report.json" > /dev/null
   # Every <img src=...> names a file of the report.
@@ -35,8 +38,9 @@ printf '<!DOCTYPE html><html><body></body></html>\n' > blank.html
 shot "file://$work/blank.html" blank.png
 shot "file://$work/plan_report/index.html" plan.png
 shot "file://$work/study_report/index.html" study.png
+shot "file://$work/identify_report/index.html" identify.png
 blank=$(stat -c %s blank.png)
-for png in plan.png study.png; do
+for png in plan.png study.png identify.png; do
   size=$(stat -c %s "$png")
   echo "$png: $size bytes (blank page: $blank bytes)"
   if [ "$size" -lt $((blank * 10)) ]; then echo "$png looks blank"; exit 1; fi

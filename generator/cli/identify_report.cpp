@@ -1,0 +1,69 @@
+#include "cli/identify_report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "cli/command_error.hpp"
+#include "kinematics/jacobian.hpp"
+#include "report/html_report.hpp"
+
+namespace kinsynth::cli {
+
+void write_identify_report(const std::string& dir, const std::string& title, const Model& model, Measurement kind,
+                           const Observations& obs, const EstimationSummary& s, const Eigen::MatrixXd& cov) {
+  HtmlReport r(title);
+  r.paragraph(fmt::format("{} {} measurements, {} estimated parameters. {}", obs.configurations.cols(),
+                          kind == Measurement::Pose ? "pose" : "position", s.estimated.size(), s.message));
+  ReportTable t{{"parameter", "nominal", "estimate", "change", "std dev", "unit"}, {}};
+  std::string bars;
+  for (std::size_t c = 0; c < s.estimated.size(); ++c) {
+    const Parameter& p = model.parameters[s.estimated[c]];
+    const bool length = p.motion.motion == Motion::Translation;
+    const double scale = length ? 1e3 : 1e3;  // mm or mrad
+    const double est = s.parameters[static_cast<Eigen::Index>(s.estimated[c])];
+    const double sd = std::sqrt(cov(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(c)));
+    t.rows.push_back({p.name, report_number(p.nominal * scale), report_number(est * scale),
+                      report_number((est - p.nominal) * scale), report_number(sd * scale), length ? "mm" : "mrad"});
+    bars += fmt::format("{} {} {} {}\n", c, p.name, report_number((est - p.nominal) * scale), report_number(2 * sd * scale));
+  }
+  r.heading("Estimates");
+  r.table(t);
+  r.figure({"estimates", "Change of every parameter from nominal (mm or mrad) with error bars of two standard deviations.",
+            bars,
+            "set grid\nset xtics rotate by -60\nset ylabel 'estimate - nominal (mm or mrad)'\nset key off\n"
+            "set xrange [-1:*]\nplot 'estimates.dat' using 1:3:4:xtic(2) with yerrorbars pt 7\n"});
+
+  // Position residual of every pose with the nominal and the calibrated values.
+  const Eigen::VectorXd nominal = model.nominal_parameters();
+  std::string residuals;
+  double before = 0, after = 0;
+  for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
+    const Eigen::Vector3d g = obs.measured.col(i).head<3>();
+    const double b = (measured_pose(model, obs.configurations.col(i), nominal).position - g).norm();
+    const double a = (measured_pose(model, obs.configurations.col(i), s.parameters).position - g).norm();
+    before = std::max(before, b);
+    after = std::max(after, a);
+    residuals += fmt::format("{} {} {}\n", i + 1, report_number(b * 1e3), report_number(a * 1e3));
+  }
+  r.heading("Residuals");
+  r.paragraph(fmt::format("Largest tool-point residual: {:.4g} mm before, {:.4g} mm after calibration.", before * 1e3,
+                          after * 1e3));
+  r.figure({"residuals", "Tool-point position residual of every pose before (nominal) and after calibration, mm, log scale.",
+            residuals,
+            "set grid\nset logscale y\nset xlabel 'pose'\nset ylabel 'residual (mm)'\n"
+            "plot 'residuals.dat' using 1:2 with impulses lw 2 title 'before', '' using 1:3 with points pt 7 ps 0.5 "
+            "title 'after'\n"});
+  try {
+    r.write(dir);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(std::string("--report: ") + e.what());
+  }
+  std::cout << "wrote the report " << (std::filesystem::path(dir) / "index.html").string() << "\n";
+}
+
+}  // namespace kinsynth::cli
