@@ -21,16 +21,21 @@ struct ClosedForm {
   int prismatic = 0;       // p
   int singular = 0;        // s (position measurements only)
   std::vector<std::string> singular_joints;  // the joints counted in s, last first
+  std::vector<double> singular_distances;    // the tool point's largest distance from each of their axes
+  double on_axis_tolerance = 0.0;            // below it a distance counts as zero (kinematics/resolution.hpp)
 };
 
 // s: the trailing revolute joints, counted from the last one back, whose axis
 // lines pass through the tool point. The test is geometric and repeated at
 // every given configuration (columns of `configurations`), since a tool point
 // may meet an axis at one configuration only: an axis counts when its
-// distance to the tool point stays below 1e-9 m at all of them. A prismatic
-// joint or the first axis missing the point ends the count.
+// distance to the tool point stays below on_axis_tolerance() (1e-6 of the
+// arm's size, the resolution of the data) at all of them. A prismatic joint
+// or the first axis missing the point ends the count. `distances`, when
+// given, receives each counted axis's largest distance.
 std::vector<std::string> trailing_axes_through_point(const Model& model, const Eigen::Vector3d& tool_point,
-                                                     const Eigen::MatrixXd& configurations);
+                                                     const Eigen::MatrixXd& configurations,
+                                                     std::vector<double>* distances = nullptr);
 
 ClosedForm closed_form(const Model& model, MeasurementKind kind, const Eigen::Vector3d& tool_point,
                        const Eigen::MatrixXd& configurations);

@@ -8,8 +8,7 @@ namespace kinsynth {
 namespace {
 
 void add_block(ModelBuilder& builder, const Eigen::Isometry3d& nominal, int block) {
-  const BlockValues v = decompose_block(nominal);
-  for (int k = 0; k < 6; ++k) builder.add_parameter(elementary_from_index(k), block, v[static_cast<std::size_t>(k)]);
+  append_block(builder, nominal, block);
 }
 
 }  // namespace

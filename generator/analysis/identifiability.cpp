@@ -6,6 +6,7 @@
 
 #include "analysis/complete_model.hpp"
 #include "analysis/measuring_frame.hpp"
+#include "kinematics/resolution.hpp"
 
 namespace kinsynth {
 namespace {
@@ -85,6 +86,16 @@ IdentifiabilityAnalysis analyze_identifiability(const Model& model, const Measur
 
   const Eigen::Index geometry_samples = std::min(kGeometryConfigurations, a.jacobian.configurations.cols());
   a.formula = closed_form(a.model, measurement.kind, a.tool_point, a.jacobian.configurations.leftCols(geometry_samples));
+  // A tool point off an axis by less than the data resolve is taken to be on
+  // it (kinematics/resolution.hpp); say so unless it is on it to rounding.
+  for (std::size_t i = 0; i < a.formula.singular_joints.size(); ++i) {
+    const double d = a.formula.singular_distances[i];
+    if (d > resolvable_fraction * a.formula.on_axis_tolerance)
+      a.warnings.push_back(fmt::format(
+          "the tool point is {:.3g} m from the axis of {}: closer than the data can resolve (below {:.3g} m, "
+          "1e-6 of the arm's size), so it counts as on the axis (s) and the columns it barely moves count as zero",
+          d, a.formula.singular_joints[i], a.formula.on_axis_tolerance));
+  }
   a.formula_agrees = a.formula.value == a.rank();
   if (!a.formula_agrees) a.formula_note = explain_formula_difference(a);
   return a;

@@ -23,7 +23,11 @@ struct RankDecision {
   bool decisive() const { return gap >= decisive_gap; }
   int nonzero_columns() const { return static_cast<int>(column_scale.size()) - static_cast<int>(zero_columns.size()); }
 
-  static constexpr double zero_column_tolerance = 1e-9;
+  // Below 1e-6 of the largest column, a column's rounding noise, once it is
+  // scaled to unit norm, would reach relative_threshold and count as rank
+  // (the reasoning of kinematics/resolution.hpp, whose resolvable_fraction
+  // this is): such a column is below what the data resolve.
+  static constexpr double zero_column_tolerance = 1e-6;
   static constexpr double relative_threshold = 1e-10;  // threshold = relative_threshold x sigma_1
   static constexpr double decisive_gap = 1e4;
 };

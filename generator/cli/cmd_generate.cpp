@@ -21,7 +21,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct GenerateOptions {
-  std::string model;
+  ModelArgument model;
   RigArguments rig;
   SynthesisArguments synthesis;
   std::string name;
@@ -33,7 +33,7 @@ struct GenerateOptions {
 // The command as a user would retype it, for the preamble: the model's file
 // name only, so the output does not depend on the directory it ran in.
 std::string command_line(const GenerateOptions& o, const std::string& name) {
-  std::string c = "kinsynth generate " + std::filesystem::path(o.model).filename().string() + " --measure " + o.rig.measure;
+  std::string c = "kinsynth generate " + std::filesystem::path(o.model.path).filename().string() + " --measure " + o.rig.measure;
   if (o.as_written) c += " --as-written";
   if (!o.synthesis.method.empty()) c += " --method " + o.synthesis.method;
   if (!o.synthesis.strategy.empty()) c += " --strategy " + o.synthesis.strategy;
@@ -48,7 +48,7 @@ std::string command_line(const GenerateOptions& o, const std::string& name) {
 void register_generate(CLI::App& app) {
   auto opt = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Write specialised, allocation-free C++ for a model");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   add_rig_options(*cmd, opt->rig, "position (the tool point) or pose");
   add_synthesis_options(*cmd, opt->synthesis);
   cmd->add_flag("--as-written", opt->as_written,
@@ -69,6 +69,9 @@ void register_generate(CLI::App& app) {
     if (!opt->as_written) {
       const SynthesisResult reduced = synthesize(nominal, spec, synthesis_options(opt->synthesis, opt->rig));
       model = reduced.reduced;
+      if (!reduced.fallback_reason.empty())
+        std::cout << "the rules method gave way to the columns method (strategy " << reduced.strategy_applied
+                  << "): " << reduced.fallback_reason << "\n";
       std::cout << "reduced model: " << format_chain(model) << "\nproof: " << proof_line(reduced.proof) << "\n";
     } else if (!opt->synthesis.method.empty() || !opt->synthesis.strategy.empty()) {
       throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");

@@ -20,7 +20,9 @@ std::string free_parameter_names(const Model& m) {
 }
 
 std::string method_text(const SynthesisResult& r, const SynthesisOptions& o) {
-  if (o.method == SynthesisMethod::Columns)
+  if (r.method_used == SynthesisMethod::Columns && !r.fallback_reason.empty())
+    return "columns, strategy " + r.strategy_applied + " (the rules did not apply; see below)";
+  if (r.method_used == SynthesisMethod::Columns)
     return o.strategy == r.strategy_applied ? "columns, strategy " + o.strategy
                                             : "columns, strategy " + o.strategy + " (applied as " + r.strategy_applied + ")";
   return r.numerically_completed > 0
@@ -48,6 +50,8 @@ std::string synthesis_text_report(const SynthesisResult& r, const MeasurementSpe
   std::string out;
   out += fmt::format("# synthesis of {} for {} measurements, method {}\n", r.reduced.name,
                      measurement_name(measurement.kind), method_text(r, options));
+  if (!r.fallback_reason.empty())
+    out += "# the rules method gave way to the columns method: " + r.fallback_reason + "\n";
   out += fmt::format("# complete model (eq. 5, {} parameters): T = {}\n", r.complete.parameter_count(),
                      format_chain(r.complete));
   out += fmt::format("# reduced model: T = {}\n", format_chain(r.reduced));
@@ -66,13 +70,15 @@ std::string synthesis_text_report(const SynthesisResult& r, const MeasurementSpe
 }
 
 std::string synthesis_json_report(const SynthesisResult& r, const MeasurementSpec& measurement,
-                                  const SynthesisOptions& options) {
+                                  const SynthesisOptions& /*options: the result says what was applied*/) {
   std::string out = "{\n";
   out += fmt::format("  \"robot\": {},\n", json_string(r.reduced.name));
   out += fmt::format("  \"measurement\": {},\n", json_string(measurement_name(measurement.kind)));
-  out += fmt::format("  \"method\": {},\n", json_string(method_name(options.method)));
+  out += fmt::format("  \"method\": {},\n", json_string(method_name(r.method_used)));
+  out += fmt::format("  \"fallback_reason\": {},\n",
+                     r.fallback_reason.empty() ? std::string("null") : json_string(r.fallback_reason));
   out += fmt::format("  \"strategy\": {},\n",
-                     options.method == SynthesisMethod::Columns ? json_string(r.strategy_applied) : "null");
+                     r.method_used == SynthesisMethod::Columns ? json_string(r.strategy_applied) : "null");
   out += fmt::format("  \"numerically_completed\": {},\n", r.numerically_completed);
   out += fmt::format("  \"smallest_kept_residual\": {},\n", json_number(r.smallest_kept_residual));
   out += fmt::format("  \"largest_rejected_residual\": {},\n", json_number(r.largest_rejected_residual));

@@ -77,9 +77,7 @@ Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& join
   Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < axes.size(); ++i) {
     // eq. (16): the constant transform from the previous axis frame to this one.
-    const BlockValues block = decompose_block(previous.inverse() * axes[i].frame);
-    for (int k = 0; k < 6; ++k)
-      b.add_parameter(elementary_from_index(k), static_cast<int>(i), block[static_cast<std::size_t>(k)]);
+    append_block(b, previous.inverse() * axes[i].frame, static_cast<int>(i));
     const Joint& joint = joints.joints[i];
     const Elementary e{joint.type == JointType::Revolute ? Motion::Rotation : Motion::Translation, Axis::Z};
     b.set_limits(b.add_joint(e, joint.variable), joint.lower, joint.upper);

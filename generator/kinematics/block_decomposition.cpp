@@ -14,6 +14,10 @@ namespace {
 
 double snap_to_zero(double v) { return std::abs(v) < 1e-15 ? 0.0 : v; }
 
+double max_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
 }  // namespace
 
 Eigen::Isometry3d compose_block(const BlockValues& v) {
@@ -22,26 +26,83 @@ Eigen::Isometry3d compose_block(const BlockValues& v) {
   return t;
 }
 
-BlockValues decompose_block(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
+std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
   // R = Rx(a) Ry(b) Rz(c) has R(0,2) = sin b, R(1,2) = -sin a cos b,
   // R(2,2) = cos a cos b, R(0,1) = -cos b sin c, R(0,0) = cos b cos c.
+  const double sin_b = std::clamp(r(0, 2), -1.0, 1.0);
+  const double cos_b = std::hypot(r(0, 0), r(0, 1));
+  const double b = std::atan2(sin_b, cos_b);
+  double a = 0.0, c = 0.0;
+  if (cos_b > 1e-9) {
+    a = std::atan2(-r(1, 2), r(2, 2));
+    c = std::atan2(-r(0, 1), r(0, 0));
+  } else {
+    // Gimbal lock: with c = 0, column 1 of R is (0, cos a, sin a).
+    a = std::atan2(r(2, 1), r(1, 1));
+  }
+  return {snap_to_zero(a), snap_to_zero(b), snap_to_zero(c)};
+}
+
+BlockValues decompose_block(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
   const double sin_b = std::clamp(r(0, 2), -1.0, 1.0);
   const double cos_b = std::hypot(r(0, 0), r(0, 1));
   if (cos_b < 1e-6)
     throw ModelError(fmt::format("a nominal block rotation has Ry = {:+.6g} deg, where Rx and Rz turn about the same "
                                  "axis; the [Tx Ty Tz Rx Ry Rz] block is degenerate there",
                                  std::atan2(sin_b, cos_b) * 180.0 / std::numbers::pi));
-  const double a = std::atan2(-r(1, 2), r(2, 2));
-  const double b = std::atan2(sin_b, cos_b);
-  const double c = std::atan2(-r(0, 1), r(0, 0));
+  const std::array<double, 3> angles = xyz_angles(r);
   const Eigen::Vector3d p = t.translation();
-  BlockValues v{snap_to_zero(p.x()), snap_to_zero(p.y()), snap_to_zero(p.z()),
-                snap_to_zero(a),     snap_to_zero(b),     snap_to_zero(c)};
-  const double error = (compose_block(v).matrix() - t.matrix()).cwiseAbs().maxCoeff();
+  BlockValues v{snap_to_zero(p.x()), snap_to_zero(p.y()), snap_to_zero(p.z()), angles[0], angles[1], angles[2]};
+  const double error = max_difference(compose_block(v), t);
   if (error > 1e-12)
     throw ModelError(fmt::format("block decomposition does not reproduce the nominal transform (error {:.3g})", error));
   return v;
+}
+
+BlockForm block_form(const Eigen::Isometry3d& t) {
+  BlockForm form;
+  const Eigen::Vector3d p = t.translation();
+  const std::array<double, 3> angles = xyz_angles(t.linear());
+  form.values = {snap_to_zero(p.x()), snap_to_zero(p.y()), snap_to_zero(p.z()), 0.0, 0.0, 0.0};
+  if (std::abs(angles[1]) <= euler_form_limit) {
+    form.values[3] = angles[0];
+    form.values[4] = angles[1];
+    form.values[5] = angles[2];
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      if (angles[static_cast<std::size_t>(k)] == 0.0) continue;
+      form.constant_axes.push_back({Motion::Rotation, static_cast<Axis>(k)});
+      form.constant_angles.push_back(angles[static_cast<std::size_t>(k)]);
+    }
+  }
+  Eigen::Isometry3d check = Eigen::Isometry3d::Identity();
+  for (int k = 0; k < 3; ++k) check = check * elementary_transform(elementary_from_index(k), form.values[static_cast<std::size_t>(k)]);
+  for (std::size_t k = 0; k < form.constant_axes.size(); ++k)
+    check = check * elementary_transform(form.constant_axes[k], form.constant_angles[k]);
+  for (int k = 3; k < 6; ++k) check = check * elementary_transform(elementary_from_index(k), form.values[static_cast<std::size_t>(k)]);
+  const double error = max_difference(check, t);
+  if (error > 1e-12)
+    throw ModelError(fmt::format("block decomposition does not reproduce the nominal transform (error {:.3g})", error));
+  return form;
+}
+
+void append_block(ModelBuilder& builder, const Eigen::Isometry3d& t, int block) {
+  const BlockForm form = block_form(t);
+  for (int k = 0; k < 3; ++k) builder.add_parameter(elementary_from_index(k), block, form.values[static_cast<std::size_t>(k)]);
+  for (std::size_t k = 0; k < form.constant_axes.size(); ++k)
+    builder.add_constant(form.constant_axes[k], form.constant_angles[k]);
+  for (int k = 3; k < 6; ++k) builder.add_parameter(elementary_from_index(k), block, form.values[static_cast<std::size_t>(k)]);
+}
+
+void append_constant_transform(ModelBuilder& builder, const Eigen::Isometry3d& t) {
+  for (int k = 0; k < 3; ++k)
+    if (const double v = snap_to_zero(t.translation()[k]); v != 0.0)
+      builder.add_constant({Motion::Translation, static_cast<Axis>(k)}, v);
+  const std::array<double, 3> angles = xyz_angles(t.linear());
+  for (int k = 0; k < 3; ++k)
+    if (angles[static_cast<std::size_t>(k)] != 0.0)
+      builder.add_constant({Motion::Rotation, static_cast<Axis>(k)}, angles[static_cast<std::size_t>(k)]);
 }
 
 }  // namespace kinsynth

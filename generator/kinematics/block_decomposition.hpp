@@ -3,10 +3,15 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "model/model.hpp"
+
 namespace kinsynth {
+
+class ModelBuilder;
 
 // Values in the paper's canonical order Tx Ty Tz Rx Ry Rz (metres, radians).
 using BlockValues = std::array<double, 6>;
@@ -20,5 +25,36 @@ BlockValues decompose_block(const Eigen::Isometry3d& t);
 
 // Tx Ty Tz Rx Ry Rz applied in that order.
 Eigen::Isometry3d compose_block(const BlockValues& v);
+
+// Rx(a) Ry(b) Rz(c) = r for any rotation, including b = +-pi/2 (where only
+// a + c or a - c is determined; c is then 0). Values within 1e-15 of zero
+// are exactly zero.
+std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r);
+
+// How a block carries its nominal transform. Where the Euler angles are far
+// from their singularity (|Ry| <= 45 deg) the rotation parameters carry the
+// nominal angles, as the paper writes them. Elsewhere (a right-angle tool
+// adaptor, ROS frames with pitch 90 deg) the nominal rotation becomes a
+// constant between the translations and the rotation parameters, which are
+// then small deviations about the block's end frame (nominal 0): the
+// parameters act about the same three axes of the same frame either way, so
+// the block describes every deviation at any nominal rotation.
+struct BlockForm {
+  BlockValues values{};                       // nominal Tx Ty Tz Rx Ry Rz
+  std::vector<Elementary> constant_axes;      // the constant rotation, as elementary rotations
+  std::vector<double> constant_angles;        // their angles (radians)
+};
+
+// Largest |Ry| (radians) kept in the Euler form.
+inline constexpr double euler_form_limit = 0.7853981633974483;  // 45 deg
+
+BlockForm block_form(const Eigen::Isometry3d& t);
+
+// Appends the block's factors (Tx Ty Tz, any constant rotation, Rx Ry Rz)
+// with their nominal values; `t` is reproduced to 1e-12 or ModelError is thrown.
+void append_block(ModelBuilder& builder, const Eigen::Isometry3d& t, int block);
+
+// Appends `t` as constant factors Tx Ty Tz Rx Ry Rz, leaving out zero values.
+void append_constant_transform(ModelBuilder& builder, const Eigen::Isometry3d& t);
 
 }  // namespace kinsynth

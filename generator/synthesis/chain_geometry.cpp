@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kinematics/forward.hpp"
+#include "kinematics/resolution.hpp"
 
 namespace kinsynth {
 
@@ -41,6 +42,7 @@ ChainGeometry nominal_chain_geometry(const Model& model) {
   }
   const Eigen::Isometry3d end = frames.empty() ? Eigen::Isometry3d::Identity() : frames.back();
   g.tool_point = end * model.tool_point_or_origin();
+  g.coincidence_tolerance = on_axis_tolerance(model, model.tool_point_or_origin());
   return g;
 }
 

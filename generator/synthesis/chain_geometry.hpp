@@ -26,16 +26,21 @@ struct ChainGeometry {
   std::vector<MotionLine> parameter_line;  // per parameter; joint offsets get their joint's line
   std::vector<MotionLine> joint_line;      // per joint
   Eigen::Vector3d tool_point = Eigen::Vector3d::Zero();
+  // Below this distance (metres) two parallel lines count as the same line:
+  // the one on-axis rule, on_axis_tolerance() of kinematics/resolution.hpp.
+  double coincidence_tolerance = 0.0;
 };
 
 ChainGeometry nominal_chain_geometry(const Model& model);
 
-// Tolerance of the parallel / perpendicular decisions on unit vectors: the
-// nominal geometry of a design is exact up to rounding (about 1e-16), so
-// 1e-9 separates "parallel by design" from any real inclination.
-inline constexpr double axis_tolerance = 1e-9;
-// Below this distance (metres) two parallel lines count as the same line.
-inline constexpr double coincidence_tolerance = 1e-9;
+// Tolerance of the parallel / perpendicular decisions on unit vectors (the
+// sine or cosine of the angle). Nominal geometry comes from files that write
+// angles with 5 to 10 digits (a URDF's rpy="0 1.570796325 0" is 1.8e-9 rad,
+// "1.5708" 3.7e-6 rad from a right angle), so 1e-5 separates "parallel or
+// perpendicular by design" from a real inclination (degrees). Each
+// reduction is then checked numerically by its rank proof, so a decision
+// taken on a nearly exact angle cannot pass off a wrong model.
+inline constexpr double axis_tolerance = 1e-5;
 
 bool are_parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 bool are_perpendicular(const Eigen::Vector3d& a, const Eigen::Vector3d& b);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "analysis/rank.hpp"
+
 namespace kinsynth {
 
 ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::vector<int>& order,
@@ -12,7 +14,8 @@ ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::
   s.kept.assign(columns, false);
   s.residual.assign(columns, 0.0);
   const double largest = J.cols() > 0 ? J.colwise().norm().maxCoeff() : 0.0;
-  constexpr double zero_column = 1e-9;
+  // The rank decision's rule: a column below it is below what the data resolve.
+  constexpr double zero_column = RankDecision::zero_column_tolerance;
 
   // Orthonormal basis of the kept columns, grown one column at a time
   // (modified Gram-Schmidt, applied twice: one pass loses orthogonality when

@@ -116,7 +116,7 @@ class RuleEngine {
       // About a line parallel to revolute joint j: the joint's own rotation
       // plus a translation perpendicular to the link between the two lines.
       const Eigen::Vector3d offset = (point - axis(j).point).cross(direction);
-      if (offset.norm() < coincidence_tolerance) {
+      if (offset.norm() < geometry_.coincidence_tolerance) {
         if (coincident_joint) *coincident_joint = j;
         return false;
       }

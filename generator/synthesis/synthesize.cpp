@@ -110,16 +110,15 @@ std::vector<Elimination> by_rules(const Model& complete, const MeasurementSpec& 
 
 std::string_view method_name(SynthesisMethod m) { return m == SynthesisMethod::Rules ? "rules" : "columns"; }
 
-SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement, const SynthesisOptions& options) {
-  Model with_tool = nominal;
-  if (measurement.tool_point) with_tool.tool_point = *measurement.tool_point;
-  SynthesisResult r;
-  r.complete = complete_model(with_tool);
+namespace {
+
+void reduce(SynthesisResult& r, const MeasurementSpec& measurement, const SynthesisOptions& options,
+            SynthesisMethod method) {
+  r.method_used = method;
   SelectionEvidence evidence;
   const std::vector<Elimination> eliminations =
-      options.method == SynthesisMethod::Rules
-          ? by_rules(r.complete, measurement, options, r.numerically_completed, evidence)
-          : by_columns(r.complete, measurement, options, r.strategy_applied, evidence);
+      method == SynthesisMethod::Rules ? by_rules(r.complete, measurement, options, r.numerically_completed, evidence)
+                                       : by_columns(r.complete, measurement, options, r.strategy_applied, evidence);
   r.smallest_kept_residual = evidence.smallest_kept;
   r.largest_rejected_residual = evidence.largest_rejected;
   r.reduced = build_reduced_model(r.complete, eliminations);
@@ -129,8 +128,31 @@ SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurem
     throw SynthesisError(fmt::format(
         "{} method on {}: the reduced model has {} parameters but rank {}, the complete model rank {}; "
         "it is not complete and irreducible for this rig{}",
-        method_name(options.method), nominal.name, r.proof.parameters, r.proof.own_rank, r.proof.complete_rank,
-        options.method == SynthesisMethod::Rules ? " (try --method columns)" : ""));
+        method_name(method), r.complete.name, r.proof.parameters, r.proof.own_rank, r.proof.complete_rank,
+        method == SynthesisMethod::Rules ? " (try --method columns)" : ""));
+}
+
+}  // namespace
+
+SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement, const SynthesisOptions& options) {
+  Model with_tool = nominal;
+  if (measurement.tool_point) with_tool.tool_point = *measurement.tool_point;
+  SynthesisResult r;
+  r.complete = complete_model(with_tool);
+  if (options.method == SynthesisMethod::Columns) {
+    reduce(r, measurement, options, SynthesisMethod::Columns);
+    return r;
+  }
+  try {
+    reduce(r, measurement, options, SynthesisMethod::Rules);
+  } catch (const SynthesisError& e) {
+    if (!options.fall_back_to_columns) throw;
+    const Model complete = r.complete;
+    r = SynthesisResult{};
+    r.complete = complete;
+    r.fallback_reason = e.what();
+    reduce(r, measurement, options, SynthesisMethod::Columns);
+  }
   return r;
 }
 

@@ -19,10 +19,17 @@ struct SynthesisOptions {
   SynthesisMethod method = SynthesisMethod::Rules;
   std::string strategy = "L";  // columns method only (column_strategy.hpp)
   SamplingOptions sampling;
+  // Rules method: when the rules do not apply (oblique axes, a tool block
+  // without the rotation they would drop) or their reduction fails its rank
+  // proof, synthesise by columns (with `strategy`) instead and say why in
+  // SynthesisResult::fallback_reason; false: throw the rules' error.
+  bool fall_back_to_columns = true;
 };
 
 struct SynthesisResult {
   Model complete;  // the paper's eq. (5) for the nominal model
+  SynthesisMethod method_used = SynthesisMethod::Rules;
+  std::string fallback_reason;  // why the rules gave way to the columns method; empty when they did not
   Model reduced;   // complete and irreducible for the rig
   std::vector<EliminatedParameter> eliminated;  // in chain order, with reasons
   RankProof proof;

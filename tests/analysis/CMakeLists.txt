@@ -8,13 +8,14 @@ kinsynth_test(test_analysis
   aggregated_jacobian_test.cpp
   rank_test.cpp
   closed_form_test.cpp
+  constant_rotation_test.cpp
   classification_test.cpp
   reference_ranks_test.cpp
   random_arms_test.cpp
   json_writer_test.cpp
   ../support/random_model.cpp)
 target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_analysis PRIVATE kinsynth_analysis kinsynth_parse)
+target_link_libraries(test_analysis PRIVATE kinsynth_analysis kinsynth_parse fmt::fmt)
 
 # kinsynth analyze / complete as a user runs them.
 kinsynth_test(test_analysis_cli

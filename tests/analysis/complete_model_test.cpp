@@ -81,7 +81,7 @@ TEST_CASE("a complete model is its own complete model") {
   }
 }
 
-TEST_CASE("block decomposition: closed-form cases, round trips and the degenerate Ry = 90 deg") {
+TEST_CASE("block decomposition: closed-form cases, round trips; Ry = 90 deg refused by the Euler form, carried as a constant by the complete model") {
   constexpr double pi = std::numbers::pi;
   // Rx(90 deg) then Rz(-90 deg): the Stanford arm's second block, by hand.
   const Eigen::Isometry3d t = elementary_transform({Motion::Translation, Axis::X}, 0.5) *
@@ -106,17 +106,18 @@ TEST_CASE("block decomposition: closed-form cases, round trips and the degenerat
   CHECK_THROWS_AS(decompose_block(Eigen::Isometry3d(elementary_transform({Motion::Rotation, Axis::Y}, pi / 2))),
                   ModelError);
 
-  // The same through complete_model(): the message names the block.
+  // complete_model() carries such a block's rotation as a constant, with
+  // its Rx Ry Rz as deviations about it, and reproduces the chain.
   ModelBuilder b("bent");
   b.add_joint({Motion::Rotation, Axis::Z}, "q1");
   b.add_parameter({Motion::Rotation, Axis::Y}, 1, pi / 2);
   b.add_joint({Motion::Rotation, Axis::Z}, "q2");
   const Model bent = std::move(b).build();
-  try {
-    (void)complete_model(bent);
-    FAIL("expected an error");
-  } catch (const ModelError& e) {
-    CHECK(std::string(e.what()).find("block 1") != std::string::npos);
-    CHECK(std::string(e.what()).find("Ry = +90 deg") != std::string::npos);
+  const Model complete = complete_model(bent);
+  CHECK(complete.parameter_count() == 6 * 3 + 2);
+  for (const double q : {0.0, 0.4, -1.3}) {
+    const Eigen::Vector2d qs(q, 1.0 - q);
+    CHECK(transform_difference(forward_kinematics(complete, qs, complete.nominal_parameters()),
+                               forward_kinematics(bent, qs, bent.nominal_parameters())) < 1e-12);
   }
 }

@@ -6,6 +6,7 @@ kinsynth_test(synthesis_test
   column_selection_test.cpp
   column_strategy_test.cpp
   oblique_axes_test.cpp
+  rules_gaps_test.cpp
   synthesize_command_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(synthesis_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,5 +1,5 @@
-// Axes neither parallel nor perpendicular: the rules refuse and point to the
-// columns method, which serves them.
+// Axes neither parallel nor perpendicular: the rules do not apply, and the
+// columns method, which serves them, takes over.
 #include <doctest/doctest.h>
 
 #include "parse/parser.hpp"
@@ -18,12 +18,19 @@ Model skewed_arm() {
 
 }  // namespace
 
-TEST_CASE("the rules name the oblique joints and point to the columns method") {
-  CHECK_THROWS_WITH_AS(synthesize(skewed_arm(), MeasurementSpec{}, SynthesisOptions{}),
+TEST_CASE("the rules name the oblique joints; by default the columns method takes over and says why") {
+  SynthesisOptions strict;
+  strict.fall_back_to_columns = false;
+  CHECK_THROWS_WITH_AS(synthesize(skewed_arm(), MeasurementSpec{}, strict),
                        doctest::Contains("axes of q1 and q2 are neither parallel nor perpendicular (angle 30 deg"),
                        SynthesisError);
-  CHECK_THROWS_WITH_AS(synthesize(skewed_arm(), MeasurementSpec{}, SynthesisOptions{}),
-                       doctest::Contains("--method columns"), SynthesisError);
+  CHECK_THROWS_WITH_AS(synthesize(skewed_arm(), MeasurementSpec{}, strict), doctest::Contains("--method columns"),
+                       SynthesisError);
+  const SynthesisResult r = synthesize(skewed_arm(), MeasurementSpec{}, SynthesisOptions{});
+  CHECK(r.method_used == SynthesisMethod::Columns);
+  CHECK(r.fallback_reason.find("neither parallel nor perpendicular (angle 30 deg") != std::string::npos);
+  CHECK(r.proof.holds());
+  CHECK(r.proof.parameters == 14);  // 6 + 4r, r = 2 (paper 5.1)
 }
 
 TEST_CASE("the columns method reduces the oblique arm to the closed-form count") {
