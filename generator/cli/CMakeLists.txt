@@ -30,9 +30,10 @@ add_library(kinsynth_cli STATIC
   synthesis_report.cpp
   cmd_generate.cpp
   cmd_demo.cpp
+  cmd_export.cpp
   commands.cpp)
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen CLI11::CLI11 fmt::fmt)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_codegen kinsynth_urdf CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)
 
 add_executable(kinsynth main.cpp)

@@ -17,7 +17,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct AnalyzeOptions {
-  std::string model;
+  ModelArgument model;
   RigArguments rig;
   bool json = false;
   bool as_written = false;
@@ -42,7 +42,7 @@ void register_analyze(CLI::App& app) {
       "analyze",
       "Identifiability analysis: how many geometric parameters a measuring rig identifies, which ones, and the "
       "relations binding the others (SVD of the aggregated Jacobian)");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   add_rig_options(*cmd, opt->rig, "pose, position, relative-pose or relative-position");
   cmd->add_flag("--json", opt->json, "write the result as one JSON object");
   cmd->add_flag("--as-written", opt->as_written,

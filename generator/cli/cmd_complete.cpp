@@ -14,12 +14,12 @@
 namespace kinsynth::cli {
 
 void register_complete(CLI::App& app) {
-  auto model_path = std::make_shared<std::string>();
+  auto model_path = std::make_shared<ModelArgument>();
   CLI::App* cmd = app.add_subcommand(
       "complete",
       "Print the complete redundant model (paper eq. 5): a block [Tx Ty Tz Rx Ry Rz] at the base and after every "
       "joint plus a joint offset per joint, carrying the nominal geometry; the output is a model file");
-  cmd->add_option("MODEL", *model_path, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, *model_path, "model file (.kin, .urdf or .yaml) or built-in robot name");
   cmd->callback([model_path] {
     const Model nominal = load_model_argument(*model_path);
     const Model complete = complete_model(nominal);

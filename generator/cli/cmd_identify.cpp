@@ -22,7 +22,8 @@ namespace kinsynth::cli {
 namespace {
 
 struct IdentifyOptions {
-  std::string model, data, out;
+  ModelArgument model;
+  std::string data, out;
   int max_iterations = 30;
   bool force = false;
 };
@@ -76,7 +77,7 @@ void run(const IdentifyOptions& o) {
 void register_identify(CLI::App& app) {
   auto opt = std::make_shared<IdentifyOptions>();
   CLI::App* cmd = app.add_subcommand("identify", "Estimate the model's non-fixed parameters from measurements (least squares)");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name; best a reduced model")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name; best a reduced model");
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--out", opt->out, "write the calibrated model to this file");
   cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit (default 30)");

@@ -20,7 +20,8 @@ namespace kinsynth::cli {
 namespace {
 
 struct AxesOptions {
-  std::string model, data, out;
+  ModelArgument model;
+  std::string data, out;
   bool force = false;
 };
 
@@ -63,7 +64,7 @@ void register_identify_axes(CLI::App& app) {
   auto opt = std::make_shared<AxesOptions>();
   CLI::App* cmd = app.add_subcommand("identify-axes",
                                      "Identify every joint axis in closed form from measurements moving one joint at a time");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name: its joints and their types")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name: its joints and their types");
   cmd->add_option("--data", opt->data, "measurement file; each row moves one joint, the others at zero")->required();
   cmd->add_option("--out", opt->out, "write the identified model to this file");
   cmd->add_flag("--force", opt->force, "replace an existing output file");

@@ -18,7 +18,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct PlanOptions {
-  std::string model;
+  ModelArgument model;
   int per_axis = 4;
   std::string measure = "position";
   std::string sigma = "0.2mm";
@@ -112,7 +112,7 @@ void run(const PlanOptions& o) {
 void register_plan(CLI::App& app) {
   auto opt = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "D-optimal measurement plans per axis and for the geometric parameters");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   cmd->add_option("--per-axis", opt->per_axis, "readings per joint (default 4)");
   cmd->add_option("--measure", opt->measure, "what is measured of the tool: position (default) or pose");
   cmd->add_option("--sigma", opt->sigma, "measurement noise per coordinate (default 0.2mm)");

@@ -12,10 +12,10 @@
 namespace kinsynth::cli {
 
 void register_show(CLI::App& app) {
-  auto model_path = std::make_shared<std::string>();
+  auto model_path = std::make_shared<ModelArgument>();
   CLI::App* cmd = app.add_subcommand(
       "show", "Print a model in the paper's notation with its joints and parameters by role; the output is a model file");
-  cmd->add_option("MODEL", *model_path, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, *model_path, "model file (.kin, .urdf or .yaml) or built-in robot name");
   cmd->callback([model_path] {
     const Model model = load_model_argument(*model_path);
     std::cout << "# T = " << format_chain(model) << "\n" << print_model(model) << describe_model(model);

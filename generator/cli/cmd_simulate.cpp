@@ -21,7 +21,8 @@ namespace kinsynth::cli {
 namespace {
 
 struct SimulateOptions {
-  std::string model, out, truth_out, measure = "position", noise = "0.05mm";
+  ModelArgument model;
+  std::string out, truth_out, measure = "position", noise = "0.05mm";
   std::string length_error = "1mm", angle_error = "0.05deg";
   int configurations = 0, per_axis = 0, axes = 0;
   std::uint64_t seed = 1;
@@ -68,7 +69,7 @@ void run(const SimulateOptions& o) {
 void register_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "Write measurements of a simulated arm whose geometry is off nominal");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   cmd->add_option("--out", opt->out, "measurement file to write")->required();
   cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
   cmd->add_option("--measure", opt->measure, "position (default) or pose");

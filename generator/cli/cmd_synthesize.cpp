@@ -15,7 +15,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct SynthesizeArguments {
-  std::string model;
+  ModelArgument model;
   RigArguments rig;
   SynthesisArguments synthesis;
   bool json = false;
@@ -29,7 +29,7 @@ void register_synthesize(CLI::App& app) {
       "synthesize",
       "A complete, irreducible calibration model for a measuring rig, by the paper's rules or by column "
       "selection; the output is a model file");
-  cmd->add_option("MODEL", args->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, args->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   add_rig_options(*cmd, args->rig, "pose, position, relative-pose or relative-position");
   add_synthesis_options(*cmd, args->synthesis);
   cmd->add_flag("--json", args->json, "print the result as JSON");

@@ -16,6 +16,7 @@ void register_commands(CLI::App& app) {
   register_identify_axes(app);
   register_identify(app);
   register_generate(app);
+  register_export(app);
 }
 
 }  // namespace kinsynth::cli

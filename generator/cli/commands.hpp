@@ -19,6 +19,7 @@ void register_identify(CLI::App& app);
 void register_synthesize(CLI::App& app);
 void register_generate(CLI::App& app);
 void register_demo(CLI::App& app);
+void register_export(CLI::App& app);
 
 // All of the above, in the order --help lists them.
 void register_commands(CLI::App& app);

@@ -2,13 +2,39 @@
 
 #include <filesystem>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/builtin_robots.hpp"
 #include "cli/command_error.hpp"
 #include "parse/parser.hpp"
+#include "urdf/joint_table.hpp"
+#include "urdf/urdf_chain.hpp"
 
 namespace kinsynth::cli {
 
+void add_model_argument(CLI::App& command, ModelArgument& argument, const std::string& description) {
+  command.add_option("MODEL", argument.path, description)->required();
+  command.add_option("--base", argument.base, "URDF MODEL: the chain's first link (default: the root link)");
+  command.add_option("--tip", argument.tip, "URDF MODEL: the chain's last link, whose frame is the end frame "
+                                            "(default: the only leaf link)");
+}
+
+Model load_model_argument(const ModelArgument& argument) {
+  if (is_urdf_path(argument.path)) {
+    if (!std::filesystem::exists(argument.path)) throw CommandError("no URDF file '" + argument.path + "'");
+    return model_from_urdf_chain(read_urdf_chain(argument.path, {argument.base, argument.tip}));
+  }
+  if (!argument.base.empty() || !argument.tip.empty())
+    throw CommandError("--base and --tip choose a chain of a URDF model; '" + argument.path + "' is not a .urdf file");
+  return load_model_argument(argument.path);
+}
+
 Model load_model_argument(const std::string& argument) {
+  if (is_urdf_path(argument)) return load_model_argument(ModelArgument{argument, {}, {}});
+  if (is_yaml_path(argument)) {
+    if (!std::filesystem::exists(argument)) throw CommandError("no joint table file '" + argument + "'");
+    return load_joint_table_yaml(argument);
+  }
   if (std::filesystem::exists(argument)) return load_model(argument);
   std::string names;
   for (const BuiltinRobot& r : builtin_robots()) {

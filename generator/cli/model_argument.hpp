@@ -1,14 +1,30 @@
-// Resolves a MODEL argument: a model file, or the name of a built-in
-// reference robot when no such file exists.
+// Resolves a MODEL argument: a model file (.kin), a URDF file (.urdf, with
+// --base and --tip choosing the chain), or the name of a built-in reference
+// robot when no such file exists.
 #pragma once
 
 #include <string>
 
 #include "model/model.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace kinsynth::cli {
 
-// Throws ParseError (bad model text) or CommandError (nothing by that name).
+struct ModelArgument {
+  std::string path;
+  std::string base;  // URDF only: first link of the chain (default: the root)
+  std::string tip;   // URDF only: last link of the chain (default: the only leaf)
+};
+
+// Registers the positional MODEL and the --base/--tip options on `command`.
+void add_model_argument(CLI::App& command, ModelArgument& argument, const std::string& description);
+
+// Throws ParseError (bad model text), UrdfError (bad URDF) or CommandError
+// (nothing by that name; --base/--tip given for a model that is no URDF).
+Model load_model_argument(const ModelArgument& argument);
 Model load_model_argument(const std::string& argument);
 
 }  // namespace kinsynth::cli

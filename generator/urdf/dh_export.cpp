@@ -1,0 +1,295 @@
+#include "urdf/dh_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "kinematics/block_decomposition.hpp"
+#include "kinematics/forward.hpp"
+#include "kinematics/resolution.hpp"
+#include "parse/printer.hpp"
+#include "urdf/joint_table.hpp"
+
+namespace kinsynth {
+namespace {
+
+struct Line {
+  Eigen::Vector3d point, direction;
+};
+
+// Axes closer to parallel than this (radians) are parallel by design.
+constexpr double kParallel = 1e-12;
+// A common normal farther than this many arm sizes away marks axes as nearly
+// parallel: the table's d or a would be ill-conditioned there.
+constexpr double kFarNormal = 10.0;
+
+Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x, const Eigen::Vector3d& z) {
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear().col(0) = x;
+  f.linear().col(2) = z;
+  f.linear().col(1) = z.cross(x);
+  f.translation() = origin;
+  return f;
+}
+
+Eigen::Vector3d foot(const Line& l, const Eigen::Vector3d& p) {
+  return l.point + l.direction * l.direction.dot(p - l.point);
+}
+
+// Unit vector perpendicular to z closest to `hint` (or to another axis when
+// the hint is along z).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& z, const Eigen::Vector3d& hint) {
+  Eigen::Vector3d x = hint - z * z.dot(hint);
+  if (x.norm() < 1e-9) x = z.unitOrthogonal();
+  return x.normalized();
+}
+
+struct Normal {
+  bool parallel = false;
+  Eigen::Vector3d on_a, on_b;  // feet of the common normal (non-parallel)
+};
+
+Normal common_normal(const Line& a, const Line& b) {
+  Normal n;
+  const Eigen::Vector3d c = a.direction.cross(b.direction);
+  if (c.norm() < kParallel) {
+    n.parallel = true;
+    return n;
+  }
+  const Eigen::Vector3d w = a.point - b.point;
+  const double aa = 1.0, bb = 1.0, ab = a.direction.dot(b.direction);
+  const double da = a.direction.dot(w), db = b.direction.dot(w);
+  const double den = aa * bb - ab * ab;
+  const double s = (ab * db - bb * da) / den, t = (aa * db - ab * da) / den;
+  n.on_a = a.point + s * a.direction;
+  n.on_b = b.point + t * b.direction;
+  return n;
+}
+
+struct Axes {
+  std::vector<Line> lines;
+  std::vector<std::string> names;
+  std::vector<JointType> types;
+  JointFrames frames;
+  double size = 1.0;
+};
+
+Axes joint_axes(const Model& model) {
+  Axes a;
+  a.frames = joint_frames(model);
+  for (std::size_t i = 0; i < model.dof(); ++i) {
+    const Eigen::Isometry3d& f = a.frames.before[i];
+    a.lines.push_back({f.translation(), f.linear().col(static_cast<int>(model.joints[i].axis))});
+    a.names.push_back(model.joints[i].variable);
+    a.types.push_back(model.joints[i].type);
+  }
+  a.size = characteristic_length(model, model.tool_point_or_origin());
+  return a;
+}
+
+std::string constants_line(const Eigen::Isometry3d& t) {
+  ModelBuilder b;
+  append_constant_transform(b, t);
+  const Model m = std::move(b).build();
+  return m.factors.empty() ? std::string() : "chain " + format_chain(m) + "\n";
+}
+
+std::string limits_and_tool(const Model& model) {
+  std::string out;
+  for (const Joint& j : model.joints)
+    out += "limits " + j.variable + " " + format_number(j.lower) + " " + format_number(j.upper) + "\n";
+  if (model.tool_point)
+    out += "tool " + format_number(model.tool_point->x()) + " " + format_number(model.tool_point->y()) + " " +
+           format_number(model.tool_point->z()) + "\n";
+  return out;
+}
+
+double max_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+void require_model(const Model& model) {
+  if (model.dof() == 0) throw DhExportError("a DH table needs at least one joint");
+}
+
+}  // namespace
+
+std::string standard_dh_text(const Model& model) {
+  require_model(model);
+  const Axes ax = joint_axes(model);
+  const std::size_t n = ax.lines.size();
+  // Frame i has z along axis i+1 (i < n) and x along the common normal of axes i and i+1.
+  std::vector<Eigen::Isometry3d> F(n + 1);
+  {
+    const Line& l = ax.lines[0];
+    F[0] = frame(foot(l, Eigen::Vector3d::Zero()), perpendicular(l.direction, Eigen::Vector3d::UnitX()), l.direction);
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Line prev{F[i - 1].translation(), F[i - 1].linear().col(2)};
+    const Line& next = ax.lines[i];
+    const Normal cn = common_normal(prev, next);
+    Eigen::Vector3d origin, x;
+    if (cn.parallel) {
+      origin = foot(next, prev.point);
+      x = (origin - prev.point).norm() > 1e-12 * ax.size ? (origin - prev.point).normalized()
+                                                          : perpendicular(next.direction, F[i - 1].linear().col(0));
+    } else {
+      origin = cn.on_b;
+      const double far = (cn.on_a - prev.point).norm();
+      if (far > kFarNormal * ax.size)
+        throw DhExportError(fmt::format(
+            "standard DH does not fit: the axes of {} and {} are parallel within {:.3g} rad, so their common normal "
+            "lies {:.3g} m away and d{} would be {:.3g} m, changing by metres for micrometres of geometry; use "
+            "--format mdh, which writes Hayati's beta for nearly parallel axes",
+            ax.names[i - 1], ax.names[i], std::asin(std::min(1.0, prev.direction.cross(next.direction).norm())), far,
+            i, prev.direction.dot(cn.on_a - prev.point)));
+      const Eigen::Vector3d between = cn.on_b - cn.on_a;
+      x = between.norm() > 1e-12 * ax.size ? between.normalized() : prev.direction.cross(next.direction).normalized();
+    }
+    F[i] = frame(origin, x, next.direction);
+  }
+  F[n] = F[n - 1];
+  std::string table;
+  for (std::size_t i = 1; i <= n; ++i) {
+    const Eigen::Isometry3d M = F[i - 1].inverse() * F[i];
+    const double theta = std::atan2(M(1, 0), M(0, 0));
+    const double alpha = std::atan2(M(2, 1), M(2, 2));
+    const double d = M(2, 3);
+    const double a = M(0, 3) * std::cos(theta) + M(1, 3) * std::sin(theta);
+    const Eigen::Isometry3d check = elementary_transform({Motion::Rotation, Axis::Z}, theta) *
+                                    elementary_transform({Motion::Translation, Axis::Z}, d) *
+                                    elementary_transform({Motion::Translation, Axis::X}, a) *
+                                    elementary_transform({Motion::Rotation, Axis::X}, alpha);
+    if (max_difference(check, M) > 1e-12 * std::max(1.0, ax.size))
+      throw DhExportError(fmt::format("standard DH: the frames of {} do not take DH form (error {:.3g})",
+                                      ax.names[i - 1], max_difference(check, M)));
+    table += fmt::format("   {} {} {} {} {} {}\n", ax.names[i - 1], ax.types[i - 1] == JointType::Revolute ? "R" : "P",
+                         format_number(a), format_number(alpha), format_number(d), format_number(theta));
+  }
+  std::string out = "# " + (model.name.empty() ? std::string("model") : model.name) +
+                    " as a standard Denavit-Hartenberg table (a, alpha, d, theta in metres and radians),\n"
+                    "# with the constant base and tool transforms around it.\n";
+  if (!model.name.empty()) out += "robot " + model.name + "\n";
+  out += constants_line(F[0]);
+  out += "dh standard\n#  joint type a alpha d theta\n" + table + "end\n";
+  out += constants_line(F[n].inverse() * ax.frames.end);
+  return out + limits_and_tool(model);
+}
+
+std::string modified_dh_text(const Model& model) {
+  require_model(model);
+  const Axes ax = joint_axes(model);
+  const std::size_t n = ax.lines.size();
+  // Frame i (1..n) has z along axis i and x along the common normal of axes
+  // i and i+1; frame 0 is frame 1 at q = 0. A nearly parallel pair (i, i+1)
+  // gets Hayati's form: frame i+1's origin is where axis i+1 meets the plane
+  // through frame i's origin perpendicular to axis i, reached by Tx(a) and
+  // tilted by Rx(alpha) Ry(beta).
+  std::vector<Eigen::Isometry3d> F(n + 1);
+  std::vector<bool> hayati(n + 1, false);  // hayati[i]: the step from frame i to i+1
+  Eigen::Vector3d start = foot(ax.lines[0], Eigen::Vector3d::Zero());
+  Eigen::Vector3d previous_x = Eigen::Vector3d::UnitX();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Line& l = ax.lines[i];
+    Eigen::Vector3d origin = start, x;
+    if (i + 1 < n) {
+      const Line& next = ax.lines[i + 1];
+      const Normal cn = common_normal(l, next);
+      if (!cn.parallel && (cn.on_a - start).norm() > kFarNormal * ax.size) {
+        hayati[i + 1] = true;
+        x = perpendicular(l.direction, previous_x);
+        // The next start: axis i+1 meets the plane through `origin` perpendicular to axis i.
+        const double t = l.direction.dot(origin - next.point) / l.direction.dot(next.direction);
+        start = next.point + t * next.direction;
+        const Eigen::Vector3d step = start - origin;
+        if (step.norm() > 1e-12 * ax.size) x = step.normalized();
+      } else if (cn.parallel) {
+        const Eigen::Vector3d to_next = foot(next, origin) - origin;
+        x = to_next.norm() > 1e-12 * ax.size ? to_next.normalized() : perpendicular(l.direction, previous_x);
+        start = foot(next, origin);
+      } else {
+        origin = cn.on_a;
+        const Eigen::Vector3d between = cn.on_b - cn.on_a;
+        x = between.norm() > 1e-12 * ax.size ? between.normalized() : l.direction.cross(next.direction).normalized();
+        start = cn.on_b;
+      }
+    } else {
+      x = perpendicular(l.direction, previous_x);
+    }
+    F[i + 1] = frame(origin, x, l.direction);
+    previous_x = x;
+  }
+  F[0] = F[1];
+  std::string chain, table, notes;
+  bool any_hayati = false;
+  for (std::size_t i = 1; i <= n; ++i) {
+    const Eigen::Isometry3d M = F[i - 1].inverse() * F[i];
+    const std::string& q = ax.names[i - 1];
+    const bool revolute = ax.types[i - 1] == JointType::Revolute;
+    const int b = static_cast<int>(i) - 1;
+    double alpha = 0, beta = 0, theta = 0, a = 0, d = 0;
+    Eigen::Isometry3d check;
+    if (hayati[i - 1] && i >= 2) {
+      // Rx(alpha) Tx(a) Ry(beta) Rz(theta) Tz(d) with d = 0 by construction.
+      a = M(0, 3);
+      const Eigen::Matrix3d R = M.linear();
+      beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+      alpha = std::atan2(-R(1, 2), R(2, 2));
+      theta = std::atan2(-R(0, 1), R(0, 0));
+      d = 0.0;
+      check = elementary_transform({Motion::Rotation, Axis::X}, alpha) *
+              elementary_transform({Motion::Translation, Axis::X}, a) *
+              elementary_transform({Motion::Rotation, Axis::Y}, beta) * elementary_transform({Motion::Rotation, Axis::Z}, theta);
+      any_hayati = true;
+      notes += fmt::format("# the axes of {} and {} are nearly parallel: Hayati's Ry{} = {} rad instead of a d\n",
+                           ax.names[i - 2], q, b, format_number(beta));
+    } else {
+      alpha = std::atan2(M(2, 1), M(2, 2));
+      theta = std::atan2(-M(0, 1), M(0, 0));
+      a = M(0, 3);
+      d = -std::sin(alpha) * M(1, 3) + std::cos(alpha) * M(2, 3);
+      check = elementary_transform({Motion::Rotation, Axis::X}, alpha) *
+              elementary_transform({Motion::Translation, Axis::X}, a) *
+              elementary_transform({Motion::Rotation, Axis::Z}, theta) *
+              elementary_transform({Motion::Translation, Axis::Z}, d);
+    }
+    if (max_difference(check, M) > 1e-12 * std::max(1.0, ax.size))
+      throw DhExportError(fmt::format("modified DH: the frames of {} do not take the table's form (error {:.3g})", q,
+                                      max_difference(check, M)));
+    table += fmt::format("   {} {} {} {} {} {}\n", q, revolute ? "R" : "P", format_number(a), format_number(alpha),
+                         format_number(d), format_number(theta));
+    // The same row as factors: [Rx Tx (Ry)]_{i-1} Rz(q_i) [Tz]_i, or with the
+    // stroke Tz(q_i) and Rz_{i-1} = theta for a prismatic joint.
+    std::string pre = fmt::format("Rx{} = {}\nTx{} = {}\n", b, format_number(alpha), b, format_number(a));
+    std::string members = "Rx Tx";
+    if (hayati[i - 1] && i >= 2) {
+      members += " Ry";
+      pre += fmt::format("Ry{} = {}\n", b, format_number(beta));
+    }
+    if (revolute) {
+      chain += fmt::format("chain [{}]_{} Rz({}) [Tz]_{}\n", members, b, q, i);
+      pre += fmt::format("d{} = {}\nTz{} = {}\n", q, format_number(theta), i, format_number(d));
+    } else {
+      chain += fmt::format("chain [{} Rz]_{} Tz({})\n", members, b, q);
+      pre += fmt::format("Rz{} = {}\nd{} = {}\n", b, format_number(theta), q, format_number(d));
+    }
+    notes += pre;
+  }
+  std::string out = "# " + (model.name.empty() ? std::string("model") : model.name) +
+                    " as a modified (Craig) Denavit-Hartenberg table (a, alpha, d, theta in metres and radians),\n"
+                    "# with the constant base and tool transforms around it.\n";
+  if (!model.name.empty()) out += "robot " + model.name + "\n";
+  out += constants_line(F[0]);
+  if (!any_hayati) {
+    out += "dh modified\n#  joint type a alpha d theta\n" + table + "end\n";
+  } else {
+    out += "# Rows as factors, Rx(alpha) Tx(a) [Ry(beta)] Rz(theta + q) Tz(d):\n" + chain;
+    out += notes;
+  }
+  out += constants_line(F[n].inverse() * ax.frames.end);
+  return out + limits_and_tool(model);
+}
+
+}  // namespace kinsynth

@@ -1,0 +1,148 @@
+#include "urdf/urdf_export.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+#include <tinyxml.h>
+
+#include "kinematics/forward.hpp"
+#include "parse/printer.hpp"
+#include "urdf/joint_table.hpp"
+
+namespace kinsynth {
+namespace {
+
+std::string format_xyz(const Eigen::Vector3d& v) {
+  return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
+}
+
+void set_origin(TiXmlElement& joint, const Eigen::Isometry3d& t) {
+  TiXmlElement* origin = joint.FirstChildElement("origin");
+  if (!origin) {
+    TiXmlElement fresh("origin");
+    origin = joint.InsertEndChild(fresh)->ToElement();
+  }
+  origin->SetAttribute("xyz", format_xyz(t.translation()));
+  origin->SetAttribute("rpy", format_xyz(urdf_rpy(t.linear())));
+}
+
+double difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+Eigen::Vector3d urdf_rpy(const Eigen::Matrix3d& r) {
+  const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
+  const double pitch = std::atan2(-r(2, 0), cos_pitch);
+  double roll = 0.0, yaw = 0.0;
+  if (cos_pitch > 1e-9) {
+    roll = std::atan2(r(2, 1), r(2, 2));
+    yaw = std::atan2(r(1, 0), r(0, 0));
+  } else {
+    // Gimbal lock: with roll = 0, column 1 of R is (-sin yaw, cos yaw, 0).
+    yaw = std::atan2(-r(0, 1), r(1, 1));
+  }
+  const auto snap = [](double v) { return std::abs(v) < 1e-15 ? 0.0 : v; };
+  return {snap(roll), snap(pitch), snap(yaw)};
+}
+
+std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& chain, const Model& calibrated) {
+  // The model's joints must be the chain's moving joints, in order.
+  std::vector<const UrdfJoint*> moving;
+  for (const UrdfJoint& j : chain.joints)
+    if (j.moves()) moving.push_back(&j);
+  std::string chain_names, model_names;
+  for (const UrdfJoint* j : moving) chain_names += (chain_names.empty() ? "" : ", ") + j->name;
+  for (const Joint& j : calibrated.joints) model_names += (model_names.empty() ? "" : ", ") + j.variable;
+  if (chain_names != model_names)
+    throw UrdfError(fmt::format("{}: the chain '{}' -> '{}' has the joints ({}) but the model has ({}); export the "
+                                "model calibrated from this chain",
+                                chain.source, chain.base, chain.tip, chain_names, model_names));
+
+  const JointFrames frames = joint_frames(calibrated);
+  // New origins, per chain joint (nullptr-free: identity for untouched ones).
+  std::vector<std::optional<Eigen::Isometry3d>> origins(chain.joints.size());
+  Eigen::Isometry3d link = Eigen::Isometry3d::Identity();  // calibrated frame of the current parent link
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < chain.joints.size(); ++k) {
+    const UrdfJoint& j = chain.joints[k];
+    if (!j.moves()) {
+      if (k + 1 == chain.joints.size() && next == moving.size()) {
+        origins[k] = link.inverse() * frames.end;  // the last fixed joint carries the tool block
+        link = frames.end;
+      } else {
+        link = link * j.origin;
+      }
+      continue;
+    }
+    // Joint value 0 in the URDF is q = 0 in the model: the offset moves into the origin.
+    const Eigen::Isometry3d alignment = joint_alignment(j);
+    const Eigen::Vector3d model_axis = Eigen::Vector3d::Unit(static_cast<int>(calibrated.joints[next].axis));
+    if ((alignment.linear().transpose() * model_axis - j.axis).norm() > 1e-9)
+      throw UrdfError(fmt::format("{}: joint '{}' moves {} {} in the model but about ({}) in the URDF; export the model "
+                                  "imported from this URDF",
+                                  chain.source, j.name, calibrated.joints[next].type == JointType::Prismatic ? "along" : "about",
+                                  axis_letter(calibrated.joints[next].axis), format_xyz(j.axis)));
+    const Eigen::Isometry3d child = frames.after[next] * alignment;
+    origins[k] = link.inverse() * child;
+    link = child;
+    ++next;
+  }
+  const double end_error = difference(link, frames.end);
+  if (end_error > 1e-12)
+    throw UrdfError(fmt::format("{}: the calibrated model's end frame differs from link '{}' by {:.3g} (its tool "
+                                "block), and no fixed joint after '{}' can carry it; give the URDF a fixed tool frame "
+                                "(such as tool0) and export with --tip on it",
+                                chain.source, chain.tip, end_error, moving.back()->name));
+
+  TiXmlDocument doc;
+  doc.Parse(original_xml.c_str());
+  if (doc.Error()) throw UrdfError(fmt::format("{}: XML error: {}", chain.source, doc.ErrorDesc()));
+  TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw UrdfError(chain.source + ": no <robot> element");
+  for (TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const char* name = e->Attribute("name");
+    if (!name) continue;
+    for (std::size_t k = 0; k < chain.joints.size(); ++k)
+      if (origins[k] && chain.joints[k].name == name) set_origin(*e, *origins[k]);
+  }
+  TiXmlPrinter printer;
+  printer.SetIndent("  ");
+  doc.Accept(&printer);
+  return printer.Str();
+}
+
+std::string model_urdf(const Model& model) {
+  const JointFrames frames = joint_frames(model);
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += fmt::format("<robot name=\"{}\">\n  <link name=\"base_link\"/>\n", model.name.empty() ? "robot" : model.name);
+  Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
+  std::string parent = "base_link";
+  for (std::size_t i = 0; i < model.dof(); ++i) {
+    const Joint& j = model.joints[i];
+    const Eigen::Isometry3d origin = link.inverse() * frames.after[i];
+    const std::string child = "link" + std::to_string(i + 1);
+    const Eigen::Vector3d axis = Eigen::Vector3d::Unit(static_cast<int>(j.axis));
+    out += fmt::format("  <link name=\"{}\"/>\n", child);
+    out += fmt::format("  <joint name=\"{}\" type=\"{}\">\n", j.variable,
+                       j.type == JointType::Prismatic ? "prismatic" : "revolute");
+    out += fmt::format("    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", parent, child);
+    out += fmt::format("    <origin xyz=\"{}\" rpy=\"{}\"/>\n", format_xyz(origin.translation()),
+                       format_xyz(urdf_rpy(origin.linear())));
+    out += fmt::format("    <axis xyz=\"{}\"/>\n", format_xyz(axis));
+    out += fmt::format("    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>\n  </joint>\n",
+                       format_number(j.lower), format_number(j.upper));
+    link = frames.after[i];
+    parent = child;
+  }
+  const Eigen::Isometry3d tool = link.inverse() * frames.end;
+  out += "  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\">\n";
+  out += fmt::format("    <parent link=\"{}\"/>\n    <child link=\"tip\"/>\n", parent);
+  out += fmt::format("    <origin xyz=\"{}\" rpy=\"{}\"/>\n  </joint>\n</robot>\n", format_xyz(tool.translation()),
+                     format_xyz(urdf_rpy(tool.linear())));
+  return out;
+}
+
+}  // namespace kinsynth

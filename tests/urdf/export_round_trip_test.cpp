@@ -1,0 +1,154 @@
+// Export, then import: every format reproduces the calibrated model's
+// forward kinematics to 1e-12 at random configurations. A calibrated URDF
+// keeps everything of the original but the chain's joint origins.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "analysis/complete_model.hpp"
+#include "kinematics/forward.hpp"
+#include "parse/parser.hpp"
+#include "parse/printer.hpp"
+#include "urdf/dh_export.hpp"
+#include "urdf/joint_table.hpp"
+#include "urdf/urdf_chain.hpp"
+#include "urdf/urdf_export.hpp"
+
+using namespace kinsynth;
+
+namespace {
+
+const std::string kData = std::string(KINSYNTH_SOURCE_DIR) + "/tests/data/urdf/";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The complete model with every parameter moved by up to 2 mm / 2 mrad: a
+// calibration result with offsets and deviations in every block.
+Model calibrated_from(const Model& nominal, std::mt19937& rng) {
+  Model m = complete_model(nominal);
+  std::uniform_real_distribution<double> error(-2e-3, 2e-3);
+  for (Parameter& p : m.parameters) p.nominal += error(rng);
+  return m;
+}
+
+double largest_difference(const Model& a, const Model& b, std::mt19937& rng) {
+  REQUIRE(a.dof() == b.dof());
+  double worst = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(a.dof()));
+    for (std::size_t j = 0; j < a.dof(); ++j)
+      q[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(a.joints[j].lower, a.joints[j].upper)(rng);
+    const Eigen::Isometry3d ta = forward_kinematics(a, q, a.nominal_parameters());
+    const Eigen::Isometry3d tb = forward_kinematics(b, q, b.nominal_parameters());
+    worst = std::max(worst, (ta.matrix() - tb.matrix()).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+struct Case {
+  std::string file;
+  UrdfChainOptions chain;
+};
+
+}  // namespace
+
+TEST_CASE("export round trips: calibrated URDF, fresh URDF, model file and YAML joint table") {
+  std::mt19937 rng(17);
+  const std::vector<Case> cases = {{"planar2r.urdf", {}}, {"scara.urdf", {}},    {"puma560.urdf", {}},
+                                   {"stanford.urdf", {}}, {"arm7.urdf", {}},     {"ur5_ros.urdf", {"world", "tool0"}}};
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    const std::string original = read_text(kData + c.file);
+    const UrdfChain chain = read_urdf_chain(kData + c.file, c.chain);
+    const Model calibrated = calibrated_from(model_from_urdf_chain(chain), rng);
+
+    const std::string urdf = calibrated_urdf(original, chain, calibrated);
+    const Model from_urdf = model_from_urdf_chain(parse_urdf_chain(urdf, "calibrated.urdf", c.chain));
+    CHECK(largest_difference(calibrated, from_urdf, rng) < 1e-12);
+    // The joint names stay those of the URDF.
+    for (std::size_t j = 0; j < calibrated.dof(); ++j) CHECK(from_urdf.joints[j].variable == calibrated.joints[j].variable);
+
+    const Model from_fresh = model_from_urdf_chain(parse_urdf_chain(model_urdf(calibrated), "fresh.urdf"));
+    CHECK(largest_difference(calibrated, from_fresh, rng) < 1e-12);
+
+    const Model from_kin = parse_model(print_model(calibrated), "calibrated.kin");
+    CHECK(largest_difference(calibrated, from_kin, rng) < 1e-12);
+
+    const Model from_yaml = parse_joint_table_yaml(joint_table_yaml(calibrated), "calibrated.yaml");
+    CHECK(largest_difference(calibrated, from_yaml, rng) < 1e-12);
+
+    // Modified DH always exists (Hayati's beta where axes are nearly parallel).
+    const Model from_mdh = parse_model(modified_dh_text(calibrated), "calibrated_mdh.kin");
+    CHECK(largest_difference(calibrated, from_mdh, rng) < 1e-12);
+    // Standard DH: refused where nominally parallel axes are now 2 mrad
+    // apart (planar2r, scara, puma560 joints 2-3), written elsewhere.
+    try {
+      const Model from_dh = parse_model(standard_dh_text(calibrated), "calibrated_dh.kin");
+      CHECK(largest_difference(calibrated, from_dh, rng) < 1e-12);
+    } catch (const DhExportError& e) {
+      CHECK(std::string(e.what()).find("parallel within") != std::string::npos);
+      CHECK(std::string(e.what()).find("--format mdh") != std::string::npos);
+    }
+    // The nominal geometry (parallel axes exactly parallel) has both tables.
+    const Model nominal = model_from_urdf_chain(chain);
+    CHECK(largest_difference(nominal, parse_model(standard_dh_text(nominal), "dh.kin"), rng) < 1e-12);
+    CHECK(largest_difference(nominal, parse_model(modified_dh_text(nominal), "mdh.kin"), rng) < 1e-12);
+  }
+}
+
+TEST_CASE("the PUMA-560's standard DH table comes back from its URDF: the manufacturer's a and d") {
+  const Model puma = model_from_urdf_chain(read_urdf_chain(kData + "puma560.urdf"));
+  const Model again = parse_model(standard_dh_text(puma), "puma_dh.kin");
+  // Paper / examples/robots/puma560.kin: a2 = 0.4318, a3 = 0.0203, d3 = 0.15005, d4 = 0.4318.
+  const auto value = [&](const char* name) { return std::abs(again.parameters[*again.find_parameter(name)].nominal); };
+  CHECK(value("Tx2") == doctest::Approx(0.4318).epsilon(1e-12));
+  CHECK(value("Tx3") == doctest::Approx(0.0203).epsilon(1e-12));
+  CHECK(value("Tz3") == doctest::Approx(0.15005).epsilon(1e-12));
+  CHECK(value("Tz4") == doctest::Approx(0.4318).epsilon(1e-12));
+  CHECK(value("Tx1") < 1e-12);
+  CHECK(value("Tz2") < 1e-12);
+}
+
+TEST_CASE("a calibrated URDF keeps the rest of the original") {
+  std::mt19937 rng(23);
+  const std::string original = read_text(kData + "ur5_ros.urdf");
+  const UrdfChain chain = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "tool0"});
+  const Model calibrated = calibrated_from(model_from_urdf_chain(chain), rng);
+  const std::string urdf = calibrated_urdf(original, chain, calibrated);
+  for (const char* kept : {"<transmission name=\"shoulder_pan_trans\">", "<inertia ixx=\"0.00443\"",
+                           "<cylinder radius=\"0.075\" length=\"0.038\"", "<dynamics damping=\"0.0\"",
+                           "transmission_interface/SimpleTransmission", "<!-- A UR5-type arm"})
+    CHECK(urdf.find(kept) != std::string::npos);
+  // Joints off the chain keep their origins: the chain to ee_link differs
+  // from the one to tool0 only after wrist_3_link, by the original's
+  // ee_fixed_joint and tool0 joint.
+  const UrdfChain to_ee = parse_urdf_chain(urdf, "calibrated.urdf", {"world", "ee_link"});
+  const UrdfChain original_to_ee = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "ee_link"});
+  CHECK((to_ee.joints.back().origin.matrix() - original_to_ee.joints.back().origin.matrix()).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK(to_ee.joints.back().name == "ee_fixed_joint");
+  // The original world joint before the first moving joint is kept too.
+  CHECK(to_ee.joints.front().origin.matrix().isApprox(Eigen::Matrix4d::Identity()));
+}
+
+TEST_CASE("a calibrated tool block needs a fixed joint after the last moving one") {
+  std::mt19937 rng(29);
+  const std::string original = read_text(kData + "ur5_ros.urdf");
+  const UrdfChain chain = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "wrist_3_link"});
+  const Model calibrated = calibrated_from(model_from_urdf_chain(chain), rng);
+  try {
+    (void)calibrated_urdf(original, chain, calibrated);
+    FAIL("expected an error");
+  } catch (const UrdfError& e) {
+    CHECK(std::string(e.what()).find("no fixed joint after 'wrist_3_joint'") != std::string::npos);
+  }
+  // A model of other joints is refused.
+  const UrdfChain other = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "tool0"});
+  CHECK_THROWS_AS((void)calibrated_urdf(original, other, calibrated_from(model_from_urdf_chain(chain), rng)), UrdfError);
+}

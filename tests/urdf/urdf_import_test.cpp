@@ -1,0 +1,143 @@
+// URDF files read with urdfdom against the same robots written by hand in
+// the model language: the forward kinematics agree at random configurations
+// and the analysis finds the same rank; bad files are refused with a message
+// naming the joint or link.
+#include <doctest/doctest.h>
+
+#include <random>
+#include <string>
+
+#include "analysis/identifiability.hpp"
+#include "kinematics/forward.hpp"
+#include "parse/parser.hpp"
+#include "urdf/urdf_chain.hpp"
+
+using namespace kinsynth;
+
+namespace {
+
+const std::string kData = std::string(KINSYNTH_SOURCE_DIR) + "/tests/data/urdf/";
+
+Model urdf_model(const std::string& file, const UrdfChainOptions& options = {}) {
+  return model_from_urdf_chain(read_urdf_chain(kData + file, options));
+}
+
+double largest_difference(const Model& a, const Model& b, std::mt19937& rng) {
+  REQUIRE(a.dof() == b.dof());
+  double worst = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(a.dof()));
+    for (std::size_t j = 0; j < a.dof(); ++j)
+      q[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(a.joints[j].lower, a.joints[j].upper)(rng);
+    const Eigen::Isometry3d ta = forward_kinematics(a, q, a.nominal_parameters());
+    const Eigen::Isometry3d tb = forward_kinematics(b, q, b.nominal_parameters());
+    worst = std::max(worst, (ta.matrix() - tb.matrix()).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+std::string error_of(const std::string& file, const UrdfChainOptions& options = {}) {
+  try {
+    (void)urdf_model(file, options);
+  } catch (const UrdfError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("the reference robots as URDF: same forward kinematics, limits and analysis as their model files") {
+  std::mt19937 rng(7);
+  for (const std::string robot : {"planar2r", "scara", "puma560", "stanford", "arm7"}) {
+    CAPTURE(robot);
+    const Model kin = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/" + robot + ".kin");
+    const Model urdf = urdf_model(robot + ".urdf");
+    CHECK(urdf.name == robot);
+    CHECK(largest_difference(kin, urdf, rng) < 1e-12);
+    for (std::size_t j = 0; j < kin.dof(); ++j) {
+      CHECK(urdf.joints[j].variable == kin.joints[j].variable);
+      CHECK(urdf.joints[j].type == kin.joints[j].type);
+      CHECK(urdf.joints[j].lower == doctest::Approx(kin.joints[j].lower).epsilon(1e-15));
+      CHECK(urdf.joints[j].upper == doctest::Approx(kin.joints[j].upper).epsilon(1e-15));
+    }
+    // A URDF has no tool point: the rig's is given, the same for both.
+    const Eigen::Vector3d tool = kin.tool_point_or_origin() + Eigen::Vector3d(0.01, 0.02, 0.0);
+    for (const MeasurementKind kind : {MeasurementKind::Pose, MeasurementKind::Position}) {
+      const IdentifiabilityAnalysis a = analyze_identifiability(kin, {kind, tool});
+      const IdentifiabilityAnalysis b = analyze_identifiability(urdf, {kind, tool});
+      CHECK(a.rank() == b.rank());
+      CHECK(b.rank() == b.formula.value);
+    }
+  }
+}
+
+TEST_CASE("a manufacturer-style UR URDF: joints about +-y, pitch 1.570796325, fixed frames folded") {
+  std::mt19937 rng(11);
+  const Model kin = load_model(kData + "ur5_ros.kin");
+  const Model urdf = urdf_model("ur5_ros.urdf", {"world", "tool0"});
+  CHECK(urdf.dof() == 6);
+  CHECK(largest_difference(kin, urdf, rng) < 1e-12);
+  CHECK(urdf.joints[0].variable == "shoulder_pan_joint");
+  CHECK(urdf.joints[5].variable == "wrist_3_joint");
+  // continuous: a full turn either way
+  CHECK(urdf.joints[5].lower == doctest::Approx(-std::numbers::pi));
+  CHECK(urdf.joints[1].upper == doctest::Approx(6.28318530718));
+  // Pose rank 6 + 4r = 30; with a tool point off the last axis, 3 + 4r = 27.
+  const Eigen::Vector3d tool(0.02, 0.03, 0.1);
+  for (const MeasurementKind kind : {MeasurementKind::Pose, MeasurementKind::Position}) {
+    const IdentifiabilityAnalysis a = analyze_identifiability(kin, {kind, tool});
+    const IdentifiabilityAnalysis b = analyze_identifiability(urdf, {kind, tool});
+    const int expected = kind == MeasurementKind::Pose ? 30 : 27;
+    CHECK(a.rank() == expected);
+    CHECK(b.rank() == expected);
+  }
+  // The default base is the root; several leaves need --tip.
+  CHECK(contains(error_of("ur5_ros.urdf"), "leaf links ('base', 'ee_link', 'tool0')"));
+  // A sub-chain.
+  CHECK(urdf_model("ur5_ros.urdf", {"upper_arm_link", "wrist_2_link"}).dof() == 3);
+}
+
+TEST_CASE("bad URDFs and chains are refused, naming the joint or link") {
+  CHECK(contains(error_of("bad/missing_link.urdf"), "missing_link.urdf: not a valid URDF"));
+  CHECK(contains(error_of("bad/missing_link.urdf"), "link2"));
+  CHECK(contains(error_of("bad/loop.urdf"), "loop.urdf: not a valid URDF"));
+  CHECK(contains(error_of("bad/unknown_type.urdf"), "j1"));
+  CHECK(contains(error_of("bad/mimic.urdf"), "joint 'finger_joint' mimics joint 'j1'"));
+  CHECK(contains(error_of("bad/floating.urdf"), "joint 'free_base' is floating"));
+  CHECK(contains(error_of("ur5_ros.urdf", {"world", "elbow"}), "no link 'elbow'"));
+  CHECK(contains(error_of("ur5_ros.urdf", {"tool0", "base_link"}), "no chain from 'tool0' to 'base_link'"));
+  CHECK(contains(error_of("ur5_ros.urdf", {"ee_link", "tool0"}), "no chain from 'ee_link' to 'tool0'"));
+  CHECK(contains(error_of("ur5_ros.urdf", {"world", "base_link"}), "has no moving joint"));
+  CHECK(contains(error_of("no_such_file.urdf"), "cannot open"));
+}
+
+TEST_CASE("oblique and negative axes: A R(q) A^-1 reproduces the URDF's motion") {
+  const std::string xml = R"(<?xml version="1.0"?>
+<robot name="oblique">
+  <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>
+    <origin xyz="0.1 0.2 0.3" rpy="0.3 -1.2 2.0"/><axis xyz="0.3 -0.5 0.8"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="prismatic"><parent link="b"/><child link="c"/>
+    <origin xyz="0.0 0.4 0.0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 -1"/>
+    <limit lower="0" upper="0.5" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="continuous"><parent link="c"/><child link="d"/>
+    <origin xyz="0.2 0 0" rpy="0 0 0"/><axis xyz="-1 0 0"/></joint>
+</robot>)";
+  const UrdfChain chain = parse_urdf_chain(xml, "oblique.urdf");
+  const Model model = model_from_urdf_chain(chain);
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::Vector3d q(std::uniform_real_distribution<double>(-2, 2)(rng),
+                            std::uniform_real_distribution<double>(0, 0.5)(rng),
+                            std::uniform_real_distribution<double>(-3, 3)(rng));
+    // The URDF's own semantics, by hand: origin, then the motion about the axis.
+    Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
+    for (std::size_t k = 0; k < 3; ++k) expected = expected * joint_transform(chain.joints[k], q[static_cast<Eigen::Index>(k)]);
+    const Eigen::Isometry3d got = forward_kinematics(model, q, model.nominal_parameters());
+    CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+  }
+}
