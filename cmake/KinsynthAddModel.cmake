@@ -1,5 +1,6 @@
-# kinsynth_add_model(<target> MODEL <file.kin> MEASURE position|pose
-#                    [STRATEGY <strategy> | AS_WRITTEN] [NAME <name>])
+# kinsynth_add_model(<target> MODEL <file.kin|.urdf|.yaml> MEASURE position|pose
+#                    [METHOD rules|columns] [STRATEGY <strategy> | AS_WRITTEN]
+#                    [TOOL_POINT <x,y,z>] [SEED <n>] [NAME <name>])
 #
 # Generates the specialised C++ of a kinematic model at build time and makes
 # it available as the INTERFACE library <target>, whose include directory
@@ -8,7 +9,14 @@
 # By default the code is that of the model `kinsynth generate` synthesises
 # for the measurement (complete and irreducible); STRATEGY chooses the
 # column-selection strategy of that synthesis, AS_WRITTEN skips it and keeps
-# the model file's own non-fixed parameters.
+# the model file's own non-fixed parameters. METHOD chooses the synthesis
+# method (rules by default, which give way to columns where they do not
+# apply), TOOL_POINT the measured point in the end frame (metres, "x,y,z";
+# required for a position rig when the model has none, e.g. a URDF), SEED the
+# seed of the sampled configurations.
+#
+# The generated header needs C++17; <target> requires cxx_std_17 of its
+# consumers (the runtime library, which uses concepts, needs C++20).
 #
 # The code is regenerated whenever the model file or the kinsynth executable
 # (which carries its templates) changes, so a build never uses stale code.
@@ -19,7 +27,7 @@
 include_guard(GLOBAL)
 
 function(kinsynth_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "AS_WRITTEN" "MODEL;MEASURE;STRATEGY;NAME" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "AS_WRITTEN" "MODEL;MEASURE;METHOD;STRATEGY;TOOL_POINT;SEED;NAME" "")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kinsynth_add_model(${target}): unexpected arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -35,9 +43,19 @@ function(kinsynth_add_model target)
   if(NOT arg_MEASURE MATCHES "^(position|pose)$")
     message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE must be position or pose, got '${arg_MEASURE}'")
   endif()
-  if(arg_AS_WRITTEN AND arg_STRATEGY)
-    message(FATAL_ERROR "kinsynth_add_model(${target}): STRATEGY chooses how the model is synthesised; "
-                        "it does not go with AS_WRITTEN")
+  if(arg_AS_WRITTEN AND (arg_STRATEGY OR arg_METHOD))
+    message(FATAL_ERROR "kinsynth_add_model(${target}): METHOD and STRATEGY choose how the model is synthesised; "
+                        "they do not go with AS_WRITTEN")
+  endif()
+  if(arg_METHOD AND NOT arg_METHOD MATCHES "^(rules|columns)$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): METHOD must be rules or columns, got '${arg_METHOD}'")
+  endif()
+  if(arg_TOOL_POINT AND NOT arg_TOOL_POINT MATCHES "^[^,]+,[^,]+,[^,]+$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): TOOL_POINT must be x,y,z (metres, or with units such as "
+                        "10mm), got '${arg_TOOL_POINT}'")
+  endif()
+  if(DEFINED arg_SEED AND NOT arg_SEED MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): SEED must be a non-negative integer, got '${arg_SEED}'")
   endif()
   if(NOT TARGET kinsynth::kinsynth)
     message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::kinsynth executable; "
@@ -67,10 +85,19 @@ function(kinsynth_add_model target)
   endif()
 
   set(synthesis_options "")
+  if(arg_METHOD)
+    list(APPEND synthesis_options --method "${arg_METHOD}")
+  endif()
   if(arg_STRATEGY)
-    set(synthesis_options --strategy "${arg_STRATEGY}")
+    list(APPEND synthesis_options --strategy "${arg_STRATEGY}")
   elseif(arg_AS_WRITTEN)
-    set(synthesis_options --as-written)
+    list(APPEND synthesis_options --as-written)
+  endif()
+  if(arg_TOOL_POINT)
+    list(APPEND synthesis_options --tool-point "${arg_TOOL_POINT}")
+  endif()
+  if(DEFINED arg_SEED)
+    list(APPEND synthesis_options --seed "${arg_SEED}")
   endif()
 
   # One directory per target, so that two targets may share a NAME.
@@ -90,7 +117,7 @@ function(kinsynth_add_model target)
 
   add_library(${target} INTERFACE)
   target_include_directories(${target} INTERFACE "${out_dir}")
-  target_compile_features(${target} INTERFACE cxx_std_20)
+  target_compile_features(${target} INTERFACE cxx_std_17)
   # Followed transitively by everything that links ${target} (CMake >= 3.19).
   add_dependencies(${target} ${target}_generate)
 endfunction()

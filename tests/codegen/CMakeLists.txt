@@ -85,3 +85,8 @@ endif()
 
 # Everything above in one target: make kinsynth_codegen_tests.
 add_custom_target(kinsynth_codegen_tests DEPENDS ${codegen_test_targets})
+
+# Generated headers in C++17 consumers; the runtime's C++20 requirement stated.
+add_test(NAME codegen_cxx17_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cxx17_consumer.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/generated
+                 ${PROJECT_SOURCE_DIR}/runtime/include "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")

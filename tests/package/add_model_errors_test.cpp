@@ -44,9 +44,11 @@ void check_rejected(const std::string& misuse, const std::string& expected_messa
 }
 
 TEST_CASE("a correct call configures") {
-  const CommandResult result = configure_misuse("none");
-  INFO(result.output);
-  CHECK(result.exit_status == 0);
+  for (const char* call : {"none", "all_options"}) {
+    const CommandResult result = configure_misuse(call);
+    INFO(call << ": " << result.output);
+    CHECK(result.exit_status == 0);
+  }
 }
 
 TEST_CASE("wrong calls of kinsynth_add_model name the mistake") {
@@ -57,6 +59,10 @@ TEST_CASE("wrong calls of kinsynth_add_model name the mistake") {
   check_rejected("stem_not_identifier", "the model file's stem 'planar-2r' is not a C++ identifier; give NAME");
   check_rejected("strategy_as_written", "it does not go with AS_WRITTEN");
   check_rejected("unexpected_argument", "unexpected arguments: SPEED;fast");
+  check_rejected("method_as_written", "they do not go with AS_WRITTEN");
+  check_rejected("unknown_method", "METHOD must be rules or columns, got 'guess'");
+  check_rejected("bad_tool_point", "TOOL_POINT must be x,y,z");
+  check_rejected("bad_seed", "SEED must be a non-negative integer, got '-3'");
   check_rejected("no_generator", "call find_package(kinsynth) first");
 }
 

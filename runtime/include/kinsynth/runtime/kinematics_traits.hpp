@@ -2,6 +2,12 @@
 // header written by `kinsynth generate`, or any type with the same members.
 #pragma once
 
+// The runtime states its requirement where a consumer meets it first: it is
+// written with concepts (C++20). The generated headers alone need only C++17.
+#if defined(_MSVC_LANG) ? _MSVC_LANG < 202002L : __cplusplus < 202002L
+#error "kinsynth runtime needs C++20 (compile with -std=c++20); the generated model headers alone need C++17"
+#endif
+
 #include <concepts>
 
 #include <Eigen/Core>
