@@ -25,8 +25,9 @@ constexpr double kParallel = 1e-12;
 // parallel: the table's d or a would be ill-conditioned there.
 constexpr double kFarNormal = 10.0;
 
-Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x, const Eigen::Vector3d& z) {
+Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x_hint, const Eigen::Vector3d& z) {
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d x = (x_hint - z * z.dot(x_hint)).normalized();
   f.linear().col(0) = x;
   f.linear().col(2) = z;
   f.linear().col(1) = z.cross(x);
@@ -46,9 +47,13 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& z, const Eigen::Vector3d& h
   return x.normalized();
 }
 
+// The common normal of two lines: its unit direction x (exactly
+// perpendicular to both, pointing from a to b), its feet and its length. For
+// nearly parallel lines the feet are ill-conditioned (that is the point of
+// Hayati's form), but on_b = on_a + length x keeps the frames consistent.
 struct Normal {
   bool parallel = false;
-  Eigen::Vector3d on_a, on_b;  // feet of the common normal (non-parallel)
+  Eigen::Vector3d x, on_a, on_b;
 };
 
 Normal common_normal(const Line& a, const Line& b) {
@@ -58,13 +63,17 @@ Normal common_normal(const Line& a, const Line& b) {
     n.parallel = true;
     return n;
   }
-  const Eigen::Vector3d w = a.point - b.point;
-  const double aa = 1.0, bb = 1.0, ab = a.direction.dot(b.direction);
-  const double da = a.direction.dot(w), db = b.direction.dot(w);
-  const double den = aa * bb - ab * ab;
-  const double s = (ab * db - bb * da) / den, t = (aa * db - ab * da) / den;
+  n.x = c.normalized();
+  double length = n.x.dot(b.point - a.point);
+  if (length < 0) {
+    n.x = -n.x;
+    length = -length;
+  }
+  const Eigen::Vector3d w = b.point - a.point - length * n.x;
+  const double cos_ab = a.direction.dot(b.direction);
+  const double s = (a.direction.dot(w) - cos_ab * b.direction.dot(w)) / (1.0 - cos_ab * cos_ab);
   n.on_a = a.point + s * a.direction;
-  n.on_b = b.point + t * b.direction;
+  n.on_b = n.on_a + length * n.x;
   return n;
 }
 
@@ -145,8 +154,7 @@ std::string standard_dh_text(const Model& model) {
             "--format mdh, which writes Hayati's beta for nearly parallel axes",
             ax.names[i - 1], ax.names[i], std::asin(std::min(1.0, prev.direction.cross(next.direction).norm())), far,
             i, prev.direction.dot(cn.on_a - prev.point)));
-      const Eigen::Vector3d between = cn.on_b - cn.on_a;
-      x = between.norm() > 1e-12 * ax.size ? between.normalized() : prev.direction.cross(next.direction).normalized();
+      x = cn.x;
     }
     F[i] = frame(origin, x, next.direction);
   }
@@ -186,7 +194,7 @@ std::string modified_dh_text(const Model& model) {
   // i and i+1; frame 0 is frame 1 at q = 0. A nearly parallel pair (i, i+1)
   // gets Hayati's form: frame i+1's origin is where axis i+1 meets the plane
   // through frame i's origin perpendicular to axis i, reached by Tx(a) and
-  // tilted by Rx(alpha) Ry(beta).
+  // tilted by Rx(alpha) Ry(beta); its d is then the offset along the new axis.
   std::vector<Eigen::Isometry3d> F(n + 1);
   std::vector<bool> hayati(n + 1, false);  // hayati[i]: the step from frame i to i+1
   Eigen::Vector3d start = foot(ax.lines[0], Eigen::Vector3d::Zero());
@@ -211,8 +219,7 @@ std::string modified_dh_text(const Model& model) {
         start = foot(next, origin);
       } else {
         origin = cn.on_a;
-        const Eigen::Vector3d between = cn.on_b - cn.on_a;
-        x = between.norm() > 1e-12 * ax.size ? between.normalized() : l.direction.cross(next.direction).normalized();
+        x = cn.x;
         start = cn.on_b;
       }
     } else {
@@ -232,21 +239,26 @@ std::string modified_dh_text(const Model& model) {
     double alpha = 0, beta = 0, theta = 0, a = 0, d = 0;
     Eigen::Isometry3d check;
     if (hayati[i - 1] && i >= 2) {
-      // Rx(alpha) Tx(a) Ry(beta) Rz(theta) Tz(d) with d = 0 by construction.
-      a = M(0, 3);
+      // Rx(alpha) Tx(a) Ry(beta) Rz(theta) Tz(d): the translation is a x + d z
+      // with z the new axis, which is nearly the old one.
       const Eigen::Matrix3d R = M.linear();
+      const Eigen::Vector3d z = R.col(2), p = M.translation();
+      d = (p.y() * z.y() + p.z() * z.z()) / (z.y() * z.y() + z.z() * z.z());
+      a = p.x() - d * z.x();
       beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
       alpha = std::atan2(-R(1, 2), R(2, 2));
       theta = std::atan2(-R(0, 1), R(0, 0));
-      d = 0.0;
       check = elementary_transform({Motion::Rotation, Axis::X}, alpha) *
               elementary_transform({Motion::Translation, Axis::X}, a) *
-              elementary_transform({Motion::Rotation, Axis::Y}, beta) * elementary_transform({Motion::Rotation, Axis::Z}, theta);
+              elementary_transform({Motion::Rotation, Axis::Y}, beta) *
+              elementary_transform({Motion::Rotation, Axis::Z}, theta) *
+              elementary_transform({Motion::Translation, Axis::Z}, d);
       any_hayati = true;
       notes += fmt::format("# the axes of {} and {} are nearly parallel: Hayati's Ry{} = {} rad instead of a d\n",
                            ax.names[i - 2], q, b, format_number(beta));
     } else {
-      alpha = std::atan2(M(2, 1), M(2, 2));
+      // R = Rx(alpha) Rz(theta): R(1,2) = -sin alpha, R(2,2) = cos alpha.
+      alpha = std::atan2(-M(1, 2), M(2, 2));
       theta = std::atan2(-M(0, 1), M(0, 0));
       a = M(0, 3);
       d = -std::sin(alpha) * M(1, 3) + std::cos(alpha) * M(2, 3);

@@ -148,7 +148,9 @@ TEST_CASE("a calibrated tool block needs a fixed joint after the last moving one
   } catch (const UrdfError& e) {
     CHECK(std::string(e.what()).find("no fixed joint after 'wrist_3_joint'") != std::string::npos);
   }
-  // A model of other joints is refused.
-  const UrdfChain other = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "tool0"});
-  CHECK_THROWS_AS((void)calibrated_urdf(original, other, calibrated_from(model_from_urdf_chain(chain), rng)), UrdfError);
+  // A model of other joints is refused, naming both joint lists.
+  const UrdfChain whole = read_urdf_chain(kData + "ur5_ros.urdf", {"world", "tool0"});
+  const UrdfChain part = read_urdf_chain(kData + "ur5_ros.urdf", {"upper_arm_link", "wrist_2_link"});
+  CHECK_THROWS_WITH_AS((void)calibrated_urdf(original, whole, calibrated_from(model_from_urdf_chain(part), rng)),
+                       doctest::Contains("but the model has (elbow_joint, wrist_1_joint, wrist_2_joint)"), UrdfError);
 }
