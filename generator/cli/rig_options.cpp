@@ -30,7 +30,8 @@ SamplingOptions sampling_options(const RigArguments& args) { return {args.sample
 
 void add_synthesis_options(CLI::App& cmd, SynthesisArguments& args) {
   cmd.add_option("--method", args.method,
-                 "rules (parallel/perpendicular axes) or columns (any axes); default rules, or columns with --strategy");
+                 "rules (parallel/perpendicular axes; where they do not apply, columns takes over and the report says "
+                 "why) or columns (any axes); default rules, or columns with --strategy");
   cmd.add_option("--strategy", args.strategy,
                  "columns method: letters J B T L R applied in turn, optionally after Base (default L); see "
                  "docs/synthesis.md");
