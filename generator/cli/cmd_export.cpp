@@ -12,10 +12,10 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
-#include "parse/printer.hpp"
-#include "urdf/dh_export.hpp"
-#include "urdf/joint_table.hpp"
-#include "urdf/urdf_export.hpp"
+#include "io/printer.hpp"
+#include "io/dh_export.hpp"
+#include "io/joint_table.hpp"
+#include "io/urdf_export.hpp"
 
 namespace kinsynth::cli {
 namespace {

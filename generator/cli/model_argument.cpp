@@ -7,8 +7,8 @@
 #include "cli/builtin_robots.hpp"
 #include "cli/command_error.hpp"
 #include "parse/parser.hpp"
-#include "urdf/joint_table.hpp"
-#include "urdf/urdf_chain.hpp"
+#include "io/joint_table.hpp"
+#include "io/urdf_chain.hpp"
 
 namespace kinsynth::cli {
 

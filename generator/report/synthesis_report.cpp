@@ -1,14 +1,14 @@
-#include "cli/synthesis_report.hpp"
+#include "report/synthesis_report.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "analysis/json_writer.hpp"
-#include "cli/report.hpp"
-#include "parse/printer.hpp"
+#include "report/json_writer.hpp"
+#include "report/describe.hpp"
+#include "io/printer.hpp"
 
-namespace kinsynth::cli {
+namespace kinsynth {
 namespace {
 
 std::string gap_text(double gap) { return std::isinf(gap) ? "full rank" : fmt::format("gap {:.2e}", gap); }
@@ -110,4 +110,4 @@ std::string synthesis_json_report(const SynthesisResult& r, const MeasurementSpe
   return out;
 }
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth

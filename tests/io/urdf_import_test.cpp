@@ -10,7 +10,7 @@
 #include "analysis/identifiability.hpp"
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
-#include "urdf/urdf_chain.hpp"
+#include "io/urdf_chain.hpp"
 
 using namespace kinsynth;
 

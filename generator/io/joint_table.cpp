@@ -1,12 +1,12 @@
-#include "urdf/joint_table.hpp"
+#include "io/joint_table.hpp"
 
 #include <fmt/format.h>
 
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
-#include "parse/printer.hpp"
-#include "urdf/urdf_export.hpp"
+#include "io/printer.hpp"
+#include "io/urdf_export.hpp"
 
 namespace kinsynth {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "model/model.hpp"
-#include "urdf/urdf_chain.hpp"
+#include "io/urdf_chain.hpp"
 
 namespace kinsynth {
 

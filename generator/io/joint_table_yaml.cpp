@@ -8,7 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "model/model_builder.hpp"
-#include "urdf/joint_table.hpp"
+#include "io/joint_table.hpp"
 
 namespace kinsynth {
 namespace {

@@ -1,4 +1,4 @@
-#include "urdf/urdf_chain.hpp"
+#include "io/urdf_chain.hpp"
 
 #include <algorithm>
 #include <array>

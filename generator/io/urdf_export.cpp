@@ -1,4 +1,4 @@
-#include "urdf/urdf_export.hpp"
+#include "io/urdf_export.hpp"
 
 #include <cmath>
 #include <optional>
@@ -7,8 +7,8 @@
 #include <tinyxml.h>
 
 #include "kinematics/forward.hpp"
-#include "parse/printer.hpp"
-#include "urdf/joint_table.hpp"
+#include "io/printer.hpp"
+#include "io/joint_table.hpp"
 
 namespace kinsynth {
 namespace {

@@ -10,11 +10,11 @@
 #include "analysis/complete_model.hpp"
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
-#include "urdf/dh_export.hpp"
-#include "urdf/joint_table.hpp"
-#include "urdf/urdf_chain.hpp"
-#include "urdf/urdf_export.hpp"
+#include "io/printer.hpp"
+#include "io/dh_export.hpp"
+#include "io/joint_table.hpp"
+#include "io/urdf_chain.hpp"
+#include "io/urdf_export.hpp"
 
 using namespace kinsynth;
 

@@ -1,4 +1,4 @@
-#include "urdf/dh_export.hpp"
+#include "io/dh_export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "kinematics/resolution.hpp"
-#include "parse/printer.hpp"
-#include "urdf/joint_table.hpp"
+#include "io/printer.hpp"
+#include "io/joint_table.hpp"
 
 namespace kinsynth {
 namespace {
