@@ -54,7 +54,8 @@ void register_export(CLI::App& app) {
   auto opt = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand(
       "export",
-      "Write a model (typically a calibrated one) as URDF, as per-joint transforms in YAML, or as a model file");
+      "Write a model (typically a calibrated one) as URDF, a standard or modified DH table, per-joint transforms in "
+      "YAML, or a model file");
   add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   cmd->add_option("--format", opt->format,
                   "urdf: the original URDF (--urdf) with the chain's joint origins carrying the model, or a fresh "

@@ -14,7 +14,7 @@ namespace kinsynth::cli {
 
 void add_model_argument(CLI::App& command, ModelArgument& argument, const std::string& description) {
   command.add_option("MODEL", argument.path, description)->required();
-  command.add_option("--base", argument.base, "URDF MODEL: the chain's first link (default: the root link)");
+  command.add_option("--base", argument.base, "URDF: the chain's first link, of MODEL or of the --urdf original (default: the root link)");
   command.add_option("--tip", argument.tip, "URDF MODEL: the chain's last link, whose frame is the end frame "
                                             "(default: the only leaf link)");
 }

@@ -9,6 +9,7 @@
 
 #include "analysis/complete_model.hpp"
 #include "kinematics/forward.hpp"
+#include "same_kinematics.hpp"
 #include "parse/parser.hpp"
 #include "io/printer.hpp"
 #include "io/dh_export.hpp"
@@ -17,6 +18,7 @@
 #include "io/urdf_export.hpp"
 
 using namespace kinsynth;
+using kinsynth::testing::largest_difference;
 
 namespace {
 
@@ -38,19 +40,6 @@ Model calibrated_from(const Model& nominal, std::mt19937& rng) {
   return m;
 }
 
-double largest_difference(const Model& a, const Model& b, std::mt19937& rng) {
-  REQUIRE(a.dof() == b.dof());
-  double worst = 0.0;
-  for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q(static_cast<Eigen::Index>(a.dof()));
-    for (std::size_t j = 0; j < a.dof(); ++j)
-      q[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(a.joints[j].lower, a.joints[j].upper)(rng);
-    const Eigen::Isometry3d ta = forward_kinematics(a, q, a.nominal_parameters());
-    const Eigen::Isometry3d tb = forward_kinematics(b, q, b.nominal_parameters());
-    worst = std::max(worst, (ta.matrix() - tb.matrix()).cwiseAbs().maxCoeff());
-  }
-  return worst;
-}
 
 struct Case {
   std::string file;

@@ -9,10 +9,12 @@
 
 #include "analysis/identifiability.hpp"
 #include "kinematics/forward.hpp"
+#include "same_kinematics.hpp"
 #include "parse/parser.hpp"
 #include "io/urdf_chain.hpp"
 
 using namespace kinsynth;
+using kinsynth::testing::largest_difference;
 
 namespace {
 
@@ -22,19 +24,6 @@ Model urdf_model(const std::string& file, const UrdfChainOptions& options = {}) 
   return model_from_urdf_chain(read_urdf_chain(kData + file, options));
 }
 
-double largest_difference(const Model& a, const Model& b, std::mt19937& rng) {
-  REQUIRE(a.dof() == b.dof());
-  double worst = 0.0;
-  for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q(static_cast<Eigen::Index>(a.dof()));
-    for (std::size_t j = 0; j < a.dof(); ++j)
-      q[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(a.joints[j].lower, a.joints[j].upper)(rng);
-    const Eigen::Isometry3d ta = forward_kinematics(a, q, a.nominal_parameters());
-    const Eigen::Isometry3d tb = forward_kinematics(b, q, b.nominal_parameters());
-    worst = std::max(worst, (ta.matrix() - tb.matrix()).cwiseAbs().maxCoeff());
-  }
-  return worst;
-}
 
 std::string error_of(const std::string& file, const UrdfChainOptions& options = {}) {
   try {
