@@ -58,12 +58,23 @@ IdentifiabilityAnalysis analyze_identifiability(const Model& model, const Measur
   a.model = options.as_written ? model : complete_model(model);
   a.measurement = measurement;
   a.tool_point = measurement.tool_point.value_or(a.model.tool_point_or_origin());
+  if (observed_quantity(measurement.kind) == Measurement::Position) {
+    const ToolPointOnAxis snap = snap_to_last_axis(a.model, a.tool_point);
+    if (snap.moved > 0.0) {
+      a.tool_point = snap.point;
+      a.measurement.tool_point = snap.point;
+      a.warnings.push_back(fmt::format(
+          "the tool point is {:.3g} m from the axis of {}: closer than the data can resolve (below {:.3g} m, 1e-6 of "
+          "the arm's size), so it is taken to be on the axis (moved onto it by {:.3g} m)",
+          snap.moved, snap.joint, snap.tolerance, snap.moved));
+    }
+  }
   a.seed = options.sampling.seed;
-  a.jacobian = aggregated_jacobian(a.model, measurement, options.sampling);
+  a.jacobian = aggregated_jacobian(a.model, a.measurement, options.sampling);
 
   if (a.jacobian.measuring_frame_columns > 0) {
     const FrameElimination e = eliminate_measuring_frame(a.jacobian.J, a.jacobian.measuring_frame_columns);
-    a.decision = decide_rank(e.model_columns, e.reference_norm);
+    a.decision = decide_jacobian_rank(e.model_columns, e.reference_norm);
     a.frame_rank = e.frame_rank;
     a.rank_with_frame = e.rank_with_frame;
     if (a.frame_rank != a.jacobian.measuring_frame_columns)
@@ -75,7 +86,7 @@ IdentifiabilityAnalysis analyze_identifiability(const Model& model, const Measur
                                        "rank of the measuring frame's ({} - {}): the decision is in doubt",
                                        a.decision.rank, a.rank_with_frame, a.frame_rank));
   } else {
-    a.decision = decide_rank(a.jacobian.J);
+    a.decision = decide_jacobian_rank(a.jacobian.J);
   }
   if (!a.decision.decisive())
     a.warnings.push_back(fmt::format("the singular-value gap sigma_{}/sigma_{} = {:.3g} is below {:g}: the rank "
@@ -85,7 +96,7 @@ IdentifiabilityAnalysis analyze_identifiability(const Model& model, const Measur
   a.classification = classify_columns(a.decision, a.relations);
 
   const Eigen::Index geometry_samples = std::min(kGeometryConfigurations, a.jacobian.configurations.cols());
-  a.formula = closed_form(a.model, measurement.kind, a.tool_point, a.jacobian.configurations.leftCols(geometry_samples));
+  a.formula = closed_form(a.model, a.measurement.kind, a.tool_point, a.jacobian.configurations.leftCols(geometry_samples));
   // A tool point off an axis by less than the data resolve is taken to be on
   // it (kinematics/resolution.hpp); say so unless it is on it to rounding.
   for (std::size_t i = 0; i < a.formula.singular_joints.size(); ++i) {

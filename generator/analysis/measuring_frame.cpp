@@ -10,8 +10,8 @@ FrameElimination eliminate_measuring_frame(const Eigen::MatrixXd& J, Eigen::Inde
   FrameElimination out;
   const Eigen::Index model_columns = J.cols() - frame_columns;
   const Eigen::MatrixXd frame = J.rightCols(frame_columns);
-  out.frame_rank = decide_rank(frame).rank;
-  out.rank_with_frame = decide_rank(J).rank;
+  out.frame_rank = decide_jacobian_rank(frame).rank;
+  out.rank_with_frame = decide_jacobian_rank(J).rank;
   // An orthonormal basis of the frame columns' span: the first frame_rank
   // columns of Q in a column-pivoted QR.
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(frame);

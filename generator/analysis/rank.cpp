@@ -5,6 +5,8 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "kinematics/resolution.hpp"
+
 namespace kinsynth {
 
 RankDecision decide_rank(const Eigen::MatrixXd& J) {
@@ -12,6 +14,15 @@ RankDecision decide_rank(const Eigen::MatrixXd& J) {
 }
 
 RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm) {
+  return decide_rank(J, reference_norm, RankDecision::zero_column_tolerance);
+}
+
+RankDecision decide_jacobian_rank(const Eigen::MatrixXd& J, double reference_norm) {
+  if (reference_norm < 0.0) reference_norm = J.cols() > 0 ? J.colwise().norm().maxCoeff() : 0.0;
+  return decide_rank(J, reference_norm, resolvable_fraction);
+}
+
+RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm, double zero_fraction) {
   RankDecision d;
   const Eigen::Index p = J.cols();
   const Eigen::VectorXd norms = J.colwise().norm().transpose();
@@ -19,7 +30,7 @@ RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm) {
   d.column_scale = Eigen::VectorXd::Zero(p);
   std::vector<Eigen::Index> kept;
   for (Eigen::Index c = 0; c < p; ++c) {
-    if (largest > 0.0 && norms[c] > RankDecision::zero_column_tolerance * largest) {
+    if (largest > 0.0 && norms[c] > zero_fraction * largest) {
       kept.push_back(c);
       d.column_scale[c] = 1.0 / norms[c];
     } else {

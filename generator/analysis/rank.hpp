@@ -23,11 +23,11 @@ struct RankDecision {
   bool decisive() const { return gap >= decisive_gap; }
   int nonzero_columns() const { return static_cast<int>(column_scale.size()) - static_cast<int>(zero_columns.size()); }
 
-  // Below 1e-6 of the largest column, a column's rounding noise, once it is
-  // scaled to unit norm, would reach relative_threshold and count as rank
-  // (the reasoning of kinematics/resolution.hpp, whose resolvable_fraction
-  // this is): such a column is below what the data resolve.
-  static constexpr double zero_column_tolerance = 1e-6;
+  // For any matrix, whatever its columns' units: below 1e-9 of the largest
+  // column a column is rounding residue. Aggregated Jacobians (SI units,
+  // entries computed from positions of the arm's size) use the tighter
+  // decide_jacobian_rank() rule.
+  static constexpr double zero_column_tolerance = 1e-9;
   static constexpr double relative_threshold = 1e-10;  // threshold = relative_threshold x sigma_1
   static constexpr double decisive_gap = 1e4;
 };
@@ -45,5 +45,16 @@ RankDecision decide_rank(const Eigen::MatrixXd& J);
 // model's columns with the measuring frame's span removed) whose columns may
 // all have become rounding residue.
 RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm);
+
+// The same with columns below `zero_fraction` x reference_norm left out.
+RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm, double zero_fraction);
+
+// The rank of an aggregated Jacobian (SI units, entries computed from
+// positions of the arm's size): a column below resolvable_fraction (1e-6) of
+// the largest is left out as a zero column, since once scaled to unit norm its
+// rounding noise would reach relative_threshold and count as rank (the
+// reasoning of kinematics/resolution.hpp): such a column is below what the
+// data resolve. reference_norm < 0: J's largest column.
+RankDecision decide_jacobian_rank(const Eigen::MatrixXd& J, double reference_norm = -1.0);
 
 }  // namespace kinsynth

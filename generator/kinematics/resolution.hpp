@@ -14,6 +14,8 @@
 // point on the axis, and it is taken to be on it.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "model/model.hpp"
@@ -29,5 +31,18 @@ double characteristic_length(const Model& model, const Eigen::Vector3d& tool_poi
 
 // resolvable_fraction x characteristic_length: distances below it count as zero.
 double on_axis_tolerance(const Model& model, const Eigen::Vector3d& tool_point);
+
+// A tool point closer to the last (revolute) axis than on_axis_tolerance()
+// cannot be told from a point on it, so it is moved onto it: the analysis
+// and the synthesis then treat it alike (s counts the axis, and the columns
+// it would barely move are exact zeros). `moved` is the distance (0 when
+// the point stays: on the axis to rounding, or resolvably off it).
+struct ToolPointOnAxis {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // in the end frame
+  double moved = 0.0;
+  double tolerance = 0.0;
+  std::string joint;  // the last joint's variable
+};
+ToolPointOnAxis snap_to_last_axis(const Model& model, const Eigen::Vector3d& tool_point);
 
 }  // namespace kinsynth

@@ -52,6 +52,7 @@ std::string synthesis_text_report(const SynthesisResult& r, const MeasurementSpe
                      measurement_name(measurement.kind), method_text(r, options));
   if (!r.fallback_reason.empty())
     out += "# the rules method gave way to the columns method: " + r.fallback_reason + "\n";
+  if (!r.tool_point_note.empty()) out += "# " + r.tool_point_note + "\n";
   out += fmt::format("# complete model (eq. 5, {} parameters): T = {}\n", r.complete.parameter_count(),
                      format_chain(r.complete));
   out += fmt::format("# reduced model: T = {}\n", format_chain(r.reduced));

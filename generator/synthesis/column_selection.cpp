@@ -3,19 +3,17 @@
 #include <algorithm>
 #include <limits>
 
-#include "analysis/rank.hpp"
 
 namespace kinsynth {
 
 ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::vector<int>& order,
-                                           double tolerance) {
+                                           double tolerance, double zero_fraction) {
   ColumnSelection s;
   const auto columns = static_cast<std::size_t>(J.cols());
   s.kept.assign(columns, false);
   s.residual.assign(columns, 0.0);
   const double largest = J.cols() > 0 ? J.colwise().norm().maxCoeff() : 0.0;
-  // The rank decision's rule: a column below it is below what the data resolve.
-  constexpr double zero_column = RankDecision::zero_column_tolerance;
+  const double zero_column = zero_fraction;
 
   // Orthonormal basis of the kept columns, grown one column at a time
   // (modified Gram-Schmidt, applied twice: one pass loses orthogonality when

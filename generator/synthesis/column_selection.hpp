@@ -23,11 +23,14 @@ struct ColumnSelection {
 // in decide_rank) and kept when its residual after projecting out the kept
 // ones exceeds `tolerance`. Exact dependencies leave residuals at the
 // rounding level (about 1e-14); 1e-8 keeps a factor of about a million on
-// both sides. A column whose norm is below 1e-9 of the largest column norm
-// is a zero column (a parameter with no effect) and is never kept.
+// both sides. A column whose norm is below `zero_fraction` of the largest
+// column norm is a zero column (a parameter with no effect) and is never
+// kept: 1e-9 for any matrix; the synthesis passes resolvable_fraction (1e-6)
+// for aggregated Jacobians, the analysis's rule (decide_jacobian_rank).
 inline constexpr double default_selection_tolerance = 1e-8;
 
 ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::vector<int>& order,
-                                           double tolerance = default_selection_tolerance);
+                                           double tolerance = default_selection_tolerance,
+                                           double zero_fraction = 1e-9);
 
 }  // namespace kinsynth

@@ -13,11 +13,11 @@ struct ModelRank {
 
 ModelRank model_rank(const Model& model, const MeasurementSpec& measurement, const SamplingOptions& sampling) {
   const AggregatedJacobian a = aggregated_jacobian(model, measurement, sampling);
-  const RankDecision all = decide_rank(a.J);
+  const RankDecision all = decide_jacobian_rank(a.J);
   ModelRank r;
   r.gap = all.gap;
   if (a.measuring_frame_columns > 0)
-    r.frame_rank = decide_rank(a.J.rightCols(a.measuring_frame_columns)).rank;
+    r.frame_rank = decide_jacobian_rank(a.J.rightCols(a.measuring_frame_columns)).rank;
   r.rank = all.rank - r.frame_rank;
   return r;
 }

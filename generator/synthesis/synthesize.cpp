@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/complete_model.hpp"
+#include "kinematics/resolution.hpp"
 #include "synthesis/column_selection.hpp"
 #include "synthesis/column_strategy.hpp"
 #include "synthesis/synthesis_error.hpp"
@@ -37,7 +38,8 @@ struct SelectionEvidence {
 
 std::vector<Elimination> eliminate_dependent(const AggregatedJacobian& a, const std::vector<int>& order,
                                              const std::string& reason, SelectionEvidence& evidence) {
-  const ColumnSelection sel = select_independent_columns(a.J, order);
+  // The aggregated Jacobian's zero-column rule, as the analysis and the rank proof use it.
+  const ColumnSelection sel = select_independent_columns(a.J, order, default_selection_tolerance, resolvable_fraction);
   evidence.smallest_kept = std::numeric_limits<double>::infinity();
   for (int c : order) {
     const double r = sel.residual[static_cast<std::size_t>(c)];
@@ -134,10 +136,25 @@ void reduce(SynthesisResult& r, const MeasurementSpec& measurement, const Synthe
 
 }  // namespace
 
-SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement, const SynthesisOptions& options) {
+SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& rig, const SynthesisOptions& options) {
   Model with_tool = nominal;
+  MeasurementSpec measurement = rig;
   if (measurement.tool_point) with_tool.tool_point = *measurement.tool_point;
+  std::string tool_point_note;
+  if (observed_quantity(measurement.kind) == Measurement::Position && with_tool.tool_point) {
+    // The analysis's rule: a tool point closer to the last axis than the data resolve is on it.
+    const ToolPointOnAxis snap = snap_to_last_axis(with_tool, *with_tool.tool_point);
+    if (snap.moved > 0.0) {
+      with_tool.tool_point = snap.point;
+      measurement.tool_point = snap.point;
+      tool_point_note = fmt::format(
+          "the tool point is {:.3g} m from the axis of {}, closer than the data can resolve (below {:.3g} m): taken "
+          "to be on the axis",
+          snap.moved, snap.joint, snap.tolerance);
+    }
+  }
   SynthesisResult r;
+  r.tool_point_note = tool_point_note;
   r.complete = complete_model(with_tool);
   if (options.method == SynthesisMethod::Columns) {
     reduce(r, measurement, options, SynthesisMethod::Columns);
@@ -150,6 +167,7 @@ SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurem
     const Model complete = r.complete;
     r = SynthesisResult{};
     r.complete = complete;
+    r.tool_point_note = tool_point_note;
     r.fallback_reason = e.what();
     reduce(r, measurement, options, SynthesisMethod::Columns);
   }

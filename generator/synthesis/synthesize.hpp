@@ -30,6 +30,7 @@ struct SynthesisResult {
   Model complete;  // the paper's eq. (5) for the nominal model
   SynthesisMethod method_used = SynthesisMethod::Rules;
   std::string fallback_reason;  // why the rules gave way to the columns method; empty when they did not
+  std::string tool_point_note;  // a tool point taken to be on the last axis (kinematics/resolution.hpp)
   Model reduced;   // complete and irreducible for the rig
   std::vector<EliminatedParameter> eliminated;  // in chain order, with reasons
   RankProof proof;
