@@ -57,7 +57,7 @@ TEST_CASE("wrong calls of kinsynth_add_model name the mistake") {
   check_rejected("missing_model_file", "no_such_robot.kin' does not exist");
   check_rejected("name_not_identifier", "NAME 'planar-2r' is not a C++ identifier");
   check_rejected("stem_not_identifier", "the model file's stem 'planar-2r' is not a C++ identifier; give NAME");
-  check_rejected("strategy_as_written", "it does not go with AS_WRITTEN");
+  check_rejected("strategy_as_written", "METHOD and STRATEGY choose how the model is synthesised; they do not go with AS_WRITTEN");
   check_rejected("unexpected_argument", "unexpected arguments: SPEED;fast");
   check_rejected("method_as_written", "they do not go with AS_WRITTEN");
   check_rejected("unknown_method", "METHOD must be rules or columns, got 'guess'");
