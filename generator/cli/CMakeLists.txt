@@ -32,6 +32,7 @@ add_library(kinsynth_cli STATIC
   cmd_synthesize.cpp
   cmd_generate.cpp
   cmd_demo.cpp
+  cmd_export.cpp
   commands.cpp)
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt)

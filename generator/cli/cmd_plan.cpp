@@ -148,7 +148,7 @@ void register_plan(CLI::App& app) {
   opt->rig.measure = "position";
   CLI::App* cmd = app.add_subcommand("plan", "Measurement plans: D-optimal readings per axis and their product, or N "
                                              "poses chosen from candidates (--poses)");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
   add_rig_options(*cmd, opt->rig, "position, pose, relative-position or relative-pose");
   add_synthesis_options(*cmd, opt->synthesis);
   cmd->add_flag("--as-written", opt->as_written,

@@ -6,13 +6,14 @@
 #include <string>
 
 #include "analysis/measurement.hpp"
+#include "cli/model_argument.hpp"
 #include "cli/rig_options.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth::cli {
 
 struct PlanOptions {
-  std::string model;
+  ModelArgument model;
   RigArguments rig;
   SynthesisArguments synthesis;
   bool as_written = false;

@@ -86,7 +86,7 @@ std::string sigma_text(const PlanQuality& q, std::size_t c) {
 // and the rank threshold; the predicted sigma of every parameter.
 void write_report(const PlanOptions& o, const PlanSetting& s, const PoseSelection& selection, const PlanQuality& chosen,
                   const PlanQuality& random, const std::optional<PlanQuality>& product) {
-  HtmlReport r(fmt::format("kinsynth plan {}: {} poses, criterion {}", o.model, o.poses, o.criterion));
+  HtmlReport r(fmt::format("kinsynth plan {}: {} poses, criterion {}", o.model.path, o.poses, o.criterion));
   r.paragraph(fmt::format("Model {} ({} measured), {} estimated quantities. {} The greedy D-optimal start reached {:.6g}; "
                           "{} exchanges in {} sweeps reached {:.6g}.",
                           format_chain(s.model), measurement_name(s.spec.kind), chosen.column_names.size(),
