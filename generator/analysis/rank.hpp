@@ -46,4 +46,15 @@ RankDecision decide_rank(const Eigen::MatrixXd& J);
 // all have become rounding residue.
 RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm);
 
+// The same with columns below `zero_fraction` x reference_norm left out.
+RankDecision decide_rank(const Eigen::MatrixXd& J, double reference_norm, double zero_fraction);
+
+// The rank of an aggregated Jacobian (SI units, entries computed from
+// positions of the arm's size): a column below resolvable_fraction (1e-6) of
+// the largest is left out as a zero column, since once scaled to unit norm its
+// rounding noise would reach relative_threshold and count as rank (the
+// reasoning of kinematics/resolution.hpp): such a column is below what the
+// data resolve. reference_norm < 0: J's largest column.
+RankDecision decide_jacobian_rank(const Eigen::MatrixXd& J, double reference_norm = -1.0);
+
 }  // namespace kinsynth

@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/identify_report.hpp"
 #include "cli/output_file.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
@@ -26,7 +27,8 @@ namespace kinsynth::cli {
 namespace {
 
 struct IdentifyOptions {
-  std::string model, data, measure, out, placement_out, validate;
+  ModelArgument model;
+  std::string data, measure, out, placement_out, validate, report;
   double holdout = 0;
   int max_iterations = 100;
   bool force = false;
@@ -124,6 +126,9 @@ void run(const IdentifyOptions& o) {
     std::cout << "placement: " << format_placement(*r.placement) << "\n";
   }
   for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
+  if (!o.report.empty() && s.covariance.size() > 0)
+    write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r.fitted,
+                          observed_quantity(kind), fit_data, s, s.covariance);
   if (!s.converged) {
     std::string hint;
     if (!is_relative(kind) && s.solver.fault() == runtime::Fault::StartingModel)
@@ -149,7 +154,7 @@ void run(const IdentifyOptions& o) {
 void register_identify(CLI::App& app) {
   auto opt = std::make_shared<IdentifyOptions>();
   CLI::App* cmd = app.add_subcommand("identify", "Estimate the model's non-fixed parameters from measurements (least squares)");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name; best a reduced model")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name; best a reduced model");
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--measure", opt->measure,
                   "position, pose (default: what the file holds), or relative-position / relative-pose for a "
@@ -164,6 +169,9 @@ void register_identify(CLI::App& app) {
                   "the held-out ones");
   cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit (default 100)");
   cmd->add_flag("--force", opt->force, "replace existing output files");
+  cmd->add_option("--report", opt->report,
+                  "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "
+                  "and its JSON into this directory");
   cmd->callback([opt] { run(*opt); });
 }
 
