@@ -14,6 +14,7 @@
 #include "cli/output_file.hpp"
 #include "cli/rig_options.hpp"
 #include "cli/synthesis_report.hpp"
+#include "codegen/cpp_text.hpp"
 #include "codegen/generate_code.hpp"
 #include "parse/printer.hpp"
 
@@ -60,6 +61,12 @@ void register_generate(CLI::App& app) {
   cmd->add_flag("--force", opt->force, "overwrite files even if kinsynth did not write them");
   cmd->callback([opt] {
     const Model nominal = load_model_argument(opt->model);
+    const std::string name = opt->name.empty() ? nominal.name : opt->name;
+    if (const auto problem = cpp_identifier_problem(name))
+      throw CommandError(opt->name.empty() ? "the robot name '" + cpp_comment_text(name) +
+                                                 "' cannot name the generated code (" + *problem + "); give --name"
+                                           : "--name '" + cpp_comment_text(name) + "' is not usable as a C++ identifier: " +
+                                                 *problem);
     MeasurementSpec spec = measurement_spec(opt->rig);
     if (is_relative(spec.kind))
       throw CommandError("--measure " + opt->rig.measure +
@@ -74,7 +81,7 @@ void register_generate(CLI::App& app) {
       throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
     }
     CodegenOptions options;
-    options.name = opt->name.empty() ? model.name : opt->name;
+    options.name = name;
     options.command = command_line(*opt, options.name);
     const std::vector<GeneratedFile> files = generate_code(model, observed_quantity(spec.kind), options);
     const std::filesystem::path dir(opt->out);

@@ -79,7 +79,8 @@ void register_identify(CLI::App& app) {
   cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name; best a reduced model")->required();
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--out", opt->out, "write the calibrated model to this file");
-  cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit (default 30)");
+  cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit, 1 to 10000 (default 30)")
+      ->check(CLI::Range(1, 10000));
   cmd->add_flag("--force", opt->force, "replace an existing output file");
   cmd->callback([opt] { run(*opt); });
 }

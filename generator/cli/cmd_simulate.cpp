@@ -29,6 +29,7 @@ struct SimulateOptions {
 };
 
 void run(const SimulateOptions& o) {
+  require_distinct_outputs({{"--out", o.out}, {"--truth-out", o.truth_out}});
   const Model model = load_model_argument(o.model);
   const Measurement kind = parse_pose_or_position(o.measure, "--measure");
   const double noise = parse_single_quantity(o.noise, Motion::Translation, "--noise");
@@ -72,13 +73,16 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--out", opt->out, "measurement file to write")->required();
   cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
   cmd->add_option("--measure", opt->measure, "position (default) or pose");
-  cmd->add_option("--configurations", opt->configurations, "N random configurations within the joint limits");
+  cmd->add_option("--configurations", opt->configurations,
+                  "N random configurations within the joint limits, at most " + std::to_string(max_configurations))
+      ->check(CLI::Range(0, max_configurations));
   cmd->add_option("--per-axis", opt->per_axis, "product of n D-optimal readings per joint");
-  cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings");
+  cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings")
+      ->check(CLI::Range(0, max_configurations));
   cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
-  cmd->add_option("--seed", opt->seed, "random seed (default 1)");
+  cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--force", opt->force, "replace existing output files");
   cmd->callback([opt] { run(*opt); });
 }

@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; misuse of the command line (an unknown
+    // option, a value out of its range) exits 2, a failure of the work 1.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const kinsynth::ParseError& e) {
     std::cerr << e.what() << "\n";
     return 1;

@@ -8,6 +8,11 @@
 
 namespace kinsynth::cli {
 
+// The most configurations a command samples, simulates or reads options for:
+// the aggregated Jacobian of that many pose measurements of a 50-column
+// model takes some 240 MB, well within a workstation.
+inline constexpr int max_configurations = 100000;
+
 // One non-negative value of the given dimension ("0.2mm", "0.05deg"; SI
 // without a unit). Throws CommandError naming `option`.
 double parse_single_quantity(const std::string& text, Motion dimension, const std::string& option);

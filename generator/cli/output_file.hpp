@@ -4,16 +4,26 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace kinsynth::cli {
 
-// Writes `text` to `path`. An existing file is replaced only with `force`;
-// otherwise CommandError names the file and the flag that allows it.
+// Writes `text` to `path` atomically: to a temporary file in the same
+// directory, flushed to disk, then renamed over `path` (through a symbolic
+// link to its target), so that a failure or a kill leaves the previous file
+// whole. An existing file is replaced only with `force`; otherwise
+// CommandError names the file and the flag that allows it. A read-only file
+// or directory is refused with the operating system's reason.
 void write_output_file(const std::filesystem::path& path, const std::string& text, bool force);
 
 // The same for generated code: an existing file is also replaced when its
 // first line begins with `marker`, i.e. when kinsynth wrote it.
 void write_generated_file(const std::filesystem::path& path, const std::string& text, bool force,
                           std::string_view marker);
+
+// Throws CommandError when two of the (option, file) pairs name the same
+// file (empty files are not given and never clash).
+void require_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& options);
 
 }  // namespace kinsynth::cli

@@ -1,7 +1,10 @@
 #include "cli/quantity_list.hpp"
 
+#include <cmath>
+
 #include "cli/command_error.hpp"
 #include "parse/lexer.hpp"
+#include "parse/printer.hpp"
 #include "parse/units.hpp"
 
 namespace kinsynth::cli {
@@ -10,6 +13,7 @@ std::vector<QuantityText> parse_quantity_list(const std::string& text, const std
   std::vector<Token> tokens;
   try {
     tokens = tokenize_line(text, what, 1);
+    reject_empty_fields(tokens, what, 1);
   } catch (const ParseError& e) {
     throw CommandError(what + ": " + e.message() + " at character " + std::to_string(e.where().column) +
                        " of '" + text + "'");
@@ -29,6 +33,9 @@ std::vector<QuantityText> parse_quantity_list(const std::string& text, const std
       q.dimension = unit->dimension;
       q.to_si = unit->to_si;
     }
+    if (!(std::abs(q.value * q.to_si) <= max_model_magnitude))
+      throw CommandError(what + ": value '" + t.text + "' is out of range: lengths and angles lie within +-" +
+                         format_number(max_model_magnitude) + " (m or rad)");
     out.push_back(q);
   }
   return out;

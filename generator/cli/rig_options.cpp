@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/command_error.hpp"
+#include "cli/option_values.hpp"
 #include "cli/quantity_list.hpp"
 
 namespace kinsynth::cli {
@@ -11,9 +12,12 @@ void add_rig_options(CLI::App& cmd, RigArguments& args, const std::string& measu
   cmd.add_option("--measure", args.measure, "what the rig measures: " + measures + " (default " + args.measure + ")");
   cmd.add_option("--tool-point", args.tool_point,
                  "the measured point x,y,z in the end frame, metres unless a unit is given (default: the model's)");
-  cmd.add_option("--samples", args.samples, "number m of random configurations (default max(200, 10 x columns))")
+  cmd.add_option("--samples", args.samples,
+                 "number m of random configurations, at most " + std::to_string(max_configurations) +
+                     " (default max(200, 10 x columns))")
+      ->check(CLI::Range(0, max_configurations));
+  cmd.add_option("--seed", args.seed, "seed of the random configurations, a non-negative integer (default 1)")
       ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--seed", args.seed, "seed of the random configurations (default 1)");
 }
 
 MeasurementSpec measurement_spec(const RigArguments& args) {

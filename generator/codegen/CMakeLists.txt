@@ -14,6 +14,7 @@ add_library(kinsynth_codegen STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
   template_engine.cpp
   cpp_printer.cpp
+  cpp_text.cpp
   straight_line_code.cpp
   kinematics_code.cpp
   generate_code.cpp)

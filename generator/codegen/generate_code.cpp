@@ -4,6 +4,7 @@
 
 #include "codegen/codegen_error.hpp"
 #include "codegen/cpp_printer.hpp"
+#include "codegen/cpp_text.hpp"
 #include "codegen/embedded_templates.hpp"
 #include "codegen/kinematics_code.hpp"
 #include "codegen/template_engine.hpp"
@@ -14,13 +15,6 @@
 
 namespace kinsynth {
 namespace {
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
 
 template <class Range, class Format>
 std::string braced_list(const Range& range, Format format) {
@@ -33,7 +27,6 @@ std::string braced_list(const Range& range, Format format) {
   return text + "}";
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // The chain in the paper's notation, for the header's comment.
 std::string chain_text(const Model& model) {
@@ -52,13 +45,13 @@ std::string chain_text(const Model& model) {
         break;
     }
   }
-  return text.empty() ? "identity" : text;
+  return text.empty() ? "identity" : cpp_comment_text(text);
 }
 
 std::string preamble(const Model& model, Measurement measurement, const CodegenOptions& options) {
-  std::string text = std::string(generated_marker) + " " + KINSYNTH_VERSION + " from the model '" + model.name +
+  std::string text = std::string(generated_marker) + " " + KINSYNTH_VERSION + " from the model '" + cpp_comment_text(model.name) +
                      "' (" + (measurement == Measurement::Pose ? "pose" : "position") + " measurements).\n";
-  if (!options.command.empty()) text += "// Command: " + options.command + "\n";
+  if (!options.command.empty()) text += "// Command: " + cpp_comment_text(options.command) + "\n";
   text += "// DO NOT EDIT: regenerate it from the model instead.";
   return text;
 }
@@ -66,9 +59,9 @@ std::string preamble(const Model& model, Measurement measurement, const CodegenO
 }  // namespace
 
 std::vector<GeneratedFile> generate_code(const Model& model, Measurement measurement, const CodegenOptions& options) {
-  if (!is_identifier(options.name))
+  if (const auto problem = cpp_identifier_problem(options.name))
     throw CodegenError("the generated code's name must be a C++ identifier (letters, digits, '_'), got '" +
-                       options.name + "'");
+                       cpp_comment_text(options.name) + "': " + *problem);
   const KinematicsCode code(model, measurement);
   const EmittedCode fk = code.forward_kinematics();
   const EmittedCode jj = code.joint_jacobian();
@@ -78,7 +71,7 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   std::map<std::string, std::string> values;
   values["preamble"] = preamble(model, measurement, options);
   values["name"] = options.name;
-  values["model_name"] = model.name.empty() ? options.name : model.name;
+  values["model_name"] = cpp_comment_text(model.name.empty() ? options.name : model.name);
   values["measurement_name"] = measurement == Measurement::Pose ? "pose" : "position";
   values["measurement_layout"] =
       measurement == Measurement::Pose ? "tool point, then rotation vector of the end frame" : "tool point";
@@ -86,12 +79,12 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["dof"] = std::to_string(model.dof());
   values["parameter_count"] = std::to_string(free.size());
   values["measurement_size"] = std::to_string(measurement_rows(measurement));
-  values["joint_names"] = braced_list(model.joints, [](const Joint& j) { return quoted(j.variable); });
+  values["joint_names"] = braced_list(model.joints, [](const Joint& j) { return cpp_string_literal(j.variable); });
   values["joint_is_revolute"] =
       braced_list(model.joints, [](const Joint& j) -> std::string { return j.type == JointType::Revolute ? "true" : "false"; });
   values["joint_lower"] = braced_list(model.joints, [](const Joint& j) { return shortest_decimal(j.lower); });
   values["joint_upper"] = braced_list(model.joints, [](const Joint& j) { return shortest_decimal(j.upper); });
-  values["parameter_names"] = braced_list(free, [&](std::size_t i) { return quoted(model.parameters[i].name); });
+  values["parameter_names"] = braced_list(free, [&](std::size_t i) { return cpp_string_literal(model.parameters[i].name); });
   values["nominal_parameters"] =
       braced_list(free, [&](std::size_t i) { return shortest_decimal(model.parameters[i].nominal); });
   values["forward_kinematics_cost"] = fk.count.describe();

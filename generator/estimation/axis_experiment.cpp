@@ -23,6 +23,7 @@ Eigen::MatrixXd axis_experiment_plan(const Model& model, int readings) {
 
 AxisExperiment identify_axes(const Model& model, const Observations& obs) {
   const std::size_t n = model.dof();
+  if (n == 0) throw std::invalid_argument("the model has no joints: an axis experiment identifies joint axes");
   std::vector<AxisObservations> per_joint(n);
   std::vector<std::vector<Eigen::Vector3d>> points(n);
   for (std::size_t j = 0; j < n; ++j) per_joint[j].type = model.joints[j].type;
@@ -58,10 +59,26 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
     for (std::size_t k = 0; k < points[j].size(); ++k) a.points.col(static_cast<Eigen::Index>(k)) = points[j][k];
     const Eigen::Vector3d mean = a.points.rowwise().mean();
     a.radius_guess = std::sqrt((a.points.colwise() - mean).colwise().squaredNorm().mean());
-    if (a.type == JointType::Revolute && a.radius_guess < 1e-6)
-      throw std::invalid_argument("the tool point does not move with " + model.joints[j].variable +
-                                  ": it lies on that axis, which it cannot identify");
-    out.axes.push_back(identify_axis(a));
+    const std::string& variable = model.joints[j].variable;
+    if (a.radius_guess < 1e-6)
+      throw std::invalid_argument("the tool point does not move with " + variable +
+                                  (a.type == JointType::Revolute ? ": it lies on that axis, which it cannot identify"
+                                                                 : ", which a prismatic joint must do"));
+    IdentifiedAxis axis = identify_axis(a);
+    // The motion must stand out of the noise: a circle or line fitted to
+    // points that only scatter has a radius (travel) of the order of the
+    // scatter itself, and its direction is arbitrary. The fit residual
+    // estimates the noise; the direction's error is about residual/motion
+    // radians, so a motion below min_motion_to_noise times the residual is
+    // refused (a genuine motion is hundreds of times the noise).
+    const double motion = a.type == JointType::Revolute ? axis.radius : a.radius_guess;
+    if (!(motion >= min_motion_to_noise * axis.rms_residual))
+      throw std::invalid_argument(
+          "the tool point's motion with " + variable + " (" +
+          (a.type == JointType::Revolute ? "circle radius " : "spread ") + std::to_string(motion * 1e3) +
+          " mm) is within the noise of its fit (rms " + std::to_string(axis.rms_residual * 1e3) +
+          " mm): the measurements do not determine its axis; does the tool point lie on it?");
+    out.axes.push_back(axis);
   }
   // The tool point at zero, from the first axis's fit at q = 0.
   const IdentifiedAxis& first = out.axes.front();

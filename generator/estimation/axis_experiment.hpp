@@ -20,13 +20,20 @@ struct AxisExperiment {
   Model model;                       // eq. (16)-(17) with the tool point measured at zero
 };
 
+// The least ratio of a joint's tool-point motion (circle radius, or spread of
+// a prismatic joint's points) to the rms residual of its axis fit. Pure
+// scatter fits with a ratio near 1; 10 keeps the axis direction's error
+// below about 0.1 rad even at the limit.
+inline constexpr double min_motion_to_noise = 10.0;
+
 // Groups the measurements by the one joint each moves (the others at zero
 // within 1e-12; a measurement at the zero configuration counts for every
 // joint) and identifies every axis. `model` gives the joints' order
 // and types; its geometry is not used. The radius guess of a revolute
 // joint is the spread of its points. Throws std::invalid_argument naming the
 // measurement that moves several joints, or the joint with fewer than three
-// readings or whose axis passes through the tool point.
+// readings, whose axis passes through the tool point, or whose motion is not
+// min_motion_to_noise times its fit residual; also for a model without joints.
 AxisExperiment identify_axes(const Model& model, const Observations& observations);
 
 }  // namespace kinsynth

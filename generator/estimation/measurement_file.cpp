@@ -1,11 +1,13 @@
 #include "estimation/measurement_file.hpp"
 
-#include <fstream>
+#include <algorithm>
+#include <array>
 #include <sstream>
 
 #include "parse/lexer.hpp"
 #include "parse/parse_error.hpp"
 #include "parse/printer.hpp"
+#include "parse/text_file.hpp"
 #include "parse/units.hpp"
 
 namespace kinsynth {
@@ -30,6 +32,7 @@ class TableReader {
       ++line_number;
       const std::vector<Token> tokens = tokenize_line(line, file_, line_number);
       if (tokens.front().kind == Token::Kind::End) continue;
+      reject_empty_fields(tokens, file_, line_number);
       if (columns_.empty()) {
         header(tokens, line_number);
       } else {
@@ -59,7 +62,8 @@ class TableReader {
  private:
   void header(const std::vector<Token>& tokens, int line) {
     std::vector<bool> joint_seen(model_.dof(), false);
-    int position_seen = 0, rotation_seen = 0;
+    // Each coordinate once: a repeated one would leave another unread.
+    std::array<bool, 3> position_seen{}, rotation_seen{};
     for (std::size_t i = 0; tokens[i].kind != Token::Kind::End; ++i) {
       const Token& t = tokens[i];
       if (t.kind == Token::Kind::Punct && t.text == ",") continue;
@@ -70,12 +74,14 @@ class TableReader {
         if (joint_seen[*j]) throw ParseError({file_, line, t.column}, "column '" + t.text + "' given twice");
         joint_seen[*j] = true;
         c = {Column::Kind::Joint, static_cast<int>(*j)};
-      } else if (t.text == "x" || t.text == "y" || t.text == "z") {
-        c = {Column::Kind::Position, t.text[0] - 'x'};
-        ++position_seen;
-      } else if (t.text == "rx" || t.text == "ry" || t.text == "rz") {
-        c = {Column::Kind::Rotation, t.text[1] - 'x'};
-        ++rotation_seen;
+      } else if (t.text == "x" || t.text == "y" || t.text == "z" || t.text == "rx" || t.text == "ry" ||
+                 t.text == "rz") {
+        const bool rotation = t.text.size() == 2;
+        const int coordinate = t.text.back() - 'x';
+        bool& seen = (rotation ? rotation_seen : position_seen)[static_cast<std::size_t>(coordinate)];
+        if (seen) throw ParseError({file_, line, t.column}, "column '" + t.text + "' given twice");
+        seen = true;
+        c = {rotation ? Column::Kind::Rotation : Column::Kind::Position, coordinate};
       } else {
         throw ParseError({file_, line, t.column}, "unknown column '" + t.text +
                                                       "' (expected the model's joint variables, x, y, z and optionally rx, ry, rz)");
@@ -84,10 +90,11 @@ class TableReader {
     }
     for (std::size_t j = 0; j < model_.dof(); ++j)
       if (!joint_seen[j]) throw ParseError({file_, line, 1}, "missing column for joint '" + model_.joints[j].variable + "'");
-    if (position_seen != 3) throw ParseError({file_, line, 1}, "the header needs the columns x, y and z once each");
-    if (rotation_seen != 0 && rotation_seen != 3)
+    const auto count = [](const std::array<bool, 3>& seen) { return std::count(seen.begin(), seen.end(), true); };
+    if (count(position_seen) != 3) throw ParseError({file_, line, 1}, "the header needs the columns x, y and z once each");
+    if (count(rotation_seen) != 0 && count(rotation_seen) != 3)
       throw ParseError({file_, line, 1}, "a pose needs all of rx, ry and rz");
-    has_rotation_ = rotation_seen == 3;
+    has_rotation_ = count(rotation_seen) == 3;
   }
 
   Eigen::VectorXd row(const std::vector<Token>& tokens, int line) {
@@ -139,11 +146,7 @@ MeasurementTable parse_measurements(const Model& model, std::string_view text, c
 }
 
 MeasurementTable load_measurements(const Model& model, const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError({path.string(), 0, 0}, "cannot open the measurement file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_measurements(model, ss.str(), path.string());
+  return parse_measurements(model, read_text_file(path, "measurement file"), path.string());
 }
 
 std::string format_measurements(const Model& model, const MeasurementTable& table, const std::string& comment) {

@@ -12,8 +12,7 @@ ModelBuilder::ModelBuilder(std::string name) { model_.name = std::move(name); }
 
 std::size_t ModelBuilder::add_parameter(Elementary e, int block, double nominal, bool fixed) {
   std::string name = block_member_name(e, block);
-  if (model_.find_parameter(name))
-    throw ModelError("duplicate parameter name '" + name + "'");
+  if (!parameter_names_.insert(name).second) throw ModelError("duplicate parameter name '" + name + "'");
   Parameter p;
   p.name = std::move(name);
   p.motion = e;
@@ -28,10 +27,12 @@ std::size_t ModelBuilder::add_parameter(Elementary e, int block, double nominal,
 
 std::size_t ModelBuilder::add_joint(Elementary e, const std::string& variable, double offset_nominal,
                                     bool offset_fixed) {
-  if (model_.find_joint(variable)) throw ModelError("duplicate joint variable '" + variable + "'");
   std::string offset_name = "d" + variable;
-  if (model_.find_parameter(offset_name))
+  if (joint_variables_.contains(variable)) throw ModelError("duplicate joint variable '" + variable + "'");
+  if (parameter_names_.contains(offset_name))
     throw ModelError("joint offset name '" + offset_name + "' is already a parameter");
+  joint_variables_.insert(variable);
+  parameter_names_.insert(offset_name);
   Joint j;
   j.variable = variable;
   j.type = e.motion == Motion::Rotation ? JointType::Revolute : JointType::Prismatic;

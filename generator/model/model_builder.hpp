@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 #include "model/model.hpp"
 
@@ -31,12 +32,15 @@ class ModelBuilder {
   void set_name(std::string name);
 
   const Model& peek() const { return model_; }
+  // For changing values in place (nominals, limits), not names: the
+  // builder indexes names to keep each addition constant-time.
   Model& edit() { return model_; }
   // Assigns roles and returns the finished model.
   Model build() &&;
 
  private:
   Model model_;
+  std::unordered_set<std::string> parameter_names_, joint_variables_;
 };
 
 // "Tx" + "1": the name of a block member.

@@ -11,6 +11,40 @@ bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c
 bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 bool continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
+// The length of the well-formed UTF-8 sequence starting at `s` (1 for
+// ASCII), or 0 when the bytes there are no UTF-8: a lone continuation byte,
+// a lead byte without its continuations, an overlong or surrogate form.
+std::size_t utf8_length(std::string_view s) {
+  const auto b = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char lead = b(0);
+  if (lead < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    n = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    n = 3;
+    if (lead == 0xE0) lo = 0xA0;
+    if (lead == 0xED) hi = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    n = 4;
+    if (lead == 0xF0) lo = 0x90;
+    if (lead == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (s.size() < n || b(1) < lo || b(1) > hi) return 0;
+  for (std::size_t i = 2; i < n; ++i)
+    if (!continuation_byte(s[i])) return 0;
+  return n;
+}
+
+std::string hex_byte(char c) {
+  static constexpr char digits[] = "0123456789ABCDEF";
+  const auto u = static_cast<unsigned char>(c);
+  return std::string("0x") + digits[u >> 4] + digits[u & 0xF];
+}
+
 class LineScanner {
  public:
   LineScanner(std::string_view line, const std::string& file, int line_number)
@@ -18,6 +52,9 @@ class LineScanner {
 
   std::vector<Token> run() {
     std::vector<Token> out;
+    if (line_number_ == 1 && line_.starts_with("\xEF\xBB\xBF"))
+      fail(1, "the file starts with a UTF-8 byte-order mark (bytes EF BB BF); save it without one");
+    validate_utf8();
     while (true) {
       while (pos_ < line_.size() && (line_[pos_] == ' ' || line_[pos_] == '\t' || line_[pos_] == '\r'))
         advance();
@@ -32,10 +69,28 @@ class LineScanner {
   }
 
  private:
+  // One character on; the line is valid UTF-8 (validate_utf8), so the
+  // continuation bytes after a lead byte belong to its character.
   void advance() {
     ++pos_;
     while (pos_ < line_.size() && continuation_byte(line_[pos_])) ++pos_;
     ++column_;
+  }
+
+  // Rejects bytes that are not UTF-8 before any token is formed, so that no
+  // stray byte can end up inside a word (and from there in generated code).
+  void validate_utf8() const {
+    int column = 1;
+    for (std::size_t i = 0; i < line_.size(); ++column) {
+      const std::size_t n = utf8_length(line_.substr(i));
+      if (n == 0)
+        fail(column, "invalid UTF-8: byte " + hex_byte(line_[i]) +
+                         (continuation_byte(line_[i]) ? " (a continuation byte without a lead byte)" : ""));
+      if (n == 1 && (static_cast<unsigned char>(line_[i]) < 0x20 || line_[i] == 0x7F) && line_[i] != '\t' &&
+          line_[i] != '\r')
+        fail(column, "control character " + hex_byte(line_[i]) + " in the text");
+      i += n;
+    }
   }
 
   [[noreturn]] void fail(int column, const std::string& message) const {
@@ -69,9 +124,8 @@ class LineScanner {
       t.text = std::string(1, c);
       return t;
     }
-    std::size_t end = pos_ + 1;
-    while (end < line_.size() && continuation_byte(line_[end])) ++end;
-    fail(column_, "unexpected character '" + std::string(line_.substr(pos_, end - pos_)) + "'");
+    const std::size_t length = utf8_length(line_.substr(pos_));
+    fail(column_, "unexpected character '" + std::string(line_.substr(pos_, length)) + "'");
   }
 
   // A number runs over digits, '.', and an exponent; anything number-like
@@ -98,6 +152,8 @@ class LineScanner {
     std::string_view digits = t.text;
     if (digits.starts_with('+')) digits.remove_prefix(1);
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), t.number);
+    if (ec == std::errc::result_out_of_range && ptr == digits.data() + digits.size())
+      fail(t.column, "number '" + t.text + "' is out of the range of a double");
     if (ec != std::errc() || ptr != digits.data() + digits.size())
       fail(t.column, "bad number '" + t.text + "'");
     return t;
@@ -110,7 +166,20 @@ class LineScanner {
   int column_ = 1;
 };
 
+bool is_comma(const Token& t) { return t.kind == Token::Kind::Punct && t.text == ","; }
+
 }  // namespace
+
+void reject_empty_fields(const std::vector<Token>& tokens, const std::string& file, int line_number) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (!is_comma(tokens[i])) continue;
+    const bool nothing_before = i == 0 || is_comma(tokens[i - 1]);
+    const bool nothing_after = i + 1 == tokens.size() || tokens[i + 1].kind == Token::Kind::End;
+    if (nothing_before || nothing_after)
+      throw ParseError({file, line_number, tokens[i].column},
+                       nothing_before ? "empty field before this comma" : "empty field after this comma");
+  }
+}
 
 std::vector<Token> tokenize_line(std::string_view line, const std::string& file, int line_number) {
   return LineScanner(line, file, line_number).run();

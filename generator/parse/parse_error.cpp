@@ -3,8 +3,9 @@
 namespace kinsynth {
 
 ParseError::ParseError(SourceLocation where, const std::string& message)
-    : std::runtime_error(where.file + ":" + std::to_string(where.line) + ":" +
-                         std::to_string(where.column) + ": error: " + message),
+    : std::runtime_error(where.file +
+                         (where.line > 0 ? ":" + std::to_string(where.line) + ":" + std::to_string(where.column) : "") +
+                         ": error: " + message),
       where_(std::move(where)),
       message_(message) {}
 

@@ -12,7 +12,8 @@ struct SourceLocation {
   int column = 0;  // 1-based, in characters
 };
 
-// what() reads "file:line:column: error: message", the form editors jump to.
+// what() reads "file:line:column: error: message", the form editors jump to;
+// an error about the file as a whole (line 0) reads "file: error: message".
 class ParseError : public std::runtime_error {
  public:
   ParseError(SourceLocation where, const std::string& message);

@@ -1,13 +1,17 @@
 #include "parse/parser.hpp"
 
-#include <fstream>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "model/model_builder.hpp"
 #include "parse/dh_table.hpp"
 #include "parse/lexer.hpp"
+#include "parse/printer.hpp"
+#include "parse/text_file.hpp"
 #include "parse/units.hpp"
 
 namespace kinsynth {
@@ -23,6 +27,9 @@ std::optional<Elementary> elementary_word(std::string_view w) {
     default: return std::nullopt;
   }
 }
+
+// Block indices are written with at most six digits.
+constexpr int max_block_index = 999999;
 
 std::optional<int> all_digits(std::string_view s) {
   if (s.empty() || s.size() > 6) return std::nullopt;
@@ -131,7 +138,11 @@ class Parser {
       throw ParseError(q.at, std::string(dimension_name(dimension)) + " expected for " + of +
                                  " (units " + std::string(unit_names(dimension)) + "), found an " +
                                  std::string(dimension_name(q.unit->dimension)));
-    return q.unit ? q.value * q.unit->to_si : q.value;
+    const double si = q.unit ? q.value * q.unit->to_si : q.value;
+    if (!(std::abs(si) <= max_model_magnitude))
+      throw ParseError(q.at, "value " + format_number(si) + " of " + of + " is out of range: a model's lengths and "
+                                 "angles lie within +-" + format_number(max_model_magnitude) + " (m or rad)");
+    return si;
   }
 
   // --- statements ----------------------------------------------------------
@@ -163,10 +174,10 @@ class Parser {
     take();  // '='
     const Quantity q = quantity("a value after '='");
     expect_end();
-    for (const auto& a : assignments_)
-      if (a.name == name.text)
-        fail(name, "nominal value of '" + name.text + "' given twice (first at line " +
-                       std::to_string(a.name_at.line) + ")");
+    const auto [first, added] = assignment_lines_.emplace(name.text, line_number_);
+    if (!added)
+      fail(name, "nominal value of '" + name.text + "' given twice (first at line " +
+                     std::to_string(first->second) + ")");
     assignments_.push_back({name.text, q.value, q.unit, loc(name), q.at});
   }
 
@@ -185,8 +196,7 @@ class Parser {
     l.upper_unit = hi.unit;
     l.lower_at = lo.at;
     l.upper_at = hi.at;
-    for (const auto& p : limits_)
-      if (p.variable == l.variable) fail(var, "limits of '" + l.variable + "' given twice");
+    if (!limited_variables_.insert(l.variable).second) fail(var, "limits of '" + l.variable + "' given twice");
     limits_.push_back(l);
   }
 
@@ -350,28 +360,36 @@ class Parser {
 
   void close_table() {
     if (dh_->rows.empty()) throw ParseError(dh_->opened_at, "DH table has no rows");
+    const std::size_t first_new = builder_.peek().parameters.size();
     // Row by row, so that a duplicate name is reported at the row that
     // brings it; each row advances the block index by one.
     for (std::size_t r = 0; r < dh_->rows.size(); ++r) {
+      if (max_block_ + static_cast<long long>(r) + 1 > max_block_index)
+        throw ParseError(dh_->row_at[r], "this row's block index " + std::to_string(max_block_ + r + 1) +
+                                             " exceeds the largest block index, " + std::to_string(max_block_index));
       try {
         append_dh_table(builder_, dh_->convention, {dh_->rows[r]}, max_block_ + static_cast<int>(r));
       } catch (const ModelError& err) {
         throw ParseError(dh_->row_at[r], err.what());
       }
     }
-    for (const Parameter& p : builder_.peek().parameters)
-      if (p.role != ParameterRole::JointOffset) max_block_ = std::max(max_block_, p.block);
+    const std::vector<Parameter>& parameters = builder_.peek().parameters;
+    for (std::size_t i = first_new; i < parameters.size(); ++i)
+      if (parameters[i].role != ParameterRole::JointOffset) max_block_ = std::max(max_block_, parameters[i].block);
     dh_.reset();
   }
 
   // --- deferred statements -------------------------------------------------
   void apply_assignments() {
     Model& m = builder_.edit();
+    std::unordered_map<std::string_view, std::size_t> parameter_index;
+    for (std::size_t i = 0; i < m.parameters.size(); ++i) parameter_index.emplace(m.parameters[i].name, i);
     for (const PendingAssignment& a : assignments_) {
-      const auto index = m.find_parameter(a.name);
+      const auto found = parameter_index.find(a.name);
+      const auto index = found == parameter_index.end() ? std::nullopt : std::optional(found->second);
       if (!index) {
         std::string hint;
-        if (m.find_joint(a.name)) hint = " (a joint variable has no nominal value; set its offset d" + a.name + ")";
+        if (joint_index().contains(a.name)) hint = " (a joint variable has no nominal value; set its offset d" + a.name + ")";
         throw ParseError(a.name_at, "unknown parameter '" + a.name + "'" + hint);
       }
       Parameter& p = m.parameters[*index];
@@ -379,9 +397,20 @@ class Parser {
     }
   }
 
+  // Joint variable -> index, built once when a deferred statement needs it.
+  const std::unordered_map<std::string_view, std::size_t>& joint_index() {
+    if (!joint_index_) {
+      joint_index_.emplace();
+      const std::vector<Joint>& joints = builder_.peek().joints;
+      for (std::size_t i = 0; i < joints.size(); ++i) joint_index_->emplace(joints[i].variable, i);
+    }
+    return *joint_index_;
+  }
+
   void apply_limits() {
     for (const PendingLimits& l : limits_) {
-      const auto j = builder_.peek().find_joint(l.variable);
+      const auto found = joint_index().find(l.variable);
+      const auto j = found == joint_index().end() ? std::nullopt : std::optional(found->second);
       if (!j) throw ParseError(l.variable_at, "unknown joint variable '" + l.variable + "'");
       const Motion dim = builder_.peek().joints[*j].type == JointType::Revolute ? Motion::Rotation
                                                                                : Motion::Translation;
@@ -404,6 +433,9 @@ class Parser {
   std::optional<OpenTable> dh_;
   std::vector<PendingAssignment> assignments_;
   std::vector<PendingLimits> limits_;
+  std::unordered_map<std::string, int> assignment_lines_;  // name -> line of its assignment
+  std::unordered_set<std::string> limited_variables_;
+  std::optional<std::unordered_map<std::string_view, std::size_t>> joint_index_;
 };
 
 }  // namespace
@@ -411,11 +443,7 @@ class Parser {
 Model parse_model(std::string_view text, const std::string& file) { return Parser(text, file).run(); }
 
 Model load_model(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError({path.string(), 0, 0}, "cannot open the model file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_model(ss.str(), path.string());
+  return parse_model(read_text_file(path, "model file"), path.string());
 }
 
 }  // namespace kinsynth

@@ -67,6 +67,7 @@ add_dependencies(test_codegen_properties test_codegen_puma560_pose test_codegen_
 
 # The generator itself: templates, determinism across processes, the command.
 kinsynth_test(test_codegen_generator main.cpp template_engine_test.cpp generate_command_test.cpp
+  generated_strings_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(test_codegen_generator PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_codegen_generator PRIVATE kinsynth_codegen kinsynth_parse)

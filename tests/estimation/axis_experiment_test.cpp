@@ -61,3 +61,49 @@ TEST_CASE("a measurement that moves two joints is refused by number") {
   CHECK_THROWS_WITH_AS(identify_axes(nominal, obs), doctest::Contains("measurement 3 moves both q1 and q2"),
                        std::invalid_argument);
 }
+
+TEST_CASE("a model without joints is refused, not dereferenced") {
+  const Model fixed = parse_model("chain [Tx Ty]_1\nTx1 = 0.3\n");
+  Observations obs;
+  obs.configurations = Eigen::MatrixXd::Zero(0, 3);
+  obs.measured = Eigen::MatrixXd::Zero(3, 3);
+  CHECK_THROWS_WITH_AS(identify_axes(fixed, obs), doctest::Contains("the model has no joints"), std::invalid_argument);
+}
+
+TEST_CASE("a prismatic joint whose readings do not move the tool point is refused") {
+  const Model arm = parse_model("chain Rz(q1) [Tx]_1 Tz(s)\nTx1 = 0.3\n");
+  const Eigen::MatrixXd plan = axis_experiment_plan(arm, 4);
+  std::mt19937_64 rng(3);
+  Observations obs = simulate_observations(arm, Measurement::Position, plan, arm.nominal_parameters(), 0.0, rng);
+  // The rows that move s report the tool point at s = 0: a slide that is not
+  // connected, or a column copied wrongly.
+  const Eigen::Vector3d home = obs.measured.col(0).head<3>();
+  for (Eigen::Index i = 0; i < plan.cols(); ++i)
+    if (plan(1, i) != 0) obs.measured.col(i).head<3>() = home;
+  CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("the tool point does not move with s"),
+                       std::invalid_argument);
+  // With noise on the copies the slide seems to move by the noise alone.
+  std::normal_distribution<double> noise(0.0, 5e-5);
+  for (Eigen::Index i = 0; i < plan.cols(); ++i)
+    if (plan(1, i) != 0)
+      for (int k = 0; k < 3; ++k) obs.measured(k, i) = home[k] + noise(rng);
+  CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("is within the noise of its fit"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("an axis through the tool point is not fitted from the noise") {
+  // q2's axis passes through the tool point (the origin of the last frame):
+  // its readings see the noise only, and a circle fitted to it points
+  // anywhere.
+  const Model arm = parse_model("chain Rz(q1) [Tx]_1 Ry(q2)\nTx1 = 0.3\n");
+  std::mt19937_64 rng(4);
+  const Observations obs = simulate_observations(arm, Measurement::Position, axis_experiment_plan(arm, 6),
+                                                 arm.nominal_parameters(), 5e-5, rng);
+  CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("motion with q2"), std::invalid_argument);
+  // A tool point 10 cm off that axis is found through the same noise.
+  const Model offset = parse_model("chain Rz(q1) [Tx]_1 Ry(q2)\nTx1 = 0.3\ntool 0.1 0 0\n");
+  const Observations good = simulate_observations(offset, Measurement::Position, axis_experiment_plan(offset, 6),
+                                                  offset.nominal_parameters(), 5e-5, rng);
+  const AxisExperiment e = identify_axes(offset, good);
+  CHECK(std::abs(e.axes[1].frame.linear().col(2).normalized().y()) > 0.999);
+}

@@ -65,3 +65,26 @@ TEST_CASE("malformed measurement files name the place") {
   check_error("q1, q2, x, y, z, rx\n", 1, 1, "rx, ry and rz");
   check_error("q1, q2, x, y, z\n", 1, 1, "no measurements");
 }
+
+TEST_CASE("a coordinate named twice in the header is refused where it repeats") {
+  // Otherwise the column of the coordinate not named is never written and
+  // is read uninitialised.
+  check_error("q1, q2, x, x, z\n0, 0, 1, 2, 3\n", 1, 12, "column 'x' given twice");
+  check_error("q1, q2, x, y, z, rx, rx, rz\n0, 0, 1, 2, 3, 0, 0, 0\n", 1, 22, "column 'rx' given twice");
+  check_error("q1, q2, z, y, z\n", 1, 15, "column 'z' given twice");
+}
+
+TEST_CASE("an empty field is refused instead of shifting the columns") {
+  // "0,,1,2,3,4": one field empty and one value extra, the same count of
+  // numbers as the header's columns.
+  check_error("q1, q2, x, y, z\n0,,1,2,3,4\n", 2, 3, "empty field before this comma");
+  check_error("q1, q2, x, y, z\n0, 0, 1, 2, 3,\n", 2, 14, "empty field after this comma");
+  check_error("q1, q2, x, y, z\n,0, 0, 1, 2, 3\n", 2, 1, "empty field before this comma");
+  check_error("q1,, q2, x, y, z\n", 1, 4, "empty field before this comma");
+}
+
+TEST_CASE("a measurement file that is a directory or endless is refused") {
+  CHECK_THROWS_WITH_AS(load_measurements(planar(), KINSYNTH_ROBOTS_DIR),
+                       doctest::Contains("is a directory, not a measurement file"), ParseError);
+  CHECK_THROWS_WITH_AS(load_measurements(planar(), "/dev/zero"), doctest::Contains("larger than the limit"), ParseError);
+}

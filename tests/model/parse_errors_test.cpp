@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parse/parser.hpp"
+#include "parse/printer.hpp"
 
 namespace kinsynth {
 namespace {
@@ -33,7 +34,27 @@ const std::vector<BadInput> bad_inputs = {
     {"duplicate single parameter", "chain Tx1 Rz(q1) Tx1\n", 1, 18, "duplicate parameter name 'Tx1'"},
     {"duplicate joint variable", "chain Rz(q1) Rz(q1)\n", 1, 17, "duplicate joint variable 'q1'"},
     {"bad number", "chain Rz(q1) [Tx]_1\nTx1 = 1.2.3\n", 2, 7, "bad number '1.2.3'"},
-    {"number out of range", "chain Rz(q1) [Tx]_1\nTx1 = 1e999\n", 2, 7, "bad number '1e999'"},
+    {"number out of range", "chain Rz(q1) [Tx]_1\nTx1 = 1e999\n", 2, 7, "number '1e999' is out of the range of a double"},
+    // Finite but absurd values would overflow the analysis (squares of 1e308
+    // are infinite) and come back as "rank 0" with a wrong explanation.
+    {"a length beyond the model range", "chain Rz(q1) [Tx]_1\nTx1 = 1e308\n", 2, 7, "value 1e+308 of 'Tx1' is out of range"},
+    {"a joint limit beyond the model range", "chain Rz(q1)\nlimits q1 -1e308 1\n", 2, 11, "out of range"},
+    {"a tool point beyond the model range", "chain Rz(q1)\ntool 0 1e308 0\n", 2, 8, "of a tool point is out of range"},
+    {"a DH length beyond the model range", "dh standard\nq1 R 1e308 0 0 0\nend\n", 2, 6, "out of range"},
+    {"a constant beyond the model range", "chain Tx(2e4) Rz(q1)\n", 1, 10, "out of range"},
+    {"a length in mm beyond the model range", "chain Rz(q1) [Tx]_1\nTx1 = 2e7 mm\n", 2, 7, "out of range"},
+    // Printed models write block indices with at most six digits; a DH
+    // table after block 999999 would print a model that does not read back.
+    {"a DH table after block 999999", "chain [Tx]_999999\ndh standard\nq1 R 0 0 0 0\nend\n", 3, 1,
+     "exceeds the largest block index, 999999"},
+    // Bytes that are not UTF-8 must not end up in identifiers.
+    {"a lone continuation byte inside a word", "robot a\x80""b\nchain Rz(q1)\n", 1, 8,
+     "invalid UTF-8: byte 0x80 (a continuation byte without a lead byte)"},
+    {"a lone continuation byte alone", "chain Rz(q1) \xBF\n", 1, 14, "invalid UTF-8: byte 0xBF"},
+    {"a lead byte without its continuation", "chain Rz(q1) \xC3\n", 1, 14, "invalid UTF-8: byte 0xC3"},
+    {"an overlong encoding", "chain Rz(q1) \xC0\xAF\n", 1, 14, "invalid UTF-8: byte 0xC0"},
+    {"a byte-order mark", "\xEF\xBB\xBFrobot r\nchain Rz(q1)\n", 1, 1, "byte-order mark (bytes EF BB BF)"},
+    {"a control character", "chain Rz(q1)\x01\n", 1, 13, "control character 0x01"},
     {"unknown unit", "chain Rz(q1) [Tx]_1\nTx1 = 3 furlong\n", 2, 9, "unknown unit 'furlong'"},
     {"angle unit on a length", "chain Rz(q1) [Tx]_1\nTx1 = 90deg\n", 2, 7, "length expected"},
     {"length unit on an angle", "chain Rz(q1) [Rx]_1\nRx1 = 2 mm\n", 2, 7, "angle expected"},
@@ -89,14 +110,39 @@ TEST_CASE("each malformed input names its line, column and what was expected") {
   }
 }
 
-TEST_CASE("a missing model file is an error naming the file") {
+TEST_CASE("a missing model file is an error naming the file and the reason, without a line") {
   try {
     load_model("/nonexistent/robot.kin");
     FAIL("loaded a file that does not exist");
   } catch (const ParseError& e) {
     CHECK(e.where().file == "/nonexistent/robot.kin");
-    CHECK(e.message().find("cannot open") != std::string::npos);
+    CHECK(e.message() == "cannot open the model file: No such file or directory");
+    CHECK(std::string(e.what()) == "/nonexistent/robot.kin: error: cannot open the model file: No such file or directory");
   }
+}
+
+TEST_CASE("a NUL byte (a binary file) is refused at its place") {
+  CHECK_THROWS_WITH_AS(parse_model(std::string_view("chain Rz(q1)\0\n", 14), "bin.kin"),
+                       doctest::Contains("bin.kin:1:13: error: control character 0x00"), ParseError);
+}
+
+TEST_CASE("a directory is not read as an empty model") {
+  CHECK_THROWS_WITH_AS(load_model(KINSYNTH_ROBOTS_DIR), doctest::Contains("is a directory, not a model file"), ParseError);
+}
+
+TEST_CASE("an endless or huge input stops at the size limit") {
+  CHECK_THROWS_WITH_AS(load_model("/dev/zero"), doctest::Contains("larger than the limit of 64 MiB"), ParseError);
+}
+
+TEST_CASE("a model after block 999998 still prints and reads back") {
+  const Model m = parse_model("chain [Tx]_999998\ndh standard\nq1 R 0.5 0 0 0\nend\n");
+  CHECK(m.parameters.back().block == 999999);
+  CHECK(parse_model(print_model(m)) == m);
+}
+
+TEST_CASE("a value at the edge of the model range is accepted") {
+  const Model m = parse_model("chain Rz(q1) [Tx]_1\nTx1 = 1e4\ntool 0 0 -1e4\n");
+  CHECK(m.parameters.back().nominal == 1e4);
 }
 
 }  // namespace
