@@ -82,7 +82,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
-  cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(non_negative_integer());
   cmd->add_flag("--force", opt->force, "replace existing output files");
   cmd->callback([opt] { run(*opt); });
 }

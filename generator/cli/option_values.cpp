@@ -1,5 +1,8 @@
 #include "cli/option_values.hpp"
 
+#include <charconv>
+#include <cstdint>
+
 #include "cli/command_error.hpp"
 #include "cli/quantity_list.hpp"
 #include "parse/units.hpp"
@@ -14,6 +17,18 @@ double parse_single_quantity(const std::string& text, Motion dimension, const st
                        std::string(unit_names(dimension)) + ")");
   if (values[0].value < 0) throw CommandError(option + ": must not be negative");
   return values[0].value * values[0].to_si;
+}
+
+CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || text[0] == '-' || text[0] == '+' || ec != std::errc() || end != text.data() + text.size())
+          return "must be a non-negative integer of at most 20 digits, got '" + text + "'";
+        return {};
+      },
+      "INTEGER >= 0");
 }
 
 Measurement parse_pose_or_position(const std::string& text, const std::string& option) {

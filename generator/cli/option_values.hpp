@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "kinematics/jacobian.hpp"
 #include "model/model.hpp"
 
@@ -16,6 +18,10 @@ inline constexpr int max_configurations = 100000;
 // One non-negative value of the given dimension ("0.2mm", "0.05deg"; SI
 // without a unit). Throws CommandError naming `option`.
 double parse_single_quantity(const std::string& text, Motion dimension, const std::string& option);
+
+// Accepts an integer from 0 to 2^64 - 1 written in digits only, with a
+// message that says so (CLI11's own prints its 309-digit upper bound).
+CLI::Validator non_negative_integer();
 
 // "position" or "pose". Throws CommandError naming `option`.
 Measurement parse_pose_or_position(const std::string& text, const std::string& option);

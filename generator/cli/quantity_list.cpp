@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cli/command_error.hpp"
+#include "model/value_range.hpp"
 #include "parse/lexer.hpp"
 #include "parse/printer.hpp"
 #include "parse/units.hpp"

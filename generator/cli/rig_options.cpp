@@ -17,7 +17,7 @@ void add_rig_options(CLI::App& cmd, RigArguments& args, const std::string& measu
                      " (default max(200, 10 x columns))")
       ->check(CLI::Range(0, max_configurations));
   cmd.add_option("--seed", args.seed, "seed of the random configurations, a non-negative integer (default 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_integer());
 }
 
 MeasurementSpec measurement_spec(const RigArguments& args) {

@@ -93,11 +93,6 @@ inline constexpr double default_revolute_limit = 3.14159265358979323846;
 inline constexpr double default_prismatic_lower = 0.0;
 inline constexpr double default_prismatic_upper = 0.5;
 
-// The largest magnitude of a length (m) or an angle (rad) a model may hold:
-// 10 km or some 1600 turns, beyond any arm, and small enough that squares and
-// products of such values stay far from overflow in the analysis.
-inline constexpr double max_model_magnitude = 1e4;
-
 // Assigns roles after the factors are known: parameters before the first
 // joint are Base, after the last joint Tool, joint offsets JointOffset, the
 // rest Link.

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "model/model_builder.hpp"
+#include "model/value_range.hpp"
 #include "parse/dh_table.hpp"
 #include "parse/lexer.hpp"
 #include "parse/printer.hpp"

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -155,9 +156,9 @@ std::vector<Case> catalogue() {
       {"--tool-point: value '1e308' is out of range"});
   add("a huge sample count", {"analyze", "puma560", "--samples", "1000000000"},
       {"--samples", "1000000000", "not in range", "100000"});
-  add("a negative seed", {"analyze", "puma560", "--seed", "-1"}, {"--seed", "-1", "non-negative"});
+  add("a negative seed", {"analyze", "puma560", "--seed", "-1"}, {"--seed: must be a non-negative integer of at most 20 digits, got '-1'"});
   add("a negative seed of simulate", {"simulate", "planar2r", "--configurations", "3", "--seed", "-1", "--out", out},
-      {"--seed", "-1", "non-negative"});
+      {"--seed: must be a non-negative integer of at most 20 digits, got '-1'"});
   add("a huge configuration count",
       {"simulate", "planar2r", "--configurations", "1000000000", "--out", out, "--force"},
       {"--configurations", "not in range"});

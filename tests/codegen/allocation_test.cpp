@@ -1,5 +1,6 @@
 // Proof of no allocation: operator new and malloc are replaced by counting
-// versions, and evaluating every generated function must not call them.
+// versions (under AddressSanitizer, its allocator's hooks count instead),
+// and evaluating every generated function must not call them.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -12,6 +13,23 @@ namespace {
 int allocations = 0;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define KINSYNTH_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define KINSYNTH_ADDRESS_SANITIZER 1
+#endif
+#endif
+
+#if defined(KINSYNTH_ADDRESS_SANITIZER)
+// AddressSanitizer owns malloc and operator new; replacing them would stop
+// it at start-up. Its allocator reports every allocation to a hook instead.
+#include <sanitizer/allocator_interface.h>
+namespace {
+void count_allocation(const volatile void*, std::size_t) { ++allocations; }
+const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
+}  // namespace
+#else
 #if defined(__GLIBC__)
 // glibc's own entry point, so that malloc itself can be counted too.
 extern "C" void* __libc_malloc(std::size_t);
@@ -38,6 +56,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace {
 
@@ -66,6 +85,9 @@ int allocations_during_evaluation() {
 }
 
 TEST_CASE("the counters see an allocation") {
+#if defined(KINSYNTH_ADDRESS_SANITIZER)
+  REQUIRE(hooks_installed != 0);
+#endif
   const int before = allocations;
   int* volatile p = new int(3);
   delete p;

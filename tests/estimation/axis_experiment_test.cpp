@@ -77,7 +77,10 @@ TEST_CASE("a prismatic joint whose readings do not move the tool point is refuse
   Observations obs = simulate_observations(arm, Measurement::Position, plan, arm.nominal_parameters(), 0.0, rng);
   // The rows that move s report the tool point at s = 0: a slide that is not
   // connected, or a column copied wrongly.
-  const Eigen::Vector3d home = obs.measured.col(0).head<3>();
+  Eigen::Vector3d home = Eigen::Vector3d::Constant(std::nan(""));
+  for (Eigen::Index i = 0; i < plan.cols(); ++i)
+    if (plan.col(i).isZero()) home = obs.measured.col(i).head<3>();
+  REQUIRE(home.allFinite());  // the plan holds the zero configuration (s = 0 is a D-optimal reading)
   for (Eigen::Index i = 0; i < plan.cols(); ++i)
     if (plan(1, i) != 0) obs.measured.col(i).head<3>() = home;
   CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("the tool point does not move with s"),

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "parse/lexer.hpp"
 #include "parse/parser.hpp"
 #include "parse/printer.hpp"
 #include "support/random_model.hpp"
@@ -67,8 +68,11 @@ TEST_CASE("format_number writes the shortest text that reads back exactly") {
   for (double v : {0.4318, -1.5707963267948966, 1e-7, 2.5e+20, 0.1 + 0.2, 5e-324}) {
     const std::string s = format_number(v);
     INFO(s);
-    const Model m = parse_model("chain [Tx]_1\nTx1 = " + s + "\n");
-    CHECK(m.parameters[0].nominal == v);
+    // Read by the lexer: a model holds no values beyond 1e4 (2.5e20), but
+    // the formatter serves measurement files and reports too.
+    const std::vector<Token> tokens = tokenize_line(s, "number", 1);
+    REQUIRE(tokens.size() == 2);
+    CHECK(tokens[0].number == v);
   }
   CHECK(format_number(0.4318) == "0.4318");
 }
