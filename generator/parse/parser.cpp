@@ -7,11 +7,12 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <fmt/format.h>
+
 #include "model/model_builder.hpp"
 #include "model/value_range.hpp"
 #include "parse/dh_table.hpp"
 #include "parse/lexer.hpp"
-#include "parse/printer.hpp"
 #include "parse/text_file.hpp"
 #include "parse/units.hpp"
 
@@ -141,8 +142,9 @@ class Parser {
                                  std::string(dimension_name(q.unit->dimension)));
     const double si = q.unit ? q.value * q.unit->to_si : q.value;
     if (!(std::abs(si) <= max_model_magnitude))
-      throw ParseError(q.at, "value " + format_number(si) + " of " + of + " is out of range: a model's lengths and "
-                                 "angles lie within +-" + format_number(max_model_magnitude) + " (m or rad)");
+      throw ParseError(q.at, fmt::format("value {} of {} is out of range: a model's lengths and angles lie within "
+                                         "+-{} (m or rad)",
+                                         si, of, max_model_magnitude));
     return si;
   }
 

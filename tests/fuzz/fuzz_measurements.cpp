@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 #include "parse/parse_error.hpp"
 #include "parse/parser.hpp"
 

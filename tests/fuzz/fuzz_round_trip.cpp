@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

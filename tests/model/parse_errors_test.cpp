@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 
 namespace kinsynth {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "parse/lexer.hpp"
 #include "parse/parser.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "support/random_model.hpp"
 
 namespace kinsynth {

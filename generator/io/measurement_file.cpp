@@ -1,4 +1,4 @@
-#include "estimation/measurement_file.hpp"
+#include "io/measurement_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 
 #include "parse/lexer.hpp"
 #include "parse/parse_error.hpp"
-#include "parse/printer.hpp"
+#include "io/printer.hpp"
 #include "parse/text_file.hpp"
 #include "parse/units.hpp"
 
