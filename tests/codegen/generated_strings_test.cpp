@@ -40,7 +40,7 @@ TEST_CASE("comment text cannot end its line or splice the next one") {
 TEST_CASE("string literals escape quotes, backslashes and bytes outside printable ASCII") {
   CHECK(cpp_string_literal("q1") == "\"q1\"");
   CHECK(cpp_string_literal("a\"b\\c\n") == "\"a\\\"b\\\\c\\012\"");
-  CHECK(cpp_string_literal("??=") == "\"\\077\\077=\"");
+  CHECK(cpp_string_literal("?\?=") == "\"\\077\\077=\"");
 }
 
 TEST_CASE("a command line with a newline cannot inject lines into the header") {
@@ -52,7 +52,7 @@ TEST_CASE("a command line with a newline cannot inject lines into the header") {
   // Everything before the include guard is one comment line per line.
   std::istringstream lines(text);
   std::string line;
-  while (std::getline(lines, line) && !line.starts_with("#pragma once")) CHECK(line.empty() || line.starts_with("//"));
+  while (std::getline(lines, line) && !line.starts_with("#pragma once")) CHECK((line.empty() || line.starts_with("//")));
 }
 
 TEST_CASE("a model file whose name holds a newline gets an escaped, one-line command comment") {
