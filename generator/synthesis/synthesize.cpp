@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/complete_model.hpp"
+#include "kinematics/resolution.hpp"
 #include "synthesis/column_selection.hpp"
 #include "synthesis/column_strategy.hpp"
 #include "synthesis/synthesis_error.hpp"
@@ -37,7 +38,8 @@ struct SelectionEvidence {
 
 std::vector<Elimination> eliminate_dependent(const AggregatedJacobian& a, const std::vector<int>& order,
                                              const std::string& reason, SelectionEvidence& evidence) {
-  const ColumnSelection sel = select_independent_columns(a.J, order);
+  // The aggregated Jacobian's zero-column rule, as the analysis and the rank proof use it.
+  const ColumnSelection sel = select_independent_columns(a.J, order, default_selection_tolerance, resolvable_fraction);
   evidence.smallest_kept = std::numeric_limits<double>::infinity();
   for (int c : order) {
     const double r = sel.residual[static_cast<std::size_t>(c)];
@@ -110,16 +112,15 @@ std::vector<Elimination> by_rules(const Model& complete, const MeasurementSpec& 
 
 std::string_view method_name(SynthesisMethod m) { return m == SynthesisMethod::Rules ? "rules" : "columns"; }
 
-SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement, const SynthesisOptions& options) {
-  Model with_tool = nominal;
-  if (measurement.tool_point) with_tool.tool_point = *measurement.tool_point;
-  SynthesisResult r;
-  r.complete = complete_model(with_tool);
+namespace {
+
+void reduce(SynthesisResult& r, const MeasurementSpec& measurement, const SynthesisOptions& options,
+            SynthesisMethod method) {
+  r.method_used = method;
   SelectionEvidence evidence;
   const std::vector<Elimination> eliminations =
-      options.method == SynthesisMethod::Rules
-          ? by_rules(r.complete, measurement, options, r.numerically_completed, evidence)
-          : by_columns(r.complete, measurement, options, r.strategy_applied, evidence);
+      method == SynthesisMethod::Rules ? by_rules(r.complete, measurement, options, r.numerically_completed, evidence)
+                                       : by_columns(r.complete, measurement, options, r.strategy_applied, evidence);
   r.smallest_kept_residual = evidence.smallest_kept;
   r.largest_rejected_residual = evidence.largest_rejected;
   r.reduced = build_reduced_model(r.complete, eliminations);
@@ -129,8 +130,47 @@ SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurem
     throw SynthesisError(fmt::format(
         "{} method on {}: the reduced model has {} parameters but rank {}, the complete model rank {}; "
         "it is not complete and irreducible for this rig{}",
-        method_name(options.method), nominal.name, r.proof.parameters, r.proof.own_rank, r.proof.complete_rank,
-        options.method == SynthesisMethod::Rules ? " (try --method columns)" : ""));
+        method_name(method), r.complete.name, r.proof.parameters, r.proof.own_rank, r.proof.complete_rank,
+        method == SynthesisMethod::Rules ? " (try --method columns)" : ""));
+}
+
+}  // namespace
+
+SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& rig, const SynthesisOptions& options) {
+  Model with_tool = nominal;
+  MeasurementSpec measurement = rig;
+  if (measurement.tool_point) with_tool.tool_point = *measurement.tool_point;
+  std::string tool_point_note;
+  if (observed_quantity(measurement.kind) == Measurement::Position && with_tool.tool_point) {
+    // The analysis's rule: a tool point closer to the last axis than the data resolve is on it.
+    const ToolPointOnAxis snap = snap_to_last_axis(with_tool, *with_tool.tool_point);
+    if (snap.moved > 0.0) {
+      with_tool.tool_point = snap.point;
+      measurement.tool_point = snap.point;
+      tool_point_note = fmt::format(
+          "the tool point is {:.3g} m from the axis of {}, closer than the data can resolve (below {:.3g} m): taken "
+          "to be on the axis",
+          snap.moved, snap.joint, snap.tolerance);
+    }
+  }
+  SynthesisResult r;
+  r.tool_point_note = tool_point_note;
+  r.complete = complete_model(with_tool);
+  if (options.method == SynthesisMethod::Columns) {
+    reduce(r, measurement, options, SynthesisMethod::Columns);
+    return r;
+  }
+  try {
+    reduce(r, measurement, options, SynthesisMethod::Rules);
+  } catch (const SynthesisError& e) {
+    if (!options.fall_back_to_columns) throw;
+    const Model complete = r.complete;
+    r = SynthesisResult{};
+    r.complete = complete;
+    r.tool_point_note = tool_point_note;
+    r.fallback_reason = e.what();
+    reduce(r, measurement, options, SynthesisMethod::Columns);
+  }
   return r;
 }
 
