@@ -28,7 +28,7 @@ struct AxesOptions {
 void run(const AxesOptions& o) {
   const Model model = load_model_argument(o.model);
   if (model.dof() == 0)
-    throw CommandError(o.model + ": the model has no joints; identify-axes identifies the axes of its joints");
+    throw CommandError(o.model.path + ": the model has no joints; identify-axes identifies the axes of its joints");
   const MeasurementTable table = load_measurements(model, o.data);
   AxisExperiment e;
   try {
