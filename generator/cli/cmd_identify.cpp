@@ -167,7 +167,8 @@ void register_identify(CLI::App& app) {
   cmd->add_option("--holdout", opt->holdout,
                   "fit to all but this fraction of the poses (spread evenly over the file) and report the errors on "
                   "the held-out ones");
-  cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit (default 100)");
+  cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit, 1 to 10000 (default 100)")
+      ->check(CLI::Range(1, 10000));
   cmd->add_flag("--force", opt->force, "replace existing output files");
   cmd->add_option("--report", opt->report,
                   "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "
