@@ -6,11 +6,13 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/identifiability.hpp"
+#include "report/analysis_html.hpp"
 #include "report/analysis_json.hpp"
 #include "report/analysis_text.hpp"
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/output_file.hpp"
 #include "cli/rig_options.hpp"
 
 namespace kinsynth::cli {
@@ -21,6 +23,7 @@ struct AnalyzeOptions {
   RigArguments rig;
   bool json = false;
   bool as_written = false;
+  std::string report;
 };
 
 MeasurementSpec measurement_from(const AnalyzeOptions& opt, const Model& model) {
@@ -48,6 +51,9 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--as-written", opt->as_written,
                 "analyse the model's own parameters instead of its complete model (for models written with "
                 "explicit blocks, e.g. a reduced model)");
+  cmd->add_option("--report", opt->report,
+                  "also write an HTML report with plots (singular values on a log scale with the rank threshold, the "
+                  "classification and relations) and its JSON (the --json object) into this directory");
   cmd->callback([opt] {
     const Model model = load_model_argument(opt->model);
     const MeasurementSpec spec = measurement_from(*opt, model);
@@ -61,6 +67,10 @@ void register_analyze(CLI::App& app) {
       throw CommandError(e.what());
     }
     std::cout << (opt->json ? analysis_report_json(analysis) : analysis_report_text(analysis));
+    if (!opt->report.empty())
+      write_report_directory(analysis_html_report(analysis, "kinsynth analyze " + opt->model.path + " --measure " +
+                                                                 std::string(measurement_name(spec.kind))),
+                             opt->report, opt->json ? std::cerr : std::cout);
   });
 }
 

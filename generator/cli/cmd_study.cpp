@@ -31,12 +31,7 @@ struct StudyOptions {
 
 void write_report(const StudyOptions& o, const HtmlReport& r) {
   if (o.report.empty()) return;
-  try {
-    r.write(o.report);
-  } catch (const std::runtime_error& e) {
-    throw CommandError(std::string("--report: ") + e.what());
-  }
-  std::cout << "wrote the report " << (std::filesystem::path(o.report) / "index.html").string() << "\n";
+  write_report_directory(r, o.report);
 }
 
 std::filesystem::path output_dir(const StudyOptions& o) {

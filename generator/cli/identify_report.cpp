@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/command_error.hpp"
+#include "cli/output_file.hpp"
 #include "kinematics/jacobian.hpp"
 #include "report/html_report.hpp"
 
@@ -58,12 +58,7 @@ void write_identify_report(const std::string& dir, const std::string& title, con
             "set grid\nset logscale y\nset xlabel 'pose'\nset ylabel 'residual (mm)'\n"
             "plot 'residuals.dat' using 1:2 with impulses lw 2 title 'before', '' using 1:3 with points pt 7 ps 0.5 "
             "title 'after'\n"});
-  try {
-    r.write(dir);
-  } catch (const std::runtime_error& e) {
-    throw CommandError(std::string("--report: ") + e.what());
-  }
-  std::cout << "wrote the report " << (std::filesystem::path(dir) / "index.html").string() << "\n";
+  write_report_directory(r, dir);
 }
 
 }  // namespace kinsynth::cli

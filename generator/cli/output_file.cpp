@@ -1,8 +1,11 @@
 #include "cli/output_file.hpp"
 
 #include <fstream>
+#include <iostream>
+#include <stdexcept>
 
 #include "cli/command_error.hpp"
+#include "report/html_report.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -35,6 +38,19 @@ void write_generated_file(const std::filesystem::path& path, const std::string& 
     throw CommandError("refusing to overwrite '" + path.string() +
                        "': it was not written by kinsynth (no generated-file preamble); use --force to replace it");
   write(path, text);
+}
+
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir) {
+  write_report_directory(report, dir, std::cout);
+}
+
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir, std::ostream& note) {
+  try {
+    report.write(dir);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(std::string("--report: ") + e.what());
+  }
+  note << "wrote the report " << (dir / "index.html").string() << "\n";
 }
 
 }  // namespace kinsynth::cli

@@ -2,10 +2,21 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
+namespace kinsynth {
+class HtmlReport;
+}
+
 namespace kinsynth::cli {
+
+// Writes the HTML report of --report DIR (index.html, report.json, figures)
+// and says where on `note` (stdout, unless stdout carries JSON); CommandError
+// when it cannot be written.
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir);
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir, std::ostream& note);
 
 // Writes `text` to `path`. An existing file is replaced only with `force`;
 // otherwise CommandError names the file and the flag that allows it.

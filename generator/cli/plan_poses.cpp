@@ -135,12 +135,7 @@ void write_report(const PlanOptions& o, const PlanSetting& s, const PoseSelectio
             "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
             "set logscale y\nset grid ytics\nset xtics rotate by -60\nset ylabel 'sigma (mm or mrad)'\n"
             "plot 'predicted_sigma.dat' using 2:xtic(1) title 'chosen', '' using 3 title 'random'\n"});
-  try {
-    r.write(o.report);
-  } catch (const std::runtime_error& e) {
-    throw CommandError(std::string("--report: ") + e.what());
-  }
-  std::cout << "wrote the report " << (std::filesystem::path(o.report) / "index.html").string() << "\n";
+  write_report_directory(r, o.report);
 }
 
 }  // namespace

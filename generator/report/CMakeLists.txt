@@ -8,6 +8,7 @@ add_library(kinsynth_report STATIC
   describe.cpp
   synthesis_report.cpp
   gnuplot.cpp
-  html_report.cpp)
+  html_report.cpp
+  analysis_html.cpp)
 target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis PRIVATE kinsynth_io fmt::fmt)
 kinsynth_warnings(kinsynth_report)

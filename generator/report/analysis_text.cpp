@@ -43,7 +43,9 @@ std::string singular_value_lines(const RankDecision& d) {
   return out + "\n";
 }
 
-std::string rank_evidence(const RankDecision& d) {
+}  // namespace
+
+std::string rank_evidence_text(const RankDecision& d) {
   std::string out = fmt::format("rank decision: columns scaled to unit norm");
   if (!d.zero_columns.empty()) out += fmt::format(", {} zero columns left out", d.zero_columns.size());
   out += fmt::format("; threshold {:g} x sigma_1 = {:.3g}", RankDecision::relative_threshold, d.threshold);
@@ -59,7 +61,7 @@ std::string rank_evidence(const RankDecision& d) {
   return out + "\n";
 }
 
-std::string formula_line(const IdentifiabilityAnalysis& a) {
+std::string closed_form_text(const IdentifiabilityAnalysis& a) {
   const ClosedForm& f = a.formula;
   std::string vars = fmt::format("r = {}, p = {}", f.revolute, f.prismatic);
   if (observed_quantity(a.measurement.kind) == Measurement::Position) {
@@ -76,6 +78,8 @@ std::string formula_line(const IdentifiabilityAnalysis& a) {
                           : fmt::format("  rank {} differs from the closed form {}: {}\n", a.rank(), f.value, a.formula_note);
   return out;
 }
+
+namespace {
 
 std::string groups_text(const IdentifiabilityAnalysis& a) {
   const Classification& cl = a.classification;
@@ -118,8 +122,8 @@ std::string analysis_report_text(const IdentifiabilityAnalysis& a) {
         a.jacobian.measuring_frame_columns, a.frame_rank, a.jacobian.J.cols(), a.rank_with_frame, a.rank_with_frame,
         a.frame_rank, a.rank_with_frame - a.frame_rank);
   out += fmt::format("\nrank: {} of {} parameters identifiable\n", a.rank(), columns);
-  out += formula_line(a);
-  out += rank_evidence(a.decision);
+  out += closed_form_text(a);
+  out += rank_evidence_text(a.decision);
   out += "singular values of the scaled columns (| marks the rank):" + singular_value_lines(a.decision);
   for (const std::string& w : a.warnings) out += "warning: " + w + "\n";
   out += "\n" + names_of(a, ParameterClass::Identifiable) + names_of(a, ParameterClass::NonIdentifiable);

@@ -113,7 +113,7 @@ void HtmlReport::write(const std::filesystem::path& dir) const {
     write_text(dir / (item.figure.name + ".dat"), item.figure.data);
     plot_svg(dir / (item.figure.name + ".svg"), item.figure.script);
   }
-  write_text(dir / "report.json", json() + "\n");
+  write_text(dir / "report.json", json_.empty() ? json() + "\n" : json_);
   write_text(dir / "index.html", html());
 }
 

@@ -28,6 +28,9 @@ class HtmlReport {
   void paragraph(std::string text);
   void table(ReportTable t);
   void figure(ReportFigure f);
+  // Makes `document` the report's JSON twin (report.json) instead of the
+  // items' JSON: for a command that already has a JSON form of its result.
+  void use_json(std::string document) { json_ = std::move(document); }
 
   // Creates `dir`, runs gnuplot for every figure, and writes index.html and
   // report.json. Throws std::runtime_error when a file cannot be written or
@@ -46,6 +49,7 @@ class HtmlReport {
   };
   std::string title_;
   std::vector<Item> items_;
+  std::string json_;  // when set, written as report.json
 };
 
 // "1.5e-07" etc.: a number for a table cell or a data file.

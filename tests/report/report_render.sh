@@ -16,7 +16,12 @@ cd "$work"
 "$kinsynth" synthesize scara --measure position > reduced.kin
 "$kinsynth" simulate reduced.kin --configurations 60 --out data.csv > /dev/null
 "$kinsynth" identify reduced.kin --data data.csv --report identify_report > identify.txt
-for dir in plan_report study_report identify_report; do
+"$kinsynth" analyze planar2r --report analyze_report > analyze.txt
+# The analyze report's JSON twin is the analysis JSON: the same rank as the text.
+grep -q "^rank: 14 of 20 parameters identifiable" analyze.txt
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["rank"] == 14 and len(d["singular_values"]) > 14, d' \
+  analyze_report/report.json
+for dir in plan_report study_report identify_report analyze_report; do
   test -s "$dir/index.html"
   python3 -m json.tool "$dir/report.json" > /dev/null
   # Every <img src=...> names a file of the report.
@@ -39,8 +44,9 @@ shot "file://$work/blank.html" blank.png
 shot "file://$work/plan_report/index.html" plan.png
 shot "file://$work/study_report/index.html" study.png
 shot "file://$work/identify_report/index.html" identify.png
+shot "file://$work/analyze_report/index.html" analyze.png
 blank=$(stat -c %s blank.png)
-for png in plan.png study.png identify.png; do
+for png in plan.png study.png identify.png analyze.png; do
   size=$(stat -c %s "$png")
   echo "$png: $size bytes (blank page: $blank bytes)"
   if [ "$size" -lt $((blank * 10)) ]; then echo "$png looks blank"; exit 1; fi
