@@ -27,6 +27,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 
 add_subdirectory(generator)
+# The runtime and the support header of generated code (header-only targets).
+include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
 # Install rules, find_package(kinsynth) support and kinsynth_add_model().
 include(KinsynthPackage)
 # The checked-in generated/ code and its update-generated target.

@@ -78,7 +78,6 @@ endif()
 
 # bench_runtime: runtime/ identification on the generated PUMA-560 reduced
 # position model against the generic identification on the Model.
-include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
 add_executable(bench_runtime runtime_bench.cpp ratio_reporter.cpp)
 target_link_libraries(bench_runtime PRIVATE
   bench_puma560_reduced_model kinsynth_runtime kinsynth_estimation kinsynth_parse benchmark::benchmark)

@@ -3,7 +3,8 @@
 #
 # Generates the specialised C++ of a kinematic model at build time and makes
 # it available as the INTERFACE library <target>, whose include directory
-# holds <name>.hpp (namespace kinsynth::generated::<name>).
+# holds <name>.hpp (namespace kinsynth::generated::<name>); it links
+# kinsynth::generated_support, the header that all generated code includes.
 #
 # By default the code is that of the model `kinsynth generate` synthesises
 # for the measurement (complete and irreducible); STRATEGY chooses the
@@ -38,6 +39,10 @@ function(kinsynth_add_model target)
   if(arg_AS_WRITTEN AND arg_STRATEGY)
     message(FATAL_ERROR "kinsynth_add_model(${target}): STRATEGY chooses how the model is synthesised; "
                         "it does not go with AS_WRITTEN")
+  endif()
+  if(NOT TARGET kinsynth::generated_support)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::generated_support target; "
+                        "call find_package(kinsynth) first")
   endif()
   if(NOT TARGET kinsynth::kinsynth)
     message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::kinsynth executable; "
@@ -90,6 +95,8 @@ function(kinsynth_add_model target)
 
   add_library(${target} INTERFACE)
   target_include_directories(${target} INTERFACE "${out_dir}")
+  # The header includes kinsynth/generated_support.hpp.
+  target_link_libraries(${target} INTERFACE kinsynth::generated_support)
   target_compile_features(${target} INTERFACE cxx_std_20)
   # Followed transitively by everything that links ${target} (CMake >= 3.19).
   add_dependencies(${target} ${target}_generate)

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <string_view>
 #include <type_traits>
 
+#include "kinsynth/generated_support.hpp"
+
 // Kinematics of arm7 for pose measurements:
-//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Ty2 Rx2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4 Ty4 Rx4 Rz(q5) Tx5 Ty5 Tz5(fixed) Rx5 Rz(q6) Tx6 Ty6 Rx6 Rz(q7) Tx7 Ty7 Tz7(fixed) Rx7 Ry7
+//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Ty2 Rx2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4
+//       Ty4 Rx4 Rz(q5) Tx5 Ty5 Tz5(fixed) Rx5 Rz(q6) Tx6 Ty6 Rx6 Rz(q7) Tx7 Ty7 Tz7(fixed) Rx7 Ry7
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -24,144 +26,161 @@ inline constexpr int measurement_size = 6;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q3", "q4", "q5", "q6", "q7"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true, true, true, true, true, true};
-inline constexpr std::array<double, dof> joint_lower = {-2.9670597283903604, -2.0943951023931953, -2.9670597283903604, -2.0943951023931953, -2.9670597283903604, -2.0943951023931953, -3.0543261909900767};
-inline constexpr std::array<double, dof> joint_upper = {2.9670597283903604, 2.0943951023931953, 2.9670597283903604, 2.0943951023931953, 2.9670597283903604, 2.0943951023931953, 3.0543261909900767};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Ty2", "Rx2", "dq3", "Tx3", "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "dq7", "Tx7", "Ty7", "Rx7", "Ry7"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.5707963267948966, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, -1.5707963267948966, 0.0, 0.0, 0.0, -1.5707963267948966, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, 0.0, 0.0};
+inline constexpr std::array<double, dof> joint_lower = {
+    -2.9670597283903604, -2.0943951023931953, -2.9670597283903604, -2.0943951023931953,
+    -2.9670597283903604, -2.0943951023931953, -3.0543261909900767,
+};
+inline constexpr std::array<double, dof> joint_upper = {
+    2.9670597283903604, 2.0943951023931953, 2.9670597283903604, 2.0943951023931953,
+    2.9670597283903604, 2.0943951023931953, 3.0543261909900767,
+};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
+    "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Ty2",
+    "Rx2", "dq3", "Tx3", "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5",
+    "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "dq7", "Tx7", "Ty7", "Rx7", "Ry7",
+};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    -1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    -1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    -1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+};
+
+// What depends only on the parameters: their sines and cosines and the
+// frames' entries before the first joint. prepare() computes it once per
+// parameter vector; every function below also takes it in place of params.
+template <class T>
+struct Prepared {
+  T Tx0, Ty0, Tz0, dq1, Tx1, Ty1, dq2, Tx2, Ty2, dq3, Tx3, Ty3, dq4, Tx4, Ty4, dq5, Tx5, Ty5, dq6, Tx6, Ty6, dq7, Tx7;
+  T Ty7, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Rx2, s_Rx2, c_Rx3, s_Rx3, c_Rx4, s_Rx4;
+  T c_Rx5, s_Rx5, c_Rx6, s_Rx6, c_Rx7, s_Rx7, c_Ry7, s_Ry7;
+};
 
 namespace detail {
 
-// The rotation vector (axis times angle, angle in [0, pi]) of a row-major
-// rotation matrix. Near pi the axis comes from the symmetric part, where
-// the antisymmetric part vanishes.
-template <class T>
-void rotation_vector(const T* R, T* w) noexcept {
-  using std::atan2;
-  using std::sqrt;
-  const T half = T(0.5);
-  const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
-  const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
-  const T sin_angle = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const T angle = atan2(sin_angle, cos_angle);
-  if (cos_angle > T(-0.5)) {
-    // angle / sin(angle) -> 1 + angle^2 / 6 as the angle vanishes.
-    const T scale = sin_angle > T(1e-6) ? angle / sin_angle : T(1) + angle * angle / T(6);
-    for (int i = 0; i < 3; ++i) w[i] = v[i] * scale;
-    return;
-  }
-  // R + R^T = 2 cos I + 2 (1 - cos) a a^T: take the largest diagonal entry.
-  const T one_minus_cos = T(1) - cos_angle;
-  int k = 0;
-  if (R[4] > R[0]) k = 1;
-  if (R[8] > R[3 * k + k]) k = 2;
-  T axis[3];
-  axis[k] = sqrt((R[3 * k + k] - cos_angle) / one_minus_cos);
-  for (int i = 0; i < 3; ++i)
-    if (i != k) axis[i] = (R[3 * i + k] + R[3 * k + i]) * half / (one_minus_cos * axis[k]);
-  // The sign that matches the antisymmetric part (sin(angle) * axis).
-  const T along = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const T sign = along < T(0) ? T(-1) : T(1);
-  for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
+// Cost: 20 sin/cos, 4 multiplications, 2 additions.
+template <class T, class SinCos>
+constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
+  Prepared<T> prep{};
+  prep.Tx0 = params[0];
+  prep.Ty0 = params[1];
+  prep.Tz0 = params[2];
+  prep.dq1 = params[5];
+  prep.Tx1 = params[6];
+  prep.Ty1 = params[7];
+  prep.dq2 = params[9];
+  prep.Tx2 = params[10];
+  prep.Ty2 = params[11];
+  prep.dq3 = params[13];
+  prep.Tx3 = params[14];
+  prep.Ty3 = params[15];
+  prep.dq4 = params[17];
+  prep.Tx4 = params[18];
+  prep.Ty4 = params[19];
+  prep.dq5 = params[21];
+  prep.Tx5 = params[22];
+  prep.Ty5 = params[23];
+  prep.dq6 = params[25];
+  prep.Tx6 = params[26];
+  prep.Ty6 = params[27];
+  prep.dq7 = params[29];
+  prep.Tx7 = params[30];
+  prep.Ty7 = params[31];
+  // Rx0
+  sincos(params[3], prep.s_Rx0, prep.c_Rx0);
+  // Ry0
+  sincos(params[4], prep.s_Ry0, prep.c_Ry0);
+  prep.R5_10 = prep.s_Rx0 * prep.s_Ry0;
+  prep.R5_12 = -prep.c_Ry0 * prep.s_Rx0;
+  prep.R5_20 = -prep.c_Rx0 * prep.s_Ry0;
+  prep.R5_22 = prep.c_Rx0 * prep.c_Ry0;
+  // Rx1
+  sincos(params[8], prep.s_Rx1, prep.c_Rx1);
+  // Rx2
+  sincos(params[12], prep.s_Rx2, prep.c_Rx2);
+  // Rx3
+  sincos(params[16], prep.s_Rx3, prep.c_Rx3);
+  // Rx4
+  sincos(params[20], prep.s_Rx4, prep.c_Rx4);
+  // Rx5
+  sincos(params[24], prep.s_Rx5, prep.c_Rx5);
+  // Rx6
+  sincos(params[28], prep.s_Rx6, prep.c_Rx6);
+  // Rx7
+  sincos(params[32], prep.s_Rx7, prep.c_Rx7);
+  // Ry7
+  sincos(params[33], prep.s_Ry7, prep.c_Ry7);
+  return prep;
 }
 
-// sin(x) and cos(x) without a library call, so that a loop over poses
-// vectorises: x = n pi/2 + r with |r| <= pi/4 (Cody-Waite reduction with a
-// two-part pi/2), then the minimax polynomials of fdlibm's kernels on r.
-// Within 2 units in the last place of std::sin/std::cos for |x| < 1e5,
-// which the generator's tests check.
-inline void sincos(double x, double& s, double& c) noexcept {
-  constexpr double two_over_pi = 0.63661977236758134308;
-  constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
-  constexpr double pi_over_2_low = 6.07710050650619224932e-11;
-  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
-  const double nd = static_cast<double>(n);
-  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
-  const double z = r * r;
-  const double sin_r =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double cos_r =
-      w + (((1.0 - w) - half_z) +
-           z * z *
-               (4.16666666666666019037e-02 +
-                z * (-1.38888888888741095749e-03 +
-                     z * (2.48015872894767294178e-05 +
-                          z * (-2.75573143513906633035e-07 +
-                               z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
-  // The quadrant n mod 4 swaps and negates the two.
-  const bool swap = (n & 1) != 0;
-  const double s_abs = swap ? cos_r : sin_r;
-  const double c_abs = swap ? sin_r : cos_r;
-  s = (n & 2) != 0 ? -s_abs : s_abs;
-  c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
-}
-
-template <class T>
-void sincos(T x, T& s, T& c) noexcept {
-  double s_double, c_double;
-  sincos(static_cast<double>(x), s_double, c_double);
-  s = static_cast<T>(s_double);
-  c = static_cast<T>(c_double);
-}
-
-}  // namespace detail
-
-// End pose at joint values q (dof) and parameters params (parameter_count):
-// rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 34 sin/cos, 239 multiplications, 162 additions.
-template <class T>
-void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
+// The single-pose evaluation: the outputs in the mask Outputs
+// (support::Output), nullptr outputs skipped.
+template <unsigned Outputs, class T>
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+              T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+  const T c_q1 = cos(prep.dq1 + q[0]);
+  const T s_q1 = sin(prep.dq1 + q[0]);
+  const T R6_00 = c_q1 * prep.c_Ry0;
+  const T R6_01 = -prep.c_Ry0 * s_q1;
+  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
   // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
+  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
   // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
+  const T p8_0 = R6_01 * prep.Ty1 + p7_0;
+  const T p8_1 = R6_11 * prep.Ty1 + p7_1;
+  const T p8_2 = R6_21 * prep.Ty1 + p7_2;
   // Tz1 (fixed)
-  const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-  const T p9_1 = T(0.34) * R5_12 + p8_1;
-  const T p9_2 = T(0.34) * R5_22 + p8_2;
+  const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
+  const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
+  const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
   // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+  const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+  const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+  const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+  const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+  const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
+  const T c_q2 = cos(prep.dq2 + q[1]);
+  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
   const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
   const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
@@ -169,25 +188,23 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
   const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
   // Tx2
-  const T p12_0 = R11_00 * params[10] + p9_0;
-  const T p12_1 = R11_10 * params[10] + p9_1;
-  const T p12_2 = R11_20 * params[10] + p9_2;
+  const T p12_0 = R11_00 * prep.Tx2 + p9_0;
+  const T p12_1 = R11_10 * prep.Tx2 + p9_1;
+  const T p12_2 = R11_20 * prep.Tx2 + p9_2;
   // Ty2
-  const T p13_0 = R11_01 * params[11] + p12_0;
-  const T p13_1 = R11_11 * params[11] + p12_1;
-  const T p13_2 = R11_21 * params[11] + p12_2;
+  const T p13_0 = R11_01 * prep.Ty2 + p12_0;
+  const T p13_1 = R11_11 * prep.Ty2 + p12_1;
+  const T p13_2 = R11_21 * prep.Ty2 + p12_2;
   // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-  const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-  const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-  const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-  const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-  const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
+  const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
+  const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
+  const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
+  const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
+  const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
+  const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
   // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
+  const T c_q3 = cos(prep.dq3 + q[2]);
+  const T s_q3 = sin(prep.dq3 + q[2]);
   const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
   const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
   const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
@@ -195,29 +212,27 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
   const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
   // Tx3
-  const T p16_0 = R15_00 * params[14] + p13_0;
-  const T p16_1 = R15_10 * params[14] + p13_1;
-  const T p16_2 = R15_20 * params[14] + p13_2;
+  const T p16_0 = R15_00 * prep.Tx3 + p13_0;
+  const T p16_1 = R15_10 * prep.Tx3 + p13_1;
+  const T p16_2 = R15_20 * prep.Tx3 + p13_2;
   // Ty3
-  const T p17_0 = R15_01 * params[15] + p16_0;
-  const T p17_1 = R15_11 * params[15] + p16_1;
-  const T p17_2 = R15_21 * params[15] + p16_2;
+  const T p17_0 = R15_01 * prep.Ty3 + p16_0;
+  const T p17_1 = R15_11 * prep.Ty3 + p16_1;
+  const T p17_2 = R15_21 * prep.Ty3 + p16_2;
   // Tz3 (fixed)
   const T p18_0 = T(0.4) * R14_02 + p17_0;
   const T p18_1 = T(0.4) * R14_12 + p17_1;
   const T p18_2 = T(0.4) * R14_22 + p17_2;
   // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-  const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-  const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-  const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-  const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-  const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
+  const T R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
+  const T R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
+  const T R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
+  const T R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
+  const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
+  const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
   // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
+  const T c_q4 = cos(prep.dq4 + q[3]);
+  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
   const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
   const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
@@ -225,25 +240,23 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
   const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
   // Tx4
-  const T p21_0 = R20_00 * params[18] + p18_0;
-  const T p21_1 = R20_10 * params[18] + p18_1;
-  const T p21_2 = R20_20 * params[18] + p18_2;
+  const T p21_0 = R20_00 * prep.Tx4 + p18_0;
+  const T p21_1 = R20_10 * prep.Tx4 + p18_1;
+  const T p21_2 = R20_20 * prep.Tx4 + p18_2;
   // Ty4
-  const T p22_0 = R20_01 * params[19] + p21_0;
-  const T p22_1 = R20_11 * params[19] + p21_1;
-  const T p22_2 = R20_21 * params[19] + p21_2;
+  const T p22_0 = R20_01 * prep.Ty4 + p21_0;
+  const T p22_1 = R20_11 * prep.Ty4 + p21_1;
+  const T p22_2 = R20_21 * prep.Ty4 + p21_2;
   // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-  const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-  const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-  const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-  const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-  const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
+  const T R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
+  const T R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
+  const T R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
+  const T R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
+  const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
+  const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
   // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
+  const T c_q5 = cos(prep.dq5 + q[4]);
+  const T s_q5 = sin(prep.dq5 + q[4]);
   const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
   const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
   const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
@@ -251,29 +264,27 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
   const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
   // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
+  const T p25_0 = R24_00 * prep.Tx5 + p22_0;
+  const T p25_1 = R24_10 * prep.Tx5 + p22_1;
+  const T p25_2 = R24_20 * prep.Tx5 + p22_2;
   // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
+  const T p26_0 = R24_01 * prep.Ty5 + p25_0;
+  const T p26_1 = R24_11 * prep.Ty5 + p25_1;
+  const T p26_2 = R24_21 * prep.Ty5 + p25_2;
   // Tz5 (fixed)
   const T p27_0 = T(0.4) * R23_02 + p26_0;
   const T p27_1 = T(0.4) * R23_12 + p26_1;
   const T p27_2 = T(0.4) * R23_22 + p26_2;
   // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
+  const T R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+  const T R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+  const T R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+  const T R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+  const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+  const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
   // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
+  const T c_q6 = cos(prep.dq6 + q[5]);
+  const T s_q6 = sin(prep.dq6 + q[5]);
   const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
   const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
   const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
@@ -281,25 +292,23 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
   const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
   // Tx6
-  const T p30_0 = R29_00 * params[26] + p27_0;
-  const T p30_1 = R29_10 * params[26] + p27_1;
-  const T p30_2 = R29_20 * params[26] + p27_2;
+  const T p30_0 = R29_00 * prep.Tx6 + p27_0;
+  const T p30_1 = R29_10 * prep.Tx6 + p27_1;
+  const T p30_2 = R29_20 * prep.Tx6 + p27_2;
   // Ty6
-  const T p31_0 = R29_01 * params[27] + p30_0;
-  const T p31_1 = R29_11 * params[27] + p30_1;
-  const T p31_2 = R29_21 * params[27] + p30_2;
+  const T p31_0 = R29_01 * prep.Ty6 + p30_0;
+  const T p31_1 = R29_11 * prep.Ty6 + p30_1;
+  const T p31_2 = R29_21 * prep.Ty6 + p30_2;
   // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-  const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-  const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-  const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-  const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-  const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
+  const T R32_01 = R28_02 * prep.s_Rx6 + R29_01 * prep.c_Rx6;
+  const T R32_02 = R28_02 * prep.c_Rx6 - R29_01 * prep.s_Rx6;
+  const T R32_11 = R28_12 * prep.s_Rx6 + R29_11 * prep.c_Rx6;
+  const T R32_12 = R28_12 * prep.c_Rx6 - R29_11 * prep.s_Rx6;
+  const T R32_21 = R28_22 * prep.s_Rx6 + R29_21 * prep.c_Rx6;
+  const T R32_22 = R28_22 * prep.c_Rx6 - R29_21 * prep.s_Rx6;
   // Rz(q7)
-  const T c_q7 = cos(params[29] + q[6]);
-  const T s_q7 = sin(params[29] + q[6]);
+  const T c_q7 = cos(prep.dq7 + q[6]);
+  const T s_q7 = sin(prep.dq7 + q[6]);
   const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
   const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
   const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
@@ -307,1151 +316,46 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
   const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
   // Tx7
-  const T p34_0 = R33_00 * params[30] + p31_0;
-  const T p34_1 = R33_10 * params[30] + p31_1;
-  const T p34_2 = R33_20 * params[30] + p31_2;
+  const T p34_0 = R33_00 * prep.Tx7 + p31_0;
+  const T p34_1 = R33_10 * prep.Tx7 + p31_1;
+  const T p34_2 = R33_20 * prep.Tx7 + p31_2;
   // Ty7
-  const T p35_0 = R33_01 * params[31] + p34_0;
-  const T p35_1 = R33_11 * params[31] + p34_1;
-  const T p35_2 = R33_21 * params[31] + p34_2;
+  const T p35_0 = R33_01 * prep.Ty7 + p34_0;
+  const T p35_1 = R33_11 * prep.Ty7 + p34_1;
+  const T p35_2 = R33_21 * prep.Ty7 + p34_2;
   // Tz7 (fixed)
   const T p36_0 = T(0.126) * R32_02 + p35_0;
   const T p36_1 = T(0.126) * R32_12 + p35_1;
   const T p36_2 = T(0.126) * R32_22 + p35_2;
   // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-  const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-  const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-  const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-  const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-  const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
+  const T R37_01 = R32_02 * prep.s_Rx7 + R33_01 * prep.c_Rx7;
+  const T R37_02 = R32_02 * prep.c_Rx7 - R33_01 * prep.s_Rx7;
+  const T R37_11 = R32_12 * prep.s_Rx7 + R33_11 * prep.c_Rx7;
+  const T R37_12 = R32_12 * prep.c_Rx7 - R33_11 * prep.s_Rx7;
+  const T R37_21 = R32_22 * prep.s_Rx7 + R33_21 * prep.c_Rx7;
+  const T R37_22 = R32_22 * prep.c_Rx7 - R33_21 * prep.s_Rx7;
   // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-  const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-  const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-  const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-  const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-  const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-  // tool point
-  const T tool_0 = T(0.06) * R38_02 + p36_0;
-  const T tool_1 = T(0.06) * R38_12 + p36_1;
-  const T tool_2 = T(0.06) * R38_22 + p36_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R38_00;
-    rotation[1] = R37_01;
-    rotation[2] = R38_02;
-    rotation[3] = R38_10;
-    rotation[4] = R37_11;
-    rotation[5] = R38_12;
-    rotation[6] = R38_20;
-    rotation[7] = R37_21;
-    rotation[8] = R38_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-}
-
-// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
-// point, then angular rows, base frame.
-// Cost: 34 sin/cos, 269 multiplications, 198 additions.
-template <class T>
-void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Tz1 (fixed)
-  const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-  const T p9_1 = T(0.34) * R5_12 + p8_1;
-  const T p9_2 = T(0.34) * R5_22 + p8_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-  const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-  const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-  const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-  const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-  const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p12_0 = R11_00 * params[10] + p9_0;
-  const T p12_1 = R11_10 * params[10] + p9_1;
-  const T p12_2 = R11_20 * params[10] + p9_2;
-  // Ty2
-  const T p13_0 = R11_01 * params[11] + p12_0;
-  const T p13_1 = R11_11 * params[11] + p12_1;
-  const T p13_2 = R11_21 * params[11] + p12_2;
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-  const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-  const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-  const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-  const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-  const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-  const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-  const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-  const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-  const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-  const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-  // Tx3
-  const T p16_0 = R15_00 * params[14] + p13_0;
-  const T p16_1 = R15_10 * params[14] + p13_1;
-  const T p16_2 = R15_20 * params[14] + p13_2;
-  // Ty3
-  const T p17_0 = R15_01 * params[15] + p16_0;
-  const T p17_1 = R15_11 * params[15] + p16_1;
-  const T p17_2 = R15_21 * params[15] + p16_2;
-  // Tz3 (fixed)
-  const T p18_0 = T(0.4) * R14_02 + p17_0;
-  const T p18_1 = T(0.4) * R14_12 + p17_1;
-  const T p18_2 = T(0.4) * R14_22 + p17_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-  const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-  const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-  const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-  const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-  const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-  const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-  const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-  const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-  const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-  const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-  // Tx4
-  const T p21_0 = R20_00 * params[18] + p18_0;
-  const T p21_1 = R20_10 * params[18] + p18_1;
-  const T p21_2 = R20_20 * params[18] + p18_2;
-  // Ty4
-  const T p22_0 = R20_01 * params[19] + p21_0;
-  const T p22_1 = R20_11 * params[19] + p21_1;
-  const T p22_2 = R20_21 * params[19] + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-  const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-  const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-  const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-  const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-  const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-  const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-  const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Tz5 (fixed)
-  const T p27_0 = T(0.4) * R23_02 + p26_0;
-  const T p27_1 = T(0.4) * R23_12 + p26_1;
-  const T p27_2 = T(0.4) * R23_22 + p26_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-  const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-  const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-  const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-  const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-  const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p30_0 = R29_00 * params[26] + p27_0;
-  const T p30_1 = R29_10 * params[26] + p27_1;
-  const T p30_2 = R29_20 * params[26] + p27_2;
-  // Ty6
-  const T p31_0 = R29_01 * params[27] + p30_0;
-  const T p31_1 = R29_11 * params[27] + p30_1;
-  const T p31_2 = R29_21 * params[27] + p30_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-  const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-  const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-  const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-  const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-  const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-  // Rz(q7)
-  const T c_q7 = cos(params[29] + q[6]);
-  const T s_q7 = sin(params[29] + q[6]);
-  const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-  const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-  const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-  const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-  const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-  const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-  // Tx7
-  const T p34_0 = R33_00 * params[30] + p31_0;
-  const T p34_1 = R33_10 * params[30] + p31_1;
-  const T p34_2 = R33_20 * params[30] + p31_2;
-  // Ty7
-  const T p35_0 = R33_01 * params[31] + p34_0;
-  const T p35_1 = R33_11 * params[31] + p34_1;
-  const T p35_2 = R33_21 * params[31] + p34_2;
-  // Tz7 (fixed)
-  const T p36_0 = T(0.126) * R32_02 + p35_0;
-  const T p36_1 = T(0.126) * R32_12 + p35_1;
-  const T p36_2 = T(0.126) * R32_22 + p35_2;
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-  const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-  const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-  const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-  const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-  // tool point
-  const T tool_0 = T(0.06) * R38_02 + p36_0;
-  const T tool_1 = T(0.06) * R38_12 + p36_1;
-  const T tool_2 = T(0.06) * R38_22 + p36_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever11_0 = tool_0 - p9_0;
-  const T lever11_1 = tool_1 - p9_1;
-  const T lever11_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever15_0 = tool_0 - p13_0;
-  const T lever15_1 = tool_1 - p13_1;
-  const T lever15_2 = tool_2 - p13_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever20_0 = tool_0 - p18_0;
-  const T lever20_1 = tool_1 - p18_1;
-  const T lever20_2 = tool_2 - p18_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever29_0 = tool_0 - p27_0;
-  const T lever29_1 = tool_1 - p27_1;
-  const T lever29_2 = tool_2 - p27_2;
-  // tool point relative to the frame after Rz(q7)
-  const T lever33_0 = tool_0 - p31_0;
-  const T lever33_1 = tool_1 - p31_1;
-  const T lever33_2 = tool_2 - p31_2;
-  // joint Jacobian, 6 x 7, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R10_12 * lever11_2 - R10_22 * lever11_1;
-  J_pose_q[2] = R14_12 * lever15_2 - R14_22 * lever15_1;
-  J_pose_q[3] = R19_12 * lever20_2 - R19_22 * lever20_1;
-  J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_pose_q[5] = R28_12 * lever29_2 - R28_22 * lever29_1;
-  J_pose_q[6] = R32_12 * lever33_2 - R32_22 * lever33_1;
-  J_pose_q[7] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[8] = R10_22 * lever11_0 - R10_02 * lever11_2;
-  J_pose_q[9] = R14_22 * lever15_0 - R14_02 * lever15_2;
-  J_pose_q[10] = R19_22 * lever20_0 - R19_02 * lever20_2;
-  J_pose_q[11] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_pose_q[12] = R28_22 * lever29_0 - R28_02 * lever29_2;
-  J_pose_q[13] = R32_22 * lever33_0 - R32_02 * lever33_2;
-  J_pose_q[14] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[15] = R10_02 * lever11_1 - R10_12 * lever11_0;
-  J_pose_q[16] = R14_02 * lever15_1 - R14_12 * lever15_0;
-  J_pose_q[17] = R19_02 * lever20_1 - R19_12 * lever20_0;
-  J_pose_q[18] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_pose_q[19] = R28_02 * lever29_1 - R28_12 * lever29_0;
-  J_pose_q[20] = R32_02 * lever33_1 - R32_12 * lever33_0;
-  J_pose_q[21] = s_Ry0;
-  J_pose_q[22] = R10_02;
-  J_pose_q[23] = R14_02;
-  J_pose_q[24] = R19_02;
-  J_pose_q[25] = R23_02;
-  J_pose_q[26] = R28_02;
-  J_pose_q[27] = R32_02;
-  J_pose_q[28] = R5_12;
-  J_pose_q[29] = R10_12;
-  J_pose_q[30] = R14_12;
-  J_pose_q[31] = R19_12;
-  J_pose_q[32] = R23_12;
-  J_pose_q[33] = R28_12;
-  J_pose_q[34] = R32_12;
-  J_pose_q[35] = R5_22;
-  J_pose_q[36] = R10_22;
-  J_pose_q[37] = R14_22;
-  J_pose_q[38] = R19_22;
-  J_pose_q[39] = R23_22;
-  J_pose_q[40] = R28_22;
-  J_pose_q[41] = R32_22;
-}
-
-// forward_kinematics and joint_jacobian in one call, sharing the frames
-// (rotation may be nullptr).
-// Cost: 34 sin/cos, 281 multiplications, 204 additions.
-template <class T>
-void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Tz1 (fixed)
-  const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-  const T p9_1 = T(0.34) * R5_12 + p8_1;
-  const T p9_2 = T(0.34) * R5_22 + p8_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-  const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-  const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-  const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-  const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-  const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p12_0 = R11_00 * params[10] + p9_0;
-  const T p12_1 = R11_10 * params[10] + p9_1;
-  const T p12_2 = R11_20 * params[10] + p9_2;
-  // Ty2
-  const T p13_0 = R11_01 * params[11] + p12_0;
-  const T p13_1 = R11_11 * params[11] + p12_1;
-  const T p13_2 = R11_21 * params[11] + p12_2;
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-  const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-  const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-  const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-  const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-  const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-  const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-  const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-  const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-  const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-  const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-  // Tx3
-  const T p16_0 = R15_00 * params[14] + p13_0;
-  const T p16_1 = R15_10 * params[14] + p13_1;
-  const T p16_2 = R15_20 * params[14] + p13_2;
-  // Ty3
-  const T p17_0 = R15_01 * params[15] + p16_0;
-  const T p17_1 = R15_11 * params[15] + p16_1;
-  const T p17_2 = R15_21 * params[15] + p16_2;
-  // Tz3 (fixed)
-  const T p18_0 = T(0.4) * R14_02 + p17_0;
-  const T p18_1 = T(0.4) * R14_12 + p17_1;
-  const T p18_2 = T(0.4) * R14_22 + p17_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-  const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-  const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-  const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-  const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-  const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-  const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-  const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-  const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-  const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-  const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-  // Tx4
-  const T p21_0 = R20_00 * params[18] + p18_0;
-  const T p21_1 = R20_10 * params[18] + p18_1;
-  const T p21_2 = R20_20 * params[18] + p18_2;
-  // Ty4
-  const T p22_0 = R20_01 * params[19] + p21_0;
-  const T p22_1 = R20_11 * params[19] + p21_1;
-  const T p22_2 = R20_21 * params[19] + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-  const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-  const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-  const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-  const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-  const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-  const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-  const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Tz5 (fixed)
-  const T p27_0 = T(0.4) * R23_02 + p26_0;
-  const T p27_1 = T(0.4) * R23_12 + p26_1;
-  const T p27_2 = T(0.4) * R23_22 + p26_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-  const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-  const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-  const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-  const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-  const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p30_0 = R29_00 * params[26] + p27_0;
-  const T p30_1 = R29_10 * params[26] + p27_1;
-  const T p30_2 = R29_20 * params[26] + p27_2;
-  // Ty6
-  const T p31_0 = R29_01 * params[27] + p30_0;
-  const T p31_1 = R29_11 * params[27] + p30_1;
-  const T p31_2 = R29_21 * params[27] + p30_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-  const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-  const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-  const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-  const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-  const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-  // Rz(q7)
-  const T c_q7 = cos(params[29] + q[6]);
-  const T s_q7 = sin(params[29] + q[6]);
-  const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-  const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-  const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-  const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-  const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-  const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-  // Tx7
-  const T p34_0 = R33_00 * params[30] + p31_0;
-  const T p34_1 = R33_10 * params[30] + p31_1;
-  const T p34_2 = R33_20 * params[30] + p31_2;
-  // Ty7
-  const T p35_0 = R33_01 * params[31] + p34_0;
-  const T p35_1 = R33_11 * params[31] + p34_1;
-  const T p35_2 = R33_21 * params[31] + p34_2;
-  // Tz7 (fixed)
-  const T p36_0 = T(0.126) * R32_02 + p35_0;
-  const T p36_1 = T(0.126) * R32_12 + p35_1;
-  const T p36_2 = T(0.126) * R32_22 + p35_2;
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-  const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-  const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-  const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-  const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-  const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-  const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-  const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-  const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-  const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-  const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-  // tool point
-  const T tool_0 = T(0.06) * R38_02 + p36_0;
-  const T tool_1 = T(0.06) * R38_12 + p36_1;
-  const T tool_2 = T(0.06) * R38_22 + p36_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever11_0 = tool_0 - p9_0;
-  const T lever11_1 = tool_1 - p9_1;
-  const T lever11_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever15_0 = tool_0 - p13_0;
-  const T lever15_1 = tool_1 - p13_1;
-  const T lever15_2 = tool_2 - p13_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever20_0 = tool_0 - p18_0;
-  const T lever20_1 = tool_1 - p18_1;
-  const T lever20_2 = tool_2 - p18_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever29_0 = tool_0 - p27_0;
-  const T lever29_1 = tool_1 - p27_1;
-  const T lever29_2 = tool_2 - p27_2;
-  // tool point relative to the frame after Rz(q7)
-  const T lever33_0 = tool_0 - p31_0;
-  const T lever33_1 = tool_1 - p31_1;
-  const T lever33_2 = tool_2 - p31_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R38_00;
-    rotation[1] = R37_01;
-    rotation[2] = R38_02;
-    rotation[3] = R38_10;
-    rotation[4] = R37_11;
-    rotation[5] = R38_12;
-    rotation[6] = R38_20;
-    rotation[7] = R37_21;
-    rotation[8] = R38_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-  // joint Jacobian, 6 x 7, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R10_12 * lever11_2 - R10_22 * lever11_1;
-  J_pose_q[2] = R14_12 * lever15_2 - R14_22 * lever15_1;
-  J_pose_q[3] = R19_12 * lever20_2 - R19_22 * lever20_1;
-  J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_pose_q[5] = R28_12 * lever29_2 - R28_22 * lever29_1;
-  J_pose_q[6] = R32_12 * lever33_2 - R32_22 * lever33_1;
-  J_pose_q[7] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[8] = R10_22 * lever11_0 - R10_02 * lever11_2;
-  J_pose_q[9] = R14_22 * lever15_0 - R14_02 * lever15_2;
-  J_pose_q[10] = R19_22 * lever20_0 - R19_02 * lever20_2;
-  J_pose_q[11] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_pose_q[12] = R28_22 * lever29_0 - R28_02 * lever29_2;
-  J_pose_q[13] = R32_22 * lever33_0 - R32_02 * lever33_2;
-  J_pose_q[14] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[15] = R10_02 * lever11_1 - R10_12 * lever11_0;
-  J_pose_q[16] = R14_02 * lever15_1 - R14_12 * lever15_0;
-  J_pose_q[17] = R19_02 * lever20_1 - R19_12 * lever20_0;
-  J_pose_q[18] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_pose_q[19] = R28_02 * lever29_1 - R28_12 * lever29_0;
-  J_pose_q[20] = R32_02 * lever33_1 - R32_12 * lever33_0;
-  J_pose_q[21] = s_Ry0;
-  J_pose_q[22] = R10_02;
-  J_pose_q[23] = R14_02;
-  J_pose_q[24] = R19_02;
-  J_pose_q[25] = R23_02;
-  J_pose_q[26] = R28_02;
-  J_pose_q[27] = R32_02;
-  J_pose_q[28] = R5_12;
-  J_pose_q[29] = R10_12;
-  J_pose_q[30] = R14_12;
-  J_pose_q[31] = R19_12;
-  J_pose_q[32] = R23_12;
-  J_pose_q[33] = R28_12;
-  J_pose_q[34] = R32_12;
-  J_pose_q[35] = R5_22;
-  J_pose_q[36] = R10_22;
-  J_pose_q[37] = R14_22;
-  J_pose_q[38] = R19_22;
-  J_pose_q[39] = R23_22;
-  J_pose_q[40] = R28_22;
-  J_pose_q[41] = R32_22;
-}
-
-// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
-// identification Jacobian J_g_params (measurement_size x parameter_count,
-// row-major); either may be nullptr.
-// Cost with the Jacobian: 34 sin/cos, 333 multiplications, 260 additions; without: 34 sin/cos, 239 multiplications, 162 additions.
-template <class T>
-void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  if (J_g_params == nullptr) {
-    if (g == nullptr) return;
-    // Rx0
-    const T c_Rx0 = cos(params[3]);
-    const T s_Rx0 = sin(params[3]);
-    // Ry0
-    const T c_Ry0 = cos(params[4]);
-    const T s_Ry0 = sin(params[4]);
-    const T R5_10 = s_Rx0 * s_Ry0;
-    const T R5_12 = -c_Ry0 * s_Rx0;
-    const T R5_20 = -c_Rx0 * s_Ry0;
-    const T R5_22 = c_Rx0 * c_Ry0;
-    // Rz(q1)
-    const T c_q1 = cos(params[5] + q[0]);
-    const T s_q1 = sin(params[5] + q[0]);
-    const T R6_00 = c_Ry0 * c_q1;
-    const T R6_01 = -c_Ry0 * s_q1;
-    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-    // Tx1
-    const T p7_0 = R6_00 * params[6] + params[0];
-    const T p7_1 = R6_10 * params[6] + params[1];
-    const T p7_2 = R6_20 * params[6] + params[2];
-    // Ty1
-    const T p8_0 = R6_01 * params[7] + p7_0;
-    const T p8_1 = R6_11 * params[7] + p7_1;
-    const T p8_2 = R6_21 * params[7] + p7_2;
-    // Tz1 (fixed)
-    const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-    const T p9_1 = T(0.34) * R5_12 + p8_1;
-    const T p9_2 = T(0.34) * R5_22 + p8_2;
-    // Rx1
-    const T c_Rx1 = cos(params[8]);
-    const T s_Rx1 = sin(params[8]);
-    const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-    const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-    const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-    const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-    const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-    const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-    // Rz(q2)
-    const T c_q2 = cos(params[9] + q[1]);
-    const T s_q2 = sin(params[9] + q[1]);
-    const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-    const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-    const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-    const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-    const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-    const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-    // Tx2
-    const T p12_0 = R11_00 * params[10] + p9_0;
-    const T p12_1 = R11_10 * params[10] + p9_1;
-    const T p12_2 = R11_20 * params[10] + p9_2;
-    // Ty2
-    const T p13_0 = R11_01 * params[11] + p12_0;
-    const T p13_1 = R11_11 * params[11] + p12_1;
-    const T p13_2 = R11_21 * params[11] + p12_2;
-    // Rx2
-    const T c_Rx2 = cos(params[12]);
-    const T s_Rx2 = sin(params[12]);
-    const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-    const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-    const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-    const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-    const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-    const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-    // Rz(q3)
-    const T c_q3 = cos(params[13] + q[2]);
-    const T s_q3 = sin(params[13] + q[2]);
-    const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-    const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-    const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-    const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-    const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-    const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-    // Tx3
-    const T p16_0 = R15_00 * params[14] + p13_0;
-    const T p16_1 = R15_10 * params[14] + p13_1;
-    const T p16_2 = R15_20 * params[14] + p13_2;
-    // Ty3
-    const T p17_0 = R15_01 * params[15] + p16_0;
-    const T p17_1 = R15_11 * params[15] + p16_1;
-    const T p17_2 = R15_21 * params[15] + p16_2;
-    // Tz3 (fixed)
-    const T p18_0 = T(0.4) * R14_02 + p17_0;
-    const T p18_1 = T(0.4) * R14_12 + p17_1;
-    const T p18_2 = T(0.4) * R14_22 + p17_2;
-    // Rx3
-    const T c_Rx3 = cos(params[16]);
-    const T s_Rx3 = sin(params[16]);
-    const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-    const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-    const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-    const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-    const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-    const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-    // Rz(q4)
-    const T c_q4 = cos(params[17] + q[3]);
-    const T s_q4 = sin(params[17] + q[3]);
-    const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-    const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-    const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-    const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-    const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-    const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-    // Tx4
-    const T p21_0 = R20_00 * params[18] + p18_0;
-    const T p21_1 = R20_10 * params[18] + p18_1;
-    const T p21_2 = R20_20 * params[18] + p18_2;
-    // Ty4
-    const T p22_0 = R20_01 * params[19] + p21_0;
-    const T p22_1 = R20_11 * params[19] + p21_1;
-    const T p22_2 = R20_21 * params[19] + p21_2;
-    // Rx4
-    const T c_Rx4 = cos(params[20]);
-    const T s_Rx4 = sin(params[20]);
-    const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-    const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-    const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-    const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-    const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-    const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-    // Rz(q5)
-    const T c_q5 = cos(params[21] + q[4]);
-    const T s_q5 = sin(params[21] + q[4]);
-    const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-    const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-    const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-    const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-    const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-    const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-    // Tx5
-    const T p25_0 = R24_00 * params[22] + p22_0;
-    const T p25_1 = R24_10 * params[22] + p22_1;
-    const T p25_2 = R24_20 * params[22] + p22_2;
-    // Ty5
-    const T p26_0 = R24_01 * params[23] + p25_0;
-    const T p26_1 = R24_11 * params[23] + p25_1;
-    const T p26_2 = R24_21 * params[23] + p25_2;
-    // Tz5 (fixed)
-    const T p27_0 = T(0.4) * R23_02 + p26_0;
-    const T p27_1 = T(0.4) * R23_12 + p26_1;
-    const T p27_2 = T(0.4) * R23_22 + p26_2;
-    // Rx5
-    const T c_Rx5 = cos(params[24]);
-    const T s_Rx5 = sin(params[24]);
-    const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-    const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-    const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-    const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-    const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-    const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-    // Rz(q6)
-    const T c_q6 = cos(params[25] + q[5]);
-    const T s_q6 = sin(params[25] + q[5]);
-    const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-    const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-    const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-    const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-    const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-    const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-    // Tx6
-    const T p30_0 = R29_00 * params[26] + p27_0;
-    const T p30_1 = R29_10 * params[26] + p27_1;
-    const T p30_2 = R29_20 * params[26] + p27_2;
-    // Ty6
-    const T p31_0 = R29_01 * params[27] + p30_0;
-    const T p31_1 = R29_11 * params[27] + p30_1;
-    const T p31_2 = R29_21 * params[27] + p30_2;
-    // Rx6
-    const T c_Rx6 = cos(params[28]);
-    const T s_Rx6 = sin(params[28]);
-    const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-    const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-    const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-    const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-    const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-    const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-    // Rz(q7)
-    const T c_q7 = cos(params[29] + q[6]);
-    const T s_q7 = sin(params[29] + q[6]);
-    const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-    const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-    const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-    const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-    const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-    const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-    // Tx7
-    const T p34_0 = R33_00 * params[30] + p31_0;
-    const T p34_1 = R33_10 * params[30] + p31_1;
-    const T p34_2 = R33_20 * params[30] + p31_2;
-    // Ty7
-    const T p35_0 = R33_01 * params[31] + p34_0;
-    const T p35_1 = R33_11 * params[31] + p34_1;
-    const T p35_2 = R33_21 * params[31] + p34_2;
-    // Tz7 (fixed)
-    const T p36_0 = T(0.126) * R32_02 + p35_0;
-    const T p36_1 = T(0.126) * R32_12 + p35_1;
-    const T p36_2 = T(0.126) * R32_22 + p35_2;
-    // Rx7
-    const T c_Rx7 = cos(params[32]);
-    const T s_Rx7 = sin(params[32]);
-    const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-    const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-    const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-    const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-    const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-    const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-    // Ry7
-    const T c_Ry7 = cos(params[33]);
-    const T s_Ry7 = sin(params[33]);
-    const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-    const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-    const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-    const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-    const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-    const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-    // tool point
-    const T tool_0 = T(0.06) * R38_02 + p36_0;
-    const T tool_1 = T(0.06) * R38_12 + p36_1;
-    const T tool_2 = T(0.06) * R38_22 + p36_2;
-    // measurement: tool point, then rotation vector of the end frame
-    if (g != nullptr) {
-      T end_rotation[9];
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
-      end_rotation[0] = R38_00;
-      end_rotation[1] = R37_01;
-      end_rotation[2] = R38_02;
-      end_rotation[3] = R38_10;
-      end_rotation[4] = R37_11;
-      end_rotation[5] = R38_12;
-      end_rotation[6] = R38_20;
-      end_rotation[7] = R37_21;
-      end_rotation[8] = R38_22;
-      detail::rotation_vector(end_rotation, g + 3);
-    }
-    return;
-  }
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Tz1 (fixed)
-  const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-  const T p9_1 = T(0.34) * R5_12 + p8_1;
-  const T p9_2 = T(0.34) * R5_22 + p8_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-  const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-  const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-  const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-  const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-  const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p12_0 = R11_00 * params[10] + p9_0;
-  const T p12_1 = R11_10 * params[10] + p9_1;
-  const T p12_2 = R11_20 * params[10] + p9_2;
-  // Ty2
-  const T p13_0 = R11_01 * params[11] + p12_0;
-  const T p13_1 = R11_11 * params[11] + p12_1;
-  const T p13_2 = R11_21 * params[11] + p12_2;
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-  const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-  const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-  const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-  const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-  const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-  const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-  const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-  const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-  const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-  const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-  // Tx3
-  const T p16_0 = R15_00 * params[14] + p13_0;
-  const T p16_1 = R15_10 * params[14] + p13_1;
-  const T p16_2 = R15_20 * params[14] + p13_2;
-  // Ty3
-  const T p17_0 = R15_01 * params[15] + p16_0;
-  const T p17_1 = R15_11 * params[15] + p16_1;
-  const T p17_2 = R15_21 * params[15] + p16_2;
-  // Tz3 (fixed)
-  const T p18_0 = T(0.4) * R14_02 + p17_0;
-  const T p18_1 = T(0.4) * R14_12 + p17_1;
-  const T p18_2 = T(0.4) * R14_22 + p17_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-  const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-  const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-  const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-  const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-  const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-  const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-  const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-  const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-  const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-  const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-  // Tx4
-  const T p21_0 = R20_00 * params[18] + p18_0;
-  const T p21_1 = R20_10 * params[18] + p18_1;
-  const T p21_2 = R20_20 * params[18] + p18_2;
-  // Ty4
-  const T p22_0 = R20_01 * params[19] + p21_0;
-  const T p22_1 = R20_11 * params[19] + p21_1;
-  const T p22_2 = R20_21 * params[19] + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-  const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-  const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-  const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-  const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-  const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-  const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-  const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Tz5 (fixed)
-  const T p27_0 = T(0.4) * R23_02 + p26_0;
-  const T p27_1 = T(0.4) * R23_12 + p26_1;
-  const T p27_2 = T(0.4) * R23_22 + p26_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-  const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-  const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-  const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-  const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-  const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p30_0 = R29_00 * params[26] + p27_0;
-  const T p30_1 = R29_10 * params[26] + p27_1;
-  const T p30_2 = R29_20 * params[26] + p27_2;
-  // Ty6
-  const T p31_0 = R29_01 * params[27] + p30_0;
-  const T p31_1 = R29_11 * params[27] + p30_1;
-  const T p31_2 = R29_21 * params[27] + p30_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-  const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-  const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-  const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-  const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-  const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-  // Rz(q7)
-  const T c_q7 = cos(params[29] + q[6]);
-  const T s_q7 = sin(params[29] + q[6]);
-  const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-  const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-  const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-  const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-  const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-  const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-  // Tx7
-  const T p34_0 = R33_00 * params[30] + p31_0;
-  const T p34_1 = R33_10 * params[30] + p31_1;
-  const T p34_2 = R33_20 * params[30] + p31_2;
-  // Ty7
-  const T p35_0 = R33_01 * params[31] + p34_0;
-  const T p35_1 = R33_11 * params[31] + p34_1;
-  const T p35_2 = R33_21 * params[31] + p34_2;
-  // Tz7 (fixed)
-  const T p36_0 = T(0.126) * R32_02 + p35_0;
-  const T p36_1 = T(0.126) * R32_12 + p35_1;
-  const T p36_2 = T(0.126) * R32_22 + p35_2;
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-  const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-  const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-  const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-  const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-  const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-  const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-  const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-  const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-  const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-  const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
+  const T R38_00 = R33_00 * prep.c_Ry7 - R37_02 * prep.s_Ry7;
+  const T R38_02 = R33_00 * prep.s_Ry7 + R37_02 * prep.c_Ry7;
+  const T R38_10 = R33_10 * prep.c_Ry7 - R37_12 * prep.s_Ry7;
+  const T R38_12 = R33_10 * prep.s_Ry7 + R37_12 * prep.c_Ry7;
+  const T R38_20 = R33_20 * prep.c_Ry7 - R37_22 * prep.s_Ry7;
+  const T R38_22 = R33_20 * prep.s_Ry7 + R37_22 * prep.c_Ry7;
   // tool point
   const T tool_0 = T(0.06) * R38_02 + p36_0;
   const T tool_1 = T(0.06) * R38_12 + p36_1;
   const T tool_2 = T(0.06) * R38_22 + p36_2;
   // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - params[1];
-  const T lever4_2 = tool_2 - params[2];
+  const T lever4_1 = tool_1 - prep.Ty0;
+  const T lever4_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - params[0];
-  const T lever5_1 = tool_1 - params[1];
-  const T lever5_2 = tool_2 - params[2];
+  const T lever5_0 = tool_0 - prep.Tx0;
+  const T lever5_1 = tool_1 - prep.Ty0;
+  const T lever5_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
+  const T lever6_0 = tool_0 - prep.Tx0;
+  const T lever6_1 = tool_1 - prep.Ty0;
+  const T lever6_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Rx1
   const T lever10_0 = tool_0 - p9_0;
   const T lever10_1 = tool_1 - p9_1;
@@ -1508,283 +412,316 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   const T lever38_0 = tool_0 - p36_0;
   const T lever38_1 = tool_1 - p36_1;
   const T lever38_2 = tool_2 - p36_2;
-  // measurement: tool point, then rotation vector of the end frame
-  if (g != nullptr) {
-    T end_rotation[9];
-    g[0] = tool_0;
-    g[1] = tool_1;
-    g[2] = tool_2;
-    end_rotation[0] = R38_00;
-    end_rotation[1] = R37_01;
-    end_rotation[2] = R38_02;
-    end_rotation[3] = R38_10;
-    end_rotation[4] = R37_11;
-    end_rotation[5] = R38_12;
-    end_rotation[6] = R38_20;
-    end_rotation[7] = R37_21;
-    end_rotation[8] = R38_22;
-    detail::rotation_vector(end_rotation, g + 3);
+  if constexpr ((Outputs & support::pose) != 0u) {
+    // end-frame rotation, row-major
+    if (rotation != nullptr) {
+      rotation[0] = R38_00;
+      rotation[1] = R37_01;
+      rotation[2] = R38_02;
+      rotation[3] = R38_10;
+      rotation[4] = R37_11;
+      rotation[5] = R38_12;
+      rotation[6] = R38_20;
+      rotation[7] = R37_21;
+      rotation[8] = R38_22;
+    }
+    // tool point in the base frame
+    if (position != nullptr) {
+      position[0] = tool_0;
+      position[1] = tool_1;
+      position[2] = tool_2;
+    }
   }
-  // identification Jacobian, 6 x 34, row-major
-  J_g_params[0] = T(1.0);
-  J_g_params[1] = T(0.0);
-  J_g_params[2] = T(0.0);
-  J_g_params[3] = T(0.0);
-  J_g_params[4] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-  J_g_params[5] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_g_params[6] = R6_00;
-  J_g_params[7] = R6_01;
-  J_g_params[8] = R6_10 * lever10_2 - R6_20 * lever10_1;
-  J_g_params[9] = R10_12 * lever11_2 - R10_22 * lever11_1;
-  J_g_params[10] = R11_00;
-  J_g_params[11] = R11_01;
-  J_g_params[12] = R11_10 * lever14_2 - R11_20 * lever14_1;
-  J_g_params[13] = R14_12 * lever15_2 - R14_22 * lever15_1;
-  J_g_params[14] = R15_00;
-  J_g_params[15] = R15_01;
-  J_g_params[16] = R15_10 * lever19_2 - R15_20 * lever19_1;
-  J_g_params[17] = R19_12 * lever20_2 - R19_22 * lever20_1;
-  J_g_params[18] = R20_00;
-  J_g_params[19] = R20_01;
-  J_g_params[20] = R20_10 * lever23_2 - R20_20 * lever23_1;
-  J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_g_params[22] = R24_00;
-  J_g_params[23] = R24_01;
-  J_g_params[24] = R24_10 * lever28_2 - R24_20 * lever28_1;
-  J_g_params[25] = R28_12 * lever29_2 - R28_22 * lever29_1;
-  J_g_params[26] = R29_00;
-  J_g_params[27] = R29_01;
-  J_g_params[28] = R29_10 * lever32_2 - R29_20 * lever32_1;
-  J_g_params[29] = R32_12 * lever33_2 - R32_22 * lever33_1;
-  J_g_params[30] = R33_00;
-  J_g_params[31] = R33_01;
-  J_g_params[32] = R33_10 * lever37_2 - R33_20 * lever37_1;
-  J_g_params[33] = R37_11 * lever38_2 - R37_21 * lever38_1;
-  J_g_params[34] = T(0.0);
-  J_g_params[35] = T(1.0);
-  J_g_params[36] = T(0.0);
-  J_g_params[37] = -lever4_2;
-  J_g_params[38] = lever5_0 * s_Rx0;
-  J_g_params[39] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_g_params[40] = R6_10;
-  J_g_params[41] = R6_11;
-  J_g_params[42] = R6_20 * lever10_0 - R6_00 * lever10_2;
-  J_g_params[43] = R10_22 * lever11_0 - R10_02 * lever11_2;
-  J_g_params[44] = R11_10;
-  J_g_params[45] = R11_11;
-  J_g_params[46] = R11_20 * lever14_0 - R11_00 * lever14_2;
-  J_g_params[47] = R14_22 * lever15_0 - R14_02 * lever15_2;
-  J_g_params[48] = R15_10;
-  J_g_params[49] = R15_11;
-  J_g_params[50] = R15_20 * lever19_0 - R15_00 * lever19_2;
-  J_g_params[51] = R19_22 * lever20_0 - R19_02 * lever20_2;
-  J_g_params[52] = R20_10;
-  J_g_params[53] = R20_11;
-  J_g_params[54] = R20_20 * lever23_0 - R20_00 * lever23_2;
-  J_g_params[55] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_g_params[56] = R24_10;
-  J_g_params[57] = R24_11;
-  J_g_params[58] = R24_20 * lever28_0 - R24_00 * lever28_2;
-  J_g_params[59] = R28_22 * lever29_0 - R28_02 * lever29_2;
-  J_g_params[60] = R29_10;
-  J_g_params[61] = R29_11;
-  J_g_params[62] = R29_20 * lever32_0 - R29_00 * lever32_2;
-  J_g_params[63] = R32_22 * lever33_0 - R32_02 * lever33_2;
-  J_g_params[64] = R33_10;
-  J_g_params[65] = R33_11;
-  J_g_params[66] = R33_20 * lever37_0 - R33_00 * lever37_2;
-  J_g_params[67] = R37_21 * lever38_0 - R37_01 * lever38_2;
-  J_g_params[68] = T(0.0);
-  J_g_params[69] = T(0.0);
-  J_g_params[70] = T(1.0);
-  J_g_params[71] = lever4_1;
-  J_g_params[72] = -c_Rx0 * lever5_0;
-  J_g_params[73] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_g_params[74] = R6_20;
-  J_g_params[75] = R6_21;
-  J_g_params[76] = R6_00 * lever10_1 - R6_10 * lever10_0;
-  J_g_params[77] = R10_02 * lever11_1 - R10_12 * lever11_0;
-  J_g_params[78] = R11_20;
-  J_g_params[79] = R11_21;
-  J_g_params[80] = R11_00 * lever14_1 - R11_10 * lever14_0;
-  J_g_params[81] = R14_02 * lever15_1 - R14_12 * lever15_0;
-  J_g_params[82] = R15_20;
-  J_g_params[83] = R15_21;
-  J_g_params[84] = R15_00 * lever19_1 - R15_10 * lever19_0;
-  J_g_params[85] = R19_02 * lever20_1 - R19_12 * lever20_0;
-  J_g_params[86] = R20_20;
-  J_g_params[87] = R20_21;
-  J_g_params[88] = R20_00 * lever23_1 - R20_10 * lever23_0;
-  J_g_params[89] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_g_params[90] = R24_20;
-  J_g_params[91] = R24_21;
-  J_g_params[92] = R24_00 * lever28_1 - R24_10 * lever28_0;
-  J_g_params[93] = R28_02 * lever29_1 - R28_12 * lever29_0;
-  J_g_params[94] = R29_20;
-  J_g_params[95] = R29_21;
-  J_g_params[96] = R29_00 * lever32_1 - R29_10 * lever32_0;
-  J_g_params[97] = R32_02 * lever33_1 - R32_12 * lever33_0;
-  J_g_params[98] = R33_20;
-  J_g_params[99] = R33_21;
-  J_g_params[100] = R33_00 * lever37_1 - R33_10 * lever37_0;
-  J_g_params[101] = R37_01 * lever38_1 - R37_11 * lever38_0;
-  J_g_params[102] = T(0.0);
-  J_g_params[103] = T(0.0);
-  J_g_params[104] = T(0.0);
-  J_g_params[105] = T(1.0);
-  J_g_params[106] = T(0.0);
-  J_g_params[107] = s_Ry0;
-  J_g_params[108] = T(0.0);
-  J_g_params[109] = T(0.0);
-  J_g_params[110] = R6_00;
-  J_g_params[111] = R10_02;
-  J_g_params[112] = T(0.0);
-  J_g_params[113] = T(0.0);
-  J_g_params[114] = R11_00;
-  J_g_params[115] = R14_02;
-  J_g_params[116] = T(0.0);
-  J_g_params[117] = T(0.0);
-  J_g_params[118] = R15_00;
-  J_g_params[119] = R19_02;
-  J_g_params[120] = T(0.0);
-  J_g_params[121] = T(0.0);
-  J_g_params[122] = R20_00;
-  J_g_params[123] = R23_02;
-  J_g_params[124] = T(0.0);
-  J_g_params[125] = T(0.0);
-  J_g_params[126] = R24_00;
-  J_g_params[127] = R28_02;
-  J_g_params[128] = T(0.0);
-  J_g_params[129] = T(0.0);
-  J_g_params[130] = R29_00;
-  J_g_params[131] = R32_02;
-  J_g_params[132] = T(0.0);
-  J_g_params[133] = T(0.0);
-  J_g_params[134] = R33_00;
-  J_g_params[135] = R37_01;
-  J_g_params[136] = T(0.0);
-  J_g_params[137] = T(0.0);
-  J_g_params[138] = T(0.0);
-  J_g_params[139] = T(0.0);
-  J_g_params[140] = c_Rx0;
-  J_g_params[141] = R5_12;
-  J_g_params[142] = T(0.0);
-  J_g_params[143] = T(0.0);
-  J_g_params[144] = R6_10;
-  J_g_params[145] = R10_12;
-  J_g_params[146] = T(0.0);
-  J_g_params[147] = T(0.0);
-  J_g_params[148] = R11_10;
-  J_g_params[149] = R14_12;
-  J_g_params[150] = T(0.0);
-  J_g_params[151] = T(0.0);
-  J_g_params[152] = R15_10;
-  J_g_params[153] = R19_12;
-  J_g_params[154] = T(0.0);
-  J_g_params[155] = T(0.0);
-  J_g_params[156] = R20_10;
-  J_g_params[157] = R23_12;
-  J_g_params[158] = T(0.0);
-  J_g_params[159] = T(0.0);
-  J_g_params[160] = R24_10;
-  J_g_params[161] = R28_12;
-  J_g_params[162] = T(0.0);
-  J_g_params[163] = T(0.0);
-  J_g_params[164] = R29_10;
-  J_g_params[165] = R32_12;
-  J_g_params[166] = T(0.0);
-  J_g_params[167] = T(0.0);
-  J_g_params[168] = R33_10;
-  J_g_params[169] = R37_11;
-  J_g_params[170] = T(0.0);
-  J_g_params[171] = T(0.0);
-  J_g_params[172] = T(0.0);
-  J_g_params[173] = T(0.0);
-  J_g_params[174] = s_Rx0;
-  J_g_params[175] = R5_22;
-  J_g_params[176] = T(0.0);
-  J_g_params[177] = T(0.0);
-  J_g_params[178] = R6_20;
-  J_g_params[179] = R10_22;
-  J_g_params[180] = T(0.0);
-  J_g_params[181] = T(0.0);
-  J_g_params[182] = R11_20;
-  J_g_params[183] = R14_22;
-  J_g_params[184] = T(0.0);
-  J_g_params[185] = T(0.0);
-  J_g_params[186] = R15_20;
-  J_g_params[187] = R19_22;
-  J_g_params[188] = T(0.0);
-  J_g_params[189] = T(0.0);
-  J_g_params[190] = R20_20;
-  J_g_params[191] = R23_22;
-  J_g_params[192] = T(0.0);
-  J_g_params[193] = T(0.0);
-  J_g_params[194] = R24_20;
-  J_g_params[195] = R28_22;
-  J_g_params[196] = T(0.0);
-  J_g_params[197] = T(0.0);
-  J_g_params[198] = R29_20;
-  J_g_params[199] = R32_22;
-  J_g_params[200] = T(0.0);
-  J_g_params[201] = T(0.0);
-  J_g_params[202] = R33_20;
-  J_g_params[203] = R37_21;
+  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+    // joint Jacobian, 6 x 7, row-major
+    if (J_pose_q != nullptr) {
+      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_pose_q[1] = R10_12 * lever11_2 - R10_22 * lever11_1;
+      J_pose_q[2] = R14_12 * lever15_2 - R14_22 * lever15_1;
+      J_pose_q[3] = R19_12 * lever20_2 - R19_22 * lever20_1;
+      J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
+      J_pose_q[5] = R28_12 * lever29_2 - R28_22 * lever29_1;
+      J_pose_q[6] = R32_12 * lever33_2 - R32_22 * lever33_1;
+      J_pose_q[7] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_pose_q[8] = R10_22 * lever11_0 - R10_02 * lever11_2;
+      J_pose_q[9] = R14_22 * lever15_0 - R14_02 * lever15_2;
+      J_pose_q[10] = R19_22 * lever20_0 - R19_02 * lever20_2;
+      J_pose_q[11] = R23_22 * lever24_0 - R23_02 * lever24_2;
+      J_pose_q[12] = R28_22 * lever29_0 - R28_02 * lever29_2;
+      J_pose_q[13] = R32_22 * lever33_0 - R32_02 * lever33_2;
+      J_pose_q[14] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_pose_q[15] = R10_02 * lever11_1 - R10_12 * lever11_0;
+      J_pose_q[16] = R14_02 * lever15_1 - R14_12 * lever15_0;
+      J_pose_q[17] = R19_02 * lever20_1 - R19_12 * lever20_0;
+      J_pose_q[18] = R23_02 * lever24_1 - R23_12 * lever24_0;
+      J_pose_q[19] = R28_02 * lever29_1 - R28_12 * lever29_0;
+      J_pose_q[20] = R32_02 * lever33_1 - R32_12 * lever33_0;
+      J_pose_q[21] = prep.s_Ry0;
+      J_pose_q[22] = R10_02;
+      J_pose_q[23] = R14_02;
+      J_pose_q[24] = R19_02;
+      J_pose_q[25] = R23_02;
+      J_pose_q[26] = R28_02;
+      J_pose_q[27] = R32_02;
+      J_pose_q[28] = prep.R5_12;
+      J_pose_q[29] = R10_12;
+      J_pose_q[30] = R14_12;
+      J_pose_q[31] = R19_12;
+      J_pose_q[32] = R23_12;
+      J_pose_q[33] = R28_12;
+      J_pose_q[34] = R32_12;
+      J_pose_q[35] = prep.R5_22;
+      J_pose_q[36] = R10_22;
+      J_pose_q[37] = R14_22;
+      J_pose_q[38] = R19_22;
+      J_pose_q[39] = R23_22;
+      J_pose_q[40] = R28_22;
+      J_pose_q[41] = R32_22;
+    }
+  }
+  if constexpr ((Outputs & support::measurement) != 0u) {
+    // measurement: tool point, then rotation vector of the end frame
+    if (g != nullptr) {
+      T end_rotation[9];
+      g[0] = tool_0;
+      g[1] = tool_1;
+      g[2] = tool_2;
+      end_rotation[0] = R38_00;
+      end_rotation[1] = R37_01;
+      end_rotation[2] = R38_02;
+      end_rotation[3] = R38_10;
+      end_rotation[4] = R37_11;
+      end_rotation[5] = R38_12;
+      end_rotation[6] = R38_20;
+      end_rotation[7] = R37_21;
+      end_rotation[8] = R38_22;
+      support::rotation_vector(end_rotation, g + 3);
+    }
+  }
+  if constexpr ((Outputs & support::identification) != 0u) {
+    // identification Jacobian, 6 x 34, row-major
+    if (J_g_params != nullptr) {
+      J_g_params[0] = T(1.0);
+      J_g_params[1] = T(0.0);
+      J_g_params[2] = T(0.0);
+      J_g_params[3] = T(0.0);
+      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_g_params[6] = R6_00;
+      J_g_params[7] = R6_01;
+      J_g_params[8] = R6_10 * lever10_2 - R6_20 * lever10_1;
+      J_g_params[9] = R10_12 * lever11_2 - R10_22 * lever11_1;
+      J_g_params[10] = R11_00;
+      J_g_params[11] = R11_01;
+      J_g_params[12] = R11_10 * lever14_2 - R11_20 * lever14_1;
+      J_g_params[13] = R14_12 * lever15_2 - R14_22 * lever15_1;
+      J_g_params[14] = R15_00;
+      J_g_params[15] = R15_01;
+      J_g_params[16] = R15_10 * lever19_2 - R15_20 * lever19_1;
+      J_g_params[17] = R19_12 * lever20_2 - R19_22 * lever20_1;
+      J_g_params[18] = R20_00;
+      J_g_params[19] = R20_01;
+      J_g_params[20] = R20_10 * lever23_2 - R20_20 * lever23_1;
+      J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
+      J_g_params[22] = R24_00;
+      J_g_params[23] = R24_01;
+      J_g_params[24] = R24_10 * lever28_2 - R24_20 * lever28_1;
+      J_g_params[25] = R28_12 * lever29_2 - R28_22 * lever29_1;
+      J_g_params[26] = R29_00;
+      J_g_params[27] = R29_01;
+      J_g_params[28] = R29_10 * lever32_2 - R29_20 * lever32_1;
+      J_g_params[29] = R32_12 * lever33_2 - R32_22 * lever33_1;
+      J_g_params[30] = R33_00;
+      J_g_params[31] = R33_01;
+      J_g_params[32] = R33_10 * lever37_2 - R33_20 * lever37_1;
+      J_g_params[33] = R37_11 * lever38_2 - R37_21 * lever38_1;
+      J_g_params[34] = T(0.0);
+      J_g_params[35] = T(1.0);
+      J_g_params[36] = T(0.0);
+      J_g_params[37] = -lever4_2;
+      J_g_params[38] = lever5_0 * prep.s_Rx0;
+      J_g_params[39] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_g_params[40] = R6_10;
+      J_g_params[41] = R6_11;
+      J_g_params[42] = R6_20 * lever10_0 - R6_00 * lever10_2;
+      J_g_params[43] = R10_22 * lever11_0 - R10_02 * lever11_2;
+      J_g_params[44] = R11_10;
+      J_g_params[45] = R11_11;
+      J_g_params[46] = R11_20 * lever14_0 - R11_00 * lever14_2;
+      J_g_params[47] = R14_22 * lever15_0 - R14_02 * lever15_2;
+      J_g_params[48] = R15_10;
+      J_g_params[49] = R15_11;
+      J_g_params[50] = R15_20 * lever19_0 - R15_00 * lever19_2;
+      J_g_params[51] = R19_22 * lever20_0 - R19_02 * lever20_2;
+      J_g_params[52] = R20_10;
+      J_g_params[53] = R20_11;
+      J_g_params[54] = R20_20 * lever23_0 - R20_00 * lever23_2;
+      J_g_params[55] = R23_22 * lever24_0 - R23_02 * lever24_2;
+      J_g_params[56] = R24_10;
+      J_g_params[57] = R24_11;
+      J_g_params[58] = R24_20 * lever28_0 - R24_00 * lever28_2;
+      J_g_params[59] = R28_22 * lever29_0 - R28_02 * lever29_2;
+      J_g_params[60] = R29_10;
+      J_g_params[61] = R29_11;
+      J_g_params[62] = R29_20 * lever32_0 - R29_00 * lever32_2;
+      J_g_params[63] = R32_22 * lever33_0 - R32_02 * lever33_2;
+      J_g_params[64] = R33_10;
+      J_g_params[65] = R33_11;
+      J_g_params[66] = R33_20 * lever37_0 - R33_00 * lever37_2;
+      J_g_params[67] = R37_21 * lever38_0 - R37_01 * lever38_2;
+      J_g_params[68] = T(0.0);
+      J_g_params[69] = T(0.0);
+      J_g_params[70] = T(1.0);
+      J_g_params[71] = lever4_1;
+      J_g_params[72] = -lever5_0 * prep.c_Rx0;
+      J_g_params[73] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_g_params[74] = R6_20;
+      J_g_params[75] = R6_21;
+      J_g_params[76] = R6_00 * lever10_1 - R6_10 * lever10_0;
+      J_g_params[77] = R10_02 * lever11_1 - R10_12 * lever11_0;
+      J_g_params[78] = R11_20;
+      J_g_params[79] = R11_21;
+      J_g_params[80] = R11_00 * lever14_1 - R11_10 * lever14_0;
+      J_g_params[81] = R14_02 * lever15_1 - R14_12 * lever15_0;
+      J_g_params[82] = R15_20;
+      J_g_params[83] = R15_21;
+      J_g_params[84] = R15_00 * lever19_1 - R15_10 * lever19_0;
+      J_g_params[85] = R19_02 * lever20_1 - R19_12 * lever20_0;
+      J_g_params[86] = R20_20;
+      J_g_params[87] = R20_21;
+      J_g_params[88] = R20_00 * lever23_1 - R20_10 * lever23_0;
+      J_g_params[89] = R23_02 * lever24_1 - R23_12 * lever24_0;
+      J_g_params[90] = R24_20;
+      J_g_params[91] = R24_21;
+      J_g_params[92] = R24_00 * lever28_1 - R24_10 * lever28_0;
+      J_g_params[93] = R28_02 * lever29_1 - R28_12 * lever29_0;
+      J_g_params[94] = R29_20;
+      J_g_params[95] = R29_21;
+      J_g_params[96] = R29_00 * lever32_1 - R29_10 * lever32_0;
+      J_g_params[97] = R32_02 * lever33_1 - R32_12 * lever33_0;
+      J_g_params[98] = R33_20;
+      J_g_params[99] = R33_21;
+      J_g_params[100] = R33_00 * lever37_1 - R33_10 * lever37_0;
+      J_g_params[101] = R37_01 * lever38_1 - R37_11 * lever38_0;
+      J_g_params[102] = T(0.0);
+      J_g_params[103] = T(0.0);
+      J_g_params[104] = T(0.0);
+      J_g_params[105] = T(1.0);
+      J_g_params[106] = T(0.0);
+      J_g_params[107] = prep.s_Ry0;
+      J_g_params[108] = T(0.0);
+      J_g_params[109] = T(0.0);
+      J_g_params[110] = R6_00;
+      J_g_params[111] = R10_02;
+      J_g_params[112] = T(0.0);
+      J_g_params[113] = T(0.0);
+      J_g_params[114] = R11_00;
+      J_g_params[115] = R14_02;
+      J_g_params[116] = T(0.0);
+      J_g_params[117] = T(0.0);
+      J_g_params[118] = R15_00;
+      J_g_params[119] = R19_02;
+      J_g_params[120] = T(0.0);
+      J_g_params[121] = T(0.0);
+      J_g_params[122] = R20_00;
+      J_g_params[123] = R23_02;
+      J_g_params[124] = T(0.0);
+      J_g_params[125] = T(0.0);
+      J_g_params[126] = R24_00;
+      J_g_params[127] = R28_02;
+      J_g_params[128] = T(0.0);
+      J_g_params[129] = T(0.0);
+      J_g_params[130] = R29_00;
+      J_g_params[131] = R32_02;
+      J_g_params[132] = T(0.0);
+      J_g_params[133] = T(0.0);
+      J_g_params[134] = R33_00;
+      J_g_params[135] = R37_01;
+      J_g_params[136] = T(0.0);
+      J_g_params[137] = T(0.0);
+      J_g_params[138] = T(0.0);
+      J_g_params[139] = T(0.0);
+      J_g_params[140] = prep.c_Rx0;
+      J_g_params[141] = prep.R5_12;
+      J_g_params[142] = T(0.0);
+      J_g_params[143] = T(0.0);
+      J_g_params[144] = R6_10;
+      J_g_params[145] = R10_12;
+      J_g_params[146] = T(0.0);
+      J_g_params[147] = T(0.0);
+      J_g_params[148] = R11_10;
+      J_g_params[149] = R14_12;
+      J_g_params[150] = T(0.0);
+      J_g_params[151] = T(0.0);
+      J_g_params[152] = R15_10;
+      J_g_params[153] = R19_12;
+      J_g_params[154] = T(0.0);
+      J_g_params[155] = T(0.0);
+      J_g_params[156] = R20_10;
+      J_g_params[157] = R23_12;
+      J_g_params[158] = T(0.0);
+      J_g_params[159] = T(0.0);
+      J_g_params[160] = R24_10;
+      J_g_params[161] = R28_12;
+      J_g_params[162] = T(0.0);
+      J_g_params[163] = T(0.0);
+      J_g_params[164] = R29_10;
+      J_g_params[165] = R32_12;
+      J_g_params[166] = T(0.0);
+      J_g_params[167] = T(0.0);
+      J_g_params[168] = R33_10;
+      J_g_params[169] = R37_11;
+      J_g_params[170] = T(0.0);
+      J_g_params[171] = T(0.0);
+      J_g_params[172] = T(0.0);
+      J_g_params[173] = T(0.0);
+      J_g_params[174] = prep.s_Rx0;
+      J_g_params[175] = prep.R5_22;
+      J_g_params[176] = T(0.0);
+      J_g_params[177] = T(0.0);
+      J_g_params[178] = R6_20;
+      J_g_params[179] = R10_22;
+      J_g_params[180] = T(0.0);
+      J_g_params[181] = T(0.0);
+      J_g_params[182] = R11_20;
+      J_g_params[183] = R14_22;
+      J_g_params[184] = T(0.0);
+      J_g_params[185] = T(0.0);
+      J_g_params[186] = R15_20;
+      J_g_params[187] = R19_22;
+      J_g_params[188] = T(0.0);
+      J_g_params[189] = T(0.0);
+      J_g_params[190] = R20_20;
+      J_g_params[191] = R23_22;
+      J_g_params[192] = T(0.0);
+      J_g_params[193] = T(0.0);
+      J_g_params[194] = R24_20;
+      J_g_params[195] = R28_22;
+      J_g_params[196] = T(0.0);
+      J_g_params[197] = T(0.0);
+      J_g_params[198] = R29_20;
+      J_g_params[199] = R32_22;
+      J_g_params[200] = T(0.0);
+      J_g_params[201] = T(0.0);
+      J_g_params[202] = R33_20;
+      J_g_params[203] = R37_21;
+    }
+  }
 }
 
-// Batch entry points (float and double): `count` poses in one call, all with
-// the same parameters. Pose i reads q + i * dof and writes each output at
-// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
-// g measurement_size, J_g_params measurement_size * parameter_count);
-// nullptr skips an optional output as above. What depends only on the
-// parameters is computed once per call, and the joint sines and cosines come
-// from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 14 sin/cos, 235 multiplications, 153 additions.
-template <class T>
-void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-  using std::cos;
-  using std::sin;
+// The batch evaluation: the same outputs for `count` poses, in blocks of 8
+// poses whose joint sines and cosines (support::sincos) and outputs are
+// loops that the compiler vectorises across poses.
+template <unsigned Outputs, class T>
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+                    T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
+    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
+    T joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
     for (int k = 0; k < poses; ++k) {
       joint_values_0[k] = q[(start + k) * dof + 0];
       joint_values_1[k] = q[(start + k) * dof + 1];
@@ -1795,18 +732,37 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       joint_values_6[k] = q[(start + k) * dof + 6];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block], table_c_q7[block], table_s_q7[block];
+    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block];
+    T table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
+    T table_c_q7[block], table_s_q7[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-      detail::sincos(joint_values_6[k] + params[29], table_s_q7[k], table_c_q7[k]);
+      support::sincos(joint_values_0[k] + prep.dq1, table_s_q1[k], table_c_q1[k]);
+      support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
+      support::sincos(joint_values_2[k] + prep.dq3, table_s_q3[k], table_c_q3[k]);
+      support::sincos(joint_values_3[k] + prep.dq4, table_s_q4[k], table_c_q4[k]);
+      support::sincos(joint_values_4[k] + prep.dq5, table_s_q5[k], table_c_q5[k]);
+      support::sincos(joint_values_5[k] + prep.dq6, table_s_q6[k], table_c_q6[k]);
+      support::sincos(joint_values_6[k] + prep.dq7, table_s_q7[k], table_c_q7[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
+    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
+    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
+    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
+    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
+    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
+    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
+    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
+    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
+    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
+    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
+    T out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block];
+    T out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block];
+    T out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block];
+    T out_99[block], out_100[block], out_101[block], out_102[block], out_103[block], out_104[block], out_105[block];
+    T out_106[block], out_107[block], out_108[block], out_109[block], out_110[block], out_111[block], out_112[block];
+    T out_113[block], out_114[block], out_115[block], out_116[block], out_117[block], out_118[block], out_119[block];
+    T out_120[block], out_121[block], out_122[block], out_123[block], out_124[block], out_125[block], out_126[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -1823,31 +779,31 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T c_q7 = table_c_q7[k];
       const T s_q7 = table_s_q7[k];
       // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+      const T R6_00 = c_q1 * prep.c_Ry0;
+      const T R6_01 = -prep.c_Ry0 * s_q1;
+      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
       // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
+      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
       // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
+      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
+      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
+      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
       // Tz1 (fixed)
-      const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * R5_12 + p8_1;
-      const T p9_2 = T(0.34) * R5_22 + p8_2;
+      const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
+      const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
+      const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
       // Rx1
-      const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+      const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+      const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+      const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+      const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+      const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
       // Rz(q2)
       const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
       const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
@@ -1856,20 +812,20 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
       const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
       // Tx2
-      const T p12_0 = R11_00 * params[10] + p9_0;
-      const T p12_1 = R11_10 * params[10] + p9_1;
-      const T p12_2 = R11_20 * params[10] + p9_2;
+      const T p12_0 = R11_00 * prep.Tx2 + p9_0;
+      const T p12_1 = R11_10 * prep.Tx2 + p9_1;
+      const T p12_2 = R11_20 * prep.Tx2 + p9_2;
       // Ty2
-      const T p13_0 = R11_01 * params[11] + p12_0;
-      const T p13_1 = R11_11 * params[11] + p12_1;
-      const T p13_2 = R11_21 * params[11] + p12_2;
+      const T p13_0 = R11_01 * prep.Ty2 + p12_0;
+      const T p13_1 = R11_11 * prep.Ty2 + p12_1;
+      const T p13_2 = R11_21 * prep.Ty2 + p12_2;
       // Rx2
-      const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-      const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-      const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-      const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-      const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-      const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
+      const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
+      const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
+      const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
+      const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
+      const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
+      const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
       // Rz(q3)
       const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
       const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
@@ -1878,24 +834,24 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
       const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
       // Tx3
-      const T p16_0 = R15_00 * params[14] + p13_0;
-      const T p16_1 = R15_10 * params[14] + p13_1;
-      const T p16_2 = R15_20 * params[14] + p13_2;
+      const T p16_0 = R15_00 * prep.Tx3 + p13_0;
+      const T p16_1 = R15_10 * prep.Tx3 + p13_1;
+      const T p16_2 = R15_20 * prep.Tx3 + p13_2;
       // Ty3
-      const T p17_0 = R15_01 * params[15] + p16_0;
-      const T p17_1 = R15_11 * params[15] + p16_1;
-      const T p17_2 = R15_21 * params[15] + p16_2;
+      const T p17_0 = R15_01 * prep.Ty3 + p16_0;
+      const T p17_1 = R15_11 * prep.Ty3 + p16_1;
+      const T p17_2 = R15_21 * prep.Ty3 + p16_2;
       // Tz3 (fixed)
       const T p18_0 = T(0.4) * R14_02 + p17_0;
       const T p18_1 = T(0.4) * R14_12 + p17_1;
       const T p18_2 = T(0.4) * R14_22 + p17_2;
       // Rx3
-      const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-      const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-      const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-      const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-      const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-      const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
+      const T R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
+      const T R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
+      const T R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
+      const T R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
+      const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
+      const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
       // Rz(q4)
       const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
       const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
@@ -1904,20 +860,20 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
       const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
       // Tx4
-      const T p21_0 = R20_00 * params[18] + p18_0;
-      const T p21_1 = R20_10 * params[18] + p18_1;
-      const T p21_2 = R20_20 * params[18] + p18_2;
+      const T p21_0 = R20_00 * prep.Tx4 + p18_0;
+      const T p21_1 = R20_10 * prep.Tx4 + p18_1;
+      const T p21_2 = R20_20 * prep.Tx4 + p18_2;
       // Ty4
-      const T p22_0 = R20_01 * params[19] + p21_0;
-      const T p22_1 = R20_11 * params[19] + p21_1;
-      const T p22_2 = R20_21 * params[19] + p21_2;
+      const T p22_0 = R20_01 * prep.Ty4 + p21_0;
+      const T p22_1 = R20_11 * prep.Ty4 + p21_1;
+      const T p22_2 = R20_21 * prep.Ty4 + p21_2;
       // Rx4
-      const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-      const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-      const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-      const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-      const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-      const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
+      const T R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
+      const T R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
+      const T R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
+      const T R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
+      const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
+      const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
       // Rz(q5)
       const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
       const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
@@ -1926,24 +882,24 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
       const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
       // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
+      const T p25_0 = R24_00 * prep.Tx5 + p22_0;
+      const T p25_1 = R24_10 * prep.Tx5 + p22_1;
+      const T p25_2 = R24_20 * prep.Tx5 + p22_2;
       // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
+      const T p26_0 = R24_01 * prep.Ty5 + p25_0;
+      const T p26_1 = R24_11 * prep.Ty5 + p25_1;
+      const T p26_2 = R24_21 * prep.Ty5 + p25_2;
       // Tz5 (fixed)
       const T p27_0 = T(0.4) * R23_02 + p26_0;
       const T p27_1 = T(0.4) * R23_12 + p26_1;
       const T p27_2 = T(0.4) * R23_22 + p26_2;
       // Rx5
-      const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
+      const T R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+      const T R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+      const T R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+      const T R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+      const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+      const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
       // Rz(q6)
       const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
       const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
@@ -1952,20 +908,20 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
       const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
       // Tx6
-      const T p30_0 = R29_00 * params[26] + p27_0;
-      const T p30_1 = R29_10 * params[26] + p27_1;
-      const T p30_2 = R29_20 * params[26] + p27_2;
+      const T p30_0 = R29_00 * prep.Tx6 + p27_0;
+      const T p30_1 = R29_10 * prep.Tx6 + p27_1;
+      const T p30_2 = R29_20 * prep.Tx6 + p27_2;
       // Ty6
-      const T p31_0 = R29_01 * params[27] + p30_0;
-      const T p31_1 = R29_11 * params[27] + p30_1;
-      const T p31_2 = R29_21 * params[27] + p30_2;
+      const T p31_0 = R29_01 * prep.Ty6 + p30_0;
+      const T p31_1 = R29_11 * prep.Ty6 + p30_1;
+      const T p31_2 = R29_21 * prep.Ty6 + p30_2;
       // Rx6
-      const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-      const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-      const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-      const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-      const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-      const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
+      const T R32_01 = R28_02 * prep.s_Rx6 + R29_01 * prep.c_Rx6;
+      const T R32_02 = R28_02 * prep.c_Rx6 - R29_01 * prep.s_Rx6;
+      const T R32_11 = R28_12 * prep.s_Rx6 + R29_11 * prep.c_Rx6;
+      const T R32_12 = R28_12 * prep.c_Rx6 - R29_11 * prep.s_Rx6;
+      const T R32_21 = R28_22 * prep.s_Rx6 + R29_21 * prep.c_Rx6;
+      const T R32_22 = R28_22 * prep.c_Rx6 - R29_21 * prep.s_Rx6;
       // Rz(q7)
       const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
       const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
@@ -1974,1139 +930,46 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
       const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
       // Tx7
-      const T p34_0 = R33_00 * params[30] + p31_0;
-      const T p34_1 = R33_10 * params[30] + p31_1;
-      const T p34_2 = R33_20 * params[30] + p31_2;
+      const T p34_0 = R33_00 * prep.Tx7 + p31_0;
+      const T p34_1 = R33_10 * prep.Tx7 + p31_1;
+      const T p34_2 = R33_20 * prep.Tx7 + p31_2;
       // Ty7
-      const T p35_0 = R33_01 * params[31] + p34_0;
-      const T p35_1 = R33_11 * params[31] + p34_1;
-      const T p35_2 = R33_21 * params[31] + p34_2;
+      const T p35_0 = R33_01 * prep.Ty7 + p34_0;
+      const T p35_1 = R33_11 * prep.Ty7 + p34_1;
+      const T p35_2 = R33_21 * prep.Ty7 + p34_2;
       // Tz7 (fixed)
       const T p36_0 = T(0.126) * R32_02 + p35_0;
       const T p36_1 = T(0.126) * R32_12 + p35_1;
       const T p36_2 = T(0.126) * R32_22 + p35_2;
       // Rx7
-      const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-      const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-      const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-      const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-      const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-      const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
+      const T R37_01 = R32_02 * prep.s_Rx7 + R33_01 * prep.c_Rx7;
+      const T R37_02 = R32_02 * prep.c_Rx7 - R33_01 * prep.s_Rx7;
+      const T R37_11 = R32_12 * prep.s_Rx7 + R33_11 * prep.c_Rx7;
+      const T R37_12 = R32_12 * prep.c_Rx7 - R33_11 * prep.s_Rx7;
+      const T R37_21 = R32_22 * prep.s_Rx7 + R33_21 * prep.c_Rx7;
+      const T R37_22 = R32_22 * prep.c_Rx7 - R33_21 * prep.s_Rx7;
       // Ry7
-      const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-      const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-      const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-      const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-      const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-      const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-      // tool point
-      const T tool_0 = T(0.06) * R38_02 + p36_0;
-      const T tool_1 = T(0.06) * R38_12 + p36_1;
-      const T tool_2 = T(0.06) * R38_22 + p36_2;
-      out_0[k] = R38_00;
-      out_1[k] = R37_01;
-      out_2[k] = R38_02;
-      out_3[k] = R38_10;
-      out_4[k] = R37_11;
-      out_5[k] = R38_12;
-      out_6[k] = R38_20;
-      out_7[k] = R37_21;
-      out_8[k] = R38_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-    }
-  }
-}
-
-// Cost per pose: 14 sin/cos, 265 multiplications, 189 additions.
-template <class T>
-void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-      joint_values_6[k] = q[(start + k) * dof + 6];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block], table_c_q7[block], table_s_q7[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-      detail::sincos(joint_values_6[k] + params[29], table_s_q7[k], table_c_q7[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      const T c_q7 = table_c_q7[k];
-      const T s_q7 = table_s_q7[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Tz1 (fixed)
-      const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * R5_12 + p8_1;
-      const T p9_2 = T(0.34) * R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * params[10] + p9_0;
-      const T p12_1 = R11_10 * params[10] + p9_1;
-      const T p12_2 = R11_20 * params[10] + p9_2;
-      // Ty2
-      const T p13_0 = R11_01 * params[11] + p12_0;
-      const T p13_1 = R11_11 * params[11] + p12_1;
-      const T p13_2 = R11_21 * params[11] + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-      const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-      const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-      const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-      const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-      const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-      // Rz(q3)
-      const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-      const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-      const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-      const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-      const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-      const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-      // Tx3
-      const T p16_0 = R15_00 * params[14] + p13_0;
-      const T p16_1 = R15_10 * params[14] + p13_1;
-      const T p16_2 = R15_20 * params[14] + p13_2;
-      // Ty3
-      const T p17_0 = R15_01 * params[15] + p16_0;
-      const T p17_1 = R15_11 * params[15] + p16_1;
-      const T p17_2 = R15_21 * params[15] + p16_2;
-      // Tz3 (fixed)
-      const T p18_0 = T(0.4) * R14_02 + p17_0;
-      const T p18_1 = T(0.4) * R14_12 + p17_1;
-      const T p18_2 = T(0.4) * R14_22 + p17_2;
-      // Rx3
-      const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-      const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-      const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-      const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-      const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-      const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-      // Rz(q4)
-      const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-      const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-      const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-      const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-      const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-      const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-      // Tx4
-      const T p21_0 = R20_00 * params[18] + p18_0;
-      const T p21_1 = R20_10 * params[18] + p18_1;
-      const T p21_2 = R20_20 * params[18] + p18_2;
-      // Ty4
-      const T p22_0 = R20_01 * params[19] + p21_0;
-      const T p22_1 = R20_11 * params[19] + p21_1;
-      const T p22_2 = R20_21 * params[19] + p21_2;
-      // Rx4
-      const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-      const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-      const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-      const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-      const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-      const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-      const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-      const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Tz5 (fixed)
-      const T p27_0 = T(0.4) * R23_02 + p26_0;
-      const T p27_1 = T(0.4) * R23_12 + p26_1;
-      const T p27_2 = T(0.4) * R23_22 + p26_2;
-      // Rx5
-      const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-      const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-      const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-      const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-      const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-      const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p30_0 = R29_00 * params[26] + p27_0;
-      const T p30_1 = R29_10 * params[26] + p27_1;
-      const T p30_2 = R29_20 * params[26] + p27_2;
-      // Ty6
-      const T p31_0 = R29_01 * params[27] + p30_0;
-      const T p31_1 = R29_11 * params[27] + p30_1;
-      const T p31_2 = R29_21 * params[27] + p30_2;
-      // Rx6
-      const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-      const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-      const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-      const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-      const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-      const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-      // Rz(q7)
-      const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-      const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-      const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-      const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-      const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-      const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-      // Tx7
-      const T p34_0 = R33_00 * params[30] + p31_0;
-      const T p34_1 = R33_10 * params[30] + p31_1;
-      const T p34_2 = R33_20 * params[30] + p31_2;
-      // Ty7
-      const T p35_0 = R33_01 * params[31] + p34_0;
-      const T p35_1 = R33_11 * params[31] + p34_1;
-      const T p35_2 = R33_21 * params[31] + p34_2;
-      // Tz7 (fixed)
-      const T p36_0 = T(0.126) * R32_02 + p35_0;
-      const T p36_1 = T(0.126) * R32_12 + p35_1;
-      const T p36_2 = T(0.126) * R32_22 + p35_2;
-      // Rx7
-      const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-      const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-      const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-      // Ry7
-      const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-      const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-      const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-      // tool point
-      const T tool_0 = T(0.06) * R38_02 + p36_0;
-      const T tool_1 = T(0.06) * R38_12 + p36_1;
-      const T tool_2 = T(0.06) * R38_22 + p36_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever11_0 = tool_0 - p9_0;
-      const T lever11_1 = tool_1 - p9_1;
-      const T lever11_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever15_0 = tool_0 - p13_0;
-      const T lever15_1 = tool_1 - p13_1;
-      const T lever15_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever20_0 = tool_0 - p18_0;
-      const T lever20_1 = tool_1 - p18_1;
-      const T lever20_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever29_0 = tool_0 - p27_0;
-      const T lever29_1 = tool_1 - p27_1;
-      const T lever29_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rz(q7)
-      const T lever33_0 = tool_0 - p31_0;
-      const T lever33_1 = tool_1 - p31_1;
-      const T lever33_2 = tool_2 - p31_2;
-      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_1[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      out_2[k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-      out_3[k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-      out_4[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_5[k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-      out_6[k] = R32_12 * lever33_2 - R32_22 * lever33_1;
-      out_7[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_8[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      out_9[k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-      out_10[k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-      out_11[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_12[k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      out_13[k] = R32_22 * lever33_0 - R32_02 * lever33_2;
-      out_14[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_15[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      out_16[k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-      out_17[k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-      out_18[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_19[k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      out_20[k] = R32_02 * lever33_1 - R32_12 * lever33_0;
-      out_21[k] = s_Ry0;
-      out_22[k] = R10_02;
-      out_23[k] = R14_02;
-      out_24[k] = R19_02;
-      out_25[k] = R23_02;
-      out_26[k] = R28_02;
-      out_27[k] = R32_02;
-      out_28[k] = R5_12;
-      out_29[k] = R10_12;
-      out_30[k] = R14_12;
-      out_31[k] = R19_12;
-      out_32[k] = R23_12;
-      out_33[k] = R28_12;
-      out_34[k] = R32_12;
-      out_35[k] = R5_22;
-      out_36[k] = R10_22;
-      out_37[k] = R14_22;
-      out_38[k] = R19_22;
-      out_39[k] = R23_22;
-      out_40[k] = R28_22;
-      out_41[k] = R32_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // joint Jacobian, 6 x 7, row-major
-      J_pose[0] = out_0[k];
-      J_pose[1] = out_1[k];
-      J_pose[2] = out_2[k];
-      J_pose[3] = out_3[k];
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_5[k];
-      J_pose[6] = out_6[k];
-      J_pose[7] = out_7[k];
-      J_pose[8] = out_8[k];
-      J_pose[9] = out_9[k];
-      J_pose[10] = out_10[k];
-      J_pose[11] = out_11[k];
-      J_pose[12] = out_12[k];
-      J_pose[13] = out_13[k];
-      J_pose[14] = out_14[k];
-      J_pose[15] = out_15[k];
-      J_pose[16] = out_16[k];
-      J_pose[17] = out_17[k];
-      J_pose[18] = out_18[k];
-      J_pose[19] = out_19[k];
-      J_pose[20] = out_20[k];
-      J_pose[21] = out_21[k];
-      J_pose[22] = out_22[k];
-      J_pose[23] = out_23[k];
-      J_pose[24] = out_24[k];
-      J_pose[25] = out_25[k];
-      J_pose[26] = out_26[k];
-      J_pose[27] = out_27[k];
-      J_pose[28] = out_28[k];
-      J_pose[29] = out_29[k];
-      J_pose[30] = out_30[k];
-      J_pose[31] = out_31[k];
-      J_pose[32] = out_32[k];
-      J_pose[33] = out_33[k];
-      J_pose[34] = out_34[k];
-      J_pose[35] = out_35[k];
-      J_pose[36] = out_36[k];
-      J_pose[37] = out_37[k];
-      J_pose[38] = out_38[k];
-      J_pose[39] = out_39[k];
-      J_pose[40] = out_40[k];
-      J_pose[41] = out_41[k];
-    }
-  }
-}
-
-// Cost per pose: 14 sin/cos, 277 multiplications, 195 additions.
-template <class T>
-void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
-                                   T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-      joint_values_6[k] = q[(start + k) * dof + 6];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block], table_c_q7[block], table_s_q7[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-      detail::sincos(joint_values_6[k] + params[29], table_s_q7[k], table_c_q7[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block], out_50[block], out_51[block], out_52[block], out_53[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      const T c_q7 = table_c_q7[k];
-      const T s_q7 = table_s_q7[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Tz1 (fixed)
-      const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * R5_12 + p8_1;
-      const T p9_2 = T(0.34) * R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * params[10] + p9_0;
-      const T p12_1 = R11_10 * params[10] + p9_1;
-      const T p12_2 = R11_20 * params[10] + p9_2;
-      // Ty2
-      const T p13_0 = R11_01 * params[11] + p12_0;
-      const T p13_1 = R11_11 * params[11] + p12_1;
-      const T p13_2 = R11_21 * params[11] + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-      const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-      const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-      const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-      const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-      const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-      // Rz(q3)
-      const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-      const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-      const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-      const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-      const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-      const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-      // Tx3
-      const T p16_0 = R15_00 * params[14] + p13_0;
-      const T p16_1 = R15_10 * params[14] + p13_1;
-      const T p16_2 = R15_20 * params[14] + p13_2;
-      // Ty3
-      const T p17_0 = R15_01 * params[15] + p16_0;
-      const T p17_1 = R15_11 * params[15] + p16_1;
-      const T p17_2 = R15_21 * params[15] + p16_2;
-      // Tz3 (fixed)
-      const T p18_0 = T(0.4) * R14_02 + p17_0;
-      const T p18_1 = T(0.4) * R14_12 + p17_1;
-      const T p18_2 = T(0.4) * R14_22 + p17_2;
-      // Rx3
-      const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-      const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-      const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-      const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-      const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-      const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-      // Rz(q4)
-      const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-      const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-      const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-      const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-      const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-      const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-      // Tx4
-      const T p21_0 = R20_00 * params[18] + p18_0;
-      const T p21_1 = R20_10 * params[18] + p18_1;
-      const T p21_2 = R20_20 * params[18] + p18_2;
-      // Ty4
-      const T p22_0 = R20_01 * params[19] + p21_0;
-      const T p22_1 = R20_11 * params[19] + p21_1;
-      const T p22_2 = R20_21 * params[19] + p21_2;
-      // Rx4
-      const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-      const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-      const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-      const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-      const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-      const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-      const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-      const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Tz5 (fixed)
-      const T p27_0 = T(0.4) * R23_02 + p26_0;
-      const T p27_1 = T(0.4) * R23_12 + p26_1;
-      const T p27_2 = T(0.4) * R23_22 + p26_2;
-      // Rx5
-      const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-      const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-      const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-      const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-      const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-      const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p30_0 = R29_00 * params[26] + p27_0;
-      const T p30_1 = R29_10 * params[26] + p27_1;
-      const T p30_2 = R29_20 * params[26] + p27_2;
-      // Ty6
-      const T p31_0 = R29_01 * params[27] + p30_0;
-      const T p31_1 = R29_11 * params[27] + p30_1;
-      const T p31_2 = R29_21 * params[27] + p30_2;
-      // Rx6
-      const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-      const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-      const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-      const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-      const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-      const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-      // Rz(q7)
-      const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-      const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-      const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-      const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-      const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-      const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-      // Tx7
-      const T p34_0 = R33_00 * params[30] + p31_0;
-      const T p34_1 = R33_10 * params[30] + p31_1;
-      const T p34_2 = R33_20 * params[30] + p31_2;
-      // Ty7
-      const T p35_0 = R33_01 * params[31] + p34_0;
-      const T p35_1 = R33_11 * params[31] + p34_1;
-      const T p35_2 = R33_21 * params[31] + p34_2;
-      // Tz7 (fixed)
-      const T p36_0 = T(0.126) * R32_02 + p35_0;
-      const T p36_1 = T(0.126) * R32_12 + p35_1;
-      const T p36_2 = T(0.126) * R32_22 + p35_2;
-      // Rx7
-      const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-      const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-      const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-      const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-      const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-      const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-      // Ry7
-      const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-      const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-      const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-      const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-      const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-      const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
-      // tool point
-      const T tool_0 = T(0.06) * R38_02 + p36_0;
-      const T tool_1 = T(0.06) * R38_12 + p36_1;
-      const T tool_2 = T(0.06) * R38_22 + p36_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever11_0 = tool_0 - p9_0;
-      const T lever11_1 = tool_1 - p9_1;
-      const T lever11_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever15_0 = tool_0 - p13_0;
-      const T lever15_1 = tool_1 - p13_1;
-      const T lever15_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever20_0 = tool_0 - p18_0;
-      const T lever20_1 = tool_1 - p18_1;
-      const T lever20_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever29_0 = tool_0 - p27_0;
-      const T lever29_1 = tool_1 - p27_1;
-      const T lever29_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rz(q7)
-      const T lever33_0 = tool_0 - p31_0;
-      const T lever33_1 = tool_1 - p31_1;
-      const T lever33_2 = tool_2 - p31_2;
-      out_0[k] = R38_00;
-      out_1[k] = R37_01;
-      out_2[k] = R38_02;
-      out_3[k] = R38_10;
-      out_4[k] = R37_11;
-      out_5[k] = R38_12;
-      out_6[k] = R38_20;
-      out_7[k] = R37_21;
-      out_8[k] = R38_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_13[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      out_14[k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-      out_15[k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-      out_16[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_17[k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-      out_18[k] = R32_12 * lever33_2 - R32_22 * lever33_1;
-      out_19[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_20[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      out_21[k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-      out_22[k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-      out_23[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_24[k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      out_25[k] = R32_22 * lever33_0 - R32_02 * lever33_2;
-      out_26[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_27[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      out_28[k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-      out_29[k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-      out_30[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_31[k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      out_32[k] = R32_02 * lever33_1 - R32_12 * lever33_0;
-      out_33[k] = s_Ry0;
-      out_34[k] = R10_02;
-      out_35[k] = R14_02;
-      out_36[k] = R19_02;
-      out_37[k] = R23_02;
-      out_38[k] = R28_02;
-      out_39[k] = R32_02;
-      out_40[k] = R5_12;
-      out_41[k] = R10_12;
-      out_42[k] = R14_12;
-      out_43[k] = R19_12;
-      out_44[k] = R23_12;
-      out_45[k] = R28_12;
-      out_46[k] = R32_12;
-      out_47[k] = R5_22;
-      out_48[k] = R10_22;
-      out_49[k] = R14_22;
-      out_50[k] = R19_22;
-      out_51[k] = R23_22;
-      out_52[k] = R28_22;
-      out_53[k] = R32_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-      // joint Jacobian, 6 x 7, row-major
-      J_pose[0] = out_12[k];
-      J_pose[1] = out_13[k];
-      J_pose[2] = out_14[k];
-      J_pose[3] = out_15[k];
-      J_pose[4] = out_16[k];
-      J_pose[5] = out_17[k];
-      J_pose[6] = out_18[k];
-      J_pose[7] = out_19[k];
-      J_pose[8] = out_20[k];
-      J_pose[9] = out_21[k];
-      J_pose[10] = out_22[k];
-      J_pose[11] = out_23[k];
-      J_pose[12] = out_24[k];
-      J_pose[13] = out_25[k];
-      J_pose[14] = out_26[k];
-      J_pose[15] = out_27[k];
-      J_pose[16] = out_28[k];
-      J_pose[17] = out_29[k];
-      J_pose[18] = out_30[k];
-      J_pose[19] = out_31[k];
-      J_pose[20] = out_32[k];
-      J_pose[21] = out_33[k];
-      J_pose[22] = out_34[k];
-      J_pose[23] = out_35[k];
-      J_pose[24] = out_36[k];
-      J_pose[25] = out_37[k];
-      J_pose[26] = out_38[k];
-      J_pose[27] = out_39[k];
-      J_pose[28] = out_40[k];
-      J_pose[29] = out_41[k];
-      J_pose[30] = out_42[k];
-      J_pose[31] = out_43[k];
-      J_pose[32] = out_44[k];
-      J_pose[33] = out_45[k];
-      J_pose[34] = out_46[k];
-      J_pose[35] = out_47[k];
-      J_pose[36] = out_48[k];
-      J_pose[37] = out_49[k];
-      J_pose[38] = out_50[k];
-      J_pose[39] = out_51[k];
-      J_pose[40] = out_52[k];
-      J_pose[41] = out_53[k];
-    }
-  }
-}
-
-// Cost per pose: 14 sin/cos, 329 multiplications, 251 additions.
-template <class T>
-void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[12]);
-  const T s_Rx2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Rx7
-  const T c_Rx7 = cos(params[32]);
-  const T s_Rx7 = sin(params[32]);
-  // Ry7
-  const T c_Ry7 = cos(params[33]);
-  const T s_Ry7 = sin(params[33]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-      joint_values_6[k] = q[(start + k) * dof + 6];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block], table_c_q7[block], table_s_q7[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-      detail::sincos(joint_values_6[k] + params[29], table_s_q7[k], table_c_q7[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block], out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block], out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block], out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block], out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block], out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block], out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block], out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block], out_99[block], out_100[block], out_101[block], out_102[block], out_103[block], out_104[block], out_105[block], out_106[block], out_107[block], out_108[block], out_109[block], out_110[block], out_111[block], out_112[block], out_113[block], out_114[block], out_115[block], out_116[block], out_117[block], out_118[block], out_119[block], out_120[block], out_121[block], out_122[block], out_123[block], out_124[block], out_125[block], out_126[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      const T c_q7 = table_c_q7[k];
-      const T s_q7 = table_s_q7[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Tz1 (fixed)
-      const T p9_0 = T(0.34) * s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * R5_12 + p8_1;
-      const T p9_2 = T(0.34) * R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R10_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R10_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R10_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R10_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R10_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * params[10] + p9_0;
-      const T p12_1 = R11_10 * params[10] + p9_1;
-      const T p12_2 = R11_20 * params[10] + p9_2;
-      // Ty2
-      const T p13_0 = R11_01 * params[11] + p12_0;
-      const T p13_1 = R11_11 * params[11] + p12_1;
-      const T p13_2 = R11_21 * params[11] + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * s_Rx2 + R11_01 * c_Rx2;
-      const T R14_02 = R10_02 * c_Rx2 - R11_01 * s_Rx2;
-      const T R14_11 = R10_12 * s_Rx2 + R11_11 * c_Rx2;
-      const T R14_12 = R10_12 * c_Rx2 - R11_11 * s_Rx2;
-      const T R14_21 = R10_22 * s_Rx2 + R11_21 * c_Rx2;
-      const T R14_22 = R10_22 * c_Rx2 - R11_21 * s_Rx2;
-      // Rz(q3)
-      const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-      const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-      const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-      const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-      const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-      const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-      // Tx3
-      const T p16_0 = R15_00 * params[14] + p13_0;
-      const T p16_1 = R15_10 * params[14] + p13_1;
-      const T p16_2 = R15_20 * params[14] + p13_2;
-      // Ty3
-      const T p17_0 = R15_01 * params[15] + p16_0;
-      const T p17_1 = R15_11 * params[15] + p16_1;
-      const T p17_2 = R15_21 * params[15] + p16_2;
-      // Tz3 (fixed)
-      const T p18_0 = T(0.4) * R14_02 + p17_0;
-      const T p18_1 = T(0.4) * R14_12 + p17_1;
-      const T p18_2 = T(0.4) * R14_22 + p17_2;
-      // Rx3
-      const T R19_01 = R14_02 * s_Rx3 + R15_01 * c_Rx3;
-      const T R19_02 = R14_02 * c_Rx3 - R15_01 * s_Rx3;
-      const T R19_11 = R14_12 * s_Rx3 + R15_11 * c_Rx3;
-      const T R19_12 = R14_12 * c_Rx3 - R15_11 * s_Rx3;
-      const T R19_21 = R14_22 * s_Rx3 + R15_21 * c_Rx3;
-      const T R19_22 = R14_22 * c_Rx3 - R15_21 * s_Rx3;
-      // Rz(q4)
-      const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-      const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-      const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-      const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-      const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-      const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-      // Tx4
-      const T p21_0 = R20_00 * params[18] + p18_0;
-      const T p21_1 = R20_10 * params[18] + p18_1;
-      const T p21_2 = R20_20 * params[18] + p18_2;
-      // Ty4
-      const T p22_0 = R20_01 * params[19] + p21_0;
-      const T p22_1 = R20_11 * params[19] + p21_1;
-      const T p22_2 = R20_21 * params[19] + p21_2;
-      // Rx4
-      const T R23_01 = R19_02 * s_Rx4 + R20_01 * c_Rx4;
-      const T R23_02 = R19_02 * c_Rx4 - R20_01 * s_Rx4;
-      const T R23_11 = R19_12 * s_Rx4 + R20_11 * c_Rx4;
-      const T R23_12 = R19_12 * c_Rx4 - R20_11 * s_Rx4;
-      const T R23_21 = R19_22 * s_Rx4 + R20_21 * c_Rx4;
-      const T R23_22 = R19_22 * c_Rx4 - R20_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-      const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-      const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Tz5 (fixed)
-      const T p27_0 = T(0.4) * R23_02 + p26_0;
-      const T p27_1 = T(0.4) * R23_12 + p26_1;
-      const T p27_2 = T(0.4) * R23_22 + p26_2;
-      // Rx5
-      const T R28_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R28_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R28_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R28_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R28_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R28_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-      const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-      const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-      const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-      const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-      const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p30_0 = R29_00 * params[26] + p27_0;
-      const T p30_1 = R29_10 * params[26] + p27_1;
-      const T p30_2 = R29_20 * params[26] + p27_2;
-      // Ty6
-      const T p31_0 = R29_01 * params[27] + p30_0;
-      const T p31_1 = R29_11 * params[27] + p30_1;
-      const T p31_2 = R29_21 * params[27] + p30_2;
-      // Rx6
-      const T R32_01 = R28_02 * s_Rx6 + R29_01 * c_Rx6;
-      const T R32_02 = R28_02 * c_Rx6 - R29_01 * s_Rx6;
-      const T R32_11 = R28_12 * s_Rx6 + R29_11 * c_Rx6;
-      const T R32_12 = R28_12 * c_Rx6 - R29_11 * s_Rx6;
-      const T R32_21 = R28_22 * s_Rx6 + R29_21 * c_Rx6;
-      const T R32_22 = R28_22 * c_Rx6 - R29_21 * s_Rx6;
-      // Rz(q7)
-      const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-      const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-      const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-      const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-      const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-      const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-      // Tx7
-      const T p34_0 = R33_00 * params[30] + p31_0;
-      const T p34_1 = R33_10 * params[30] + p31_1;
-      const T p34_2 = R33_20 * params[30] + p31_2;
-      // Ty7
-      const T p35_0 = R33_01 * params[31] + p34_0;
-      const T p35_1 = R33_11 * params[31] + p34_1;
-      const T p35_2 = R33_21 * params[31] + p34_2;
-      // Tz7 (fixed)
-      const T p36_0 = T(0.126) * R32_02 + p35_0;
-      const T p36_1 = T(0.126) * R32_12 + p35_1;
-      const T p36_2 = T(0.126) * R32_22 + p35_2;
-      // Rx7
-      const T R37_01 = R32_02 * s_Rx7 + R33_01 * c_Rx7;
-      const T R37_02 = R32_02 * c_Rx7 - R33_01 * s_Rx7;
-      const T R37_11 = R32_12 * s_Rx7 + R33_11 * c_Rx7;
-      const T R37_12 = R32_12 * c_Rx7 - R33_11 * s_Rx7;
-      const T R37_21 = R32_22 * s_Rx7 + R33_21 * c_Rx7;
-      const T R37_22 = R32_22 * c_Rx7 - R33_21 * s_Rx7;
-      // Ry7
-      const T R38_00 = R33_00 * c_Ry7 - R37_02 * s_Ry7;
-      const T R38_02 = R33_00 * s_Ry7 + R37_02 * c_Ry7;
-      const T R38_10 = R33_10 * c_Ry7 - R37_12 * s_Ry7;
-      const T R38_12 = R33_10 * s_Ry7 + R37_12 * c_Ry7;
-      const T R38_20 = R33_20 * c_Ry7 - R37_22 * s_Ry7;
-      const T R38_22 = R33_20 * s_Ry7 + R37_22 * c_Ry7;
+      const T R38_00 = R33_00 * prep.c_Ry7 - R37_02 * prep.s_Ry7;
+      const T R38_02 = R33_00 * prep.s_Ry7 + R37_02 * prep.c_Ry7;
+      const T R38_10 = R33_10 * prep.c_Ry7 - R37_12 * prep.s_Ry7;
+      const T R38_12 = R33_10 * prep.s_Ry7 + R37_12 * prep.c_Ry7;
+      const T R38_20 = R33_20 * prep.c_Ry7 - R37_22 * prep.s_Ry7;
+      const T R38_22 = R33_20 * prep.s_Ry7 + R37_22 * prep.c_Ry7;
       // tool point
       const T tool_0 = T(0.06) * R38_02 + p36_0;
       const T tool_1 = T(0.06) * R38_12 + p36_1;
       const T tool_2 = T(0.06) * R38_22 + p36_2;
       // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - params[1];
-      const T lever4_2 = tool_2 - params[2];
+      const T lever4_1 = tool_1 - prep.Ty0;
+      const T lever4_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - params[0];
-      const T lever5_1 = tool_1 - params[1];
-      const T lever5_2 = tool_2 - params[2];
+      const T lever5_0 = tool_0 - prep.Tx0;
+      const T lever5_1 = tool_1 - prep.Ty0;
+      const T lever5_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
+      const T lever6_0 = tool_0 - prep.Tx0;
+      const T lever6_1 = tool_1 - prep.Ty0;
+      const T lever6_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Rx1
       const T lever10_0 = tool_0 - p9_0;
       const T lever10_1 = tool_1 - p9_1;
@@ -3163,408 +1026,632 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       const T lever38_0 = tool_0 - p36_0;
       const T lever38_1 = tool_1 - p36_1;
       const T lever38_2 = tool_2 - p36_2;
-      out_0[k] = tool_0;
-      out_1[k] = tool_1;
-      out_2[k] = tool_2;
-      out_3[k] = R38_00;
-      out_4[k] = R37_01;
-      out_5[k] = R38_02;
-      out_6[k] = R38_10;
-      out_7[k] = R37_11;
-      out_8[k] = R38_12;
-      out_9[k] = R38_20;
-      out_10[k] = R37_21;
-      out_11[k] = R38_22;
-      out_12[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-      out_13[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_14[k] = R6_00;
-      out_15[k] = R6_01;
-      out_16[k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-      out_17[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      out_18[k] = R11_00;
-      out_19[k] = R11_01;
-      out_20[k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-      out_21[k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-      out_22[k] = R15_00;
-      out_23[k] = R15_01;
-      out_24[k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-      out_25[k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-      out_26[k] = R20_00;
-      out_27[k] = R20_01;
-      out_28[k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-      out_29[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_30[k] = R24_00;
-      out_31[k] = R24_01;
-      out_32[k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-      out_33[k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-      out_34[k] = R29_00;
-      out_35[k] = R29_01;
-      out_36[k] = R29_10 * lever32_2 - R29_20 * lever32_1;
-      out_37[k] = R32_12 * lever33_2 - R32_22 * lever33_1;
-      out_38[k] = R33_00;
-      out_39[k] = R33_01;
-      out_40[k] = R33_10 * lever37_2 - R33_20 * lever37_1;
-      out_41[k] = R37_11 * lever38_2 - R37_21 * lever38_1;
-      out_42[k] = -lever4_2;
-      out_43[k] = lever5_0 * s_Rx0;
-      out_44[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_45[k] = R6_10;
-      out_46[k] = R6_11;
-      out_47[k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-      out_48[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      out_49[k] = R11_10;
-      out_50[k] = R11_11;
-      out_51[k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-      out_52[k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-      out_53[k] = R15_10;
-      out_54[k] = R15_11;
-      out_55[k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-      out_56[k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-      out_57[k] = R20_10;
-      out_58[k] = R20_11;
-      out_59[k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-      out_60[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_61[k] = R24_10;
-      out_62[k] = R24_11;
-      out_63[k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-      out_64[k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      out_65[k] = R29_10;
-      out_66[k] = R29_11;
-      out_67[k] = R29_20 * lever32_0 - R29_00 * lever32_2;
-      out_68[k] = R32_22 * lever33_0 - R32_02 * lever33_2;
-      out_69[k] = R33_10;
-      out_70[k] = R33_11;
-      out_71[k] = R33_20 * lever37_0 - R33_00 * lever37_2;
-      out_72[k] = R37_21 * lever38_0 - R37_01 * lever38_2;
-      out_73[k] = lever4_1;
-      out_74[k] = -c_Rx0 * lever5_0;
-      out_75[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_76[k] = R6_20;
-      out_77[k] = R6_21;
-      out_78[k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-      out_79[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      out_80[k] = R11_20;
-      out_81[k] = R11_21;
-      out_82[k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-      out_83[k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-      out_84[k] = R15_20;
-      out_85[k] = R15_21;
-      out_86[k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-      out_87[k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-      out_88[k] = R20_20;
-      out_89[k] = R20_21;
-      out_90[k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-      out_91[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_92[k] = R24_20;
-      out_93[k] = R24_21;
-      out_94[k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-      out_95[k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      out_96[k] = R29_20;
-      out_97[k] = R29_21;
-      out_98[k] = R29_00 * lever32_1 - R29_10 * lever32_0;
-      out_99[k] = R32_02 * lever33_1 - R32_12 * lever33_0;
-      out_100[k] = R33_20;
-      out_101[k] = R33_21;
-      out_102[k] = R33_00 * lever37_1 - R33_10 * lever37_0;
-      out_103[k] = R37_01 * lever38_1 - R37_11 * lever38_0;
-      out_104[k] = s_Ry0;
-      out_105[k] = R10_02;
-      out_106[k] = R14_02;
-      out_107[k] = R19_02;
-      out_108[k] = R23_02;
-      out_109[k] = R28_02;
-      out_110[k] = R32_02;
-      out_111[k] = c_Rx0;
-      out_112[k] = R5_12;
-      out_113[k] = R10_12;
-      out_114[k] = R14_12;
-      out_115[k] = R19_12;
-      out_116[k] = R23_12;
-      out_117[k] = R28_12;
-      out_118[k] = R32_12;
-      out_119[k] = s_Rx0;
-      out_120[k] = R5_22;
-      out_121[k] = R10_22;
-      out_122[k] = R14_22;
-      out_123[k] = R19_22;
-      out_124[k] = R23_22;
-      out_125[k] = R28_22;
-      out_126[k] = R32_22;
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_0[k] = R38_00;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_1[k] = R37_01;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_2[k] = R38_02;
+        out_3[k] = R38_10;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_4[k] = R37_11;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_5[k] = R38_12;
+        out_6[k] = R38_20;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_7[k] = R37_21;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_8[k] = R38_22;
+        out_9[k] = tool_0;
+        out_10[k] = tool_1;
+        out_11[k] = tool_2;
+      }
+      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
+        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out_13[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out_14[k] = R14_12 * lever15_2 - R14_22 * lever15_1;
+        out_15[k] = R19_12 * lever20_2 - R19_22 * lever20_1;
+        out_16[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out_17[k] = R28_12 * lever29_2 - R28_22 * lever29_1;
+        out_18[k] = R32_12 * lever33_2 - R32_22 * lever33_1;
+        out_19[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out_20[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out_21[k] = R14_22 * lever15_0 - R14_02 * lever15_2;
+        out_22[k] = R19_22 * lever20_0 - R19_02 * lever20_2;
+        out_23[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out_24[k] = R28_22 * lever29_0 - R28_02 * lever29_2;
+        out_25[k] = R32_22 * lever33_0 - R32_02 * lever33_2;
+        out_26[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out_27[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out_28[k] = R14_02 * lever15_1 - R14_12 * lever15_0;
+        out_29[k] = R19_02 * lever20_1 - R19_12 * lever20_0;
+        out_30[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out_31[k] = R28_02 * lever29_1 - R28_12 * lever29_0;
+        out_32[k] = R32_02 * lever33_1 - R32_12 * lever33_0;
+        out_33[k] = prep.s_Ry0;
+        out_34[k] = R10_02;
+        out_35[k] = R14_02;
+        out_36[k] = R19_02;
+        out_37[k] = R23_02;
+        out_38[k] = R28_02;
+        out_39[k] = R32_02;
+        out_40[k] = prep.R5_12;
+        out_41[k] = R10_12;
+        out_42[k] = R14_12;
+        out_43[k] = R19_12;
+        out_44[k] = R23_12;
+        out_45[k] = R28_12;
+        out_46[k] = R32_12;
+        out_47[k] = prep.R5_22;
+        out_48[k] = R10_22;
+        out_49[k] = R14_22;
+        out_50[k] = R19_22;
+        out_51[k] = R23_22;
+        out_52[k] = R28_22;
+        out_53[k] = R32_22;
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        out_54[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out_55[k] = R6_00;
+        out_56[k] = R6_01;
+        out_57[k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out_58[k] = R11_00;
+        out_59[k] = R11_01;
+        out_60[k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out_61[k] = R15_00;
+        out_62[k] = R15_01;
+        out_63[k] = R15_10 * lever19_2 - R15_20 * lever19_1;
+        out_64[k] = R20_00;
+        out_65[k] = R20_01;
+        out_66[k] = R20_10 * lever23_2 - R20_20 * lever23_1;
+        out_67[k] = R24_00;
+        out_68[k] = R24_01;
+        out_69[k] = R24_10 * lever28_2 - R24_20 * lever28_1;
+        out_70[k] = R29_00;
+        out_71[k] = R29_01;
+        out_72[k] = R29_10 * lever32_2 - R29_20 * lever32_1;
+        out_73[k] = R33_00;
+        out_74[k] = R33_01;
+        out_75[k] = R33_10 * lever37_2 - R33_20 * lever37_1;
+        out_76[k] = R37_11 * lever38_2 - R37_21 * lever38_1;
+        out_77[k] = -lever4_2;
+        out_78[k] = lever5_0 * prep.s_Rx0;
+        out_79[k] = R6_10;
+        out_80[k] = R6_11;
+        out_81[k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out_82[k] = R11_10;
+        out_83[k] = R11_11;
+        out_84[k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out_85[k] = R15_10;
+        out_86[k] = R15_11;
+        out_87[k] = R15_20 * lever19_0 - R15_00 * lever19_2;
+        out_88[k] = R20_10;
+        out_89[k] = R20_11;
+        out_90[k] = R20_20 * lever23_0 - R20_00 * lever23_2;
+        out_91[k] = R24_10;
+        out_92[k] = R24_11;
+        out_93[k] = R24_20 * lever28_0 - R24_00 * lever28_2;
+        out_94[k] = R29_10;
+        out_95[k] = R29_11;
+        out_96[k] = R29_20 * lever32_0 - R29_00 * lever32_2;
+        out_97[k] = R33_10;
+        out_98[k] = R33_11;
+        out_99[k] = R33_20 * lever37_0 - R33_00 * lever37_2;
+        out_100[k] = R37_21 * lever38_0 - R37_01 * lever38_2;
+        out_101[k] = lever4_1;
+        out_102[k] = -lever5_0 * prep.c_Rx0;
+        out_103[k] = R6_20;
+        out_104[k] = R6_21;
+        out_105[k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out_106[k] = R11_20;
+        out_107[k] = R11_21;
+        out_108[k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out_109[k] = R15_20;
+        out_110[k] = R15_21;
+        out_111[k] = R15_00 * lever19_1 - R15_10 * lever19_0;
+        out_112[k] = R20_20;
+        out_113[k] = R20_21;
+        out_114[k] = R20_00 * lever23_1 - R20_10 * lever23_0;
+        out_115[k] = R24_20;
+        out_116[k] = R24_21;
+        out_117[k] = R24_00 * lever28_1 - R24_10 * lever28_0;
+        out_118[k] = R29_20;
+        out_119[k] = R29_21;
+        out_120[k] = R29_00 * lever32_1 - R29_10 * lever32_0;
+        out_121[k] = R33_20;
+        out_122[k] = R33_21;
+        out_123[k] = R33_00 * lever37_1 - R33_10 * lever37_0;
+        out_124[k] = R37_01 * lever38_1 - R37_11 * lever38_0;
+        out_125[k] = prep.c_Rx0;
+        out_126[k] = prep.s_Rx0;
+      }
     }
     for (int k = 0; k < poses; ++k) {
+      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
+      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
+      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_pose = J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
-      // measurement: tool point, then rotation vector of the end frame
-      if (g_pose != nullptr) {
-        T end_rotation[9];
-        g_pose[0] = out_0[k];
-        g_pose[1] = out_1[k];
-        g_pose[2] = out_2[k];
-        end_rotation[0] = out_3[k];
-        end_rotation[1] = out_4[k];
-        end_rotation[2] = out_5[k];
-        end_rotation[3] = out_6[k];
-        end_rotation[4] = out_7[k];
-        end_rotation[5] = out_8[k];
-        end_rotation[6] = out_9[k];
-        end_rotation[7] = out_10[k];
-        end_rotation[8] = out_11[k];
-        detail::rotation_vector(end_rotation, g_pose + 3);
+      T* const J_g_params_pose =
+          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      if constexpr ((Outputs & support::pose) != 0u) {
+        // end-frame rotation, row-major
+        if (rotation_pose != nullptr) {
+          rotation_pose[0] = out_0[k];
+          rotation_pose[1] = out_1[k];
+          rotation_pose[2] = out_2[k];
+          rotation_pose[3] = out_3[k];
+          rotation_pose[4] = out_4[k];
+          rotation_pose[5] = out_5[k];
+          rotation_pose[6] = out_6[k];
+          rotation_pose[7] = out_7[k];
+          rotation_pose[8] = out_8[k];
+        }
+        // tool point in the base frame
+        if (position_pose != nullptr) {
+          position_pose[0] = out_9[k];
+          position_pose[1] = out_10[k];
+          position_pose[2] = out_11[k];
+        }
       }
-      // identification Jacobian, 6 x 34, row-major
-      if (J_pose != nullptr) {
-        J_pose[0] = T(1.0);
-        J_pose[1] = T(0.0);
-        J_pose[2] = T(0.0);
-        J_pose[3] = T(0.0);
-        J_pose[4] = out_12[k];
-        J_pose[5] = out_13[k];
-        J_pose[6] = out_14[k];
-        J_pose[7] = out_15[k];
-        J_pose[8] = out_16[k];
-        J_pose[9] = out_17[k];
-        J_pose[10] = out_18[k];
-        J_pose[11] = out_19[k];
-        J_pose[12] = out_20[k];
-        J_pose[13] = out_21[k];
-        J_pose[14] = out_22[k];
-        J_pose[15] = out_23[k];
-        J_pose[16] = out_24[k];
-        J_pose[17] = out_25[k];
-        J_pose[18] = out_26[k];
-        J_pose[19] = out_27[k];
-        J_pose[20] = out_28[k];
-        J_pose[21] = out_29[k];
-        J_pose[22] = out_30[k];
-        J_pose[23] = out_31[k];
-        J_pose[24] = out_32[k];
-        J_pose[25] = out_33[k];
-        J_pose[26] = out_34[k];
-        J_pose[27] = out_35[k];
-        J_pose[28] = out_36[k];
-        J_pose[29] = out_37[k];
-        J_pose[30] = out_38[k];
-        J_pose[31] = out_39[k];
-        J_pose[32] = out_40[k];
-        J_pose[33] = out_41[k];
-        J_pose[34] = T(0.0);
-        J_pose[35] = T(1.0);
-        J_pose[36] = T(0.0);
-        J_pose[37] = out_42[k];
-        J_pose[38] = out_43[k];
-        J_pose[39] = out_44[k];
-        J_pose[40] = out_45[k];
-        J_pose[41] = out_46[k];
-        J_pose[42] = out_47[k];
-        J_pose[43] = out_48[k];
-        J_pose[44] = out_49[k];
-        J_pose[45] = out_50[k];
-        J_pose[46] = out_51[k];
-        J_pose[47] = out_52[k];
-        J_pose[48] = out_53[k];
-        J_pose[49] = out_54[k];
-        J_pose[50] = out_55[k];
-        J_pose[51] = out_56[k];
-        J_pose[52] = out_57[k];
-        J_pose[53] = out_58[k];
-        J_pose[54] = out_59[k];
-        J_pose[55] = out_60[k];
-        J_pose[56] = out_61[k];
-        J_pose[57] = out_62[k];
-        J_pose[58] = out_63[k];
-        J_pose[59] = out_64[k];
-        J_pose[60] = out_65[k];
-        J_pose[61] = out_66[k];
-        J_pose[62] = out_67[k];
-        J_pose[63] = out_68[k];
-        J_pose[64] = out_69[k];
-        J_pose[65] = out_70[k];
-        J_pose[66] = out_71[k];
-        J_pose[67] = out_72[k];
-        J_pose[68] = T(0.0);
-        J_pose[69] = T(0.0);
-        J_pose[70] = T(1.0);
-        J_pose[71] = out_73[k];
-        J_pose[72] = out_74[k];
-        J_pose[73] = out_75[k];
-        J_pose[74] = out_76[k];
-        J_pose[75] = out_77[k];
-        J_pose[76] = out_78[k];
-        J_pose[77] = out_79[k];
-        J_pose[78] = out_80[k];
-        J_pose[79] = out_81[k];
-        J_pose[80] = out_82[k];
-        J_pose[81] = out_83[k];
-        J_pose[82] = out_84[k];
-        J_pose[83] = out_85[k];
-        J_pose[84] = out_86[k];
-        J_pose[85] = out_87[k];
-        J_pose[86] = out_88[k];
-        J_pose[87] = out_89[k];
-        J_pose[88] = out_90[k];
-        J_pose[89] = out_91[k];
-        J_pose[90] = out_92[k];
-        J_pose[91] = out_93[k];
-        J_pose[92] = out_94[k];
-        J_pose[93] = out_95[k];
-        J_pose[94] = out_96[k];
-        J_pose[95] = out_97[k];
-        J_pose[96] = out_98[k];
-        J_pose[97] = out_99[k];
-        J_pose[98] = out_100[k];
-        J_pose[99] = out_101[k];
-        J_pose[100] = out_102[k];
-        J_pose[101] = out_103[k];
-        J_pose[102] = T(0.0);
-        J_pose[103] = T(0.0);
-        J_pose[104] = T(0.0);
-        J_pose[105] = T(1.0);
-        J_pose[106] = T(0.0);
-        J_pose[107] = out_104[k];
-        J_pose[108] = T(0.0);
-        J_pose[109] = T(0.0);
-        J_pose[110] = out_14[k];
-        J_pose[111] = out_105[k];
-        J_pose[112] = T(0.0);
-        J_pose[113] = T(0.0);
-        J_pose[114] = out_18[k];
-        J_pose[115] = out_106[k];
-        J_pose[116] = T(0.0);
-        J_pose[117] = T(0.0);
-        J_pose[118] = out_22[k];
-        J_pose[119] = out_107[k];
-        J_pose[120] = T(0.0);
-        J_pose[121] = T(0.0);
-        J_pose[122] = out_26[k];
-        J_pose[123] = out_108[k];
-        J_pose[124] = T(0.0);
-        J_pose[125] = T(0.0);
-        J_pose[126] = out_30[k];
-        J_pose[127] = out_109[k];
-        J_pose[128] = T(0.0);
-        J_pose[129] = T(0.0);
-        J_pose[130] = out_34[k];
-        J_pose[131] = out_110[k];
-        J_pose[132] = T(0.0);
-        J_pose[133] = T(0.0);
-        J_pose[134] = out_38[k];
-        J_pose[135] = out_4[k];
-        J_pose[136] = T(0.0);
-        J_pose[137] = T(0.0);
-        J_pose[138] = T(0.0);
-        J_pose[139] = T(0.0);
-        J_pose[140] = out_111[k];
-        J_pose[141] = out_112[k];
-        J_pose[142] = T(0.0);
-        J_pose[143] = T(0.0);
-        J_pose[144] = out_45[k];
-        J_pose[145] = out_113[k];
-        J_pose[146] = T(0.0);
-        J_pose[147] = T(0.0);
-        J_pose[148] = out_49[k];
-        J_pose[149] = out_114[k];
-        J_pose[150] = T(0.0);
-        J_pose[151] = T(0.0);
-        J_pose[152] = out_53[k];
-        J_pose[153] = out_115[k];
-        J_pose[154] = T(0.0);
-        J_pose[155] = T(0.0);
-        J_pose[156] = out_57[k];
-        J_pose[157] = out_116[k];
-        J_pose[158] = T(0.0);
-        J_pose[159] = T(0.0);
-        J_pose[160] = out_61[k];
-        J_pose[161] = out_117[k];
-        J_pose[162] = T(0.0);
-        J_pose[163] = T(0.0);
-        J_pose[164] = out_65[k];
-        J_pose[165] = out_118[k];
-        J_pose[166] = T(0.0);
-        J_pose[167] = T(0.0);
-        J_pose[168] = out_69[k];
-        J_pose[169] = out_7[k];
-        J_pose[170] = T(0.0);
-        J_pose[171] = T(0.0);
-        J_pose[172] = T(0.0);
-        J_pose[173] = T(0.0);
-        J_pose[174] = out_119[k];
-        J_pose[175] = out_120[k];
-        J_pose[176] = T(0.0);
-        J_pose[177] = T(0.0);
-        J_pose[178] = out_76[k];
-        J_pose[179] = out_121[k];
-        J_pose[180] = T(0.0);
-        J_pose[181] = T(0.0);
-        J_pose[182] = out_80[k];
-        J_pose[183] = out_122[k];
-        J_pose[184] = T(0.0);
-        J_pose[185] = T(0.0);
-        J_pose[186] = out_84[k];
-        J_pose[187] = out_123[k];
-        J_pose[188] = T(0.0);
-        J_pose[189] = T(0.0);
-        J_pose[190] = out_88[k];
-        J_pose[191] = out_124[k];
-        J_pose[192] = T(0.0);
-        J_pose[193] = T(0.0);
-        J_pose[194] = out_92[k];
-        J_pose[195] = out_125[k];
-        J_pose[196] = T(0.0);
-        J_pose[197] = T(0.0);
-        J_pose[198] = out_96[k];
-        J_pose[199] = out_126[k];
-        J_pose[200] = T(0.0);
-        J_pose[201] = T(0.0);
-        J_pose[202] = out_100[k];
-        J_pose[203] = out_10[k];
+      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+        // joint Jacobian, 6 x 7, row-major
+        if (J_pose_q_pose != nullptr) {
+          J_pose_q_pose[0] = out_12[k];
+          J_pose_q_pose[1] = out_13[k];
+          J_pose_q_pose[2] = out_14[k];
+          J_pose_q_pose[3] = out_15[k];
+          J_pose_q_pose[4] = out_16[k];
+          J_pose_q_pose[5] = out_17[k];
+          J_pose_q_pose[6] = out_18[k];
+          J_pose_q_pose[7] = out_19[k];
+          J_pose_q_pose[8] = out_20[k];
+          J_pose_q_pose[9] = out_21[k];
+          J_pose_q_pose[10] = out_22[k];
+          J_pose_q_pose[11] = out_23[k];
+          J_pose_q_pose[12] = out_24[k];
+          J_pose_q_pose[13] = out_25[k];
+          J_pose_q_pose[14] = out_26[k];
+          J_pose_q_pose[15] = out_27[k];
+          J_pose_q_pose[16] = out_28[k];
+          J_pose_q_pose[17] = out_29[k];
+          J_pose_q_pose[18] = out_30[k];
+          J_pose_q_pose[19] = out_31[k];
+          J_pose_q_pose[20] = out_32[k];
+          J_pose_q_pose[21] = out_33[k];
+          J_pose_q_pose[22] = out_34[k];
+          J_pose_q_pose[23] = out_35[k];
+          J_pose_q_pose[24] = out_36[k];
+          J_pose_q_pose[25] = out_37[k];
+          J_pose_q_pose[26] = out_38[k];
+          J_pose_q_pose[27] = out_39[k];
+          J_pose_q_pose[28] = out_40[k];
+          J_pose_q_pose[29] = out_41[k];
+          J_pose_q_pose[30] = out_42[k];
+          J_pose_q_pose[31] = out_43[k];
+          J_pose_q_pose[32] = out_44[k];
+          J_pose_q_pose[33] = out_45[k];
+          J_pose_q_pose[34] = out_46[k];
+          J_pose_q_pose[35] = out_47[k];
+          J_pose_q_pose[36] = out_48[k];
+          J_pose_q_pose[37] = out_49[k];
+          J_pose_q_pose[38] = out_50[k];
+          J_pose_q_pose[39] = out_51[k];
+          J_pose_q_pose[40] = out_52[k];
+          J_pose_q_pose[41] = out_53[k];
+        }
+      }
+      if constexpr ((Outputs & support::measurement) != 0u) {
+        // measurement: tool point, then rotation vector of the end frame
+        if (g_pose != nullptr) {
+          T end_rotation[9];
+          g_pose[0] = out_9[k];
+          g_pose[1] = out_10[k];
+          g_pose[2] = out_11[k];
+          end_rotation[0] = out_0[k];
+          end_rotation[1] = out_1[k];
+          end_rotation[2] = out_2[k];
+          end_rotation[3] = out_3[k];
+          end_rotation[4] = out_4[k];
+          end_rotation[5] = out_5[k];
+          end_rotation[6] = out_6[k];
+          end_rotation[7] = out_7[k];
+          end_rotation[8] = out_8[k];
+          support::rotation_vector(end_rotation, g_pose + 3);
+        }
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        // identification Jacobian, 6 x 34, row-major
+        if (J_g_params_pose != nullptr) {
+          J_g_params_pose[0] = T(1.0);
+          J_g_params_pose[1] = T(0.0);
+          J_g_params_pose[2] = T(0.0);
+          J_g_params_pose[3] = T(0.0);
+          J_g_params_pose[4] = out_54[k];
+          J_g_params_pose[5] = out_12[k];
+          J_g_params_pose[6] = out_55[k];
+          J_g_params_pose[7] = out_56[k];
+          J_g_params_pose[8] = out_57[k];
+          J_g_params_pose[9] = out_13[k];
+          J_g_params_pose[10] = out_58[k];
+          J_g_params_pose[11] = out_59[k];
+          J_g_params_pose[12] = out_60[k];
+          J_g_params_pose[13] = out_14[k];
+          J_g_params_pose[14] = out_61[k];
+          J_g_params_pose[15] = out_62[k];
+          J_g_params_pose[16] = out_63[k];
+          J_g_params_pose[17] = out_15[k];
+          J_g_params_pose[18] = out_64[k];
+          J_g_params_pose[19] = out_65[k];
+          J_g_params_pose[20] = out_66[k];
+          J_g_params_pose[21] = out_16[k];
+          J_g_params_pose[22] = out_67[k];
+          J_g_params_pose[23] = out_68[k];
+          J_g_params_pose[24] = out_69[k];
+          J_g_params_pose[25] = out_17[k];
+          J_g_params_pose[26] = out_70[k];
+          J_g_params_pose[27] = out_71[k];
+          J_g_params_pose[28] = out_72[k];
+          J_g_params_pose[29] = out_18[k];
+          J_g_params_pose[30] = out_73[k];
+          J_g_params_pose[31] = out_74[k];
+          J_g_params_pose[32] = out_75[k];
+          J_g_params_pose[33] = out_76[k];
+          J_g_params_pose[34] = T(0.0);
+          J_g_params_pose[35] = T(1.0);
+          J_g_params_pose[36] = T(0.0);
+          J_g_params_pose[37] = out_77[k];
+          J_g_params_pose[38] = out_78[k];
+          J_g_params_pose[39] = out_19[k];
+          J_g_params_pose[40] = out_79[k];
+          J_g_params_pose[41] = out_80[k];
+          J_g_params_pose[42] = out_81[k];
+          J_g_params_pose[43] = out_20[k];
+          J_g_params_pose[44] = out_82[k];
+          J_g_params_pose[45] = out_83[k];
+          J_g_params_pose[46] = out_84[k];
+          J_g_params_pose[47] = out_21[k];
+          J_g_params_pose[48] = out_85[k];
+          J_g_params_pose[49] = out_86[k];
+          J_g_params_pose[50] = out_87[k];
+          J_g_params_pose[51] = out_22[k];
+          J_g_params_pose[52] = out_88[k];
+          J_g_params_pose[53] = out_89[k];
+          J_g_params_pose[54] = out_90[k];
+          J_g_params_pose[55] = out_23[k];
+          J_g_params_pose[56] = out_91[k];
+          J_g_params_pose[57] = out_92[k];
+          J_g_params_pose[58] = out_93[k];
+          J_g_params_pose[59] = out_24[k];
+          J_g_params_pose[60] = out_94[k];
+          J_g_params_pose[61] = out_95[k];
+          J_g_params_pose[62] = out_96[k];
+          J_g_params_pose[63] = out_25[k];
+          J_g_params_pose[64] = out_97[k];
+          J_g_params_pose[65] = out_98[k];
+          J_g_params_pose[66] = out_99[k];
+          J_g_params_pose[67] = out_100[k];
+          J_g_params_pose[68] = T(0.0);
+          J_g_params_pose[69] = T(0.0);
+          J_g_params_pose[70] = T(1.0);
+          J_g_params_pose[71] = out_101[k];
+          J_g_params_pose[72] = out_102[k];
+          J_g_params_pose[73] = out_26[k];
+          J_g_params_pose[74] = out_103[k];
+          J_g_params_pose[75] = out_104[k];
+          J_g_params_pose[76] = out_105[k];
+          J_g_params_pose[77] = out_27[k];
+          J_g_params_pose[78] = out_106[k];
+          J_g_params_pose[79] = out_107[k];
+          J_g_params_pose[80] = out_108[k];
+          J_g_params_pose[81] = out_28[k];
+          J_g_params_pose[82] = out_109[k];
+          J_g_params_pose[83] = out_110[k];
+          J_g_params_pose[84] = out_111[k];
+          J_g_params_pose[85] = out_29[k];
+          J_g_params_pose[86] = out_112[k];
+          J_g_params_pose[87] = out_113[k];
+          J_g_params_pose[88] = out_114[k];
+          J_g_params_pose[89] = out_30[k];
+          J_g_params_pose[90] = out_115[k];
+          J_g_params_pose[91] = out_116[k];
+          J_g_params_pose[92] = out_117[k];
+          J_g_params_pose[93] = out_31[k];
+          J_g_params_pose[94] = out_118[k];
+          J_g_params_pose[95] = out_119[k];
+          J_g_params_pose[96] = out_120[k];
+          J_g_params_pose[97] = out_32[k];
+          J_g_params_pose[98] = out_121[k];
+          J_g_params_pose[99] = out_122[k];
+          J_g_params_pose[100] = out_123[k];
+          J_g_params_pose[101] = out_124[k];
+          J_g_params_pose[102] = T(0.0);
+          J_g_params_pose[103] = T(0.0);
+          J_g_params_pose[104] = T(0.0);
+          J_g_params_pose[105] = T(1.0);
+          J_g_params_pose[106] = T(0.0);
+          J_g_params_pose[107] = out_33[k];
+          J_g_params_pose[108] = T(0.0);
+          J_g_params_pose[109] = T(0.0);
+          J_g_params_pose[110] = out_55[k];
+          J_g_params_pose[111] = out_34[k];
+          J_g_params_pose[112] = T(0.0);
+          J_g_params_pose[113] = T(0.0);
+          J_g_params_pose[114] = out_58[k];
+          J_g_params_pose[115] = out_35[k];
+          J_g_params_pose[116] = T(0.0);
+          J_g_params_pose[117] = T(0.0);
+          J_g_params_pose[118] = out_61[k];
+          J_g_params_pose[119] = out_36[k];
+          J_g_params_pose[120] = T(0.0);
+          J_g_params_pose[121] = T(0.0);
+          J_g_params_pose[122] = out_64[k];
+          J_g_params_pose[123] = out_37[k];
+          J_g_params_pose[124] = T(0.0);
+          J_g_params_pose[125] = T(0.0);
+          J_g_params_pose[126] = out_67[k];
+          J_g_params_pose[127] = out_38[k];
+          J_g_params_pose[128] = T(0.0);
+          J_g_params_pose[129] = T(0.0);
+          J_g_params_pose[130] = out_70[k];
+          J_g_params_pose[131] = out_39[k];
+          J_g_params_pose[132] = T(0.0);
+          J_g_params_pose[133] = T(0.0);
+          J_g_params_pose[134] = out_73[k];
+          J_g_params_pose[135] = out_1[k];
+          J_g_params_pose[136] = T(0.0);
+          J_g_params_pose[137] = T(0.0);
+          J_g_params_pose[138] = T(0.0);
+          J_g_params_pose[139] = T(0.0);
+          J_g_params_pose[140] = out_125[k];
+          J_g_params_pose[141] = out_40[k];
+          J_g_params_pose[142] = T(0.0);
+          J_g_params_pose[143] = T(0.0);
+          J_g_params_pose[144] = out_79[k];
+          J_g_params_pose[145] = out_41[k];
+          J_g_params_pose[146] = T(0.0);
+          J_g_params_pose[147] = T(0.0);
+          J_g_params_pose[148] = out_82[k];
+          J_g_params_pose[149] = out_42[k];
+          J_g_params_pose[150] = T(0.0);
+          J_g_params_pose[151] = T(0.0);
+          J_g_params_pose[152] = out_85[k];
+          J_g_params_pose[153] = out_43[k];
+          J_g_params_pose[154] = T(0.0);
+          J_g_params_pose[155] = T(0.0);
+          J_g_params_pose[156] = out_88[k];
+          J_g_params_pose[157] = out_44[k];
+          J_g_params_pose[158] = T(0.0);
+          J_g_params_pose[159] = T(0.0);
+          J_g_params_pose[160] = out_91[k];
+          J_g_params_pose[161] = out_45[k];
+          J_g_params_pose[162] = T(0.0);
+          J_g_params_pose[163] = T(0.0);
+          J_g_params_pose[164] = out_94[k];
+          J_g_params_pose[165] = out_46[k];
+          J_g_params_pose[166] = T(0.0);
+          J_g_params_pose[167] = T(0.0);
+          J_g_params_pose[168] = out_97[k];
+          J_g_params_pose[169] = out_4[k];
+          J_g_params_pose[170] = T(0.0);
+          J_g_params_pose[171] = T(0.0);
+          J_g_params_pose[172] = T(0.0);
+          J_g_params_pose[173] = T(0.0);
+          J_g_params_pose[174] = out_126[k];
+          J_g_params_pose[175] = out_47[k];
+          J_g_params_pose[176] = T(0.0);
+          J_g_params_pose[177] = T(0.0);
+          J_g_params_pose[178] = out_103[k];
+          J_g_params_pose[179] = out_48[k];
+          J_g_params_pose[180] = T(0.0);
+          J_g_params_pose[181] = T(0.0);
+          J_g_params_pose[182] = out_106[k];
+          J_g_params_pose[183] = out_49[k];
+          J_g_params_pose[184] = T(0.0);
+          J_g_params_pose[185] = T(0.0);
+          J_g_params_pose[186] = out_109[k];
+          J_g_params_pose[187] = out_50[k];
+          J_g_params_pose[188] = T(0.0);
+          J_g_params_pose[189] = T(0.0);
+          J_g_params_pose[190] = out_112[k];
+          J_g_params_pose[191] = out_51[k];
+          J_g_params_pose[192] = T(0.0);
+          J_g_params_pose[193] = T(0.0);
+          J_g_params_pose[194] = out_115[k];
+          J_g_params_pose[195] = out_52[k];
+          J_g_params_pose[196] = T(0.0);
+          J_g_params_pose[197] = T(0.0);
+          J_g_params_pose[198] = out_118[k];
+          J_g_params_pose[199] = out_53[k];
+          J_g_params_pose[200] = T(0.0);
+          J_g_params_pose[201] = T(0.0);
+          J_g_params_pose[202] = out_121[k];
+          J_g_params_pose[203] = out_7[k];
+        }
       }
     }
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/).
+template <class T>
+Prepared<T> prepared(const T* params) noexcept {
+  return prepare(params, support::LibrarySinCos{});
+}
+template <class T>
+const Prepared<T>& prepared(const Prepared<T>& prep) noexcept {
+  return prep;
+}
+
+}  // namespace detail
+
+template <class T>
+Prepared<T> prepare(const T* params) noexcept {
+  return detail::prepared(params);
+}
+// The nominal parameters, prepared at compile time (with the polynomial
+// support::sincos, within 2 ulp of the library's): what a controller with
+// calibrated values compiled in passes without any call to prepare().
+inline constexpr Prepared<double> prepared_nominal =
+    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+
+// Operation counts per pose, for the functions below.
+inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
+inline constexpr support::OperationCount forward_kinematics_cost = {14, 235, 160};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 277, 202};
+inline constexpr support::OperationCount measure_cost = {14, 329, 258};
+inline constexpr support::OperationCount forward_kinematics_batch_cost = {14, 235, 153};
+inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {14, 277, 195};
+inline constexpr support::OperationCount measure_batch_cost = {14, 329, 251};
+
+// Each function takes as `params` either the parameters (const T*,
+// parameter_count values) or their Prepared<T>; it prepares the former.
+
+// End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
+// skip), tool point position (3).
+// Cost: 14 sin/cos, 235 multiplications, 160 additions.
+template <class T, class P>
+void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
+// point, then angular rows, base frame.
+// Cost: 14 sin/cos, 277 multiplications, 202 additions.
+template <class T, class P>
+void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+// forward_kinematics and joint_jacobian in one call, sharing the frames
+// (rotation may be nullptr).
+template <class T, class P>
+void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
+// identification Jacobian J_g_params (measurement_size x parameter_count,
+// row-major); either may be nullptr.
+// Cost with the Jacobian: 14 sin/cos, 329 multiplications, 258 additions;
+// without: 14 sin/cos, 235 multiplications, 160 additions.
+template <class T, class P>
+void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if (g != nullptr) {
+    // g alone comes from the pose's evaluation: the tool point, then for a
+    // pose measurement the rotation vector of the end frame.
+    T rotation[9];
+    T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
+  }
+}
+
+// Batch entry points (float and double): `count` poses in one call, all with
+// the same parameters. Pose i reads q + i * dof and writes each output at
+// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
+// g measurement_size, J_g_params measurement_size * parameter_count);
+// nullptr skips an optional output as above.
+// Cost per pose: 14 sin/cos, 235 multiplications, 153 additions.
+template <class T, class P>
+void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Cost per pose: 14 sin/cos, 277 multiplications, 195 additions.
+template <class T, class P>
+void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+template <class T, class P>
+void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                                   T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Cost per pose: 14 sin/cos, 329 multiplications, 251 additions.
+template <class T, class P>
+void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if constexpr (measurement_size == 3) {
+    // A position measurement alone is the pose's position.
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+  } else {
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+  }
+}
+
+// The functions above bundled as a type, for generic code (runtime/). P is
+// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+namespace this_model = ::kinsynth::generated::arm7_pose;
 struct Kinematics {
-  static constexpr int dof = ::kinsynth::generated::arm7_pose::dof;
-  static constexpr int parameter_count = ::kinsynth::generated::arm7_pose::parameter_count;
-  static constexpr int measurement_size = ::kinsynth::generated::arm7_pose::measurement_size;
-  static constexpr const auto& parameter_names = ::kinsynth::generated::arm7_pose::parameter_names;
-  static constexpr const auto& nominal_parameters = ::kinsynth::generated::arm7_pose::nominal_parameters;
-  static constexpr const auto& joint_is_revolute = ::kinsynth::generated::arm7_pose::joint_is_revolute;
-  static constexpr const auto& joint_lower = ::kinsynth::generated::arm7_pose::joint_lower;
-  static constexpr const auto& joint_upper = ::kinsynth::generated::arm7_pose::joint_upper;
+  static constexpr int dof = this_model::dof;
+  static constexpr int parameter_count = this_model::parameter_count;
+  static constexpr int measurement_size = this_model::measurement_size;
+  static constexpr const auto& parameter_names = this_model::parameter_names;
+  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
+  static constexpr const auto& joint_lower = this_model::joint_lower;
+  static constexpr const auto& joint_upper = this_model::joint_upper;
+  template <class T>
+  using Prepared = this_model::Prepared<T>;
 
   template <class T>
-  static void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::arm7_pose::forward_kinematics(q, params, rotation, position);
+  static Prepared<T> prepare(const T* params) noexcept {
+    return this_model::prepare(params);
   }
-  template <class T>
-  static void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::arm7_pose::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics(q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-    ::kinsynth::generated::arm7_pose::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P>
+  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian(q, params, J_pose_q);
   }
-  template <class T>
-  static void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::arm7_pose::measure(q, params, g, J_g_params);
+  template <class T, class P>
+  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::arm7_pose::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P>
+  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure(q, params, g, J_g_params);
   }
-  template <class T>
-  static void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::arm7_pose::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics_batch(count, q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
+  template <class T, class P>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  }
+  template <class T, class P>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
                                             T* J_pose_q) noexcept {
-    ::kinsynth::generated::arm7_pose::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::arm7_pose::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P>
+  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure_batch(count, q, params, g, J_g_params);
   }
 };
 

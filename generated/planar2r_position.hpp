@@ -4,9 +4,10 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <string_view>
 #include <type_traits>
+
+#include "kinsynth/generated_support.hpp"
 
 // Kinematics of planar2r for position measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2
@@ -26,143 +27,87 @@ inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true};
 inline constexpr std::array<double, dof> joint_lower = {-3.141592653589793, -3.141592653589793};
 inline constexpr std::array<double, dof> joint_upper = {3.141592653589793, 3.141592653589793};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
+    "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2",
+};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16,
+};
+
+// What depends only on the parameters: their sines and cosines and the
+// frames' entries before the first joint. prepare() computes it once per
+// parameter vector; every function below also takes it in place of params.
+template <class T>
+struct Prepared {
+  T Tx0, Ty0, Tz0, dq1, Tx1, dq2, Tx2, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Ry1;
+  T s_Ry1;
+};
 
 namespace detail {
 
-// The rotation vector (axis times angle, angle in [0, pi]) of a row-major
-// rotation matrix. Near pi the axis comes from the symmetric part, where
-// the antisymmetric part vanishes.
-template <class T>
-void rotation_vector(const T* R, T* w) noexcept {
-  using std::atan2;
-  using std::sqrt;
-  const T half = T(0.5);
-  const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
-  const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
-  const T sin_angle = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const T angle = atan2(sin_angle, cos_angle);
-  if (cos_angle > T(-0.5)) {
-    // angle / sin(angle) -> 1 + angle^2 / 6 as the angle vanishes.
-    const T scale = sin_angle > T(1e-6) ? angle / sin_angle : T(1) + angle * angle / T(6);
-    for (int i = 0; i < 3; ++i) w[i] = v[i] * scale;
-    return;
-  }
-  // R + R^T = 2 cos I + 2 (1 - cos) a a^T: take the largest diagonal entry.
-  const T one_minus_cos = T(1) - cos_angle;
-  int k = 0;
-  if (R[4] > R[0]) k = 1;
-  if (R[8] > R[3 * k + k]) k = 2;
-  T axis[3];
-  axis[k] = sqrt((R[3 * k + k] - cos_angle) / one_minus_cos);
-  for (int i = 0; i < 3; ++i)
-    if (i != k) axis[i] = (R[3 * i + k] + R[3 * k + i]) * half / (one_minus_cos * axis[k]);
-  // The sign that matches the antisymmetric part (sin(angle) * axis).
-  const T along = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const T sign = along < T(0) ? T(-1) : T(1);
-  for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
+// Cost: 8 sin/cos, 4 multiplications, 2 additions.
+template <class T, class SinCos>
+constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
+  Prepared<T> prep{};
+  prep.Tx0 = params[0];
+  prep.Ty0 = params[1];
+  prep.Tz0 = params[2];
+  prep.dq1 = params[5];
+  prep.Tx1 = params[6];
+  prep.dq2 = params[9];
+  prep.Tx2 = params[10];
+  // Rx0
+  sincos(params[3], prep.s_Rx0, prep.c_Rx0);
+  // Ry0
+  sincos(params[4], prep.s_Ry0, prep.c_Ry0);
+  prep.R5_10 = prep.s_Rx0 * prep.s_Ry0;
+  prep.R5_12 = -prep.c_Ry0 * prep.s_Rx0;
+  prep.R5_20 = -prep.c_Rx0 * prep.s_Ry0;
+  prep.R5_22 = prep.c_Rx0 * prep.c_Ry0;
+  // Rx1
+  sincos(params[7], prep.s_Rx1, prep.c_Rx1);
+  // Ry1
+  sincos(params[8], prep.s_Ry1, prep.c_Ry1);
+  return prep;
 }
 
-// sin(x) and cos(x) without a library call, so that a loop over poses
-// vectorises: x = n pi/2 + r with |r| <= pi/4 (Cody-Waite reduction with a
-// two-part pi/2), then the minimax polynomials of fdlibm's kernels on r.
-// Within 2 units in the last place of std::sin/std::cos for |x| < 1e5,
-// which the generator's tests check.
-inline void sincos(double x, double& s, double& c) noexcept {
-  constexpr double two_over_pi = 0.63661977236758134308;
-  constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
-  constexpr double pi_over_2_low = 6.07710050650619224932e-11;
-  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
-  const double nd = static_cast<double>(n);
-  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
-  const double z = r * r;
-  const double sin_r =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double cos_r =
-      w + (((1.0 - w) - half_z) +
-           z * z *
-               (4.16666666666666019037e-02 +
-                z * (-1.38888888888741095749e-03 +
-                     z * (2.48015872894767294178e-05 +
-                          z * (-2.75573143513906633035e-07 +
-                               z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
-  // The quadrant n mod 4 swaps and negates the two.
-  const bool swap = (n & 1) != 0;
-  const double s_abs = swap ? cos_r : sin_r;
-  const double c_abs = swap ? sin_r : cos_r;
-  s = (n & 2) != 0 ? -s_abs : s_abs;
-  c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
-}
-
-template <class T>
-void sincos(T x, T& s, T& c) noexcept {
-  double s_double, c_double;
-  sincos(static_cast<double>(x), s_double, c_double);
-  s = static_cast<T>(s_double);
-  c = static_cast<T>(c_double);
-}
-
-}  // namespace detail
-
-// End pose at joint values q (dof) and parameters params (parameter_count):
-// rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 12 sin/cos, 56 multiplications, 35 additions.
-template <class T>
-void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
+// The single-pose evaluation: the outputs in the mask Outputs
+// (support::Output), nullptr outputs skipped.
+template <unsigned Outputs, class T>
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+              T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+  const T c_q1 = cos(prep.dq1 + q[0]);
+  const T s_q1 = sin(prep.dq1 + q[0]);
+  const T R6_00 = c_q1 * prep.c_Ry0;
+  const T R6_01 = -prep.c_Ry0 * s_q1;
+  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
   // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
+  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
   // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+  const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+  const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+  const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+  const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+  const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
+  const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+  const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+  const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+  const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+  const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+  const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
+  const T c_q2 = cos(prep.dq2 + q[1]);
+  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
   const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
   const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
@@ -170,336 +115,20 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
   const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p11_0 = R10_00 * params[10] + p7_0;
-  const T p11_1 = R10_10 * params[10] + p7_1;
-  const T p11_2 = R10_20 * params[10] + p7_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R10_00;
-    rotation[1] = R10_01;
-    rotation[2] = R9_02;
-    rotation[3] = R10_10;
-    rotation[4] = R10_11;
-    rotation[5] = R9_12;
-    rotation[6] = R10_20;
-    rotation[7] = R10_21;
-    rotation[8] = R9_22;
-  }
-  // tool point in the base frame
-  position[0] = p11_0;
-  position[1] = p11_1;
-  position[2] = p11_2;
-}
-
-// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
-// point, then angular rows, base frame.
-// Cost: 12 sin/cos, 62 multiplications, 44 additions.
-template <class T>
-void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p7_0;
-  const T p11_1 = R10_10 * params[10] + p7_1;
-  const T p11_2 = R10_20 * params[10] + p7_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = p11_0 - params[0];
-  const T lever6_1 = p11_1 - params[1];
-  const T lever6_2 = p11_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = p11_0 - p7_0;
-  const T lever10_1 = p11_1 - p7_1;
-  const T lever10_2 = p11_2 - p7_2;
-  // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[6] = s_Ry0;
-  J_pose_q[7] = R9_02;
-  J_pose_q[8] = R5_12;
-  J_pose_q[9] = R9_12;
-  J_pose_q[10] = R5_22;
-  J_pose_q[11] = R9_22;
-}
-
-// forward_kinematics and joint_jacobian in one call, sharing the frames
-// (rotation may be nullptr).
-// Cost: 12 sin/cos, 68 multiplications, 47 additions.
-template <class T>
-void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p7_0;
-  const T p11_1 = R10_10 * params[10] + p7_1;
-  const T p11_2 = R10_20 * params[10] + p7_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = p11_0 - params[0];
-  const T lever6_1 = p11_1 - params[1];
-  const T lever6_2 = p11_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = p11_0 - p7_0;
-  const T lever10_1 = p11_1 - p7_1;
-  const T lever10_2 = p11_2 - p7_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R10_00;
-    rotation[1] = R10_01;
-    rotation[2] = R9_02;
-    rotation[3] = R10_10;
-    rotation[4] = R10_11;
-    rotation[5] = R9_12;
-    rotation[6] = R10_20;
-    rotation[7] = R10_21;
-    rotation[8] = R9_22;
-  }
-  // tool point in the base frame
-  position[0] = p11_0;
-  position[1] = p11_1;
-  position[2] = p11_2;
-  // joint Jacobian, 6 x 2, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[4] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[6] = s_Ry0;
-  J_pose_q[7] = R9_02;
-  J_pose_q[8] = R5_12;
-  J_pose_q[9] = R9_12;
-  J_pose_q[10] = R5_22;
-  J_pose_q[11] = R9_22;
-}
-
-// Measurement g (measurement_size: tool point) and its
-// identification Jacobian J_g_params (measurement_size x parameter_count,
-// row-major); either may be nullptr.
-// Cost with the Jacobian: 12 sin/cos, 78 multiplications, 64 additions; without: 12 sin/cos, 44 multiplications, 29 additions.
-template <class T>
-void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  if (J_g_params == nullptr) {
-    if (g == nullptr) return;
-    // Rx0
-    const T c_Rx0 = cos(params[3]);
-    const T s_Rx0 = sin(params[3]);
-    // Ry0
-    const T c_Ry0 = cos(params[4]);
-    const T s_Ry0 = sin(params[4]);
-    const T R5_10 = s_Rx0 * s_Ry0;
-    const T R5_12 = -c_Ry0 * s_Rx0;
-    const T R5_20 = -c_Rx0 * s_Ry0;
-    const T R5_22 = c_Rx0 * c_Ry0;
-    // Rz(q1)
-    const T c_q1 = cos(params[5] + q[0]);
-    const T s_q1 = sin(params[5] + q[0]);
-    const T R6_00 = c_Ry0 * c_q1;
-    const T R6_01 = -c_Ry0 * s_q1;
-    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-    // Tx1
-    const T p7_0 = R6_00 * params[6] + params[0];
-    const T p7_1 = R6_10 * params[6] + params[1];
-    const T p7_2 = R6_20 * params[6] + params[2];
-    // Rx1
-    const T c_Rx1 = cos(params[7]);
-    const T s_Rx1 = sin(params[7]);
-    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-    // Ry1
-    const T c_Ry1 = cos(params[8]);
-    const T s_Ry1 = sin(params[8]);
-    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-    // Rz(q2)
-    const T c_q2 = cos(params[9] + q[1]);
-    const T s_q2 = sin(params[9] + q[1]);
-    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-    // Tx2
-    const T p11_0 = R10_00 * params[10] + p7_0;
-    const T p11_1 = R10_10 * params[10] + p7_1;
-    const T p11_2 = R10_20 * params[10] + p7_2;
-    // measurement: tool point
-    if (g != nullptr) {
-      g[0] = p11_0;
-      g[1] = p11_1;
-      g[2] = p11_2;
-    }
-    return;
-  }
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p7_0;
-  const T p11_1 = R10_10 * params[10] + p7_1;
-  const T p11_2 = R10_20 * params[10] + p7_2;
+  const T p11_0 = R10_00 * prep.Tx2 + p7_0;
+  const T p11_1 = R10_10 * prep.Tx2 + p7_1;
+  const T p11_2 = R10_20 * prep.Tx2 + p7_2;
   // tool point relative to the frame after Rx0
-  const T lever4_1 = p11_1 - params[1];
-  const T lever4_2 = p11_2 - params[2];
+  const T lever4_1 = p11_1 - prep.Ty0;
+  const T lever4_2 = p11_2 - prep.Tz0;
   // tool point relative to the frame after Ry0
-  const T lever5_0 = p11_0 - params[0];
-  const T lever5_1 = p11_1 - params[1];
-  const T lever5_2 = p11_2 - params[2];
+  const T lever5_0 = p11_0 - prep.Tx0;
+  const T lever5_1 = p11_1 - prep.Ty0;
+  const T lever5_2 = p11_2 - prep.Tz0;
   // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = p11_0 - params[0];
-  const T lever6_1 = p11_1 - params[1];
-  const T lever6_2 = p11_2 - params[2];
+  const T lever6_0 = p11_0 - prep.Tx0;
+  const T lever6_1 = p11_1 - prep.Ty0;
+  const T lever6_2 = p11_2 - prep.Tz0;
   // tool point relative to the frame after Rx1
   const T lever8_0 = p11_0 - p7_0;
   const T lever8_1 = p11_1 - p7_1;
@@ -512,78 +141,98 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   const T lever10_0 = p11_0 - p7_0;
   const T lever10_1 = p11_1 - p7_1;
   const T lever10_2 = p11_2 - p7_2;
-  // measurement: tool point
-  if (g != nullptr) {
-    g[0] = p11_0;
-    g[1] = p11_1;
-    g[2] = p11_2;
+  if constexpr ((Outputs & support::pose) != 0u) {
+    // end-frame rotation, row-major
+    if (rotation != nullptr) {
+      rotation[0] = R10_00;
+      rotation[1] = R10_01;
+      rotation[2] = R9_02;
+      rotation[3] = R10_10;
+      rotation[4] = R10_11;
+      rotation[5] = R9_12;
+      rotation[6] = R10_20;
+      rotation[7] = R10_21;
+      rotation[8] = R9_22;
+    }
+    // tool point in the base frame
+    if (position != nullptr) {
+      position[0] = p11_0;
+      position[1] = p11_1;
+      position[2] = p11_2;
+    }
   }
-  // identification Jacobian, 3 x 11, row-major
-  J_g_params[0] = T(1.0);
-  J_g_params[1] = T(0.0);
-  J_g_params[2] = T(0.0);
-  J_g_params[3] = T(0.0);
-  J_g_params[4] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-  J_g_params[5] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_g_params[6] = R6_00;
-  J_g_params[7] = R6_10 * lever8_2 - R6_20 * lever8_1;
-  J_g_params[8] = R8_11 * lever9_2 - R8_21 * lever9_1;
-  J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_g_params[10] = R10_00;
-  J_g_params[11] = T(0.0);
-  J_g_params[12] = T(1.0);
-  J_g_params[13] = T(0.0);
-  J_g_params[14] = -lever4_2;
-  J_g_params[15] = lever5_0 * s_Rx0;
-  J_g_params[16] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_g_params[17] = R6_10;
-  J_g_params[18] = R6_20 * lever8_0 - R6_00 * lever8_2;
-  J_g_params[19] = R8_21 * lever9_0 - R8_01 * lever9_2;
-  J_g_params[20] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_g_params[21] = R10_10;
-  J_g_params[22] = T(0.0);
-  J_g_params[23] = T(0.0);
-  J_g_params[24] = T(1.0);
-  J_g_params[25] = lever4_1;
-  J_g_params[26] = -c_Rx0 * lever5_0;
-  J_g_params[27] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_g_params[28] = R6_20;
-  J_g_params[29] = R6_00 * lever8_1 - R6_10 * lever8_0;
-  J_g_params[30] = R8_01 * lever9_1 - R8_11 * lever9_0;
-  J_g_params[31] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_g_params[32] = R10_20;
+  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+    // joint Jacobian, 6 x 2, row-major
+    if (J_pose_q != nullptr) {
+      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_pose_q[2] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_pose_q[4] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_pose_q[6] = prep.s_Ry0;
+      J_pose_q[7] = R9_02;
+      J_pose_q[8] = prep.R5_12;
+      J_pose_q[9] = R9_12;
+      J_pose_q[10] = prep.R5_22;
+      J_pose_q[11] = R9_22;
+    }
+  }
+  if constexpr ((Outputs & support::measurement) != 0u) {
+    // measurement: tool point
+    if (g != nullptr) {
+      g[0] = p11_0;
+      g[1] = p11_1;
+      g[2] = p11_2;
+    }
+  }
+  if constexpr ((Outputs & support::identification) != 0u) {
+    // identification Jacobian, 3 x 11, row-major
+    if (J_g_params != nullptr) {
+      J_g_params[0] = T(1.0);
+      J_g_params[1] = T(0.0);
+      J_g_params[2] = T(0.0);
+      J_g_params[3] = T(0.0);
+      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_g_params[6] = R6_00;
+      J_g_params[7] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      J_g_params[8] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_g_params[10] = R10_00;
+      J_g_params[11] = T(0.0);
+      J_g_params[12] = T(1.0);
+      J_g_params[13] = T(0.0);
+      J_g_params[14] = -lever4_2;
+      J_g_params[15] = lever5_0 * prep.s_Rx0;
+      J_g_params[16] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_g_params[17] = R6_10;
+      J_g_params[18] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      J_g_params[19] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      J_g_params[20] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_g_params[21] = R10_10;
+      J_g_params[22] = T(0.0);
+      J_g_params[23] = T(0.0);
+      J_g_params[24] = T(1.0);
+      J_g_params[25] = lever4_1;
+      J_g_params[26] = -lever5_0 * prep.c_Rx0;
+      J_g_params[27] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_g_params[28] = R6_20;
+      J_g_params[29] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      J_g_params[30] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      J_g_params[31] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_g_params[32] = R10_20;
+    }
+  }
 }
 
-// Batch entry points (float and double): `count` poses in one call, all with
-// the same parameters. Pose i reads q + i * dof and writes each output at
-// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
-// g measurement_size, J_g_params measurement_size * parameter_count);
-// nullptr skips an optional output as above. What depends only on the
-// parameters is computed once per call, and the joint sines and cosines come
-// from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 4 sin/cos, 52 multiplications, 31 additions.
-template <class T>
-void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-  using std::cos;
-  using std::sin;
+// The batch evaluation: the same outputs for `count` poses, in blocks of 8
+// poses whose joint sines and cosines (support::sincos) and outputs are
+// loops that the compiler vectorises across poses.
+template <unsigned Outputs, class T>
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+                    T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -596,41 +245,45 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
+      support::sincos(joint_values_0[k] + prep.dq1, table_s_q1[k], table_c_q1[k]);
+      support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
+    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
+    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
+    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
+    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
       const T c_q2 = table_c_q2[k];
       const T s_q2 = table_s_q2[k];
       // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+      const T R6_00 = c_q1 * prep.c_Ry0;
+      const T R6_01 = -prep.c_Ry0 * s_q1;
+      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
       // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
+      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
       // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+      const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+      const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+      const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+      const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+      const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
       // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
+      const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+      const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+      const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+      const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+      const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+      const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
       // Rz(q2)
       const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
       const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
@@ -639,401 +292,20 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
       const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p11_0 = R10_00 * params[10] + p7_0;
-      const T p11_1 = R10_10 * params[10] + p7_1;
-      const T p11_2 = R10_20 * params[10] + p7_2;
-      out_0[k] = R10_00;
-      out_1[k] = R10_01;
-      out_2[k] = R9_02;
-      out_3[k] = R10_10;
-      out_4[k] = R10_11;
-      out_5[k] = R9_12;
-      out_6[k] = R10_20;
-      out_7[k] = R10_21;
-      out_8[k] = R9_22;
-      out_9[k] = p11_0;
-      out_10[k] = p11_1;
-      out_11[k] = p11_2;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-    }
-  }
-}
-
-// Cost per pose: 4 sin/cos, 58 multiplications, 40 additions.
-template <class T>
-void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p7_0;
-      const T p11_1 = R10_10 * params[10] + p7_1;
-      const T p11_2 = R10_20 * params[10] + p7_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = p11_0 - params[0];
-      const T lever6_1 = p11_1 - params[1];
-      const T lever6_2 = p11_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = p11_0 - p7_0;
-      const T lever10_1 = p11_1 - p7_1;
-      const T lever10_2 = p11_2 - p7_2;
-      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_2[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_3[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_4[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_5[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_6[k] = s_Ry0;
-      out_7[k] = R9_02;
-      out_8[k] = R5_12;
-      out_9[k] = R9_12;
-      out_10[k] = R5_22;
-      out_11[k] = R9_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // joint Jacobian, 6 x 2, row-major
-      J_pose[0] = out_0[k];
-      J_pose[1] = out_1[k];
-      J_pose[2] = out_2[k];
-      J_pose[3] = out_3[k];
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_5[k];
-      J_pose[6] = out_6[k];
-      J_pose[7] = out_7[k];
-      J_pose[8] = out_8[k];
-      J_pose[9] = out_9[k];
-      J_pose[10] = out_10[k];
-      J_pose[11] = out_11[k];
-    }
-  }
-}
-
-// Cost per pose: 4 sin/cos, 64 multiplications, 43 additions.
-template <class T>
-void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
-                                   T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p7_0;
-      const T p11_1 = R10_10 * params[10] + p7_1;
-      const T p11_2 = R10_20 * params[10] + p7_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = p11_0 - params[0];
-      const T lever6_1 = p11_1 - params[1];
-      const T lever6_2 = p11_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = p11_0 - p7_0;
-      const T lever10_1 = p11_1 - p7_1;
-      const T lever10_2 = p11_2 - p7_2;
-      out_0[k] = R10_00;
-      out_1[k] = R10_01;
-      out_2[k] = R9_02;
-      out_3[k] = R10_10;
-      out_4[k] = R10_11;
-      out_5[k] = R9_12;
-      out_6[k] = R10_20;
-      out_7[k] = R10_21;
-      out_8[k] = R9_22;
-      out_9[k] = p11_0;
-      out_10[k] = p11_1;
-      out_11[k] = p11_2;
-      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_14[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_15[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_16[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_17[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_18[k] = s_Ry0;
-      out_19[k] = R5_12;
-      out_20[k] = R5_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-      // joint Jacobian, 6 x 2, row-major
-      J_pose[0] = out_12[k];
-      J_pose[1] = out_13[k];
-      J_pose[2] = out_14[k];
-      J_pose[3] = out_15[k];
-      J_pose[4] = out_16[k];
-      J_pose[5] = out_17[k];
-      J_pose[6] = out_18[k];
-      J_pose[7] = out_2[k];
-      J_pose[8] = out_19[k];
-      J_pose[9] = out_5[k];
-      J_pose[10] = out_20[k];
-      J_pose[11] = out_8[k];
-    }
-  }
-}
-
-// Cost per pose: 4 sin/cos, 74 multiplications, 60 additions.
-template <class T>
-void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[7]);
-  const T s_Rx1 = sin(params[7]);
-  // Ry1
-  const T c_Ry1 = cos(params[8]);
-  const T s_Ry1 = sin(params[8]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p7_0;
-      const T p11_1 = R10_10 * params[10] + p7_1;
-      const T p11_2 = R10_20 * params[10] + p7_2;
+      const T p11_0 = R10_00 * prep.Tx2 + p7_0;
+      const T p11_1 = R10_10 * prep.Tx2 + p7_1;
+      const T p11_2 = R10_20 * prep.Tx2 + p7_2;
       // tool point relative to the frame after Rx0
-      const T lever4_1 = p11_1 - params[1];
-      const T lever4_2 = p11_2 - params[2];
+      const T lever4_1 = p11_1 - prep.Ty0;
+      const T lever4_2 = p11_2 - prep.Tz0;
       // tool point relative to the frame after Ry0
-      const T lever5_0 = p11_0 - params[0];
-      const T lever5_1 = p11_1 - params[1];
-      const T lever5_2 = p11_2 - params[2];
+      const T lever5_0 = p11_0 - prep.Tx0;
+      const T lever5_1 = p11_1 - prep.Ty0;
+      const T lever5_2 = p11_2 - prep.Tz0;
       // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = p11_0 - params[0];
-      const T lever6_1 = p11_1 - params[1];
-      const T lever6_2 = p11_2 - params[2];
+      const T lever6_0 = p11_0 - prep.Tx0;
+      const T lever6_1 = p11_1 - prep.Ty0;
+      const T lever6_2 = p11_2 - prep.Tz0;
       // tool point relative to the frame after Rx1
       const T lever8_0 = p11_0 - p7_0;
       const T lever8_1 = p11_1 - p7_1;
@@ -1046,125 +318,336 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       const T lever10_0 = p11_0 - p7_0;
       const T lever10_1 = p11_1 - p7_1;
       const T lever10_2 = p11_2 - p7_2;
-      out_0[k] = p11_0;
-      out_1[k] = p11_1;
-      out_2[k] = p11_2;
-      out_3[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-      out_4[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_5[k] = R6_00;
-      out_6[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-      out_7[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-      out_8[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_9[k] = R10_00;
-      out_10[k] = -lever4_2;
-      out_11[k] = lever5_0 * s_Rx0;
-      out_12[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_13[k] = R6_10;
-      out_14[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-      out_15[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-      out_16[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_17[k] = R10_10;
-      out_18[k] = lever4_1;
-      out_19[k] = -c_Rx0 * lever5_0;
-      out_20[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_21[k] = R6_20;
-      out_22[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-      out_23[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-      out_24[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_25[k] = R10_20;
+      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+        out_0[k] = R10_00;
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
+        out_1[k] = R10_01;
+      }
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+        out_2[k] = R9_02;
+      }
+      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+        out_3[k] = R10_10;
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
+        out_4[k] = R10_11;
+      }
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+        out_5[k] = R9_12;
+      }
+      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+        out_6[k] = R10_20;
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
+        out_7[k] = R10_21;
+      }
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+        out_8[k] = R9_22;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_9[k] = p11_0;
+        out_10[k] = p11_1;
+        out_11[k] = p11_2;
+      }
+      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
+        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out_14[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out_15[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out_16[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out_17[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      }
+      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+        out_18[k] = prep.s_Ry0;
+        out_19[k] = prep.R5_12;
+        out_20[k] = prep.R5_22;
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        out_21[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out_22[k] = R6_00;
+        out_23[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+        out_24[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+        out_25[k] = -lever4_2;
+        out_26[k] = lever5_0 * prep.s_Rx0;
+        out_27[k] = R6_10;
+        out_28[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+        out_29[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+        out_30[k] = lever4_1;
+        out_31[k] = -lever5_0 * prep.c_Rx0;
+        out_32[k] = R6_20;
+        out_33[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+        out_34[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      }
     }
     for (int k = 0; k < poses; ++k) {
+      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
+      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
+      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_pose = J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
-      // measurement: tool point
-      if (g_pose != nullptr) {
-        g_pose[0] = out_0[k];
-        g_pose[1] = out_1[k];
-        g_pose[2] = out_2[k];
+      T* const J_g_params_pose =
+          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      if constexpr ((Outputs & support::pose) != 0u) {
+        // end-frame rotation, row-major
+        if (rotation_pose != nullptr) {
+          rotation_pose[0] = out_0[k];
+          rotation_pose[1] = out_1[k];
+          rotation_pose[2] = out_2[k];
+          rotation_pose[3] = out_3[k];
+          rotation_pose[4] = out_4[k];
+          rotation_pose[5] = out_5[k];
+          rotation_pose[6] = out_6[k];
+          rotation_pose[7] = out_7[k];
+          rotation_pose[8] = out_8[k];
+        }
+        // tool point in the base frame
+        if (position_pose != nullptr) {
+          position_pose[0] = out_9[k];
+          position_pose[1] = out_10[k];
+          position_pose[2] = out_11[k];
+        }
       }
-      // identification Jacobian, 3 x 11, row-major
-      if (J_pose != nullptr) {
-        J_pose[0] = T(1.0);
-        J_pose[1] = T(0.0);
-        J_pose[2] = T(0.0);
-        J_pose[3] = T(0.0);
-        J_pose[4] = out_3[k];
-        J_pose[5] = out_4[k];
-        J_pose[6] = out_5[k];
-        J_pose[7] = out_6[k];
-        J_pose[8] = out_7[k];
-        J_pose[9] = out_8[k];
-        J_pose[10] = out_9[k];
-        J_pose[11] = T(0.0);
-        J_pose[12] = T(1.0);
-        J_pose[13] = T(0.0);
-        J_pose[14] = out_10[k];
-        J_pose[15] = out_11[k];
-        J_pose[16] = out_12[k];
-        J_pose[17] = out_13[k];
-        J_pose[18] = out_14[k];
-        J_pose[19] = out_15[k];
-        J_pose[20] = out_16[k];
-        J_pose[21] = out_17[k];
-        J_pose[22] = T(0.0);
-        J_pose[23] = T(0.0);
-        J_pose[24] = T(1.0);
-        J_pose[25] = out_18[k];
-        J_pose[26] = out_19[k];
-        J_pose[27] = out_20[k];
-        J_pose[28] = out_21[k];
-        J_pose[29] = out_22[k];
-        J_pose[30] = out_23[k];
-        J_pose[31] = out_24[k];
-        J_pose[32] = out_25[k];
+      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+        // joint Jacobian, 6 x 2, row-major
+        if (J_pose_q_pose != nullptr) {
+          J_pose_q_pose[0] = out_12[k];
+          J_pose_q_pose[1] = out_13[k];
+          J_pose_q_pose[2] = out_14[k];
+          J_pose_q_pose[3] = out_15[k];
+          J_pose_q_pose[4] = out_16[k];
+          J_pose_q_pose[5] = out_17[k];
+          J_pose_q_pose[6] = out_18[k];
+          J_pose_q_pose[7] = out_2[k];
+          J_pose_q_pose[8] = out_19[k];
+          J_pose_q_pose[9] = out_5[k];
+          J_pose_q_pose[10] = out_20[k];
+          J_pose_q_pose[11] = out_8[k];
+        }
+      }
+      if constexpr ((Outputs & support::measurement) != 0u) {
+        // measurement: tool point
+        if (g_pose != nullptr) {
+          g_pose[0] = out_9[k];
+          g_pose[1] = out_10[k];
+          g_pose[2] = out_11[k];
+        }
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        // identification Jacobian, 3 x 11, row-major
+        if (J_g_params_pose != nullptr) {
+          J_g_params_pose[0] = T(1.0);
+          J_g_params_pose[1] = T(0.0);
+          J_g_params_pose[2] = T(0.0);
+          J_g_params_pose[3] = T(0.0);
+          J_g_params_pose[4] = out_21[k];
+          J_g_params_pose[5] = out_12[k];
+          J_g_params_pose[6] = out_22[k];
+          J_g_params_pose[7] = out_23[k];
+          J_g_params_pose[8] = out_24[k];
+          J_g_params_pose[9] = out_13[k];
+          J_g_params_pose[10] = out_0[k];
+          J_g_params_pose[11] = T(0.0);
+          J_g_params_pose[12] = T(1.0);
+          J_g_params_pose[13] = T(0.0);
+          J_g_params_pose[14] = out_25[k];
+          J_g_params_pose[15] = out_26[k];
+          J_g_params_pose[16] = out_14[k];
+          J_g_params_pose[17] = out_27[k];
+          J_g_params_pose[18] = out_28[k];
+          J_g_params_pose[19] = out_29[k];
+          J_g_params_pose[20] = out_15[k];
+          J_g_params_pose[21] = out_3[k];
+          J_g_params_pose[22] = T(0.0);
+          J_g_params_pose[23] = T(0.0);
+          J_g_params_pose[24] = T(1.0);
+          J_g_params_pose[25] = out_30[k];
+          J_g_params_pose[26] = out_31[k];
+          J_g_params_pose[27] = out_16[k];
+          J_g_params_pose[28] = out_32[k];
+          J_g_params_pose[29] = out_33[k];
+          J_g_params_pose[30] = out_34[k];
+          J_g_params_pose[31] = out_17[k];
+          J_g_params_pose[32] = out_6[k];
+        }
       }
     }
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/).
+template <class T>
+Prepared<T> prepared(const T* params) noexcept {
+  return prepare(params, support::LibrarySinCos{});
+}
+template <class T>
+const Prepared<T>& prepared(const Prepared<T>& prep) noexcept {
+  return prep;
+}
+
+}  // namespace detail
+
+template <class T>
+Prepared<T> prepare(const T* params) noexcept {
+  return detail::prepared(params);
+}
+// The nominal parameters, prepared at compile time (with the polynomial
+// support::sincos, within 2 ulp of the library's): what a controller with
+// calibrated values compiled in passes without any call to prepare().
+inline constexpr Prepared<double> prepared_nominal =
+    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+
+// Operation counts per pose, for the functions below.
+inline constexpr support::OperationCount prepare_cost = {8, 4, 2};
+inline constexpr support::OperationCount forward_kinematics_cost = {4, 52, 33};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 64, 45};
+inline constexpr support::OperationCount measure_cost = {4, 74, 62};
+inline constexpr support::OperationCount forward_kinematics_batch_cost = {4, 52, 31};
+inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {4, 64, 43};
+inline constexpr support::OperationCount measure_batch_cost = {4, 74, 60};
+
+// Each function takes as `params` either the parameters (const T*,
+// parameter_count values) or their Prepared<T>; it prepares the former.
+
+// End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
+// skip), tool point position (3).
+// Cost: 4 sin/cos, 52 multiplications, 33 additions.
+template <class T, class P>
+void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
+// point, then angular rows, base frame.
+// Cost: 4 sin/cos, 64 multiplications, 45 additions.
+template <class T, class P>
+void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+// forward_kinematics and joint_jacobian in one call, sharing the frames
+// (rotation may be nullptr).
+template <class T, class P>
+void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Measurement g (measurement_size: tool point) and its
+// identification Jacobian J_g_params (measurement_size x parameter_count,
+// row-major); either may be nullptr.
+// Cost with the Jacobian: 4 sin/cos, 74 multiplications, 62 additions;
+// without: 4 sin/cos, 52 multiplications, 33 additions.
+template <class T, class P>
+void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if (g != nullptr) {
+    // g alone comes from the pose's evaluation: the tool point, then for a
+    // pose measurement the rotation vector of the end frame.
+    T rotation[9];
+    T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
+  }
+}
+
+// Batch entry points (float and double): `count` poses in one call, all with
+// the same parameters. Pose i reads q + i * dof and writes each output at
+// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
+// g measurement_size, J_g_params measurement_size * parameter_count);
+// nullptr skips an optional output as above.
+// Cost per pose: 4 sin/cos, 52 multiplications, 31 additions.
+template <class T, class P>
+void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Cost per pose: 4 sin/cos, 64 multiplications, 43 additions.
+template <class T, class P>
+void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+template <class T, class P>
+void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                                   T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Cost per pose: 4 sin/cos, 74 multiplications, 60 additions.
+template <class T, class P>
+void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if constexpr (measurement_size == 3) {
+    // A position measurement alone is the pose's position.
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+  } else {
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+  }
+}
+
+// The functions above bundled as a type, for generic code (runtime/). P is
+// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+namespace this_model = ::kinsynth::generated::planar2r_position;
 struct Kinematics {
-  static constexpr int dof = ::kinsynth::generated::planar2r_position::dof;
-  static constexpr int parameter_count = ::kinsynth::generated::planar2r_position::parameter_count;
-  static constexpr int measurement_size = ::kinsynth::generated::planar2r_position::measurement_size;
-  static constexpr const auto& parameter_names = ::kinsynth::generated::planar2r_position::parameter_names;
-  static constexpr const auto& nominal_parameters = ::kinsynth::generated::planar2r_position::nominal_parameters;
-  static constexpr const auto& joint_is_revolute = ::kinsynth::generated::planar2r_position::joint_is_revolute;
-  static constexpr const auto& joint_lower = ::kinsynth::generated::planar2r_position::joint_lower;
-  static constexpr const auto& joint_upper = ::kinsynth::generated::planar2r_position::joint_upper;
+  static constexpr int dof = this_model::dof;
+  static constexpr int parameter_count = this_model::parameter_count;
+  static constexpr int measurement_size = this_model::measurement_size;
+  static constexpr const auto& parameter_names = this_model::parameter_names;
+  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
+  static constexpr const auto& joint_lower = this_model::joint_lower;
+  static constexpr const auto& joint_upper = this_model::joint_upper;
+  template <class T>
+  using Prepared = this_model::Prepared<T>;
 
   template <class T>
-  static void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::planar2r_position::forward_kinematics(q, params, rotation, position);
+  static Prepared<T> prepare(const T* params) noexcept {
+    return this_model::prepare(params);
   }
-  template <class T>
-  static void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::planar2r_position::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics(q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-    ::kinsynth::generated::planar2r_position::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P>
+  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian(q, params, J_pose_q);
   }
-  template <class T>
-  static void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::planar2r_position::measure(q, params, g, J_g_params);
+  template <class T, class P>
+  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::planar2r_position::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P>
+  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure(q, params, g, J_g_params);
   }
-  template <class T>
-  static void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::planar2r_position::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics_batch(count, q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
+  template <class T, class P>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  }
+  template <class T, class P>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
                                             T* J_pose_q) noexcept {
-    ::kinsynth::generated::planar2r_position::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::planar2r_position::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P>
+  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure_batch(count, q, params, g, J_g_params);
   }
 };
 

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <string_view>
 #include <type_traits>
 
+#include "kinsynth/generated_support.hpp"
+
 // Kinematics of puma560 for pose measurements:
-//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Rx1 Rz(q2) Tx2 Rx2 Ry2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4 Ty4 Tz4(fixed) Rx4 Rz(q5) Tx5 Ty5 Rx5 Rz(q6) Tx6 Ty6 Rx6 Ry6
+//   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Rx1 Rz(q2) Tx2 Rx2 Ry2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4 Ty4
+//       Tz4(fixed) Rx4 Rz(q5) Tx5 Ty5 Rx5 Rz(q6) Tx6 Ty6 Rx6 Ry6
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -24,140 +26,148 @@ inline constexpr int measurement_size = 6;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q3", "q4", "q5", "q6"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true, true, true, true, true};
-inline constexpr std::array<double, dof> joint_lower = {-2.792526803190927, -3.9269908169872414, -0.7853981633974483, -1.9198621771937625, -1.7453292519943295, -4.642575810304916};
-inline constexpr std::array<double, dof> joint_upper = {2.792526803190927, 0.7853981633974483, 3.9269908169872414, 2.9670597283903604, 1.7453292519943295, 4.642575810304916};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Tx3", "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "Ry6"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0, 0.4318, 0.0, 0.0, 0.0, 0.0203, 0.0, -1.5707963267948966, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, -1.5707963267948966, 0.0, 0.0, 0.0, 0.0, 0.0};
+inline constexpr std::array<double, dof> joint_lower = {
+    -2.792526803190927,  -3.9269908169872414, -0.7853981633974483,
+    -1.9198621771937625, -1.7453292519943295, -4.642575810304916,
+};
+inline constexpr std::array<double, dof> joint_upper = {
+    2.792526803190927,  0.7853981633974483, 3.9269908169872414,
+    2.9670597283903604, 1.7453292519943295, 4.642575810304916,
+};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
+    "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Tx3",
+    "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "Ry6",
+};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    1.5707963267948966,
+    0.0,
+    0.4318,
+    0.0,
+    0.0,
+    0.0,
+    0.0203,
+    0.0,
+    -1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    -1.5707963267948966,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+};
+
+// What depends only on the parameters: their sines and cosines and the
+// frames' entries before the first joint. prepare() computes it once per
+// parameter vector; every function below also takes it in place of params.
+template <class T>
+struct Prepared {
+  T Tx0, Ty0, Tz0, dq1, Tx1, Ty1, dq2, Tx2, dq3, Tx3, Ty3, dq4, Tx4, Ty4, dq5, Tx5, Ty5, dq6, Tx6, Ty6, c_Rx0, s_Rx0;
+  T c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Rx2, s_Rx2, c_Ry2, s_Ry2, c_Rx3, s_Rx3, c_Rx4, s_Rx4;
+  T c_Rx5, s_Rx5, c_Rx6, s_Rx6, c_Ry6, s_Ry6;
+};
 
 namespace detail {
 
-// The rotation vector (axis times angle, angle in [0, pi]) of a row-major
-// rotation matrix. Near pi the axis comes from the symmetric part, where
-// the antisymmetric part vanishes.
-template <class T>
-void rotation_vector(const T* R, T* w) noexcept {
-  using std::atan2;
-  using std::sqrt;
-  const T half = T(0.5);
-  const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
-  const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
-  const T sin_angle = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const T angle = atan2(sin_angle, cos_angle);
-  if (cos_angle > T(-0.5)) {
-    // angle / sin(angle) -> 1 + angle^2 / 6 as the angle vanishes.
-    const T scale = sin_angle > T(1e-6) ? angle / sin_angle : T(1) + angle * angle / T(6);
-    for (int i = 0; i < 3; ++i) w[i] = v[i] * scale;
-    return;
-  }
-  // R + R^T = 2 cos I + 2 (1 - cos) a a^T: take the largest diagonal entry.
-  const T one_minus_cos = T(1) - cos_angle;
-  int k = 0;
-  if (R[4] > R[0]) k = 1;
-  if (R[8] > R[3 * k + k]) k = 2;
-  T axis[3];
-  axis[k] = sqrt((R[3 * k + k] - cos_angle) / one_minus_cos);
-  for (int i = 0; i < 3; ++i)
-    if (i != k) axis[i] = (R[3 * i + k] + R[3 * k + i]) * half / (one_minus_cos * axis[k]);
-  // The sign that matches the antisymmetric part (sin(angle) * axis).
-  const T along = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const T sign = along < T(0) ? T(-1) : T(1);
-  for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
+// Cost: 20 sin/cos, 4 multiplications, 2 additions.
+template <class T, class SinCos>
+constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
+  Prepared<T> prep{};
+  prep.Tx0 = params[0];
+  prep.Ty0 = params[1];
+  prep.Tz0 = params[2];
+  prep.dq1 = params[5];
+  prep.Tx1 = params[6];
+  prep.Ty1 = params[7];
+  prep.dq2 = params[9];
+  prep.Tx2 = params[10];
+  prep.dq3 = params[13];
+  prep.Tx3 = params[14];
+  prep.Ty3 = params[15];
+  prep.dq4 = params[17];
+  prep.Tx4 = params[18];
+  prep.Ty4 = params[19];
+  prep.dq5 = params[21];
+  prep.Tx5 = params[22];
+  prep.Ty5 = params[23];
+  prep.dq6 = params[25];
+  prep.Tx6 = params[26];
+  prep.Ty6 = params[27];
+  // Rx0
+  sincos(params[3], prep.s_Rx0, prep.c_Rx0);
+  // Ry0
+  sincos(params[4], prep.s_Ry0, prep.c_Ry0);
+  prep.R5_10 = prep.s_Rx0 * prep.s_Ry0;
+  prep.R5_12 = -prep.c_Ry0 * prep.s_Rx0;
+  prep.R5_20 = -prep.c_Rx0 * prep.s_Ry0;
+  prep.R5_22 = prep.c_Rx0 * prep.c_Ry0;
+  // Rx1
+  sincos(params[8], prep.s_Rx1, prep.c_Rx1);
+  // Rx2
+  sincos(params[11], prep.s_Rx2, prep.c_Rx2);
+  // Ry2
+  sincos(params[12], prep.s_Ry2, prep.c_Ry2);
+  // Rx3
+  sincos(params[16], prep.s_Rx3, prep.c_Rx3);
+  // Rx4
+  sincos(params[20], prep.s_Rx4, prep.c_Rx4);
+  // Rx5
+  sincos(params[24], prep.s_Rx5, prep.c_Rx5);
+  // Rx6
+  sincos(params[28], prep.s_Rx6, prep.c_Rx6);
+  // Ry6
+  sincos(params[29], prep.s_Ry6, prep.c_Ry6);
+  return prep;
 }
 
-// sin(x) and cos(x) without a library call, so that a loop over poses
-// vectorises: x = n pi/2 + r with |r| <= pi/4 (Cody-Waite reduction with a
-// two-part pi/2), then the minimax polynomials of fdlibm's kernels on r.
-// Within 2 units in the last place of std::sin/std::cos for |x| < 1e5,
-// which the generator's tests check.
-inline void sincos(double x, double& s, double& c) noexcept {
-  constexpr double two_over_pi = 0.63661977236758134308;
-  constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
-  constexpr double pi_over_2_low = 6.07710050650619224932e-11;
-  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
-  const double nd = static_cast<double>(n);
-  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
-  const double z = r * r;
-  const double sin_r =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double cos_r =
-      w + (((1.0 - w) - half_z) +
-           z * z *
-               (4.16666666666666019037e-02 +
-                z * (-1.38888888888741095749e-03 +
-                     z * (2.48015872894767294178e-05 +
-                          z * (-2.75573143513906633035e-07 +
-                               z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
-  // The quadrant n mod 4 swaps and negates the two.
-  const bool swap = (n & 1) != 0;
-  const double s_abs = swap ? cos_r : sin_r;
-  const double c_abs = swap ? sin_r : cos_r;
-  s = (n & 2) != 0 ? -s_abs : s_abs;
-  c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
-}
-
-template <class T>
-void sincos(T x, T& s, T& c) noexcept {
-  double s_double, c_double;
-  sincos(static_cast<double>(x), s_double, c_double);
-  s = static_cast<T>(s_double);
-  c = static_cast<T>(c_double);
-}
-
-}  // namespace detail
-
-// End pose at joint values q (dof) and parameters params (parameter_count):
-// rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 32 sin/cos, 212 multiplications, 139 additions.
-template <class T>
-void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
+// The single-pose evaluation: the outputs in the mask Outputs
+// (support::Output), nullptr outputs skipped.
+template <unsigned Outputs, class T>
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+              T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+  const T c_q1 = cos(prep.dq1 + q[0]);
+  const T s_q1 = sin(prep.dq1 + q[0]);
+  const T R6_00 = c_q1 * prep.c_Ry0;
+  const T R6_01 = -prep.c_Ry0 * s_q1;
+  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
   // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
+  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
   // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
+  const T p8_0 = R6_01 * prep.Ty1 + p7_0;
+  const T p8_1 = R6_11 * prep.Ty1 + p7_1;
+  const T p8_2 = R6_21 * prep.Ty1 + p7_2;
   // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  const T R9_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+  const T R9_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+  const T R9_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+  const T R9_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+  const T R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+  const T R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
+  const T c_q2 = cos(prep.dq2 + q[1]);
+  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
   const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
   const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
@@ -165,30 +175,26 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
   const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
   // Tx2
-  const T p11_0 = R10_00 * params[10] + p8_0;
-  const T p11_1 = R10_10 * params[10] + p8_1;
-  const T p11_2 = R10_20 * params[10] + p8_2;
+  const T p11_0 = R10_00 * prep.Tx2 + p8_0;
+  const T p11_1 = R10_10 * prep.Tx2 + p8_1;
+  const T p11_2 = R10_20 * prep.Tx2 + p8_2;
   // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+  const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+  const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+  const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+  const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+  const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
   // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+  const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+  const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+  const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+  const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+  const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+  const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
   // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
+  const T c_q3 = cos(prep.dq3 + q[2]);
+  const T s_q3 = sin(prep.dq3 + q[2]);
   const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
   const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
   const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
@@ -196,29 +202,27 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
   const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
   // Tx3
-  const T p15_0 = R14_00 * params[14] + p11_0;
-  const T p15_1 = R14_10 * params[14] + p11_1;
-  const T p15_2 = R14_20 * params[14] + p11_2;
+  const T p15_0 = R14_00 * prep.Tx3 + p11_0;
+  const T p15_1 = R14_10 * prep.Tx3 + p11_1;
+  const T p15_2 = R14_20 * prep.Tx3 + p11_2;
   // Ty3
-  const T p16_0 = R14_01 * params[15] + p15_0;
-  const T p16_1 = R14_11 * params[15] + p15_1;
-  const T p16_2 = R14_21 * params[15] + p15_2;
+  const T p16_0 = R14_01 * prep.Ty3 + p15_0;
+  const T p16_1 = R14_11 * prep.Ty3 + p15_1;
+  const T p16_2 = R14_21 * prep.Ty3 + p15_2;
   // Tz3 (fixed)
   const T p17_0 = T(0.15005) * R13_02 + p16_0;
   const T p17_1 = T(0.15005) * R13_12 + p16_1;
   const T p17_2 = T(0.15005) * R13_22 + p16_2;
   // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-  const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-  const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-  const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-  const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-  const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
+  const T R18_01 = R13_02 * prep.s_Rx3 + R14_01 * prep.c_Rx3;
+  const T R18_02 = R13_02 * prep.c_Rx3 - R14_01 * prep.s_Rx3;
+  const T R18_11 = R13_12 * prep.s_Rx3 + R14_11 * prep.c_Rx3;
+  const T R18_12 = R13_12 * prep.c_Rx3 - R14_11 * prep.s_Rx3;
+  const T R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
+  const T R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
   // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
+  const T c_q4 = cos(prep.dq4 + q[3]);
+  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
   const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
   const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
@@ -226,29 +230,27 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
   const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
   // Tx4
-  const T p20_0 = R19_00 * params[18] + p17_0;
-  const T p20_1 = R19_10 * params[18] + p17_1;
-  const T p20_2 = R19_20 * params[18] + p17_2;
+  const T p20_0 = R19_00 * prep.Tx4 + p17_0;
+  const T p20_1 = R19_10 * prep.Tx4 + p17_1;
+  const T p20_2 = R19_20 * prep.Tx4 + p17_2;
   // Ty4
-  const T p21_0 = R19_01 * params[19] + p20_0;
-  const T p21_1 = R19_11 * params[19] + p20_1;
-  const T p21_2 = R19_21 * params[19] + p20_2;
+  const T p21_0 = R19_01 * prep.Ty4 + p20_0;
+  const T p21_1 = R19_11 * prep.Ty4 + p20_1;
+  const T p21_2 = R19_21 * prep.Ty4 + p20_2;
   // Tz4 (fixed)
   const T p22_0 = T(0.4318) * R18_02 + p21_0;
   const T p22_1 = T(0.4318) * R18_12 + p21_1;
   const T p22_2 = T(0.4318) * R18_22 + p21_2;
   // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-  const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-  const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-  const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-  const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-  const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
+  const T R23_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
+  const T R23_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
+  const T R23_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
+  const T R23_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
+  const T R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
+  const T R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
   // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
+  const T c_q5 = cos(prep.dq5 + q[4]);
+  const T s_q5 = sin(prep.dq5 + q[4]);
   const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
   const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
   const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
@@ -256,25 +258,23 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
   const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
   // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
+  const T p25_0 = R24_00 * prep.Tx5 + p22_0;
+  const T p25_1 = R24_10 * prep.Tx5 + p22_1;
+  const T p25_2 = R24_20 * prep.Tx5 + p22_2;
   // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
+  const T p26_0 = R24_01 * prep.Ty5 + p25_0;
+  const T p26_1 = R24_11 * prep.Ty5 + p25_1;
+  const T p26_2 = R24_21 * prep.Ty5 + p25_2;
   // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
+  const T R27_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+  const T R27_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+  const T R27_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+  const T R27_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+  const T R27_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+  const T R27_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
   // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
+  const T c_q6 = cos(prep.dq6 + q[5]);
+  const T s_q6 = sin(prep.dq6 + q[5]);
   const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
   const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
   const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
@@ -282,1011 +282,42 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
   const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
   // Tx6
-  const T p29_0 = R28_00 * params[26] + p26_0;
-  const T p29_1 = R28_10 * params[26] + p26_1;
-  const T p29_2 = R28_20 * params[26] + p26_2;
+  const T p29_0 = R28_00 * prep.Tx6 + p26_0;
+  const T p29_1 = R28_10 * prep.Tx6 + p26_1;
+  const T p29_2 = R28_20 * prep.Tx6 + p26_2;
   // Ty6
-  const T p30_0 = R28_01 * params[27] + p29_0;
-  const T p30_1 = R28_11 * params[27] + p29_1;
-  const T p30_2 = R28_21 * params[27] + p29_2;
+  const T p30_0 = R28_01 * prep.Ty6 + p29_0;
+  const T p30_1 = R28_11 * prep.Ty6 + p29_1;
+  const T p30_2 = R28_21 * prep.Ty6 + p29_2;
   // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-  const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-  const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-  const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-  const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-  const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
+  const T R31_01 = R27_02 * prep.s_Rx6 + R28_01 * prep.c_Rx6;
+  const T R31_02 = R27_02 * prep.c_Rx6 - R28_01 * prep.s_Rx6;
+  const T R31_11 = R27_12 * prep.s_Rx6 + R28_11 * prep.c_Rx6;
+  const T R31_12 = R27_12 * prep.c_Rx6 - R28_11 * prep.s_Rx6;
+  const T R31_21 = R27_22 * prep.s_Rx6 + R28_21 * prep.c_Rx6;
+  const T R31_22 = R27_22 * prep.c_Rx6 - R28_21 * prep.s_Rx6;
   // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-  const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-  const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-  const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-  const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-  const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-  // tool point
-  const T tool_0 = T(0.1) * R32_02 + p30_0;
-  const T tool_1 = T(0.1) * R32_12 + p30_1;
-  const T tool_2 = T(0.1) * R32_22 + p30_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R32_00;
-    rotation[1] = R31_01;
-    rotation[2] = R32_02;
-    rotation[3] = R32_10;
-    rotation[4] = R31_11;
-    rotation[5] = R32_12;
-    rotation[6] = R32_20;
-    rotation[7] = R31_21;
-    rotation[8] = R32_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-}
-
-// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
-// point, then angular rows, base frame.
-// Cost: 32 sin/cos, 236 multiplications, 169 additions.
-template <class T>
-void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-  const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-  const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-  const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-  const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-  const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p8_0;
-  const T p11_1 = R10_10 * params[10] + p8_1;
-  const T p11_2 = R10_20 * params[10] + p8_2;
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-  const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-  const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-  const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-  const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-  const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-  // Tx3
-  const T p15_0 = R14_00 * params[14] + p11_0;
-  const T p15_1 = R14_10 * params[14] + p11_1;
-  const T p15_2 = R14_20 * params[14] + p11_2;
-  // Ty3
-  const T p16_0 = R14_01 * params[15] + p15_0;
-  const T p16_1 = R14_11 * params[15] + p15_1;
-  const T p16_2 = R14_21 * params[15] + p15_2;
-  // Tz3 (fixed)
-  const T p17_0 = T(0.15005) * R13_02 + p16_0;
-  const T p17_1 = T(0.15005) * R13_12 + p16_1;
-  const T p17_2 = T(0.15005) * R13_22 + p16_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-  const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-  const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-  const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-  const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-  const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-  const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-  const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-  const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-  const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-  const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-  // Tx4
-  const T p20_0 = R19_00 * params[18] + p17_0;
-  const T p20_1 = R19_10 * params[18] + p17_1;
-  const T p20_2 = R19_20 * params[18] + p17_2;
-  // Ty4
-  const T p21_0 = R19_01 * params[19] + p20_0;
-  const T p21_1 = R19_11 * params[19] + p20_1;
-  const T p21_2 = R19_21 * params[19] + p20_2;
-  // Tz4 (fixed)
-  const T p22_0 = T(0.4318) * R18_02 + p21_0;
-  const T p22_1 = T(0.4318) * R18_12 + p21_1;
-  const T p22_2 = T(0.4318) * R18_22 + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-  const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-  const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-  const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-  const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-  const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-  const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-  const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-  const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-  const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-  const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-  const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-  const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p29_0 = R28_00 * params[26] + p26_0;
-  const T p29_1 = R28_10 * params[26] + p26_1;
-  const T p29_2 = R28_20 * params[26] + p26_2;
-  // Ty6
-  const T p30_0 = R28_01 * params[27] + p29_0;
-  const T p30_1 = R28_11 * params[27] + p29_1;
-  const T p30_2 = R28_21 * params[27] + p29_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-  const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-  const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-  const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-  const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-  // tool point
-  const T tool_0 = T(0.1) * R32_02 + p30_0;
-  const T tool_1 = T(0.1) * R32_12 + p30_1;
-  const T tool_2 = T(0.1) * R32_22 + p30_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p8_0;
-  const T lever10_1 = tool_1 - p8_1;
-  const T lever10_2 = tool_2 - p8_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever14_0 = tool_0 - p11_0;
-  const T lever14_1 = tool_1 - p11_1;
-  const T lever14_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever19_0 = tool_0 - p17_0;
-  const T lever19_1 = tool_1 - p17_1;
-  const T lever19_2 = tool_2 - p17_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever28_0 = tool_0 - p26_0;
-  const T lever28_1 = tool_1 - p26_1;
-  const T lever28_2 = tool_2 - p26_2;
-  // joint Jacobian, 6 x 6, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R13_12 * lever14_2 - R13_22 * lever14_1;
-  J_pose_q[3] = R18_12 * lever19_2 - R18_22 * lever19_1;
-  J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_pose_q[5] = R27_12 * lever28_2 - R27_22 * lever28_1;
-  J_pose_q[6] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[7] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[8] = R13_22 * lever14_0 - R13_02 * lever14_2;
-  J_pose_q[9] = R18_22 * lever19_0 - R18_02 * lever19_2;
-  J_pose_q[10] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_pose_q[11] = R27_22 * lever28_0 - R27_02 * lever28_2;
-  J_pose_q[12] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[13] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[14] = R13_02 * lever14_1 - R13_12 * lever14_0;
-  J_pose_q[15] = R18_02 * lever19_1 - R18_12 * lever19_0;
-  J_pose_q[16] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_pose_q[17] = R27_02 * lever28_1 - R27_12 * lever28_0;
-  J_pose_q[18] = s_Ry0;
-  J_pose_q[19] = R9_02;
-  J_pose_q[20] = R13_02;
-  J_pose_q[21] = R18_02;
-  J_pose_q[22] = R23_02;
-  J_pose_q[23] = R27_02;
-  J_pose_q[24] = R5_12;
-  J_pose_q[25] = R9_12;
-  J_pose_q[26] = R13_12;
-  J_pose_q[27] = R18_12;
-  J_pose_q[28] = R23_12;
-  J_pose_q[29] = R27_12;
-  J_pose_q[30] = R5_22;
-  J_pose_q[31] = R9_22;
-  J_pose_q[32] = R13_22;
-  J_pose_q[33] = R18_22;
-  J_pose_q[34] = R23_22;
-  J_pose_q[35] = R27_22;
-}
-
-// forward_kinematics and joint_jacobian in one call, sharing the frames
-// (rotation may be nullptr).
-// Cost: 32 sin/cos, 248 multiplications, 175 additions.
-template <class T>
-void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-  const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-  const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-  const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-  const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-  const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p8_0;
-  const T p11_1 = R10_10 * params[10] + p8_1;
-  const T p11_2 = R10_20 * params[10] + p8_2;
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-  const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-  const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-  const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-  const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-  const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-  // Tx3
-  const T p15_0 = R14_00 * params[14] + p11_0;
-  const T p15_1 = R14_10 * params[14] + p11_1;
-  const T p15_2 = R14_20 * params[14] + p11_2;
-  // Ty3
-  const T p16_0 = R14_01 * params[15] + p15_0;
-  const T p16_1 = R14_11 * params[15] + p15_1;
-  const T p16_2 = R14_21 * params[15] + p15_2;
-  // Tz3 (fixed)
-  const T p17_0 = T(0.15005) * R13_02 + p16_0;
-  const T p17_1 = T(0.15005) * R13_12 + p16_1;
-  const T p17_2 = T(0.15005) * R13_22 + p16_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-  const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-  const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-  const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-  const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-  const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-  const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-  const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-  const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-  const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-  const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-  // Tx4
-  const T p20_0 = R19_00 * params[18] + p17_0;
-  const T p20_1 = R19_10 * params[18] + p17_1;
-  const T p20_2 = R19_20 * params[18] + p17_2;
-  // Ty4
-  const T p21_0 = R19_01 * params[19] + p20_0;
-  const T p21_1 = R19_11 * params[19] + p20_1;
-  const T p21_2 = R19_21 * params[19] + p20_2;
-  // Tz4 (fixed)
-  const T p22_0 = T(0.4318) * R18_02 + p21_0;
-  const T p22_1 = T(0.4318) * R18_12 + p21_1;
-  const T p22_2 = T(0.4318) * R18_22 + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-  const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-  const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-  const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-  const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-  const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-  const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-  const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-  const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-  const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-  const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-  const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-  const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p29_0 = R28_00 * params[26] + p26_0;
-  const T p29_1 = R28_10 * params[26] + p26_1;
-  const T p29_2 = R28_20 * params[26] + p26_2;
-  // Ty6
-  const T p30_0 = R28_01 * params[27] + p29_0;
-  const T p30_1 = R28_11 * params[27] + p29_1;
-  const T p30_2 = R28_21 * params[27] + p29_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-  const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-  const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-  const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-  const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-  const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-  const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-  const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-  const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-  const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-  const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-  // tool point
-  const T tool_0 = T(0.1) * R32_02 + p30_0;
-  const T tool_1 = T(0.1) * R32_12 + p30_1;
-  const T tool_2 = T(0.1) * R32_22 + p30_2;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p8_0;
-  const T lever10_1 = tool_1 - p8_1;
-  const T lever10_2 = tool_2 - p8_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever14_0 = tool_0 - p11_0;
-  const T lever14_1 = tool_1 - p11_1;
-  const T lever14_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever19_0 = tool_0 - p17_0;
-  const T lever19_1 = tool_1 - p17_1;
-  const T lever19_2 = tool_2 - p17_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever28_0 = tool_0 - p26_0;
-  const T lever28_1 = tool_1 - p26_1;
-  const T lever28_2 = tool_2 - p26_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R32_00;
-    rotation[1] = R31_01;
-    rotation[2] = R32_02;
-    rotation[3] = R32_10;
-    rotation[4] = R31_11;
-    rotation[5] = R32_12;
-    rotation[6] = R32_20;
-    rotation[7] = R31_21;
-    rotation[8] = R32_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-  // joint Jacobian, 6 x 6, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R13_12 * lever14_2 - R13_22 * lever14_1;
-  J_pose_q[3] = R18_12 * lever19_2 - R18_22 * lever19_1;
-  J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_pose_q[5] = R27_12 * lever28_2 - R27_22 * lever28_1;
-  J_pose_q[6] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[7] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[8] = R13_22 * lever14_0 - R13_02 * lever14_2;
-  J_pose_q[9] = R18_22 * lever19_0 - R18_02 * lever19_2;
-  J_pose_q[10] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_pose_q[11] = R27_22 * lever28_0 - R27_02 * lever28_2;
-  J_pose_q[12] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[13] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[14] = R13_02 * lever14_1 - R13_12 * lever14_0;
-  J_pose_q[15] = R18_02 * lever19_1 - R18_12 * lever19_0;
-  J_pose_q[16] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_pose_q[17] = R27_02 * lever28_1 - R27_12 * lever28_0;
-  J_pose_q[18] = s_Ry0;
-  J_pose_q[19] = R9_02;
-  J_pose_q[20] = R13_02;
-  J_pose_q[21] = R18_02;
-  J_pose_q[22] = R23_02;
-  J_pose_q[23] = R27_02;
-  J_pose_q[24] = R5_12;
-  J_pose_q[25] = R9_12;
-  J_pose_q[26] = R13_12;
-  J_pose_q[27] = R18_12;
-  J_pose_q[28] = R23_12;
-  J_pose_q[29] = R27_12;
-  J_pose_q[30] = R5_22;
-  J_pose_q[31] = R9_22;
-  J_pose_q[32] = R13_22;
-  J_pose_q[33] = R18_22;
-  J_pose_q[34] = R23_22;
-  J_pose_q[35] = R27_22;
-}
-
-// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
-// identification Jacobian J_g_params (measurement_size x parameter_count,
-// row-major); either may be nullptr.
-// Cost with the Jacobian: 32 sin/cos, 300 multiplications, 231 additions; without: 32 sin/cos, 212 multiplications, 139 additions.
-template <class T>
-void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  if (J_g_params == nullptr) {
-    if (g == nullptr) return;
-    // Rx0
-    const T c_Rx0 = cos(params[3]);
-    const T s_Rx0 = sin(params[3]);
-    // Ry0
-    const T c_Ry0 = cos(params[4]);
-    const T s_Ry0 = sin(params[4]);
-    const T R5_10 = s_Rx0 * s_Ry0;
-    const T R5_12 = -c_Ry0 * s_Rx0;
-    const T R5_20 = -c_Rx0 * s_Ry0;
-    const T R5_22 = c_Rx0 * c_Ry0;
-    // Rz(q1)
-    const T c_q1 = cos(params[5] + q[0]);
-    const T s_q1 = sin(params[5] + q[0]);
-    const T R6_00 = c_Ry0 * c_q1;
-    const T R6_01 = -c_Ry0 * s_q1;
-    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-    // Tx1
-    const T p7_0 = R6_00 * params[6] + params[0];
-    const T p7_1 = R6_10 * params[6] + params[1];
-    const T p7_2 = R6_20 * params[6] + params[2];
-    // Ty1
-    const T p8_0 = R6_01 * params[7] + p7_0;
-    const T p8_1 = R6_11 * params[7] + p7_1;
-    const T p8_2 = R6_21 * params[7] + p7_2;
-    // Rx1
-    const T c_Rx1 = cos(params[8]);
-    const T s_Rx1 = sin(params[8]);
-    const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-    const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-    const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-    const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-    const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-    const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-    // Rz(q2)
-    const T c_q2 = cos(params[9] + q[1]);
-    const T s_q2 = sin(params[9] + q[1]);
-    const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-    const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-    const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-    const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-    const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-    const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-    // Tx2
-    const T p11_0 = R10_00 * params[10] + p8_0;
-    const T p11_1 = R10_10 * params[10] + p8_1;
-    const T p11_2 = R10_20 * params[10] + p8_2;
-    // Rx2
-    const T c_Rx2 = cos(params[11]);
-    const T s_Rx2 = sin(params[11]);
-    const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-    const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-    const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-    const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-    const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-    const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-    // Ry2
-    const T c_Ry2 = cos(params[12]);
-    const T s_Ry2 = sin(params[12]);
-    const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-    const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-    const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-    const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-    const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-    const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-    // Rz(q3)
-    const T c_q3 = cos(params[13] + q[2]);
-    const T s_q3 = sin(params[13] + q[2]);
-    const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-    const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-    const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-    const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-    const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-    const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-    // Tx3
-    const T p15_0 = R14_00 * params[14] + p11_0;
-    const T p15_1 = R14_10 * params[14] + p11_1;
-    const T p15_2 = R14_20 * params[14] + p11_2;
-    // Ty3
-    const T p16_0 = R14_01 * params[15] + p15_0;
-    const T p16_1 = R14_11 * params[15] + p15_1;
-    const T p16_2 = R14_21 * params[15] + p15_2;
-    // Tz3 (fixed)
-    const T p17_0 = T(0.15005) * R13_02 + p16_0;
-    const T p17_1 = T(0.15005) * R13_12 + p16_1;
-    const T p17_2 = T(0.15005) * R13_22 + p16_2;
-    // Rx3
-    const T c_Rx3 = cos(params[16]);
-    const T s_Rx3 = sin(params[16]);
-    const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-    const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-    const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-    const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-    const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-    const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-    // Rz(q4)
-    const T c_q4 = cos(params[17] + q[3]);
-    const T s_q4 = sin(params[17] + q[3]);
-    const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-    const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-    const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-    const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-    const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-    const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-    // Tx4
-    const T p20_0 = R19_00 * params[18] + p17_0;
-    const T p20_1 = R19_10 * params[18] + p17_1;
-    const T p20_2 = R19_20 * params[18] + p17_2;
-    // Ty4
-    const T p21_0 = R19_01 * params[19] + p20_0;
-    const T p21_1 = R19_11 * params[19] + p20_1;
-    const T p21_2 = R19_21 * params[19] + p20_2;
-    // Tz4 (fixed)
-    const T p22_0 = T(0.4318) * R18_02 + p21_0;
-    const T p22_1 = T(0.4318) * R18_12 + p21_1;
-    const T p22_2 = T(0.4318) * R18_22 + p21_2;
-    // Rx4
-    const T c_Rx4 = cos(params[20]);
-    const T s_Rx4 = sin(params[20]);
-    const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-    const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-    const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-    const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-    const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-    const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-    // Rz(q5)
-    const T c_q5 = cos(params[21] + q[4]);
-    const T s_q5 = sin(params[21] + q[4]);
-    const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-    const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-    const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-    const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-    const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-    const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-    // Tx5
-    const T p25_0 = R24_00 * params[22] + p22_0;
-    const T p25_1 = R24_10 * params[22] + p22_1;
-    const T p25_2 = R24_20 * params[22] + p22_2;
-    // Ty5
-    const T p26_0 = R24_01 * params[23] + p25_0;
-    const T p26_1 = R24_11 * params[23] + p25_1;
-    const T p26_2 = R24_21 * params[23] + p25_2;
-    // Rx5
-    const T c_Rx5 = cos(params[24]);
-    const T s_Rx5 = sin(params[24]);
-    const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-    const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-    const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-    const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-    const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-    const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-    // Rz(q6)
-    const T c_q6 = cos(params[25] + q[5]);
-    const T s_q6 = sin(params[25] + q[5]);
-    const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-    const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-    const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-    const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-    const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-    const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-    // Tx6
-    const T p29_0 = R28_00 * params[26] + p26_0;
-    const T p29_1 = R28_10 * params[26] + p26_1;
-    const T p29_2 = R28_20 * params[26] + p26_2;
-    // Ty6
-    const T p30_0 = R28_01 * params[27] + p29_0;
-    const T p30_1 = R28_11 * params[27] + p29_1;
-    const T p30_2 = R28_21 * params[27] + p29_2;
-    // Rx6
-    const T c_Rx6 = cos(params[28]);
-    const T s_Rx6 = sin(params[28]);
-    const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-    const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-    const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-    const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-    const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-    const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-    // Ry6
-    const T c_Ry6 = cos(params[29]);
-    const T s_Ry6 = sin(params[29]);
-    const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-    const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-    const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-    const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-    const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-    const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-    // tool point
-    const T tool_0 = T(0.1) * R32_02 + p30_0;
-    const T tool_1 = T(0.1) * R32_12 + p30_1;
-    const T tool_2 = T(0.1) * R32_22 + p30_2;
-    // measurement: tool point, then rotation vector of the end frame
-    if (g != nullptr) {
-      T end_rotation[9];
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
-      end_rotation[0] = R32_00;
-      end_rotation[1] = R31_01;
-      end_rotation[2] = R32_02;
-      end_rotation[3] = R32_10;
-      end_rotation[4] = R31_11;
-      end_rotation[5] = R32_12;
-      end_rotation[6] = R32_20;
-      end_rotation[7] = R31_21;
-      end_rotation[8] = R32_22;
-      detail::rotation_vector(end_rotation, g + 3);
-    }
-    return;
-  }
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[5] + q[0]);
-  const T s_q1 = sin(params[5] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[6] + params[0];
-  const T p7_1 = R6_10 * params[6] + params[1];
-  const T p7_2 = R6_20 * params[6] + params[2];
-  // Ty1
-  const T p8_0 = R6_01 * params[7] + p7_0;
-  const T p8_1 = R6_11 * params[7] + p7_1;
-  const T p8_2 = R6_21 * params[7] + p7_2;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Rz(q2)
-  const T c_q2 = cos(params[9] + q[1]);
-  const T s_q2 = sin(params[9] + q[1]);
-  const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-  const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-  const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-  const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-  const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-  const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[10] + p8_0;
-  const T p11_1 = R10_10 * params[10] + p8_1;
-  const T p11_2 = R10_20 * params[10] + p8_2;
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Rz(q3)
-  const T c_q3 = cos(params[13] + q[2]);
-  const T s_q3 = sin(params[13] + q[2]);
-  const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-  const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-  const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-  const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-  const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-  const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-  // Tx3
-  const T p15_0 = R14_00 * params[14] + p11_0;
-  const T p15_1 = R14_10 * params[14] + p11_1;
-  const T p15_2 = R14_20 * params[14] + p11_2;
-  // Ty3
-  const T p16_0 = R14_01 * params[15] + p15_0;
-  const T p16_1 = R14_11 * params[15] + p15_1;
-  const T p16_2 = R14_21 * params[15] + p15_2;
-  // Tz3 (fixed)
-  const T p17_0 = T(0.15005) * R13_02 + p16_0;
-  const T p17_1 = T(0.15005) * R13_12 + p16_1;
-  const T p17_2 = T(0.15005) * R13_22 + p16_2;
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-  const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-  const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-  const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-  const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-  const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-  // Rz(q4)
-  const T c_q4 = cos(params[17] + q[3]);
-  const T s_q4 = sin(params[17] + q[3]);
-  const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-  const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-  const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-  const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-  const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-  const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-  // Tx4
-  const T p20_0 = R19_00 * params[18] + p17_0;
-  const T p20_1 = R19_10 * params[18] + p17_1;
-  const T p20_2 = R19_20 * params[18] + p17_2;
-  // Ty4
-  const T p21_0 = R19_01 * params[19] + p20_0;
-  const T p21_1 = R19_11 * params[19] + p20_1;
-  const T p21_2 = R19_21 * params[19] + p20_2;
-  // Tz4 (fixed)
-  const T p22_0 = T(0.4318) * R18_02 + p21_0;
-  const T p22_1 = T(0.4318) * R18_12 + p21_1;
-  const T p22_2 = T(0.4318) * R18_22 + p21_2;
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-  const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-  const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-  const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-  const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-  const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-  // Rz(q5)
-  const T c_q5 = cos(params[21] + q[4]);
-  const T s_q5 = sin(params[21] + q[4]);
-  const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-  const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-  const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-  // Tx5
-  const T p25_0 = R24_00 * params[22] + p22_0;
-  const T p25_1 = R24_10 * params[22] + p22_1;
-  const T p25_2 = R24_20 * params[22] + p22_2;
-  // Ty5
-  const T p26_0 = R24_01 * params[23] + p25_0;
-  const T p26_1 = R24_11 * params[23] + p25_1;
-  const T p26_2 = R24_21 * params[23] + p25_2;
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-  const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-  const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-  const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-  const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-  const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-  // Rz(q6)
-  const T c_q6 = cos(params[25] + q[5]);
-  const T s_q6 = sin(params[25] + q[5]);
-  const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-  const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-  const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-  const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-  const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-  const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-  // Tx6
-  const T p29_0 = R28_00 * params[26] + p26_0;
-  const T p29_1 = R28_10 * params[26] + p26_1;
-  const T p29_2 = R28_20 * params[26] + p26_2;
-  // Ty6
-  const T p30_0 = R28_01 * params[27] + p29_0;
-  const T p30_1 = R28_11 * params[27] + p29_1;
-  const T p30_2 = R28_21 * params[27] + p29_2;
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-  const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-  const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-  const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-  const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-  const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-  const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-  const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-  const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-  const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-  const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
+  const T R32_00 = R28_00 * prep.c_Ry6 - R31_02 * prep.s_Ry6;
+  const T R32_02 = R28_00 * prep.s_Ry6 + R31_02 * prep.c_Ry6;
+  const T R32_10 = R28_10 * prep.c_Ry6 - R31_12 * prep.s_Ry6;
+  const T R32_12 = R28_10 * prep.s_Ry6 + R31_12 * prep.c_Ry6;
+  const T R32_20 = R28_20 * prep.c_Ry6 - R31_22 * prep.s_Ry6;
+  const T R32_22 = R28_20 * prep.s_Ry6 + R31_22 * prep.c_Ry6;
   // tool point
   const T tool_0 = T(0.1) * R32_02 + p30_0;
   const T tool_1 = T(0.1) * R32_12 + p30_1;
   const T tool_2 = T(0.1) * R32_22 + p30_2;
   // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - params[1];
-  const T lever4_2 = tool_2 - params[2];
+  const T lever4_1 = tool_1 - prep.Ty0;
+  const T lever4_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - params[0];
-  const T lever5_1 = tool_1 - params[1];
-  const T lever5_2 = tool_2 - params[2];
+  const T lever5_0 = tool_0 - prep.Tx0;
+  const T lever5_1 = tool_1 - prep.Ty0;
+  const T lever5_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - params[2];
+  const T lever6_0 = tool_0 - prep.Tx0;
+  const T lever6_1 = tool_1 - prep.Ty0;
+  const T lever6_2 = tool_2 - prep.Tz0;
   // tool point relative to the frame after Rx1
   const T lever9_0 = tool_0 - p8_0;
   const T lever9_1 = tool_1 - p8_1;
@@ -1339,259 +370,286 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   const T lever32_0 = tool_0 - p30_0;
   const T lever32_1 = tool_1 - p30_1;
   const T lever32_2 = tool_2 - p30_2;
-  // measurement: tool point, then rotation vector of the end frame
-  if (g != nullptr) {
-    T end_rotation[9];
-    g[0] = tool_0;
-    g[1] = tool_1;
-    g[2] = tool_2;
-    end_rotation[0] = R32_00;
-    end_rotation[1] = R31_01;
-    end_rotation[2] = R32_02;
-    end_rotation[3] = R32_10;
-    end_rotation[4] = R31_11;
-    end_rotation[5] = R32_12;
-    end_rotation[6] = R32_20;
-    end_rotation[7] = R31_21;
-    end_rotation[8] = R32_22;
-    detail::rotation_vector(end_rotation, g + 3);
+  if constexpr ((Outputs & support::pose) != 0u) {
+    // end-frame rotation, row-major
+    if (rotation != nullptr) {
+      rotation[0] = R32_00;
+      rotation[1] = R31_01;
+      rotation[2] = R32_02;
+      rotation[3] = R32_10;
+      rotation[4] = R31_11;
+      rotation[5] = R32_12;
+      rotation[6] = R32_20;
+      rotation[7] = R31_21;
+      rotation[8] = R32_22;
+    }
+    // tool point in the base frame
+    if (position != nullptr) {
+      position[0] = tool_0;
+      position[1] = tool_1;
+      position[2] = tool_2;
+    }
   }
-  // identification Jacobian, 6 x 30, row-major
-  J_g_params[0] = T(1.0);
-  J_g_params[1] = T(0.0);
-  J_g_params[2] = T(0.0);
-  J_g_params[3] = T(0.0);
-  J_g_params[4] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-  J_g_params[5] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_g_params[6] = R6_00;
-  J_g_params[7] = R6_01;
-  J_g_params[8] = R6_10 * lever9_2 - R6_20 * lever9_1;
-  J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_g_params[10] = R10_00;
-  J_g_params[11] = R10_10 * lever12_2 - R10_20 * lever12_1;
-  J_g_params[12] = R12_11 * lever13_2 - R12_21 * lever13_1;
-  J_g_params[13] = R13_12 * lever14_2 - R13_22 * lever14_1;
-  J_g_params[14] = R14_00;
-  J_g_params[15] = R14_01;
-  J_g_params[16] = R14_10 * lever18_2 - R14_20 * lever18_1;
-  J_g_params[17] = R18_12 * lever19_2 - R18_22 * lever19_1;
-  J_g_params[18] = R19_00;
-  J_g_params[19] = R19_01;
-  J_g_params[20] = R19_10 * lever23_2 - R19_20 * lever23_1;
-  J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
-  J_g_params[22] = R24_00;
-  J_g_params[23] = R24_01;
-  J_g_params[24] = R24_10 * lever27_2 - R24_20 * lever27_1;
-  J_g_params[25] = R27_12 * lever28_2 - R27_22 * lever28_1;
-  J_g_params[26] = R28_00;
-  J_g_params[27] = R28_01;
-  J_g_params[28] = R28_10 * lever31_2 - R28_20 * lever31_1;
-  J_g_params[29] = R31_11 * lever32_2 - R31_21 * lever32_1;
-  J_g_params[30] = T(0.0);
-  J_g_params[31] = T(1.0);
-  J_g_params[32] = T(0.0);
-  J_g_params[33] = -lever4_2;
-  J_g_params[34] = lever5_0 * s_Rx0;
-  J_g_params[35] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_g_params[36] = R6_10;
-  J_g_params[37] = R6_11;
-  J_g_params[38] = R6_20 * lever9_0 - R6_00 * lever9_2;
-  J_g_params[39] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_g_params[40] = R10_10;
-  J_g_params[41] = R10_20 * lever12_0 - R10_00 * lever12_2;
-  J_g_params[42] = R12_21 * lever13_0 - R12_01 * lever13_2;
-  J_g_params[43] = R13_22 * lever14_0 - R13_02 * lever14_2;
-  J_g_params[44] = R14_10;
-  J_g_params[45] = R14_11;
-  J_g_params[46] = R14_20 * lever18_0 - R14_00 * lever18_2;
-  J_g_params[47] = R18_22 * lever19_0 - R18_02 * lever19_2;
-  J_g_params[48] = R19_10;
-  J_g_params[49] = R19_11;
-  J_g_params[50] = R19_20 * lever23_0 - R19_00 * lever23_2;
-  J_g_params[51] = R23_22 * lever24_0 - R23_02 * lever24_2;
-  J_g_params[52] = R24_10;
-  J_g_params[53] = R24_11;
-  J_g_params[54] = R24_20 * lever27_0 - R24_00 * lever27_2;
-  J_g_params[55] = R27_22 * lever28_0 - R27_02 * lever28_2;
-  J_g_params[56] = R28_10;
-  J_g_params[57] = R28_11;
-  J_g_params[58] = R28_20 * lever31_0 - R28_00 * lever31_2;
-  J_g_params[59] = R31_21 * lever32_0 - R31_01 * lever32_2;
-  J_g_params[60] = T(0.0);
-  J_g_params[61] = T(0.0);
-  J_g_params[62] = T(1.0);
-  J_g_params[63] = lever4_1;
-  J_g_params[64] = -c_Rx0 * lever5_0;
-  J_g_params[65] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_g_params[66] = R6_20;
-  J_g_params[67] = R6_21;
-  J_g_params[68] = R6_00 * lever9_1 - R6_10 * lever9_0;
-  J_g_params[69] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_g_params[70] = R10_20;
-  J_g_params[71] = R10_00 * lever12_1 - R10_10 * lever12_0;
-  J_g_params[72] = R12_01 * lever13_1 - R12_11 * lever13_0;
-  J_g_params[73] = R13_02 * lever14_1 - R13_12 * lever14_0;
-  J_g_params[74] = R14_20;
-  J_g_params[75] = R14_21;
-  J_g_params[76] = R14_00 * lever18_1 - R14_10 * lever18_0;
-  J_g_params[77] = R18_02 * lever19_1 - R18_12 * lever19_0;
-  J_g_params[78] = R19_20;
-  J_g_params[79] = R19_21;
-  J_g_params[80] = R19_00 * lever23_1 - R19_10 * lever23_0;
-  J_g_params[81] = R23_02 * lever24_1 - R23_12 * lever24_0;
-  J_g_params[82] = R24_20;
-  J_g_params[83] = R24_21;
-  J_g_params[84] = R24_00 * lever27_1 - R24_10 * lever27_0;
-  J_g_params[85] = R27_02 * lever28_1 - R27_12 * lever28_0;
-  J_g_params[86] = R28_20;
-  J_g_params[87] = R28_21;
-  J_g_params[88] = R28_00 * lever31_1 - R28_10 * lever31_0;
-  J_g_params[89] = R31_01 * lever32_1 - R31_11 * lever32_0;
-  J_g_params[90] = T(0.0);
-  J_g_params[91] = T(0.0);
-  J_g_params[92] = T(0.0);
-  J_g_params[93] = T(1.0);
-  J_g_params[94] = T(0.0);
-  J_g_params[95] = s_Ry0;
-  J_g_params[96] = T(0.0);
-  J_g_params[97] = T(0.0);
-  J_g_params[98] = R6_00;
-  J_g_params[99] = R9_02;
-  J_g_params[100] = T(0.0);
-  J_g_params[101] = R10_00;
-  J_g_params[102] = R12_01;
-  J_g_params[103] = R13_02;
-  J_g_params[104] = T(0.0);
-  J_g_params[105] = T(0.0);
-  J_g_params[106] = R14_00;
-  J_g_params[107] = R18_02;
-  J_g_params[108] = T(0.0);
-  J_g_params[109] = T(0.0);
-  J_g_params[110] = R19_00;
-  J_g_params[111] = R23_02;
-  J_g_params[112] = T(0.0);
-  J_g_params[113] = T(0.0);
-  J_g_params[114] = R24_00;
-  J_g_params[115] = R27_02;
-  J_g_params[116] = T(0.0);
-  J_g_params[117] = T(0.0);
-  J_g_params[118] = R28_00;
-  J_g_params[119] = R31_01;
-  J_g_params[120] = T(0.0);
-  J_g_params[121] = T(0.0);
-  J_g_params[122] = T(0.0);
-  J_g_params[123] = T(0.0);
-  J_g_params[124] = c_Rx0;
-  J_g_params[125] = R5_12;
-  J_g_params[126] = T(0.0);
-  J_g_params[127] = T(0.0);
-  J_g_params[128] = R6_10;
-  J_g_params[129] = R9_12;
-  J_g_params[130] = T(0.0);
-  J_g_params[131] = R10_10;
-  J_g_params[132] = R12_11;
-  J_g_params[133] = R13_12;
-  J_g_params[134] = T(0.0);
-  J_g_params[135] = T(0.0);
-  J_g_params[136] = R14_10;
-  J_g_params[137] = R18_12;
-  J_g_params[138] = T(0.0);
-  J_g_params[139] = T(0.0);
-  J_g_params[140] = R19_10;
-  J_g_params[141] = R23_12;
-  J_g_params[142] = T(0.0);
-  J_g_params[143] = T(0.0);
-  J_g_params[144] = R24_10;
-  J_g_params[145] = R27_12;
-  J_g_params[146] = T(0.0);
-  J_g_params[147] = T(0.0);
-  J_g_params[148] = R28_10;
-  J_g_params[149] = R31_11;
-  J_g_params[150] = T(0.0);
-  J_g_params[151] = T(0.0);
-  J_g_params[152] = T(0.0);
-  J_g_params[153] = T(0.0);
-  J_g_params[154] = s_Rx0;
-  J_g_params[155] = R5_22;
-  J_g_params[156] = T(0.0);
-  J_g_params[157] = T(0.0);
-  J_g_params[158] = R6_20;
-  J_g_params[159] = R9_22;
-  J_g_params[160] = T(0.0);
-  J_g_params[161] = R10_20;
-  J_g_params[162] = R12_21;
-  J_g_params[163] = R13_22;
-  J_g_params[164] = T(0.0);
-  J_g_params[165] = T(0.0);
-  J_g_params[166] = R14_20;
-  J_g_params[167] = R18_22;
-  J_g_params[168] = T(0.0);
-  J_g_params[169] = T(0.0);
-  J_g_params[170] = R19_20;
-  J_g_params[171] = R23_22;
-  J_g_params[172] = T(0.0);
-  J_g_params[173] = T(0.0);
-  J_g_params[174] = R24_20;
-  J_g_params[175] = R27_22;
-  J_g_params[176] = T(0.0);
-  J_g_params[177] = T(0.0);
-  J_g_params[178] = R28_20;
-  J_g_params[179] = R31_21;
+  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+    // joint Jacobian, 6 x 6, row-major
+    if (J_pose_q != nullptr) {
+      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_pose_q[2] = R13_12 * lever14_2 - R13_22 * lever14_1;
+      J_pose_q[3] = R18_12 * lever19_2 - R18_22 * lever19_1;
+      J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
+      J_pose_q[5] = R27_12 * lever28_2 - R27_22 * lever28_1;
+      J_pose_q[6] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_pose_q[7] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_pose_q[8] = R13_22 * lever14_0 - R13_02 * lever14_2;
+      J_pose_q[9] = R18_22 * lever19_0 - R18_02 * lever19_2;
+      J_pose_q[10] = R23_22 * lever24_0 - R23_02 * lever24_2;
+      J_pose_q[11] = R27_22 * lever28_0 - R27_02 * lever28_2;
+      J_pose_q[12] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_pose_q[13] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_pose_q[14] = R13_02 * lever14_1 - R13_12 * lever14_0;
+      J_pose_q[15] = R18_02 * lever19_1 - R18_12 * lever19_0;
+      J_pose_q[16] = R23_02 * lever24_1 - R23_12 * lever24_0;
+      J_pose_q[17] = R27_02 * lever28_1 - R27_12 * lever28_0;
+      J_pose_q[18] = prep.s_Ry0;
+      J_pose_q[19] = R9_02;
+      J_pose_q[20] = R13_02;
+      J_pose_q[21] = R18_02;
+      J_pose_q[22] = R23_02;
+      J_pose_q[23] = R27_02;
+      J_pose_q[24] = prep.R5_12;
+      J_pose_q[25] = R9_12;
+      J_pose_q[26] = R13_12;
+      J_pose_q[27] = R18_12;
+      J_pose_q[28] = R23_12;
+      J_pose_q[29] = R27_12;
+      J_pose_q[30] = prep.R5_22;
+      J_pose_q[31] = R9_22;
+      J_pose_q[32] = R13_22;
+      J_pose_q[33] = R18_22;
+      J_pose_q[34] = R23_22;
+      J_pose_q[35] = R27_22;
+    }
+  }
+  if constexpr ((Outputs & support::measurement) != 0u) {
+    // measurement: tool point, then rotation vector of the end frame
+    if (g != nullptr) {
+      T end_rotation[9];
+      g[0] = tool_0;
+      g[1] = tool_1;
+      g[2] = tool_2;
+      end_rotation[0] = R32_00;
+      end_rotation[1] = R31_01;
+      end_rotation[2] = R32_02;
+      end_rotation[3] = R32_10;
+      end_rotation[4] = R31_11;
+      end_rotation[5] = R32_12;
+      end_rotation[6] = R32_20;
+      end_rotation[7] = R31_21;
+      end_rotation[8] = R32_22;
+      support::rotation_vector(end_rotation, g + 3);
+    }
+  }
+  if constexpr ((Outputs & support::identification) != 0u) {
+    // identification Jacobian, 6 x 30, row-major
+    if (J_g_params != nullptr) {
+      J_g_params[0] = T(1.0);
+      J_g_params[1] = T(0.0);
+      J_g_params[2] = T(0.0);
+      J_g_params[3] = T(0.0);
+      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_g_params[6] = R6_00;
+      J_g_params[7] = R6_01;
+      J_g_params[8] = R6_10 * lever9_2 - R6_20 * lever9_1;
+      J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_g_params[10] = R10_00;
+      J_g_params[11] = R10_10 * lever12_2 - R10_20 * lever12_1;
+      J_g_params[12] = R12_11 * lever13_2 - R12_21 * lever13_1;
+      J_g_params[13] = R13_12 * lever14_2 - R13_22 * lever14_1;
+      J_g_params[14] = R14_00;
+      J_g_params[15] = R14_01;
+      J_g_params[16] = R14_10 * lever18_2 - R14_20 * lever18_1;
+      J_g_params[17] = R18_12 * lever19_2 - R18_22 * lever19_1;
+      J_g_params[18] = R19_00;
+      J_g_params[19] = R19_01;
+      J_g_params[20] = R19_10 * lever23_2 - R19_20 * lever23_1;
+      J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
+      J_g_params[22] = R24_00;
+      J_g_params[23] = R24_01;
+      J_g_params[24] = R24_10 * lever27_2 - R24_20 * lever27_1;
+      J_g_params[25] = R27_12 * lever28_2 - R27_22 * lever28_1;
+      J_g_params[26] = R28_00;
+      J_g_params[27] = R28_01;
+      J_g_params[28] = R28_10 * lever31_2 - R28_20 * lever31_1;
+      J_g_params[29] = R31_11 * lever32_2 - R31_21 * lever32_1;
+      J_g_params[30] = T(0.0);
+      J_g_params[31] = T(1.0);
+      J_g_params[32] = T(0.0);
+      J_g_params[33] = -lever4_2;
+      J_g_params[34] = lever5_0 * prep.s_Rx0;
+      J_g_params[35] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_g_params[36] = R6_10;
+      J_g_params[37] = R6_11;
+      J_g_params[38] = R6_20 * lever9_0 - R6_00 * lever9_2;
+      J_g_params[39] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_g_params[40] = R10_10;
+      J_g_params[41] = R10_20 * lever12_0 - R10_00 * lever12_2;
+      J_g_params[42] = R12_21 * lever13_0 - R12_01 * lever13_2;
+      J_g_params[43] = R13_22 * lever14_0 - R13_02 * lever14_2;
+      J_g_params[44] = R14_10;
+      J_g_params[45] = R14_11;
+      J_g_params[46] = R14_20 * lever18_0 - R14_00 * lever18_2;
+      J_g_params[47] = R18_22 * lever19_0 - R18_02 * lever19_2;
+      J_g_params[48] = R19_10;
+      J_g_params[49] = R19_11;
+      J_g_params[50] = R19_20 * lever23_0 - R19_00 * lever23_2;
+      J_g_params[51] = R23_22 * lever24_0 - R23_02 * lever24_2;
+      J_g_params[52] = R24_10;
+      J_g_params[53] = R24_11;
+      J_g_params[54] = R24_20 * lever27_0 - R24_00 * lever27_2;
+      J_g_params[55] = R27_22 * lever28_0 - R27_02 * lever28_2;
+      J_g_params[56] = R28_10;
+      J_g_params[57] = R28_11;
+      J_g_params[58] = R28_20 * lever31_0 - R28_00 * lever31_2;
+      J_g_params[59] = R31_21 * lever32_0 - R31_01 * lever32_2;
+      J_g_params[60] = T(0.0);
+      J_g_params[61] = T(0.0);
+      J_g_params[62] = T(1.0);
+      J_g_params[63] = lever4_1;
+      J_g_params[64] = -lever5_0 * prep.c_Rx0;
+      J_g_params[65] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_g_params[66] = R6_20;
+      J_g_params[67] = R6_21;
+      J_g_params[68] = R6_00 * lever9_1 - R6_10 * lever9_0;
+      J_g_params[69] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_g_params[70] = R10_20;
+      J_g_params[71] = R10_00 * lever12_1 - R10_10 * lever12_0;
+      J_g_params[72] = R12_01 * lever13_1 - R12_11 * lever13_0;
+      J_g_params[73] = R13_02 * lever14_1 - R13_12 * lever14_0;
+      J_g_params[74] = R14_20;
+      J_g_params[75] = R14_21;
+      J_g_params[76] = R14_00 * lever18_1 - R14_10 * lever18_0;
+      J_g_params[77] = R18_02 * lever19_1 - R18_12 * lever19_0;
+      J_g_params[78] = R19_20;
+      J_g_params[79] = R19_21;
+      J_g_params[80] = R19_00 * lever23_1 - R19_10 * lever23_0;
+      J_g_params[81] = R23_02 * lever24_1 - R23_12 * lever24_0;
+      J_g_params[82] = R24_20;
+      J_g_params[83] = R24_21;
+      J_g_params[84] = R24_00 * lever27_1 - R24_10 * lever27_0;
+      J_g_params[85] = R27_02 * lever28_1 - R27_12 * lever28_0;
+      J_g_params[86] = R28_20;
+      J_g_params[87] = R28_21;
+      J_g_params[88] = R28_00 * lever31_1 - R28_10 * lever31_0;
+      J_g_params[89] = R31_01 * lever32_1 - R31_11 * lever32_0;
+      J_g_params[90] = T(0.0);
+      J_g_params[91] = T(0.0);
+      J_g_params[92] = T(0.0);
+      J_g_params[93] = T(1.0);
+      J_g_params[94] = T(0.0);
+      J_g_params[95] = prep.s_Ry0;
+      J_g_params[96] = T(0.0);
+      J_g_params[97] = T(0.0);
+      J_g_params[98] = R6_00;
+      J_g_params[99] = R9_02;
+      J_g_params[100] = T(0.0);
+      J_g_params[101] = R10_00;
+      J_g_params[102] = R12_01;
+      J_g_params[103] = R13_02;
+      J_g_params[104] = T(0.0);
+      J_g_params[105] = T(0.0);
+      J_g_params[106] = R14_00;
+      J_g_params[107] = R18_02;
+      J_g_params[108] = T(0.0);
+      J_g_params[109] = T(0.0);
+      J_g_params[110] = R19_00;
+      J_g_params[111] = R23_02;
+      J_g_params[112] = T(0.0);
+      J_g_params[113] = T(0.0);
+      J_g_params[114] = R24_00;
+      J_g_params[115] = R27_02;
+      J_g_params[116] = T(0.0);
+      J_g_params[117] = T(0.0);
+      J_g_params[118] = R28_00;
+      J_g_params[119] = R31_01;
+      J_g_params[120] = T(0.0);
+      J_g_params[121] = T(0.0);
+      J_g_params[122] = T(0.0);
+      J_g_params[123] = T(0.0);
+      J_g_params[124] = prep.c_Rx0;
+      J_g_params[125] = prep.R5_12;
+      J_g_params[126] = T(0.0);
+      J_g_params[127] = T(0.0);
+      J_g_params[128] = R6_10;
+      J_g_params[129] = R9_12;
+      J_g_params[130] = T(0.0);
+      J_g_params[131] = R10_10;
+      J_g_params[132] = R12_11;
+      J_g_params[133] = R13_12;
+      J_g_params[134] = T(0.0);
+      J_g_params[135] = T(0.0);
+      J_g_params[136] = R14_10;
+      J_g_params[137] = R18_12;
+      J_g_params[138] = T(0.0);
+      J_g_params[139] = T(0.0);
+      J_g_params[140] = R19_10;
+      J_g_params[141] = R23_12;
+      J_g_params[142] = T(0.0);
+      J_g_params[143] = T(0.0);
+      J_g_params[144] = R24_10;
+      J_g_params[145] = R27_12;
+      J_g_params[146] = T(0.0);
+      J_g_params[147] = T(0.0);
+      J_g_params[148] = R28_10;
+      J_g_params[149] = R31_11;
+      J_g_params[150] = T(0.0);
+      J_g_params[151] = T(0.0);
+      J_g_params[152] = T(0.0);
+      J_g_params[153] = T(0.0);
+      J_g_params[154] = prep.s_Rx0;
+      J_g_params[155] = prep.R5_22;
+      J_g_params[156] = T(0.0);
+      J_g_params[157] = T(0.0);
+      J_g_params[158] = R6_20;
+      J_g_params[159] = R9_22;
+      J_g_params[160] = T(0.0);
+      J_g_params[161] = R10_20;
+      J_g_params[162] = R12_21;
+      J_g_params[163] = R13_22;
+      J_g_params[164] = T(0.0);
+      J_g_params[165] = T(0.0);
+      J_g_params[166] = R14_20;
+      J_g_params[167] = R18_22;
+      J_g_params[168] = T(0.0);
+      J_g_params[169] = T(0.0);
+      J_g_params[170] = R19_20;
+      J_g_params[171] = R23_22;
+      J_g_params[172] = T(0.0);
+      J_g_params[173] = T(0.0);
+      J_g_params[174] = R24_20;
+      J_g_params[175] = R27_22;
+      J_g_params[176] = T(0.0);
+      J_g_params[177] = T(0.0);
+      J_g_params[178] = R28_20;
+      J_g_params[179] = R31_21;
+    }
+  }
 }
 
-// Batch entry points (float and double): `count` poses in one call, all with
-// the same parameters. Pose i reads q + i * dof and writes each output at
-// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
-// g measurement_size, J_g_params measurement_size * parameter_count);
-// nullptr skips an optional output as above. What depends only on the
-// parameters is computed once per call, and the joint sines and cosines come
-// from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 12 sin/cos, 208 multiplications, 131 additions.
-template <class T>
-void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-  using std::cos;
-  using std::sin;
+// The batch evaluation: the same outputs for `count` poses, in blocks of 8
+// poses whose joint sines and cosines (support::sincos) and outputs are
+// loops that the compiler vectorises across poses.
+template <unsigned Outputs, class T>
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+                    T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {};
+    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
+    T joint_values_4[block] = {}, joint_values_5[block] = {};
     for (int k = 0; k < poses; ++k) {
       joint_values_0[k] = q[(start + k) * dof + 0];
       joint_values_1[k] = q[(start + k) * dof + 1];
@@ -1601,17 +659,34 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       joint_values_5[k] = q[(start + k) * dof + 5];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
+    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block];
+    T table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
+      support::sincos(joint_values_0[k] + prep.dq1, table_s_q1[k], table_c_q1[k]);
+      support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
+      support::sincos(joint_values_2[k] + prep.dq3, table_s_q3[k], table_c_q3[k]);
+      support::sincos(joint_values_3[k] + prep.dq4, table_s_q4[k], table_c_q4[k]);
+      support::sincos(joint_values_4[k] + prep.dq5, table_s_q5[k], table_c_q5[k]);
+      support::sincos(joint_values_5[k] + prep.dq6, table_s_q6[k], table_c_q6[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
+    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
+    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
+    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
+    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
+    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
+    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
+    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
+    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
+    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
+    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
+    T out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block];
+    T out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block];
+    T out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block];
+    T out_99[block], out_100[block], out_101[block], out_102[block], out_103[block], out_104[block], out_105[block];
+    T out_106[block], out_107[block], out_108[block], out_109[block], out_110[block], out_111[block], out_112[block];
+    T out_113[block], out_114[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -1626,27 +701,27 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T c_q6 = table_c_q6[k];
       const T s_q6 = table_s_q6[k];
       // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+      const T R6_00 = c_q1 * prep.c_Ry0;
+      const T R6_01 = -prep.c_Ry0 * s_q1;
+      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
       // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
+      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
       // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
+      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
+      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
+      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
       // Rx1
-      const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      const T R9_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+      const T R9_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+      const T R9_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+      const T R9_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+      const T R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+      const T R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
       // Rz(q2)
       const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
       const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
@@ -1655,23 +730,23 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
       const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
       // Tx2
-      const T p11_0 = R10_00 * params[10] + p8_0;
-      const T p11_1 = R10_10 * params[10] + p8_1;
-      const T p11_2 = R10_20 * params[10] + p8_2;
+      const T p11_0 = R10_00 * prep.Tx2 + p8_0;
+      const T p11_1 = R10_10 * prep.Tx2 + p8_1;
+      const T p11_2 = R10_20 * prep.Tx2 + p8_2;
       // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+      const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+      const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+      const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+      const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+      const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
       // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+      const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+      const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+      const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+      const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+      const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+      const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
       // Rz(q3)
       const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
       const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
@@ -1680,24 +755,24 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
       const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
       // Tx3
-      const T p15_0 = R14_00 * params[14] + p11_0;
-      const T p15_1 = R14_10 * params[14] + p11_1;
-      const T p15_2 = R14_20 * params[14] + p11_2;
+      const T p15_0 = R14_00 * prep.Tx3 + p11_0;
+      const T p15_1 = R14_10 * prep.Tx3 + p11_1;
+      const T p15_2 = R14_20 * prep.Tx3 + p11_2;
       // Ty3
-      const T p16_0 = R14_01 * params[15] + p15_0;
-      const T p16_1 = R14_11 * params[15] + p15_1;
-      const T p16_2 = R14_21 * params[15] + p15_2;
+      const T p16_0 = R14_01 * prep.Ty3 + p15_0;
+      const T p16_1 = R14_11 * prep.Ty3 + p15_1;
+      const T p16_2 = R14_21 * prep.Ty3 + p15_2;
       // Tz3 (fixed)
       const T p17_0 = T(0.15005) * R13_02 + p16_0;
       const T p17_1 = T(0.15005) * R13_12 + p16_1;
       const T p17_2 = T(0.15005) * R13_22 + p16_2;
       // Rx3
-      const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-      const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-      const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-      const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-      const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-      const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
+      const T R18_01 = R13_02 * prep.s_Rx3 + R14_01 * prep.c_Rx3;
+      const T R18_02 = R13_02 * prep.c_Rx3 - R14_01 * prep.s_Rx3;
+      const T R18_11 = R13_12 * prep.s_Rx3 + R14_11 * prep.c_Rx3;
+      const T R18_12 = R13_12 * prep.c_Rx3 - R14_11 * prep.s_Rx3;
+      const T R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
+      const T R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
       // Rz(q4)
       const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
       const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
@@ -1706,24 +781,24 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
       const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
       // Tx4
-      const T p20_0 = R19_00 * params[18] + p17_0;
-      const T p20_1 = R19_10 * params[18] + p17_1;
-      const T p20_2 = R19_20 * params[18] + p17_2;
+      const T p20_0 = R19_00 * prep.Tx4 + p17_0;
+      const T p20_1 = R19_10 * prep.Tx4 + p17_1;
+      const T p20_2 = R19_20 * prep.Tx4 + p17_2;
       // Ty4
-      const T p21_0 = R19_01 * params[19] + p20_0;
-      const T p21_1 = R19_11 * params[19] + p20_1;
-      const T p21_2 = R19_21 * params[19] + p20_2;
+      const T p21_0 = R19_01 * prep.Ty4 + p20_0;
+      const T p21_1 = R19_11 * prep.Ty4 + p20_1;
+      const T p21_2 = R19_21 * prep.Ty4 + p20_2;
       // Tz4 (fixed)
       const T p22_0 = T(0.4318) * R18_02 + p21_0;
       const T p22_1 = T(0.4318) * R18_12 + p21_1;
       const T p22_2 = T(0.4318) * R18_22 + p21_2;
       // Rx4
-      const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-      const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-      const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-      const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-      const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-      const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
+      const T R23_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
+      const T R23_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
+      const T R23_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
+      const T R23_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
+      const T R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
+      const T R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
       // Rz(q5)
       const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
       const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
@@ -1732,20 +807,20 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
       const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
       // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
+      const T p25_0 = R24_00 * prep.Tx5 + p22_0;
+      const T p25_1 = R24_10 * prep.Tx5 + p22_1;
+      const T p25_2 = R24_20 * prep.Tx5 + p22_2;
       // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
+      const T p26_0 = R24_01 * prep.Ty5 + p25_0;
+      const T p26_1 = R24_11 * prep.Ty5 + p25_1;
+      const T p26_2 = R24_21 * prep.Ty5 + p25_2;
       // Rx5
-      const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
+      const T R27_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+      const T R27_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+      const T R27_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+      const T R27_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+      const T R27_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+      const T R27_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
       // Rz(q6)
       const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
       const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
@@ -1754,1010 +829,42 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
       const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
       // Tx6
-      const T p29_0 = R28_00 * params[26] + p26_0;
-      const T p29_1 = R28_10 * params[26] + p26_1;
-      const T p29_2 = R28_20 * params[26] + p26_2;
+      const T p29_0 = R28_00 * prep.Tx6 + p26_0;
+      const T p29_1 = R28_10 * prep.Tx6 + p26_1;
+      const T p29_2 = R28_20 * prep.Tx6 + p26_2;
       // Ty6
-      const T p30_0 = R28_01 * params[27] + p29_0;
-      const T p30_1 = R28_11 * params[27] + p29_1;
-      const T p30_2 = R28_21 * params[27] + p29_2;
+      const T p30_0 = R28_01 * prep.Ty6 + p29_0;
+      const T p30_1 = R28_11 * prep.Ty6 + p29_1;
+      const T p30_2 = R28_21 * prep.Ty6 + p29_2;
       // Rx6
-      const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-      const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-      const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-      const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-      const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-      const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
+      const T R31_01 = R27_02 * prep.s_Rx6 + R28_01 * prep.c_Rx6;
+      const T R31_02 = R27_02 * prep.c_Rx6 - R28_01 * prep.s_Rx6;
+      const T R31_11 = R27_12 * prep.s_Rx6 + R28_11 * prep.c_Rx6;
+      const T R31_12 = R27_12 * prep.c_Rx6 - R28_11 * prep.s_Rx6;
+      const T R31_21 = R27_22 * prep.s_Rx6 + R28_21 * prep.c_Rx6;
+      const T R31_22 = R27_22 * prep.c_Rx6 - R28_21 * prep.s_Rx6;
       // Ry6
-      const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-      const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-      const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-      const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-      const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-      const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-      // tool point
-      const T tool_0 = T(0.1) * R32_02 + p30_0;
-      const T tool_1 = T(0.1) * R32_12 + p30_1;
-      const T tool_2 = T(0.1) * R32_22 + p30_2;
-      out_0[k] = R32_00;
-      out_1[k] = R31_01;
-      out_2[k] = R32_02;
-      out_3[k] = R32_10;
-      out_4[k] = R31_11;
-      out_5[k] = R32_12;
-      out_6[k] = R32_20;
-      out_7[k] = R31_21;
-      out_8[k] = R32_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-    }
-  }
-}
-
-// Cost per pose: 12 sin/cos, 232 multiplications, 161 additions.
-template <class T>
-void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Rx1
-      const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-      const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-      const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-      const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-      const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-      const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p8_0;
-      const T p11_1 = R10_10 * params[10] + p8_1;
-      const T p11_2 = R10_20 * params[10] + p8_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Rz(q3)
-      const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-      const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-      const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-      const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-      const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-      const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-      // Tx3
-      const T p15_0 = R14_00 * params[14] + p11_0;
-      const T p15_1 = R14_10 * params[14] + p11_1;
-      const T p15_2 = R14_20 * params[14] + p11_2;
-      // Ty3
-      const T p16_0 = R14_01 * params[15] + p15_0;
-      const T p16_1 = R14_11 * params[15] + p15_1;
-      const T p16_2 = R14_21 * params[15] + p15_2;
-      // Tz3 (fixed)
-      const T p17_0 = T(0.15005) * R13_02 + p16_0;
-      const T p17_1 = T(0.15005) * R13_12 + p16_1;
-      const T p17_2 = T(0.15005) * R13_22 + p16_2;
-      // Rx3
-      const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-      const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-      const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-      const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-      const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-      const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-      // Rz(q4)
-      const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-      const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-      const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-      const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-      const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-      const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-      // Tx4
-      const T p20_0 = R19_00 * params[18] + p17_0;
-      const T p20_1 = R19_10 * params[18] + p17_1;
-      const T p20_2 = R19_20 * params[18] + p17_2;
-      // Ty4
-      const T p21_0 = R19_01 * params[19] + p20_0;
-      const T p21_1 = R19_11 * params[19] + p20_1;
-      const T p21_2 = R19_21 * params[19] + p20_2;
-      // Tz4 (fixed)
-      const T p22_0 = T(0.4318) * R18_02 + p21_0;
-      const T p22_1 = T(0.4318) * R18_12 + p21_1;
-      const T p22_2 = T(0.4318) * R18_22 + p21_2;
-      // Rx4
-      const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-      const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-      const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-      const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-      const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-      const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-      const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-      const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Rx5
-      const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-      const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-      const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-      const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-      const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-      const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p29_0 = R28_00 * params[26] + p26_0;
-      const T p29_1 = R28_10 * params[26] + p26_1;
-      const T p29_2 = R28_20 * params[26] + p26_2;
-      // Ty6
-      const T p30_0 = R28_01 * params[27] + p29_0;
-      const T p30_1 = R28_11 * params[27] + p29_1;
-      const T p30_2 = R28_21 * params[27] + p29_2;
-      // Rx6
-      const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-      const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-      const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-      // Ry6
-      const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-      const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-      const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-      // tool point
-      const T tool_0 = T(0.1) * R32_02 + p30_0;
-      const T tool_1 = T(0.1) * R32_12 + p30_1;
-      const T tool_2 = T(0.1) * R32_22 + p30_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p8_0;
-      const T lever10_1 = tool_1 - p8_1;
-      const T lever10_2 = tool_2 - p8_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever14_0 = tool_0 - p11_0;
-      const T lever14_1 = tool_1 - p11_1;
-      const T lever14_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever19_0 = tool_0 - p17_0;
-      const T lever19_1 = tool_1 - p17_1;
-      const T lever19_2 = tool_2 - p17_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever28_0 = tool_0 - p26_0;
-      const T lever28_1 = tool_1 - p26_1;
-      const T lever28_2 = tool_2 - p26_2;
-      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_2[k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-      out_3[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      out_4[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_5[k] = R27_12 * lever28_2 - R27_22 * lever28_1;
-      out_6[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_7[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_8[k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-      out_9[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      out_10[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_11[k] = R27_22 * lever28_0 - R27_02 * lever28_2;
-      out_12[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_13[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_14[k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-      out_15[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      out_16[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_17[k] = R27_02 * lever28_1 - R27_12 * lever28_0;
-      out_18[k] = s_Ry0;
-      out_19[k] = R9_02;
-      out_20[k] = R13_02;
-      out_21[k] = R18_02;
-      out_22[k] = R23_02;
-      out_23[k] = R27_02;
-      out_24[k] = R5_12;
-      out_25[k] = R9_12;
-      out_26[k] = R13_12;
-      out_27[k] = R18_12;
-      out_28[k] = R23_12;
-      out_29[k] = R27_12;
-      out_30[k] = R5_22;
-      out_31[k] = R9_22;
-      out_32[k] = R13_22;
-      out_33[k] = R18_22;
-      out_34[k] = R23_22;
-      out_35[k] = R27_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // joint Jacobian, 6 x 6, row-major
-      J_pose[0] = out_0[k];
-      J_pose[1] = out_1[k];
-      J_pose[2] = out_2[k];
-      J_pose[3] = out_3[k];
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_5[k];
-      J_pose[6] = out_6[k];
-      J_pose[7] = out_7[k];
-      J_pose[8] = out_8[k];
-      J_pose[9] = out_9[k];
-      J_pose[10] = out_10[k];
-      J_pose[11] = out_11[k];
-      J_pose[12] = out_12[k];
-      J_pose[13] = out_13[k];
-      J_pose[14] = out_14[k];
-      J_pose[15] = out_15[k];
-      J_pose[16] = out_16[k];
-      J_pose[17] = out_17[k];
-      J_pose[18] = out_18[k];
-      J_pose[19] = out_19[k];
-      J_pose[20] = out_20[k];
-      J_pose[21] = out_21[k];
-      J_pose[22] = out_22[k];
-      J_pose[23] = out_23[k];
-      J_pose[24] = out_24[k];
-      J_pose[25] = out_25[k];
-      J_pose[26] = out_26[k];
-      J_pose[27] = out_27[k];
-      J_pose[28] = out_28[k];
-      J_pose[29] = out_29[k];
-      J_pose[30] = out_30[k];
-      J_pose[31] = out_31[k];
-      J_pose[32] = out_32[k];
-      J_pose[33] = out_33[k];
-      J_pose[34] = out_34[k];
-      J_pose[35] = out_35[k];
-    }
-  }
-}
-
-// Cost per pose: 12 sin/cos, 244 multiplications, 167 additions.
-template <class T>
-void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
-                                   T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Rx1
-      const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-      const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-      const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-      const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-      const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-      const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p8_0;
-      const T p11_1 = R10_10 * params[10] + p8_1;
-      const T p11_2 = R10_20 * params[10] + p8_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Rz(q3)
-      const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-      const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-      const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-      const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-      const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-      const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-      // Tx3
-      const T p15_0 = R14_00 * params[14] + p11_0;
-      const T p15_1 = R14_10 * params[14] + p11_1;
-      const T p15_2 = R14_20 * params[14] + p11_2;
-      // Ty3
-      const T p16_0 = R14_01 * params[15] + p15_0;
-      const T p16_1 = R14_11 * params[15] + p15_1;
-      const T p16_2 = R14_21 * params[15] + p15_2;
-      // Tz3 (fixed)
-      const T p17_0 = T(0.15005) * R13_02 + p16_0;
-      const T p17_1 = T(0.15005) * R13_12 + p16_1;
-      const T p17_2 = T(0.15005) * R13_22 + p16_2;
-      // Rx3
-      const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-      const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-      const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-      const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-      const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-      const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-      // Rz(q4)
-      const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-      const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-      const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-      const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-      const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-      const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-      // Tx4
-      const T p20_0 = R19_00 * params[18] + p17_0;
-      const T p20_1 = R19_10 * params[18] + p17_1;
-      const T p20_2 = R19_20 * params[18] + p17_2;
-      // Ty4
-      const T p21_0 = R19_01 * params[19] + p20_0;
-      const T p21_1 = R19_11 * params[19] + p20_1;
-      const T p21_2 = R19_21 * params[19] + p20_2;
-      // Tz4 (fixed)
-      const T p22_0 = T(0.4318) * R18_02 + p21_0;
-      const T p22_1 = T(0.4318) * R18_12 + p21_1;
-      const T p22_2 = T(0.4318) * R18_22 + p21_2;
-      // Rx4
-      const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-      const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-      const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-      const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-      const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-      const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-      const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-      const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Rx5
-      const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-      const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-      const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-      const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-      const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-      const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p29_0 = R28_00 * params[26] + p26_0;
-      const T p29_1 = R28_10 * params[26] + p26_1;
-      const T p29_2 = R28_20 * params[26] + p26_2;
-      // Ty6
-      const T p30_0 = R28_01 * params[27] + p29_0;
-      const T p30_1 = R28_11 * params[27] + p29_1;
-      const T p30_2 = R28_21 * params[27] + p29_2;
-      // Rx6
-      const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-      const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-      const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-      const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-      const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-      const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-      // Ry6
-      const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-      const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-      const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-      const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-      const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-      const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
-      // tool point
-      const T tool_0 = T(0.1) * R32_02 + p30_0;
-      const T tool_1 = T(0.1) * R32_12 + p30_1;
-      const T tool_2 = T(0.1) * R32_22 + p30_2;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p8_0;
-      const T lever10_1 = tool_1 - p8_1;
-      const T lever10_2 = tool_2 - p8_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever14_0 = tool_0 - p11_0;
-      const T lever14_1 = tool_1 - p11_1;
-      const T lever14_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever19_0 = tool_0 - p17_0;
-      const T lever19_1 = tool_1 - p17_1;
-      const T lever19_2 = tool_2 - p17_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever28_0 = tool_0 - p26_0;
-      const T lever28_1 = tool_1 - p26_1;
-      const T lever28_2 = tool_2 - p26_2;
-      out_0[k] = R32_00;
-      out_1[k] = R31_01;
-      out_2[k] = R32_02;
-      out_3[k] = R32_10;
-      out_4[k] = R31_11;
-      out_5[k] = R32_12;
-      out_6[k] = R32_20;
-      out_7[k] = R31_21;
-      out_8[k] = R32_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_14[k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-      out_15[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      out_16[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_17[k] = R27_12 * lever28_2 - R27_22 * lever28_1;
-      out_18[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_19[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_20[k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-      out_21[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      out_22[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_23[k] = R27_22 * lever28_0 - R27_02 * lever28_2;
-      out_24[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_25[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_26[k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-      out_27[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      out_28[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_29[k] = R27_02 * lever28_1 - R27_12 * lever28_0;
-      out_30[k] = s_Ry0;
-      out_31[k] = R9_02;
-      out_32[k] = R13_02;
-      out_33[k] = R18_02;
-      out_34[k] = R23_02;
-      out_35[k] = R27_02;
-      out_36[k] = R5_12;
-      out_37[k] = R9_12;
-      out_38[k] = R13_12;
-      out_39[k] = R18_12;
-      out_40[k] = R23_12;
-      out_41[k] = R27_12;
-      out_42[k] = R5_22;
-      out_43[k] = R9_22;
-      out_44[k] = R13_22;
-      out_45[k] = R18_22;
-      out_46[k] = R23_22;
-      out_47[k] = R27_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-      // joint Jacobian, 6 x 6, row-major
-      J_pose[0] = out_12[k];
-      J_pose[1] = out_13[k];
-      J_pose[2] = out_14[k];
-      J_pose[3] = out_15[k];
-      J_pose[4] = out_16[k];
-      J_pose[5] = out_17[k];
-      J_pose[6] = out_18[k];
-      J_pose[7] = out_19[k];
-      J_pose[8] = out_20[k];
-      J_pose[9] = out_21[k];
-      J_pose[10] = out_22[k];
-      J_pose[11] = out_23[k];
-      J_pose[12] = out_24[k];
-      J_pose[13] = out_25[k];
-      J_pose[14] = out_26[k];
-      J_pose[15] = out_27[k];
-      J_pose[16] = out_28[k];
-      J_pose[17] = out_29[k];
-      J_pose[18] = out_30[k];
-      J_pose[19] = out_31[k];
-      J_pose[20] = out_32[k];
-      J_pose[21] = out_33[k];
-      J_pose[22] = out_34[k];
-      J_pose[23] = out_35[k];
-      J_pose[24] = out_36[k];
-      J_pose[25] = out_37[k];
-      J_pose[26] = out_38[k];
-      J_pose[27] = out_39[k];
-      J_pose[28] = out_40[k];
-      J_pose[29] = out_41[k];
-      J_pose[30] = out_42[k];
-      J_pose[31] = out_43[k];
-      J_pose[32] = out_44[k];
-      J_pose[33] = out_45[k];
-      J_pose[34] = out_46[k];
-      J_pose[35] = out_47[k];
-    }
-  }
-}
-
-// Cost per pose: 12 sin/cos, 296 multiplications, 223 additions.
-template <class T>
-void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[3]);
-  const T s_Rx0 = sin(params[3]);
-  // Ry0
-  const T c_Ry0 = cos(params[4]);
-  const T s_Ry0 = sin(params[4]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[8]);
-  const T s_Rx1 = sin(params[8]);
-  // Rx2
-  const T c_Rx2 = cos(params[11]);
-  const T s_Rx2 = sin(params[11]);
-  // Ry2
-  const T c_Ry2 = cos(params[12]);
-  const T s_Ry2 = sin(params[12]);
-  // Rx3
-  const T c_Rx3 = cos(params[16]);
-  const T s_Rx3 = sin(params[16]);
-  // Rx4
-  const T c_Rx4 = cos(params[20]);
-  const T s_Rx4 = sin(params[20]);
-  // Rx5
-  const T c_Rx5 = cos(params[24]);
-  const T s_Rx5 = sin(params[24]);
-  // Rx6
-  const T c_Rx6 = cos(params[28]);
-  const T s_Rx6 = sin(params[28]);
-  // Ry6
-  const T c_Ry6 = cos(params[29]);
-  const T s_Ry6 = sin(params[29]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {}, joint_values_4[block] = {}, joint_values_5[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q3[block], table_s_q3[block], table_c_q4[block], table_s_q4[block], table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[5], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[9], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_2[k] + params[13], table_s_q3[k], table_c_q3[k]);
-      detail::sincos(joint_values_3[k] + params[17], table_s_q4[k], table_c_q4[k]);
-      detail::sincos(joint_values_4[k] + params[21], table_s_q5[k], table_c_q5[k]);
-      detail::sincos(joint_values_5[k] + params[25], table_s_q6[k], table_c_q6[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block], out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block], out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block], out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block], out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block], out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block], out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block], out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block], out_99[block], out_100[block], out_101[block], out_102[block], out_103[block], out_104[block], out_105[block], out_106[block], out_107[block], out_108[block], out_109[block], out_110[block], out_111[block], out_112[block], out_113[block], out_114[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q3 = table_c_q3[k];
-      const T s_q3 = table_s_q3[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[6] + params[0];
-      const T p7_1 = R6_10 * params[6] + params[1];
-      const T p7_2 = R6_20 * params[6] + params[2];
-      // Ty1
-      const T p8_0 = R6_01 * params[7] + p7_0;
-      const T p8_1 = R6_11 * params[7] + p7_1;
-      const T p8_2 = R6_21 * params[7] + p7_2;
-      // Rx1
-      const T R9_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R9_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R9_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R9_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R9_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R9_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Rz(q2)
-      const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-      const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-      const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-      const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-      const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-      const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[10] + p8_0;
-      const T p11_1 = R10_10 * params[10] + p8_1;
-      const T p11_2 = R10_20 * params[10] + p8_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Rz(q3)
-      const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-      const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-      const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-      const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-      const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-      const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-      // Tx3
-      const T p15_0 = R14_00 * params[14] + p11_0;
-      const T p15_1 = R14_10 * params[14] + p11_1;
-      const T p15_2 = R14_20 * params[14] + p11_2;
-      // Ty3
-      const T p16_0 = R14_01 * params[15] + p15_0;
-      const T p16_1 = R14_11 * params[15] + p15_1;
-      const T p16_2 = R14_21 * params[15] + p15_2;
-      // Tz3 (fixed)
-      const T p17_0 = T(0.15005) * R13_02 + p16_0;
-      const T p17_1 = T(0.15005) * R13_12 + p16_1;
-      const T p17_2 = T(0.15005) * R13_22 + p16_2;
-      // Rx3
-      const T R18_01 = R13_02 * s_Rx3 + R14_01 * c_Rx3;
-      const T R18_02 = R13_02 * c_Rx3 - R14_01 * s_Rx3;
-      const T R18_11 = R13_12 * s_Rx3 + R14_11 * c_Rx3;
-      const T R18_12 = R13_12 * c_Rx3 - R14_11 * s_Rx3;
-      const T R18_21 = R13_22 * s_Rx3 + R14_21 * c_Rx3;
-      const T R18_22 = R13_22 * c_Rx3 - R14_21 * s_Rx3;
-      // Rz(q4)
-      const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-      const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-      const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-      const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-      const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-      const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-      // Tx4
-      const T p20_0 = R19_00 * params[18] + p17_0;
-      const T p20_1 = R19_10 * params[18] + p17_1;
-      const T p20_2 = R19_20 * params[18] + p17_2;
-      // Ty4
-      const T p21_0 = R19_01 * params[19] + p20_0;
-      const T p21_1 = R19_11 * params[19] + p20_1;
-      const T p21_2 = R19_21 * params[19] + p20_2;
-      // Tz4 (fixed)
-      const T p22_0 = T(0.4318) * R18_02 + p21_0;
-      const T p22_1 = T(0.4318) * R18_12 + p21_1;
-      const T p22_2 = T(0.4318) * R18_22 + p21_2;
-      // Rx4
-      const T R23_01 = R18_02 * s_Rx4 + R19_01 * c_Rx4;
-      const T R23_02 = R18_02 * c_Rx4 - R19_01 * s_Rx4;
-      const T R23_11 = R18_12 * s_Rx4 + R19_11 * c_Rx4;
-      const T R23_12 = R18_12 * c_Rx4 - R19_11 * s_Rx4;
-      const T R23_21 = R18_22 * s_Rx4 + R19_21 * c_Rx4;
-      const T R23_22 = R18_22 * c_Rx4 - R19_21 * s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-      const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-      const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * params[22] + p22_0;
-      const T p25_1 = R24_10 * params[22] + p22_1;
-      const T p25_2 = R24_20 * params[22] + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * params[23] + p25_0;
-      const T p26_1 = R24_11 * params[23] + p25_1;
-      const T p26_2 = R24_21 * params[23] + p25_2;
-      // Rx5
-      const T R27_01 = R23_02 * s_Rx5 + R24_01 * c_Rx5;
-      const T R27_02 = R23_02 * c_Rx5 - R24_01 * s_Rx5;
-      const T R27_11 = R23_12 * s_Rx5 + R24_11 * c_Rx5;
-      const T R27_12 = R23_12 * c_Rx5 - R24_11 * s_Rx5;
-      const T R27_21 = R23_22 * s_Rx5 + R24_21 * c_Rx5;
-      const T R27_22 = R23_22 * c_Rx5 - R24_21 * s_Rx5;
-      // Rz(q6)
-      const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-      const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-      const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-      const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-      const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-      const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p29_0 = R28_00 * params[26] + p26_0;
-      const T p29_1 = R28_10 * params[26] + p26_1;
-      const T p29_2 = R28_20 * params[26] + p26_2;
-      // Ty6
-      const T p30_0 = R28_01 * params[27] + p29_0;
-      const T p30_1 = R28_11 * params[27] + p29_1;
-      const T p30_2 = R28_21 * params[27] + p29_2;
-      // Rx6
-      const T R31_01 = R27_02 * s_Rx6 + R28_01 * c_Rx6;
-      const T R31_02 = R27_02 * c_Rx6 - R28_01 * s_Rx6;
-      const T R31_11 = R27_12 * s_Rx6 + R28_11 * c_Rx6;
-      const T R31_12 = R27_12 * c_Rx6 - R28_11 * s_Rx6;
-      const T R31_21 = R27_22 * s_Rx6 + R28_21 * c_Rx6;
-      const T R31_22 = R27_22 * c_Rx6 - R28_21 * s_Rx6;
-      // Ry6
-      const T R32_00 = R28_00 * c_Ry6 - R31_02 * s_Ry6;
-      const T R32_02 = R28_00 * s_Ry6 + R31_02 * c_Ry6;
-      const T R32_10 = R28_10 * c_Ry6 - R31_12 * s_Ry6;
-      const T R32_12 = R28_10 * s_Ry6 + R31_12 * c_Ry6;
-      const T R32_20 = R28_20 * c_Ry6 - R31_22 * s_Ry6;
-      const T R32_22 = R28_20 * s_Ry6 + R31_22 * c_Ry6;
+      const T R32_00 = R28_00 * prep.c_Ry6 - R31_02 * prep.s_Ry6;
+      const T R32_02 = R28_00 * prep.s_Ry6 + R31_02 * prep.c_Ry6;
+      const T R32_10 = R28_10 * prep.c_Ry6 - R31_12 * prep.s_Ry6;
+      const T R32_12 = R28_10 * prep.s_Ry6 + R31_12 * prep.c_Ry6;
+      const T R32_20 = R28_20 * prep.c_Ry6 - R31_22 * prep.s_Ry6;
+      const T R32_22 = R28_20 * prep.s_Ry6 + R31_22 * prep.c_Ry6;
       // tool point
       const T tool_0 = T(0.1) * R32_02 + p30_0;
       const T tool_1 = T(0.1) * R32_12 + p30_1;
       const T tool_2 = T(0.1) * R32_22 + p30_2;
       // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - params[1];
-      const T lever4_2 = tool_2 - params[2];
+      const T lever4_1 = tool_1 - prep.Ty0;
+      const T lever4_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - params[0];
-      const T lever5_1 = tool_1 - params[1];
-      const T lever5_2 = tool_2 - params[2];
+      const T lever5_0 = tool_0 - prep.Tx0;
+      const T lever5_1 = tool_1 - prep.Ty0;
+      const T lever5_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - params[2];
+      const T lever6_0 = tool_0 - prep.Tx0;
+      const T lever6_1 = tool_1 - prep.Ty0;
+      const T lever6_2 = tool_2 - prep.Tz0;
       // tool point relative to the frame after Rx1
       const T lever9_0 = tool_0 - p8_0;
       const T lever9_1 = tool_1 - p8_1;
@@ -2810,372 +917,590 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       const T lever32_0 = tool_0 - p30_0;
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
-      out_0[k] = tool_0;
-      out_1[k] = tool_1;
-      out_2[k] = tool_2;
-      out_3[k] = R32_00;
-      out_4[k] = R31_01;
-      out_5[k] = R32_02;
-      out_6[k] = R32_10;
-      out_7[k] = R31_11;
-      out_8[k] = R32_12;
-      out_9[k] = R32_20;
-      out_10[k] = R31_21;
-      out_11[k] = R32_22;
-      out_12[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-      out_13[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_14[k] = R6_00;
-      out_15[k] = R6_01;
-      out_16[k] = R6_10 * lever9_2 - R6_20 * lever9_1;
-      out_17[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_18[k] = R10_00;
-      out_19[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-      out_20[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-      out_21[k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-      out_22[k] = R14_00;
-      out_23[k] = R14_01;
-      out_24[k] = R14_10 * lever18_2 - R14_20 * lever18_1;
-      out_25[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      out_26[k] = R19_00;
-      out_27[k] = R19_01;
-      out_28[k] = R19_10 * lever23_2 - R19_20 * lever23_1;
-      out_29[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      out_30[k] = R24_00;
-      out_31[k] = R24_01;
-      out_32[k] = R24_10 * lever27_2 - R24_20 * lever27_1;
-      out_33[k] = R27_12 * lever28_2 - R27_22 * lever28_1;
-      out_34[k] = R28_00;
-      out_35[k] = R28_01;
-      out_36[k] = R28_10 * lever31_2 - R28_20 * lever31_1;
-      out_37[k] = R31_11 * lever32_2 - R31_21 * lever32_1;
-      out_38[k] = -lever4_2;
-      out_39[k] = lever5_0 * s_Rx0;
-      out_40[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_41[k] = R6_10;
-      out_42[k] = R6_11;
-      out_43[k] = R6_20 * lever9_0 - R6_00 * lever9_2;
-      out_44[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_45[k] = R10_10;
-      out_46[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-      out_47[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-      out_48[k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-      out_49[k] = R14_10;
-      out_50[k] = R14_11;
-      out_51[k] = R14_20 * lever18_0 - R14_00 * lever18_2;
-      out_52[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      out_53[k] = R19_10;
-      out_54[k] = R19_11;
-      out_55[k] = R19_20 * lever23_0 - R19_00 * lever23_2;
-      out_56[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      out_57[k] = R24_10;
-      out_58[k] = R24_11;
-      out_59[k] = R24_20 * lever27_0 - R24_00 * lever27_2;
-      out_60[k] = R27_22 * lever28_0 - R27_02 * lever28_2;
-      out_61[k] = R28_10;
-      out_62[k] = R28_11;
-      out_63[k] = R28_20 * lever31_0 - R28_00 * lever31_2;
-      out_64[k] = R31_21 * lever32_0 - R31_01 * lever32_2;
-      out_65[k] = lever4_1;
-      out_66[k] = -c_Rx0 * lever5_0;
-      out_67[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_68[k] = R6_20;
-      out_69[k] = R6_21;
-      out_70[k] = R6_00 * lever9_1 - R6_10 * lever9_0;
-      out_71[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_72[k] = R10_20;
-      out_73[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-      out_74[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-      out_75[k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-      out_76[k] = R14_20;
-      out_77[k] = R14_21;
-      out_78[k] = R14_00 * lever18_1 - R14_10 * lever18_0;
-      out_79[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      out_80[k] = R19_20;
-      out_81[k] = R19_21;
-      out_82[k] = R19_00 * lever23_1 - R19_10 * lever23_0;
-      out_83[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      out_84[k] = R24_20;
-      out_85[k] = R24_21;
-      out_86[k] = R24_00 * lever27_1 - R24_10 * lever27_0;
-      out_87[k] = R27_02 * lever28_1 - R27_12 * lever28_0;
-      out_88[k] = R28_20;
-      out_89[k] = R28_21;
-      out_90[k] = R28_00 * lever31_1 - R28_10 * lever31_0;
-      out_91[k] = R31_01 * lever32_1 - R31_11 * lever32_0;
-      out_92[k] = s_Ry0;
-      out_93[k] = R9_02;
-      out_94[k] = R12_01;
-      out_95[k] = R13_02;
-      out_96[k] = R18_02;
-      out_97[k] = R23_02;
-      out_98[k] = R27_02;
-      out_99[k] = c_Rx0;
-      out_100[k] = R5_12;
-      out_101[k] = R9_12;
-      out_102[k] = R12_11;
-      out_103[k] = R13_12;
-      out_104[k] = R18_12;
-      out_105[k] = R23_12;
-      out_106[k] = R27_12;
-      out_107[k] = s_Rx0;
-      out_108[k] = R5_22;
-      out_109[k] = R9_22;
-      out_110[k] = R12_21;
-      out_111[k] = R13_22;
-      out_112[k] = R18_22;
-      out_113[k] = R23_22;
-      out_114[k] = R27_22;
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_0[k] = R32_00;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_1[k] = R31_01;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_2[k] = R32_02;
+        out_3[k] = R32_10;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_4[k] = R31_11;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_5[k] = R32_12;
+        out_6[k] = R32_20;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_7[k] = R31_21;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_8[k] = R32_22;
+        out_9[k] = tool_0;
+        out_10[k] = tool_1;
+        out_11[k] = tool_2;
+      }
+      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
+        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out_14[k] = R13_12 * lever14_2 - R13_22 * lever14_1;
+        out_15[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out_16[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out_17[k] = R27_12 * lever28_2 - R27_22 * lever28_1;
+        out_18[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out_19[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out_20[k] = R13_22 * lever14_0 - R13_02 * lever14_2;
+        out_21[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out_22[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out_23[k] = R27_22 * lever28_0 - R27_02 * lever28_2;
+        out_24[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out_25[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out_26[k] = R13_02 * lever14_1 - R13_12 * lever14_0;
+        out_27[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out_28[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out_29[k] = R27_02 * lever28_1 - R27_12 * lever28_0;
+        out_30[k] = prep.s_Ry0;
+        out_31[k] = R9_02;
+        out_32[k] = R13_02;
+        out_33[k] = R18_02;
+        out_34[k] = R23_02;
+        out_35[k] = R27_02;
+        out_36[k] = prep.R5_12;
+        out_37[k] = R9_12;
+        out_38[k] = R13_12;
+        out_39[k] = R18_12;
+        out_40[k] = R23_12;
+        out_41[k] = R27_12;
+        out_42[k] = prep.R5_22;
+        out_43[k] = R9_22;
+        out_44[k] = R13_22;
+        out_45[k] = R18_22;
+        out_46[k] = R23_22;
+        out_47[k] = R27_22;
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        out_48[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out_49[k] = R6_00;
+        out_50[k] = R6_01;
+        out_51[k] = R6_10 * lever9_2 - R6_20 * lever9_1;
+        out_52[k] = R10_00;
+        out_53[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out_54[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out_55[k] = R14_00;
+        out_56[k] = R14_01;
+        out_57[k] = R14_10 * lever18_2 - R14_20 * lever18_1;
+        out_58[k] = R19_00;
+        out_59[k] = R19_01;
+        out_60[k] = R19_10 * lever23_2 - R19_20 * lever23_1;
+        out_61[k] = R24_00;
+        out_62[k] = R24_01;
+        out_63[k] = R24_10 * lever27_2 - R24_20 * lever27_1;
+        out_64[k] = R28_00;
+        out_65[k] = R28_01;
+        out_66[k] = R28_10 * lever31_2 - R28_20 * lever31_1;
+        out_67[k] = R31_11 * lever32_2 - R31_21 * lever32_1;
+        out_68[k] = -lever4_2;
+        out_69[k] = lever5_0 * prep.s_Rx0;
+        out_70[k] = R6_10;
+        out_71[k] = R6_11;
+        out_72[k] = R6_20 * lever9_0 - R6_00 * lever9_2;
+        out_73[k] = R10_10;
+        out_74[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out_75[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out_76[k] = R14_10;
+        out_77[k] = R14_11;
+        out_78[k] = R14_20 * lever18_0 - R14_00 * lever18_2;
+        out_79[k] = R19_10;
+        out_80[k] = R19_11;
+        out_81[k] = R19_20 * lever23_0 - R19_00 * lever23_2;
+        out_82[k] = R24_10;
+        out_83[k] = R24_11;
+        out_84[k] = R24_20 * lever27_0 - R24_00 * lever27_2;
+        out_85[k] = R28_10;
+        out_86[k] = R28_11;
+        out_87[k] = R28_20 * lever31_0 - R28_00 * lever31_2;
+        out_88[k] = R31_21 * lever32_0 - R31_01 * lever32_2;
+        out_89[k] = lever4_1;
+        out_90[k] = -lever5_0 * prep.c_Rx0;
+        out_91[k] = R6_20;
+        out_92[k] = R6_21;
+        out_93[k] = R6_00 * lever9_1 - R6_10 * lever9_0;
+        out_94[k] = R10_20;
+        out_95[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out_96[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out_97[k] = R14_20;
+        out_98[k] = R14_21;
+        out_99[k] = R14_00 * lever18_1 - R14_10 * lever18_0;
+        out_100[k] = R19_20;
+        out_101[k] = R19_21;
+        out_102[k] = R19_00 * lever23_1 - R19_10 * lever23_0;
+        out_103[k] = R24_20;
+        out_104[k] = R24_21;
+        out_105[k] = R24_00 * lever27_1 - R24_10 * lever27_0;
+        out_106[k] = R28_20;
+        out_107[k] = R28_21;
+        out_108[k] = R28_00 * lever31_1 - R28_10 * lever31_0;
+        out_109[k] = R31_01 * lever32_1 - R31_11 * lever32_0;
+        out_110[k] = R12_01;
+        out_111[k] = prep.c_Rx0;
+        out_112[k] = R12_11;
+        out_113[k] = prep.s_Rx0;
+        out_114[k] = R12_21;
+      }
     }
     for (int k = 0; k < poses; ++k) {
+      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
+      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
+      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_pose = J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
-      // measurement: tool point, then rotation vector of the end frame
-      if (g_pose != nullptr) {
-        T end_rotation[9];
-        g_pose[0] = out_0[k];
-        g_pose[1] = out_1[k];
-        g_pose[2] = out_2[k];
-        end_rotation[0] = out_3[k];
-        end_rotation[1] = out_4[k];
-        end_rotation[2] = out_5[k];
-        end_rotation[3] = out_6[k];
-        end_rotation[4] = out_7[k];
-        end_rotation[5] = out_8[k];
-        end_rotation[6] = out_9[k];
-        end_rotation[7] = out_10[k];
-        end_rotation[8] = out_11[k];
-        detail::rotation_vector(end_rotation, g_pose + 3);
+      T* const J_g_params_pose =
+          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      if constexpr ((Outputs & support::pose) != 0u) {
+        // end-frame rotation, row-major
+        if (rotation_pose != nullptr) {
+          rotation_pose[0] = out_0[k];
+          rotation_pose[1] = out_1[k];
+          rotation_pose[2] = out_2[k];
+          rotation_pose[3] = out_3[k];
+          rotation_pose[4] = out_4[k];
+          rotation_pose[5] = out_5[k];
+          rotation_pose[6] = out_6[k];
+          rotation_pose[7] = out_7[k];
+          rotation_pose[8] = out_8[k];
+        }
+        // tool point in the base frame
+        if (position_pose != nullptr) {
+          position_pose[0] = out_9[k];
+          position_pose[1] = out_10[k];
+          position_pose[2] = out_11[k];
+        }
       }
-      // identification Jacobian, 6 x 30, row-major
-      if (J_pose != nullptr) {
-        J_pose[0] = T(1.0);
-        J_pose[1] = T(0.0);
-        J_pose[2] = T(0.0);
-        J_pose[3] = T(0.0);
-        J_pose[4] = out_12[k];
-        J_pose[5] = out_13[k];
-        J_pose[6] = out_14[k];
-        J_pose[7] = out_15[k];
-        J_pose[8] = out_16[k];
-        J_pose[9] = out_17[k];
-        J_pose[10] = out_18[k];
-        J_pose[11] = out_19[k];
-        J_pose[12] = out_20[k];
-        J_pose[13] = out_21[k];
-        J_pose[14] = out_22[k];
-        J_pose[15] = out_23[k];
-        J_pose[16] = out_24[k];
-        J_pose[17] = out_25[k];
-        J_pose[18] = out_26[k];
-        J_pose[19] = out_27[k];
-        J_pose[20] = out_28[k];
-        J_pose[21] = out_29[k];
-        J_pose[22] = out_30[k];
-        J_pose[23] = out_31[k];
-        J_pose[24] = out_32[k];
-        J_pose[25] = out_33[k];
-        J_pose[26] = out_34[k];
-        J_pose[27] = out_35[k];
-        J_pose[28] = out_36[k];
-        J_pose[29] = out_37[k];
-        J_pose[30] = T(0.0);
-        J_pose[31] = T(1.0);
-        J_pose[32] = T(0.0);
-        J_pose[33] = out_38[k];
-        J_pose[34] = out_39[k];
-        J_pose[35] = out_40[k];
-        J_pose[36] = out_41[k];
-        J_pose[37] = out_42[k];
-        J_pose[38] = out_43[k];
-        J_pose[39] = out_44[k];
-        J_pose[40] = out_45[k];
-        J_pose[41] = out_46[k];
-        J_pose[42] = out_47[k];
-        J_pose[43] = out_48[k];
-        J_pose[44] = out_49[k];
-        J_pose[45] = out_50[k];
-        J_pose[46] = out_51[k];
-        J_pose[47] = out_52[k];
-        J_pose[48] = out_53[k];
-        J_pose[49] = out_54[k];
-        J_pose[50] = out_55[k];
-        J_pose[51] = out_56[k];
-        J_pose[52] = out_57[k];
-        J_pose[53] = out_58[k];
-        J_pose[54] = out_59[k];
-        J_pose[55] = out_60[k];
-        J_pose[56] = out_61[k];
-        J_pose[57] = out_62[k];
-        J_pose[58] = out_63[k];
-        J_pose[59] = out_64[k];
-        J_pose[60] = T(0.0);
-        J_pose[61] = T(0.0);
-        J_pose[62] = T(1.0);
-        J_pose[63] = out_65[k];
-        J_pose[64] = out_66[k];
-        J_pose[65] = out_67[k];
-        J_pose[66] = out_68[k];
-        J_pose[67] = out_69[k];
-        J_pose[68] = out_70[k];
-        J_pose[69] = out_71[k];
-        J_pose[70] = out_72[k];
-        J_pose[71] = out_73[k];
-        J_pose[72] = out_74[k];
-        J_pose[73] = out_75[k];
-        J_pose[74] = out_76[k];
-        J_pose[75] = out_77[k];
-        J_pose[76] = out_78[k];
-        J_pose[77] = out_79[k];
-        J_pose[78] = out_80[k];
-        J_pose[79] = out_81[k];
-        J_pose[80] = out_82[k];
-        J_pose[81] = out_83[k];
-        J_pose[82] = out_84[k];
-        J_pose[83] = out_85[k];
-        J_pose[84] = out_86[k];
-        J_pose[85] = out_87[k];
-        J_pose[86] = out_88[k];
-        J_pose[87] = out_89[k];
-        J_pose[88] = out_90[k];
-        J_pose[89] = out_91[k];
-        J_pose[90] = T(0.0);
-        J_pose[91] = T(0.0);
-        J_pose[92] = T(0.0);
-        J_pose[93] = T(1.0);
-        J_pose[94] = T(0.0);
-        J_pose[95] = out_92[k];
-        J_pose[96] = T(0.0);
-        J_pose[97] = T(0.0);
-        J_pose[98] = out_14[k];
-        J_pose[99] = out_93[k];
-        J_pose[100] = T(0.0);
-        J_pose[101] = out_18[k];
-        J_pose[102] = out_94[k];
-        J_pose[103] = out_95[k];
-        J_pose[104] = T(0.0);
-        J_pose[105] = T(0.0);
-        J_pose[106] = out_22[k];
-        J_pose[107] = out_96[k];
-        J_pose[108] = T(0.0);
-        J_pose[109] = T(0.0);
-        J_pose[110] = out_26[k];
-        J_pose[111] = out_97[k];
-        J_pose[112] = T(0.0);
-        J_pose[113] = T(0.0);
-        J_pose[114] = out_30[k];
-        J_pose[115] = out_98[k];
-        J_pose[116] = T(0.0);
-        J_pose[117] = T(0.0);
-        J_pose[118] = out_34[k];
-        J_pose[119] = out_4[k];
-        J_pose[120] = T(0.0);
-        J_pose[121] = T(0.0);
-        J_pose[122] = T(0.0);
-        J_pose[123] = T(0.0);
-        J_pose[124] = out_99[k];
-        J_pose[125] = out_100[k];
-        J_pose[126] = T(0.0);
-        J_pose[127] = T(0.0);
-        J_pose[128] = out_41[k];
-        J_pose[129] = out_101[k];
-        J_pose[130] = T(0.0);
-        J_pose[131] = out_45[k];
-        J_pose[132] = out_102[k];
-        J_pose[133] = out_103[k];
-        J_pose[134] = T(0.0);
-        J_pose[135] = T(0.0);
-        J_pose[136] = out_49[k];
-        J_pose[137] = out_104[k];
-        J_pose[138] = T(0.0);
-        J_pose[139] = T(0.0);
-        J_pose[140] = out_53[k];
-        J_pose[141] = out_105[k];
-        J_pose[142] = T(0.0);
-        J_pose[143] = T(0.0);
-        J_pose[144] = out_57[k];
-        J_pose[145] = out_106[k];
-        J_pose[146] = T(0.0);
-        J_pose[147] = T(0.0);
-        J_pose[148] = out_61[k];
-        J_pose[149] = out_7[k];
-        J_pose[150] = T(0.0);
-        J_pose[151] = T(0.0);
-        J_pose[152] = T(0.0);
-        J_pose[153] = T(0.0);
-        J_pose[154] = out_107[k];
-        J_pose[155] = out_108[k];
-        J_pose[156] = T(0.0);
-        J_pose[157] = T(0.0);
-        J_pose[158] = out_68[k];
-        J_pose[159] = out_109[k];
-        J_pose[160] = T(0.0);
-        J_pose[161] = out_72[k];
-        J_pose[162] = out_110[k];
-        J_pose[163] = out_111[k];
-        J_pose[164] = T(0.0);
-        J_pose[165] = T(0.0);
-        J_pose[166] = out_76[k];
-        J_pose[167] = out_112[k];
-        J_pose[168] = T(0.0);
-        J_pose[169] = T(0.0);
-        J_pose[170] = out_80[k];
-        J_pose[171] = out_113[k];
-        J_pose[172] = T(0.0);
-        J_pose[173] = T(0.0);
-        J_pose[174] = out_84[k];
-        J_pose[175] = out_114[k];
-        J_pose[176] = T(0.0);
-        J_pose[177] = T(0.0);
-        J_pose[178] = out_88[k];
-        J_pose[179] = out_10[k];
+      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+        // joint Jacobian, 6 x 6, row-major
+        if (J_pose_q_pose != nullptr) {
+          J_pose_q_pose[0] = out_12[k];
+          J_pose_q_pose[1] = out_13[k];
+          J_pose_q_pose[2] = out_14[k];
+          J_pose_q_pose[3] = out_15[k];
+          J_pose_q_pose[4] = out_16[k];
+          J_pose_q_pose[5] = out_17[k];
+          J_pose_q_pose[6] = out_18[k];
+          J_pose_q_pose[7] = out_19[k];
+          J_pose_q_pose[8] = out_20[k];
+          J_pose_q_pose[9] = out_21[k];
+          J_pose_q_pose[10] = out_22[k];
+          J_pose_q_pose[11] = out_23[k];
+          J_pose_q_pose[12] = out_24[k];
+          J_pose_q_pose[13] = out_25[k];
+          J_pose_q_pose[14] = out_26[k];
+          J_pose_q_pose[15] = out_27[k];
+          J_pose_q_pose[16] = out_28[k];
+          J_pose_q_pose[17] = out_29[k];
+          J_pose_q_pose[18] = out_30[k];
+          J_pose_q_pose[19] = out_31[k];
+          J_pose_q_pose[20] = out_32[k];
+          J_pose_q_pose[21] = out_33[k];
+          J_pose_q_pose[22] = out_34[k];
+          J_pose_q_pose[23] = out_35[k];
+          J_pose_q_pose[24] = out_36[k];
+          J_pose_q_pose[25] = out_37[k];
+          J_pose_q_pose[26] = out_38[k];
+          J_pose_q_pose[27] = out_39[k];
+          J_pose_q_pose[28] = out_40[k];
+          J_pose_q_pose[29] = out_41[k];
+          J_pose_q_pose[30] = out_42[k];
+          J_pose_q_pose[31] = out_43[k];
+          J_pose_q_pose[32] = out_44[k];
+          J_pose_q_pose[33] = out_45[k];
+          J_pose_q_pose[34] = out_46[k];
+          J_pose_q_pose[35] = out_47[k];
+        }
+      }
+      if constexpr ((Outputs & support::measurement) != 0u) {
+        // measurement: tool point, then rotation vector of the end frame
+        if (g_pose != nullptr) {
+          T end_rotation[9];
+          g_pose[0] = out_9[k];
+          g_pose[1] = out_10[k];
+          g_pose[2] = out_11[k];
+          end_rotation[0] = out_0[k];
+          end_rotation[1] = out_1[k];
+          end_rotation[2] = out_2[k];
+          end_rotation[3] = out_3[k];
+          end_rotation[4] = out_4[k];
+          end_rotation[5] = out_5[k];
+          end_rotation[6] = out_6[k];
+          end_rotation[7] = out_7[k];
+          end_rotation[8] = out_8[k];
+          support::rotation_vector(end_rotation, g_pose + 3);
+        }
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        // identification Jacobian, 6 x 30, row-major
+        if (J_g_params_pose != nullptr) {
+          J_g_params_pose[0] = T(1.0);
+          J_g_params_pose[1] = T(0.0);
+          J_g_params_pose[2] = T(0.0);
+          J_g_params_pose[3] = T(0.0);
+          J_g_params_pose[4] = out_48[k];
+          J_g_params_pose[5] = out_12[k];
+          J_g_params_pose[6] = out_49[k];
+          J_g_params_pose[7] = out_50[k];
+          J_g_params_pose[8] = out_51[k];
+          J_g_params_pose[9] = out_13[k];
+          J_g_params_pose[10] = out_52[k];
+          J_g_params_pose[11] = out_53[k];
+          J_g_params_pose[12] = out_54[k];
+          J_g_params_pose[13] = out_14[k];
+          J_g_params_pose[14] = out_55[k];
+          J_g_params_pose[15] = out_56[k];
+          J_g_params_pose[16] = out_57[k];
+          J_g_params_pose[17] = out_15[k];
+          J_g_params_pose[18] = out_58[k];
+          J_g_params_pose[19] = out_59[k];
+          J_g_params_pose[20] = out_60[k];
+          J_g_params_pose[21] = out_16[k];
+          J_g_params_pose[22] = out_61[k];
+          J_g_params_pose[23] = out_62[k];
+          J_g_params_pose[24] = out_63[k];
+          J_g_params_pose[25] = out_17[k];
+          J_g_params_pose[26] = out_64[k];
+          J_g_params_pose[27] = out_65[k];
+          J_g_params_pose[28] = out_66[k];
+          J_g_params_pose[29] = out_67[k];
+          J_g_params_pose[30] = T(0.0);
+          J_g_params_pose[31] = T(1.0);
+          J_g_params_pose[32] = T(0.0);
+          J_g_params_pose[33] = out_68[k];
+          J_g_params_pose[34] = out_69[k];
+          J_g_params_pose[35] = out_18[k];
+          J_g_params_pose[36] = out_70[k];
+          J_g_params_pose[37] = out_71[k];
+          J_g_params_pose[38] = out_72[k];
+          J_g_params_pose[39] = out_19[k];
+          J_g_params_pose[40] = out_73[k];
+          J_g_params_pose[41] = out_74[k];
+          J_g_params_pose[42] = out_75[k];
+          J_g_params_pose[43] = out_20[k];
+          J_g_params_pose[44] = out_76[k];
+          J_g_params_pose[45] = out_77[k];
+          J_g_params_pose[46] = out_78[k];
+          J_g_params_pose[47] = out_21[k];
+          J_g_params_pose[48] = out_79[k];
+          J_g_params_pose[49] = out_80[k];
+          J_g_params_pose[50] = out_81[k];
+          J_g_params_pose[51] = out_22[k];
+          J_g_params_pose[52] = out_82[k];
+          J_g_params_pose[53] = out_83[k];
+          J_g_params_pose[54] = out_84[k];
+          J_g_params_pose[55] = out_23[k];
+          J_g_params_pose[56] = out_85[k];
+          J_g_params_pose[57] = out_86[k];
+          J_g_params_pose[58] = out_87[k];
+          J_g_params_pose[59] = out_88[k];
+          J_g_params_pose[60] = T(0.0);
+          J_g_params_pose[61] = T(0.0);
+          J_g_params_pose[62] = T(1.0);
+          J_g_params_pose[63] = out_89[k];
+          J_g_params_pose[64] = out_90[k];
+          J_g_params_pose[65] = out_24[k];
+          J_g_params_pose[66] = out_91[k];
+          J_g_params_pose[67] = out_92[k];
+          J_g_params_pose[68] = out_93[k];
+          J_g_params_pose[69] = out_25[k];
+          J_g_params_pose[70] = out_94[k];
+          J_g_params_pose[71] = out_95[k];
+          J_g_params_pose[72] = out_96[k];
+          J_g_params_pose[73] = out_26[k];
+          J_g_params_pose[74] = out_97[k];
+          J_g_params_pose[75] = out_98[k];
+          J_g_params_pose[76] = out_99[k];
+          J_g_params_pose[77] = out_27[k];
+          J_g_params_pose[78] = out_100[k];
+          J_g_params_pose[79] = out_101[k];
+          J_g_params_pose[80] = out_102[k];
+          J_g_params_pose[81] = out_28[k];
+          J_g_params_pose[82] = out_103[k];
+          J_g_params_pose[83] = out_104[k];
+          J_g_params_pose[84] = out_105[k];
+          J_g_params_pose[85] = out_29[k];
+          J_g_params_pose[86] = out_106[k];
+          J_g_params_pose[87] = out_107[k];
+          J_g_params_pose[88] = out_108[k];
+          J_g_params_pose[89] = out_109[k];
+          J_g_params_pose[90] = T(0.0);
+          J_g_params_pose[91] = T(0.0);
+          J_g_params_pose[92] = T(0.0);
+          J_g_params_pose[93] = T(1.0);
+          J_g_params_pose[94] = T(0.0);
+          J_g_params_pose[95] = out_30[k];
+          J_g_params_pose[96] = T(0.0);
+          J_g_params_pose[97] = T(0.0);
+          J_g_params_pose[98] = out_49[k];
+          J_g_params_pose[99] = out_31[k];
+          J_g_params_pose[100] = T(0.0);
+          J_g_params_pose[101] = out_52[k];
+          J_g_params_pose[102] = out_110[k];
+          J_g_params_pose[103] = out_32[k];
+          J_g_params_pose[104] = T(0.0);
+          J_g_params_pose[105] = T(0.0);
+          J_g_params_pose[106] = out_55[k];
+          J_g_params_pose[107] = out_33[k];
+          J_g_params_pose[108] = T(0.0);
+          J_g_params_pose[109] = T(0.0);
+          J_g_params_pose[110] = out_58[k];
+          J_g_params_pose[111] = out_34[k];
+          J_g_params_pose[112] = T(0.0);
+          J_g_params_pose[113] = T(0.0);
+          J_g_params_pose[114] = out_61[k];
+          J_g_params_pose[115] = out_35[k];
+          J_g_params_pose[116] = T(0.0);
+          J_g_params_pose[117] = T(0.0);
+          J_g_params_pose[118] = out_64[k];
+          J_g_params_pose[119] = out_1[k];
+          J_g_params_pose[120] = T(0.0);
+          J_g_params_pose[121] = T(0.0);
+          J_g_params_pose[122] = T(0.0);
+          J_g_params_pose[123] = T(0.0);
+          J_g_params_pose[124] = out_111[k];
+          J_g_params_pose[125] = out_36[k];
+          J_g_params_pose[126] = T(0.0);
+          J_g_params_pose[127] = T(0.0);
+          J_g_params_pose[128] = out_70[k];
+          J_g_params_pose[129] = out_37[k];
+          J_g_params_pose[130] = T(0.0);
+          J_g_params_pose[131] = out_73[k];
+          J_g_params_pose[132] = out_112[k];
+          J_g_params_pose[133] = out_38[k];
+          J_g_params_pose[134] = T(0.0);
+          J_g_params_pose[135] = T(0.0);
+          J_g_params_pose[136] = out_76[k];
+          J_g_params_pose[137] = out_39[k];
+          J_g_params_pose[138] = T(0.0);
+          J_g_params_pose[139] = T(0.0);
+          J_g_params_pose[140] = out_79[k];
+          J_g_params_pose[141] = out_40[k];
+          J_g_params_pose[142] = T(0.0);
+          J_g_params_pose[143] = T(0.0);
+          J_g_params_pose[144] = out_82[k];
+          J_g_params_pose[145] = out_41[k];
+          J_g_params_pose[146] = T(0.0);
+          J_g_params_pose[147] = T(0.0);
+          J_g_params_pose[148] = out_85[k];
+          J_g_params_pose[149] = out_4[k];
+          J_g_params_pose[150] = T(0.0);
+          J_g_params_pose[151] = T(0.0);
+          J_g_params_pose[152] = T(0.0);
+          J_g_params_pose[153] = T(0.0);
+          J_g_params_pose[154] = out_113[k];
+          J_g_params_pose[155] = out_42[k];
+          J_g_params_pose[156] = T(0.0);
+          J_g_params_pose[157] = T(0.0);
+          J_g_params_pose[158] = out_91[k];
+          J_g_params_pose[159] = out_43[k];
+          J_g_params_pose[160] = T(0.0);
+          J_g_params_pose[161] = out_94[k];
+          J_g_params_pose[162] = out_114[k];
+          J_g_params_pose[163] = out_44[k];
+          J_g_params_pose[164] = T(0.0);
+          J_g_params_pose[165] = T(0.0);
+          J_g_params_pose[166] = out_97[k];
+          J_g_params_pose[167] = out_45[k];
+          J_g_params_pose[168] = T(0.0);
+          J_g_params_pose[169] = T(0.0);
+          J_g_params_pose[170] = out_100[k];
+          J_g_params_pose[171] = out_46[k];
+          J_g_params_pose[172] = T(0.0);
+          J_g_params_pose[173] = T(0.0);
+          J_g_params_pose[174] = out_103[k];
+          J_g_params_pose[175] = out_47[k];
+          J_g_params_pose[176] = T(0.0);
+          J_g_params_pose[177] = T(0.0);
+          J_g_params_pose[178] = out_106[k];
+          J_g_params_pose[179] = out_7[k];
+        }
       }
     }
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/).
+template <class T>
+Prepared<T> prepared(const T* params) noexcept {
+  return prepare(params, support::LibrarySinCos{});
+}
+template <class T>
+const Prepared<T>& prepared(const Prepared<T>& prep) noexcept {
+  return prep;
+}
+
+}  // namespace detail
+
+template <class T>
+Prepared<T> prepare(const T* params) noexcept {
+  return detail::prepared(params);
+}
+// The nominal parameters, prepared at compile time (with the polynomial
+// support::sincos, within 2 ulp of the library's): what a controller with
+// calibrated values compiled in passes without any call to prepare().
+inline constexpr Prepared<double> prepared_nominal =
+    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+
+// Operation counts per pose, for the functions below.
+inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
+inline constexpr support::OperationCount forward_kinematics_cost = {12, 208, 137};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 244, 173};
+inline constexpr support::OperationCount measure_cost = {12, 296, 229};
+inline constexpr support::OperationCount forward_kinematics_batch_cost = {12, 208, 131};
+inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {12, 244, 167};
+inline constexpr support::OperationCount measure_batch_cost = {12, 296, 223};
+
+// Each function takes as `params` either the parameters (const T*,
+// parameter_count values) or their Prepared<T>; it prepares the former.
+
+// End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
+// skip), tool point position (3).
+// Cost: 12 sin/cos, 208 multiplications, 137 additions.
+template <class T, class P>
+void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
+// point, then angular rows, base frame.
+// Cost: 12 sin/cos, 244 multiplications, 173 additions.
+template <class T, class P>
+void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+// forward_kinematics and joint_jacobian in one call, sharing the frames
+// (rotation may be nullptr).
+template <class T, class P>
+void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
+// identification Jacobian J_g_params (measurement_size x parameter_count,
+// row-major); either may be nullptr.
+// Cost with the Jacobian: 12 sin/cos, 296 multiplications, 229 additions;
+// without: 12 sin/cos, 208 multiplications, 137 additions.
+template <class T, class P>
+void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if (g != nullptr) {
+    // g alone comes from the pose's evaluation: the tool point, then for a
+    // pose measurement the rotation vector of the end frame.
+    T rotation[9];
+    T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
+  }
+}
+
+// Batch entry points (float and double): `count` poses in one call, all with
+// the same parameters. Pose i reads q + i * dof and writes each output at
+// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
+// g measurement_size, J_g_params measurement_size * parameter_count);
+// nullptr skips an optional output as above.
+// Cost per pose: 12 sin/cos, 208 multiplications, 131 additions.
+template <class T, class P>
+void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Cost per pose: 12 sin/cos, 244 multiplications, 167 additions.
+template <class T, class P>
+void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+template <class T, class P>
+void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                                   T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Cost per pose: 12 sin/cos, 296 multiplications, 223 additions.
+template <class T, class P>
+void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if constexpr (measurement_size == 3) {
+    // A position measurement alone is the pose's position.
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+  } else {
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+  }
+}
+
+// The functions above bundled as a type, for generic code (runtime/). P is
+// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+namespace this_model = ::kinsynth::generated::puma560_pose;
 struct Kinematics {
-  static constexpr int dof = ::kinsynth::generated::puma560_pose::dof;
-  static constexpr int parameter_count = ::kinsynth::generated::puma560_pose::parameter_count;
-  static constexpr int measurement_size = ::kinsynth::generated::puma560_pose::measurement_size;
-  static constexpr const auto& parameter_names = ::kinsynth::generated::puma560_pose::parameter_names;
-  static constexpr const auto& nominal_parameters = ::kinsynth::generated::puma560_pose::nominal_parameters;
-  static constexpr const auto& joint_is_revolute = ::kinsynth::generated::puma560_pose::joint_is_revolute;
-  static constexpr const auto& joint_lower = ::kinsynth::generated::puma560_pose::joint_lower;
-  static constexpr const auto& joint_upper = ::kinsynth::generated::puma560_pose::joint_upper;
+  static constexpr int dof = this_model::dof;
+  static constexpr int parameter_count = this_model::parameter_count;
+  static constexpr int measurement_size = this_model::measurement_size;
+  static constexpr const auto& parameter_names = this_model::parameter_names;
+  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
+  static constexpr const auto& joint_lower = this_model::joint_lower;
+  static constexpr const auto& joint_upper = this_model::joint_upper;
+  template <class T>
+  using Prepared = this_model::Prepared<T>;
 
   template <class T>
-  static void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::puma560_pose::forward_kinematics(q, params, rotation, position);
+  static Prepared<T> prepare(const T* params) noexcept {
+    return this_model::prepare(params);
   }
-  template <class T>
-  static void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::puma560_pose::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics(q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-    ::kinsynth::generated::puma560_pose::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P>
+  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian(q, params, J_pose_q);
   }
-  template <class T>
-  static void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::puma560_pose::measure(q, params, g, J_g_params);
+  template <class T, class P>
+  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::puma560_pose::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P>
+  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure(q, params, g, J_g_params);
   }
-  template <class T>
-  static void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::puma560_pose::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics_batch(count, q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
+  template <class T, class P>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  }
+  template <class T, class P>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
                                             T* J_pose_q) noexcept {
-    ::kinsynth::generated::puma560_pose::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::puma560_pose::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P>
+  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure_batch(count, q, params, g, J_g_params);
   }
 };
 

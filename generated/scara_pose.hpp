@@ -4,9 +4,10 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <string_view>
 #include <type_traits>
+
+#include "kinsynth/generated_support.hpp"
 
 // Kinematics of scara for pose measurements:
 //   T = Tx0 Ty0 Tz0(fixed) Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Rx2 Ry2 Tz(q3) Rx3 Ry3 Rz(q4) Tx4 Ty4 Rx4 Ry4
@@ -24,145 +25,110 @@ inline constexpr int measurement_size = 6;
 
 inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q3", "q4"};
 inline constexpr std::array<bool, dof> joint_is_revolute = {true, true, false, true};
-inline constexpr std::array<double, dof> joint_lower = {-2.6179938779914944, -2.530727415391778, -0.2, -6.283185307179586};
+inline constexpr std::array<double, dof> joint_lower = {
+    -2.6179938779914944,
+    -2.530727415391778,
+    -0.2,
+    -6.283185307179586,
+};
 inline constexpr std::array<double, dof> joint_upper = {2.6179938779914944, 2.530727415391778, 0.0, 6.283185307179586};
-inline constexpr std::array<std::string_view, parameter_count> parameter_names = {"Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Rx3", "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "Ry4"};
-inline constexpr std::array<double, parameter_count> nominal_parameters = {0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
+    "Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2",
+    "Rx2", "Ry2", "dq3", "Rx3", "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "Ry4",
+};
+inline constexpr std::array<double, parameter_count> nominal_parameters = {
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+};
+
+// What depends only on the parameters: their sines and cosines and the
+// frames' entries before the first joint. prepare() computes it once per
+// parameter vector; every function below also takes it in place of params.
+template <class T>
+struct Prepared {
+  T Tx0, Ty0, dq1, Tx1, dq2, Tx2, dq3, dq4, Tx4, Ty4, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1;
+  T s_Rx1, c_Ry1, s_Ry1, c_Rx2, s_Rx2, c_Ry2, s_Ry2, c_Rx3, s_Rx3, c_Ry3, s_Ry3, c_Rx4, s_Rx4, c_Ry4, s_Ry4;
+};
 
 namespace detail {
 
-// The rotation vector (axis times angle, angle in [0, pi]) of a row-major
-// rotation matrix. Near pi the axis comes from the symmetric part, where
-// the antisymmetric part vanishes.
-template <class T>
-void rotation_vector(const T* R, T* w) noexcept {
-  using std::atan2;
-  using std::sqrt;
-  const T half = T(0.5);
-  const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
-  const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
-  const T sin_angle = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const T angle = atan2(sin_angle, cos_angle);
-  if (cos_angle > T(-0.5)) {
-    // angle / sin(angle) -> 1 + angle^2 / 6 as the angle vanishes.
-    const T scale = sin_angle > T(1e-6) ? angle / sin_angle : T(1) + angle * angle / T(6);
-    for (int i = 0; i < 3; ++i) w[i] = v[i] * scale;
-    return;
-  }
-  // R + R^T = 2 cos I + 2 (1 - cos) a a^T: take the largest diagonal entry.
-  const T one_minus_cos = T(1) - cos_angle;
-  int k = 0;
-  if (R[4] > R[0]) k = 1;
-  if (R[8] > R[3 * k + k]) k = 2;
-  T axis[3];
-  axis[k] = sqrt((R[3 * k + k] - cos_angle) / one_minus_cos);
-  for (int i = 0; i < 3; ++i)
-    if (i != k) axis[i] = (R[3 * i + k] + R[3 * k + i]) * half / (one_minus_cos * axis[k]);
-  // The sign that matches the antisymmetric part (sin(angle) * axis).
-  const T along = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const T sign = along < T(0) ? T(-1) : T(1);
-  for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
+// Cost: 20 sin/cos, 4 multiplications, 2 additions.
+template <class T, class SinCos>
+constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
+  Prepared<T> prep{};
+  prep.Tx0 = params[0];
+  prep.Ty0 = params[1];
+  prep.dq1 = params[4];
+  prep.Tx1 = params[5];
+  prep.dq2 = params[8];
+  prep.Tx2 = params[9];
+  prep.dq3 = params[12];
+  prep.dq4 = params[15];
+  prep.Tx4 = params[16];
+  prep.Ty4 = params[17];
+  // Rx0
+  sincos(params[2], prep.s_Rx0, prep.c_Rx0);
+  // Ry0
+  sincos(params[3], prep.s_Ry0, prep.c_Ry0);
+  prep.R5_10 = prep.s_Rx0 * prep.s_Ry0;
+  prep.R5_12 = -prep.c_Ry0 * prep.s_Rx0;
+  prep.R5_20 = -prep.c_Rx0 * prep.s_Ry0;
+  prep.R5_22 = prep.c_Rx0 * prep.c_Ry0;
+  // Rx1
+  sincos(params[6], prep.s_Rx1, prep.c_Rx1);
+  // Ry1
+  sincos(params[7], prep.s_Ry1, prep.c_Ry1);
+  // Rx2
+  sincos(params[10], prep.s_Rx2, prep.c_Rx2);
+  // Ry2
+  sincos(params[11], prep.s_Ry2, prep.c_Ry2);
+  // Rx3
+  sincos(params[13], prep.s_Rx3, prep.c_Rx3);
+  // Ry3
+  sincos(params[14], prep.s_Ry3, prep.c_Ry3);
+  // Rx4
+  sincos(params[18], prep.s_Rx4, prep.c_Rx4);
+  // Ry4
+  sincos(params[19], prep.s_Ry4, prep.c_Ry4);
+  return prep;
 }
 
-// sin(x) and cos(x) without a library call, so that a loop over poses
-// vectorises: x = n pi/2 + r with |r| <= pi/4 (Cody-Waite reduction with a
-// two-part pi/2), then the minimax polynomials of fdlibm's kernels on r.
-// Within 2 units in the last place of std::sin/std::cos for |x| < 1e5,
-// which the generator's tests check.
-inline void sincos(double x, double& s, double& c) noexcept {
-  constexpr double two_over_pi = 0.63661977236758134308;
-  constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
-  constexpr double pi_over_2_low = 6.07710050650619224932e-11;
-  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
-  const double nd = static_cast<double>(n);
-  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
-  const double z = r * r;
-  const double sin_r =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double cos_r =
-      w + (((1.0 - w) - half_z) +
-           z * z *
-               (4.16666666666666019037e-02 +
-                z * (-1.38888888888741095749e-03 +
-                     z * (2.48015872894767294178e-05 +
-                          z * (-2.75573143513906633035e-07 +
-                               z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
-  // The quadrant n mod 4 swaps and negates the two.
-  const bool swap = (n & 1) != 0;
-  const double s_abs = swap ? cos_r : sin_r;
-  const double c_abs = swap ? sin_r : cos_r;
-  s = (n & 2) != 0 ? -s_abs : s_abs;
-  c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
-}
-
-template <class T>
-void sincos(T x, T& s, T& c) noexcept {
-  double s_double, c_double;
-  sincos(static_cast<double>(x), s_double, c_double);
-  s = static_cast<T>(s_double);
-  c = static_cast<T>(c_double);
-}
-
-}  // namespace detail
-
-// End pose at joint values q (dof) and parameters params (parameter_count):
-// rotation 3x3 row-major (nullptr to skip), tool point position (3).
-// Cost: 26 sin/cos, 152 multiplications, 94 additions.
-template <class T>
-void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
+// The single-pose evaluation: the outputs in the mask Outputs
+// (support::Output), nullptr outputs skipped.
+template <unsigned Outputs, class T>
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+              T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
   // Rz(q1)
-  const T c_q1 = cos(params[4] + q[0]);
-  const T s_q1 = sin(params[4] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+  const T c_q1 = cos(prep.dq1 + q[0]);
+  const T s_q1 = sin(prep.dq1 + q[0]);
+  const T R6_00 = c_q1 * prep.c_Ry0;
+  const T R6_01 = -prep.c_Ry0 * s_q1;
+  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
   // Tx1
-  const T p7_0 = R6_00 * params[5] + params[0];
-  const T p7_1 = R6_10 * params[5] + params[1];
-  const T p7_2 = R6_20 * params[5] + T(0.4);
+  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+  const T p7_2 = R6_20 * prep.Tx1 + T(0.4);
   // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+  const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+  const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+  const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+  const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+  const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+  const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
+  const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+  const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+  const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+  const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+  const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+  const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(params[8] + q[1]);
-  const T s_q2 = sin(params[8] + q[1]);
+  const T c_q2 = cos(prep.dq2 + q[1]);
+  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
   const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
   const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
@@ -170,52 +136,44 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
   const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
   // Tx2
-  const T p11_0 = R10_00 * params[9] + p7_0;
-  const T p11_1 = R10_10 * params[9] + p7_1;
-  const T p11_2 = R10_20 * params[9] + p7_2;
+  const T p11_0 = R10_00 * prep.Tx2 + p7_0;
+  const T p11_1 = R10_10 * prep.Tx2 + p7_1;
+  const T p11_2 = R10_20 * prep.Tx2 + p7_2;
   // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+  const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+  const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+  const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+  const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+  const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+  const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
   // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+  const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+  const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+  const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+  const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+  const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+  const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
   // Tz(q3)
-  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
-  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
-  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
+  const T p14_0 = (prep.dq3 + q[2]) * R13_02 + p11_0;
+  const T p14_1 = (prep.dq3 + q[2]) * R13_12 + p11_1;
+  const T p14_2 = (prep.dq3 + q[2]) * R13_22 + p11_2;
   // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+  const T R15_01 = R12_01 * prep.c_Rx3 + R13_02 * prep.s_Rx3;
+  const T R15_02 = R13_02 * prep.c_Rx3 - R12_01 * prep.s_Rx3;
+  const T R15_11 = R12_11 * prep.c_Rx3 + R13_12 * prep.s_Rx3;
+  const T R15_12 = R13_12 * prep.c_Rx3 - R12_11 * prep.s_Rx3;
+  const T R15_21 = R12_21 * prep.c_Rx3 + R13_22 * prep.s_Rx3;
+  const T R15_22 = R13_22 * prep.c_Rx3 - R12_21 * prep.s_Rx3;
   // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
+  const T R16_00 = R13_00 * prep.c_Ry3 - R15_02 * prep.s_Ry3;
+  const T R16_02 = R13_00 * prep.s_Ry3 + R15_02 * prep.c_Ry3;
+  const T R16_10 = R13_10 * prep.c_Ry3 - R15_12 * prep.s_Ry3;
+  const T R16_12 = R13_10 * prep.s_Ry3 + R15_12 * prep.c_Ry3;
+  const T R16_20 = R13_20 * prep.c_Ry3 - R15_22 * prep.s_Ry3;
+  const T R16_22 = R13_20 * prep.s_Ry3 + R15_22 * prep.c_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(params[15] + q[3]);
-  const T s_q4 = sin(params[15] + q[3]);
+  const T c_q4 = cos(prep.dq4 + q[3]);
+  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
   const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
   const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
@@ -223,726 +181,41 @@ void forward_kinematics(const T* q, const T* params, T* rotation, T* position) n
   const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
   const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
   // Tx4
-  const T p18_0 = R17_00 * params[16] + p14_0;
-  const T p18_1 = R17_10 * params[16] + p14_1;
-  const T p18_2 = R17_20 * params[16] + p14_2;
+  const T p18_0 = R17_00 * prep.Tx4 + p14_0;
+  const T p18_1 = R17_10 * prep.Tx4 + p14_1;
+  const T p18_2 = R17_20 * prep.Tx4 + p14_2;
   // Ty4
-  const T p19_0 = R17_01 * params[17] + p18_0;
-  const T p19_1 = R17_11 * params[17] + p18_1;
-  const T p19_2 = R17_21 * params[17] + p18_2;
+  const T p19_0 = R17_01 * prep.Ty4 + p18_0;
+  const T p19_1 = R17_11 * prep.Ty4 + p18_1;
+  const T p19_2 = R17_21 * prep.Ty4 + p18_2;
   // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+  const T R20_01 = R16_02 * prep.s_Rx4 + R17_01 * prep.c_Rx4;
+  const T R20_02 = R16_02 * prep.c_Rx4 - R17_01 * prep.s_Rx4;
+  const T R20_11 = R16_12 * prep.s_Rx4 + R17_11 * prep.c_Rx4;
+  const T R20_12 = R16_12 * prep.c_Rx4 - R17_11 * prep.s_Rx4;
+  const T R20_21 = R16_22 * prep.s_Rx4 + R17_21 * prep.c_Rx4;
+  const T R20_22 = R16_22 * prep.c_Rx4 - R17_21 * prep.s_Rx4;
   // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-  // tool point
-  const T tool_0 = p19_0 - T(0.05) * R21_02;
-  const T tool_1 = p19_1 - T(0.05) * R21_12;
-  const T tool_2 = p19_2 - T(0.05) * R21_22;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R21_00;
-    rotation[1] = R20_01;
-    rotation[2] = R21_02;
-    rotation[3] = R21_10;
-    rotation[4] = R20_11;
-    rotation[5] = R21_12;
-    rotation[6] = R21_20;
-    rotation[7] = R20_21;
-    rotation[8] = R21_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-}
-
-// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
-// point, then angular rows, base frame.
-// Cost: 26 sin/cos, 158 multiplications, 106 additions.
-template <class T>
-void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[4] + q[0]);
-  const T s_q1 = sin(params[4] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[5] + params[0];
-  const T p7_1 = R6_10 * params[5] + params[1];
-  const T p7_2 = R6_20 * params[5] + T(0.4);
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[8] + q[1]);
-  const T s_q2 = sin(params[8] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[9] + p7_0;
-  const T p11_1 = R10_10 * params[9] + p7_1;
-  const T p11_2 = R10_20 * params[9] + p7_2;
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Tz(q3)
-  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
-  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
-  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-  // Rz(q4)
-  const T c_q4 = cos(params[15] + q[3]);
-  const T s_q4 = sin(params[15] + q[3]);
-  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-  // Tx4
-  const T p18_0 = R17_00 * params[16] + p14_0;
-  const T p18_1 = R17_10 * params[16] + p14_1;
-  const T p18_2 = R17_20 * params[16] + p14_2;
-  // Ty4
-  const T p19_0 = R17_01 * params[17] + p18_0;
-  const T p19_1 = R17_11 * params[17] + p18_1;
-  const T p19_2 = R17_21 * params[17] + p18_2;
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-  // tool point
-  const T tool_0 = p19_0 - T(0.05) * R21_02;
-  const T tool_1 = p19_1 - T(0.05) * R21_12;
-  const T tool_2 = p19_2 - T(0.05) * R21_22;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - T(0.4);
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p7_0;
-  const T lever10_1 = tool_1 - p7_1;
-  const T lever10_2 = tool_2 - p7_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever17_0 = tool_0 - p14_0;
-  const T lever17_1 = tool_1 - p14_1;
-  const T lever17_2 = tool_2 - p14_2;
-  // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R13_02;
-  J_pose_q[3] = R16_12 * lever17_2 - R16_22 * lever17_1;
-  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[6] = R13_12;
-  J_pose_q[7] = R16_22 * lever17_0 - R16_02 * lever17_2;
-  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[10] = R13_22;
-  J_pose_q[11] = R16_02 * lever17_1 - R16_12 * lever17_0;
-  J_pose_q[12] = s_Ry0;
-  J_pose_q[13] = R9_02;
-  J_pose_q[14] = T(0.0);
-  J_pose_q[15] = R16_02;
-  J_pose_q[16] = R5_12;
-  J_pose_q[17] = R9_12;
-  J_pose_q[18] = T(0.0);
-  J_pose_q[19] = R16_12;
-  J_pose_q[20] = R5_22;
-  J_pose_q[21] = R9_22;
-  J_pose_q[22] = T(0.0);
-  J_pose_q[23] = R16_22;
-}
-
-// forward_kinematics and joint_jacobian in one call, sharing the frames
-// (rotation may be nullptr).
-// Cost: 26 sin/cos, 170 multiplications, 112 additions.
-template <class T>
-void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[4] + q[0]);
-  const T s_q1 = sin(params[4] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[5] + params[0];
-  const T p7_1 = R6_10 * params[5] + params[1];
-  const T p7_2 = R6_20 * params[5] + T(0.4);
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[8] + q[1]);
-  const T s_q2 = sin(params[8] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[9] + p7_0;
-  const T p11_1 = R10_10 * params[9] + p7_1;
-  const T p11_2 = R10_20 * params[9] + p7_2;
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Tz(q3)
-  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
-  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
-  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-  // Rz(q4)
-  const T c_q4 = cos(params[15] + q[3]);
-  const T s_q4 = sin(params[15] + q[3]);
-  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-  // Tx4
-  const T p18_0 = R17_00 * params[16] + p14_0;
-  const T p18_1 = R17_10 * params[16] + p14_1;
-  const T p18_2 = R17_20 * params[16] + p14_2;
-  // Ty4
-  const T p19_0 = R17_01 * params[17] + p18_0;
-  const T p19_1 = R17_11 * params[17] + p18_1;
-  const T p19_2 = R17_21 * params[17] + p18_2;
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-  // tool point
-  const T tool_0 = p19_0 - T(0.05) * R21_02;
-  const T tool_1 = p19_1 - T(0.05) * R21_12;
-  const T tool_2 = p19_2 - T(0.05) * R21_22;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
-  const T lever6_2 = tool_2 - T(0.4);
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p7_0;
-  const T lever10_1 = tool_1 - p7_1;
-  const T lever10_2 = tool_2 - p7_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever17_0 = tool_0 - p14_0;
-  const T lever17_1 = tool_1 - p14_1;
-  const T lever17_2 = tool_2 - p14_2;
-  // end-frame rotation, row-major
-  if (rotation != nullptr) {
-    rotation[0] = R21_00;
-    rotation[1] = R20_01;
-    rotation[2] = R21_02;
-    rotation[3] = R21_10;
-    rotation[4] = R20_11;
-    rotation[5] = R21_12;
-    rotation[6] = R21_20;
-    rotation[7] = R20_21;
-    rotation[8] = R21_22;
-  }
-  // tool point in the base frame
-  position[0] = tool_0;
-  position[1] = tool_1;
-  position[2] = tool_2;
-  // joint Jacobian, 6 x 4, row-major
-  J_pose_q[0] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_pose_q[2] = R13_02;
-  J_pose_q[3] = R16_12 * lever17_2 - R16_22 * lever17_1;
-  J_pose_q[4] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_pose_q[6] = R13_12;
-  J_pose_q[7] = R16_22 * lever17_0 - R16_02 * lever17_2;
-  J_pose_q[8] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_pose_q[10] = R13_22;
-  J_pose_q[11] = R16_02 * lever17_1 - R16_12 * lever17_0;
-  J_pose_q[12] = s_Ry0;
-  J_pose_q[13] = R9_02;
-  J_pose_q[14] = T(0.0);
-  J_pose_q[15] = R16_02;
-  J_pose_q[16] = R5_12;
-  J_pose_q[17] = R9_12;
-  J_pose_q[18] = T(0.0);
-  J_pose_q[19] = R16_12;
-  J_pose_q[20] = R5_22;
-  J_pose_q[21] = R9_22;
-  J_pose_q[22] = T(0.0);
-  J_pose_q[23] = R16_22;
-}
-
-// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
-// identification Jacobian J_g_params (measurement_size x parameter_count,
-// row-major); either may be nullptr.
-// Cost with the Jacobian: 26 sin/cos, 222 multiplications, 168 additions; without: 26 sin/cos, 152 multiplications, 94 additions.
-template <class T>
-void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  if (J_g_params == nullptr) {
-    if (g == nullptr) return;
-    // Rx0
-    const T c_Rx0 = cos(params[2]);
-    const T s_Rx0 = sin(params[2]);
-    // Ry0
-    const T c_Ry0 = cos(params[3]);
-    const T s_Ry0 = sin(params[3]);
-    const T R5_10 = s_Rx0 * s_Ry0;
-    const T R5_12 = -c_Ry0 * s_Rx0;
-    const T R5_20 = -c_Rx0 * s_Ry0;
-    const T R5_22 = c_Rx0 * c_Ry0;
-    // Rz(q1)
-    const T c_q1 = cos(params[4] + q[0]);
-    const T s_q1 = sin(params[4] + q[0]);
-    const T R6_00 = c_Ry0 * c_q1;
-    const T R6_01 = -c_Ry0 * s_q1;
-    const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-    const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-    const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-    const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-    // Tx1
-    const T p7_0 = R6_00 * params[5] + params[0];
-    const T p7_1 = R6_10 * params[5] + params[1];
-    const T p7_2 = R6_20 * params[5] + T(0.4);
-    // Rx1
-    const T c_Rx1 = cos(params[6]);
-    const T s_Rx1 = sin(params[6]);
-    const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-    const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-    const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-    const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-    const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-    const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-    // Ry1
-    const T c_Ry1 = cos(params[7]);
-    const T s_Ry1 = sin(params[7]);
-    const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-    const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-    const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-    const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-    const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-    const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-    // Rz(q2)
-    const T c_q2 = cos(params[8] + q[1]);
-    const T s_q2 = sin(params[8] + q[1]);
-    const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-    const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-    const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-    const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-    const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-    const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-    // Tx2
-    const T p11_0 = R10_00 * params[9] + p7_0;
-    const T p11_1 = R10_10 * params[9] + p7_1;
-    const T p11_2 = R10_20 * params[9] + p7_2;
-    // Rx2
-    const T c_Rx2 = cos(params[10]);
-    const T s_Rx2 = sin(params[10]);
-    const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-    const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-    const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-    const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-    const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-    const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-    // Ry2
-    const T c_Ry2 = cos(params[11]);
-    const T s_Ry2 = sin(params[11]);
-    const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-    const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-    const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-    const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-    const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-    const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-    // Tz(q3)
-    const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
-    const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
-    const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
-    // Rx3
-    const T c_Rx3 = cos(params[13]);
-    const T s_Rx3 = sin(params[13]);
-    const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-    const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-    const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-    const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-    const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-    const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-    // Ry3
-    const T c_Ry3 = cos(params[14]);
-    const T s_Ry3 = sin(params[14]);
-    const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-    const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-    const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-    const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-    const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-    const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-    // Rz(q4)
-    const T c_q4 = cos(params[15] + q[3]);
-    const T s_q4 = sin(params[15] + q[3]);
-    const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-    const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-    const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-    const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-    const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-    const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-    // Tx4
-    const T p18_0 = R17_00 * params[16] + p14_0;
-    const T p18_1 = R17_10 * params[16] + p14_1;
-    const T p18_2 = R17_20 * params[16] + p14_2;
-    // Ty4
-    const T p19_0 = R17_01 * params[17] + p18_0;
-    const T p19_1 = R17_11 * params[17] + p18_1;
-    const T p19_2 = R17_21 * params[17] + p18_2;
-    // Rx4
-    const T c_Rx4 = cos(params[18]);
-    const T s_Rx4 = sin(params[18]);
-    const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-    const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-    const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-    const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-    const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-    const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-    // Ry4
-    const T c_Ry4 = cos(params[19]);
-    const T s_Ry4 = sin(params[19]);
-    const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-    const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-    const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-    const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-    const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-    const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-    // tool point
-    const T tool_0 = p19_0 - T(0.05) * R21_02;
-    const T tool_1 = p19_1 - T(0.05) * R21_12;
-    const T tool_2 = p19_2 - T(0.05) * R21_22;
-    // measurement: tool point, then rotation vector of the end frame
-    if (g != nullptr) {
-      T end_rotation[9];
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
-      end_rotation[0] = R21_00;
-      end_rotation[1] = R20_01;
-      end_rotation[2] = R21_02;
-      end_rotation[3] = R21_10;
-      end_rotation[4] = R20_11;
-      end_rotation[5] = R21_12;
-      end_rotation[6] = R21_20;
-      end_rotation[7] = R20_21;
-      end_rotation[8] = R21_22;
-      detail::rotation_vector(end_rotation, g + 3);
-    }
-    return;
-  }
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rz(q1)
-  const T c_q1 = cos(params[4] + q[0]);
-  const T s_q1 = sin(params[4] + q[0]);
-  const T R6_00 = c_Ry0 * c_q1;
-  const T R6_01 = -c_Ry0 * s_q1;
-  const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-  const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-  const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-  // Tx1
-  const T p7_0 = R6_00 * params[5] + params[0];
-  const T p7_1 = R6_10 * params[5] + params[1];
-  const T p7_2 = R6_20 * params[5] + T(0.4);
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-  const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-  const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-  const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-  const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-  const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-  const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-  const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-  const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-  const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-  const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-  // Rz(q2)
-  const T c_q2 = cos(params[8] + q[1]);
-  const T s_q2 = sin(params[8] + q[1]);
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-  // Tx2
-  const T p11_0 = R10_00 * params[9] + p7_0;
-  const T p11_1 = R10_10 * params[9] + p7_1;
-  const T p11_2 = R10_20 * params[9] + p7_2;
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-  const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-  const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-  const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-  const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-  const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-  const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-  const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-  const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-  const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-  const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-  // Tz(q3)
-  const T p14_0 = (params[12] + q[2]) * R13_02 + p11_0;
-  const T p14_1 = (params[12] + q[2]) * R13_12 + p11_1;
-  const T p14_2 = (params[12] + q[2]) * R13_22 + p11_2;
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-  const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-  const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-  const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-  const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-  const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-  const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-  const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-  const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-  const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-  const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-  // Rz(q4)
-  const T c_q4 = cos(params[15] + q[3]);
-  const T s_q4 = sin(params[15] + q[3]);
-  const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-  const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-  const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-  const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-  const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-  const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-  // Tx4
-  const T p18_0 = R17_00 * params[16] + p14_0;
-  const T p18_1 = R17_10 * params[16] + p14_1;
-  const T p18_2 = R17_20 * params[16] + p14_2;
-  // Ty4
-  const T p19_0 = R17_01 * params[17] + p18_0;
-  const T p19_1 = R17_11 * params[17] + p18_1;
-  const T p19_2 = R17_21 * params[17] + p18_2;
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-  const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-  const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-  const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-  const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-  const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-  const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-  const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-  const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-  const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-  const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
+  const T R21_00 = R17_00 * prep.c_Ry4 - R20_02 * prep.s_Ry4;
+  const T R21_02 = R17_00 * prep.s_Ry4 + R20_02 * prep.c_Ry4;
+  const T R21_10 = R17_10 * prep.c_Ry4 - R20_12 * prep.s_Ry4;
+  const T R21_12 = R17_10 * prep.s_Ry4 + R20_12 * prep.c_Ry4;
+  const T R21_20 = R17_20 * prep.c_Ry4 - R20_22 * prep.s_Ry4;
+  const T R21_22 = R17_20 * prep.s_Ry4 + R20_22 * prep.c_Ry4;
   // tool point
   const T tool_0 = p19_0 - T(0.05) * R21_02;
   const T tool_1 = p19_1 - T(0.05) * R21_12;
   const T tool_2 = p19_2 - T(0.05) * R21_22;
   // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - params[1];
+  const T lever4_1 = tool_1 - prep.Ty0;
   const T lever4_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - params[0];
-  const T lever5_1 = tool_1 - params[1];
+  const T lever5_0 = tool_0 - prep.Tx0;
+  const T lever5_1 = tool_1 - prep.Ty0;
   const T lever5_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - params[0];
-  const T lever6_1 = tool_1 - params[1];
+  const T lever6_0 = tool_0 - prep.Tx0;
+  const T lever6_1 = tool_1 - prep.Ty0;
   const T lever6_2 = tool_2 - T(0.4);
   // tool point relative to the frame after Rx1
   const T lever8_0 = tool_0 - p7_0;
@@ -984,194 +257,208 @@ void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
   const T lever21_0 = tool_0 - p19_0;
   const T lever21_1 = tool_1 - p19_1;
   const T lever21_2 = tool_2 - p19_2;
-  // measurement: tool point, then rotation vector of the end frame
-  if (g != nullptr) {
-    T end_rotation[9];
-    g[0] = tool_0;
-    g[1] = tool_1;
-    g[2] = tool_2;
-    end_rotation[0] = R21_00;
-    end_rotation[1] = R20_01;
-    end_rotation[2] = R21_02;
-    end_rotation[3] = R21_10;
-    end_rotation[4] = R20_11;
-    end_rotation[5] = R21_12;
-    end_rotation[6] = R21_20;
-    end_rotation[7] = R20_21;
-    end_rotation[8] = R21_22;
-    detail::rotation_vector(end_rotation, g + 3);
+  if constexpr ((Outputs & support::pose) != 0u) {
+    // end-frame rotation, row-major
+    if (rotation != nullptr) {
+      rotation[0] = R21_00;
+      rotation[1] = R20_01;
+      rotation[2] = R21_02;
+      rotation[3] = R21_10;
+      rotation[4] = R20_11;
+      rotation[5] = R21_12;
+      rotation[6] = R21_20;
+      rotation[7] = R20_21;
+      rotation[8] = R21_22;
+    }
+    // tool point in the base frame
+    if (position != nullptr) {
+      position[0] = tool_0;
+      position[1] = tool_1;
+      position[2] = tool_2;
+    }
   }
-  // identification Jacobian, 6 x 20, row-major
-  J_g_params[0] = T(1.0);
-  J_g_params[1] = T(0.0);
-  J_g_params[2] = T(0.0);
-  J_g_params[3] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-  J_g_params[4] = R5_12 * lever6_2 - R5_22 * lever6_1;
-  J_g_params[5] = R6_00;
-  J_g_params[6] = R6_10 * lever8_2 - R6_20 * lever8_1;
-  J_g_params[7] = R8_11 * lever9_2 - R8_21 * lever9_1;
-  J_g_params[8] = R9_12 * lever10_2 - R9_22 * lever10_1;
-  J_g_params[9] = R10_00;
-  J_g_params[10] = R10_10 * lever12_2 - R10_20 * lever12_1;
-  J_g_params[11] = R12_11 * lever13_2 - R12_21 * lever13_1;
-  J_g_params[12] = R13_02;
-  J_g_params[13] = R13_10 * lever15_2 - R13_20 * lever15_1;
-  J_g_params[14] = R15_11 * lever16_2 - R15_21 * lever16_1;
-  J_g_params[15] = R16_12 * lever17_2 - R16_22 * lever17_1;
-  J_g_params[16] = R17_00;
-  J_g_params[17] = R17_01;
-  J_g_params[18] = R17_10 * lever20_2 - R17_20 * lever20_1;
-  J_g_params[19] = R20_11 * lever21_2 - R20_21 * lever21_1;
-  J_g_params[20] = T(0.0);
-  J_g_params[21] = T(1.0);
-  J_g_params[22] = -lever4_2;
-  J_g_params[23] = lever5_0 * s_Rx0;
-  J_g_params[24] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-  J_g_params[25] = R6_10;
-  J_g_params[26] = R6_20 * lever8_0 - R6_00 * lever8_2;
-  J_g_params[27] = R8_21 * lever9_0 - R8_01 * lever9_2;
-  J_g_params[28] = R9_22 * lever10_0 - R9_02 * lever10_2;
-  J_g_params[29] = R10_10;
-  J_g_params[30] = R10_20 * lever12_0 - R10_00 * lever12_2;
-  J_g_params[31] = R12_21 * lever13_0 - R12_01 * lever13_2;
-  J_g_params[32] = R13_12;
-  J_g_params[33] = R13_20 * lever15_0 - R13_00 * lever15_2;
-  J_g_params[34] = R15_21 * lever16_0 - R15_01 * lever16_2;
-  J_g_params[35] = R16_22 * lever17_0 - R16_02 * lever17_2;
-  J_g_params[36] = R17_10;
-  J_g_params[37] = R17_11;
-  J_g_params[38] = R17_20 * lever20_0 - R17_00 * lever20_2;
-  J_g_params[39] = R20_21 * lever21_0 - R20_01 * lever21_2;
-  J_g_params[40] = T(0.0);
-  J_g_params[41] = T(0.0);
-  J_g_params[42] = lever4_1;
-  J_g_params[43] = -c_Rx0 * lever5_0;
-  J_g_params[44] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-  J_g_params[45] = R6_20;
-  J_g_params[46] = R6_00 * lever8_1 - R6_10 * lever8_0;
-  J_g_params[47] = R8_01 * lever9_1 - R8_11 * lever9_0;
-  J_g_params[48] = R9_02 * lever10_1 - R9_12 * lever10_0;
-  J_g_params[49] = R10_20;
-  J_g_params[50] = R10_00 * lever12_1 - R10_10 * lever12_0;
-  J_g_params[51] = R12_01 * lever13_1 - R12_11 * lever13_0;
-  J_g_params[52] = R13_22;
-  J_g_params[53] = R13_00 * lever15_1 - R13_10 * lever15_0;
-  J_g_params[54] = R15_01 * lever16_1 - R15_11 * lever16_0;
-  J_g_params[55] = R16_02 * lever17_1 - R16_12 * lever17_0;
-  J_g_params[56] = R17_20;
-  J_g_params[57] = R17_21;
-  J_g_params[58] = R17_00 * lever20_1 - R17_10 * lever20_0;
-  J_g_params[59] = R20_01 * lever21_1 - R20_11 * lever21_0;
-  J_g_params[60] = T(0.0);
-  J_g_params[61] = T(0.0);
-  J_g_params[62] = T(1.0);
-  J_g_params[63] = T(0.0);
-  J_g_params[64] = s_Ry0;
-  J_g_params[65] = T(0.0);
-  J_g_params[66] = R6_00;
-  J_g_params[67] = R8_01;
-  J_g_params[68] = R9_02;
-  J_g_params[69] = T(0.0);
-  J_g_params[70] = R10_00;
-  J_g_params[71] = R12_01;
-  J_g_params[72] = T(0.0);
-  J_g_params[73] = R13_00;
-  J_g_params[74] = R15_01;
-  J_g_params[75] = R16_02;
-  J_g_params[76] = T(0.0);
-  J_g_params[77] = T(0.0);
-  J_g_params[78] = R17_00;
-  J_g_params[79] = R20_01;
-  J_g_params[80] = T(0.0);
-  J_g_params[81] = T(0.0);
-  J_g_params[82] = T(0.0);
-  J_g_params[83] = c_Rx0;
-  J_g_params[84] = R5_12;
-  J_g_params[85] = T(0.0);
-  J_g_params[86] = R6_10;
-  J_g_params[87] = R8_11;
-  J_g_params[88] = R9_12;
-  J_g_params[89] = T(0.0);
-  J_g_params[90] = R10_10;
-  J_g_params[91] = R12_11;
-  J_g_params[92] = T(0.0);
-  J_g_params[93] = R13_10;
-  J_g_params[94] = R15_11;
-  J_g_params[95] = R16_12;
-  J_g_params[96] = T(0.0);
-  J_g_params[97] = T(0.0);
-  J_g_params[98] = R17_10;
-  J_g_params[99] = R20_11;
-  J_g_params[100] = T(0.0);
-  J_g_params[101] = T(0.0);
-  J_g_params[102] = T(0.0);
-  J_g_params[103] = s_Rx0;
-  J_g_params[104] = R5_22;
-  J_g_params[105] = T(0.0);
-  J_g_params[106] = R6_20;
-  J_g_params[107] = R8_21;
-  J_g_params[108] = R9_22;
-  J_g_params[109] = T(0.0);
-  J_g_params[110] = R10_20;
-  J_g_params[111] = R12_21;
-  J_g_params[112] = T(0.0);
-  J_g_params[113] = R13_20;
-  J_g_params[114] = R15_21;
-  J_g_params[115] = R16_22;
-  J_g_params[116] = T(0.0);
-  J_g_params[117] = T(0.0);
-  J_g_params[118] = R17_20;
-  J_g_params[119] = R20_21;
+  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+    // joint Jacobian, 6 x 4, row-major
+    if (J_pose_q != nullptr) {
+      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_pose_q[2] = R13_02;
+      J_pose_q[3] = R16_12 * lever17_2 - R16_22 * lever17_1;
+      J_pose_q[4] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_pose_q[6] = R13_12;
+      J_pose_q[7] = R16_22 * lever17_0 - R16_02 * lever17_2;
+      J_pose_q[8] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_pose_q[10] = R13_22;
+      J_pose_q[11] = R16_02 * lever17_1 - R16_12 * lever17_0;
+      J_pose_q[12] = prep.s_Ry0;
+      J_pose_q[13] = R9_02;
+      J_pose_q[14] = T(0.0);
+      J_pose_q[15] = R16_02;
+      J_pose_q[16] = prep.R5_12;
+      J_pose_q[17] = R9_12;
+      J_pose_q[18] = T(0.0);
+      J_pose_q[19] = R16_12;
+      J_pose_q[20] = prep.R5_22;
+      J_pose_q[21] = R9_22;
+      J_pose_q[22] = T(0.0);
+      J_pose_q[23] = R16_22;
+    }
+  }
+  if constexpr ((Outputs & support::measurement) != 0u) {
+    // measurement: tool point, then rotation vector of the end frame
+    if (g != nullptr) {
+      T end_rotation[9];
+      g[0] = tool_0;
+      g[1] = tool_1;
+      g[2] = tool_2;
+      end_rotation[0] = R21_00;
+      end_rotation[1] = R20_01;
+      end_rotation[2] = R21_02;
+      end_rotation[3] = R21_10;
+      end_rotation[4] = R20_11;
+      end_rotation[5] = R21_12;
+      end_rotation[6] = R21_20;
+      end_rotation[7] = R20_21;
+      end_rotation[8] = R21_22;
+      support::rotation_vector(end_rotation, g + 3);
+    }
+  }
+  if constexpr ((Outputs & support::identification) != 0u) {
+    // identification Jacobian, 6 x 20, row-major
+    if (J_g_params != nullptr) {
+      J_g_params[0] = T(1.0);
+      J_g_params[1] = T(0.0);
+      J_g_params[2] = T(0.0);
+      J_g_params[3] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+      J_g_params[4] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+      J_g_params[5] = R6_00;
+      J_g_params[6] = R6_10 * lever8_2 - R6_20 * lever8_1;
+      J_g_params[7] = R8_11 * lever9_2 - R8_21 * lever9_1;
+      J_g_params[8] = R9_12 * lever10_2 - R9_22 * lever10_1;
+      J_g_params[9] = R10_00;
+      J_g_params[10] = R10_10 * lever12_2 - R10_20 * lever12_1;
+      J_g_params[11] = R12_11 * lever13_2 - R12_21 * lever13_1;
+      J_g_params[12] = R13_02;
+      J_g_params[13] = R13_10 * lever15_2 - R13_20 * lever15_1;
+      J_g_params[14] = R15_11 * lever16_2 - R15_21 * lever16_1;
+      J_g_params[15] = R16_12 * lever17_2 - R16_22 * lever17_1;
+      J_g_params[16] = R17_00;
+      J_g_params[17] = R17_01;
+      J_g_params[18] = R17_10 * lever20_2 - R17_20 * lever20_1;
+      J_g_params[19] = R20_11 * lever21_2 - R20_21 * lever21_1;
+      J_g_params[20] = T(0.0);
+      J_g_params[21] = T(1.0);
+      J_g_params[22] = -lever4_2;
+      J_g_params[23] = lever5_0 * prep.s_Rx0;
+      J_g_params[24] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+      J_g_params[25] = R6_10;
+      J_g_params[26] = R6_20 * lever8_0 - R6_00 * lever8_2;
+      J_g_params[27] = R8_21 * lever9_0 - R8_01 * lever9_2;
+      J_g_params[28] = R9_22 * lever10_0 - R9_02 * lever10_2;
+      J_g_params[29] = R10_10;
+      J_g_params[30] = R10_20 * lever12_0 - R10_00 * lever12_2;
+      J_g_params[31] = R12_21 * lever13_0 - R12_01 * lever13_2;
+      J_g_params[32] = R13_12;
+      J_g_params[33] = R13_20 * lever15_0 - R13_00 * lever15_2;
+      J_g_params[34] = R15_21 * lever16_0 - R15_01 * lever16_2;
+      J_g_params[35] = R16_22 * lever17_0 - R16_02 * lever17_2;
+      J_g_params[36] = R17_10;
+      J_g_params[37] = R17_11;
+      J_g_params[38] = R17_20 * lever20_0 - R17_00 * lever20_2;
+      J_g_params[39] = R20_21 * lever21_0 - R20_01 * lever21_2;
+      J_g_params[40] = T(0.0);
+      J_g_params[41] = T(0.0);
+      J_g_params[42] = lever4_1;
+      J_g_params[43] = -lever5_0 * prep.c_Rx0;
+      J_g_params[44] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+      J_g_params[45] = R6_20;
+      J_g_params[46] = R6_00 * lever8_1 - R6_10 * lever8_0;
+      J_g_params[47] = R8_01 * lever9_1 - R8_11 * lever9_0;
+      J_g_params[48] = R9_02 * lever10_1 - R9_12 * lever10_0;
+      J_g_params[49] = R10_20;
+      J_g_params[50] = R10_00 * lever12_1 - R10_10 * lever12_0;
+      J_g_params[51] = R12_01 * lever13_1 - R12_11 * lever13_0;
+      J_g_params[52] = R13_22;
+      J_g_params[53] = R13_00 * lever15_1 - R13_10 * lever15_0;
+      J_g_params[54] = R15_01 * lever16_1 - R15_11 * lever16_0;
+      J_g_params[55] = R16_02 * lever17_1 - R16_12 * lever17_0;
+      J_g_params[56] = R17_20;
+      J_g_params[57] = R17_21;
+      J_g_params[58] = R17_00 * lever20_1 - R17_10 * lever20_0;
+      J_g_params[59] = R20_01 * lever21_1 - R20_11 * lever21_0;
+      J_g_params[60] = T(0.0);
+      J_g_params[61] = T(0.0);
+      J_g_params[62] = T(1.0);
+      J_g_params[63] = T(0.0);
+      J_g_params[64] = prep.s_Ry0;
+      J_g_params[65] = T(0.0);
+      J_g_params[66] = R6_00;
+      J_g_params[67] = R8_01;
+      J_g_params[68] = R9_02;
+      J_g_params[69] = T(0.0);
+      J_g_params[70] = R10_00;
+      J_g_params[71] = R12_01;
+      J_g_params[72] = T(0.0);
+      J_g_params[73] = R13_00;
+      J_g_params[74] = R15_01;
+      J_g_params[75] = R16_02;
+      J_g_params[76] = T(0.0);
+      J_g_params[77] = T(0.0);
+      J_g_params[78] = R17_00;
+      J_g_params[79] = R20_01;
+      J_g_params[80] = T(0.0);
+      J_g_params[81] = T(0.0);
+      J_g_params[82] = T(0.0);
+      J_g_params[83] = prep.c_Rx0;
+      J_g_params[84] = prep.R5_12;
+      J_g_params[85] = T(0.0);
+      J_g_params[86] = R6_10;
+      J_g_params[87] = R8_11;
+      J_g_params[88] = R9_12;
+      J_g_params[89] = T(0.0);
+      J_g_params[90] = R10_10;
+      J_g_params[91] = R12_11;
+      J_g_params[92] = T(0.0);
+      J_g_params[93] = R13_10;
+      J_g_params[94] = R15_11;
+      J_g_params[95] = R16_12;
+      J_g_params[96] = T(0.0);
+      J_g_params[97] = T(0.0);
+      J_g_params[98] = R17_10;
+      J_g_params[99] = R20_11;
+      J_g_params[100] = T(0.0);
+      J_g_params[101] = T(0.0);
+      J_g_params[102] = T(0.0);
+      J_g_params[103] = prep.s_Rx0;
+      J_g_params[104] = prep.R5_22;
+      J_g_params[105] = T(0.0);
+      J_g_params[106] = R6_20;
+      J_g_params[107] = R8_21;
+      J_g_params[108] = R9_22;
+      J_g_params[109] = T(0.0);
+      J_g_params[110] = R10_20;
+      J_g_params[111] = R12_21;
+      J_g_params[112] = T(0.0);
+      J_g_params[113] = R13_20;
+      J_g_params[114] = R15_21;
+      J_g_params[115] = R16_22;
+      J_g_params[116] = T(0.0);
+      J_g_params[117] = T(0.0);
+      J_g_params[118] = R17_20;
+      J_g_params[119] = R20_21;
+    }
+  }
 }
 
-// Batch entry points (float and double): `count` poses in one call, all with
-// the same parameters. Pose i reads q + i * dof and writes each output at
-// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
-// g measurement_size, J_g_params measurement_size * parameter_count);
-// nullptr skips an optional output as above. What depends only on the
-// parameters is computed once per call, and the joint sines and cosines come
-// from detail::sincos, vectorised over blocks of 8 poses.
-// Cost per pose: 6 sin/cos, 148 multiplications, 89 additions.
-template <class T>
-void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-  using std::cos;
-  using std::sin;
+// The batch evaluation: the same outputs for `count` poses, in blocks of 8
+// poses whose joint sines and cosines (support::sincos) and outputs are
+// loops that the compiler vectorises across poses.
+template <unsigned Outputs, class T>
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+                    T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
   constexpr int block = 8;
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -1186,12 +473,24 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
     // Sines and cosines of the joint angles.
     T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
     for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
+      support::sincos(joint_values_0[k] + prep.dq1, table_s_q1[k], table_c_q1[k]);
+      support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
+      support::sincos(joint_values_3[k] + prep.dq4, table_s_q4[k], table_c_q4[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block];
+    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
+    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
+    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
+    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
+    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
+    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
+    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
+    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
+    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
+    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
+    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
+    T out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block];
+    T out_85[block], out_86[block], out_87[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -1200,30 +499,30 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T c_q4 = table_c_q4[k];
       const T s_q4 = table_s_q4[k];
       // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
+      const T R6_00 = c_q1 * prep.c_Ry0;
+      const T R6_01 = -prep.c_Ry0 * s_q1;
+      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
       // Tx1
-      const T p7_0 = R6_00 * params[5] + params[0];
-      const T p7_1 = R6_10 * params[5] + params[1];
-      const T p7_2 = R6_20 * params[5] + T(0.4);
+      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+      const T p7_2 = R6_20 * prep.Tx1 + T(0.4);
       // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
+      const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+      const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+      const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+      const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+      const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+      const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
       // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
+      const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+      const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+      const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+      const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+      const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+      const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
       // Rz(q2)
       const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
       const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
@@ -1232,41 +531,41 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
       const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
       // Tx2
-      const T p11_0 = R10_00 * params[9] + p7_0;
-      const T p11_1 = R10_10 * params[9] + p7_1;
-      const T p11_2 = R10_20 * params[9] + p7_2;
+      const T p11_0 = R10_00 * prep.Tx2 + p7_0;
+      const T p11_1 = R10_10 * prep.Tx2 + p7_1;
+      const T p11_2 = R10_20 * prep.Tx2 + p7_2;
       // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
+      const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+      const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+      const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+      const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+      const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+      const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
       // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
+      const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+      const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+      const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+      const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+      const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+      const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
       // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
+      const T p14_0 = (joint_values_2[k] + prep.dq3) * R13_02 + p11_0;
+      const T p14_1 = (joint_values_2[k] + prep.dq3) * R13_12 + p11_1;
+      const T p14_2 = (joint_values_2[k] + prep.dq3) * R13_22 + p11_2;
       // Rx3
-      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
+      const T R15_01 = R12_01 * prep.c_Rx3 + R13_02 * prep.s_Rx3;
+      const T R15_02 = R13_02 * prep.c_Rx3 - R12_01 * prep.s_Rx3;
+      const T R15_11 = R12_11 * prep.c_Rx3 + R13_12 * prep.s_Rx3;
+      const T R15_12 = R13_12 * prep.c_Rx3 - R12_11 * prep.s_Rx3;
+      const T R15_21 = R12_21 * prep.c_Rx3 + R13_22 * prep.s_Rx3;
+      const T R15_22 = R13_22 * prep.c_Rx3 - R12_21 * prep.s_Rx3;
       // Ry3
-      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
+      const T R16_00 = R13_00 * prep.c_Ry3 - R15_02 * prep.s_Ry3;
+      const T R16_02 = R13_00 * prep.s_Ry3 + R15_02 * prep.c_Ry3;
+      const T R16_10 = R13_10 * prep.c_Ry3 - R15_12 * prep.s_Ry3;
+      const T R16_12 = R13_10 * prep.s_Ry3 + R15_12 * prep.c_Ry3;
+      const T R16_20 = R13_20 * prep.c_Ry3 - R15_22 * prep.s_Ry3;
+      const T R16_22 = R13_20 * prep.s_Ry3 + R15_22 * prep.c_Ry3;
       // Rz(q4)
       const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
       const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
@@ -1275,739 +574,41 @@ void forward_kinematics_batch(int count, const T* q, const T* params, T* rotatio
       const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
       const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
       // Tx4
-      const T p18_0 = R17_00 * params[16] + p14_0;
-      const T p18_1 = R17_10 * params[16] + p14_1;
-      const T p18_2 = R17_20 * params[16] + p14_2;
+      const T p18_0 = R17_00 * prep.Tx4 + p14_0;
+      const T p18_1 = R17_10 * prep.Tx4 + p14_1;
+      const T p18_2 = R17_20 * prep.Tx4 + p14_2;
       // Ty4
-      const T p19_0 = R17_01 * params[17] + p18_0;
-      const T p19_1 = R17_11 * params[17] + p18_1;
-      const T p19_2 = R17_21 * params[17] + p18_2;
+      const T p19_0 = R17_01 * prep.Ty4 + p18_0;
+      const T p19_1 = R17_11 * prep.Ty4 + p18_1;
+      const T p19_2 = R17_21 * prep.Ty4 + p18_2;
       // Rx4
-      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
+      const T R20_01 = R16_02 * prep.s_Rx4 + R17_01 * prep.c_Rx4;
+      const T R20_02 = R16_02 * prep.c_Rx4 - R17_01 * prep.s_Rx4;
+      const T R20_11 = R16_12 * prep.s_Rx4 + R17_11 * prep.c_Rx4;
+      const T R20_12 = R16_12 * prep.c_Rx4 - R17_11 * prep.s_Rx4;
+      const T R20_21 = R16_22 * prep.s_Rx4 + R17_21 * prep.c_Rx4;
+      const T R20_22 = R16_22 * prep.c_Rx4 - R17_21 * prep.s_Rx4;
       // Ry4
-      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-      // tool point
-      const T tool_0 = p19_0 - T(0.05) * R21_02;
-      const T tool_1 = p19_1 - T(0.05) * R21_12;
-      const T tool_2 = p19_2 - T(0.05) * R21_22;
-      out_0[k] = R21_00;
-      out_1[k] = R20_01;
-      out_2[k] = R21_02;
-      out_3[k] = R21_10;
-      out_4[k] = R20_11;
-      out_5[k] = R21_12;
-      out_6[k] = R21_20;
-      out_7[k] = R20_21;
-      out_8[k] = R21_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-    }
-  }
-}
-
-// Cost per pose: 6 sin/cos, 154 multiplications, 101 additions.
-template <class T>
-void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[5] + params[0];
-      const T p7_1 = R6_10 * params[5] + params[1];
-      const T p7_2 = R6_20 * params[5] + T(0.4);
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[9] + p7_0;
-      const T p11_1 = R10_10 * params[9] + p7_1;
-      const T p11_2 = R10_20 * params[9] + p7_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
-      // Rx3
-      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-      // Ry3
-      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-      // Rz(q4)
-      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-      // Tx4
-      const T p18_0 = R17_00 * params[16] + p14_0;
-      const T p18_1 = R17_10 * params[16] + p14_1;
-      const T p18_2 = R17_20 * params[16] + p14_2;
-      // Ty4
-      const T p19_0 = R17_01 * params[17] + p18_0;
-      const T p19_1 = R17_11 * params[17] + p18_1;
-      const T p19_2 = R17_21 * params[17] + p18_2;
-      // Rx4
-      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-      // Ry4
-      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-      // tool point
-      const T tool_0 = p19_0 - T(0.05) * R21_02;
-      const T tool_1 = p19_1 - T(0.05) * R21_12;
-      const T tool_2 = p19_2 - T(0.05) * R21_22;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p7_0;
-      const T lever10_1 = tool_1 - p7_1;
-      const T lever10_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever17_0 = tool_0 - p14_0;
-      const T lever17_1 = tool_1 - p14_1;
-      const T lever17_2 = tool_2 - p14_2;
-      out_0[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_1[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_2[k] = R13_02;
-      out_3[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
-      out_4[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_5[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_6[k] = R13_12;
-      out_7[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
-      out_8[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_9[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_10[k] = R13_22;
-      out_11[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
-      out_12[k] = s_Ry0;
-      out_13[k] = R9_02;
-      out_14[k] = R16_02;
-      out_15[k] = R5_12;
-      out_16[k] = R9_12;
-      out_17[k] = R16_12;
-      out_18[k] = R5_22;
-      out_19[k] = R9_22;
-      out_20[k] = R16_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // joint Jacobian, 6 x 4, row-major
-      J_pose[0] = out_0[k];
-      J_pose[1] = out_1[k];
-      J_pose[2] = out_2[k];
-      J_pose[3] = out_3[k];
-      J_pose[4] = out_4[k];
-      J_pose[5] = out_5[k];
-      J_pose[6] = out_6[k];
-      J_pose[7] = out_7[k];
-      J_pose[8] = out_8[k];
-      J_pose[9] = out_9[k];
-      J_pose[10] = out_10[k];
-      J_pose[11] = out_11[k];
-      J_pose[12] = out_12[k];
-      J_pose[13] = out_13[k];
-      J_pose[14] = T(0.0);
-      J_pose[15] = out_14[k];
-      J_pose[16] = out_15[k];
-      J_pose[17] = out_16[k];
-      J_pose[18] = T(0.0);
-      J_pose[19] = out_17[k];
-      J_pose[20] = out_18[k];
-      J_pose[21] = out_19[k];
-      J_pose[22] = T(0.0);
-      J_pose[23] = out_20[k];
-    }
-  }
-}
-
-// Cost per pose: 6 sin/cos, 166 multiplications, 107 additions.
-template <class T>
-void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
-                                   T* J_pose_q) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[5] + params[0];
-      const T p7_1 = R6_10 * params[5] + params[1];
-      const T p7_2 = R6_20 * params[5] + T(0.4);
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[9] + p7_0;
-      const T p11_1 = R10_10 * params[9] + p7_1;
-      const T p11_2 = R10_20 * params[9] + p7_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
-      // Rx3
-      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-      // Ry3
-      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-      // Rz(q4)
-      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-      // Tx4
-      const T p18_0 = R17_00 * params[16] + p14_0;
-      const T p18_1 = R17_10 * params[16] + p14_1;
-      const T p18_2 = R17_20 * params[16] + p14_2;
-      // Ty4
-      const T p19_0 = R17_01 * params[17] + p18_0;
-      const T p19_1 = R17_11 * params[17] + p18_1;
-      const T p19_2 = R17_21 * params[17] + p18_2;
-      // Rx4
-      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-      // Ry4
-      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
-      // tool point
-      const T tool_0 = p19_0 - T(0.05) * R21_02;
-      const T tool_1 = p19_1 - T(0.05) * R21_12;
-      const T tool_2 = p19_2 - T(0.05) * R21_22;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
-      const T lever6_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p7_0;
-      const T lever10_1 = tool_1 - p7_1;
-      const T lever10_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever17_0 = tool_0 - p14_0;
-      const T lever17_1 = tool_1 - p14_1;
-      const T lever17_2 = tool_2 - p14_2;
-      out_0[k] = R21_00;
-      out_1[k] = R20_01;
-      out_2[k] = R21_02;
-      out_3[k] = R21_10;
-      out_4[k] = R20_11;
-      out_5[k] = R21_12;
-      out_6[k] = R21_20;
-      out_7[k] = R20_21;
-      out_8[k] = R21_22;
-      out_9[k] = tool_0;
-      out_10[k] = tool_1;
-      out_11[k] = tool_2;
-      out_12[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_14[k] = R13_02;
-      out_15[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
-      out_16[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_17[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_18[k] = R13_12;
-      out_19[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
-      out_20[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_21[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_22[k] = R13_22;
-      out_23[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
-      out_24[k] = s_Ry0;
-      out_25[k] = R9_02;
-      out_26[k] = R16_02;
-      out_27[k] = R5_12;
-      out_28[k] = R9_12;
-      out_29[k] = R16_12;
-      out_30[k] = R5_22;
-      out_31[k] = R9_22;
-      out_32[k] = R16_22;
-    }
-    for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position + (start + k) * 3;
-      T* const J_pose = J_pose_q + (start + k) * 6 * dof;
-      // end-frame rotation, row-major
-      if (rotation_pose != nullptr) {
-        rotation_pose[0] = out_0[k];
-        rotation_pose[1] = out_1[k];
-        rotation_pose[2] = out_2[k];
-        rotation_pose[3] = out_3[k];
-        rotation_pose[4] = out_4[k];
-        rotation_pose[5] = out_5[k];
-        rotation_pose[6] = out_6[k];
-        rotation_pose[7] = out_7[k];
-        rotation_pose[8] = out_8[k];
-      }
-      // tool point in the base frame
-      position_pose[0] = out_9[k];
-      position_pose[1] = out_10[k];
-      position_pose[2] = out_11[k];
-      // joint Jacobian, 6 x 4, row-major
-      J_pose[0] = out_12[k];
-      J_pose[1] = out_13[k];
-      J_pose[2] = out_14[k];
-      J_pose[3] = out_15[k];
-      J_pose[4] = out_16[k];
-      J_pose[5] = out_17[k];
-      J_pose[6] = out_18[k];
-      J_pose[7] = out_19[k];
-      J_pose[8] = out_20[k];
-      J_pose[9] = out_21[k];
-      J_pose[10] = out_22[k];
-      J_pose[11] = out_23[k];
-      J_pose[12] = out_24[k];
-      J_pose[13] = out_25[k];
-      J_pose[14] = T(0.0);
-      J_pose[15] = out_26[k];
-      J_pose[16] = out_27[k];
-      J_pose[17] = out_28[k];
-      J_pose[18] = T(0.0);
-      J_pose[19] = out_29[k];
-      J_pose[20] = out_30[k];
-      J_pose[21] = out_31[k];
-      J_pose[22] = T(0.0);
-      J_pose[23] = out_32[k];
-    }
-  }
-}
-
-// Cost per pose: 6 sin/cos, 218 multiplications, 163 additions.
-template <class T>
-void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
-  static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  // Once per call: what depends only on the parameters.
-  // Rx0
-  const T c_Rx0 = cos(params[2]);
-  const T s_Rx0 = sin(params[2]);
-  // Ry0
-  const T c_Ry0 = cos(params[3]);
-  const T s_Ry0 = sin(params[3]);
-  const T R5_10 = s_Rx0 * s_Ry0;
-  const T R5_12 = -c_Ry0 * s_Rx0;
-  const T R5_20 = -c_Rx0 * s_Ry0;
-  const T R5_22 = c_Rx0 * c_Ry0;
-  // Rx1
-  const T c_Rx1 = cos(params[6]);
-  const T s_Rx1 = sin(params[6]);
-  // Ry1
-  const T c_Ry1 = cos(params[7]);
-  const T s_Ry1 = sin(params[7]);
-  // Rx2
-  const T c_Rx2 = cos(params[10]);
-  const T s_Rx2 = sin(params[10]);
-  // Ry2
-  const T c_Ry2 = cos(params[11]);
-  const T s_Ry2 = sin(params[11]);
-  // Rx3
-  const T c_Rx3 = cos(params[13]);
-  const T s_Rx3 = sin(params[13]);
-  // Ry3
-  const T c_Ry3 = cos(params[14]);
-  const T s_Ry3 = sin(params[14]);
-  // Rx4
-  const T c_Rx4 = cos(params[18]);
-  const T s_Rx4 = sin(params[18]);
-  // Ry4
-  const T c_Ry4 = cos(params[19]);
-  const T s_Ry4 = sin(params[19]);
-  constexpr int block = 8;
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-    }
-    // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
-    for (int k = 0; k < block; ++k) {
-      detail::sincos(joint_values_0[k] + params[4], table_s_q1[k], table_c_q1[k]);
-      detail::sincos(joint_values_1[k] + params[8], table_s_q2[k], table_c_q2[k]);
-      detail::sincos(joint_values_3[k] + params[15], table_s_q4[k], table_c_q4[k]);
-    }
-    // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block], out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block], out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block], out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block], out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block], out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block], out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block], out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block], out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block], out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block], out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block], out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block], out_85[block], out_86[block], out_87[block];
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      // Rz(q1)
-      const T R6_00 = c_Ry0 * c_q1;
-      const T R6_01 = -c_Ry0 * s_q1;
-      const T R6_10 = R5_10 * c_q1 + c_Rx0 * s_q1;
-      const T R6_11 = c_Rx0 * c_q1 - R5_10 * s_q1;
-      const T R6_20 = R5_20 * c_q1 + s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * s_Rx0 - R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * params[5] + params[0];
-      const T p7_1 = R6_10 * params[5] + params[1];
-      const T p7_2 = R6_20 * params[5] + T(0.4);
-      // Rx1
-      const T R8_01 = R6_01 * c_Rx1 + s_Rx1 * s_Ry0;
-      const T R8_02 = c_Rx1 * s_Ry0 - R6_01 * s_Rx1;
-      const T R8_11 = R5_12 * s_Rx1 + R6_11 * c_Rx1;
-      const T R8_12 = R5_12 * c_Rx1 - R6_11 * s_Rx1;
-      const T R8_21 = R5_22 * s_Rx1 + R6_21 * c_Rx1;
-      const T R8_22 = R5_22 * c_Rx1 - R6_21 * s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * c_Ry1 - R8_02 * s_Ry1;
-      const T R9_02 = R6_00 * s_Ry1 + R8_02 * c_Ry1;
-      const T R9_10 = R6_10 * c_Ry1 - R8_12 * s_Ry1;
-      const T R9_12 = R6_10 * s_Ry1 + R8_12 * c_Ry1;
-      const T R9_20 = R6_20 * c_Ry1 - R8_22 * s_Ry1;
-      const T R9_22 = R6_20 * s_Ry1 + R8_22 * c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * params[9] + p7_0;
-      const T p11_1 = R10_10 * params[9] + p7_1;
-      const T p11_2 = R10_20 * params[9] + p7_2;
-      // Rx2
-      const T R12_01 = R10_01 * c_Rx2 + R9_02 * s_Rx2;
-      const T R12_02 = R9_02 * c_Rx2 - R10_01 * s_Rx2;
-      const T R12_11 = R10_11 * c_Rx2 + R9_12 * s_Rx2;
-      const T R12_12 = R9_12 * c_Rx2 - R10_11 * s_Rx2;
-      const T R12_21 = R10_21 * c_Rx2 + R9_22 * s_Rx2;
-      const T R12_22 = R9_22 * c_Rx2 - R10_21 * s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * c_Ry2 - R12_02 * s_Ry2;
-      const T R13_02 = R10_00 * s_Ry2 + R12_02 * c_Ry2;
-      const T R13_10 = R10_10 * c_Ry2 - R12_12 * s_Ry2;
-      const T R13_12 = R10_10 * s_Ry2 + R12_12 * c_Ry2;
-      const T R13_20 = R10_20 * c_Ry2 - R12_22 * s_Ry2;
-      const T R13_22 = R10_20 * s_Ry2 + R12_22 * c_Ry2;
-      // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + params[12]) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + params[12]) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + params[12]) * R13_22 + p11_2;
-      // Rx3
-      const T R15_01 = R12_01 * c_Rx3 + R13_02 * s_Rx3;
-      const T R15_02 = R13_02 * c_Rx3 - R12_01 * s_Rx3;
-      const T R15_11 = R12_11 * c_Rx3 + R13_12 * s_Rx3;
-      const T R15_12 = R13_12 * c_Rx3 - R12_11 * s_Rx3;
-      const T R15_21 = R12_21 * c_Rx3 + R13_22 * s_Rx3;
-      const T R15_22 = R13_22 * c_Rx3 - R12_21 * s_Rx3;
-      // Ry3
-      const T R16_00 = R13_00 * c_Ry3 - R15_02 * s_Ry3;
-      const T R16_02 = R13_00 * s_Ry3 + R15_02 * c_Ry3;
-      const T R16_10 = R13_10 * c_Ry3 - R15_12 * s_Ry3;
-      const T R16_12 = R13_10 * s_Ry3 + R15_12 * c_Ry3;
-      const T R16_20 = R13_20 * c_Ry3 - R15_22 * s_Ry3;
-      const T R16_22 = R13_20 * s_Ry3 + R15_22 * c_Ry3;
-      // Rz(q4)
-      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-      // Tx4
-      const T p18_0 = R17_00 * params[16] + p14_0;
-      const T p18_1 = R17_10 * params[16] + p14_1;
-      const T p18_2 = R17_20 * params[16] + p14_2;
-      // Ty4
-      const T p19_0 = R17_01 * params[17] + p18_0;
-      const T p19_1 = R17_11 * params[17] + p18_1;
-      const T p19_2 = R17_21 * params[17] + p18_2;
-      // Rx4
-      const T R20_01 = R16_02 * s_Rx4 + R17_01 * c_Rx4;
-      const T R20_02 = R16_02 * c_Rx4 - R17_01 * s_Rx4;
-      const T R20_11 = R16_12 * s_Rx4 + R17_11 * c_Rx4;
-      const T R20_12 = R16_12 * c_Rx4 - R17_11 * s_Rx4;
-      const T R20_21 = R16_22 * s_Rx4 + R17_21 * c_Rx4;
-      const T R20_22 = R16_22 * c_Rx4 - R17_21 * s_Rx4;
-      // Ry4
-      const T R21_00 = R17_00 * c_Ry4 - R20_02 * s_Ry4;
-      const T R21_02 = R17_00 * s_Ry4 + R20_02 * c_Ry4;
-      const T R21_10 = R17_10 * c_Ry4 - R20_12 * s_Ry4;
-      const T R21_12 = R17_10 * s_Ry4 + R20_12 * c_Ry4;
-      const T R21_20 = R17_20 * c_Ry4 - R20_22 * s_Ry4;
-      const T R21_22 = R17_20 * s_Ry4 + R20_22 * c_Ry4;
+      const T R21_00 = R17_00 * prep.c_Ry4 - R20_02 * prep.s_Ry4;
+      const T R21_02 = R17_00 * prep.s_Ry4 + R20_02 * prep.c_Ry4;
+      const T R21_10 = R17_10 * prep.c_Ry4 - R20_12 * prep.s_Ry4;
+      const T R21_12 = R17_10 * prep.s_Ry4 + R20_12 * prep.c_Ry4;
+      const T R21_20 = R17_20 * prep.c_Ry4 - R20_22 * prep.s_Ry4;
+      const T R21_22 = R17_20 * prep.s_Ry4 + R20_22 * prep.c_Ry4;
       // tool point
       const T tool_0 = p19_0 - T(0.05) * R21_02;
       const T tool_1 = p19_1 - T(0.05) * R21_12;
       const T tool_2 = p19_2 - T(0.05) * R21_22;
       // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - params[1];
+      const T lever4_1 = tool_1 - prep.Ty0;
       const T lever4_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - params[0];
-      const T lever5_1 = tool_1 - params[1];
+      const T lever5_0 = tool_0 - prep.Tx0;
+      const T lever5_1 = tool_1 - prep.Ty0;
       const T lever5_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - params[0];
-      const T lever6_1 = tool_1 - params[1];
+      const T lever6_0 = tool_0 - prep.Tx0;
+      const T lever6_1 = tool_1 - prep.Ty0;
       const T lever6_2 = tool_2 - T(0.4);
       // tool point relative to the frame after Rx1
       const T lever8_0 = tool_0 - p7_0;
@@ -2049,285 +650,491 @@ void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) 
       const T lever21_0 = tool_0 - p19_0;
       const T lever21_1 = tool_1 - p19_1;
       const T lever21_2 = tool_2 - p19_2;
-      out_0[k] = tool_0;
-      out_1[k] = tool_1;
-      out_2[k] = tool_2;
-      out_3[k] = R21_00;
-      out_4[k] = R20_01;
-      out_5[k] = R21_02;
-      out_6[k] = R21_10;
-      out_7[k] = R20_11;
-      out_8[k] = R21_12;
-      out_9[k] = R21_20;
-      out_10[k] = R20_21;
-      out_11[k] = R21_22;
-      out_12[k] = c_Rx0 * lever5_2 - lever5_1 * s_Rx0;
-      out_13[k] = R5_12 * lever6_2 - R5_22 * lever6_1;
-      out_14[k] = R6_00;
-      out_15[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-      out_16[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-      out_17[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      out_18[k] = R10_00;
-      out_19[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-      out_20[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-      out_21[k] = R13_02;
-      out_22[k] = R13_10 * lever15_2 - R13_20 * lever15_1;
-      out_23[k] = R15_11 * lever16_2 - R15_21 * lever16_1;
-      out_24[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
-      out_25[k] = R17_00;
-      out_26[k] = R17_01;
-      out_27[k] = R17_10 * lever20_2 - R17_20 * lever20_1;
-      out_28[k] = R20_11 * lever21_2 - R20_21 * lever21_1;
-      out_29[k] = -lever4_2;
-      out_30[k] = lever5_0 * s_Rx0;
-      out_31[k] = R5_22 * lever6_0 - lever6_2 * s_Ry0;
-      out_32[k] = R6_10;
-      out_33[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-      out_34[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-      out_35[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      out_36[k] = R10_10;
-      out_37[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-      out_38[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-      out_39[k] = R13_12;
-      out_40[k] = R13_20 * lever15_0 - R13_00 * lever15_2;
-      out_41[k] = R15_21 * lever16_0 - R15_01 * lever16_2;
-      out_42[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
-      out_43[k] = R17_10;
-      out_44[k] = R17_11;
-      out_45[k] = R17_20 * lever20_0 - R17_00 * lever20_2;
-      out_46[k] = R20_21 * lever21_0 - R20_01 * lever21_2;
-      out_47[k] = lever4_1;
-      out_48[k] = -c_Rx0 * lever5_0;
-      out_49[k] = lever6_1 * s_Ry0 - R5_12 * lever6_0;
-      out_50[k] = R6_20;
-      out_51[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-      out_52[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-      out_53[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      out_54[k] = R10_20;
-      out_55[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-      out_56[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-      out_57[k] = R13_22;
-      out_58[k] = R13_00 * lever15_1 - R13_10 * lever15_0;
-      out_59[k] = R15_01 * lever16_1 - R15_11 * lever16_0;
-      out_60[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
-      out_61[k] = R17_20;
-      out_62[k] = R17_21;
-      out_63[k] = R17_00 * lever20_1 - R17_10 * lever20_0;
-      out_64[k] = R20_01 * lever21_1 - R20_11 * lever21_0;
-      out_65[k] = s_Ry0;
-      out_66[k] = R8_01;
-      out_67[k] = R9_02;
-      out_68[k] = R12_01;
-      out_69[k] = R13_00;
-      out_70[k] = R15_01;
-      out_71[k] = R16_02;
-      out_72[k] = c_Rx0;
-      out_73[k] = R5_12;
-      out_74[k] = R8_11;
-      out_75[k] = R9_12;
-      out_76[k] = R12_11;
-      out_77[k] = R13_10;
-      out_78[k] = R15_11;
-      out_79[k] = R16_12;
-      out_80[k] = s_Rx0;
-      out_81[k] = R5_22;
-      out_82[k] = R8_21;
-      out_83[k] = R9_22;
-      out_84[k] = R12_21;
-      out_85[k] = R13_20;
-      out_86[k] = R15_21;
-      out_87[k] = R16_22;
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_0[k] = R21_00;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_1[k] = R20_01;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_2[k] = R21_02;
+        out_3[k] = R21_10;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_4[k] = R20_11;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_5[k] = R21_12;
+        out_6[k] = R21_20;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+        out_7[k] = R20_21;
+      }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out_8[k] = R21_22;
+        out_9[k] = tool_0;
+        out_10[k] = tool_1;
+        out_11[k] = tool_2;
+      }
+      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
+        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out_14[k] = R13_02;
+        out_15[k] = R16_12 * lever17_2 - R16_22 * lever17_1;
+        out_16[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out_17[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out_18[k] = R13_12;
+        out_19[k] = R16_22 * lever17_0 - R16_02 * lever17_2;
+        out_20[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out_21[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out_22[k] = R13_22;
+        out_23[k] = R16_02 * lever17_1 - R16_12 * lever17_0;
+        out_24[k] = prep.s_Ry0;
+        out_25[k] = R9_02;
+        out_26[k] = R16_02;
+        out_27[k] = prep.R5_12;
+        out_28[k] = R9_12;
+        out_29[k] = R16_12;
+        out_30[k] = prep.R5_22;
+        out_31[k] = R9_22;
+        out_32[k] = R16_22;
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        out_33[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out_34[k] = R6_00;
+        out_35[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+        out_36[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+        out_37[k] = R10_00;
+        out_38[k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out_39[k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out_40[k] = R13_10 * lever15_2 - R13_20 * lever15_1;
+        out_41[k] = R15_11 * lever16_2 - R15_21 * lever16_1;
+        out_42[k] = R17_00;
+        out_43[k] = R17_01;
+        out_44[k] = R17_10 * lever20_2 - R17_20 * lever20_1;
+        out_45[k] = R20_11 * lever21_2 - R20_21 * lever21_1;
+        out_46[k] = -lever4_2;
+        out_47[k] = lever5_0 * prep.s_Rx0;
+        out_48[k] = R6_10;
+        out_49[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+        out_50[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+        out_51[k] = R10_10;
+        out_52[k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out_53[k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out_54[k] = R13_20 * lever15_0 - R13_00 * lever15_2;
+        out_55[k] = R15_21 * lever16_0 - R15_01 * lever16_2;
+        out_56[k] = R17_10;
+        out_57[k] = R17_11;
+        out_58[k] = R17_20 * lever20_0 - R17_00 * lever20_2;
+        out_59[k] = R20_21 * lever21_0 - R20_01 * lever21_2;
+        out_60[k] = lever4_1;
+        out_61[k] = -lever5_0 * prep.c_Rx0;
+        out_62[k] = R6_20;
+        out_63[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+        out_64[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+        out_65[k] = R10_20;
+        out_66[k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out_67[k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out_68[k] = R13_00 * lever15_1 - R13_10 * lever15_0;
+        out_69[k] = R15_01 * lever16_1 - R15_11 * lever16_0;
+        out_70[k] = R17_20;
+        out_71[k] = R17_21;
+        out_72[k] = R17_00 * lever20_1 - R17_10 * lever20_0;
+        out_73[k] = R20_01 * lever21_1 - R20_11 * lever21_0;
+        out_74[k] = R8_01;
+        out_75[k] = R12_01;
+        out_76[k] = R13_00;
+        out_77[k] = R15_01;
+        out_78[k] = prep.c_Rx0;
+        out_79[k] = R8_11;
+        out_80[k] = R12_11;
+        out_81[k] = R13_10;
+        out_82[k] = R15_11;
+        out_83[k] = prep.s_Rx0;
+        out_84[k] = R8_21;
+        out_85[k] = R12_21;
+        out_86[k] = R13_20;
+        out_87[k] = R15_21;
+      }
     }
     for (int k = 0; k < poses; ++k) {
+      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
+      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
+      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
       T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_pose = J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
-      // measurement: tool point, then rotation vector of the end frame
-      if (g_pose != nullptr) {
-        T end_rotation[9];
-        g_pose[0] = out_0[k];
-        g_pose[1] = out_1[k];
-        g_pose[2] = out_2[k];
-        end_rotation[0] = out_3[k];
-        end_rotation[1] = out_4[k];
-        end_rotation[2] = out_5[k];
-        end_rotation[3] = out_6[k];
-        end_rotation[4] = out_7[k];
-        end_rotation[5] = out_8[k];
-        end_rotation[6] = out_9[k];
-        end_rotation[7] = out_10[k];
-        end_rotation[8] = out_11[k];
-        detail::rotation_vector(end_rotation, g_pose + 3);
+      T* const J_g_params_pose =
+          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      if constexpr ((Outputs & support::pose) != 0u) {
+        // end-frame rotation, row-major
+        if (rotation_pose != nullptr) {
+          rotation_pose[0] = out_0[k];
+          rotation_pose[1] = out_1[k];
+          rotation_pose[2] = out_2[k];
+          rotation_pose[3] = out_3[k];
+          rotation_pose[4] = out_4[k];
+          rotation_pose[5] = out_5[k];
+          rotation_pose[6] = out_6[k];
+          rotation_pose[7] = out_7[k];
+          rotation_pose[8] = out_8[k];
+        }
+        // tool point in the base frame
+        if (position_pose != nullptr) {
+          position_pose[0] = out_9[k];
+          position_pose[1] = out_10[k];
+          position_pose[2] = out_11[k];
+        }
       }
-      // identification Jacobian, 6 x 20, row-major
-      if (J_pose != nullptr) {
-        J_pose[0] = T(1.0);
-        J_pose[1] = T(0.0);
-        J_pose[2] = T(0.0);
-        J_pose[3] = out_12[k];
-        J_pose[4] = out_13[k];
-        J_pose[5] = out_14[k];
-        J_pose[6] = out_15[k];
-        J_pose[7] = out_16[k];
-        J_pose[8] = out_17[k];
-        J_pose[9] = out_18[k];
-        J_pose[10] = out_19[k];
-        J_pose[11] = out_20[k];
-        J_pose[12] = out_21[k];
-        J_pose[13] = out_22[k];
-        J_pose[14] = out_23[k];
-        J_pose[15] = out_24[k];
-        J_pose[16] = out_25[k];
-        J_pose[17] = out_26[k];
-        J_pose[18] = out_27[k];
-        J_pose[19] = out_28[k];
-        J_pose[20] = T(0.0);
-        J_pose[21] = T(1.0);
-        J_pose[22] = out_29[k];
-        J_pose[23] = out_30[k];
-        J_pose[24] = out_31[k];
-        J_pose[25] = out_32[k];
-        J_pose[26] = out_33[k];
-        J_pose[27] = out_34[k];
-        J_pose[28] = out_35[k];
-        J_pose[29] = out_36[k];
-        J_pose[30] = out_37[k];
-        J_pose[31] = out_38[k];
-        J_pose[32] = out_39[k];
-        J_pose[33] = out_40[k];
-        J_pose[34] = out_41[k];
-        J_pose[35] = out_42[k];
-        J_pose[36] = out_43[k];
-        J_pose[37] = out_44[k];
-        J_pose[38] = out_45[k];
-        J_pose[39] = out_46[k];
-        J_pose[40] = T(0.0);
-        J_pose[41] = T(0.0);
-        J_pose[42] = out_47[k];
-        J_pose[43] = out_48[k];
-        J_pose[44] = out_49[k];
-        J_pose[45] = out_50[k];
-        J_pose[46] = out_51[k];
-        J_pose[47] = out_52[k];
-        J_pose[48] = out_53[k];
-        J_pose[49] = out_54[k];
-        J_pose[50] = out_55[k];
-        J_pose[51] = out_56[k];
-        J_pose[52] = out_57[k];
-        J_pose[53] = out_58[k];
-        J_pose[54] = out_59[k];
-        J_pose[55] = out_60[k];
-        J_pose[56] = out_61[k];
-        J_pose[57] = out_62[k];
-        J_pose[58] = out_63[k];
-        J_pose[59] = out_64[k];
-        J_pose[60] = T(0.0);
-        J_pose[61] = T(0.0);
-        J_pose[62] = T(1.0);
-        J_pose[63] = T(0.0);
-        J_pose[64] = out_65[k];
-        J_pose[65] = T(0.0);
-        J_pose[66] = out_14[k];
-        J_pose[67] = out_66[k];
-        J_pose[68] = out_67[k];
-        J_pose[69] = T(0.0);
-        J_pose[70] = out_18[k];
-        J_pose[71] = out_68[k];
-        J_pose[72] = T(0.0);
-        J_pose[73] = out_69[k];
-        J_pose[74] = out_70[k];
-        J_pose[75] = out_71[k];
-        J_pose[76] = T(0.0);
-        J_pose[77] = T(0.0);
-        J_pose[78] = out_25[k];
-        J_pose[79] = out_4[k];
-        J_pose[80] = T(0.0);
-        J_pose[81] = T(0.0);
-        J_pose[82] = T(0.0);
-        J_pose[83] = out_72[k];
-        J_pose[84] = out_73[k];
-        J_pose[85] = T(0.0);
-        J_pose[86] = out_32[k];
-        J_pose[87] = out_74[k];
-        J_pose[88] = out_75[k];
-        J_pose[89] = T(0.0);
-        J_pose[90] = out_36[k];
-        J_pose[91] = out_76[k];
-        J_pose[92] = T(0.0);
-        J_pose[93] = out_77[k];
-        J_pose[94] = out_78[k];
-        J_pose[95] = out_79[k];
-        J_pose[96] = T(0.0);
-        J_pose[97] = T(0.0);
-        J_pose[98] = out_43[k];
-        J_pose[99] = out_7[k];
-        J_pose[100] = T(0.0);
-        J_pose[101] = T(0.0);
-        J_pose[102] = T(0.0);
-        J_pose[103] = out_80[k];
-        J_pose[104] = out_81[k];
-        J_pose[105] = T(0.0);
-        J_pose[106] = out_50[k];
-        J_pose[107] = out_82[k];
-        J_pose[108] = out_83[k];
-        J_pose[109] = T(0.0);
-        J_pose[110] = out_54[k];
-        J_pose[111] = out_84[k];
-        J_pose[112] = T(0.0);
-        J_pose[113] = out_85[k];
-        J_pose[114] = out_86[k];
-        J_pose[115] = out_87[k];
-        J_pose[116] = T(0.0);
-        J_pose[117] = T(0.0);
-        J_pose[118] = out_61[k];
-        J_pose[119] = out_10[k];
+      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+        // joint Jacobian, 6 x 4, row-major
+        if (J_pose_q_pose != nullptr) {
+          J_pose_q_pose[0] = out_12[k];
+          J_pose_q_pose[1] = out_13[k];
+          J_pose_q_pose[2] = out_14[k];
+          J_pose_q_pose[3] = out_15[k];
+          J_pose_q_pose[4] = out_16[k];
+          J_pose_q_pose[5] = out_17[k];
+          J_pose_q_pose[6] = out_18[k];
+          J_pose_q_pose[7] = out_19[k];
+          J_pose_q_pose[8] = out_20[k];
+          J_pose_q_pose[9] = out_21[k];
+          J_pose_q_pose[10] = out_22[k];
+          J_pose_q_pose[11] = out_23[k];
+          J_pose_q_pose[12] = out_24[k];
+          J_pose_q_pose[13] = out_25[k];
+          J_pose_q_pose[14] = T(0.0);
+          J_pose_q_pose[15] = out_26[k];
+          J_pose_q_pose[16] = out_27[k];
+          J_pose_q_pose[17] = out_28[k];
+          J_pose_q_pose[18] = T(0.0);
+          J_pose_q_pose[19] = out_29[k];
+          J_pose_q_pose[20] = out_30[k];
+          J_pose_q_pose[21] = out_31[k];
+          J_pose_q_pose[22] = T(0.0);
+          J_pose_q_pose[23] = out_32[k];
+        }
+      }
+      if constexpr ((Outputs & support::measurement) != 0u) {
+        // measurement: tool point, then rotation vector of the end frame
+        if (g_pose != nullptr) {
+          T end_rotation[9];
+          g_pose[0] = out_9[k];
+          g_pose[1] = out_10[k];
+          g_pose[2] = out_11[k];
+          end_rotation[0] = out_0[k];
+          end_rotation[1] = out_1[k];
+          end_rotation[2] = out_2[k];
+          end_rotation[3] = out_3[k];
+          end_rotation[4] = out_4[k];
+          end_rotation[5] = out_5[k];
+          end_rotation[6] = out_6[k];
+          end_rotation[7] = out_7[k];
+          end_rotation[8] = out_8[k];
+          support::rotation_vector(end_rotation, g_pose + 3);
+        }
+      }
+      if constexpr ((Outputs & support::identification) != 0u) {
+        // identification Jacobian, 6 x 20, row-major
+        if (J_g_params_pose != nullptr) {
+          J_g_params_pose[0] = T(1.0);
+          J_g_params_pose[1] = T(0.0);
+          J_g_params_pose[2] = T(0.0);
+          J_g_params_pose[3] = out_33[k];
+          J_g_params_pose[4] = out_12[k];
+          J_g_params_pose[5] = out_34[k];
+          J_g_params_pose[6] = out_35[k];
+          J_g_params_pose[7] = out_36[k];
+          J_g_params_pose[8] = out_13[k];
+          J_g_params_pose[9] = out_37[k];
+          J_g_params_pose[10] = out_38[k];
+          J_g_params_pose[11] = out_39[k];
+          J_g_params_pose[12] = out_14[k];
+          J_g_params_pose[13] = out_40[k];
+          J_g_params_pose[14] = out_41[k];
+          J_g_params_pose[15] = out_15[k];
+          J_g_params_pose[16] = out_42[k];
+          J_g_params_pose[17] = out_43[k];
+          J_g_params_pose[18] = out_44[k];
+          J_g_params_pose[19] = out_45[k];
+          J_g_params_pose[20] = T(0.0);
+          J_g_params_pose[21] = T(1.0);
+          J_g_params_pose[22] = out_46[k];
+          J_g_params_pose[23] = out_47[k];
+          J_g_params_pose[24] = out_16[k];
+          J_g_params_pose[25] = out_48[k];
+          J_g_params_pose[26] = out_49[k];
+          J_g_params_pose[27] = out_50[k];
+          J_g_params_pose[28] = out_17[k];
+          J_g_params_pose[29] = out_51[k];
+          J_g_params_pose[30] = out_52[k];
+          J_g_params_pose[31] = out_53[k];
+          J_g_params_pose[32] = out_18[k];
+          J_g_params_pose[33] = out_54[k];
+          J_g_params_pose[34] = out_55[k];
+          J_g_params_pose[35] = out_19[k];
+          J_g_params_pose[36] = out_56[k];
+          J_g_params_pose[37] = out_57[k];
+          J_g_params_pose[38] = out_58[k];
+          J_g_params_pose[39] = out_59[k];
+          J_g_params_pose[40] = T(0.0);
+          J_g_params_pose[41] = T(0.0);
+          J_g_params_pose[42] = out_60[k];
+          J_g_params_pose[43] = out_61[k];
+          J_g_params_pose[44] = out_20[k];
+          J_g_params_pose[45] = out_62[k];
+          J_g_params_pose[46] = out_63[k];
+          J_g_params_pose[47] = out_64[k];
+          J_g_params_pose[48] = out_21[k];
+          J_g_params_pose[49] = out_65[k];
+          J_g_params_pose[50] = out_66[k];
+          J_g_params_pose[51] = out_67[k];
+          J_g_params_pose[52] = out_22[k];
+          J_g_params_pose[53] = out_68[k];
+          J_g_params_pose[54] = out_69[k];
+          J_g_params_pose[55] = out_23[k];
+          J_g_params_pose[56] = out_70[k];
+          J_g_params_pose[57] = out_71[k];
+          J_g_params_pose[58] = out_72[k];
+          J_g_params_pose[59] = out_73[k];
+          J_g_params_pose[60] = T(0.0);
+          J_g_params_pose[61] = T(0.0);
+          J_g_params_pose[62] = T(1.0);
+          J_g_params_pose[63] = T(0.0);
+          J_g_params_pose[64] = out_24[k];
+          J_g_params_pose[65] = T(0.0);
+          J_g_params_pose[66] = out_34[k];
+          J_g_params_pose[67] = out_74[k];
+          J_g_params_pose[68] = out_25[k];
+          J_g_params_pose[69] = T(0.0);
+          J_g_params_pose[70] = out_37[k];
+          J_g_params_pose[71] = out_75[k];
+          J_g_params_pose[72] = T(0.0);
+          J_g_params_pose[73] = out_76[k];
+          J_g_params_pose[74] = out_77[k];
+          J_g_params_pose[75] = out_26[k];
+          J_g_params_pose[76] = T(0.0);
+          J_g_params_pose[77] = T(0.0);
+          J_g_params_pose[78] = out_42[k];
+          J_g_params_pose[79] = out_1[k];
+          J_g_params_pose[80] = T(0.0);
+          J_g_params_pose[81] = T(0.0);
+          J_g_params_pose[82] = T(0.0);
+          J_g_params_pose[83] = out_78[k];
+          J_g_params_pose[84] = out_27[k];
+          J_g_params_pose[85] = T(0.0);
+          J_g_params_pose[86] = out_48[k];
+          J_g_params_pose[87] = out_79[k];
+          J_g_params_pose[88] = out_28[k];
+          J_g_params_pose[89] = T(0.0);
+          J_g_params_pose[90] = out_51[k];
+          J_g_params_pose[91] = out_80[k];
+          J_g_params_pose[92] = T(0.0);
+          J_g_params_pose[93] = out_81[k];
+          J_g_params_pose[94] = out_82[k];
+          J_g_params_pose[95] = out_29[k];
+          J_g_params_pose[96] = T(0.0);
+          J_g_params_pose[97] = T(0.0);
+          J_g_params_pose[98] = out_56[k];
+          J_g_params_pose[99] = out_4[k];
+          J_g_params_pose[100] = T(0.0);
+          J_g_params_pose[101] = T(0.0);
+          J_g_params_pose[102] = T(0.0);
+          J_g_params_pose[103] = out_83[k];
+          J_g_params_pose[104] = out_30[k];
+          J_g_params_pose[105] = T(0.0);
+          J_g_params_pose[106] = out_62[k];
+          J_g_params_pose[107] = out_84[k];
+          J_g_params_pose[108] = out_31[k];
+          J_g_params_pose[109] = T(0.0);
+          J_g_params_pose[110] = out_65[k];
+          J_g_params_pose[111] = out_85[k];
+          J_g_params_pose[112] = T(0.0);
+          J_g_params_pose[113] = out_86[k];
+          J_g_params_pose[114] = out_87[k];
+          J_g_params_pose[115] = out_32[k];
+          J_g_params_pose[116] = T(0.0);
+          J_g_params_pose[117] = T(0.0);
+          J_g_params_pose[118] = out_70[k];
+          J_g_params_pose[119] = out_7[k];
+        }
       }
     }
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/).
+template <class T>
+Prepared<T> prepared(const T* params) noexcept {
+  return prepare(params, support::LibrarySinCos{});
+}
+template <class T>
+const Prepared<T>& prepared(const Prepared<T>& prep) noexcept {
+  return prep;
+}
+
+}  // namespace detail
+
+template <class T>
+Prepared<T> prepare(const T* params) noexcept {
+  return detail::prepared(params);
+}
+// The nominal parameters, prepared at compile time (with the polynomial
+// support::sincos, within 2 ulp of the library's): what a controller with
+// calibrated values compiled in passes without any call to prepare().
+inline constexpr Prepared<double> prepared_nominal =
+    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+
+// Operation counts per pose, for the functions below.
+inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
+inline constexpr support::OperationCount forward_kinematics_cost = {6, 148, 92};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 166, 110};
+inline constexpr support::OperationCount measure_cost = {6, 218, 166};
+inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 148, 89};
+inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 166, 107};
+inline constexpr support::OperationCount measure_batch_cost = {6, 218, 163};
+
+// Each function takes as `params` either the parameters (const T*,
+// parameter_count values) or their Prepared<T>; it prepares the former.
+
+// End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
+// skip), tool point position (3).
+// Cost: 6 sin/cos, 148 multiplications, 92 additions.
+template <class T, class P>
+void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
+// point, then angular rows, base frame.
+// Cost: 6 sin/cos, 166 multiplications, 110 additions.
+template <class T, class P>
+void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+// forward_kinematics and joint_jacobian in one call, sharing the frames
+// (rotation may be nullptr).
+template <class T, class P>
+void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
+// identification Jacobian J_g_params (measurement_size x parameter_count,
+// row-major); either may be nullptr.
+// Cost with the Jacobian: 6 sin/cos, 218 multiplications, 166 additions;
+// without: 6 sin/cos, 148 multiplications, 92 additions.
+template <class T, class P>
+void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if (g != nullptr) {
+    // g alone comes from the pose's evaluation: the tool point, then for a
+    // pose measurement the rotation vector of the end frame.
+    T rotation[9];
+    T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
+  }
+}
+
+// Batch entry points (float and double): `count` poses in one call, all with
+// the same parameters. Pose i reads q + i * dof and writes each output at
+// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
+// g measurement_size, J_g_params measurement_size * parameter_count);
+// nullptr skips an optional output as above.
+// Cost per pose: 6 sin/cos, 148 multiplications, 89 additions.
+template <class T, class P>
+void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+}
+
+// Cost per pose: 6 sin/cos, 166 multiplications, 107 additions.
+template <class T, class P>
+void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+}
+
+template <class T, class P>
+void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                                   T* J_pose_q) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+}
+
+// Cost per pose: 6 sin/cos, 218 multiplications, 163 additions.
+template <class T, class P>
+void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  if (J_g_params != nullptr) {
+    constexpr unsigned outputs = support::measurement | support::identification;
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+  } else if constexpr (measurement_size == 3) {
+    // A position measurement alone is the pose's position.
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+  } else {
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+  }
+}
+
+// The functions above bundled as a type, for generic code (runtime/). P is
+// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+namespace this_model = ::kinsynth::generated::scara_pose;
 struct Kinematics {
-  static constexpr int dof = ::kinsynth::generated::scara_pose::dof;
-  static constexpr int parameter_count = ::kinsynth::generated::scara_pose::parameter_count;
-  static constexpr int measurement_size = ::kinsynth::generated::scara_pose::measurement_size;
-  static constexpr const auto& parameter_names = ::kinsynth::generated::scara_pose::parameter_names;
-  static constexpr const auto& nominal_parameters = ::kinsynth::generated::scara_pose::nominal_parameters;
-  static constexpr const auto& joint_is_revolute = ::kinsynth::generated::scara_pose::joint_is_revolute;
-  static constexpr const auto& joint_lower = ::kinsynth::generated::scara_pose::joint_lower;
-  static constexpr const auto& joint_upper = ::kinsynth::generated::scara_pose::joint_upper;
+  static constexpr int dof = this_model::dof;
+  static constexpr int parameter_count = this_model::parameter_count;
+  static constexpr int measurement_size = this_model::measurement_size;
+  static constexpr const auto& parameter_names = this_model::parameter_names;
+  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
+  static constexpr const auto& joint_lower = this_model::joint_lower;
+  static constexpr const auto& joint_upper = this_model::joint_upper;
+  template <class T>
+  using Prepared = this_model::Prepared<T>;
 
   template <class T>
-  static void forward_kinematics(const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::scara_pose::forward_kinematics(q, params, rotation, position);
+  static Prepared<T> prepare(const T* params) noexcept {
+    return this_model::prepare(params);
   }
-  template <class T>
-  static void joint_jacobian(const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::scara_pose::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics(q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian(const T* q, const T* params, T* rotation, T* position, T* J_pose_q) noexcept {
-    ::kinsynth::generated::scara_pose::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P>
+  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian(q, params, J_pose_q);
   }
-  template <class T>
-  static void measure(const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::scara_pose::measure(q, params, g, J_g_params);
+  template <class T, class P>
+  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
+    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void forward_kinematics_batch(int count, const T* q, const T* params, T* rotation, T* position) noexcept {
-    ::kinsynth::generated::scara_pose::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P>
+  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure(q, params, g, J_g_params);
   }
-  template <class T>
-  static void joint_jacobian_batch(int count, const T* q, const T* params, T* J_pose_q) noexcept {
-    ::kinsynth::generated::scara_pose::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+    this_model::forward_kinematics_batch(count, q, params, rotation, position);
   }
-  template <class T>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const T* params, T* rotation, T* position,
+  template <class T, class P>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  }
+  template <class T, class P>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
                                             T* J_pose_q) noexcept {
-    ::kinsynth::generated::scara_pose::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
   }
-  template <class T>
-  static void measure_batch(int count, const T* q, const T* params, T* g, T* J_g_params) noexcept {
-    ::kinsynth::generated::scara_pose::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P>
+  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+    this_model::measure_batch(count, q, params, g, J_g_params);
   }
 };
 

@@ -15,6 +15,7 @@ add_library(kinsynth_codegen STATIC
   template_engine.cpp
   cpp_printer.cpp
   straight_line_code.cpp
+  braced_list.cpp
   kinematics_code.cpp
   generate_code.cpp)
 target_include_directories(kinsynth_codegen PUBLIC ${PROJECT_SOURCE_DIR}/generator)

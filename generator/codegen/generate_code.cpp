@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "codegen/braced_list.hpp"
 #include "codegen/codegen_error.hpp"
 #include "codegen/cpp_printer.hpp"
 #include "codegen/embedded_templates.hpp"
@@ -20,17 +21,6 @@ bool is_identifier(const std::string& s) {
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
   return true;
-}
-
-template <class Range, class Format>
-std::string braced_list(const Range& range, Format format) {
-  std::string text = "{";
-  bool first = true;
-  for (const auto& item : range) {
-    text += (first ? "" : ", ") + format(item);
-    first = false;
-  }
-  return text + "}";
 }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
@@ -63,6 +53,33 @@ std::string preamble(const Model& model, Measurement measurement, const CodegenO
   return text;
 }
 
+std::string cost_value(const OperationCount& c) {
+  return "{" + std::to_string(c.trig_calls) + ", " + std::to_string(c.multiplications) + ", " +
+         std::to_string(c.additions) + "}";
+}
+
+// The header's constant tables.
+std::string constants(const Model& model, const std::vector<std::size_t>& free) {
+  std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, nominal;
+  for (const Joint& j : model.joints) {
+    joint_names.push_back(quoted(j.variable));
+    revolute.push_back(j.type == JointType::Revolute ? "true" : "false");
+    lower.push_back(shortest_decimal(j.lower));
+    upper.push_back(shortest_decimal(j.upper));
+  }
+  for (std::size_t i : free) {
+    parameter_names.push_back(quoted(model.parameters[i].name));
+    nominal.push_back(shortest_decimal(model.parameters[i].nominal));
+  }
+  return braced_declaration("inline constexpr std::array<std::string_view, dof> joint_names = ", joint_names) +
+         braced_declaration("inline constexpr std::array<bool, dof> joint_is_revolute = ", revolute) +
+         braced_declaration("inline constexpr std::array<double, dof> joint_lower = ", lower) +
+         braced_declaration("inline constexpr std::array<double, dof> joint_upper = ", upper) +
+         braced_declaration("inline constexpr std::array<std::string_view, parameter_count> parameter_names = ",
+                            parameter_names) +
+         braced_declaration("inline constexpr std::array<double, parameter_count> nominal_parameters = ", nominal);
+}
+
 }  // namespace
 
 std::vector<GeneratedFile> generate_code(const Model& model, Measurement measurement, const CodegenOptions& options) {
@@ -70,11 +87,7 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
     throw CodegenError("the generated code's name must be a C++ identifier (letters, digits, '_'), got '" +
                        options.name + "'");
   const KinematicsCode code(model, measurement);
-  const EmittedCode fk = code.forward_kinematics();
-  const EmittedCode jj = code.joint_jacobian();
-  const KinematicsCode::MeasureCode measure = code.measure();
-
-  std::vector<std::size_t> free = code.free_parameters();
+  const std::vector<std::size_t> free = code.free_parameters();
   std::map<std::string, std::string> values;
   values["preamble"] = preamble(model, measurement, options);
   values["name"] = options.name;
@@ -82,40 +95,33 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["measurement_name"] = measurement == Measurement::Pose ? "pose" : "position";
   values["measurement_layout"] =
       measurement == Measurement::Pose ? "tool point, then rotation vector of the end frame" : "tool point";
-  values["chain"] = chain_text(model);
+  // The template's comment line is "//   T = {{chain}}".
+  std::string chain = wrapped_comment("   T = " + chain_text(model), "       ");
+  values["chain"] = chain.substr(9, chain.size() - 10);
   values["dof"] = std::to_string(model.dof());
   values["parameter_count"] = std::to_string(free.size());
   values["measurement_size"] = std::to_string(measurement_rows(measurement));
-  values["joint_names"] = braced_list(model.joints, [](const Joint& j) { return quoted(j.variable); });
-  values["joint_is_revolute"] =
-      braced_list(model.joints, [](const Joint& j) -> std::string { return j.type == JointType::Revolute ? "true" : "false"; });
-  values["joint_lower"] = braced_list(model.joints, [](const Joint& j) { return shortest_decimal(j.lower); });
-  values["joint_upper"] = braced_list(model.joints, [](const Joint& j) { return shortest_decimal(j.upper); });
-  values["parameter_names"] = braced_list(free, [&](std::size_t i) { return quoted(model.parameters[i].name); });
-  values["nominal_parameters"] =
-      braced_list(free, [&](std::size_t i) { return shortest_decimal(model.parameters[i].nominal); });
-  values["forward_kinematics_cost"] = fk.count.describe();
-  values["forward_kinematics_body"] = fk.text;
-  values["joint_jacobian_cost"] = jj.count.describe();
-  values["joint_jacobian_body"] = jj.text;
-  const EmittedCode both = code.pose_and_joint_jacobian();
-  values["pose_and_joint_jacobian_cost"] = both.count.describe();
-  values["pose_and_joint_jacobian_body"] = both.text;
-  values["measure_cost"] = measure.count.describe();
-  values["measure_g_only_cost"] = measure.g_only_count.describe();
-  values["measure_body"] = measure.text;
-  const EmittedCode fk_batch = code.forward_kinematics_batch();
-  const EmittedCode jj_batch = code.joint_jacobian_batch();
-  const EmittedCode measure_batch = code.measure_batch();
-  const EmittedCode both_batch = code.pose_and_joint_jacobian_batch();
-  values["pose_and_joint_jacobian_batch_cost"] = both_batch.count.describe();
-  values["pose_and_joint_jacobian_batch_body"] = both_batch.text;
-  values["forward_kinematics_batch_cost"] = fk_batch.count.describe();
-  values["forward_kinematics_batch_body"] = fk_batch.text;
-  values["joint_jacobian_batch_cost"] = jj_batch.count.describe();
-  values["joint_jacobian_batch_body"] = jj_batch.text;
-  values["measure_batch_cost"] = measure_batch.count.describe();
-  values["measure_batch_body"] = measure_batch.text;
+  values["constants"] = constants(model, free);
+  values["constants"].pop_back();
+  values["prepared_members"] = code.prepared_members();
+  const EmittedCode prepare = code.prepare();
+  values["prepare_body"] = prepare.text;
+  values["evaluate_body"] = code.evaluate();
+  values["evaluate_batch_body"] = code.evaluate_batch();
+
+  const struct {
+    const char* name;
+    OperationCount count;
+  } costs[] = {
+      {"prepare_cost", prepare.count},
+      {"forward_kinematics_cost", code.cost(pose_output)},
+      {"pose_and_joint_jacobian_cost", code.cost(pose_output | joint_jacobian_output)},
+      {"measure_cost", code.cost(measurement_output | identification_output)},
+      {"forward_kinematics_batch_cost", code.batch_cost(pose_output)},
+      {"pose_and_joint_jacobian_batch_cost", code.batch_cost(pose_output | joint_jacobian_output)},
+      {"measure_batch_cost", code.batch_cost(measurement_output | identification_output)},
+  };
+  for (const auto& [name, count] : costs) values[std::string(name) + "_value"] = cost_value(count);
 
   const std::string template_name = "model_header.hpp.in";
   return {{options.name + ".hpp", render_template(template_name, template_text(template_name), values)}};

@@ -1,25 +1,20 @@
 #include "codegen/kinematics_code.hpp"
 
+#include "codegen/braced_list.hpp"
+
 #include <cctype>
+#include <map>
 
 namespace kinsynth {
 namespace {
 
-std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> input_text(const symbolic::SymbolicChain& chain,
-                                                                const std::string& joint_array) {
-  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> text;
-  for (std::size_t i = 0; i < chain.joints.size(); ++i)
-    text[chain.joints[i]] = joint_array + "[" + std::to_string(i) + "]";
-  int column = 0;
-  for (const auto& p : chain.parameters)
-    if (p) text[*p] = "params[" + std::to_string(column++) + "]";
-  return text;
-}
+using SymbolText = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
+
+constexpr unsigned all_outputs = pose_output | joint_jacobian_output | measurement_output | identification_output;
 
 // Whether `code` indexes the array `name` (as `name[`, not as the end of a
 // longer identifier such as J_pose_q[).
-bool reads_array(const std::string& code, const std::string& name) {
-  const std::string pattern = name + "[";
+bool reads(const std::string& code, const std::string& pattern) {
   for (std::size_t at = code.find(pattern); at != std::string::npos; at = code.find(pattern, at + 1)) {
     const char before = at == 0 ? ' ' : code[at - 1];
     if (!(std::isalnum(static_cast<unsigned char>(before)) || before == '_')) return true;
@@ -31,6 +26,37 @@ std::string row_major(const std::string& array, std::size_t row, std::size_t col
   return array + "[" + std::to_string(row * columns + column) + "]";
 }
 
+// "(Outputs & support::pose) != 0u" for the emitted `if constexpr`.
+std::string mask_condition(unsigned mask) {
+  const std::pair<unsigned, const char*> names[] = {{pose_output, "support::pose"},
+                                                    {joint_jacobian_output, "support::joint_jacobian"},
+                                                    {measurement_output, "support::measurement"},
+                                                    {identification_output, "support::identification"}};
+  std::string bits;
+  int count = 0;
+  for (const auto& [bit, name] : names)
+    if (mask & bit) {
+      bits += std::string(count++ == 0 ? "" : " | ") + name;
+    }
+  return "(Outputs & " + (count > 1 ? "(" + bits + ")" : bits) + ") != 0u";
+}
+
+// Names packed into `T a, b, c;` declarations of at most the column limit.
+std::string declarations(const std::vector<std::string>& names, const std::string& indent,
+                         const std::string& suffix) {
+  std::string text, line;
+  for (const std::string& name : names) {
+    const std::string item = name + suffix;
+    if (!line.empty() && line.size() + 2 + item.size() + 1 > emitted_column_limit) {
+      text += line + ";\n";
+      line.clear();
+    }
+    line += line.empty() ? indent + "T " + item : ", " + item;
+  }
+  if (!line.empty()) text += line + ";\n";
+  return text;
+}
+
 }  // namespace
 
 KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
@@ -39,7 +65,9 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
       chain_(symbolic::build_symbolic_chain(model)),
       definitions_(chain_.definitions),
       free_(model.free_parameters()),
-      printer_(input_text(chain_, "q")) {
+      prepare_printer_({}),
+      pose_printer_({}),
+      block_printer_({}) {
   for (std::size_t k = 0; k < model.factors.size(); ++k) {
     std::vector<GiNaC::ex> lever(3);
     if (model.factors[k].kind != Factor::Kind::Constant && model.factors[k].motion.motion == Motion::Rotation)
@@ -49,6 +77,58 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
                                      "tool point relative to the frame after " + chain_.factor_labels[k]);
     lever_.push_back(lever);
   }
+
+  // Which definitions change from pose to pose: those that reach a joint.
+  const std::vector<symbolic::Definition>& defs = definitions_.definitions();
+  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> varies;
+  for (const GiNaC::symbol& q : chain_.joints) varies[q] = true;
+  per_pose_.assign(defs.size(), false);
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    for (const GiNaC::symbol& s : symbolic::symbols_of(defs[i].value))
+      if (varies.count(s)) per_pose_[i] = true;
+    if (per_pose_[i]) varies[defs[i].symbol] = true;
+  }
+
+  // Prepared: the parameter-only definitions any output needs, with both
+  // the sine and the cosine of an angle (they come from one sincos call).
+  const std::vector<MaskedBlock> blocks = output_blocks("");
+  const std::vector<bool> needed = needed_definitions(defs, blocks_of(blocks, all_outputs));
+  prepared_.assign(defs.size(), false);
+  for (std::size_t i = 0; i < defs.size(); ++i) prepared_[i] = needed[i] && !per_pose_[i];
+  for (const symbolic::TrigDefinition& t : chain_.trig) {
+    const auto c = static_cast<std::size_t>(definitions_.index_of(t.cosine));
+    const auto s = static_cast<std::size_t>(definitions_.index_of(t.sine));
+    if (!per_pose_[c] && (prepared_[c] || prepared_[s])) prepared_[c] = prepared_[s] = true;
+  }
+  // The parameters that per-pose code or outputs read themselves.
+  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> read;
+  const auto note = [&](const GiNaC::ex& e) {
+    for (const GiNaC::symbol& s : symbolic::symbols_of(e)) read[s] = true;
+  };
+  for (std::size_t i = 0; i < defs.size(); ++i)
+    if (needed[i] && per_pose_[i]) note(defs[i].value);
+  for (const MaskedBlock& b : blocks)
+    for (const Assignment& a : b.block.assignments) note(a.value);
+  for (const auto& p : chain_.parameters)
+    if (p && read.count(*p)) prepared_parameters_.push_back(*p);
+
+  SymbolText prepare_text, pose_text;
+  int column = 0;
+  for (const auto& p : chain_.parameters)
+    if (p) {
+      prepare_text[*p] = "params[" + std::to_string(column++) + "]";
+      pose_text[*p] = "prep." + p->get_name();
+    }
+  for (std::size_t i = 0; i < defs.size(); ++i)
+    if (prepared_[i]) prepare_text[defs[i].symbol] = pose_text[defs[i].symbol] = "prep." + defs[i].symbol.get_name();
+  SymbolText block_text = pose_text;
+  for (std::size_t i = 0; i < chain_.joints.size(); ++i) {
+    pose_text[chain_.joints[i]] = "q[" + std::to_string(i) + "]";
+    block_text[chain_.joints[i]] = "joint_values_" + std::to_string(i) + "[k]";
+  }
+  prepare_printer_ = CppPrinter(prepare_text);
+  pose_printer_ = CppPrinter(pose_text);
+  block_printer_ = CppPrinter(block_text);
 }
 
 std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
@@ -69,38 +149,51 @@ std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
   return column;
 }
 
-std::vector<OutputBlock> KinematicsCode::pose_blocks(const std::string& rotation_array,
-                                                     const std::string& position_array) const {
-  OutputBlock rotation{rotation_array + " != nullptr", "end-frame rotation, row-major", {}, {}, {}};
+std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks(const std::string& suffix) const {
+  std::vector<MaskedBlock> out;
+  const std::string rotation = "rotation" + suffix, position = "position" + suffix, J_q = "J_pose_q" + suffix,
+                    g = "g" + suffix, J_g = "J_g_params" + suffix;
+
+  OutputBlock rotation_block{rotation + " != nullptr", "end-frame rotation, row-major", {}, {}, {}};
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j)
-      rotation.assignments.push_back({row_major(rotation_array, i, j, 3), chain_.end_frame(i, j)});
-  OutputBlock position{"", "tool point in the base frame", {}, {}, {}};
+      rotation_block.assignments.push_back({row_major(rotation, i, j, 3), chain_.end_frame(i, j)});
+  OutputBlock position_block{position + " != nullptr", "tool point in the base frame", {}, {}, {}};
   for (unsigned i = 0; i < 3; ++i)
-    position.assignments.push_back({position_array + "[" + std::to_string(i) + "]", chain_.tool_position(i, 0)});
-  return {rotation, position};
-}
+    position_block.assignments.push_back({position + "[" + std::to_string(i) + "]", chain_.tool_position(i, 0)});
+  out.push_back({pose_output, rotation_block});
+  out.push_back({pose_output, position_block});
 
-std::vector<OutputBlock> KinematicsCode::measurement_blocks(const std::string& g_array) const {
-  OutputBlock g{g_array + " != nullptr", "", {}, {}, {}};
-  g.comment = measurement_ == Measurement::Pose ? "measurement: tool point, then rotation vector of the end frame"
-                                                : "measurement: tool point";
+  std::vector<std::vector<GiNaC::ex>> J(6, std::vector<GiNaC::ex>(model_.dof(), 0));
+  for (std::size_t k = 0; k < model_.factors.size(); ++k) {
+    const Factor& f = model_.factors[k];
+    if (f.kind != Factor::Kind::Joint) continue;
+    const std::vector<GiNaC::ex> column = factor_column(k);
+    for (std::size_t r = 0; r < 6; ++r) J[r][f.index] += column[r];
+  }
+  OutputBlock joint_block{J_q + " != nullptr", "joint Jacobian, 6 x " + std::to_string(model_.dof()) + ", row-major",
+                          {}, {}, {}};
+  for (std::size_t r = 0; r < 6; ++r)
+    for (std::size_t c = 0; c < model_.dof(); ++c)
+      joint_block.assignments.push_back({row_major(J_q, r, c, model_.dof()), J[r][c]});
+  out.push_back({joint_jacobian_output, joint_block});
+
+  OutputBlock g_block{g + " != nullptr", "", {}, {}, {}};
+  g_block.comment = measurement_ == Measurement::Pose ? "measurement: tool point, then rotation vector of the end frame"
+                                                      : "measurement: tool point";
   for (unsigned i = 0; i < 3; ++i)
-    g.assignments.push_back({g_array + "[" + std::to_string(i) + "]", chain_.tool_position(i, 0)});
+    g_block.assignments.push_back({g + "[" + std::to_string(i) + "]", chain_.tool_position(i, 0)});
   if (measurement_ == Measurement::Pose) {
-    g.lines_before.push_back("T end_rotation[9];");
+    g_block.lines_before.push_back("T end_rotation[9];");
     for (unsigned i = 0; i < 3; ++i)
       for (unsigned j = 0; j < 3; ++j)
-        g.assignments.push_back({row_major("end_rotation", i, j, 3), chain_.end_frame(i, j)});
-    g.lines_after.push_back("detail::rotation_vector(end_rotation, " + g_array + " + 3);");
+        g_block.assignments.push_back({row_major("end_rotation", i, j, 3), chain_.end_frame(i, j)});
+    g_block.lines_after.push_back("support::rotation_vector(end_rotation, " + g + " + 3);");
   }
-  return {g};
-}
+  out.push_back({measurement_output, g_block});
 
-std::vector<OutputBlock> KinematicsCode::identification_blocks(const std::string& J_array,
-                                                               const std::string& condition) const {
   const std::size_t rows = static_cast<std::size_t>(measurement_rows(measurement_));
-  std::vector<std::vector<GiNaC::ex>> J(rows, std::vector<GiNaC::ex>(free_.size(), 0));
+  std::vector<std::vector<GiNaC::ex>> J_params(rows, std::vector<GiNaC::ex>(free_.size(), 0));
   std::vector<int> column_of(model_.parameter_count(), -1);
   for (std::size_t c = 0; c < free_.size(); ++c) column_of[free_[c]] = static_cast<int>(c);
   for (std::size_t k = 0; k < model_.factors.size(); ++k) {
@@ -110,224 +203,292 @@ std::vector<OutputBlock> KinematicsCode::identification_blocks(const std::string
     const int c = column_of[parameter];
     if (c < 0) continue;  // fixed: not identified
     const std::vector<GiNaC::ex> column = factor_column(k);
-    for (std::size_t r = 0; r < rows; ++r) J[r][static_cast<std::size_t>(c)] += column[r];
+    for (std::size_t r = 0; r < rows; ++r) J_params[r][static_cast<std::size_t>(c)] += column[r];
   }
-  OutputBlock block{condition, "identification Jacobian, " + std::to_string(rows) + " x " + std::to_string(free_.size()) +
-                            ", row-major",
-                    {}, {}, {}};
+  OutputBlock identification_block{
+      J_g + " != nullptr",
+      "identification Jacobian, " + std::to_string(rows) + " x " + std::to_string(free_.size()) + ", row-major",
+      {}, {}, {}};
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < free_.size(); ++c)
-      block.assignments.push_back({row_major(J_array, r, c, free_.size()), J[r][c]});
-  return {block};
+      identification_block.assignments.push_back({row_major(J_g, r, c, free_.size()), J_params[r][c]});
+  out.push_back({identification_output, identification_block});
+  return out;
 }
 
-std::string KinematicsCode::finish(const std::string& body) const {
+std::vector<OutputBlock> KinematicsCode::blocks_of(const std::vector<MaskedBlock>& blocks, unsigned mask) const {
+  std::vector<OutputBlock> out;
+  for (const MaskedBlock& b : blocks)
+    if (b.mask & mask) out.push_back(b.block);
+  return out;
+}
+
+std::vector<bool> KinematicsCode::per_pose_needed(unsigned mask) const {
+  std::vector<bool> needed = needed_definitions(definitions_.definitions(), blocks_of(output_blocks(""), mask));
+  for (std::size_t i = 0; i < needed.size(); ++i) needed[i] = needed[i] && per_pose_[i];
+  return needed;
+}
+
+std::vector<const symbolic::TrigDefinition*> KinematicsCode::joint_trig(const std::vector<bool>& needed) const {
+  std::vector<const symbolic::TrigDefinition*> out;
+  for (const symbolic::TrigDefinition& t : chain_.trig) {
+    const auto c = static_cast<std::size_t>(definitions_.index_of(t.cosine));
+    const auto s = static_cast<std::size_t>(definitions_.index_of(t.sine));
+    if (needed[c] || needed[s]) out.push_back(&t);
+  }
+  return out;
+}
+
+std::string KinematicsCode::prepared_members() const {
+  std::vector<std::string> names;
+  for (const GiNaC::symbol& p : prepared_parameters_) names.push_back(p.get_name());
+  const std::vector<symbolic::Definition>& defs = definitions_.definitions();
+  for (std::size_t i = 0; i < defs.size(); ++i)
+    if (prepared_[i]) names.push_back(defs[i].symbol.get_name());
+  if (names.empty()) return "  // Nothing: the evaluations read no parameter.\n";
+  return declarations(names, "  ", "");
+}
+
+EmittedCode KinematicsCode::prepare() const {
+  EmittedCode out;
+  std::string body = "  Prepared<T> prep{};\n";
+  OperationCount copies;  // copies of parameters: nothing to count
+  for (const GiNaC::symbol& p : prepared_parameters_)
+    body += "  prep." + p.get_name() + " = " + prepare_printer_.print(p, copies) + ";\n";
+  std::map<GiNaC::ex, const symbolic::TrigDefinition*, GiNaC::ex_is_less> trig_of;
+  for (const symbolic::TrigDefinition& t : chain_.trig) {
+    trig_of[t.cosine] = &t;
+    trig_of[t.sine] = &t;
+  }
+  const std::vector<symbolic::Definition>& defs = definitions_.definitions();
+  std::string origin;
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    if (!prepared_[i]) continue;
+    const symbolic::Definition& d = defs[i];
+    if (d.origin != origin) {
+      body += "  // " + d.origin + "\n";
+      origin = d.origin;
+    }
+    const auto trig = trig_of.find(d.symbol);
+    if (trig == trig_of.end()) {
+      body += statement("  ", "prep." + d.symbol.get_name() + " = ", prepare_printer_.print(d.value, out.count));
+      continue;
+    }
+    if (!(d.symbol == trig->second->cosine)) continue;  // written with its cosine
+    body += statement("  ", "sincos(", prepare_printer_.print(trig->second->angle, out.count) + ", prep." +
+                                           trig->second->sine.get_name() + ", prep." +
+                                           trig->second->cosine.get_name() + ")");
+    out.count.trig_calls += 2;
+  }
+  body += "  return prep;\n";
+  if (!reads(body, "params[")) body = "  (void)params;\n" + body;
+  if (!reads(body, "sincos(")) body = "  (void)sincos;\n" + body;
+  out.text = body;
+  return out;
+}
+
+std::string KinematicsCode::evaluate() const {
+  OperationCount count;
+  std::string body = emit_definitions(definitions_.definitions(), per_pose_needed(all_outputs), pose_printer_, "  ",
+                                      count);
+  const std::vector<MaskedBlock> blocks = output_blocks("");
+  for (unsigned bit : {pose_output, joint_jacobian_output, measurement_output, identification_output}) {
+    body += "  if constexpr (" + mask_condition(bit) + ") {\n";
+    body += emit_blocks(blocks_of(blocks, bit), pose_printer_, "    ", count);
+    body += "  }\n";
+  }
   std::string prologue = "  using std::cos;\n  using std::sin;\n";
-  // A model without free parameters or joints leaves an argument unread.
-  if (!reads_array(body, "params")) prologue += "  (void)params;\n";
-  if (!reads_array(body, "q")) prologue += "  (void)q;\n";
+  if (!reads(body, "q[")) prologue += "  (void)q;\n";
+  if (!reads(body, "prep.")) prologue += "  (void)prep;\n";
   return prologue + body;
 }
 
-EmittedCode KinematicsCode::forward_kinematics() const {
-  EmittedCode code = emit_straight_line(definitions_.definitions(), pose_blocks("rotation", "position"), printer_, "  ");
-  code.text = finish(code.text);
-  return code;
+OperationCount KinematicsCode::cost(unsigned mask) const {
+  OperationCount count;
+  emit_definitions(definitions_.definitions(), per_pose_needed(mask), pose_printer_, "", count);
+  emit_blocks(blocks_of(output_blocks(""), mask), pose_printer_, "", count);
+  return count;
 }
 
-std::vector<OutputBlock> KinematicsCode::joint_jacobian_blocks(const std::string& J_array) const {
-  std::vector<std::vector<GiNaC::ex>> J(6, std::vector<GiNaC::ex>(model_.dof(), 0));
-  for (std::size_t k = 0; k < model_.factors.size(); ++k) {
-    const Factor& f = model_.factors[k];
-    if (f.kind != Factor::Kind::Joint) continue;
-    const std::vector<GiNaC::ex> column = factor_column(k);
-    for (std::size_t r = 0; r < 6; ++r) J[r][f.index] += column[r];
-  }
-  OutputBlock block{"", "joint Jacobian, 6 x " + std::to_string(model_.dof()) + ", row-major", {}, {}, {}};
-  for (std::size_t r = 0; r < 6; ++r)
-    for (std::size_t c = 0; c < model_.dof(); ++c)
-      block.assignments.push_back({row_major(J_array, r, c, model_.dof()), J[r][c]});
-  return {block};
+OperationCount KinematicsCode::batch_cost(unsigned mask) const {
+  OperationCount count;
+  batch_body(&count, mask);
+  return count;
 }
 
-EmittedCode KinematicsCode::joint_jacobian() const {
-  EmittedCode code = emit_straight_line(definitions_.definitions(), joint_jacobian_blocks("J_pose_q"), printer_, "  ");
-  code.text = finish(code.text);
-  return code;
-}
+std::string KinematicsCode::evaluate_batch() const { return batch_body(nullptr, all_outputs); }
 
-EmittedCode KinematicsCode::pose_and_joint_jacobian() const {
-  std::vector<OutputBlock> blocks = pose_blocks("rotation", "position");
-  for (OutputBlock& b : joint_jacobian_blocks("J_pose_q")) blocks.push_back(std::move(b));
-  EmittedCode code = emit_straight_line(definitions_.definitions(), blocks, printer_, "  ");
-  code.text = finish(code.text);
-  return code;
-}
-
-KinematicsCode::MeasureCode KinematicsCode::measure() const {
-  const EmittedCode g_only = emit_straight_line(definitions_.definitions(), measurement_blocks("g"), printer_, "    ");
-  std::vector<OutputBlock> full = measurement_blocks("g");
-  for (OutputBlock& b : identification_blocks("J_g_params", "")) full.push_back(std::move(b));
-  const EmittedCode with_jacobian = emit_straight_line(definitions_.definitions(), full, printer_, "  ");
-  std::string text = "  if (J_g_params == nullptr) {\n    if (g == nullptr) return;\n" + g_only.text +
-                     "    return;\n  }\n" + with_jacobian.text;
-  return {finish(text), with_jacobian.count, g_only.count};
-}
-
-EmittedCode KinematicsCode::batch(const std::vector<OutputBlock>& blocks,
-                                  const std::vector<std::string>& pointer_lines) const {
+// The batch evaluation for the outputs of `mask`; with `count`, that of the
+// mask alone is counted (the text is the same for every mask).
+std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) const {
+  OperationCount ignored;
+  OperationCount& ops = count != nullptr ? *count : ignored;
   const std::vector<symbolic::Definition>& defs = definitions_.definitions();
-  const std::vector<bool> needed = needed_definitions(defs, blocks);
-  // Which definitions change from pose to pose: those that reach a joint.
-  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> varies;
-  for (const GiNaC::symbol& q : chain_.joints) varies[q] = true;
-  std::vector<bool> per_pose(defs.size(), false);
-  for (std::size_t i = 0; i < defs.size(); ++i) {
-    for (const GiNaC::symbol& s : symbolic::symbols_of(defs[i].value))
-      if (varies.count(s)) per_pose[i] = true;
-    if (per_pose[i]) varies[defs[i].symbol] = true;
+  const std::vector<bool> needed = per_pose_needed(all_outputs);
+  const std::vector<bool> counted = per_pose_needed(mask);
+  const std::vector<const symbolic::TrigDefinition*> pose_trig = joint_trig(needed);
+  SymbolText from_table;  // per-pose sin/cos -> its table
+  for (const symbolic::TrigDefinition* t : pose_trig) {
+    from_table[t->cosine] = "table_" + t->cosine.get_name();
+    from_table[t->sine] = "table_" + t->sine.get_name();
   }
-  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> from_table;  // per-pose sin/cos -> its table
-  std::vector<const symbolic::TrigDefinition*> pose_trig;
-  const auto is_needed = [&](const GiNaC::symbol& s) {
-    const int i = definitions_.index_of(s);
-    return i >= 0 && needed[static_cast<std::size_t>(i)];
+  std::vector<bool> each_pose(defs.size()), each_pose_counted(defs.size());
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    each_pose[i] = needed[i] && !from_table.count(defs[i].symbol);
+    each_pose_counted[i] = counted[i] && !from_table.count(defs[i].symbol);
+  }
+
+  // Every distinct output value is a row of out[row][k]: those that are
+  // not numbers are computed by a loop over the whole block of 8 poses
+  // (fixed trip count, unit stride, no branches: the compiler vectorises it
+  // across poses), under the union of the masks of the outputs that use
+  // them; numbers are written once. A second loop copies the rows to the
+  // caller's arrays through tables of row numbers, skipping nullptr outputs.
+  const std::vector<MaskedBlock> blocks = output_blocks("_pose");
+  struct Row {
+    GiNaC::ex value;
+    unsigned mask;
   };
-  for (const symbolic::TrigDefinition& t : chain_.trig) {
-    if (!varies.count(t.cosine) || !(is_needed(t.cosine) || is_needed(t.sine))) continue;
-    pose_trig.push_back(&t);
-    from_table[t.cosine] = "table_" + t.cosine.get_name();
-    from_table[t.sine] = "table_" + t.sine.get_name();
-  }
-
-  EmittedCode out;
-  std::vector<bool> once(defs.size()), each_pose(defs.size());
-  for (std::size_t i = 0; i < defs.size(); ++i) {
-    once[i] = needed[i] && !per_pose[i];
-    each_pose[i] = needed[i] && per_pose[i] && !from_table.count(defs[i].symbol);
-  }
-  // Inside a block, joint j of pose k is joint_values_j[k].
-  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> block_inputs = input_text(chain_, "q");
-  for (std::size_t j = 0; j < chain_.joints.size(); ++j)
-    block_inputs[chain_.joints[j]] = "joint_values_" + std::to_string(j) + "[k]";
-  const CppPrinter block_printer(block_inputs);
-
-  // Every output that is not a number is computed into out_n[k] by a loop
-  // over the whole block of 8 poses (fixed trip count, unit stride, no
-  // branches: the compiler vectorises it across poses), then copied to the
-  // caller's arrays in a second loop that handles nullptr outputs.
-  std::vector<OutputBlock> copies = blocks;
-  std::vector<std::pair<std::string, GiNaC::ex>> computed;
-  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> computed_as;  // one array per distinct value
-  for (OutputBlock& b : copies)
-    for (Assignment& a : b.assignments) {
-      if (GiNaC::is_a<GiNaC::numeric>(a.value)) continue;
-      const auto known = computed_as.find(a.value);
-      if (known != computed_as.end()) {
-        a.value = known->second;
-        continue;
+  std::vector<Row> rows;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> row_of;
+  struct Copy {
+    std::string array;  // "J_pose_q_pose"
+    std::vector<std::size_t> rows;
+  };
+  std::vector<std::vector<Copy>> copies(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (const Assignment& a : blocks[b].block.assignments) {
+      const auto known = row_of.find(a.value);
+      std::size_t n = 0;
+      if (known != row_of.end()) {
+        n = known->second;
+        rows[n].mask |= blocks[b].mask;
+      } else {
+        n = rows.size();
+        row_of.emplace(a.value, n);
+        rows.push_back({a.value, blocks[b].mask});
       }
-      const std::string name = "out_" + std::to_string(computed.size());
-      computed.emplace_back(name, a.value);
-      const GiNaC::ex element = GiNaC::symbol(name + "[k]");
-      computed_as.emplace(a.value, element);
-      a.value = element;
+      const std::string array = a.target.substr(0, a.target.find('['));
+      if (copies[b].empty() || copies[b].back().array != array) copies[b].push_back({array, {}});
+      copies[b].back().rows.push_back(n);
     }
+  const auto table_name = [](std::string array) {
+    const std::string suffix = "_pose";
+    if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
+      array.erase(array.size() - suffix.size());
+    return array + "_rows";
+  };
+
   std::string compute_body;
   for (const symbolic::TrigDefinition* t : pose_trig)
     for (const GiNaC::symbol& s : {t->cosine, t->sine})
-      if (is_needed(s)) compute_body += "      const T " + s.get_name() + " = " + from_table[s] + "[k];\n";
-  compute_body += emit_definitions(defs, each_pose, block_printer, "      ", out.count);
-  for (const auto& [name, value] : computed)
-    compute_body += "      " + name + "[k] = " + block_printer.print(value, out.count) + ";\n";
+      if (needed[static_cast<std::size_t>(definitions_.index_of(s))])
+        compute_body += "      const T " + s.get_name() + " = " + from_table[s] + "[k];\n";
+  compute_body += emit_definitions(defs, each_pose, block_printer_, "      ", ignored);
+  emit_definitions(defs, each_pose_counted, block_printer_, "", ops);
+  std::string constant_rows;
+  // Runs of rows with the same mask share one `if constexpr`.
+  for (std::size_t i = 0; i < rows.size();) {
+    if (GiNaC::is_a<GiNaC::numeric>(rows[i].value)) {
+      constant_rows += "    out[" + std::to_string(i) + "][k] = " + block_printer_.print(rows[i].value, ignored) + ";\n";
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < rows.size() && rows[end].mask == rows[i].mask && !GiNaC::is_a<GiNaC::numeric>(rows[end].value))
+      ++end;
+    // A value every output needs is computed whatever the mask.
+    const bool always = rows[i].mask == all_outputs;
+    if (!always) compute_body += "      if constexpr (" + mask_condition(rows[i].mask) + ") {\n";
+    for (; i < end; ++i) {
+      OperationCount value_count;
+      compute_body += statement(always ? "      " : "        ", "out[" + std::to_string(i) + "][k] = ",
+                                block_printer_.print(rows[i].value, value_count));
+      if (rows[i].mask & mask) ops += value_count;
+    }
+    if (!always) compute_body += "      }\n";
+  }
+  std::string tables;
+  for (const std::vector<Copy>& block_copies : copies)
+    for (const Copy& c : block_copies) {
+      std::vector<std::string> items;
+      for (std::size_t r : c.rows) items.push_back(std::to_string(r));
+      tables += braced_declaration("static constexpr int " + table_name(c.array) + "[] = ", items, "  ");
+    }
   std::string trig_body;
   for (const symbolic::TrigDefinition* t : pose_trig) {
     OperationCount angle_count;
-    trig_body += "      detail::sincos(" + block_printer.print(t->angle, angle_count) + ", " + from_table[t->sine] +
+    trig_body += "      support::sincos(" + block_printer_.print(t->angle, angle_count) + ", " + from_table[t->sine] +
                  "[k], " + from_table[t->cosine] + "[k]);\n";
-    out.count.additions += angle_count.additions;
-    out.count.trig_calls += 2;  // polynomial, not library, sin and cos
+    const bool used = counted[static_cast<std::size_t>(definitions_.index_of(t->cosine))] ||
+                      counted[static_cast<std::size_t>(definitions_.index_of(t->sine))];
+    if (used) {
+      ops.additions += angle_count.additions;
+      ops.trig_calls += 2;  // polynomial, not library, sin and cos
+    }
   }
-  std::string copy_body;
-  for (const std::string& line : pointer_lines) copy_body += "      " + line + "\n";
-  OperationCount copying;  // plain copies: nothing to count
-  copy_body += emit_blocks(copies, block_printer, "      ", copying);
+  std::string copy_body =
+      "      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;\n"
+      "      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;\n"
+      "      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;\n"
+      "      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;\n"
+      "      T* const J_g_params_pose =\n"
+      "          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;\n";
+  for (unsigned bit : {pose_output, joint_jacobian_output, measurement_output, identification_output}) {
+    copy_body += "      if constexpr (" + mask_condition(bit) + ") {\n";
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      if (blocks[b].mask != bit) continue;
+      const OutputBlock& block = blocks[b].block;
+      copy_body += "        // " + block.comment + "\n";
+      copy_body += "        if (" + block.condition + ") {\n";
+      for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
+      for (const Copy& c : copies[b])
+        copy_body += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + c.array +
+                     "[e] = out[" + table_name(c.array) + "[e]][k];\n";
+      for (const std::string& line : block.lines_after) copy_body += "          " + line + "\n";
+      copy_body += "        }\n";
+    }
+    copy_body += "      }\n";
+  }
 
   // Arrays of 8, declared only when used.
-  const auto declare = [](const std::vector<std::string>& names, const std::string& initialiser) {
-    if (names.empty()) return std::string();
-    std::string line = "    T";
-    for (std::size_t i = 0; i < names.size(); ++i)
-      line += std::string(i == 0 ? " " : ", ") + names[i] + "[block]" + initialiser;
-    return line + ";\n";
-  };
-  std::vector<std::string> joint_arrays, tables, outputs;
+  std::vector<std::string> joint_arrays, trig_tables;
   std::string gather;
   for (std::size_t j = 0; j < chain_.joints.size(); ++j) {
     const std::string name = "joint_values_" + std::to_string(j);
-    if (!reads_array(trig_body + compute_body, name)) continue;
+    if (!reads(trig_body + compute_body, name + "[")) continue;
     joint_arrays.push_back(name);
     gather += "      " + name + "[k] = q[(start + k) * dof + " + std::to_string(j) + "];\n";
   }
   for (const symbolic::TrigDefinition* t : pose_trig) {
-    tables.push_back(from_table[t->cosine]);
-    tables.push_back(from_table[t->sine]);
+    trig_tables.push_back(from_table[t->cosine]);
+    trig_tables.push_back(from_table[t->sine]);
   }
-  for (const auto& c : computed) outputs.push_back(c.first);
 
-  std::string text = "  static_assert(std::is_floating_point_v<T>, \"the batch entry points are for float and double\");\n";
-  OperationCount once_per_call;  // not part of the per-pose cost
-  const std::string once_text = emit_definitions(defs, once, printer_, "  ", once_per_call);
-  if (!once_text.empty()) text += "  // Once per call: what depends only on the parameters.\n" + once_text;
+  std::string text =
+      "  static_assert(std::is_floating_point_v<T>, \"the batch entry points are for float and double\");\n";
   text += "  constexpr int block = 8;\n";
+  text += "  // The rows of out that each output copies.\n" + tables;
+  text += "  T out[" + std::to_string(rows.size()) + "][block];\n";
+  if (!constant_rows.empty()) text += "  for (int k = 0; k < block; ++k) {\n" + constant_rows + "  }\n";
   text += "  for (int start = 0; start < count; start += block) {\n";
   text += "    const int poses = count - start < block ? count - start : block;\n";
   if (!gather.empty()) {
     text += "    // The block's joint values, zero past the last pose.\n";
-    text += declare(joint_arrays, " = {}");
+    text += declarations(joint_arrays, "    ", "[block] = {}");
     text += "    for (int k = 0; k < poses; ++k) {\n" + gather + "    }\n";
   }
   if (!trig_body.empty()) {
     text += "    // Sines and cosines of the joint angles.\n";
-    text += declare(tables, "");
+    text += declarations(trig_tables, "    ", "[block]");
     text += "    for (int k = 0; k < block; ++k) {\n" + trig_body + "    }\n";
   }
-  if (!outputs.empty()) {
-    text += "    // The outputs of all 8 poses.\n";
-    text += declare(outputs, "");
-    text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";
-  }
+  text += "    // The outputs of all 8 poses.\n";
+  text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";
   text += "    for (int k = 0; k < poses; ++k) {\n" + copy_body + "    }\n  }\n";
-  if (!reads_array(text, "q")) text += "  (void)q;\n";
-  if (!reads_array(text, "params")) text += "  (void)params;\n";
-  out.text = "  using std::cos;\n  using std::sin;\n" + text;
-  return out;
-}
-
-EmittedCode KinematicsCode::forward_kinematics_batch() const {
-  return batch(pose_blocks("rotation_pose", "position_pose"),
-               {"T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;",
-                "T* const position_pose = position + (start + k) * 3;"});
-}
-
-EmittedCode KinematicsCode::joint_jacobian_batch() const {
-  return batch(joint_jacobian_blocks("J_pose"), {"T* const J_pose = J_pose_q + (start + k) * 6 * dof;"});
-}
-
-EmittedCode KinematicsCode::pose_and_joint_jacobian_batch() const {
-  std::vector<OutputBlock> blocks = pose_blocks("rotation_pose", "position_pose");
-  for (OutputBlock& b : joint_jacobian_blocks("J_pose")) blocks.push_back(std::move(b));
-  return batch(blocks, {"T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;",
-                        "T* const position_pose = position + (start + k) * 3;",
-                        "T* const J_pose = J_pose_q + (start + k) * 6 * dof;"});
-}
-
-EmittedCode KinematicsCode::measure_batch() const {
-  std::vector<OutputBlock> blocks = measurement_blocks("g_pose");
-  for (OutputBlock& b : identification_blocks("J_pose", "J_pose != nullptr")) blocks.push_back(std::move(b));
-  return batch(blocks, {"T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;",
-                        "T* const J_pose = J_g_params == nullptr ? nullptr : J_g_params + (start + k) * "
-                        "measurement_size * parameter_count;"});
+  if (!reads(text, "q[")) text += "  (void)q;\n";
+  if (!reads(text, "prep.")) text += "  (void)prep;\n";
+  return text;
 }
 
 }  // namespace kinsynth

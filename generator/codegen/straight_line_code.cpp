@@ -23,6 +23,43 @@ std::vector<bool> needed_definitions(const std::vector<symbolic::Definition>& de
   return needed;
 }
 
+std::string statement(const std::string& indent, const std::string& head, const std::string& expression) {
+  const std::string line = indent + head + expression + ";";
+  if (line.size() <= emitted_column_limit) return line + "\n";
+  // Split the expression at its top-level " + " and " - " (outside any
+  // parentheses), keeping each operator at the end of its piece.
+  std::vector<std::string> pieces;
+  int depth = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i + 2 < expression.size(); ++i) {
+    const char c = expression[i];
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && c == ' ' && (expression[i + 1] == '+' || expression[i + 1] == '-') && expression[i + 2] == ' ') {
+      pieces.push_back(expression.substr(start, i + 2 - start));
+      start = i + 3;
+      i += 2;
+    }
+  }
+  pieces.push_back(expression.substr(start) + ";");
+  const std::string continuation(indent.size() + head.size(), ' ');
+  std::string text = indent + head;
+  std::size_t column = text.size();
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const std::string separator = i == 0 || column == continuation.size() ? "" : " ";
+    if (i > 0 && column + separator.size() + pieces[i].size() > emitted_column_limit) {
+      text += "\n" + continuation;
+      column = continuation.size();
+      text += pieces[i];
+      column += pieces[i].size();
+      continue;
+    }
+    text += separator + pieces[i];
+    column += separator.size() + pieces[i].size();
+  }
+  return text + "\n";
+}
+
 std::string emit_definitions(const std::vector<symbolic::Definition>& definitions, const std::vector<bool>& selected,
                              const CppPrinter& printer, const std::string& indent, OperationCount& count) {
   std::string text;
@@ -34,7 +71,7 @@ std::string emit_definitions(const std::vector<symbolic::Definition>& definition
       text += indent + "// " + d.origin + "\n";
       origin = d.origin;
     }
-    text += indent + "const T " + d.symbol.get_name() + " = " + printer.print(d.value, count) + ";\n";
+    text += statement(indent, "const T " + d.symbol.get_name() + " = ", printer.print(d.value, count));
   }
   return text;
 }
@@ -50,20 +87,11 @@ std::string emit_blocks(const std::vector<OutputBlock>& blocks, const CppPrinter
       inner += "  ";
     }
     for (const std::string& line : b.lines_before) text += inner + line + "\n";
-    for (const Assignment& a : b.assignments) text += inner + a.target + " = " + printer.print(a.value, count) + ";\n";
+    for (const Assignment& a : b.assignments) text += statement(inner, a.target + " = ", printer.print(a.value, count));
     for (const std::string& line : b.lines_after) text += inner + line + "\n";
     if (!b.condition.empty()) text += indent + "}\n";
   }
   return text;
-}
-
-EmittedCode emit_straight_line(const std::vector<symbolic::Definition>& definitions,
-                               const std::vector<OutputBlock>& blocks, const CppPrinter& printer,
-                               const std::string& indent) {
-  EmittedCode out;
-  out.text = emit_definitions(definitions, needed_definitions(definitions, blocks), printer, indent, out.count);
-  out.text += emit_blocks(blocks, printer, indent, out.count);
-  return out;
 }
 
 }  // namespace kinsynth

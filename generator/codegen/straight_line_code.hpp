@@ -1,6 +1,8 @@
 // Straight-line C++ from bound definitions: only the definitions that the
 // outputs need, in evaluation order, each as `const T name = ...;`, then
-// the output assignments.
+// the output assignments. Statements are laid out as clang-format lays them
+// out (column limit 120, long sums broken after an operator and aligned
+// with the right-hand side), so that the output needs no formatter.
 #pragma once
 
 #include <string>
@@ -12,6 +14,9 @@
 #include "symbolic/definition_list.hpp"
 
 namespace kinsynth {
+
+// The column limit of emitted code (templates/generated.clang-format).
+inline constexpr std::size_t emitted_column_limit = 120;
 
 struct Assignment {
   std::string target;  // "position[0]"
@@ -33,11 +38,10 @@ struct EmittedCode {
   OperationCount count;
 };
 
-// `indent` is prepended to every line. Definitions print with a comment
-// line naming their origin (the factor they belong to) whenever it changes.
-EmittedCode emit_straight_line(const std::vector<symbolic::Definition>& definitions,
-                               const std::vector<OutputBlock>& blocks, const CppPrinter& printer,
-                               const std::string& indent);
+// `indent + head + expression + ";"` as one line, or, when that exceeds
+// the column limit, broken after the `+`/`-` operators of the expression's
+// top-level sum, continuation lines aligned with the expression's start.
+std::string statement(const std::string& indent, const std::string& head, const std::string& expression);
 
 // The definitions selected by `selected`, as `const T name = value;` with
 // a comment line naming their origin whenever it changes.

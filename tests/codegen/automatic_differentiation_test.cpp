@@ -87,6 +87,11 @@ void check_derivatives() {
   K::joint_jacobian(dq, dp, Jq);
   for (int k = 0; k < K::measurement_size * K::parameter_count; ++k) CHECK(J[k].value == J_params[k]);
   for (int k = 0; k < 6 * K::dof; ++k) CHECK(Jq[k].value == J_q[k]);
+  // Prepared dual parameters carry the same derivatives.
+  const typename K::template Prepared<Dual> prepared = K::prepare(dp);
+  Dual J_prepared[K::measurement_size * K::parameter_count];
+  K::measure(dq, prepared, static_cast<Dual*>(nullptr), J_prepared);
+  for (int k = 0; k < K::measurement_size * K::parameter_count; ++k) CHECK(J_prepared[k].value == J[k].value);
 }
 
 TEST_CASE("dual-number derivatives of the generated pose equal the generated Jacobians") {

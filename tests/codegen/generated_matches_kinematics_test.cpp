@@ -5,6 +5,8 @@
 // non-nominal parameter values, in double and in float.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -244,6 +246,94 @@ TEST_CASE("batch entry points equal the single-pose functions") {
   check_batch_equals_single<float>(float_tolerance);
 }
 
+// Relative difference, with values below 1 compared absolutely.
+double relative_difference(const double* a, const double* b, int size) {
+  double worst = 0;
+  for (int k = 0; k < size; ++k) worst = std::max(worst, std::abs(a[k] - b[k]) / std::max(1.0, std::abs(b[k])));
+  return worst;
+}
+
+// Every function with params and with prepare(params) performs the same
+// operations in the same order: only the compiler's contraction into fused
+// multiply-adds could tell them apart, by rounding (1e-15 relative).
+constexpr double prepared_tolerance = 1e-15;
+
+TEST_CASE("prepared and unprepared calls agree to rounding") {
+  const int n = gen::dof, m = gen::measurement_size, p = gen::parameter_count;
+  for (const Point& point : random_points()) {
+    const double* q = point.q.data();
+    const double* params = point.free_params.data();
+    const gen::Prepared<double> prepared = gen::prepare(params);
+    double R[2][9], pos[2][3], J_q[2][6 * gen::dof], g[2][gen::measurement_size];
+    double J[2][gen::measurement_size * gen::parameter_count + 1];
+    gen::pose_and_joint_jacobian(q, params, R[0], pos[0], J_q[0]);
+    gen::pose_and_joint_jacobian(q, prepared, R[1], pos[1], J_q[1]);
+    CHECK(relative_difference(R[1], R[0], 9) <= prepared_tolerance);
+    CHECK(relative_difference(pos[1], pos[0], 3) <= prepared_tolerance);
+    CHECK(relative_difference(J_q[1], J_q[0], 6 * n) <= prepared_tolerance);
+    gen::forward_kinematics(q, params, R[0], pos[0]);
+    gen::forward_kinematics(q, prepared, R[1], pos[1]);
+    CHECK(relative_difference(R[1], R[0], 9) <= prepared_tolerance);
+    CHECK(relative_difference(pos[1], pos[0], 3) <= prepared_tolerance);
+    gen::joint_jacobian(q, params, J_q[0]);
+    gen::Kinematics::joint_jacobian(q, prepared, J_q[1]);
+    CHECK(relative_difference(J_q[1], J_q[0], 6 * n) <= prepared_tolerance);
+    gen::measure(q, params, g[0], J[0]);
+    gen::Kinematics::measure(q, prepared, g[1], J[1]);
+    CHECK(relative_difference(g[1], g[0], m) <= prepared_tolerance);
+    CHECK(relative_difference(J[1], J[0], m * p) <= prepared_tolerance);
+    gen::measure(q, prepared, g[1], static_cast<double*>(nullptr));
+    CHECK(relative_difference(g[1], g[0], m) <= prepared_tolerance);
+  }
+  // The batch functions, over two full blocks and a partial one.
+  const std::vector<Point> points = random_points();
+  const int count = 19;
+  std::vector<double> q;
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < n; ++j) q.push_back(points[static_cast<std::size_t>(i)].q[j]);
+  const double* params = points[0].free_params.data();
+  const gen::Prepared<double> prepared = gen::prepare(params);
+  std::vector<double> R[2], pos[2], J_q[2], g[2], J[2];
+  for (int k = 0; k < 2; ++k) {
+    R[k].resize(9 * count);
+    pos[k].resize(3 * count);
+    J_q[k].resize(6 * n * count);
+    g[k].resize(m * count);
+    J[k].resize(m * p * count + 1);
+  }
+  gen::pose_and_joint_jacobian_batch(count, q.data(), params, R[0].data(), pos[0].data(), J_q[0].data());
+  gen::pose_and_joint_jacobian_batch(count, q.data(), prepared, R[1].data(), pos[1].data(), J_q[1].data());
+  gen::measure_batch(count, q.data(), params, g[0].data(), J[0].data());
+  gen::Kinematics::measure_batch(count, q.data(), prepared, g[1].data(), J[1].data());
+  CHECK(relative_difference(R[1].data(), R[0].data(), 9 * count) <= prepared_tolerance);
+  CHECK(relative_difference(pos[1].data(), pos[0].data(), 3 * count) <= prepared_tolerance);
+  CHECK(relative_difference(J_q[1].data(), J_q[0].data(), 6 * n * count) <= prepared_tolerance);
+  CHECK(relative_difference(g[1].data(), g[0].data(), m * count) <= prepared_tolerance);
+  CHECK(relative_difference(J[1].data(), J[0].data(), m * p * count) <= prepared_tolerance);
+  gen::forward_kinematics_batch(count, q.data(), prepared, R[1].data(), pos[1].data());
+  CHECK(relative_difference(R[1].data(), R[0].data(), 9 * count) <= prepared_tolerance);
+  gen::joint_jacobian_batch(count, q.data(), prepared, J_q[1].data());
+  CHECK(relative_difference(J_q[1].data(), J_q[0].data(), 6 * n * count) <= prepared_tolerance);
+  gen::measure_batch(count, q.data(), prepared, g[1].data(), static_cast<double*>(nullptr));
+  CHECK(relative_difference(g[1].data(), g[0].data(), m * count) <= prepared_tolerance);
+}
+
+// prepared_nominal is computed at compile time with the polynomial sine and
+// cosine (within 2 ulp of the library's, test_codegen_properties): the pose
+// moves by a few ulp of the link lengths at most.
+TEST_CASE("the compile-time prepared nominal parameters equal prepare(nominal)") {
+  static_assert(sizeof(gen::prepared_nominal) == sizeof(gen::Prepared<double>));
+  const gen::Prepared<double> prepared = gen::prepare(gen::nominal_parameters.data());
+  for (const Point& point : random_points()) {
+    double R[2][9], pos[2][3], J_q[2][6 * gen::dof];
+    gen::pose_and_joint_jacobian(point.q.data(), prepared, R[0], pos[0], J_q[0]);
+    gen::pose_and_joint_jacobian(point.q.data(), gen::prepared_nominal, R[1], pos[1], J_q[1]);
+    CHECK(relative_difference(R[1], R[0], 9) <= 1e-14);
+    CHECK(relative_difference(pos[1], pos[0], 3) <= 1e-14);
+    CHECK(relative_difference(J_q[1], J_q[0], 6 * gen::dof) <= 1e-14);
+  }
+}
+
 TEST_CASE("the float instantiation agrees with the double kinematics") {
   for (const Point& p : random_points()) {
     const Eigen::VectorXf q = p.q.cast<float>();
@@ -256,7 +346,7 @@ TEST_CASE("the float instantiation agrees with the double kinematics") {
     CHECK(max_abs(position.cast<double>() - expected * robot().tool_point_or_origin()) < float_tolerance);
 
     Eigen::Matrix<float, 6, Eigen::Dynamic, Eigen::RowMajor> J_q(6, gen::dof);
-    gen::joint_jacobian(q.data(), params.data(), J_q.data());
+    gen::joint_jacobian(q.data(), gen::prepare(params.data()), J_q.data());
     CHECK(max_abs(J_q.cast<double>() - joint_jacobian(robot(), p.q, p.all_params, Measurement::Pose)) <
           float_tolerance);
 

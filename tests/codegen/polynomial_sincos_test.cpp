@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
-#include "puma560_pose.hpp"
+#include "kinsynth/generated_support.hpp"
 
 namespace {
 
-using kinsynth::generated::puma560_pose::detail::sincos;
+using kinsynth::support::sincos;
 
 // 2 units in the last place of a value of magnitude 1 (2^-52 = 2.2e-16):
 // the accuracy the header states for |x| < 1e5.
@@ -47,6 +48,20 @@ TEST_CASE("polynomial sincos at the quadrant boundaries and exact values") {
   sincos(0.0, s, c);
   CHECK(s == 0.0);
   CHECK(c == 1.0);
+}
+
+// The generated headers' prepared_nominal evaluates it at compile time.
+TEST_CASE("polynomial sincos is a constant expression with the run-time result") {
+  constexpr std::pair<double, double> at_compile_time = [] {
+    double s = 0, c = 0;
+    sincos(2.5, s, c);
+    return std::pair{s, c};
+  }();
+  double s = 0, c = 0;
+  volatile double x = 2.5;
+  sincos(x, s, c);
+  CHECK(at_compile_time.first == s);
+  CHECK(at_compile_time.second == c);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 # runtime/: identification on top of a generated model's Kinematics struct,
 # tested with the planar arm written by hand in closed form.
-include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
 
 kinsynth_test(test_runtime
   main.cpp

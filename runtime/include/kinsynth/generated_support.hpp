@@ -1,0 +1,129 @@
+// What every header written by `kinsynth generate` shares: the selection of
+// outputs of its evaluation functions, the polynomial sine and cosine of the
+// batch functions, the rotation vector of a pose measurement and the
+// operation counts the headers state. Standard library only (no Eigen), C++17.
+#pragma once
+
+#include <cmath>
+
+namespace kinsynth::support {
+
+// The outputs one evaluation computes, as a compile-time mask: each
+// generated header has one single-pose and one batch evaluation function
+// templated on it, and its public functions choose the mask. Within the
+// mask, a nullptr output is skipped.
+enum Output : unsigned {
+  pose = 1u,            // end-frame rotation and tool point
+  joint_jacobian = 2u,  // J_pose_q
+  measurement = 4u,     // g
+  identification = 8u,  // J_g_params, the identification Jacobian
+};
+
+// Operations of one evaluation as the generator counted them: sine and
+// cosine evaluations (library calls in single-pose code, the polynomial
+// below in batch code), multiplications, and additions (with subtractions
+// and negations).
+struct OperationCount {
+  int sin_cos;
+  int multiplications;
+  int additions;
+};
+
+// sin(x) and cos(x) without a library call, so that a loop over poses
+// vectorises and a constant expression can use it: x = n pi/2 + r with
+// |r| <= pi/4 (Cody-Waite reduction with a two-part pi/2), then the minimax
+// polynomials of fdlibm's kernels on r. Within 2 units in the last place of
+// std::sin/std::cos for |x| < 1e5, which the generator's tests check.
+constexpr void sincos(double x, double& s, double& c) noexcept {
+  constexpr double two_over_pi = 0.63661977236758134308;
+  constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
+  constexpr double pi_over_2_low = 6.07710050650619224932e-11;
+  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
+  const double nd = static_cast<double>(n);
+  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
+  const double z = r * r;
+  const double sin_r = r + r * z *
+                               (-1.66666666666666324348e-01 +
+                                z * (8.33333333332248946124e-03 +
+                                     z * (-1.98412698298579493134e-04 +
+                                          z * (2.75573137070700676789e-06 +
+                                               z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double half_z = 0.5 * z;
+  const double w = 1.0 - half_z;
+  const double cos_r = w + (((1.0 - w) - half_z) +
+                            z * z *
+                                (4.16666666666666019037e-02 +
+                                 z * (-1.38888888888741095749e-03 +
+                                      z * (2.48015872894767294178e-05 +
+                                           z * (-2.75573143513906633035e-07 +
+                                                z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+  // The quadrant n mod 4 swaps and negates the two.
+  const bool swap = (n & 1) != 0;
+  const double s_abs = swap ? cos_r : sin_r;
+  const double c_abs = swap ? sin_r : cos_r;
+  s = (n & 2) != 0 ? -s_abs : s_abs;
+  c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
+}
+
+template <class T>
+constexpr void sincos(T x, T& s, T& c) noexcept {
+  double s_double = 0.0, c_double = 0.0;
+  sincos(static_cast<double>(x), s_double, c_double);
+  s = static_cast<T>(s_double);
+  c = static_cast<T>(c_double);
+}
+
+// How a generated `prepare` takes the sines and cosines of parameter
+// angles: from the library (found by argument-dependent lookup, so that an
+// automatic-differentiation scalar works), or from the polynomial above,
+// which is usable in constant expressions (the headers' prepared_nominal).
+struct LibrarySinCos {
+  template <class T>
+  void operator()(const T& x, T& s, T& c) const noexcept {
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+  }
+};
+struct PolynomialSinCos {
+  template <class T>
+  constexpr void operator()(const T& x, T& s, T& c) const noexcept {
+    sincos(x, s, c);
+  }
+};
+
+// The rotation vector (axis times angle, angle in [0, pi]) of a row-major
+// rotation matrix. Near pi the axis comes from the symmetric part, where
+// the antisymmetric part vanishes.
+template <class T>
+void rotation_vector(const T* R, T* w) noexcept {
+  using std::atan2;
+  using std::sqrt;
+  const T half = T(0.5);
+  const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
+  const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
+  const T sin_angle = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const T angle = atan2(sin_angle, cos_angle);
+  if (cos_angle > T(-0.5)) {
+    // angle / sin(angle) -> 1 + angle^2 / 6 as the angle vanishes.
+    const T scale = sin_angle > T(1e-6) ? angle / sin_angle : T(1) + angle * angle / T(6);
+    for (int i = 0; i < 3; ++i) w[i] = v[i] * scale;
+    return;
+  }
+  // R + R^T = 2 cos I + 2 (1 - cos) a a^T: take the largest diagonal entry.
+  const T one_minus_cos = T(1) - cos_angle;
+  int k = 0;
+  if (R[4] > R[0]) k = 1;
+  if (R[8] > R[3 * k + k]) k = 2;
+  T axis[3];
+  axis[k] = sqrt((R[3 * k + k] - cos_angle) / one_minus_cos);
+  for (int i = 0; i < 3; ++i)
+    if (i != k) axis[i] = (R[3 * i + k] + R[3 * k + i]) * half / (one_minus_cos * axis[k]);
+  // The sign that matches the antisymmetric part (sin(angle) * axis).
+  const T along = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+  const T sign = along < T(0) ? T(-1) : T(1);
+  for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
+}
+
+}  // namespace kinsynth::support
