@@ -2,6 +2,7 @@
 
 #include "codegen/braced_list.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 
@@ -387,24 +388,24 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   compute_body += emit_definitions(defs, each_pose, block_printer_, "      ", ignored);
   emit_definitions(defs, each_pose_counted, block_printer_, "", ops);
   std::string constant_rows;
-  // Runs of rows with the same mask share one `if constexpr`.
-  for (std::size_t i = 0; i < rows.size();) {
-    if (GiNaC::is_a<GiNaC::numeric>(rows[i].value)) {
+  // Rows with the same mask share one `if constexpr`, in order of first use.
+  std::vector<unsigned> masks;
+  for (const Row& r : rows)
+    if (!GiNaC::is_a<GiNaC::numeric>(r.value) && std::find(masks.begin(), masks.end(), r.mask) == masks.end())
+      masks.push_back(r.mask);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (GiNaC::is_a<GiNaC::numeric>(rows[i].value))
       constant_rows += "    out[" + std::to_string(i) + "][k] = " + block_printer_.print(rows[i].value, ignored) + ";\n";
-      ++i;
-      continue;
-    }
-    std::size_t end = i;
-    while (end < rows.size() && rows[end].mask == rows[i].mask && !GiNaC::is_a<GiNaC::numeric>(rows[end].value))
-      ++end;
+  for (unsigned row_mask : masks) {
     // A value every output needs is computed whatever the mask.
-    const bool always = rows[i].mask == all_outputs;
-    if (!always) compute_body += "      if constexpr (" + mask_condition(rows[i].mask) + ") {\n";
-    for (; i < end; ++i) {
+    const bool always = row_mask == all_outputs;
+    if (!always) compute_body += "      if constexpr (" + mask_condition(row_mask) + ") {\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].mask != row_mask || GiNaC::is_a<GiNaC::numeric>(rows[i].value)) continue;
       OperationCount value_count;
       compute_body += statement(always ? "      " : "        ", "out[" + std::to_string(i) + "][k] = ",
                                 block_printer_.print(rows[i].value, value_count));
-      if (rows[i].mask & mask) ops += value_count;
+      if (row_mask & mask) ops += value_count;
     }
     if (!always) compute_body += "      }\n";
   }
@@ -427,25 +428,34 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       ops.trig_calls += 2;  // polynomial, not library, sin and cos
     }
   }
-  std::string copy_body =
-      "      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;\n"
-      "      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;\n"
-      "      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;\n"
-      "      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;\n"
-      "      T* const J_g_params_pose =\n"
-      "          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;\n";
+  // Pose k of the block writes output X at X + (start + k) * stride.
+  const std::map<std::string, std::string> stride = {{"rotation", "9"},
+                                                     {"position", "3"},
+                                                     {"J_pose_q", "6 * dof"},
+                                                     {"g", "measurement_size"},
+                                                     {"J_g_params", "measurement_size * parameter_count"}};
+  const auto unsuffixed = [](std::string array) {
+    const std::string suffix = "_pose";
+    if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
+      array.erase(array.size() - suffix.size());
+    return array;
+  };
+  std::string copy_body = "      const int pose = start + k;\n";
   for (unsigned bit : {pose_output, joint_jacobian_output, measurement_output, identification_output}) {
     copy_body += "      if constexpr (" + mask_condition(bit) + ") {\n";
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-      if (blocks[b].mask != bit) continue;
+      if (blocks[b].mask != bit || copies[b].empty()) continue;
       const OutputBlock& block = blocks[b].block;
-      copy_body += "        // " + block.comment + "\n";
-      copy_body += "        if (" + block.condition + ") {\n";
+      const std::string output = unsuffixed(copies[b].front().array);
+      copy_body += "        if (" + output + " != nullptr) {\n";
       for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
-      for (const Copy& c : copies[b])
-        copy_body += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + c.array +
-                     "[e] = out[" + table_name(c.array) + "[e]][k];\n";
-      for (const std::string& line : block.lines_after) copy_body += "          " + line + "\n";
+      for (const Copy& c : copies[b]) {
+        const std::string array = unsuffixed(c.array);
+        const std::string target = stride.count(array) ? array + " + pose * " + stride.at(array) : array;
+        copy_body += "          support::copy_rows(out, k, " + table_name(c.array) + ", " + target + ");\n";
+      }
+      if (!block.lines_after.empty())  // the rotation vector of a pose measurement
+        copy_body += "          support::rotation_vector(end_rotation, g + pose * measurement_size + 3);\n";
       copy_body += "        }\n";
     }
     copy_body += "      }\n";
@@ -488,6 +498,8 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   text += "    for (int k = 0; k < poses; ++k) {\n" + copy_body + "    }\n  }\n";
   if (!reads(text, "q[")) text += "  (void)q;\n";
   if (!reads(text, "prep.")) text += "  (void)prep;\n";
+  for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params"})
+    if (!reads(text, std::string(output) + " != nullptr")) text += "  (void)" + std::string(output) + ";\n";
   return text;
 }
 

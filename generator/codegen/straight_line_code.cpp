@@ -33,8 +33,8 @@ std::string statement(const std::string& indent, const std::string& head, const 
   std::size_t start = 0;
   for (std::size_t i = 0; i + 2 < expression.size(); ++i) {
     const char c = expression[i];
-    if (c == '(') ++depth;
-    if (c == ')') --depth;
+    if (c == '(' || c == '[') ++depth;
+    if (c == ')' || c == ']') --depth;
     if (depth == 0 && c == ' ' && (expression[i + 1] == '+' || expression[i + 1] == '-') && expression[i + 2] == ' ') {
       pieces.push_back(expression.substr(start, i + 2 - start));
       start = i + 3;

@@ -93,6 +93,13 @@ struct PolynomialSinCos {
   }
 };
 
+// Batch code keeps output value r of pose k of a block in out[r][k]; this
+// copies pose k's values of one output, element e from row rows[e].
+template <class T, int Block, int N>
+void copy_rows(const T (*out)[Block], int k, const int (&rows)[N], T* output) noexcept {
+  for (int e = 0; e < N; ++e) output[e] = out[rows[e]][k];
+}
+
 // The rotation vector (axis times angle, angle in [0, pi]) of a row-major
 // rotation matrix. Near pi the axis comes from the symmetric part, where
 // the antisymmetric part vanishes.
