@@ -82,7 +82,6 @@ struct Prepared {
 
 namespace detail {
 
-// Cost: 14 sin/cos, 4 multiplications, 2 additions.
 template <class T, class SinCos>
 constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   Prepared<T> prep{};
@@ -538,6 +537,25 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
                     T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
+  // The rows of out that each output copies.
+  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int J_pose_q_rows[] = {
+      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+      33, 34, 35, 36, 37, 38, 2,  39, 40, 41, 42, 43, 44, 5,  45, 46, 47, 48, 49, 50, 8,
+  };
+  static constexpr int g_rows[] = {9, 10, 11};
+  static constexpr int J_g_params_rows[] = {
+      51, 52, 52, 52, 53, 12, 54, 55, 56, 13, 57, 58,  59,  14, 60,  61,  62,  15, 63,  64, 65, 16,
+      66, 67, 68, 17, 69, 0,  1,  52, 51, 52, 70, 71,  19,  72, 73,  74,  20,  75, 76,  77, 21, 78,
+      79, 80, 22, 81, 82, 83, 23, 84, 85, 86, 24, 87,  3,   4,  52,  52,  51,  88, 89,  26, 90, 91,
+      92, 27, 93, 94, 95, 28, 96, 97, 98, 29, 99, 100, 101, 30, 102, 103, 104, 31, 105, 6,  7,
+  };
+  T out[106][block];
+  for (int k = 0; k < block; ++k) {
+    out[51][k] = T(1.0);
+    out[52][k] = T(0.0);
+  }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
@@ -566,21 +584,6 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       support::sincos(joint_values_6[k], table_s_q7[k], table_c_q7[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
-    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
-    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
-    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
-    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
-    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
-    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
-    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
-    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
-    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
-    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
-    T out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block];
-    T out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block];
-    T out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block];
-    T out_99[block], out_100[block], out_101[block], out_102[block], out_103[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -808,310 +811,145 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
       if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_0[k] = R32_00;
-        out_1[k] = R32_01;
+        out[0][k] = R32_00;
+        out[1][k] = R32_01;
+        out[3][k] = R32_10;
+        out[4][k] = R32_11;
+        out[6][k] = R32_20;
+        out[7][k] = R32_21;
       }
       if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_2[k] = -R29_01;
-      }
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_3[k] = R32_10;
-        out_4[k] = R32_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_5[k] = -R29_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_6[k] = R32_20;
-        out_7[k] = R32_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_8[k] = -R29_21;
+        out[2][k] = -R29_01;
+        out[5][k] = -R29_11;
+        out[8][k] = -R29_21;
       }
       if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_9[k] = tool_0;
-        out_10[k] = tool_1;
-        out_11[k] = tool_2;
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
       }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out_13[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out_14[k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-        out_15[k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-        out_16[k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out_17[k] = R28_12 * lever29_2 - R28_22 * lever29_1;
+        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[14][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
+        out[15][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
+        out[16][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out[17][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
+        out[19][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[20][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[21][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
+        out[22][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
+        out[23][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out[24][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
+        out[26][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[27][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[28][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
+        out[29][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
+        out[30][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out[31][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_18[k] = R29_21 * lever32_1 - R29_11 * lever32_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_19[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out_20[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out_21[k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-        out_22[k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-        out_23[k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out_24[k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_25[k] = R29_01 * lever32_2 - R29_21 * lever32_0;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_26[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out_27[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out_28[k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-        out_29[k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-        out_30[k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out_31[k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_32[k] = R29_11 * lever32_0 - R29_01 * lever32_1;
-        out_33[k] = prep.s_Ry0;
-        out_34[k] = R10_02;
-        out_35[k] = R14_02;
-        out_36[k] = R19_02;
-        out_37[k] = R23_02;
-        out_38[k] = R28_02;
-        out_39[k] = prep.R5_12;
-        out_40[k] = R10_12;
-        out_41[k] = R14_12;
-        out_42[k] = R19_12;
-        out_43[k] = R23_12;
-        out_44[k] = R28_12;
-        out_45[k] = prep.R5_22;
-        out_46[k] = R10_22;
-        out_47[k] = R14_22;
-        out_48[k] = R19_22;
-        out_49[k] = R23_22;
-        out_50[k] = R28_22;
+        out[18][k] = R29_21 * lever32_1 - R29_11 * lever32_2;
+        out[25][k] = R29_01 * lever32_2 - R29_21 * lever32_0;
+        out[32][k] = R29_11 * lever32_0 - R29_01 * lever32_1;
+        out[33][k] = prep.s_Ry0;
+        out[34][k] = R10_02;
+        out[35][k] = R14_02;
+        out[36][k] = R19_02;
+        out[37][k] = R23_02;
+        out[38][k] = R28_02;
+        out[39][k] = prep.R5_12;
+        out[40][k] = R10_12;
+        out[41][k] = R14_12;
+        out[42][k] = R19_12;
+        out[43][k] = R23_12;
+        out[44][k] = R28_12;
+        out[45][k] = prep.R5_22;
+        out[46][k] = R10_22;
+        out[47][k] = R14_22;
+        out[48][k] = R19_22;
+        out[49][k] = R23_22;
+        out[50][k] = R28_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out_51[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out_52[k] = R6_00;
-        out_53[k] = R6_01;
-        out_54[k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out_55[k] = R11_00;
-        out_56[k] = R11_01;
-        out_57[k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out_58[k] = R15_00;
-        out_59[k] = R15_01;
-        out_60[k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-        out_61[k] = R20_00;
-        out_62[k] = R20_01;
-        out_63[k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-        out_64[k] = R24_00;
-        out_65[k] = R24_01;
-        out_66[k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-        out_67[k] = R29_01;
-        out_68[k] = -lever4_2;
-        out_69[k] = lever5_0 * prep.s_Rx0;
-        out_70[k] = R6_10;
-        out_71[k] = R6_11;
-        out_72[k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out_73[k] = R11_10;
-        out_74[k] = R11_11;
-        out_75[k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out_76[k] = R15_10;
-        out_77[k] = R15_11;
-        out_78[k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-        out_79[k] = R20_10;
-        out_80[k] = R20_11;
-        out_81[k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-        out_82[k] = R24_10;
-        out_83[k] = R24_11;
-        out_84[k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-        out_85[k] = R29_11;
-        out_86[k] = lever4_1;
-        out_87[k] = -lever5_0 * prep.c_Rx0;
-        out_88[k] = R6_20;
-        out_89[k] = R6_21;
-        out_90[k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out_91[k] = R11_20;
-        out_92[k] = R11_21;
-        out_93[k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out_94[k] = R15_20;
-        out_95[k] = R15_21;
-        out_96[k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-        out_97[k] = R20_20;
-        out_98[k] = R20_21;
-        out_99[k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-        out_100[k] = R24_20;
-        out_101[k] = R24_21;
-        out_102[k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-        out_103[k] = R29_21;
+        out[53][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[54][k] = R6_00;
+        out[55][k] = R6_01;
+        out[56][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[57][k] = R11_00;
+        out[58][k] = R11_01;
+        out[59][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[60][k] = R15_00;
+        out[61][k] = R15_01;
+        out[62][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
+        out[63][k] = R20_00;
+        out[64][k] = R20_01;
+        out[65][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
+        out[66][k] = R24_00;
+        out[67][k] = R24_01;
+        out[68][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
+        out[69][k] = R29_01;
+        out[70][k] = -lever4_2;
+        out[71][k] = lever5_0 * prep.s_Rx0;
+        out[72][k] = R6_10;
+        out[73][k] = R6_11;
+        out[74][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[75][k] = R11_10;
+        out[76][k] = R11_11;
+        out[77][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[78][k] = R15_10;
+        out[79][k] = R15_11;
+        out[80][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
+        out[81][k] = R20_10;
+        out[82][k] = R20_11;
+        out[83][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
+        out[84][k] = R24_10;
+        out[85][k] = R24_11;
+        out[86][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
+        out[87][k] = R29_11;
+        out[88][k] = lever4_1;
+        out[89][k] = -lever5_0 * prep.c_Rx0;
+        out[90][k] = R6_20;
+        out[91][k] = R6_21;
+        out[92][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[93][k] = R11_20;
+        out[94][k] = R11_21;
+        out[95][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[96][k] = R15_20;
+        out[97][k] = R15_21;
+        out[98][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
+        out[99][k] = R20_20;
+        out[100][k] = R20_21;
+        out[101][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
+        out[102][k] = R24_20;
+        out[103][k] = R24_21;
+        out[104][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
+        out[105][k] = R29_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
-      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
-      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_g_params_pose =
-          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      const int pose = start + k;
       if constexpr ((Outputs & support::pose) != 0u) {
-        // end-frame rotation, row-major
-        if (rotation_pose != nullptr) {
-          rotation_pose[0] = out_0[k];
-          rotation_pose[1] = out_1[k];
-          rotation_pose[2] = out_2[k];
-          rotation_pose[3] = out_3[k];
-          rotation_pose[4] = out_4[k];
-          rotation_pose[5] = out_5[k];
-          rotation_pose[6] = out_6[k];
-          rotation_pose[7] = out_7[k];
-          rotation_pose[8] = out_8[k];
+        if (rotation != nullptr) {
+          support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
-        // tool point in the base frame
-        if (position_pose != nullptr) {
-          position_pose[0] = out_9[k];
-          position_pose[1] = out_10[k];
-          position_pose[2] = out_11[k];
+        if (position != nullptr) {
+          support::copy_rows(out, k, position_rows, position + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        // joint Jacobian, 6 x 7, row-major
-        if (J_pose_q_pose != nullptr) {
-          J_pose_q_pose[0] = out_12[k];
-          J_pose_q_pose[1] = out_13[k];
-          J_pose_q_pose[2] = out_14[k];
-          J_pose_q_pose[3] = out_15[k];
-          J_pose_q_pose[4] = out_16[k];
-          J_pose_q_pose[5] = out_17[k];
-          J_pose_q_pose[6] = out_18[k];
-          J_pose_q_pose[7] = out_19[k];
-          J_pose_q_pose[8] = out_20[k];
-          J_pose_q_pose[9] = out_21[k];
-          J_pose_q_pose[10] = out_22[k];
-          J_pose_q_pose[11] = out_23[k];
-          J_pose_q_pose[12] = out_24[k];
-          J_pose_q_pose[13] = out_25[k];
-          J_pose_q_pose[14] = out_26[k];
-          J_pose_q_pose[15] = out_27[k];
-          J_pose_q_pose[16] = out_28[k];
-          J_pose_q_pose[17] = out_29[k];
-          J_pose_q_pose[18] = out_30[k];
-          J_pose_q_pose[19] = out_31[k];
-          J_pose_q_pose[20] = out_32[k];
-          J_pose_q_pose[21] = out_33[k];
-          J_pose_q_pose[22] = out_34[k];
-          J_pose_q_pose[23] = out_35[k];
-          J_pose_q_pose[24] = out_36[k];
-          J_pose_q_pose[25] = out_37[k];
-          J_pose_q_pose[26] = out_38[k];
-          J_pose_q_pose[27] = out_2[k];
-          J_pose_q_pose[28] = out_39[k];
-          J_pose_q_pose[29] = out_40[k];
-          J_pose_q_pose[30] = out_41[k];
-          J_pose_q_pose[31] = out_42[k];
-          J_pose_q_pose[32] = out_43[k];
-          J_pose_q_pose[33] = out_44[k];
-          J_pose_q_pose[34] = out_5[k];
-          J_pose_q_pose[35] = out_45[k];
-          J_pose_q_pose[36] = out_46[k];
-          J_pose_q_pose[37] = out_47[k];
-          J_pose_q_pose[38] = out_48[k];
-          J_pose_q_pose[39] = out_49[k];
-          J_pose_q_pose[40] = out_50[k];
-          J_pose_q_pose[41] = out_8[k];
+        if (J_pose_q != nullptr) {
+          support::copy_rows(out, k, J_pose_q_rows, J_pose_q + pose * 6 * dof);
         }
       }
       if constexpr ((Outputs & support::measurement) != 0u) {
-        // measurement: tool point
-        if (g_pose != nullptr) {
-          g_pose[0] = out_9[k];
-          g_pose[1] = out_10[k];
-          g_pose[2] = out_11[k];
+        if (g != nullptr) {
+          support::copy_rows(out, k, g_rows, g + pose * measurement_size);
         }
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        // identification Jacobian, 3 x 29, row-major
-        if (J_g_params_pose != nullptr) {
-          J_g_params_pose[0] = T(1.0);
-          J_g_params_pose[1] = T(0.0);
-          J_g_params_pose[2] = T(0.0);
-          J_g_params_pose[3] = T(0.0);
-          J_g_params_pose[4] = out_51[k];
-          J_g_params_pose[5] = out_12[k];
-          J_g_params_pose[6] = out_52[k];
-          J_g_params_pose[7] = out_53[k];
-          J_g_params_pose[8] = out_54[k];
-          J_g_params_pose[9] = out_13[k];
-          J_g_params_pose[10] = out_55[k];
-          J_g_params_pose[11] = out_56[k];
-          J_g_params_pose[12] = out_57[k];
-          J_g_params_pose[13] = out_14[k];
-          J_g_params_pose[14] = out_58[k];
-          J_g_params_pose[15] = out_59[k];
-          J_g_params_pose[16] = out_60[k];
-          J_g_params_pose[17] = out_15[k];
-          J_g_params_pose[18] = out_61[k];
-          J_g_params_pose[19] = out_62[k];
-          J_g_params_pose[20] = out_63[k];
-          J_g_params_pose[21] = out_16[k];
-          J_g_params_pose[22] = out_64[k];
-          J_g_params_pose[23] = out_65[k];
-          J_g_params_pose[24] = out_66[k];
-          J_g_params_pose[25] = out_17[k];
-          J_g_params_pose[26] = out_67[k];
-          J_g_params_pose[27] = out_0[k];
-          J_g_params_pose[28] = out_1[k];
-          J_g_params_pose[29] = T(0.0);
-          J_g_params_pose[30] = T(1.0);
-          J_g_params_pose[31] = T(0.0);
-          J_g_params_pose[32] = out_68[k];
-          J_g_params_pose[33] = out_69[k];
-          J_g_params_pose[34] = out_19[k];
-          J_g_params_pose[35] = out_70[k];
-          J_g_params_pose[36] = out_71[k];
-          J_g_params_pose[37] = out_72[k];
-          J_g_params_pose[38] = out_20[k];
-          J_g_params_pose[39] = out_73[k];
-          J_g_params_pose[40] = out_74[k];
-          J_g_params_pose[41] = out_75[k];
-          J_g_params_pose[42] = out_21[k];
-          J_g_params_pose[43] = out_76[k];
-          J_g_params_pose[44] = out_77[k];
-          J_g_params_pose[45] = out_78[k];
-          J_g_params_pose[46] = out_22[k];
-          J_g_params_pose[47] = out_79[k];
-          J_g_params_pose[48] = out_80[k];
-          J_g_params_pose[49] = out_81[k];
-          J_g_params_pose[50] = out_23[k];
-          J_g_params_pose[51] = out_82[k];
-          J_g_params_pose[52] = out_83[k];
-          J_g_params_pose[53] = out_84[k];
-          J_g_params_pose[54] = out_24[k];
-          J_g_params_pose[55] = out_85[k];
-          J_g_params_pose[56] = out_3[k];
-          J_g_params_pose[57] = out_4[k];
-          J_g_params_pose[58] = T(0.0);
-          J_g_params_pose[59] = T(0.0);
-          J_g_params_pose[60] = T(1.0);
-          J_g_params_pose[61] = out_86[k];
-          J_g_params_pose[62] = out_87[k];
-          J_g_params_pose[63] = out_26[k];
-          J_g_params_pose[64] = out_88[k];
-          J_g_params_pose[65] = out_89[k];
-          J_g_params_pose[66] = out_90[k];
-          J_g_params_pose[67] = out_27[k];
-          J_g_params_pose[68] = out_91[k];
-          J_g_params_pose[69] = out_92[k];
-          J_g_params_pose[70] = out_93[k];
-          J_g_params_pose[71] = out_28[k];
-          J_g_params_pose[72] = out_94[k];
-          J_g_params_pose[73] = out_95[k];
-          J_g_params_pose[74] = out_96[k];
-          J_g_params_pose[75] = out_29[k];
-          J_g_params_pose[76] = out_97[k];
-          J_g_params_pose[77] = out_98[k];
-          J_g_params_pose[78] = out_99[k];
-          J_g_params_pose[79] = out_30[k];
-          J_g_params_pose[80] = out_100[k];
-          J_g_params_pose[81] = out_101[k];
-          J_g_params_pose[82] = out_102[k];
-          J_g_params_pose[83] = out_31[k];
-          J_g_params_pose[84] = out_103[k];
-          J_g_params_pose[85] = out_6[k];
-          J_g_params_pose[86] = out_7[k];
+        if (J_g_params != nullptr) {
+          support::copy_rows(out, k, J_g_params_rows, J_g_params + pose * measurement_size * parameter_count);
         }
       }
     }
@@ -1139,7 +977,10 @@ Prepared<T> prepare(const T* params) noexcept {
 inline constexpr Prepared<double> prepared_nominal =
     detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
 
-// Operation counts per pose, for the functions below.
+// Operations per pose as the generator counted them (support::OperationCount:
+// sine and cosine evaluations, multiplications, additions); prepare_cost is
+// per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
+// measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {14, 196, 140};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 238, 185};
@@ -1153,7 +994,6 @@ inline constexpr support::OperationCount measure_batch_cost = {14, 266, 205};
 
 // End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
 // skip), tool point position (3).
-// Cost: 14 sin/cos, 196 multiplications, 140 additions.
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1162,7 +1002,6 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 14 sin/cos, 238 multiplications, 185 additions.
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1180,8 +1019,6 @@ void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* positi
 // Measurement g (measurement_size: tool point) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 14 sin/cos, 266 multiplications, 211 additions;
-// without: 14 sin/cos, 196 multiplications, 140 additions.
 template <class T, class P>
 void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1203,14 +1040,12 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 // i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
 // g measurement_size, J_g_params measurement_size * parameter_count);
 // nullptr skips an optional output as above.
-// Cost per pose: 14 sin/cos, 196 multiplications, 134 additions.
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
 }
 
-// Cost per pose: 14 sin/cos, 238 multiplications, 176 additions.
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1226,7 +1061,6 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
   detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
 }
 
-// Cost per pose: 14 sin/cos, 266 multiplications, 205 additions.
 template <class T, class P>
 void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1241,8 +1075,9 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/). P is
-// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+// The functions above bundled as a type, for generic code (runtime/): the
+// same arguments (outputs last, nullptr allowed), the scalar T optionally
+// explicit.
 namespace this_model = ::kinsynth::generated::arm7_position;
 struct Kinematics {
   static constexpr int dof = this_model::dof;
@@ -1260,38 +1095,37 @@ struct Kinematics {
   static Prepared<T> prepare(const T* params) noexcept {
     return this_model::prepare(params);
   }
-  template <class T, class P>
-  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics(q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure(q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure(const T* q, const P& params, Out... out) noexcept {
+    this_model::measure<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                                            T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::measure_batch<T>(count, q, params, out...);
   }
 };
 

@@ -45,7 +45,6 @@ struct Prepared {
 
 namespace detail {
 
-// Cost: 12 sin/cos, 4 multiplications, 2 additions.
 template <class T, class SinCos>
 constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   Prepared<T> prep{};
@@ -319,6 +318,22 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
                     T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
+  // The rows of out that each output copies.
+  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int J_pose_q_rows[] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23};
+  static constexpr int g_rows[] = {9, 10, 11};
+  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int J_g_params_rows[] = {
+      24, 25, 25, 25, 26, 12, 27, 28, 29, 13, 30, 31, 25, 25, 25, 24, 25, 32, 33, 14, 34, 35, 36, 15, 37, 38, 25, 25,
+      25, 25, 24, 39, 40, 16, 41, 42, 43, 17, 44, 45, 25, 25, 25, 25, 25, 24, 25, 18, 25, 27, 46, 19, 25, 25, 30, 1,
+      25, 25, 25, 25, 47, 20, 25, 34, 48, 21, 25, 25, 37, 4,  25, 25, 25, 25, 49, 22, 25, 41, 50, 23, 25, 25, 44, 7,
+  };
+  T out[51][block];
+  for (int k = 0; k < block; ++k) {
+    out[24][k] = T(1.0);
+    out[25][k] = T(0.0);
+  }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
@@ -334,13 +349,6 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
-    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
-    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
-    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
-    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
-    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
-    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -424,223 +432,89 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever10_1 = p12_1 - p7_1;
       const T lever10_2 = p12_2 - p7_2;
       if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_0[k] = R14_00;
+        out[0][k] = R14_00;
+        out[2][k] = R14_02;
+        out[3][k] = R14_10;
+        out[5][k] = R14_12;
+        out[6][k] = R14_20;
+        out[8][k] = R14_22;
+        out[9][k] = p12_0;
+        out[10][k] = p12_1;
+        out[11][k] = p12_2;
       }
       if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_1[k] = R13_01;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_2[k] = R14_02;
-        out_3[k] = R14_10;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_4[k] = R13_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_5[k] = R14_12;
-        out_6[k] = R14_20;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_7[k] = R13_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_8[k] = R14_22;
-        out_9[k] = p12_0;
-        out_10[k] = p12_1;
-        out_11[k] = p12_2;
+        out[1][k] = R13_01;
+        out[4][k] = R13_11;
+        out[7][k] = R13_21;
       }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out_13[k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out_14[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out_15[k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out_16[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out_17[k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out_18[k] = prep.s_Ry0;
-        out_19[k] = R9_02;
-        out_20[k] = prep.R5_12;
-        out_21[k] = R9_12;
-        out_22[k] = prep.R5_22;
-        out_23[k] = R9_22;
+        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out[14][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[15][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out[16][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[17][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out[18][k] = prep.s_Ry0;
+        out[19][k] = R9_02;
+        out[20][k] = prep.R5_12;
+        out[21][k] = R9_12;
+        out[22][k] = prep.R5_22;
+        out[23][k] = R9_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out_24[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out_25[k] = R6_00;
-        out_26[k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out_27[k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out_28[k] = R10_00;
-        out_29[k] = R10_01;
-        out_30[k] = -lever4_2;
-        out_31[k] = lever5_0 * prep.s_Rx0;
-        out_32[k] = R6_10;
-        out_33[k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out_34[k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out_35[k] = R10_10;
-        out_36[k] = R10_11;
-        out_37[k] = lever4_1;
-        out_38[k] = -lever5_0 * prep.c_Rx0;
-        out_39[k] = R6_20;
-        out_40[k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out_41[k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out_42[k] = R10_20;
-        out_43[k] = R10_21;
-        out_44[k] = R8_01;
-        out_45[k] = prep.c_Rx0;
-        out_46[k] = R8_11;
-        out_47[k] = prep.s_Rx0;
-        out_48[k] = R8_21;
+        out[26][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[27][k] = R6_00;
+        out[28][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+        out[29][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+        out[30][k] = R10_00;
+        out[31][k] = R10_01;
+        out[32][k] = -lever4_2;
+        out[33][k] = lever5_0 * prep.s_Rx0;
+        out[34][k] = R6_10;
+        out[35][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+        out[36][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+        out[37][k] = R10_10;
+        out[38][k] = R10_11;
+        out[39][k] = lever4_1;
+        out[40][k] = -lever5_0 * prep.c_Rx0;
+        out[41][k] = R6_20;
+        out[42][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+        out[43][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+        out[44][k] = R10_20;
+        out[45][k] = R10_21;
+        out[46][k] = R8_01;
+        out[47][k] = prep.c_Rx0;
+        out[48][k] = R8_11;
+        out[49][k] = prep.s_Rx0;
+        out[50][k] = R8_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
-      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
-      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_g_params_pose =
-          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      const int pose = start + k;
       if constexpr ((Outputs & support::pose) != 0u) {
-        // end-frame rotation, row-major
-        if (rotation_pose != nullptr) {
-          rotation_pose[0] = out_0[k];
-          rotation_pose[1] = out_1[k];
-          rotation_pose[2] = out_2[k];
-          rotation_pose[3] = out_3[k];
-          rotation_pose[4] = out_4[k];
-          rotation_pose[5] = out_5[k];
-          rotation_pose[6] = out_6[k];
-          rotation_pose[7] = out_7[k];
-          rotation_pose[8] = out_8[k];
+        if (rotation != nullptr) {
+          support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
-        // tool point in the base frame
-        if (position_pose != nullptr) {
-          position_pose[0] = out_9[k];
-          position_pose[1] = out_10[k];
-          position_pose[2] = out_11[k];
+        if (position != nullptr) {
+          support::copy_rows(out, k, position_rows, position + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        // joint Jacobian, 6 x 2, row-major
-        if (J_pose_q_pose != nullptr) {
-          J_pose_q_pose[0] = out_12[k];
-          J_pose_q_pose[1] = out_13[k];
-          J_pose_q_pose[2] = out_14[k];
-          J_pose_q_pose[3] = out_15[k];
-          J_pose_q_pose[4] = out_16[k];
-          J_pose_q_pose[5] = out_17[k];
-          J_pose_q_pose[6] = out_18[k];
-          J_pose_q_pose[7] = out_19[k];
-          J_pose_q_pose[8] = out_20[k];
-          J_pose_q_pose[9] = out_21[k];
-          J_pose_q_pose[10] = out_22[k];
-          J_pose_q_pose[11] = out_23[k];
+        if (J_pose_q != nullptr) {
+          support::copy_rows(out, k, J_pose_q_rows, J_pose_q + pose * 6 * dof);
         }
       }
       if constexpr ((Outputs & support::measurement) != 0u) {
-        // measurement: tool point, then rotation vector of the end frame
-        if (g_pose != nullptr) {
+        if (g != nullptr) {
           T end_rotation[9];
-          g_pose[0] = out_9[k];
-          g_pose[1] = out_10[k];
-          g_pose[2] = out_11[k];
-          end_rotation[0] = out_0[k];
-          end_rotation[1] = out_1[k];
-          end_rotation[2] = out_2[k];
-          end_rotation[3] = out_3[k];
-          end_rotation[4] = out_4[k];
-          end_rotation[5] = out_5[k];
-          end_rotation[6] = out_6[k];
-          end_rotation[7] = out_7[k];
-          end_rotation[8] = out_8[k];
-          support::rotation_vector(end_rotation, g_pose + 3);
+          support::copy_rows(out, k, g_rows, g + pose * measurement_size);
+          support::copy_rows(out, k, end_rotation_rows, end_rotation);
+          support::rotation_vector(end_rotation, g + pose * measurement_size + 3);
         }
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        // identification Jacobian, 6 x 14, row-major
-        if (J_g_params_pose != nullptr) {
-          J_g_params_pose[0] = T(1.0);
-          J_g_params_pose[1] = T(0.0);
-          J_g_params_pose[2] = T(0.0);
-          J_g_params_pose[3] = T(0.0);
-          J_g_params_pose[4] = out_24[k];
-          J_g_params_pose[5] = out_12[k];
-          J_g_params_pose[6] = out_25[k];
-          J_g_params_pose[7] = out_26[k];
-          J_g_params_pose[8] = out_27[k];
-          J_g_params_pose[9] = out_13[k];
-          J_g_params_pose[10] = out_28[k];
-          J_g_params_pose[11] = out_29[k];
-          J_g_params_pose[12] = T(0.0);
-          J_g_params_pose[13] = T(0.0);
-          J_g_params_pose[14] = T(0.0);
-          J_g_params_pose[15] = T(1.0);
-          J_g_params_pose[16] = T(0.0);
-          J_g_params_pose[17] = out_30[k];
-          J_g_params_pose[18] = out_31[k];
-          J_g_params_pose[19] = out_14[k];
-          J_g_params_pose[20] = out_32[k];
-          J_g_params_pose[21] = out_33[k];
-          J_g_params_pose[22] = out_34[k];
-          J_g_params_pose[23] = out_15[k];
-          J_g_params_pose[24] = out_35[k];
-          J_g_params_pose[25] = out_36[k];
-          J_g_params_pose[26] = T(0.0);
-          J_g_params_pose[27] = T(0.0);
-          J_g_params_pose[28] = T(0.0);
-          J_g_params_pose[29] = T(0.0);
-          J_g_params_pose[30] = T(1.0);
-          J_g_params_pose[31] = out_37[k];
-          J_g_params_pose[32] = out_38[k];
-          J_g_params_pose[33] = out_16[k];
-          J_g_params_pose[34] = out_39[k];
-          J_g_params_pose[35] = out_40[k];
-          J_g_params_pose[36] = out_41[k];
-          J_g_params_pose[37] = out_17[k];
-          J_g_params_pose[38] = out_42[k];
-          J_g_params_pose[39] = out_43[k];
-          J_g_params_pose[40] = T(0.0);
-          J_g_params_pose[41] = T(0.0);
-          J_g_params_pose[42] = T(0.0);
-          J_g_params_pose[43] = T(0.0);
-          J_g_params_pose[44] = T(0.0);
-          J_g_params_pose[45] = T(1.0);
-          J_g_params_pose[46] = T(0.0);
-          J_g_params_pose[47] = out_18[k];
-          J_g_params_pose[48] = T(0.0);
-          J_g_params_pose[49] = out_25[k];
-          J_g_params_pose[50] = out_44[k];
-          J_g_params_pose[51] = out_19[k];
-          J_g_params_pose[52] = T(0.0);
-          J_g_params_pose[53] = T(0.0);
-          J_g_params_pose[54] = out_28[k];
-          J_g_params_pose[55] = out_1[k];
-          J_g_params_pose[56] = T(0.0);
-          J_g_params_pose[57] = T(0.0);
-          J_g_params_pose[58] = T(0.0);
-          J_g_params_pose[59] = T(0.0);
-          J_g_params_pose[60] = out_45[k];
-          J_g_params_pose[61] = out_20[k];
-          J_g_params_pose[62] = T(0.0);
-          J_g_params_pose[63] = out_32[k];
-          J_g_params_pose[64] = out_46[k];
-          J_g_params_pose[65] = out_21[k];
-          J_g_params_pose[66] = T(0.0);
-          J_g_params_pose[67] = T(0.0);
-          J_g_params_pose[68] = out_35[k];
-          J_g_params_pose[69] = out_4[k];
-          J_g_params_pose[70] = T(0.0);
-          J_g_params_pose[71] = T(0.0);
-          J_g_params_pose[72] = T(0.0);
-          J_g_params_pose[73] = T(0.0);
-          J_g_params_pose[74] = out_47[k];
-          J_g_params_pose[75] = out_22[k];
-          J_g_params_pose[76] = T(0.0);
-          J_g_params_pose[77] = out_39[k];
-          J_g_params_pose[78] = out_48[k];
-          J_g_params_pose[79] = out_23[k];
-          J_g_params_pose[80] = T(0.0);
-          J_g_params_pose[81] = T(0.0);
-          J_g_params_pose[82] = out_42[k];
-          J_g_params_pose[83] = out_7[k];
+        if (J_g_params != nullptr) {
+          support::copy_rows(out, k, J_g_params_rows, J_g_params + pose * measurement_size * parameter_count);
         }
       }
     }
@@ -668,7 +542,10 @@ Prepared<T> prepare(const T* params) noexcept {
 inline constexpr Prepared<double> prepared_nominal =
     detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
 
-// Operation counts per pose, for the functions below.
+// Operations per pose as the generator counted them (support::OperationCount:
+// sine and cosine evaluations, multiplications, additions); prepare_cost is
+// per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
+// measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {12, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {4, 79, 48};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 91, 60};
@@ -682,7 +559,6 @@ inline constexpr support::OperationCount measure_batch_cost = {4, 107, 78};
 
 // End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
 // skip), tool point position (3).
-// Cost: 4 sin/cos, 79 multiplications, 48 additions.
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -691,7 +567,6 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 4 sin/cos, 91 multiplications, 60 additions.
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -709,8 +584,6 @@ void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* positi
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 4 sin/cos, 107 multiplications, 80 additions;
-// without: 4 sin/cos, 79 multiplications, 48 additions.
 template <class T, class P>
 void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -732,14 +605,12 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 // i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
 // g measurement_size, J_g_params measurement_size * parameter_count);
 // nullptr skips an optional output as above.
-// Cost per pose: 4 sin/cos, 79 multiplications, 46 additions.
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
 }
 
-// Cost per pose: 4 sin/cos, 91 multiplications, 58 additions.
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -755,7 +626,6 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
   detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
 }
 
-// Cost per pose: 4 sin/cos, 107 multiplications, 78 additions.
 template <class T, class P>
 void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -770,8 +640,9 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/). P is
-// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+// The functions above bundled as a type, for generic code (runtime/): the
+// same arguments (outputs last, nullptr allowed), the scalar T optionally
+// explicit.
 namespace this_model = ::kinsynth::generated::planar2r_pose;
 struct Kinematics {
   static constexpr int dof = this_model::dof;
@@ -789,38 +660,37 @@ struct Kinematics {
   static Prepared<T> prepare(const T* params) noexcept {
     return this_model::prepare(params);
   }
-  template <class T, class P>
-  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics(q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure(q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure(const T* q, const P& params, Out... out) noexcept {
+    this_model::measure<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                                            T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::measure_batch<T>(count, q, params, out...);
   }
 };
 

@@ -79,7 +79,6 @@ struct Prepared {
 
 namespace detail {
 
-// Cost: 20 sin/cos, 4 multiplications, 2 additions.
 template <class T, class SinCos>
 constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   Prepared<T> prep{};
@@ -614,6 +613,29 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
                     T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
+  // The rows of out that each output copies.
+  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int J_pose_q_rows[] = {
+      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
+      30, 31, 32, 33, 34, 35, 36, 37, 32, 38, 39, 40, 41, 42, 32, 43, 44, 45,
+  };
+  static constexpr int g_rows[] = {9, 10, 11};
+  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int J_g_params_rows[] = {
+      46,  32,  32,  32, 47, 12,  48,  49, 50, 13,  51,  52,  14, 53, 54, 15, 55, 56, 57, 16, 58,  59, 60, 17,
+      61,  62,  63,  64, 32, 46,  32,  65, 66, 18,  67,  68,  69, 19, 70, 71, 20, 72, 73, 21, 74,  75, 76, 22,
+      77,  78,  79,  23, 80, 81,  82,  83, 32, 32,  46,  84,  85, 24, 86, 87, 88, 25, 89, 90, 26,  91, 92, 27,
+      93,  94,  95,  28, 96, 97,  98,  29, 99, 100, 101, 102, 32, 32, 32, 46, 32, 30, 32, 32, 48,  31, 32, 51,
+      32,  103, 104, 33, 32, 32,  55,  34, 32, 32,  58,  35,  32, 32, 61, 1,  32, 32, 32, 32, 105, 36, 32, 32,
+      67,  37,  32,  70, 32, 106, 107, 38, 32, 32,  74,  39,  32, 32, 77, 40, 32, 32, 80, 4,  32,  32, 32, 32,
+      108, 41,  32,  32, 86, 42,  32,  89, 32, 109, 110, 43,  32, 32, 93, 44, 32, 32, 96, 45, 32,  32, 99, 7,
+  };
+  T out[111][block];
+  for (int k = 0; k < block; ++k) {
+    out[32][k] = T(0.0);
+    out[46][k] = T(1.0);
+  }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
@@ -638,22 +660,6 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       support::sincos(joint_values_5[k] + prep.dq6, table_s_q6[k], table_c_q6[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
-    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
-    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
-    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
-    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
-    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
-    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
-    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
-    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
-    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
-    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
-    T out_78[block], out_79[block], out_80[block], out_81[block], out_82[block], out_83[block], out_84[block];
-    T out_85[block], out_86[block], out_87[block], out_88[block], out_89[block], out_90[block], out_91[block];
-    T out_92[block], out_93[block], out_94[block], out_95[block], out_96[block], out_97[block], out_98[block];
-    T out_99[block], out_100[block], out_101[block], out_102[block], out_103[block], out_104[block], out_105[block];
-    T out_106[block], out_107[block], out_108[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -872,391 +878,149 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
       if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_0[k] = R32_00;
+        out[0][k] = R32_00;
+        out[2][k] = R32_02;
+        out[3][k] = R32_10;
+        out[5][k] = R32_12;
+        out[6][k] = R32_20;
+        out[8][k] = R32_22;
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
       }
       if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_1[k] = R31_01;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_2[k] = R32_02;
-        out_3[k] = R32_10;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_4[k] = R31_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_5[k] = R32_12;
-        out_6[k] = R32_20;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
-        out_7[k] = R31_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_8[k] = R32_22;
-        out_9[k] = tool_0;
-        out_10[k] = tool_1;
-        out_11[k] = tool_2;
+        out[1][k] = R31_01;
+        out[4][k] = R31_11;
+        out[7][k] = R31_21;
       }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out_13[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out_14[k] = R14_02;
-        out_15[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out_16[k] = R22_12 * lever23_2 - R22_22 * lever23_1;
-        out_17[k] = R26_12 * lever27_2 - R26_22 * lever27_1;
-        out_18[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out_19[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out_20[k] = R14_12;
-        out_21[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out_22[k] = R22_22 * lever23_0 - R22_02 * lever23_2;
-        out_23[k] = R26_22 * lever27_0 - R26_02 * lever27_2;
-        out_24[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out_25[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out_26[k] = R14_22;
-        out_27[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out_28[k] = R22_02 * lever23_1 - R22_12 * lever23_0;
-        out_29[k] = R26_02 * lever27_1 - R26_12 * lever27_0;
-        out_30[k] = prep.s_Ry0;
-        out_31[k] = R10_02;
-        out_32[k] = R18_02;
-        out_33[k] = R22_02;
-        out_34[k] = R26_02;
-        out_35[k] = prep.R5_12;
-        out_36[k] = R10_12;
-        out_37[k] = R18_12;
-        out_38[k] = R22_12;
-        out_39[k] = R26_12;
-        out_40[k] = prep.R5_22;
-        out_41[k] = R10_22;
-        out_42[k] = R18_22;
-        out_43[k] = R22_22;
-        out_44[k] = R26_22;
+        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[14][k] = R14_02;
+        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[16][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
+        out[17][k] = R26_12 * lever27_2 - R26_22 * lever27_1;
+        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[19][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[20][k] = R14_12;
+        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[22][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
+        out[23][k] = R26_22 * lever27_0 - R26_02 * lever27_2;
+        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[25][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[26][k] = R14_22;
+        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[28][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
+        out[29][k] = R26_02 * lever27_1 - R26_12 * lever27_0;
+        out[30][k] = prep.s_Ry0;
+        out[31][k] = R10_02;
+        out[33][k] = R18_02;
+        out[34][k] = R22_02;
+        out[35][k] = R26_02;
+        out[36][k] = prep.R5_12;
+        out[37][k] = R10_12;
+        out[38][k] = R18_12;
+        out[39][k] = R22_12;
+        out[40][k] = R26_12;
+        out[41][k] = prep.R5_22;
+        out[42][k] = R10_22;
+        out[43][k] = R18_22;
+        out[44][k] = R22_22;
+        out[45][k] = R26_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out_45[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out_46[k] = R6_00;
-        out_47[k] = R6_01;
-        out_48[k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out_49[k] = R11_00;
-        out_50[k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out_51[k] = R14_21 * lever17_1 - R14_11 * lever17_2;
-        out_52[k] = R17_11 * lever18_2 - R17_21 * lever18_1;
-        out_53[k] = R19_00;
-        out_54[k] = R19_01;
-        out_55[k] = R19_10 * lever22_2 - R19_20 * lever22_1;
-        out_56[k] = R23_00;
-        out_57[k] = R23_01;
-        out_58[k] = R23_10 * lever26_2 - R23_20 * lever26_1;
-        out_59[k] = R27_00;
-        out_60[k] = R27_01;
-        out_61[k] = R27_10 * lever31_2 - R27_20 * lever31_1;
-        out_62[k] = R31_11 * lever32_2 - R31_21 * lever32_1;
-        out_63[k] = -lever4_2;
-        out_64[k] = lever5_0 * prep.s_Rx0;
-        out_65[k] = R6_10;
-        out_66[k] = R6_11;
-        out_67[k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out_68[k] = R11_10;
-        out_69[k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out_70[k] = R14_01 * lever17_2 - R14_21 * lever17_0;
-        out_71[k] = R17_21 * lever18_0 - R17_01 * lever18_2;
-        out_72[k] = R19_10;
-        out_73[k] = R19_11;
-        out_74[k] = R19_20 * lever22_0 - R19_00 * lever22_2;
-        out_75[k] = R23_10;
-        out_76[k] = R23_11;
-        out_77[k] = R23_20 * lever26_0 - R23_00 * lever26_2;
-        out_78[k] = R27_10;
-        out_79[k] = R27_11;
-        out_80[k] = R27_20 * lever31_0 - R27_00 * lever31_2;
-        out_81[k] = R31_21 * lever32_0 - R31_01 * lever32_2;
-        out_82[k] = lever4_1;
-        out_83[k] = -lever5_0 * prep.c_Rx0;
-        out_84[k] = R6_20;
-        out_85[k] = R6_21;
-        out_86[k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out_87[k] = R11_20;
-        out_88[k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out_89[k] = R14_11 * lever17_0 - R14_01 * lever17_1;
-        out_90[k] = R17_01 * lever18_1 - R17_11 * lever18_0;
-        out_91[k] = R19_20;
-        out_92[k] = R19_21;
-        out_93[k] = R19_00 * lever22_1 - R19_10 * lever22_0;
-        out_94[k] = R23_20;
-        out_95[k] = R23_21;
-        out_96[k] = R23_00 * lever26_1 - R23_10 * lever26_0;
-        out_97[k] = R27_20;
-        out_98[k] = R27_21;
-        out_99[k] = R27_00 * lever31_1 - R27_10 * lever31_0;
-        out_100[k] = R31_01 * lever32_1 - R31_11 * lever32_0;
-        out_101[k] = -R14_01;
-        out_102[k] = R17_01;
-        out_103[k] = prep.c_Rx0;
-        out_104[k] = -R14_11;
-        out_105[k] = R17_11;
-        out_106[k] = prep.s_Rx0;
-        out_107[k] = -R14_21;
-        out_108[k] = R17_21;
+        out[47][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[48][k] = R6_00;
+        out[49][k] = R6_01;
+        out[50][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[51][k] = R11_00;
+        out[52][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[53][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
+        out[54][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
+        out[55][k] = R19_00;
+        out[56][k] = R19_01;
+        out[57][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
+        out[58][k] = R23_00;
+        out[59][k] = R23_01;
+        out[60][k] = R23_10 * lever26_2 - R23_20 * lever26_1;
+        out[61][k] = R27_00;
+        out[62][k] = R27_01;
+        out[63][k] = R27_10 * lever31_2 - R27_20 * lever31_1;
+        out[64][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
+        out[65][k] = -lever4_2;
+        out[66][k] = lever5_0 * prep.s_Rx0;
+        out[67][k] = R6_10;
+        out[68][k] = R6_11;
+        out[69][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[70][k] = R11_10;
+        out[71][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[72][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
+        out[73][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
+        out[74][k] = R19_10;
+        out[75][k] = R19_11;
+        out[76][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
+        out[77][k] = R23_10;
+        out[78][k] = R23_11;
+        out[79][k] = R23_20 * lever26_0 - R23_00 * lever26_2;
+        out[80][k] = R27_10;
+        out[81][k] = R27_11;
+        out[82][k] = R27_20 * lever31_0 - R27_00 * lever31_2;
+        out[83][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
+        out[84][k] = lever4_1;
+        out[85][k] = -lever5_0 * prep.c_Rx0;
+        out[86][k] = R6_20;
+        out[87][k] = R6_21;
+        out[88][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[89][k] = R11_20;
+        out[90][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[91][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
+        out[92][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
+        out[93][k] = R19_20;
+        out[94][k] = R19_21;
+        out[95][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
+        out[96][k] = R23_20;
+        out[97][k] = R23_21;
+        out[98][k] = R23_00 * lever26_1 - R23_10 * lever26_0;
+        out[99][k] = R27_20;
+        out[100][k] = R27_21;
+        out[101][k] = R27_00 * lever31_1 - R27_10 * lever31_0;
+        out[102][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
+        out[103][k] = -R14_01;
+        out[104][k] = R17_01;
+        out[105][k] = prep.c_Rx0;
+        out[106][k] = -R14_11;
+        out[107][k] = R17_11;
+        out[108][k] = prep.s_Rx0;
+        out[109][k] = -R14_21;
+        out[110][k] = R17_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
-      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
-      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_g_params_pose =
-          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      const int pose = start + k;
       if constexpr ((Outputs & support::pose) != 0u) {
-        // end-frame rotation, row-major
-        if (rotation_pose != nullptr) {
-          rotation_pose[0] = out_0[k];
-          rotation_pose[1] = out_1[k];
-          rotation_pose[2] = out_2[k];
-          rotation_pose[3] = out_3[k];
-          rotation_pose[4] = out_4[k];
-          rotation_pose[5] = out_5[k];
-          rotation_pose[6] = out_6[k];
-          rotation_pose[7] = out_7[k];
-          rotation_pose[8] = out_8[k];
+        if (rotation != nullptr) {
+          support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
-        // tool point in the base frame
-        if (position_pose != nullptr) {
-          position_pose[0] = out_9[k];
-          position_pose[1] = out_10[k];
-          position_pose[2] = out_11[k];
+        if (position != nullptr) {
+          support::copy_rows(out, k, position_rows, position + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        // joint Jacobian, 6 x 6, row-major
-        if (J_pose_q_pose != nullptr) {
-          J_pose_q_pose[0] = out_12[k];
-          J_pose_q_pose[1] = out_13[k];
-          J_pose_q_pose[2] = out_14[k];
-          J_pose_q_pose[3] = out_15[k];
-          J_pose_q_pose[4] = out_16[k];
-          J_pose_q_pose[5] = out_17[k];
-          J_pose_q_pose[6] = out_18[k];
-          J_pose_q_pose[7] = out_19[k];
-          J_pose_q_pose[8] = out_20[k];
-          J_pose_q_pose[9] = out_21[k];
-          J_pose_q_pose[10] = out_22[k];
-          J_pose_q_pose[11] = out_23[k];
-          J_pose_q_pose[12] = out_24[k];
-          J_pose_q_pose[13] = out_25[k];
-          J_pose_q_pose[14] = out_26[k];
-          J_pose_q_pose[15] = out_27[k];
-          J_pose_q_pose[16] = out_28[k];
-          J_pose_q_pose[17] = out_29[k];
-          J_pose_q_pose[18] = out_30[k];
-          J_pose_q_pose[19] = out_31[k];
-          J_pose_q_pose[20] = T(0.0);
-          J_pose_q_pose[21] = out_32[k];
-          J_pose_q_pose[22] = out_33[k];
-          J_pose_q_pose[23] = out_34[k];
-          J_pose_q_pose[24] = out_35[k];
-          J_pose_q_pose[25] = out_36[k];
-          J_pose_q_pose[26] = T(0.0);
-          J_pose_q_pose[27] = out_37[k];
-          J_pose_q_pose[28] = out_38[k];
-          J_pose_q_pose[29] = out_39[k];
-          J_pose_q_pose[30] = out_40[k];
-          J_pose_q_pose[31] = out_41[k];
-          J_pose_q_pose[32] = T(0.0);
-          J_pose_q_pose[33] = out_42[k];
-          J_pose_q_pose[34] = out_43[k];
-          J_pose_q_pose[35] = out_44[k];
+        if (J_pose_q != nullptr) {
+          support::copy_rows(out, k, J_pose_q_rows, J_pose_q + pose * 6 * dof);
         }
       }
       if constexpr ((Outputs & support::measurement) != 0u) {
-        // measurement: tool point, then rotation vector of the end frame
-        if (g_pose != nullptr) {
+        if (g != nullptr) {
           T end_rotation[9];
-          g_pose[0] = out_9[k];
-          g_pose[1] = out_10[k];
-          g_pose[2] = out_11[k];
-          end_rotation[0] = out_0[k];
-          end_rotation[1] = out_1[k];
-          end_rotation[2] = out_2[k];
-          end_rotation[3] = out_3[k];
-          end_rotation[4] = out_4[k];
-          end_rotation[5] = out_5[k];
-          end_rotation[6] = out_6[k];
-          end_rotation[7] = out_7[k];
-          end_rotation[8] = out_8[k];
-          support::rotation_vector(end_rotation, g_pose + 3);
+          support::copy_rows(out, k, g_rows, g + pose * measurement_size);
+          support::copy_rows(out, k, end_rotation_rows, end_rotation);
+          support::rotation_vector(end_rotation, g + pose * measurement_size + 3);
         }
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        // identification Jacobian, 6 x 28, row-major
-        if (J_g_params_pose != nullptr) {
-          J_g_params_pose[0] = T(1.0);
-          J_g_params_pose[1] = T(0.0);
-          J_g_params_pose[2] = T(0.0);
-          J_g_params_pose[3] = T(0.0);
-          J_g_params_pose[4] = out_45[k];
-          J_g_params_pose[5] = out_12[k];
-          J_g_params_pose[6] = out_46[k];
-          J_g_params_pose[7] = out_47[k];
-          J_g_params_pose[8] = out_48[k];
-          J_g_params_pose[9] = out_13[k];
-          J_g_params_pose[10] = out_49[k];
-          J_g_params_pose[11] = out_50[k];
-          J_g_params_pose[12] = out_14[k];
-          J_g_params_pose[13] = out_51[k];
-          J_g_params_pose[14] = out_52[k];
-          J_g_params_pose[15] = out_15[k];
-          J_g_params_pose[16] = out_53[k];
-          J_g_params_pose[17] = out_54[k];
-          J_g_params_pose[18] = out_55[k];
-          J_g_params_pose[19] = out_16[k];
-          J_g_params_pose[20] = out_56[k];
-          J_g_params_pose[21] = out_57[k];
-          J_g_params_pose[22] = out_58[k];
-          J_g_params_pose[23] = out_17[k];
-          J_g_params_pose[24] = out_59[k];
-          J_g_params_pose[25] = out_60[k];
-          J_g_params_pose[26] = out_61[k];
-          J_g_params_pose[27] = out_62[k];
-          J_g_params_pose[28] = T(0.0);
-          J_g_params_pose[29] = T(1.0);
-          J_g_params_pose[30] = T(0.0);
-          J_g_params_pose[31] = out_63[k];
-          J_g_params_pose[32] = out_64[k];
-          J_g_params_pose[33] = out_18[k];
-          J_g_params_pose[34] = out_65[k];
-          J_g_params_pose[35] = out_66[k];
-          J_g_params_pose[36] = out_67[k];
-          J_g_params_pose[37] = out_19[k];
-          J_g_params_pose[38] = out_68[k];
-          J_g_params_pose[39] = out_69[k];
-          J_g_params_pose[40] = out_20[k];
-          J_g_params_pose[41] = out_70[k];
-          J_g_params_pose[42] = out_71[k];
-          J_g_params_pose[43] = out_21[k];
-          J_g_params_pose[44] = out_72[k];
-          J_g_params_pose[45] = out_73[k];
-          J_g_params_pose[46] = out_74[k];
-          J_g_params_pose[47] = out_22[k];
-          J_g_params_pose[48] = out_75[k];
-          J_g_params_pose[49] = out_76[k];
-          J_g_params_pose[50] = out_77[k];
-          J_g_params_pose[51] = out_23[k];
-          J_g_params_pose[52] = out_78[k];
-          J_g_params_pose[53] = out_79[k];
-          J_g_params_pose[54] = out_80[k];
-          J_g_params_pose[55] = out_81[k];
-          J_g_params_pose[56] = T(0.0);
-          J_g_params_pose[57] = T(0.0);
-          J_g_params_pose[58] = T(1.0);
-          J_g_params_pose[59] = out_82[k];
-          J_g_params_pose[60] = out_83[k];
-          J_g_params_pose[61] = out_24[k];
-          J_g_params_pose[62] = out_84[k];
-          J_g_params_pose[63] = out_85[k];
-          J_g_params_pose[64] = out_86[k];
-          J_g_params_pose[65] = out_25[k];
-          J_g_params_pose[66] = out_87[k];
-          J_g_params_pose[67] = out_88[k];
-          J_g_params_pose[68] = out_26[k];
-          J_g_params_pose[69] = out_89[k];
-          J_g_params_pose[70] = out_90[k];
-          J_g_params_pose[71] = out_27[k];
-          J_g_params_pose[72] = out_91[k];
-          J_g_params_pose[73] = out_92[k];
-          J_g_params_pose[74] = out_93[k];
-          J_g_params_pose[75] = out_28[k];
-          J_g_params_pose[76] = out_94[k];
-          J_g_params_pose[77] = out_95[k];
-          J_g_params_pose[78] = out_96[k];
-          J_g_params_pose[79] = out_29[k];
-          J_g_params_pose[80] = out_97[k];
-          J_g_params_pose[81] = out_98[k];
-          J_g_params_pose[82] = out_99[k];
-          J_g_params_pose[83] = out_100[k];
-          J_g_params_pose[84] = T(0.0);
-          J_g_params_pose[85] = T(0.0);
-          J_g_params_pose[86] = T(0.0);
-          J_g_params_pose[87] = T(1.0);
-          J_g_params_pose[88] = T(0.0);
-          J_g_params_pose[89] = out_30[k];
-          J_g_params_pose[90] = T(0.0);
-          J_g_params_pose[91] = T(0.0);
-          J_g_params_pose[92] = out_46[k];
-          J_g_params_pose[93] = out_31[k];
-          J_g_params_pose[94] = T(0.0);
-          J_g_params_pose[95] = out_49[k];
-          J_g_params_pose[96] = T(0.0);
-          J_g_params_pose[97] = out_101[k];
-          J_g_params_pose[98] = out_102[k];
-          J_g_params_pose[99] = out_32[k];
-          J_g_params_pose[100] = T(0.0);
-          J_g_params_pose[101] = T(0.0);
-          J_g_params_pose[102] = out_53[k];
-          J_g_params_pose[103] = out_33[k];
-          J_g_params_pose[104] = T(0.0);
-          J_g_params_pose[105] = T(0.0);
-          J_g_params_pose[106] = out_56[k];
-          J_g_params_pose[107] = out_34[k];
-          J_g_params_pose[108] = T(0.0);
-          J_g_params_pose[109] = T(0.0);
-          J_g_params_pose[110] = out_59[k];
-          J_g_params_pose[111] = out_1[k];
-          J_g_params_pose[112] = T(0.0);
-          J_g_params_pose[113] = T(0.0);
-          J_g_params_pose[114] = T(0.0);
-          J_g_params_pose[115] = T(0.0);
-          J_g_params_pose[116] = out_103[k];
-          J_g_params_pose[117] = out_35[k];
-          J_g_params_pose[118] = T(0.0);
-          J_g_params_pose[119] = T(0.0);
-          J_g_params_pose[120] = out_65[k];
-          J_g_params_pose[121] = out_36[k];
-          J_g_params_pose[122] = T(0.0);
-          J_g_params_pose[123] = out_68[k];
-          J_g_params_pose[124] = T(0.0);
-          J_g_params_pose[125] = out_104[k];
-          J_g_params_pose[126] = out_105[k];
-          J_g_params_pose[127] = out_37[k];
-          J_g_params_pose[128] = T(0.0);
-          J_g_params_pose[129] = T(0.0);
-          J_g_params_pose[130] = out_72[k];
-          J_g_params_pose[131] = out_38[k];
-          J_g_params_pose[132] = T(0.0);
-          J_g_params_pose[133] = T(0.0);
-          J_g_params_pose[134] = out_75[k];
-          J_g_params_pose[135] = out_39[k];
-          J_g_params_pose[136] = T(0.0);
-          J_g_params_pose[137] = T(0.0);
-          J_g_params_pose[138] = out_78[k];
-          J_g_params_pose[139] = out_4[k];
-          J_g_params_pose[140] = T(0.0);
-          J_g_params_pose[141] = T(0.0);
-          J_g_params_pose[142] = T(0.0);
-          J_g_params_pose[143] = T(0.0);
-          J_g_params_pose[144] = out_106[k];
-          J_g_params_pose[145] = out_40[k];
-          J_g_params_pose[146] = T(0.0);
-          J_g_params_pose[147] = T(0.0);
-          J_g_params_pose[148] = out_84[k];
-          J_g_params_pose[149] = out_41[k];
-          J_g_params_pose[150] = T(0.0);
-          J_g_params_pose[151] = out_87[k];
-          J_g_params_pose[152] = T(0.0);
-          J_g_params_pose[153] = out_107[k];
-          J_g_params_pose[154] = out_108[k];
-          J_g_params_pose[155] = out_42[k];
-          J_g_params_pose[156] = T(0.0);
-          J_g_params_pose[157] = T(0.0);
-          J_g_params_pose[158] = out_91[k];
-          J_g_params_pose[159] = out_43[k];
-          J_g_params_pose[160] = T(0.0);
-          J_g_params_pose[161] = T(0.0);
-          J_g_params_pose[162] = out_94[k];
-          J_g_params_pose[163] = out_44[k];
-          J_g_params_pose[164] = T(0.0);
-          J_g_params_pose[165] = T(0.0);
-          J_g_params_pose[166] = out_97[k];
-          J_g_params_pose[167] = out_7[k];
+        if (J_g_params != nullptr) {
+          support::copy_rows(out, k, J_g_params_rows, J_g_params + pose * measurement_size * parameter_count);
         }
       }
     }
@@ -1284,7 +1048,10 @@ Prepared<T> prepare(const T* params) noexcept {
 inline constexpr Prepared<double> prepared_nominal =
     detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
 
-// Operation counts per pose, for the functions below.
+// Operations per pose as the generator counted them (support::OperationCount:
+// sine and cosine evaluations, multiplications, additions); prepare_cost is
+// per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
+// measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 135};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 165};
@@ -1298,7 +1065,6 @@ inline constexpr support::OperationCount measure_batch_cost = {10, 278, 219};
 
 // End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
 // skip), tool point position (3).
-// Cost: 10 sin/cos, 196 multiplications, 135 additions.
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1307,7 +1073,6 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 10 sin/cos, 226 multiplications, 165 additions.
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1325,8 +1090,6 @@ void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* positi
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 10 sin/cos, 278 multiplications, 224 additions;
-// without: 10 sin/cos, 196 multiplications, 135 additions.
 template <class T, class P>
 void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1348,14 +1111,12 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 // i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
 // g measurement_size, J_g_params measurement_size * parameter_count);
 // nullptr skips an optional output as above.
-// Cost per pose: 10 sin/cos, 196 multiplications, 130 additions.
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
 }
 
-// Cost per pose: 10 sin/cos, 226 multiplications, 160 additions.
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1371,7 +1132,6 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
   detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
 }
 
-// Cost per pose: 10 sin/cos, 278 multiplications, 219 additions.
 template <class T, class P>
 void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1386,8 +1146,9 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/). P is
-// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+// The functions above bundled as a type, for generic code (runtime/): the
+// same arguments (outputs last, nullptr allowed), the scalar T optionally
+// explicit.
 namespace this_model = ::kinsynth::generated::stanford_pose;
 struct Kinematics {
   static constexpr int dof = this_model::dof;
@@ -1405,38 +1166,37 @@ struct Kinematics {
   static Prepared<T> prepare(const T* params) noexcept {
     return this_model::prepare(params);
   }
-  template <class T, class P>
-  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics(q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure(q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure(const T* q, const P& params, Out... out) noexcept {
+    this_model::measure<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                                            T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::measure_batch<T>(count, q, params, out...);
   }
 };
 

@@ -73,7 +73,6 @@ struct Prepared {
 
 namespace detail {
 
-// Cost: 14 sin/cos, 4 multiplications, 2 additions.
 template <class T, class SinCos>
 constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   Prepared<T> prep{};
@@ -453,6 +452,24 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
                     T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
+  // The rows of out that each output copies.
+  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int J_pose_q_rows[] = {
+      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
+      30, 31, 32, 33, 34, 2,  35, 36, 32, 37, 38, 5,  39, 40, 32, 41, 42, 8,
+  };
+  static constexpr int g_rows[] = {9, 10, 11};
+  static constexpr int J_g_params_rows[] = {
+      43, 32, 32, 32, 44, 12, 45, 46, 47, 13, 48, 49, 14, 50, 51, 15, 52, 53, 54, 16, 55, 0, 1,
+      32, 43, 32, 56, 57, 18, 58, 59, 60, 19, 61, 62, 20, 63, 64, 21, 65, 66, 67, 22, 68, 3, 4,
+      32, 32, 43, 69, 70, 24, 71, 72, 73, 25, 74, 75, 26, 76, 77, 27, 78, 79, 80, 28, 81, 6, 7,
+  };
+  T out[82][block];
+  for (int k = 0; k < block; ++k) {
+    out[32][k] = T(0.0);
+    out[43][k] = T(1.0);
+  }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
     // The block's joint values, zero past the last pose.
@@ -477,18 +494,6 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       support::sincos(joint_values_5[k], table_s_q6[k], table_c_q6[k]);
     }
     // The outputs of all 8 poses.
-    T out_0[block], out_1[block], out_2[block], out_3[block], out_4[block], out_5[block], out_6[block], out_7[block];
-    T out_8[block], out_9[block], out_10[block], out_11[block], out_12[block], out_13[block], out_14[block];
-    T out_15[block], out_16[block], out_17[block], out_18[block], out_19[block], out_20[block], out_21[block];
-    T out_22[block], out_23[block], out_24[block], out_25[block], out_26[block], out_27[block], out_28[block];
-    T out_29[block], out_30[block], out_31[block], out_32[block], out_33[block], out_34[block], out_35[block];
-    T out_36[block], out_37[block], out_38[block], out_39[block], out_40[block], out_41[block], out_42[block];
-    T out_43[block], out_44[block], out_45[block], out_46[block], out_47[block], out_48[block], out_49[block];
-    T out_50[block], out_51[block], out_52[block], out_53[block], out_54[block], out_55[block], out_56[block];
-    T out_57[block], out_58[block], out_59[block], out_60[block], out_61[block], out_62[block], out_63[block];
-    T out_64[block], out_65[block], out_66[block], out_67[block], out_68[block], out_69[block], out_70[block];
-    T out_71[block], out_72[block], out_73[block], out_74[block], out_75[block], out_76[block], out_77[block];
-    T out_78[block], out_79[block];
     for (int k = 0; k < block; ++k) {
       const T c_q1 = table_c_q1[k];
       const T s_q1 = table_s_q1[k];
@@ -670,262 +675,121 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever26_1 = tool_1 - p24_1;
       const T lever26_2 = tool_2 - p24_2;
       if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_0[k] = R26_00;
-        out_1[k] = R26_01;
+        out[0][k] = R26_00;
+        out[1][k] = R26_01;
+        out[3][k] = R26_10;
+        out[4][k] = R26_11;
+        out[6][k] = R26_20;
+        out[7][k] = R26_21;
       }
       if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_2[k] = -R23_01;
-      }
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_3[k] = R26_10;
-        out_4[k] = R26_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_5[k] = -R23_11;
-      }
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
-        out_6[k] = R26_20;
-        out_7[k] = R26_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
-        out_8[k] = -R23_21;
+        out[2][k] = -R23_01;
+        out[5][k] = -R23_11;
+        out[8][k] = -R23_21;
       }
       if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out_9[k] = tool_0;
-        out_10[k] = tool_1;
-        out_11[k] = tool_2;
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
       }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_12[k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out_13[k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out_14[k] = R14_02;
-        out_15[k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out_16[k] = R22_12 * lever23_2 - R22_22 * lever23_1;
+        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[14][k] = R14_02;
+        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[16][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
+        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[19][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[20][k] = R14_12;
+        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[22][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
+        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[25][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[26][k] = R14_22;
+        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[28][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_17[k] = R23_21 * lever26_1 - R23_11 * lever26_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_18[k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out_19[k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out_20[k] = R14_12;
-        out_21[k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out_22[k] = R22_22 * lever23_0 - R22_02 * lever23_2;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_23[k] = R23_01 * lever26_2 - R23_21 * lever26_0;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out_24[k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out_25[k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out_26[k] = R14_22;
-        out_27[k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out_28[k] = R22_02 * lever23_1 - R22_12 * lever23_0;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out_29[k] = R23_11 * lever26_0 - R23_01 * lever26_1;
-        out_30[k] = prep.s_Ry0;
-        out_31[k] = R10_02;
-        out_32[k] = R18_02;
-        out_33[k] = R22_02;
-        out_34[k] = prep.R5_12;
-        out_35[k] = R10_12;
-        out_36[k] = R18_12;
-        out_37[k] = R22_12;
-        out_38[k] = prep.R5_22;
-        out_39[k] = R10_22;
-        out_40[k] = R18_22;
-        out_41[k] = R22_22;
+        out[17][k] = R23_21 * lever26_1 - R23_11 * lever26_2;
+        out[23][k] = R23_01 * lever26_2 - R23_21 * lever26_0;
+        out[29][k] = R23_11 * lever26_0 - R23_01 * lever26_1;
+        out[30][k] = prep.s_Ry0;
+        out[31][k] = R10_02;
+        out[33][k] = R18_02;
+        out[34][k] = R22_02;
+        out[35][k] = prep.R5_12;
+        out[36][k] = R10_12;
+        out[37][k] = R18_12;
+        out[38][k] = R22_12;
+        out[39][k] = prep.R5_22;
+        out[40][k] = R10_22;
+        out[41][k] = R18_22;
+        out[42][k] = R22_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out_42[k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out_43[k] = R6_00;
-        out_44[k] = R6_01;
-        out_45[k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out_46[k] = R11_00;
-        out_47[k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out_48[k] = R14_21 * lever17_1 - R14_11 * lever17_2;
-        out_49[k] = R17_11 * lever18_2 - R17_21 * lever18_1;
-        out_50[k] = R19_00;
-        out_51[k] = R19_01;
-        out_52[k] = R19_10 * lever22_2 - R19_20 * lever22_1;
-        out_53[k] = R23_01;
-        out_54[k] = -lever4_2;
-        out_55[k] = lever5_0 * prep.s_Rx0;
-        out_56[k] = R6_10;
-        out_57[k] = R6_11;
-        out_58[k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out_59[k] = R11_10;
-        out_60[k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out_61[k] = R14_01 * lever17_2 - R14_21 * lever17_0;
-        out_62[k] = R17_21 * lever18_0 - R17_01 * lever18_2;
-        out_63[k] = R19_10;
-        out_64[k] = R19_11;
-        out_65[k] = R19_20 * lever22_0 - R19_00 * lever22_2;
-        out_66[k] = R23_11;
-        out_67[k] = lever4_1;
-        out_68[k] = -lever5_0 * prep.c_Rx0;
-        out_69[k] = R6_20;
-        out_70[k] = R6_21;
-        out_71[k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out_72[k] = R11_20;
-        out_73[k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out_74[k] = R14_11 * lever17_0 - R14_01 * lever17_1;
-        out_75[k] = R17_01 * lever18_1 - R17_11 * lever18_0;
-        out_76[k] = R19_20;
-        out_77[k] = R19_21;
-        out_78[k] = R19_00 * lever22_1 - R19_10 * lever22_0;
-        out_79[k] = R23_21;
+        out[44][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[45][k] = R6_00;
+        out[46][k] = R6_01;
+        out[47][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[48][k] = R11_00;
+        out[49][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[50][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
+        out[51][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
+        out[52][k] = R19_00;
+        out[53][k] = R19_01;
+        out[54][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
+        out[55][k] = R23_01;
+        out[56][k] = -lever4_2;
+        out[57][k] = lever5_0 * prep.s_Rx0;
+        out[58][k] = R6_10;
+        out[59][k] = R6_11;
+        out[60][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[61][k] = R11_10;
+        out[62][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[63][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
+        out[64][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
+        out[65][k] = R19_10;
+        out[66][k] = R19_11;
+        out[67][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
+        out[68][k] = R23_11;
+        out[69][k] = lever4_1;
+        out[70][k] = -lever5_0 * prep.c_Rx0;
+        out[71][k] = R6_20;
+        out[72][k] = R6_21;
+        out[73][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[74][k] = R11_20;
+        out[75][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[76][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
+        out[77][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
+        out[78][k] = R19_20;
+        out[79][k] = R19_21;
+        out[80][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
+        out[81][k] = R23_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
-      T* const rotation_pose = rotation == nullptr ? nullptr : rotation + (start + k) * 9;
-      T* const position_pose = position == nullptr ? nullptr : position + (start + k) * 3;
-      T* const J_pose_q_pose = J_pose_q == nullptr ? nullptr : J_pose_q + (start + k) * 6 * dof;
-      T* const g_pose = g == nullptr ? nullptr : g + (start + k) * measurement_size;
-      T* const J_g_params_pose =
-          J_g_params == nullptr ? nullptr : J_g_params + (start + k) * measurement_size * parameter_count;
+      const int pose = start + k;
       if constexpr ((Outputs & support::pose) != 0u) {
-        // end-frame rotation, row-major
-        if (rotation_pose != nullptr) {
-          rotation_pose[0] = out_0[k];
-          rotation_pose[1] = out_1[k];
-          rotation_pose[2] = out_2[k];
-          rotation_pose[3] = out_3[k];
-          rotation_pose[4] = out_4[k];
-          rotation_pose[5] = out_5[k];
-          rotation_pose[6] = out_6[k];
-          rotation_pose[7] = out_7[k];
-          rotation_pose[8] = out_8[k];
+        if (rotation != nullptr) {
+          support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
-        // tool point in the base frame
-        if (position_pose != nullptr) {
-          position_pose[0] = out_9[k];
-          position_pose[1] = out_10[k];
-          position_pose[2] = out_11[k];
+        if (position != nullptr) {
+          support::copy_rows(out, k, position_rows, position + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        // joint Jacobian, 6 x 6, row-major
-        if (J_pose_q_pose != nullptr) {
-          J_pose_q_pose[0] = out_12[k];
-          J_pose_q_pose[1] = out_13[k];
-          J_pose_q_pose[2] = out_14[k];
-          J_pose_q_pose[3] = out_15[k];
-          J_pose_q_pose[4] = out_16[k];
-          J_pose_q_pose[5] = out_17[k];
-          J_pose_q_pose[6] = out_18[k];
-          J_pose_q_pose[7] = out_19[k];
-          J_pose_q_pose[8] = out_20[k];
-          J_pose_q_pose[9] = out_21[k];
-          J_pose_q_pose[10] = out_22[k];
-          J_pose_q_pose[11] = out_23[k];
-          J_pose_q_pose[12] = out_24[k];
-          J_pose_q_pose[13] = out_25[k];
-          J_pose_q_pose[14] = out_26[k];
-          J_pose_q_pose[15] = out_27[k];
-          J_pose_q_pose[16] = out_28[k];
-          J_pose_q_pose[17] = out_29[k];
-          J_pose_q_pose[18] = out_30[k];
-          J_pose_q_pose[19] = out_31[k];
-          J_pose_q_pose[20] = T(0.0);
-          J_pose_q_pose[21] = out_32[k];
-          J_pose_q_pose[22] = out_33[k];
-          J_pose_q_pose[23] = out_2[k];
-          J_pose_q_pose[24] = out_34[k];
-          J_pose_q_pose[25] = out_35[k];
-          J_pose_q_pose[26] = T(0.0);
-          J_pose_q_pose[27] = out_36[k];
-          J_pose_q_pose[28] = out_37[k];
-          J_pose_q_pose[29] = out_5[k];
-          J_pose_q_pose[30] = out_38[k];
-          J_pose_q_pose[31] = out_39[k];
-          J_pose_q_pose[32] = T(0.0);
-          J_pose_q_pose[33] = out_40[k];
-          J_pose_q_pose[34] = out_41[k];
-          J_pose_q_pose[35] = out_8[k];
+        if (J_pose_q != nullptr) {
+          support::copy_rows(out, k, J_pose_q_rows, J_pose_q + pose * 6 * dof);
         }
       }
       if constexpr ((Outputs & support::measurement) != 0u) {
-        // measurement: tool point
-        if (g_pose != nullptr) {
-          g_pose[0] = out_9[k];
-          g_pose[1] = out_10[k];
-          g_pose[2] = out_11[k];
+        if (g != nullptr) {
+          support::copy_rows(out, k, g_rows, g + pose * measurement_size);
         }
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        // identification Jacobian, 3 x 23, row-major
-        if (J_g_params_pose != nullptr) {
-          J_g_params_pose[0] = T(1.0);
-          J_g_params_pose[1] = T(0.0);
-          J_g_params_pose[2] = T(0.0);
-          J_g_params_pose[3] = T(0.0);
-          J_g_params_pose[4] = out_42[k];
-          J_g_params_pose[5] = out_12[k];
-          J_g_params_pose[6] = out_43[k];
-          J_g_params_pose[7] = out_44[k];
-          J_g_params_pose[8] = out_45[k];
-          J_g_params_pose[9] = out_13[k];
-          J_g_params_pose[10] = out_46[k];
-          J_g_params_pose[11] = out_47[k];
-          J_g_params_pose[12] = out_14[k];
-          J_g_params_pose[13] = out_48[k];
-          J_g_params_pose[14] = out_49[k];
-          J_g_params_pose[15] = out_15[k];
-          J_g_params_pose[16] = out_50[k];
-          J_g_params_pose[17] = out_51[k];
-          J_g_params_pose[18] = out_52[k];
-          J_g_params_pose[19] = out_16[k];
-          J_g_params_pose[20] = out_53[k];
-          J_g_params_pose[21] = out_0[k];
-          J_g_params_pose[22] = out_1[k];
-          J_g_params_pose[23] = T(0.0);
-          J_g_params_pose[24] = T(1.0);
-          J_g_params_pose[25] = T(0.0);
-          J_g_params_pose[26] = out_54[k];
-          J_g_params_pose[27] = out_55[k];
-          J_g_params_pose[28] = out_18[k];
-          J_g_params_pose[29] = out_56[k];
-          J_g_params_pose[30] = out_57[k];
-          J_g_params_pose[31] = out_58[k];
-          J_g_params_pose[32] = out_19[k];
-          J_g_params_pose[33] = out_59[k];
-          J_g_params_pose[34] = out_60[k];
-          J_g_params_pose[35] = out_20[k];
-          J_g_params_pose[36] = out_61[k];
-          J_g_params_pose[37] = out_62[k];
-          J_g_params_pose[38] = out_21[k];
-          J_g_params_pose[39] = out_63[k];
-          J_g_params_pose[40] = out_64[k];
-          J_g_params_pose[41] = out_65[k];
-          J_g_params_pose[42] = out_22[k];
-          J_g_params_pose[43] = out_66[k];
-          J_g_params_pose[44] = out_3[k];
-          J_g_params_pose[45] = out_4[k];
-          J_g_params_pose[46] = T(0.0);
-          J_g_params_pose[47] = T(0.0);
-          J_g_params_pose[48] = T(1.0);
-          J_g_params_pose[49] = out_67[k];
-          J_g_params_pose[50] = out_68[k];
-          J_g_params_pose[51] = out_24[k];
-          J_g_params_pose[52] = out_69[k];
-          J_g_params_pose[53] = out_70[k];
-          J_g_params_pose[54] = out_71[k];
-          J_g_params_pose[55] = out_25[k];
-          J_g_params_pose[56] = out_72[k];
-          J_g_params_pose[57] = out_73[k];
-          J_g_params_pose[58] = out_26[k];
-          J_g_params_pose[59] = out_74[k];
-          J_g_params_pose[60] = out_75[k];
-          J_g_params_pose[61] = out_27[k];
-          J_g_params_pose[62] = out_76[k];
-          J_g_params_pose[63] = out_77[k];
-          J_g_params_pose[64] = out_78[k];
-          J_g_params_pose[65] = out_28[k];
-          J_g_params_pose[66] = out_79[k];
-          J_g_params_pose[67] = out_6[k];
-          J_g_params_pose[68] = out_7[k];
+        if (J_g_params != nullptr) {
+          support::copy_rows(out, k, J_g_params_rows, J_g_params + pose * measurement_size * parameter_count);
         }
       }
     }
@@ -953,7 +817,10 @@ Prepared<T> prepare(const T* params) noexcept {
 inline constexpr Prepared<double> prepared_nominal =
     detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
 
-// Operation counts per pose, for the functions below.
+// Operations per pose as the generator counted them (support::OperationCount:
+// sine and cosine evaluations, multiplications, additions); prepare_cost is
+// per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
+// measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {10, 157, 115};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 187, 148};
@@ -967,7 +834,6 @@ inline constexpr support::OperationCount measure_batch_cost = {10, 215, 170};
 
 // End pose at joint values q (dof): rotation 3x3 row-major (nullptr to
 // skip), tool point position (3).
-// Cost: 10 sin/cos, 157 multiplications, 115 additions.
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -976,7 +842,6 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
 // point, then angular rows, base frame.
-// Cost: 10 sin/cos, 187 multiplications, 148 additions.
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -994,8 +859,6 @@ void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* positi
 // Measurement g (measurement_size: tool point) and its
 // identification Jacobian J_g_params (measurement_size x parameter_count,
 // row-major); either may be nullptr.
-// Cost with the Jacobian: 10 sin/cos, 215 multiplications, 174 additions;
-// without: 10 sin/cos, 157 multiplications, 115 additions.
 template <class T, class P>
 void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1017,14 +880,12 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 // i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
 // g measurement_size, J_g_params measurement_size * parameter_count);
 // nullptr skips an optional output as above.
-// Cost per pose: 10 sin/cos, 157 multiplications, 111 additions.
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
 }
 
-// Cost per pose: 10 sin/cos, 187 multiplications, 141 additions.
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1040,7 +901,6 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
   detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
 }
 
-// Cost per pose: 10 sin/cos, 215 multiplications, 170 additions.
 template <class T, class P>
 void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
@@ -1055,8 +915,9 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   }
 }
 
-// The functions above bundled as a type, for generic code (runtime/). P is
-// `const T*` (the parameters) or `Prepared<T>` (taken by reference).
+// The functions above bundled as a type, for generic code (runtime/): the
+// same arguments (outputs last, nullptr allowed), the scalar T optionally
+// explicit.
 namespace this_model = ::kinsynth::generated::stanford_position;
 struct Kinematics {
   static constexpr int dof = this_model::dof;
@@ -1074,38 +935,37 @@ struct Kinematics {
   static Prepared<T> prepare(const T* params) noexcept {
     return this_model::prepare(params);
   }
-  template <class T, class P>
-  static void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics(q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian(q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian(q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian(const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure(q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure(const T* q, const P& params, Out... out) noexcept {
+    this_model::measure<T>(q, params, out...);
   }
-  template <class T, class P>
-  static void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
-    this_model::forward_kinematics_batch(count, q, params, rotation, position);
+  template <class T, class P, class... Out>
+  static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::forward_kinematics_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
-    this_model::joint_jacobian_batch(count, q, params, J_pose_q);
+  template <class T, class P, class... Out>
+  static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                                            T* J_pose_q) noexcept {
-    this_model::pose_and_joint_jacobian_batch(count, q, params, rotation, position, J_pose_q);
+  template <class T, class P, class... Out>
+  static void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::pose_and_joint_jacobian_batch<T>(count, q, params, out...);
   }
-  template <class T, class P>
-  static void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
-    this_model::measure_batch(count, q, params, g, J_g_params);
+  template <class T, class P, class... Out>
+  static void measure_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::measure_batch<T>(count, q, params, out...);
   }
 };
 

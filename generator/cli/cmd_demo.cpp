@@ -1,5 +1,6 @@
 // kinsynth demo: the main job on the built-in PUMA-560.
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -73,17 +74,24 @@ void demo_codegen(const Model& reduced) {
       reduced, Measurement::Position, {"puma560", "kinsynth generate puma560_position.kin --measure position"});
   std::cout << "\n== Generated code for that model (`kinsynth generate MODEL --measure position --name puma560 "
                "--out DIR`; docs/codegen.md)\n";
+  // The header states each function's cost as
+  // `inline constexpr support::OperationCount NAME_cost = {sin/cos, multiplications, additions};`.
+  const std::string cost_declaration = "inline constexpr support::OperationCount ";
   for (const GeneratedFile& f : files) {
     std::istringstream lines(f.contents);
-    std::string line, previous_signature;
+    std::string line;
     int count = 0;
     while (std::getline(lines, line)) {
       ++count;
-      if (line.rfind("// Cost", 0) == 0) previous_signature = line.substr(3);
-      if (line.rfind("void ", 0) == 0 && !previous_signature.empty()) {
-        std::cout << "  " << line.substr(5, line.find('(') - 5) << ": " << previous_signature << "\n";
-        previous_signature.clear();
-      }
+      if (line.rfind(cost_declaration, 0) != 0) continue;
+      const std::size_t name_end = line.find("_cost = {");
+      int trig = 0, multiplications = 0, additions = 0;
+      if (name_end == std::string::npos ||
+          std::sscanf(line.c_str() + name_end + 9, "%d, %d, %d", &trig, &multiplications, &additions) != 3)
+        continue;
+      std::cout << fmt::format("  {}: {} sin/cos, {} multiplications, {} additions\n",
+                               line.substr(cost_declaration.size(), name_end - cost_declaration.size()), trig,
+                               multiplications, additions);
     }
     std::cout << f.name << ": " << count << " lines, standard library only, no allocation, noexcept\n";
   }
