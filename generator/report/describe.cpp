@@ -1,11 +1,11 @@
-#include "cli/report.hpp"
+#include "report/describe.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
 
-namespace kinsynth::cli {
+namespace kinsynth {
 
 std::string format_value(double v, Motion dimension) {
   if (dimension == Motion::Translation) return fmt::format("{:.6g} m", v);
@@ -71,4 +71,4 @@ std::string describe_pose(const Eigen::Isometry3d& pose) {
   return out;
 }
 
-}  // namespace kinsynth::cli
+}  // namespace kinsynth
