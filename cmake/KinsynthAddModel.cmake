@@ -40,12 +40,12 @@ function(kinsynth_add_model target)
     message(FATAL_ERROR "kinsynth_add_model(${target}): STRATEGY chooses how the model is synthesised; "
                         "it does not go with AS_WRITTEN")
   endif()
-  if(NOT TARGET kinsynth::generated_support)
-    message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::generated_support target; "
-                        "call find_package(kinsynth) first")
-  endif()
   if(NOT TARGET kinsynth::kinsynth)
     message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::kinsynth executable; "
+                        "call find_package(kinsynth) first")
+  endif()
+  if(NOT TARGET kinsynth::generated_support)
+    message(FATAL_ERROR "kinsynth_add_model(${target}): no kinsynth::generated_support target; "
                         "call find_package(kinsynth) first")
   endif()
 

@@ -37,7 +37,7 @@ TEST_CASE("a malformed placeholder is an error") {
 }
 
 TEST_CASE("the header template is compiled in, and an unknown template is an error") {
-  CHECK(template_text("model_header.hpp.in").find("{{forward_kinematics_body}}") != std::string_view::npos);
+  CHECK(template_text("model_header.hpp.in").find("{{evaluate_body}}") != std::string_view::npos);
   CHECK_THROWS_AS(template_text("missing.in"), CodegenError);
 }
 

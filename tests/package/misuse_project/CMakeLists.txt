@@ -1,7 +1,7 @@
 # Configured by add_model_errors_test with -DMISUSE=<case>: each case calls
 # kinsynth_add_model() wrongly and must stop the configuration with a
-# message naming the mistake. Nothing is ever built, so the generator is a
-# stand-in imported target.
+# message naming the mistake. Nothing is ever built, so the generator and
+# the support header's target are stand-in imported targets.
 cmake_minimum_required(VERSION 3.22)
 project(kinsynth_misuse LANGUAGES NONE)
 include("${KINSYNTH_SOURCE_DIR}/cmake/KinsynthAddModel.cmake")
@@ -10,6 +10,7 @@ set(model "${KINSYNTH_SOURCE_DIR}/examples/robots/planar2r.kin")
 if(NOT MISUSE STREQUAL "no_generator")
   add_executable(kinsynth::kinsynth IMPORTED)
   set_target_properties(kinsynth::kinsynth PROPERTIES IMPORTED_LOCATION "${CMAKE_COMMAND}")
+  add_library(kinsynth::generated_support INTERFACE IMPORTED)
 endif()
 
 if(MISUSE STREQUAL "unknown_measure")
