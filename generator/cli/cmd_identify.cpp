@@ -78,7 +78,8 @@ void register_identify(CLI::App& app) {
   add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name; best a reduced model");
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--out", opt->out, "write the calibrated model to this file");
-  cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit (default 30)");
+  cmd->add_option("--max-iterations", opt->max_iterations, "Gauss-Newton iteration limit, 1 to 10000 (default 30)")
+      ->check(CLI::Range(1, 10000));
   cmd->add_option("--report", opt->report,
                   "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "
                   "and its JSON into this directory");

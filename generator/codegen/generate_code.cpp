@@ -5,6 +5,7 @@
 #include "codegen/braced_list.hpp"
 #include "codegen/codegen_error.hpp"
 #include "codegen/cpp_printer.hpp"
+#include "codegen/cpp_text.hpp"
 #include "codegen/embedded_templates.hpp"
 #include "codegen/kinematics_code.hpp"
 #include "codegen/template_engine.hpp"
@@ -16,14 +17,6 @@
 namespace kinsynth {
 namespace {
 
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // The chain in the paper's notation, for the header's comment.
 std::string chain_text(const Model& model) {
@@ -42,13 +35,13 @@ std::string chain_text(const Model& model) {
         break;
     }
   }
-  return text.empty() ? "identity" : text;
+  return text.empty() ? "identity" : cpp_comment_text(text);
 }
 
 std::string preamble(const Model& model, Measurement measurement, const CodegenOptions& options) {
-  std::string text = std::string(generated_marker) + " " + KINSYNTH_VERSION + " from the model '" + model.name +
+  std::string text = std::string(generated_marker) + " " + KINSYNTH_VERSION + " from the model '" + cpp_comment_text(model.name) +
                      "' (" + (measurement == Measurement::Pose ? "pose" : "position") + " measurements).\n";
-  if (!options.command.empty()) text += "// Command: " + options.command + "\n";
+  if (!options.command.empty()) text += "// Command: " + cpp_comment_text(options.command) + "\n";
   text += "// DO NOT EDIT: regenerate it from the model instead.";
   return text;
 }
@@ -62,13 +55,13 @@ std::string cost_value(const OperationCount& c) {
 std::string constants(const Model& model, const std::vector<std::size_t>& free) {
   std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, nominal;
   for (const Joint& j : model.joints) {
-    joint_names.push_back(quoted(j.variable));
+    joint_names.push_back(cpp_string_literal(j.variable));
     revolute.push_back(j.type == JointType::Revolute ? "true" : "false");
     lower.push_back(shortest_decimal(j.lower));
     upper.push_back(shortest_decimal(j.upper));
   }
   for (std::size_t i : free) {
-    parameter_names.push_back(quoted(model.parameters[i].name));
+    parameter_names.push_back(cpp_string_literal(model.parameters[i].name));
     nominal.push_back(shortest_decimal(model.parameters[i].nominal));
   }
   return braced_declaration("inline constexpr std::array<std::string_view, dof> joint_names = ", joint_names) +
@@ -83,15 +76,15 @@ std::string constants(const Model& model, const std::vector<std::size_t>& free) 
 }  // namespace
 
 std::vector<GeneratedFile> generate_code(const Model& model, Measurement measurement, const CodegenOptions& options) {
-  if (!is_identifier(options.name))
+  if (const auto problem = cpp_identifier_problem(options.name))
     throw CodegenError("the generated code's name must be a C++ identifier (letters, digits, '_'), got '" +
-                       options.name + "'");
+                       cpp_comment_text(options.name) + "': " + *problem);
   const KinematicsCode code(model, measurement);
   const std::vector<std::size_t> free = code.free_parameters();
   std::map<std::string, std::string> values;
   values["preamble"] = preamble(model, measurement, options);
   values["name"] = options.name;
-  values["model_name"] = model.name.empty() ? options.name : model.name;
+  values["model_name"] = cpp_comment_text(model.name.empty() ? options.name : model.name);
   values["measurement_name"] = measurement == Measurement::Pose ? "pose" : "position";
   values["measurement_layout"] =
       measurement == Measurement::Pose ? "tool point, then rotation vector of the end frame" : "tool point";
