@@ -16,6 +16,7 @@ add_library(kinsynth_codegen STATIC
   cpp_printer.cpp
   cpp_text.cpp
   straight_line_code.cpp
+  braced_list.cpp
   kinematics_code.cpp
   generate_code.cpp)
 target_include_directories(kinsynth_codegen PUBLIC ${PROJECT_SOURCE_DIR}/generator)
