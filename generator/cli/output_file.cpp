@@ -7,9 +7,12 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iostream>
+#include <stdexcept>
 #include <system_error>
 
 #include "cli/command_error.hpp"
+#include "report/html_report.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -118,6 +121,19 @@ void require_distinct_outputs(const std::vector<std::pair<std::string, std::stri
                            "'; the second write would replace the first");
     }
   }
+}
+
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir) {
+  write_report_directory(report, dir, std::cout);
+}
+
+void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir, std::ostream& note) {
+  try {
+    report.write(dir);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(std::string("--report: ") + e.what());
+  }
+  note << "wrote the report " << (dir / "index.html").string() << "\n";
 }
 
 }  // namespace kinsynth::cli
