@@ -41,9 +41,11 @@ TEST_CASE("fig2 at reduced size: predicted gains 1.8-2.4x; a constant offset mov
   const Eigen::VectorXd gain = s.predicted_known.cwiseQuotient(s.predicted_proposed);
   CHECK(gain.minCoeff() > 1.8);
   CHECK(gain.maxCoeff() < 2.45);
-  // The robot parameters do not see the offset (rounding only); the base
-  // offsets shift by exactly it.
-  CHECK(s.largest_robot_change < 1e-9);
+  // The robot parameters do not see the offset: the two fits differ only by
+  // where the solver stops, and its stop rule accepts a Gauss-Newton step of
+  // at most 1e-3 sigma, so the fits agree far inside 1e-3 of the smallest
+  // predicted sigma. The base offsets shift by exactly the offset.
+  CHECK(s.largest_robot_change < 1e-3 * s.predicted_proposed.minCoeff());
   CHECK(s.base_change.x() == doctest::Approx(o.offset.x()).epsilon(1e-6));
   CHECK(s.base_change.y() == doctest::Approx(o.offset.y()).epsilon(1e-6));
   for (std::size_t c = 0; c < s.names.size(); ++c)
