@@ -117,7 +117,7 @@ void register_derive(CLI::App& app) {
                 "estimate each non-zero length L as dL / L, turning lengths into angles (the paper's eq. 31)");
   cmd->add_flag("--latex", opt->latex, "print LaTeX instead of text");
   cmd->add_option("--max-parameters", opt->max_parameters, "refuse models with more columns (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 100));
   cmd->callback([opt] {
     const Model model = load_model_argument(opt->model);
     symbolic::InformationOptions options;

@@ -156,9 +156,10 @@ void register_plan(CLI::App& app) {
   cmd->add_option("--per-axis", opt->per_axis, "readings per joint of the axis and product plans (default 4)");
   cmd->add_option("--sigma", opt->sigma, "measurement noise per coordinate (default 0.2mm)");
   cmd->add_option("--max-configurations", opt->max_configurations,
-                  "largest product plan to evaluate (default 20000); checked before any plan is computed");
+                  "largest product plan to evaluate (default 20000); checked before any plan is computed")
+      ->check(integer_in(1, max_configurations));
   cmd->add_option("--poses", opt->poses, "choose N poses from the candidates (greedy D-optimal start, then exchanges)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, max_configurations));
   cmd->add_option("--candidates", opt->candidates,
                   "with --poses: a count M of random poses within the joint limits (default max(1000, 20 N)), or a "
                   "file of reachable poses in the measurement-file format (joint columns; x, y, z optional)");
@@ -167,7 +168,7 @@ void register_plan(CLI::App& app) {
                   "(minimise the sum of the scaled variances), e (maximise the smallest eigenvalue: best worst "
                   "direction); see docs/estimation.md");
   cmd->add_option("--max-sweeps", opt->max_sweeps, "with --poses: exchange sweeps at most (default 50)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 10000));
   cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
   cmd->add_option("--report", opt->report,
                   "with --poses: write an HTML report with plots (gnuplot) and its JSON into this directory");

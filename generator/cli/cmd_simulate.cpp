@@ -125,7 +125,7 @@ void register_simulate(CLI::App& app) {
       ->check(CLI::Range(0, max_configurations));
   cmd->add_option("--plan", opt->plan, "the configurations of a plan file (kinsynth plan --poses N --out FILE)");
   cmd->add_option("--max-configurations", opt->max_configurations, "largest plan to simulate (default 100000)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, max_configurations));
   cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");

@@ -10,6 +10,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_values.hpp"
 #include "report/gnuplot.hpp"
 #include "report/html_report.hpp"
 #include "cli/output_file.hpp"
@@ -200,7 +201,7 @@ void register_study(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("study", "The paper's simulation studies: fig1 (axis plans) or fig2 (SCARA plans)");
   cmd->add_option("WHICH", opt->which, "fig1 or fig2")->required();
   cmd->add_option("--runs", opt->runs, "simulated runs (default 200 per point for fig1, 100 for fig2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(1, max_configurations));
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
   cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
   cmd->add_option("--report", opt->report, "write an HTML report with plots (gnuplot) and its JSON into this directory");

@@ -1,5 +1,6 @@
 #include "cli/option_values.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 
@@ -29,6 +30,21 @@ CLI::Validator non_negative_integer() {
         return {};
       },
       "INTEGER >= 0");
+}
+
+CLI::Validator integer_in(long long lowest, long long highest) {
+  const std::string range = std::to_string(lowest) + " to " + std::to_string(highest);
+  return CLI::Validator(
+      [lowest, highest, range](std::string& text) -> std::string {
+        long long value = 0;
+        const char* first = text.data() + (text.starts_with('-') ? 1 : 0);
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        const bool digits_only = first != text.data() + text.size() && std::isdigit(static_cast<unsigned char>(*first));
+        if (!digits_only || ec != std::errc() || end != text.data() + text.size() || value < lowest || value > highest)
+          return "must be an integer from " + range + ", got '" + text + "'";
+        return {};
+      },
+      "INTEGER in " + range);
 }
 
 Measurement parse_pose_or_position(const std::string& text, const std::string& option) {

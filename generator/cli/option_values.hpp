@@ -23,6 +23,11 @@ double parse_single_quantity(const std::string& text, Motion dimension, const st
 // message that says so (CLI11's own prints its 309-digit upper bound).
 CLI::Validator non_negative_integer();
 
+// Accepts an integer from `lowest` to `highest` written in digits only, and
+// states both bounds in its message (CLI's own number checks print the
+// largest double, 309 digits, as their upper bound).
+CLI::Validator integer_in(long long lowest, long long highest);
+
 // "position" or "pose". Throws CommandError naming `option`.
 Measurement parse_pose_or_position(const std::string& text, const std::string& option);
 

@@ -164,6 +164,18 @@ std::vector<Case> catalogue() {
       {"--configurations", "not in range"});
   add("negative iterations", {"identify", "planar2r", "--data", data, "--max-iterations", "-5"},
       {"--max-iterations", "-5", "not in range"});
+  // Integer options state their own bounds, never the largest double.
+  add("a negative plan limit of simulate", {"simulate", "planar2r", "--per-axis", "3", "--max-configurations", "-1", "--out", out},
+      {"--max-configurations: must be an integer from 1 to 100000, got '-1'"});
+  add("a fractional pose count", {"plan", "planar2r", "--poses", "2.5"},
+      {"--poses: must be an integer from 1 to 100000, got '2.5'"});
+  add("zero exchange sweeps", {"plan", "planar2r", "--poses", "5", "--max-sweeps", "0"},
+      {"--max-sweeps: must be an integer from 1 to 10000, got '0'"});
+  add("a huge plan limit", {"plan", "planar2r", "--max-configurations", "1e9"},
+      {"--max-configurations: must be an integer from 1 to 100000, got '1e9'"});
+  add("negative runs", {"study", "fig2", "--runs", "-3"}, {"--runs: must be an integer from 1 to 100000, got '-3'"});
+  add("a column limit of derive beyond range", {"derive", "planar2r", "--max-parameters", "1000"},
+      {"--max-parameters: must be an integer from 1 to 100, got '1000'"});
   add("a noise beyond range", {"simulate", "planar2r", "--configurations", "3", "--noise", "1e308", "--out", out, "--force"},
       {"--noise: value '1e308' is out of range"});
   for (const std::string name : {"class", "std", "_Upper", "a__b", "NULL", "9lives", "a-b"})
@@ -218,6 +230,8 @@ TEST_CASE("hostile input to every command is refused cleanly, and old outputs su
     CHECK(read(out) == old_contents);
     CHECK(stray_files(known).empty());
     CHECK(r.output.find(":0:0") == std::string::npos);
+    // The largest double's digits: a bound no user can read.
+    CHECK(r.output.find("1797693134862315") == std::string::npos);
   }
   MESSAGE(cases.size() << " hostile runs");
 }
