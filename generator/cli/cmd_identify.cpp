@@ -22,17 +22,29 @@
 #include "io/measurement_file.hpp"
 #include "estimation/validation.hpp"
 #include "io/printer.hpp"
+#include "io/residuals_csv.hpp"
+#include "cli/option_values.hpp"
+#include "estimation/pose_residuals.hpp"
+#include "report/calibration_json.hpp"
+#include "report/calibration_text.hpp"
 
 namespace kinsynth::cli {
 namespace {
 
 struct IdentifyOptions {
   ModelArgument model;
-  std::string data, measure, out, placement_out, validate, report;
-  double holdout = 0;
+  std::string data, measure, out, placement_out, validate, report, loss = "squared", loss_scale, residuals_out;
+  double holdout = 0, outlier_k = 3;
   int max_iterations = 100;
-  bool force = false;
+  bool force = false, json = false;
 };
+
+runtime::LossKind parse_loss(const std::string& text) {
+  for (runtime::LossKind k : {runtime::LossKind::Squared, runtime::LossKind::Huber, runtime::LossKind::Cauchy,
+                              runtime::LossKind::SoftL1})
+    if (text == runtime::loss_name(k)) return k;
+  throw CommandError("--loss: '" + text + "' is not a loss; use squared, huber, cauchy or soft-l1");
+}
 
 std::string parameter_line(const ParameterEstimate& p) {
   const bool length = p.motion == Motion::Translation;
@@ -49,6 +61,8 @@ std::string calibrated_model_text(const CalibrationResult& r, const IdentifyOpti
   text += fmt::format("# calibrated by kinsynth identify from {} ({} {} measurements)\n# RMS residual {:.6g} "
                       "(per coordinate, SI units), {}\n# standard deviations:\n",
                       o.data, s.solver.measurements, measurement_name(r.kind), s.rms_after, s.message);
+  if (!s.loss.is_squared())
+    text += fmt::format("# loss {} with scale {:.6g} (SI units)\n", runtime::loss_name(s.loss.kind), s.loss.scale);
   for (const ParameterEstimate& p : r.parameters)
     if (!p.placement)
       text += fmt::format("#   {} {}\n", p.name,
@@ -67,16 +81,17 @@ void split_holdout(long poses, double fraction, std::vector<Eigen::Index>& fit, 
   }
 }
 
-void report_validation(const Model& nominal, const CalibrationResult& r, const Observations& data,
-                       const std::string& what) {
-  std::vector<NamedValidation> models;
+ValidationRecord validation_of(const Model& nominal, const CalibrationResult& r, const Observations& data,
+                               const std::string& what) {
   try {
-    models.push_back({"nominal", validate_model(nominal, r.kind, data)});
-    models.push_back({"calibrated", validate_model(r.calibrated, r.kind, data)});
+    return {what, validate_model(nominal, r.kind, data), validate_model(r.calibrated, r.kind, data)};
   } catch (const std::invalid_argument& e) {
     throw CommandError(what + ": " + e.what());
   }
-  std::cout << what << ": " << validation_report(models, false);
+}
+
+std::string validation_text(const ValidationRecord& v) {
+  return v.data + ": " + validation_report({{"nominal", v.nominal}, {"calibrated", v.calibrated}}, false);
 }
 
 void run(const IdentifyOptions& o) {
@@ -96,8 +111,16 @@ void run(const IdentifyOptions& o) {
   }
   if (!o.placement_out.empty() && !is_relative(kind))
     throw CommandError("--placement-out: only a relative rig (--measure relative-position|relative-pose) has a placement");
+  if (!(o.outlier_k > 0)) throw CommandError("--outlier-k: must be positive, e.g. 3");
+  require_distinct_outputs({{"--out", o.out}, {"--placement-out", o.placement_out}, {"--residuals-out", o.residuals_out}});
   CalibrationOptions options;
   options.solver.max_iterations = o.max_iterations;
+  options.solver.loss.kind = parse_loss(o.loss);
+  if (!o.loss_scale.empty()) {
+    if (options.solver.loss.is_squared()) throw CommandError("--loss-scale: applies to a robust --loss only");
+    options.loss_scale = parse_single_quantity(o.loss_scale, Motion::Translation, "--loss-scale");
+    if (!(*options.loss_scale > 0)) throw CommandError("--loss-scale: must be positive, e.g. 0.1mm");
+  }
   CalibrationResult r;
   try {
     r = calibrate(model, kind, fit_data, options);
@@ -106,29 +129,47 @@ void run(const IdentifyOptions& o) {
                        std::string(measurement_name(kind)) + ") or measure more varied configurations");
   }
   const EstimationSummary& s = r.estimation;
-  std::cout << fmt::format("{} {} measurements, {} estimated parameters{}\n{}\n", s.solver.measurements,
-                           measurement_name(kind), s.estimated.size(),
-                           r.placement ? " (6 of them the measuring frame's placement)" : "", s.message);
-  if (r.placement_start)
-    std::cout << fmt::format("measuring frame: closed-form start {} (registration RMS {:.4g} mm)\n",
-                             format_placement(*r.placement_start), r.registration_rms * 1e3);
-  std::cout << fmt::format("RMS residual: {:.4g} before, {:.4g} after (per measured coordinate; metres, and radians "
-                           "for rotation)\n",
-                           s.rms_before, s.rms_after);
-  const std::string header = fmt::format("{:<8} {:>16} {:>16} {:>14} {:>14}\n", "param", "nominal", "estimate", "change", "std dev");
-  std::cout << "robot:\n" << header;
-  for (const ParameterEstimate& p : r.parameters)
-    if (!p.placement) std::cout << parameter_line(p);
-  if (r.placement) {
-    std::cout << "measuring-frame placement (the robot base in the measuring frame):\n" << header;
+  const Measurement observed = observed_quantity(kind);
+  const ResidualReport residuals =
+      residual_report(r.fitted, observed, fit_data, r.fitted.nominal_parameters(), s, o.outlier_k);
+  std::vector<ValidationRecord> validations;
+  if (s.converged && o.holdout > 0)
+    validations.push_back(validation_of(model, r, held_data, fmt::format("held out ({} poses)", held_data.configurations.cols())));
+  if (s.converged && !o.validate.empty())
+    validations.push_back(validation_of(model, r, load_measurements(model, o.validate).observations, "--validate " + o.validate));
+  // With --json stdout carries the JSON alone; notes go to stderr.
+  std::ostream& note = o.json ? std::cerr : std::cout;
+  if (o.json) {
+    std::cout << calibration_json(r, o.data, residuals, validations);
+  } else {
+    std::cout << fmt::format("{} {} measurements, {} estimated parameters{}\n{}\n", s.solver.measurements,
+                             measurement_name(kind), s.estimated.size(),
+                             r.placement ? " (6 of them the measuring frame's placement)" : "", s.message);
+    std::cout << loss_text(r);
+    if (r.placement_start)
+      std::cout << fmt::format("measuring frame: closed-form start {} (registration RMS {:.4g} mm)\n",
+                               format_placement(*r.placement_start), r.registration_rms * 1e3);
+    std::cout << fmt::format("RMS residual: {:.4g} before, {:.4g} after (per measured coordinate; metres, and radians "
+                             "for rotation)\n",
+                             s.rms_before, s.rms_after);
+    const std::string header =
+        fmt::format("{:<8} {:>16} {:>16} {:>14} {:>14}\n", "param", "nominal", "estimate", "change", "std dev");
+    std::cout << "robot:\n" << header;
     for (const ParameterEstimate& p : r.parameters)
-      if (p.placement) std::cout << parameter_line(p);
-    std::cout << "placement: " << format_placement(*r.placement) << "\n";
+      if (!p.placement) std::cout << parameter_line(p);
+    if (r.placement) {
+      std::cout << "measuring-frame placement (the robot base in the measuring frame):\n" << header;
+      for (const ParameterEstimate& p : r.parameters)
+        if (p.placement) std::cout << parameter_line(p);
+      std::cout << "placement: " << format_placement(*r.placement) << "\n";
+    }
+    std::cout << diagnostics_text(r) << residuals_text(residuals, observed);
+    for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
+    for (const ValidationRecord& v : validations) std::cout << validation_text(v);
   }
-  for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
   if (!o.report.empty() && s.covariance.size() > 0)
     write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r.fitted,
-                          observed_quantity(kind), fit_data, s, s.covariance);
+                          observed, fit_data, s, s.covariance, note);
   if (!s.converged) {
     std::string hint;
     if (!is_relative(kind) && s.solver.fault() == runtime::Fault::StartingModel)
@@ -136,16 +177,17 @@ void run(const IdentifyOptions& o) {
              std::string(measurement_name(kind));
     throw CommandError("the estimation did not converge: " + s.message + hint + "; nothing written");
   }
-  if (o.holdout > 0) report_validation(model, r, held_data, fmt::format("held out ({} poses)", held_data.configurations.cols()));
-  if (!o.validate.empty())
-    report_validation(model, r, load_measurements(model, o.validate).observations, "--validate " + o.validate);
   if (!o.out.empty()) {
     write_output_file(o.out, calibrated_model_text(r, o), o.force);
-    std::cout << "wrote the calibrated robot model to " << o.out << "\n";
+    note << "wrote the calibrated robot model to " << o.out << "\n";
   }
   if (!o.placement_out.empty()) {
     write_output_file(o.placement_out, format_placement(*r.placement) + "\n", o.force);
-    std::cout << "wrote the measuring-frame placement to " << o.placement_out << "\n";
+    note << "wrote the measuring-frame placement to " << o.placement_out << "\n";
+  }
+  if (!o.residuals_out.empty()) {
+    write_output_file(o.residuals_out, format_residuals_csv(model, observed, fit_data, residuals), o.force);
+    note << "wrote the residual of every measurement to " << o.residuals_out << "\n";
   }
 }
 
@@ -169,6 +211,18 @@ void register_identify(CLI::App& app) {
                   "the held-out ones");
   cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit, 1 to 10000 (default 100)")
       ->check(CLI::Range(1, 10000));
+  cmd->add_option("--loss", opt->loss,
+                  "squared (plain least squares, the default), or a robust loss that discounts outlying measurements: "
+                  "huber, cauchy or soft-l1 (docs/estimation.md)");
+  cmd->add_option("--loss-scale", opt->loss_scale,
+                  "the robust loss's scale, a residual length such as 0.1mm (default: estimated from the plain "
+                  "least-squares residuals, stated in the report)");
+  cmd->add_option("--residuals-out", opt->residuals_out,
+                  "write every measurement's residual before and after calibration, and its standardised residual, "
+                  "to this CSV file");
+  cmd->add_option("--outlier-k", opt->outlier_k,
+                  "name measurements whose standardised residual exceeds this many sigma (default 3)");
+  cmd->add_flag("--json", opt->json, "print the result as one JSON object (docs/estimation.md)");
   cmd->add_flag("--force", opt->force, "replace existing output files");
   cmd->add_option("--report", opt->report,
                   "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "

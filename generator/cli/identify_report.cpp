@@ -15,7 +15,8 @@
 namespace kinsynth::cli {
 
 void write_identify_report(const std::string& dir, const std::string& title, const Model& model, Measurement kind,
-                           const Observations& obs, const EstimationSummary& s, const Eigen::MatrixXd& cov) {
+                           const Observations& obs, const EstimationSummary& s, const Eigen::MatrixXd& cov,
+                           std::ostream& note) {
   HtmlReport r(title);
   r.paragraph(fmt::format("{} {} measurements, {} estimated parameters. {}", obs.configurations.cols(),
                           kind == Measurement::Pose ? "pose" : "position", s.estimated.size(), s.message));
@@ -58,7 +59,7 @@ void write_identify_report(const std::string& dir, const std::string& title, con
             "set grid\nset logscale y\nset xlabel 'pose'\nset ylabel 'residual (mm)'\n"
             "plot 'residuals.dat' using 1:2 with impulses lw 2 title 'before', '' using 1:3 with points pt 7 ps 0.5 "
             "title 'after'\n"});
-  write_report_directory(r, dir);
+  write_report_directory(r, dir, note);
 }
 
 }  // namespace kinsynth::cli

@@ -2,6 +2,7 @@
 // error bars, and the residual of every pose before and after calibration.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include <Eigen/Core>
@@ -13,6 +14,6 @@ namespace kinsynth::cli {
 
 void write_identify_report(const std::string& dir, const std::string& title, const Model& model, Measurement kind,
                            const Observations& observations, const EstimationSummary& estimate,
-                           const Eigen::MatrixXd& covariance);
+                           const Eigen::MatrixXd& covariance, std::ostream& note);
 
 }  // namespace kinsynth::cli

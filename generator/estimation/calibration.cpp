@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "estimation/point_registration.hpp"
+#include "estimation/robust_scale.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
 
@@ -110,7 +111,47 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
   } catch (const std::invalid_argument&) {
     // Too few or non-finite points: the estimation below says what is wrong.
   }
-  r.estimation = estimate_parameters(r.fitted, observed, obs, options.solver);
+  runtime::IdentificationOptions plain = options.solver;
+  plain.loss = runtime::RobustLoss{};
+  r.estimation = estimate_parameters(r.fitted, observed, obs, plain);
+  if (!options.solver.loss.is_squared() && r.estimation.parameters.allFinite()) {
+    // Reweighting needs residuals that reflect the noise, not the nominal
+    // model's geometric errors: start from the plain estimate.
+    runtime::IdentificationOptions robust = options.solver;
+    r.plain = r.estimation;
+    if (options.loss_scale) {
+      robust.loss.scale = *options.loss_scale;
+      r.estimation = estimate_parameters(r.fitted, observed, obs, robust, &r.plain->parameters);
+    } else {
+      // The plain fit spreads an outlier over the other residuals, which
+      // overstates the noise; the scale is re-estimated from each robust
+      // fit until it settles (within 1 %, at most five rounds).
+      r.loss_scale_estimated = true;
+      RobustScale scale = robust_scale(measurement_residuals(r.fitted, observed, obs, r.plain->parameters));
+      for (int round = 0; round < 5; ++round) {
+        robust.loss.scale = scale.scale;
+        r.robust_sigma = scale.sigma;
+        const Eigen::VectorXd start = r.estimation.parameters;
+        r.estimation = estimate_parameters(r.fitted, observed, obs, robust, &start);
+        if (!r.estimation.parameters.allFinite()) break;
+        scale = robust_scale(measurement_residuals(r.fitted, observed, obs, r.estimation.parameters));
+        if (std::abs(scale.scale - robust.loss.scale) <= 0.01 * robust.loss.scale) break;
+      }
+    }
+    r.estimation.rms_before = r.plain->rms_before;
+    // The weighted squares sum w_i r_i^T r_i grow with a discounted
+    // outlier (a |r| for Huber); the noise is the robust scale of the
+    // residuals at the estimate instead, and cov = sigma^2 (J^T W J)^-1
+    // keeps the final weights.
+    const EstimationSummary& e = r.estimation;
+    if (e.parameters.allFinite() && e.residual_sigma > 0) {
+      const double sigma = robust_scale(measurement_residuals(r.fitted, observed, obs, e.parameters)).sigma;
+      r.estimation.covariance *= (sigma / e.residual_sigma) * (sigma / e.residual_sigma);
+      r.estimation.residual_sigma = sigma;
+      r.estimation.solver.residual_sigma = sigma;
+      r.estimation.message = r.estimation.solver.message();
+    }
+  }
   const EstimationSummary& s = r.estimation;
   r.calibrated = robot;
   for (std::size_t i = 0; i < robot.parameters.size(); ++i)

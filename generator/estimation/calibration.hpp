@@ -43,7 +43,11 @@ struct ParameterEstimate {
 };
 
 struct CalibrationOptions {
+  // solver.loss.kind chooses the loss; its scale is `loss_scale` when given,
+  // otherwise robust_scale() of the residuals at the plain least-squares
+  // estimate, from which the robust fit then starts.
   runtime::IdentificationOptions solver;
+  std::optional<double> loss_scale;
   // A robot parameter that moved further than this from nominal is warned
   // about: geometric errors of a built arm are millimetres and tenths of a
   // degree, so 20 mm or 5 deg means a wrong model, data or local optimum.
@@ -58,6 +62,11 @@ struct CalibrationResult {
   Model calibrated;              // the robot alone with its estimated values
   std::optional<BlockValues> placement, placement_start;
   double registration_rms = 0;   // relative rigs: RMS of the closed-form placement fit
+  // Robust loss: the plain least-squares fit it started from, and whether
+  // its scale was estimated (robust_scale.hpp) rather than given.
+  std::optional<EstimationSummary> plain;
+  bool loss_scale_estimated = false;
+  double robust_sigma = 0;       // 1.4826 MAD of the plain fit's residual coordinates, when estimated
   std::vector<ParameterEstimate> parameters;  // robot ones, then the placement
   std::vector<std::string> warnings;
 };

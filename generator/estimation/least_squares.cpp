@@ -21,17 +21,6 @@ double wrapped_angle(double radians) {
 
 namespace {
 
-// The upper-triangular R of a QR of J (R^T R = J^T J).
-Eigen::MatrixXd triangular_factor(const Eigen::MatrixXd& J) {
-  const Eigen::Index p = J.cols();
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(p, p);
-  if (J.rows() == 0) return R;
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
-  const Eigen::Index k = std::min(J.rows(), p);
-  R.topRows(k) = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
-  return R;
-}
-
 // The solver's view of measurements of the numeric model: x holds the
 // non-fixed parameters, the fixed ones stay at nominal.
 class ModelProblem {
@@ -68,7 +57,7 @@ class ModelProblem {
     return nullptr;
   }
 
-  double evaluate(const Vector& x, Matrix* JtJ, Vector* Jtr) {
+  double evaluate(const Vector& x, const runtime::RobustLoss& loss, Matrix* JtJ, Vector* Jtr) {
     set(x);
     const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
     if (with_jacobian) {
@@ -78,11 +67,12 @@ class ModelProblem {
     double cost = 0.0;
     for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
       residual(i);
-      cost += r_.squaredNorm();
+      const runtime::LossValue value = loss(r_.squaredNorm());
+      cost += value.rho;
       if (!with_jacobian) continue;
       jacobian(i);
-      JtJ->selfadjointView<Eigen::Lower>().rankUpdate(J_.transpose());
-      Jtr->noalias() += J_.transpose() * r_;
+      JtJ->selfadjointView<Eigen::Lower>().rankUpdate(J_.transpose(), value.weight);
+      Jtr->noalias() += value.weight * (J_.transpose() * r_);
     }
     if (with_jacobian) *JtJ = JtJ->selfadjointView<Eigen::Lower>();
     return cost;
@@ -97,9 +87,18 @@ class ModelProblem {
     return -1;
   }
 
-  void information_factor(const Vector& x, Matrix& R) {
+  double information_factor(const Vector& x, const runtime::RobustLoss& loss, Matrix& R) {
     set(x);
-    R = triangular_factor(stacked_jacobian(model_, kind_, obs_.configurations, full_));
+    Eigen::MatrixXd J = stacked_jacobian(model_, kind_, obs_.configurations, full_);
+    double weighted_squares = 0.0;
+    for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
+      residual(i);
+      const double w = loss(r_.squaredNorm()).weight;
+      weighted_squares += w * r_.squaredNorm();
+      J.middleRows(i * rows_, rows_) *= std::sqrt(w);
+    }
+    R = triangular_factor(J);
+    return weighted_squares;
   }
 
   void normalize(Vector& x) const {
@@ -115,14 +114,7 @@ class ModelProblem {
   }
 
  private:
-  void residual(Eigen::Index i) {
-    const MeasuredPose pose = measured_pose(model_, obs_.configurations.col(i), full_);
-    r_.head<3>() = obs_.measured.col(i).head<3>() - pose.position;
-    if (kind_ == Measurement::Pose) {
-      const Eigen::Matrix3d measured_rotation = runtime::rotation_from_vector(obs_.measured.col(i).tail<3>());
-      r_.tail<3>() = runtime::rotation_vector(measured_rotation * pose.rotation.transpose());
-    }
-  }
+  void residual(Eigen::Index i) { r_ = measurement_residual(model_, kind_, obs_, i, full_); }
   void jacobian(Eigen::Index i) {
     identification_jacobian(model_, obs_.configurations.col(i), full_, kind_, J_all_, ws_);
     for (std::size_t c = 0; c < free_.size(); ++c)
@@ -150,6 +142,35 @@ std::string rank_problem(const runtime::RankVerdict& v) {
 
 }  // namespace
 
+Eigen::MatrixXd triangular_factor(const Eigen::MatrixXd& J) {
+  const Eigen::Index p = J.cols();
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(p, p);
+  if (J.rows() == 0) return R;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::Index k = std::min(J.rows(), p);
+  R.topRows(k) = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+  return R;
+}
+
+Eigen::VectorXd measurement_residual(const Model& model, Measurement m, const Observations& obs, Eigen::Index i,
+                                     const Eigen::VectorXd& params) {
+  Eigen::VectorXd r(measurement_rows(m));
+  const MeasuredPose pose = measured_pose(model, obs.configurations.col(i), params);
+  r.head<3>() = obs.measured.col(i).head<3>() - pose.position;
+  if (m == Measurement::Pose) {
+    const Eigen::Matrix3d measured_rotation = runtime::rotation_from_vector(obs.measured.col(i).tail<3>());
+    r.tail<3>() = runtime::rotation_vector(measured_rotation * pose.rotation.transpose());
+  }
+  return r;
+}
+
+Eigen::MatrixXd measurement_residuals(const Model& model, Measurement m, const Observations& obs,
+                                      const Eigen::VectorXd& params) {
+  Eigen::MatrixXd r(measurement_rows(m), obs.configurations.cols());
+  for (Eigen::Index i = 0; i < r.cols(); ++i) r.col(i) = measurement_residual(model, m, obs, i, params);
+  return r;
+}
+
 Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                  const Eigen::VectorXd& params) {
   const std::vector<std::size_t> free = model.free_parameters();
@@ -166,21 +187,22 @@ Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen:
 }
 
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
-                                      const runtime::IdentificationOptions& options) {
+                                      const runtime::IdentificationOptions& options, const Eigen::VectorXd* start) {
   EstimationSummary s;
   s.estimated = model.free_parameters();
+  s.loss = options.loss;
   const auto p = static_cast<Eigen::Index>(s.estimated.size());
   ModelProblem problem(model, m, obs);
   runtime::SolverWorkspace<Eigen::Dynamic> ws;
   ws.resize(p);
   Eigen::VectorXd x(p);
-  const Eigen::VectorXd nominal = model.nominal_parameters();
+  const Eigen::VectorXd nominal = start ? *start : model.nominal_parameters();
   for (Eigen::Index c = 0; c < p; ++c) x[c] = nominal[static_cast<Eigen::Index>(s.estimated[static_cast<std::size_t>(c)])];
   // A parameter set the configurations cannot separate is refused before
   // iterating, by the same rank rule as the analysis.
   long bad = -1;
   if (problem.data_problem(&bad) == nullptr && x.allFinite() && problem.residual_count() >= p) {
-    problem.information_factor(x, ws.R);
+    problem.information_factor(x, runtime::RobustLoss{}, ws.R);
     runtime::CovarianceWorkspace<Eigen::Dynamic> cw;
     cw.resize(p);
     const runtime::RankVerdict start = runtime::covariance_from_factor<Eigen::Dynamic>(ws.R, 1.0, cw, ws.covariance);
@@ -193,10 +215,22 @@ EstimationSummary estimate_parameters(const Model& model, Measurement m, const O
   s.iterations = s.solver.iterations;
   s.initial_cost = s.solver.initial_cost;
   s.final_cost = s.solver.final_cost;
+  // RMS of the plain residuals, whatever the loss: what a user compares
+  // with the measuring system's accuracy.
   const auto coordinates = static_cast<double>(problem.residual_count());
-  s.rms_before = std::sqrt(s.initial_cost / coordinates);
-  s.rms_after = std::sqrt(s.final_cost / coordinates);
+  if (s.solver.reason != runtime::StopReason::InvalidInput) {
+    const Eigen::MatrixXd before = measurement_residuals(model, m, obs, nominal);
+    const Eigen::MatrixXd after = measurement_residuals(model, m, obs, s.parameters);
+    s.rms_before = std::sqrt(before.squaredNorm() / coordinates);
+    s.rms_after = std::sqrt(after.squaredNorm() / coordinates);
+    s.weights.resize(after.cols());
+    for (Eigen::Index i = 0; i < after.cols(); ++i) s.weights[i] = options.loss(after.col(i).squaredNorm()).weight;
+  } else {
+    s.rms_before = std::sqrt(s.initial_cost / coordinates);
+    s.rms_after = std::sqrt(s.final_cost / coordinates);
+  }
   s.residual_sigma = s.solver.residual_sigma;
+  s.condition_number = s.solver.rank.condition_number;
   if (s.solver.rank.full()) s.covariance = ws.covariance;
   s.message = s.solver.message();
   return s;

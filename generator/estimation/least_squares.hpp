@@ -28,28 +28,50 @@ struct EstimationSummary {
   runtime::IdentificationSummary solver;
   bool converged = false;              // solver.converged(): a verified optimum of full rank
   int iterations = 0;
-  double initial_cost = 0;             // F = sum of squared residuals (eq. 18)
+  double initial_cost = 0;             // F = sum rho(r_i^T r_i) (eq. 18 for the squared loss)
   double final_cost = 0;
-  double rms_before = 0, rms_after = 0;  // sqrt(F / coordinates)
-  double residual_sigma = 0;             // sqrt(F / (coordinates - estimated))
-  // cov = s^2 (J^T J)^-1 over the estimated parameters, s = residual_sigma;
-  // empty when J_a is rank-deficient.
+  runtime::RobustLoss loss;            // the loss that was minimised
+  // sqrt(sum r^T r / coordinates) of the plain residuals, whatever the loss.
+  double rms_before = 0, rms_after = 0;
+  // s = sqrt(sum w_i r_i^T r_i / (coordinates - estimated)), w_i = rho'(s_i)
+  // at the estimate (1 for the squared loss).
+  double residual_sigma = 0;
+  Eigen::VectorXd weights;             // w_i per measurement at the estimate
+  // cov = s^2 (J^T W J)^-1 over the estimated parameters; empty when J_a
+  // is rank-deficient.
   Eigen::MatrixXd covariance;
+  // sigma_max / sigma_min of W^1/2 J_a with unit-norm columns at the
+  // estimate (the singular values the rank rule decides on).
+  double condition_number = 0;
   std::string message;
 };
 
-// Levenberg-Marquardt from the model's nominal values on its non-fixed
-// parameters. For Pose, the orientation residual is the rotation vector of
-// R_measured * R_model^T. Angles are kept in (-180 deg, 180 deg]. Throws
-// std::invalid_argument, naming the singular values, when the estimated
-// parameters are not identifiable from these configurations at the start.
+// Levenberg-Marquardt on the model's non-fixed parameters, from their
+// nominal values or from `start` (all model parameters), minimising
+// sum rho(r_i^T r_i) with the loss of `options`. For Pose, the orientation
+// residual is the rotation vector of R_measured * R_model^T. Angles are
+// kept in (-180 deg, 180 deg]. Throws std::invalid_argument, naming the
+// singular values, when the estimated parameters are not identifiable from
+// these configurations at the start.
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
-                                      const runtime::IdentificationOptions& options = {});
+                                      const runtime::IdentificationOptions& options = {},
+                                      const Eigen::VectorXd* start = nullptr);
+
+// The residual measured - model of measurement i (tool point, then for Pose
+// the rotation vector of R_measured R_model^T), and of all, one per column.
+Eigen::VectorXd measurement_residual(const Model& model, Measurement m, const Observations& obs, Eigen::Index i,
+                                     const Eigen::VectorXd& params);
+Eigen::MatrixXd measurement_residuals(const Model& model, Measurement m, const Observations& obs,
+                                      const Eigen::VectorXd& params);
 
 // The stacked identification Jacobian over given configurations, columns of
 // the model's non-fixed parameters.
 Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                  const Eigen::VectorXd& params);
+
+// The upper-triangular R of a QR of J (R^T R = J^T J), the factor the
+// covariance and the rank rule work from (kinsynth/runtime/covariance.hpp).
+Eigen::MatrixXd triangular_factor(const Eigen::MatrixXd& J);
 
 // cov = sigma^2 (J^T J)^-1 (eq. 28) for the non-fixed parameters at their
 // nominal values. Throws std::invalid_argument when J_a is rank-deficient.

@@ -6,7 +6,7 @@
 # end wires them to it.
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
-add_library(kinsynth_io STATIC printer.cpp measurement_file.cpp
+add_library(kinsynth_io STATIC printer.cpp measurement_file.cpp residuals_csv.cpp
   urdf_chain.cpp urdf_export.cpp joint_table.cpp joint_table_yaml.cpp dh_export.cpp)
 target_link_libraries(kinsynth_io PUBLIC kinsynth_model kinsynth_estimation
                       PRIVATE kinsynth_parse kinsynth_kinematics urdfdom::urdfdom_model yaml-cpp fmt::fmt)

@@ -9,6 +9,8 @@ add_library(kinsynth_report STATIC
   synthesis_report.cpp
   gnuplot.cpp
   html_report.cpp
-  analysis_html.cpp)
-target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis PRIVATE kinsynth_io fmt::fmt)
+  analysis_html.cpp
+  calibration_text.cpp
+  calibration_json.cpp)
+target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis kinsynth_estimation PRIVATE kinsynth_io fmt::fmt)
 kinsynth_warnings(kinsynth_report)

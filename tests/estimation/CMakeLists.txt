@@ -6,5 +6,7 @@ target_link_libraries(test_estimation PRIVATE kinsynth_estimation kinsynth_synth
 add_test(NAME cli_calibration_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration_pipeline.sh $<TARGET_FILE:kinsynth> ${PROJECT_SOURCE_DIR}/examples/robots)
 # Relative rigs and the honesty of the stop rule, on synthesised models.
-kinsynth_test(test_calibration main.cpp calibration_test.cpp)
+kinsynth_test(test_calibration main.cpp calibration_test.cpp robust_calibration_test.cpp)
 target_link_libraries(test_calibration PRIVATE kinsynth_estimation kinsynth_synthesis kinsynth_parse fmt::fmt)
+add_test(NAME cli_robust_pipeline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robust_pipeline.sh $<TARGET_FILE:kinsynth> ${PROJECT_SOURCE_DIR}/examples/robots)

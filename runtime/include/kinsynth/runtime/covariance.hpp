@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/SVD>
 
@@ -30,6 +31,7 @@ struct RankVerdict {
   int rank = 0;
   int parameters = 0;
   double smallest_singular_value = 0.0;  // of the column-scaled J_a, relative to the largest
+  double condition_number = 0.0;         // largest / smallest of those singular values (inf when singular)
   double threshold = RankRule::relative_threshold;
   int zero_columns = 0;
   bool full() const { return rank == parameters; }
@@ -60,6 +62,7 @@ RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double 
   if (n == 0 || !s.allFinite()) return v;
   v.rank = RankRule::rank(s, n - v.zero_columns);
   v.smallest_singular_value = s[0] > 0 ? s[n - 1] / s[0] : 0.0;
+  v.condition_number = s[n - 1] > 0 ? s[0] / s[n - 1] : std::numeric_limits<double>::infinity();
   if (!v.full()) return v;
   // (J^T J)^-1 = D (D J^T J D)^-1 D = D V S^-2 V^T D with D the column scale.
   ws.inverse_square = s.cwiseAbs2().cwiseInverse();

@@ -1,6 +1,8 @@
 // How an identification iterates and when it stops.
 #pragma once
 
+#include "kinsynth/runtime/robust_loss.hpp"
+
 namespace kinsynth::runtime {
 
 enum class Method {
@@ -37,6 +39,9 @@ struct IdentificationOptions {
   double stall_sigma_tolerance = 0.1;
   // Starting damping mu, relative to diag(J^T J).
   double initial_damping = 1e-4;
+  // The cost of one measurement as a function of its squared residual norm
+  // (robust_loss.hpp); squared is plain least squares.
+  RobustLoss loss;
 };
 
 }  // namespace kinsynth::runtime

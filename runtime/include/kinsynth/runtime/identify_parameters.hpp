@@ -42,8 +42,8 @@ class GeneratedModelProblem {
     return nullptr;
   }
 
-  double evaluate(const Vector& x, Matrix* JtJ, Vector* Jtr) {
-    return evaluate_normal_equations<K>(q_, g_, x, ws_, JtJ, Jtr);
+  double evaluate(const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr) {
+    return evaluate_normal_equations<K>(q_, g_, x, loss, ws_, JtJ, Jtr);
   }
 
   long first_nonfinite_measurement(const Vector& x) {
@@ -56,7 +56,9 @@ class GeneratedModelProblem {
     return -1;
   }
 
-  void information_factor(const Vector& x, Matrix& R) { evaluate_information_factor<K>(q_, x, ws_, R); }
+  double information_factor(const Vector& x, const RobustLoss& loss, Matrix& R) {
+    return evaluate_information_factor<K>(q_, g_, x, loss, ws_, R);
+  }
   void normalize(Vector&) const {}
 
  private:

@@ -16,13 +16,16 @@
 //   // nullptr when the data are usable; else what is wrong, with the
 //   // 0-based measurement in *measurement (or -1).
 //   const char* data_problem(long* measurement) const;
-//   // Cost F = sum r^T r at x; with JtJ and Jtr non-null also J^T J and
-//   // J^T r. May return inf or NaN: the solver rejects such points.
-//   double evaluate(const Vector& x, Matrix* JtJ, Vector* Jtr);
+//   // Cost F = sum rho(r_i^T r_i) at x (robust_loss.hpp; rho(s) = s for
+//   // plain least squares); with JtJ and Jtr non-null also J^T W J and
+//   // J^T W r, W = diag(rho'(r_i^T r_i)) per measurement. May return inf
+//   // or NaN: the solver rejects such points.
+//   double evaluate(const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr);
 //   // The first measurement whose residual at x is not finite, or -1.
 //   long first_nonfinite_measurement(const Vector& x);
-//   // Upper-triangular R with R^T R = J^T J at x (the R of a QR of J).
-//   void information_factor(const Vector& x, Matrix& R);
+//   // Upper-triangular R with R^T R = J^T W J at x (the R of a QR of
+//   // W^1/2 J); returns sum w_i r_i^T r_i, the weighted squares.
+//   double information_factor(const Vector& x, const RobustLoss& loss, Matrix& R);
 //   // Brings x to its canonical form (angles into (-pi, pi]); may do nothing.
 //   void normalize(Vector& x) const;
 #pragma once
@@ -77,7 +80,10 @@ double gradient_cosine(const Eigen::Matrix<double, N, N>& JtJ, const Eigen::Matr
 // The Gauss-Newton step at the current point measured against the
 // parameters' standard deviations (and against working precision): the
 // largest |step_i| / max(sigma_i, step_tolerance (|x_i| + 1)).
-// Infinity when J^T J is singular.
+// Infinity when J^T J is singular. With a robust loss the cost F = sum rho
+// stands in for the weighted squares in s^2 = F / (n - p): for the concave
+// losses rho(s) >= rho'(s) s, and with a few outliers s grows by a small
+// factor, which leaves the tolerance a small fraction of sigma.
 template <int N>
 double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<double, N, 1>& x, double cost,
                                     double redundancy, double step_tolerance) {
@@ -102,7 +108,9 @@ double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<
 // The estimate is only ever claimed converged at a finite cost where the
 // gradient vanishes or the Gauss-Newton step is negligible, and where the
 // rank rule finds J_a of full rank; ws.covariance then holds
-// s^2 (J^T J)^-1 with s = summary.residual_sigma.
+// s^2 (J^T W J)^-1 with s = summary.residual_sigma, s^2 = sum w_i r_i^T r_i
+// / (n - p): the weighted least-squares covariance at the final weights
+// (W = I for plain least squares, paper eq. 28).
 template <class Problem>
 IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double, Problem::parameters, 1>& x,
                                           SolverWorkspace<Problem::parameters>& ws,
@@ -130,7 +138,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
     }
   }
   problem.normalize(x);
-  double cost = problem.evaluate(x, &ws.JtJ, &ws.Jtr);
+  double cost = problem.evaluate(x, options.loss, &ws.JtJ, &ws.Jtr);
   s.evaluations = 1;
   s.initial_cost = cost;
   if (!std::isfinite(cost) || !ws.JtJ.allFinite() || !ws.Jtr.allFinite()) {
@@ -189,7 +197,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
     }
     ws.trial = x + ws.step;
     problem.normalize(ws.trial);
-    const double trial_cost = problem.evaluate(ws.trial, &ws.trial_JtJ, &ws.trial_Jtr);
+    const double trial_cost = problem.evaluate(ws.trial, options.loss, &ws.trial_JtJ, &ws.trial_Jtr);
     ++s.evaluations;
     const bool finite = std::isfinite(trial_cost) && ws.trial_JtJ.allFinite() && ws.trial_Jtr.allFinite();
     if (finite && trial_cost < cost) {
@@ -221,10 +229,10 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
     }
   }
   s.final_cost = cost;
-  if (redundancy > 0) s.residual_sigma = std::sqrt(cost / redundancy);
   // The estimate is unique only where J_a has full rank; the same rule as
   // the analysis decides it. A rank-deficient optimum is no convergence.
-  problem.information_factor(x, ws.R);
+  const double weighted_squares = problem.information_factor(x, options.loss, ws.R);
+  if (redundancy > 0) s.residual_sigma = std::sqrt(weighted_squares / redundancy);
   s.rank = covariance_from_factor<Problem::parameters>(ws.R, std::isfinite(s.residual_sigma) ? s.residual_sigma : 0.0,
                                                        ws.covariance_workspace, ws.covariance);
   if (!s.rank.full() && (s.converged() || s.reason == StopReason::NoDescent)) s.reason = StopReason::NotIdentifiable;

@@ -1,10 +1,15 @@
 // The linearised identification problem (paper eq. 2 and 19), summed
-// measurement by measurement: cost F = sum r_i^T r_i (eq. 18),
-// J^T J = sum J_i^T J_i and J^T r = sum J_i^T r_i.
+// measurement by measurement: cost F = sum rho(r_i^T r_i) (eq. 18 for the
+// squared loss), J^T W J = sum w_i J_i^T J_i and J^T W r = sum w_i J_i^T r_i
+// with w_i = rho'(r_i^T r_i) (robust_loss.hpp). A weighted measurement is
+// folded in as sqrt(w_i) J_i and sqrt(w_i) r_i.
 #pragma once
+
+#include <cmath>
 
 #include "kinsynth/runtime/identification_workspace.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/robust_loss.hpp"
 
 namespace kinsynth::runtime {
 
@@ -36,8 +41,8 @@ void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterMatrix<K>& 
 template <GeneratedKinematics K>
 double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
                                  const Eigen::Ref<const MeasurementSamples<K>>& g_measured,
-                                 const ParameterVector<K>& params, IdentificationWorkspace<K>& ws,
-                                 ParameterMatrix<K>* JtJ, ParameterVector<K>* Jtr) {
+                                 const ParameterVector<K>& params, const RobustLoss& loss,
+                                 IdentificationWorkspace<K>& ws, ParameterMatrix<K>* JtJ, ParameterVector<K>* Jtr) {
   constexpr int m = K::measurement_size;
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
   if (with_jacobian) {
@@ -51,9 +56,15 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
                                 with_jacobian ? detail::batch_jacobian_rows(ws, filled) : nullptr);
     ws.measured = g_measured.col(i);
     measurement_residual(ws.measured, ws.predicted, ws.residual);
-    cost += ws.residual.squaredNorm();
+    const LossValue value = loss(ws.residual.squaredNorm());
+    cost += value.rho;
     if (!with_jacobian) continue;
     ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(filled) * m) = ws.residual;
+    if (!loss.is_squared()) {
+      const double root_weight = std::sqrt(value.weight);
+      ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(filled) * m) *= root_weight;
+      ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(filled) * m) *= root_weight;
+    }
     if (++filled == ws.batch) {
       detail::fold_batch(ws, filled, *JtJ, Jtr);
       filled = 0;

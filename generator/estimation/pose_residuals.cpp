@@ -1,0 +1,66 @@
+#include "estimation/pose_residuals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "kinsynth/runtime/covariance.hpp"
+
+namespace kinsynth {
+
+std::vector<MeasurementResidual> standardized_residuals(const Model& model, Measurement m, const Observations& obs,
+                                                        const Eigen::VectorXd& params, const runtime::RobustLoss& loss,
+                                                        double sigma) {
+  const Eigen::Index d = measurement_rows(m), n = obs.configurations.cols();
+  const Eigen::MatrixXd residuals = measurement_residuals(model, m, obs, params);
+  Eigen::MatrixXd J = stacked_jacobian(model, m, obs.configurations, params);
+  std::vector<MeasurementResidual> out(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    MeasurementResidual& r = out[static_cast<std::size_t>(i)];
+    r.residual = residuals.col(i);
+    r.norm = r.residual.norm();
+    r.weight = loss(r.residual.squaredNorm()).weight;
+    J.middleRows(i * d, d) *= std::sqrt(r.weight);
+  }
+  // (J^T W J)^-1 by the one covariance computation, for unit sigma.
+  const Eigen::Index p = J.cols();
+  runtime::CovarianceWorkspace<Eigen::Dynamic> cw;
+  cw.resize(p);
+  Eigen::MatrixXd inverse(p, p);
+  const bool full = runtime::covariance_from_factor<Eigen::Dynamic>(triangular_factor(J), 1.0, cw, inverse).full();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    MeasurementResidual& r = out[static_cast<std::size_t>(i)];
+    r.standardized.resize(d);
+    for (Eigen::Index j = 0; j < d; ++j) {
+      // J's rows already carry sqrt(w_i): h_jj = w_i J_j A J_j^T.
+      const auto row = J.row(i * d + j);
+      const double h = full ? (row * inverse).dot(row) : NAN;
+      r.standardized[j] = r.residual[j] / (sigma * std::sqrt(std::max(0.0, 1.0 - h)));
+    }
+    r.standardized_rms = std::sqrt(r.standardized.squaredNorm() / static_cast<double>(d));
+  }
+  return out;
+}
+
+ResidualReport residual_report(const Model& model, Measurement m, const Observations& obs,
+                               const Eigen::VectorXd& start, const EstimationSummary& fit, double outlier_k) {
+  ResidualReport r;
+  r.sigma = fit.residual_sigma;
+  r.outlier_k = outlier_k;
+  r.before = standardized_residuals(model, m, obs, start, runtime::RobustLoss{}, r.sigma);
+  r.after = standardized_residuals(model, m, obs, fit.parameters, fit.loss, r.sigma);
+  std::vector<long> order(r.after.size());
+  std::iota(order.begin(), order.end(), 0L);
+  // NaN (no leverage at a rank-deficient estimate) sorts last.
+  const auto t = [&](long i) {
+    const double v = r.after[static_cast<std::size_t>(i)].standardized_rms;
+    return std::isfinite(v) ? v : -1.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](long a, long b) { return t(a) > t(b); });
+  for (long i : order)
+    if (t(i) > outlier_k) r.outliers.push_back(i);
+  for (std::size_t k = 0; k < order.size() && k < 5; ++k) r.largest.push_back(order[k]);
+  return r;
+}
+
+}  // namespace kinsynth

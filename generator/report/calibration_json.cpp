@@ -1,0 +1,127 @@
+#include "report/calibration_json.hpp"
+
+#include "estimation/parameter_correlation.hpp"
+#include "report/json_writer.hpp"
+
+namespace kinsynth {
+
+namespace {
+
+void statistics(JsonWriter& j, const char* name, const ErrorStatistics& e) {
+  j.key(name).begin_object();
+  j.key("mean").value(e.mean);
+  j.key("rms").value(e.rms);
+  j.key("max").value(e.max);
+  j.key("worst_pose").value(e.worst + 1);
+  j.end_object();
+}
+
+void validation(JsonWriter& j, const char* name, const ModelValidation& v) {
+  j.key(name).begin_object();
+  statistics(j, "position", v.position);
+  if (v.has_orientation) statistics(j, "orientation", v.orientation);
+  j.end_object();
+}
+
+}  // namespace
+
+std::string calibration_json(const CalibrationResult& r, const std::string& data_file, const ResidualReport& residuals,
+                             const std::vector<ValidationRecord>& validations) {
+  const EstimationSummary& s = r.estimation;
+  JsonWriter j;
+  j.begin_object();
+  j.key("data").value(data_file);
+  j.key("measure").value(measurement_name(r.kind));
+  j.key("measurements").value(s.solver.measurements);
+  j.key("converged").value(s.converged);
+  j.key("message").value(s.message);
+  j.key("iterations").value(s.iterations);
+  j.key("rms_before").value(s.rms_before);
+  j.key("rms_after").value(s.rms_after);
+  j.key("residual_sigma").value(s.residual_sigma);
+  j.key("loss").begin_object();
+  j.key("kind").value(runtime::loss_name(s.loss.kind));
+  if (!s.loss.is_squared()) {
+    j.key("scale").value(s.loss.scale);
+    j.key("scale_estimated").value(r.loss_scale_estimated);
+    if (r.loss_scale_estimated) j.key("robust_sigma").value(r.robust_sigma);
+  }
+  j.end_object();
+  j.key("rank").value(s.solver.rank.rank);
+  j.key("condition_number").value(s.condition_number);
+  j.key("parameters").begin_array();
+  for (const ParameterEstimate& p : r.parameters) {
+    j.begin_object();
+    j.key("name").value(p.name);
+    j.key("unit").value(p.motion == Motion::Translation ? "m" : "rad");
+    j.key("nominal").value(p.nominal);
+    j.key("estimate").value(p.estimate);
+    j.key("sigma").value(p.sigma);
+    j.key("placement").value(p.placement);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("correlation");
+  if (s.covariance.size() == 0) {
+    j.null();
+  } else {
+    const Eigen::MatrixXd correlation = correlation_matrix(s.covariance);
+    j.begin_array();
+    for (Eigen::Index a = 0; a < correlation.rows(); ++a) {
+      j.begin_array();
+      for (Eigen::Index b = 0; b < correlation.cols(); ++b) j.value(correlation(a, b));
+      j.end_array();
+    }
+    j.end_array();
+    j.key("correlated_pairs").begin_array();
+    for (const CorrelatedPair& p : strongest_correlations(correlation)) {
+      j.begin_object();
+      j.key("first").value(r.parameters[static_cast<std::size_t>(p.first)].name);
+      j.key("second").value(r.parameters[static_cast<std::size_t>(p.second)].name);
+      j.key("correlation").value(p.correlation);
+      j.end_object();
+    }
+    j.end_array();
+  }
+  j.key("residuals").begin_object();
+  j.key("sigma").value(residuals.sigma);
+  j.key("outlier_k").value(residuals.outlier_k);
+  j.key("outliers").begin_array();
+  for (long i : residuals.outliers) j.value(i + 1);
+  j.end_array();
+  j.key("poses").begin_array();
+  for (std::size_t i = 0; i < residuals.after.size(); ++i) {
+    j.begin_object();
+    j.key("pose").value(static_cast<long>(i + 1));
+    j.key("norm_before").value(residuals.before[i].norm);
+    j.key("t_before").value(residuals.before[i].standardized_rms);
+    j.key("norm_after").value(residuals.after[i].norm);
+    j.key("t_after").value(residuals.after[i].standardized_rms);
+    j.key("weight").value(residuals.after[i].weight);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  if (r.placement) {
+    j.key("placement").begin_array();
+    for (double v : *r.placement) j.value(v);
+    j.end_array();
+  }
+  j.key("validation").begin_array();
+  for (const ValidationRecord& v : validations) {
+    j.begin_object();
+    j.key("data").value(v.data);
+    j.key("poses").value(v.calibrated.poses);
+    validation(j, "nominal", v.nominal);
+    validation(j, "calibrated", v.calibrated);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("warnings").begin_array();
+  for (const std::string& w : r.warnings) j.value(w);
+  j.end_array();
+  j.end_object();
+  return j.str() + "\n";
+}
+
+}  // namespace kinsynth
