@@ -8,17 +8,33 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(KINSYNTH_BUILD_TESTS "Build the doctest suites" ON)
-option(KINSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Tests and benchmarks are kinsynth's own business: on by default only when
+# kinsynth is the project being built, not when a parent project adds it.
+option(KINSYNTH_BUILD_TESTS "Build the doctest suites" ${PROJECT_IS_TOP_LEVEL})
+option(KINSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(KINSYNTH_WERROR "Treat warnings in kinsynth's own code as errors" OFF)
 option(KINSYNTH_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; see .ci/fuzz)" OFF)
 
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+# ccache when it is installed, unless switched off or the user chose a
+# compiler launcher of their own (CMAKE_CXX_COMPILER_LAUNCHER, as a variable
+# or in the environment), which is always respected.
+find_program(KINSYNTH_CCACHE_PROGRAM ccache DOC "ccache, the compiler launcher used by KINSYNTH_USE_CCACHE")
+if(KINSYNTH_CCACHE_PROGRAM)
+  set(kinsynth_ccache_default ON)
+else()
+  set(kinsynth_ccache_default OFF)
+endif()
+option(KINSYNTH_USE_CCACHE "Compile through ccache (default: on when ccache is found)" ${kinsynth_ccache_default})
+if(KINSYNTH_USE_CCACHE AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER AND NOT DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+  if(KINSYNTH_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${KINSYNTH_CCACHE_PROGRAM}")
+  else()
+    message(WARNING "KINSYNTH_USE_CCACHE is ON but no ccache was found: compiling without it")
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(KinsynthWarnings)
 include(KinsynthTextEntries)
 
@@ -27,9 +43,11 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 
+# The runtime and the support header of generated code (header-only targets
+# kinsynth::runtime and kinsynth::generated_support), which the generator
+# uses too.
+add_subdirectory(runtime)
 add_subdirectory(generator)
-# The runtime and the support header of generated code (header-only targets).
-include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
 # Install rules, find_package(kinsynth) support and kinsynth_add_model().
 include(KinsynthPackage)
 # The checked-in generated/ code and its update-generated target.

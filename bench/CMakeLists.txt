@@ -80,7 +80,7 @@ endif()
 # position model against the generic identification on the Model.
 add_executable(bench_runtime runtime_bench.cpp ratio_reporter.cpp)
 target_link_libraries(bench_runtime PRIVATE
-  bench_puma560_reduced_model kinsynth_runtime kinsynth_estimation kinsynth_parse benchmark::benchmark)
+  bench_puma560_reduced_model kinsynth::runtime kinsynth_estimation kinsynth_parse benchmark::benchmark)
 target_compile_definitions(bench_runtime PRIVATE KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")
 kinsynth_warnings(bench_runtime)
 if(KINSYNTH_BUILD_TESTS)

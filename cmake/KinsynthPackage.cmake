@@ -1,7 +1,9 @@
 # Install rules and the package configuration that make
 # `find_package(kinsynth)` + `kinsynth_add_model()` work from an install
-# prefix, and the same function usable inside this build tree.
-include(GNUInstallDirs)
+# prefix, and the same function usable inside this build tree. The targets
+# are exported through one export set, kinsynthTargets: the kinsynth
+# executable (here) and the header-only kinsynth::runtime and
+# kinsynth::generated_support (runtime/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 
 set(KINSYNTH_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/kinsynth")
@@ -16,19 +18,7 @@ include(KinsynthAddModel)
 install(TARGETS kinsynth EXPORT kinsynthTargets RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(EXPORT kinsynthTargets NAMESPACE kinsynth:: DESTINATION "${KINSYNTH_INSTALL_CMAKEDIR}")
 
-# Installs a source directory, or an empty one when a checkout lacks it (git
-# keeps no empty directories), so the package layout is always the same.
-function(kinsynth_install_directory source_dir destination)
-  if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/${source_dir}")
-    install(DIRECTORY "${PROJECT_SOURCE_DIR}/${source_dir}/" DESTINATION "${destination}"
-            PATTERN CMakeLists.txt EXCLUDE)
-  else()
-    install(DIRECTORY DESTINATION "${destination}")
-  endif()
-endfunction()
-kinsynth_install_directory(templates "${KINSYNTH_INSTALL_TEMPLATEDIR}")
-# Runtime headers keep their "kinsynth/runtime/..." include path, as in this tree.
-kinsynth_install_directory(runtime/include "${KINSYNTH_INSTALL_INCLUDEDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/templates/" DESTINATION "${KINSYNTH_INSTALL_TEMPLATEDIR}")
 
 configure_package_config_file(
   "${PROJECT_SOURCE_DIR}/cmake/kinsynthConfig.cmake.in"

@@ -4,9 +4,9 @@
 # experiment design) on the numeric model; the file formats (io/) and the
 # reports (report/) on top of the stages, which never include them; and the
 # command-line front end in cli/.
-# The runtime's header-only solver, covariance and rank rule serve the tool
-# too: one of each.
-include(${PROJECT_SOURCE_DIR}/runtime/CMakeLists.txt)
+# The runtime's header-only solver, covariance and rank rule (the target
+# kinsynth::runtime, defined before this directory) serve the tool too: one
+# of each.
 add_subdirectory(model)
 add_subdirectory(parse)
 add_subdirectory(kinematics)

@@ -12,5 +12,5 @@ add_library(kinsynth_analysis STATIC
   closed_form.cpp
   measuring_frame.cpp
   identifiability.cpp)
-target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics kinsynth_runtime PRIVATE fmt::fmt)
+target_link_libraries(kinsynth_analysis PUBLIC kinsynth_kinematics kinsynth::runtime PRIVATE fmt::fmt)
 kinsynth_warnings(kinsynth_analysis)

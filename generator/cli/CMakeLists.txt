@@ -42,7 +42,9 @@ target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)
 
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.hpp @ONLY)
 add_executable(kinsynth main.cpp)
+target_include_directories(kinsynth PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(kinsynth PRIVATE kinsynth_cli)
 kinsynth_warnings(kinsynth)
 # Installed, with the package configuration, by cmake/KinsynthPackage.cmake.

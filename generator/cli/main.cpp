@@ -1,17 +1,19 @@
 // kinsynth: kinematic models fit for calibration, and code that identifies them.
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/version.hpp"
 #include "model/model_builder.hpp"
 #include "parse/parse_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"kinsynth: analyse, synthesise and generate code for kinematic calibration models"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "kinsynth 0.1.0");
+  app.set_version_flag("--version", std::string("kinsynth ") + kinsynth::cli::version);
   kinsynth::cli::register_commands(app);
   // CLI11 would answer an unknown command with "a subcommand is required";
   // name the word that was not understood instead.

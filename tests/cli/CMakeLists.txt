@@ -13,5 +13,6 @@ target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_io kinsynth_kinematics)
 target_compile_definitions(test_cli PRIVATE
   KINSYNTH_TOOL="$<TARGET_FILE:kinsynth>"
+  KINSYNTH_PROJECT_VERSION="${PROJECT_VERSION}"
   KINSYNTH_CLI_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_dependencies(test_cli kinsynth)

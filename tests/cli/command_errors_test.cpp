@@ -70,6 +70,12 @@ TEST_CASE("--help on the tool and on each subcommand exits 0") {
   }
 }
 
+TEST_CASE("--version prints the version of project() in CMakeLists.txt") {
+  const auto result = testing::run_kinsynth({"--version"});
+  CHECK(result.exit_status == 0);
+  CHECK(result.output == std::string("kinsynth ") + KINSYNTH_PROJECT_VERSION + "\n");
+}
+
 TEST_CASE("demo runs and shows the PUMA-560 model and a pose") {
   const auto result = testing::run_kinsynth({"demo"});
   CHECK(result.exit_status == 0);

@@ -7,7 +7,7 @@ kinsynth_test(generated_code_test
   main.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(generated_code_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(generated_code_test PRIVATE kinsynth_parse kinsynth_kinematics kinsynth_generated_support)
+target_link_libraries(generated_code_test PRIVATE kinsynth_parse kinsynth_kinematics kinsynth::generated_support)
 target_compile_definitions(generated_code_test PRIVATE
   KINSYNTH_EXECUTABLE="$<TARGET_FILE:kinsynth>"
   KINSYNTH_CMAKE_COMMAND="${CMAKE_COMMAND}"

@@ -38,3 +38,18 @@ target_include_directories(add_model_errors_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_compile_definitions(add_model_errors_test PRIVATE
   KINSYNTH_CMAKE_COMMAND="${CMAKE_COMMAND}"
   KINSYNTH_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/misuse")
+
+kinsynth_test(runtime_package_test
+  runtime_package_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
+target_include_directories(runtime_package_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(runtime_package_test PRIVATE
+  KINSYNTH_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  KINSYNTH_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+  KINSYNTH_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  KINSYNTH_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+  KINSYNTH_MAKE_PROGRAM="${CMAKE_MAKE_PROGRAM}"
+  KINSYNTH_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/runtime_consumer")
+# Installs the build tree, so everything installed must be built first.
+add_dependencies(runtime_package_test kinsynth)
+set_tests_properties(runtime_package_test PROPERTIES TIMEOUT 600)

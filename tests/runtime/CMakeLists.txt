@@ -6,12 +6,12 @@ kinsynth_test(test_runtime
   closed_form_fixture_test.cpp
   identification_test.cpp
   covariance_test.cpp)
-target_link_libraries(test_runtime PRIVATE kinsynth_runtime)
+target_link_libraries(test_runtime PRIVATE kinsynth::runtime)
 
 # Its own program: it replaces the global allocation functions and makes
 # Eigen report every heap allocation.
 kinsynth_test(test_runtime_allocations allocation_test.cpp allocation_counter.cpp)
-target_link_libraries(test_runtime_allocations PRIVATE kinsynth_runtime)
+target_link_libraries(test_runtime_allocations PRIVATE kinsynth::runtime)
 
 # The same on code written by `kinsynth generate` at build time.
 if(COMMAND kinsynth_add_model)
@@ -21,5 +21,5 @@ if(COMMAND kinsynth_add_model)
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
   kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
   target_link_libraries(test_runtime_generated PRIVATE
-    kinsynth_runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
+    kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
 endif()
