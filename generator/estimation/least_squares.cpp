@@ -10,7 +10,7 @@
 
 #include "kinsynth/runtime/covariance.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
-#include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 
@@ -119,8 +119,8 @@ class ModelProblem {
     const MeasuredPose pose = measured_pose(model_, obs_.configurations.col(i), full_);
     r_.head<3>() = obs_.measured.col(i).head<3>() - pose.position;
     if (kind_ == Measurement::Pose) {
-      const Eigen::Matrix3d measured_rotation = runtime::rotation_from_vector(obs_.measured.col(i).tail<3>());
-      r_.tail<3>() = runtime::rotation_vector(measured_rotation * pose.rotation.transpose());
+      const Eigen::Matrix3d measured_rotation = runtime::so3::exp(obs_.measured.col(i).tail<3>());
+      r_.tail<3>() = runtime::so3::log(measured_rotation * pose.rotation.transpose());
     }
   }
   void jacobian(Eigen::Index i) {

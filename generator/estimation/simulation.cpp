@@ -1,6 +1,6 @@
 #include "estimation/simulation.hpp"
 
-#include <Eigen/Geometry>
+#include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 
@@ -15,11 +15,7 @@ Observations simulate_observations(const Model& model, Measurement m, const Eige
     obs.measured.col(i).head<3>() = pose.position + sigma * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     if (m == Measurement::Pose) {
       const Eigen::Vector3d dw = sigma * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-      const double angle = dw.norm();
-      const Eigen::Matrix3d tilt =
-          angle > 0 ? Eigen::AngleAxisd(angle, dw / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
-      const Eigen::AngleAxisd rotation(tilt * pose.rotation);
-      obs.measured.col(i).tail<3>() = rotation.angle() * rotation.axis();
+      obs.measured.col(i).tail<3>() = runtime::so3::log(runtime::so3::exp(dw) * pose.rotation);
     }
   }
   return obs;

@@ -11,6 +11,7 @@
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
 #include "estimation/simulation.hpp"
+#include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 namespace {
@@ -36,8 +37,7 @@ double simulated_axis_error(JointType type, const std::vector<double>& q, const 
           R * axis_image(type, q[i], o.radius) + t + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     const IdentifiedAxis a = identify_axis(obs);
     if (type == JointType::Revolute) {
-      const Eigen::AngleAxisd e(R.transpose() * a.frame.linear());
-      sum += e.angle() * e.angle();
+      sum += runtime::so3::log(R.transpose() * a.frame.linear()).squaredNorm();
     } else {
       const double c = std::clamp(R.col(2).dot(a.frame.linear().col(2)), -1.0, 1.0);
       sum += std::acos(c) * std::acos(c);

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "estimation/calibration.hpp"
-#include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 
@@ -60,8 +60,8 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
     v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
     if (v.has_orientation) {
-      const Eigen::Matrix3d measured = runtime::rotation_from_vector(obs.measured.col(i).tail<3>());
-      v.orientation_error.push_back(runtime::rotation_vector(measured * pose.rotation.transpose()).norm());
+      const Eigen::Matrix3d measured = runtime::so3::exp(obs.measured.col(i).tail<3>());
+      v.orientation_error.push_back(runtime::so3::log(measured * pose.rotation.transpose()).norm());
     }
   }
   v.position = error_statistics(v.position_error);

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "kinsynth/runtime/so3.hpp"
+
 namespace kinsynth {
 
 std::string format_value(double v, Motion dimension) {
@@ -56,10 +58,12 @@ std::string describe_pose(const Eigen::Isometry3d& pose) {
     out += fmt::format("  [{:>12.6f} {:>12.6f} {:>12.6f} {:>12.6f}]\n", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
   const Eigen::Vector3d p = pose.translation().unaryExpr([](double v) { return shown(v); });
   out += fmt::format("position: x = {:.6f} m, y = {:.6f} m, z = {:.6f} m\n", p.x(), p.y(), p.z());
-  const Eigen::AngleAxisd aa(pose.linear());
-  const Eigen::Vector3d axis = aa.axis();
+  const Eigen::Vector3d w = runtime::so3::log(pose.linear());
+  const double angle = w.norm();
+  // No rotation has every axis; show the x axis, as for an identity AngleAxis.
+  const Eigen::Vector3d axis = angle > 0 ? Eigen::Vector3d(w / angle) : Eigen::Vector3d::UnitX();
   out += fmt::format("rotation: angle {:.6f} deg about ({:.6f}, {:.6f}, {:.6f})\n",
-                     aa.angle() * 180.0 / std::numbers::pi, shown(axis.x()), shown(axis.y()), shown(axis.z()));
+                     angle * 180.0 / std::numbers::pi, shown(axis.x()), shown(axis.y()), shown(axis.z()));
   // R = Rz(yaw) Ry(pitch) Rx(roll)
   const Eigen::Matrix3d& r = pose.linear();
   const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));

@@ -4,10 +4,11 @@ kinsynth_test(generated_code_test
   generated_up_to_date_test.cpp
   generation_deterministic_test.cpp
   checked_in_headers_test.cpp
+  rotation_vector_agreement_test.cpp
   main.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(generated_code_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(generated_code_test PRIVATE kinsynth_parse kinsynth_kinematics kinsynth_generated_support)
+target_link_libraries(generated_code_test PRIVATE kinsynth_parse kinsynth_kinematics kinsynth_runtime kinsynth_generated_support)
 target_compile_definitions(generated_code_test PRIVATE
   KINSYNTH_EXECUTABLE="$<TARGET_FILE:kinsynth>"
   KINSYNTH_CMAKE_COMMAND="${CMAKE_COMMAND}"

@@ -5,7 +5,8 @@ kinsynth_test(test_runtime
   main.cpp
   closed_form_fixture_test.cpp
   identification_test.cpp
-  covariance_test.cpp)
+  covariance_test.cpp
+  so3_test.cpp)
 target_link_libraries(test_runtime PRIVATE kinsynth_runtime)
 
 # Its own program: it replaces the global allocation functions and makes

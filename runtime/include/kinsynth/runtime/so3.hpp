@@ -1,0 +1,103 @@
+// Rotations as rotation vectors (axis times angle): exp, log and their
+// Jacobians. The one SO(3) of the tool and the runtime; generated code
+// computes the same log through kinsynth/generated_support.hpp, which this
+// header calls, so both give the same bits.
+//
+// Conventions (Sophus and manif use the same): hat(w) v = w x v, and for a
+// small dw
+//   exp(w + dw) = exp(J_l(w) dw) exp(w) = exp(w) exp(J_r(w) dw),
+// so J_l is the Jacobian of exp in the base frame (dR R^T = hat(dω)), J_r in
+// the body frame, and their inverses are the Jacobians of log.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "kinsynth/generated_support.hpp"
+
+namespace kinsynth::runtime::so3 {
+
+// Below this angle the coefficients of exp and the Jacobians are evaluated
+// by their Taylor series: the closed forms divide by powers of the angle,
+// and at this size the first dropped term is below 1e-20 relative.
+inline constexpr double small_angle = 1e-5;
+
+inline Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d m;
+  m << 0.0, -w.z(), w.y(),  //
+      w.z(), 0.0, -w.x(),   //
+      -w.y(), w.x(), 0.0;
+  return m;
+}
+
+// Rodrigues: exp(hat(w)) = I + a hat(w) + b hat(w)^2 with a = sin(t)/t and
+// b = (1 - cos(t))/t^2, written as 2 sin^2(t/2)/t^2 so that it does not
+// cancel for small t.
+inline Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
+  const double t2 = w.squaredNorm();
+  const double t = std::sqrt(t2);
+  double a;
+  double b;
+  if (t < small_angle) {
+    a = 1.0 - t2 / 6.0;
+    b = 0.5 - t2 / 24.0;
+  } else {
+    const double s = std::sin(0.5 * t) / (0.5 * t);
+    a = std::sin(t) / t;
+    b = 0.5 * s * s;
+  }
+  const Eigen::Matrix3d W = hat(w);
+  return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+}
+
+// The rotation vector with angle in [0, pi]: generated code's algorithm
+// (the antisymmetric part up to 120 degrees, the symmetric part beyond,
+// where the antisymmetric part vanishes). At exactly pi both w and -w are
+// logs of R; the one returned has a positive component along the axis of
+// R's largest diagonal entry.
+inline Eigen::Vector3d log(const Eigen::Matrix3d& R) {
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = R;
+  Eigen::Vector3d w;
+  support::rotation_vector(row_major.data(), w.data());
+  return w;
+}
+
+// J_l(w) = I + b hat(w) + c hat(w)^2, b = (1 - cos t)/t^2, c = (t - sin t)/t^3.
+inline Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& w) {
+  const double t2 = w.squaredNorm();
+  const double t = std::sqrt(t2);
+  double b;
+  double c;
+  if (t < small_angle) {
+    b = 0.5 - t2 / 24.0;
+    c = 1.0 / 6.0 - t2 / 120.0;
+  } else {
+    const double s = std::sin(0.5 * t) / (0.5 * t);
+    b = 0.5 * s * s;
+    c = (t - std::sin(t)) / (t2 * t);
+  }
+  const Eigen::Matrix3d W = hat(w);
+  return Eigen::Matrix3d::Identity() + b * W + c * W * W;
+}
+
+// J_l(w)^-1 = I - hat(w)/2 + e hat(w)^2, e = (1 - (t/2) cot(t/2))/t^2;
+// defined for t < 2 pi, which every log (t <= pi) satisfies.
+inline Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& w) {
+  const double t2 = w.squaredNorm();
+  const double t = std::sqrt(t2);
+  double e;
+  if (t < small_angle) {
+    e = 1.0 / 12.0 + t2 / 720.0;
+  } else {
+    const double h = 0.5 * t;
+    e = (1.0 - h * std::cos(h) / std::sin(h)) / t2;
+  }
+  const Eigen::Matrix3d W = hat(w);
+  return Eigen::Matrix3d::Identity() - 0.5 * W + e * W * W;
+}
+
+// The body-frame Jacobians: J_r(w) = J_l(-w) = J_l(w)^T.
+inline Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& w) { return left_jacobian(-w); }
+inline Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& w) { return left_jacobian_inverse(-w); }
+
+}  // namespace kinsynth::runtime::so3
