@@ -21,7 +21,7 @@
 #include "report/describe.hpp"
 #include "kinematics/forward.hpp"
 #include "report/synthesis_report.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "synthesis/synthesize.hpp"
 
 namespace kinsynth::cli {

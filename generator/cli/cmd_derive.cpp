@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "symbolic/information_matrix.hpp"
 
 namespace kinsynth::cli {

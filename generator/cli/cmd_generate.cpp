@@ -17,7 +17,7 @@
 #include "codegen/cpp_text.hpp"
 #include "codegen/generate_code.hpp"
 #include "estimation/calibration.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 namespace {

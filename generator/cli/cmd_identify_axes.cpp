@@ -15,6 +15,7 @@
 #include "estimation/axis_experiment.hpp"
 #include "io/measurement_file.hpp"
 #include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 namespace {

@@ -18,7 +18,7 @@
 #include "estimation/axis_radius.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/plan_quality.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 namespace {

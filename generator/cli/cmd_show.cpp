@@ -8,6 +8,7 @@
 #include "cli/model_argument.hpp"
 #include "report/describe.hpp"
 #include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 

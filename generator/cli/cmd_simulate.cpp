@@ -19,6 +19,7 @@
 #include "io/measurement_file.hpp"
 #include "estimation/simulation.hpp"
 #include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 namespace {

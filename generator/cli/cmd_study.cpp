@@ -14,7 +14,7 @@
 #include "report/html_report.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/studies.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "parse/parser.hpp"
 
 namespace kinsynth::cli {

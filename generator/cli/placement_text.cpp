@@ -6,7 +6,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/quantity_list.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth::cli {
 

@@ -19,7 +19,7 @@
 #include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
 #include "estimation/pose_selection.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "report/html_report.hpp"
 
 namespace kinsynth::cli {

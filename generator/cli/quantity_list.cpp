@@ -5,7 +5,7 @@
 #include "cli/command_error.hpp"
 #include "model/value_range.hpp"
 #include "parse/lexer.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "parse/units.hpp"
 
 namespace kinsynth::cli {

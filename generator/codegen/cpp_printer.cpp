@@ -1,12 +1,12 @@
 #include "codegen/cpp_printer.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "codegen/codegen_error.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 
@@ -23,9 +23,7 @@ std::string OperationCount::describe() const {
 }
 
 std::string shortest_decimal(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string text(buffer, result.ptr);
+  std::string text = format_number(v);
   // An integral value still reads as a floating literal.
   if (text.find_first_of(".e") == std::string::npos) text += ".0";
   return text;

@@ -44,7 +44,7 @@ class CppPrinter {
 
 // A double as a C++ literal in T: "T(0.4318)", shortest round-trip digits.
 std::string scalar_literal(double v);
-// The shortest decimal text that reads back to the same double.
+// format_number() as a C++ double literal: "0.25", "90.0" (never an integer).
 std::string shortest_decimal(double v);
 
 }  // namespace kinsynth

@@ -9,6 +9,7 @@
 #include "codegen/embedded_templates.hpp"
 #include "codegen/kinematics_code.hpp"
 #include "codegen/template_engine.hpp"
+#include "model/notation.hpp"
 
 #ifndef KINSYNTH_VERSION
 #error "KINSYNTH_VERSION must be defined by the build"
@@ -17,24 +18,11 @@
 namespace kinsynth {
 namespace {
 
-
-// The chain in the paper's notation, for the header's comment.
+// The chain factor by factor with the parameters' names, as the header's
+// arrays name them, for the header's comment.
 std::string chain_text(const Model& model) {
   std::string text;
-  for (const Factor& f : model.factors) {
-    if (!text.empty()) text += " ";
-    switch (f.kind) {
-      case Factor::Kind::Joint:
-        text += elementary_name(f.motion) + "(" + model.joints[f.index].variable + ")";
-        break;
-      case Factor::Kind::Parameter:
-        text += model.parameters[f.index].name + (model.parameters[f.index].fixed ? "(fixed)" : "");
-        break;
-      case Factor::Kind::Constant:
-        text += elementary_name(f.motion) + "(" + shortest_decimal(f.value) + ")";
-        break;
-    }
-  }
+  for (const Factor& f : model.factors) text += (text.empty() ? "" : " ") + factor_label(model, f);
   return text.empty() ? "identity" : cpp_comment_text(text);
 }
 

@@ -9,7 +9,7 @@
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "kinematics/resolution.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "io/joint_table.hpp"
 
 namespace kinsynth {

@@ -5,7 +5,7 @@
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "io/urdf_export.hpp"
 
 namespace kinsynth {

@@ -6,7 +6,7 @@
 
 #include "parse/lexer.hpp"
 #include "parse/parse_error.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "parse/text_file.hpp"
 #include "parse/units.hpp"
 

@@ -7,7 +7,7 @@
 #include <tinyxml.h>
 
 #include "kinematics/forward.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "io/joint_table.hpp"
 
 namespace kinsynth {

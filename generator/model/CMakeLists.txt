@@ -1,4 +1,4 @@
-add_library(kinsynth_model STATIC model.cpp model_builder.cpp)
+add_library(kinsynth_model STATIC model.cpp model_builder.cpp notation.cpp)
 target_include_directories(kinsynth_model PUBLIC ${PROJECT_SOURCE_DIR}/generator)
 target_link_libraries(kinsynth_model PUBLIC Eigen3::Eigen)
 kinsynth_warnings(kinsynth_model)

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "report/analysis_json.hpp"
 #include "report/analysis_text.hpp"
 

@@ -1,7 +1,7 @@
 #include "report/analysis_json.hpp"
 
 #include "report/json_writer.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 namespace {

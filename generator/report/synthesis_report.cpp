@@ -7,6 +7,7 @@
 #include "report/json_writer.hpp"
 #include "report/describe.hpp"
 #include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 namespace {

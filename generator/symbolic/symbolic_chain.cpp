@@ -1,19 +1,13 @@
 #include "symbolic/symbolic_chain.hpp"
 
-#include <charconv>
 #include <cmath>
 
+#include "model/notation.hpp"
 #include "symbolic/elementary_matrix.hpp"
 #include "symbolic/number.hpp"
 
 namespace kinsynth::symbolic {
 namespace {
-
-std::string shortest_number(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
 
 double snap(double v, double tolerance) {
   for (double exact : {0.0, 1.0, -1.0})
@@ -23,21 +17,6 @@ double snap(double v, double tolerance) {
 
 bool parameter_folded(const Parameter& p, const SymbolicOptions& options) {
   return p.fixed && options.fixed_parameters_as_numbers;
-}
-
-std::string factor_label(const Model& model, const Factor& f) {
-  const std::string motion = elementary_name(f.motion);
-  switch (f.kind) {
-    case Factor::Kind::Joint:
-      return motion + "(" + model.joints[f.index].variable + ")";
-    case Factor::Kind::Parameter: {
-      const Parameter& p = model.parameters[f.index];
-      return p.name + (p.fixed ? " (fixed)" : "");
-    }
-    case Factor::Kind::Constant:
-      return motion + "(" + shortest_number(f.value) + ")";
-  }
-  return motion;
 }
 
 // The name that the angle's sine and cosine are called after.

@@ -46,7 +46,7 @@ struct SymbolicChain {
   std::vector<GiNaC::matrix> frames;
   GiNaC::matrix end_frame;      // 4x4; the identity for a model without factors
   GiNaC::matrix tool_position;  // 3x1 in the base frame
-  std::vector<std::string> factor_labels;  // "Rz(q1)", "Tx2", "Rx(1.5708)"
+  std::vector<std::string> factor_labels;  // factor_label(): "Rz(q1)", "Tx2", "Tz1(fixed)"
 };
 
 SymbolicChain build_symbolic_chain(const Model& model, const SymbolicOptions& options = {});

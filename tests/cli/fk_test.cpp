@@ -14,7 +14,7 @@
 
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "tool_runner.hpp"
 
 namespace kinsynth {

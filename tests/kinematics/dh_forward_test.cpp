@@ -15,7 +15,7 @@
 #include "kinematics/forward.hpp"
 #include "kinematics/jacobian.hpp"
 #include "parse/parser.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "support/random_model.hpp"
 
 namespace kinsynth {

@@ -4,6 +4,7 @@ kinsynth_test(test_model_language
   main.cpp
   round_trip_test.cpp
   notation_test.cpp
+  chain_labels_test.cpp
   dh_input_test.cpp
   reference_robots_test.cpp
   parse_errors_test.cpp

@@ -11,6 +11,7 @@
 #include "parse/lexer.hpp"
 #include "parse/parser.hpp"
 #include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "support/random_model.hpp"
 
 namespace kinsynth {

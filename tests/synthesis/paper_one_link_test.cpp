@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "parse/parser.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "synthesis/synthesize.hpp"
 
 using namespace kinsynth;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "parse/parser.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "synthesis/synthesize.hpp"
 
 using namespace kinsynth;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "parse/parser.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "support/shell_command.hpp"
 
 using namespace kinsynth;
