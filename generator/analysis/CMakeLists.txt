@@ -4,6 +4,7 @@
 add_library(kinsynth_analysis STATIC
   measurement.cpp
   complete_model.cpp
+  seeded_random.cpp
   joint_sampling.cpp
   aggregated_jacobian.cpp
   rank.cpp

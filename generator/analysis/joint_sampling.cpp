@@ -1,10 +1,11 @@
 #include "analysis/joint_sampling.hpp"
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "analysis/seeded_random.hpp"
 
 namespace kinsynth {
 
@@ -22,8 +23,7 @@ Eigen::MatrixXd sample_configurations(const Model& model, int samples, std::uint
   for (Eigen::Index s = 0; s < samples; ++s) {
     for (Eigen::Index k = 0; k < dof; ++k) {
       const Joint& j = model.joints[static_cast<std::size_t>(k)];
-      const double unit = static_cast<double>(engine() >> 11) * 0x1.0p-53;
-      q(k, s) = j.lower + unit * (j.upper - j.lower);
+      q(k, s) = draw_uniform(engine, j.lower, j.upper);
     }
   }
   return q;

@@ -10,8 +10,8 @@
 
 namespace kinsynth {
 
-// dof x m, each column uniform within the limits. The generator is
-// std::mt19937_64 mapped to [0, 1) by its top 53 bits, so the same seed gives
+// dof x m, each column uniform within the limits: draw_uniform of
+// analysis/seeded_random.hpp on std::mt19937_64(seed), so the same seed gives
 // the same configurations with any standard library.
 // Throws std::invalid_argument naming the joint when its limits leave no
 // range (upper - lower below 1e-9 m or rad, or not finite).

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "analysis/joint_sampling.hpp"
+#include "analysis/seeded_random.hpp"
 #include "cli/command_error.hpp"
 #include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
@@ -186,7 +187,7 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(candidates.cols()));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
   std::mt19937_64 rng(o.rig.seed + 1);
-  std::shuffle(order.begin(), order.end(), rng);
+  shuffle_seeded(order, rng);
   order.resize(static_cast<std::size_t>(o.poses));
   const Eigen::MatrixXd random = columns_of(candidates, order);
 

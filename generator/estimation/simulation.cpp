@@ -1,20 +1,20 @@
 #include "estimation/simulation.hpp"
 
+#include "analysis/seeded_random.hpp"
 #include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 
 Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
                                    const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng) {
-  std::normal_distribution<double> noise(0.0, 1.0);
   Observations obs;
   obs.configurations = plan;
   obs.measured.resize(measurement_rows(m), plan.cols());
   for (Eigen::Index i = 0; i < plan.cols(); ++i) {
     const MeasuredPose pose = measured_pose(model, plan.col(i), params);
-    obs.measured.col(i).head<3>() = pose.position + sigma * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    obs.measured.col(i).head<3>() = pose.position + sigma * draw_normal_vector(rng);
     if (m == Measurement::Pose) {
-      const Eigen::Vector3d dw = sigma * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      const Eigen::Vector3d dw = sigma * draw_normal_vector(rng);
       obs.measured.col(i).tail<3>() = runtime::so3::log(runtime::so3::exp(dw) * pose.rotation);
     }
   }
@@ -22,11 +22,10 @@ Observations simulate_observations(const Model& model, Measurement m, const Eige
 }
 
 Eigen::VectorXd perturbed_parameters(const Model& model, double length_error, double angle_error, std::mt19937_64& rng) {
-  std::normal_distribution<double> unit(0.0, 1.0);
   Eigen::VectorXd p = model.nominal_parameters();
   for (std::size_t i : model.free_parameters()) {
     const bool length = model.parameters[i].motion.motion == Motion::Translation;
-    p[static_cast<Eigen::Index>(i)] += unit(rng) * (length ? length_error : angle_error);
+    p[static_cast<Eigen::Index>(i)] += draw_normal(rng) * (length ? length_error : angle_error);
   }
   return p;
 }
@@ -34,10 +33,8 @@ Eigen::VectorXd perturbed_parameters(const Model& model, double length_error, do
 Eigen::MatrixXd random_configurations(const Model& model, int count, std::mt19937_64& rng) {
   Eigen::MatrixXd plan(static_cast<Eigen::Index>(model.dof()), count);
   for (Eigen::Index c = 0; c < count; ++c)
-    for (std::size_t j = 0; j < model.dof(); ++j) {
-      std::uniform_real_distribution<double> u(model.joints[j].lower, model.joints[j].upper);
-      plan(static_cast<Eigen::Index>(j), c) = u(rng);
-    }
+    for (std::size_t j = 0; j < model.dof(); ++j)
+      plan(static_cast<Eigen::Index>(j), c) = draw_uniform(rng, model.joints[j].lower, model.joints[j].upper);
   return plan;
 }
 

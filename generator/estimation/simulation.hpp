@@ -1,5 +1,6 @@
 // Simulated measurements, for planning, studies and trying the tool
-// without a measuring rig.
+// without a measuring rig. Every draw goes through analysis/seeded_random.hpp,
+// so a seeded engine gives the same data with any standard library.
 #pragma once
 
 #include <random>

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "analysis/seeded_random.hpp"
 #include "estimation/axis_identification.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
@@ -24,7 +25,6 @@ double simulated_axis_error(JointType type, const std::vector<double>& q, const 
   // A true axis frame away from the identity, so nothing hides in zeros.
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
   const Eigen::Vector3d t(0.3, -0.2, 0.5);
-  std::normal_distribution<double> noise(0.0, o.sigma);
   double sum = 0;
   for (int run = 0; run < o.runs; ++run) {
     AxisObservations obs;
@@ -34,7 +34,7 @@ double simulated_axis_error(JointType type, const std::vector<double>& q, const 
     obs.points.resize(3, static_cast<Eigen::Index>(q.size()));
     for (std::size_t i = 0; i < q.size(); ++i)
       obs.points.col(static_cast<Eigen::Index>(i)) =
-          R * axis_image(type, q[i], o.radius) + t + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+          R * axis_image(type, q[i], o.radius) + t + o.sigma * draw_normal_vector(rng);
     const IdentifiedAxis a = identify_axis(obs);
     if (type == JointType::Revolute) {
       sum += runtime::so3::log(R.transpose() * a.frame.linear()).squaredNorm();
