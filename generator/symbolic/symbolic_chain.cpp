@@ -15,10 +15,6 @@ double snap(double v, double tolerance) {
   return v;
 }
 
-bool parameter_folded(const Parameter& p, const SymbolicOptions& options) {
-  return p.fixed && options.fixed_parameters_as_numbers;
-}
-
 // The name that the angle's sine and cosine are called after.
 std::string angle_name(const Model& model, const Factor& f) {
   return f.kind == Factor::Kind::Joint ? model.joints[f.index].variable : model.parameters[f.index].name;
@@ -49,7 +45,7 @@ SymbolicChain build_symbolic_chain(const Model& model, const SymbolicOptions& op
     chain.definitions.reserve_name(j.variable);
   }
   for (const Parameter& p : model.parameters) {
-    if (parameter_folded(p, options)) {
+    if (p.fixed) {
       chain.parameters.emplace_back(std::nullopt);
     } else {
       chain.parameters.emplace_back(GiNaC::symbol(p.name));

@@ -20,9 +20,6 @@
 namespace kinsynth::symbolic {
 
 struct SymbolicOptions {
-  // Fixed parameters (the paper's degree mark) enter as their nominal
-  // numbers, as constants do; otherwise they get symbols like the others.
-  bool fixed_parameters_as_numbers = true;
   // A cosine or sine of a numeric angle within this of 0 or +-1 is taken as
   // exactly that (cos(pi/2) is 6e-17 in double), so that products by it
   // vanish; the change is far below the model's own precision.
@@ -39,7 +36,9 @@ struct TrigDefinition {
 
 struct SymbolicChain {
   std::vector<GiNaC::symbol> joints;                     // Model::joints order
-  std::vector<std::optional<GiNaC::symbol>> parameters;  // Model::parameters order; empty when folded
+  // Model::parameters order; empty for a fixed parameter (the paper's degree
+  // mark), which enters as its nominal number, as constants do.
+  std::vector<std::optional<GiNaC::symbol>> parameters;
   DefinitionList definitions;                            // in evaluation order
   std::vector<TrigDefinition> trig;
   // frames[k]: 4x4 transform after factors 0..k, in the symbols above.

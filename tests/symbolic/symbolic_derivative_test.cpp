@@ -6,8 +6,8 @@
 #include "kinematics/forward.hpp"
 #include "kinematics/jacobian.hpp"
 #include "support/random_model.hpp"
-#include "symbolic/chain_derivative.hpp"
-#include "symbolic/numeric_evaluation.hpp"
+#include "support/chain_derivative.hpp"
+#include "support/numeric_evaluation.hpp"
 #include "test_models.hpp"
 
 namespace kinsynth {
@@ -41,9 +41,8 @@ Eigen::Matrix<double, 6, 1> symbolic_column(const symbolic::SymbolicChain& chain
 }
 
 void check_model(const Model& model, std::mt19937& rng) {
-  symbolic::SymbolicOptions all_symbols;
-  all_symbols.fixed_parameters_as_numbers = false;
-  const symbolic::SymbolicChain chain = symbolic::build_symbolic_chain(model, all_symbols);
+  // Every parameter a symbol, so that every column can be differentiated.
+  const symbolic::SymbolicChain chain = symbolic::build_symbolic_chain(testing::all_parameters_free(model));
   const Eigen::VectorXd q = testing::random_joint_values(model, rng);
   const Eigen::VectorXd params = testing::random_parameters(model, rng, false);
   const symbolic::NumericValues values(chain, q, params);

@@ -3,7 +3,7 @@
 
 #include "kinematics/forward.hpp"
 #include "support/random_model.hpp"
-#include "symbolic/numeric_evaluation.hpp"
+#include "support/numeric_evaluation.hpp"
 #include "test_models.hpp"
 
 namespace kinsynth {
@@ -14,11 +14,14 @@ namespace {
 // round-off and far below any modelling error a wrong term would make.
 constexpr double tolerance = 1e-12;
 
-void check_at_random_points(const Model& model, const symbolic::SymbolicOptions& options, std::mt19937& rng) {
-  const symbolic::SymbolicChain chain = symbolic::build_symbolic_chain(model, options);
+// With `fixed_as_symbols`, the chain of the model with every parameter free,
+// so that the fixed ones are symbols too and take random values.
+void check_at_random_points(const Model& model, bool fixed_as_symbols, std::mt19937& rng) {
+  const symbolic::SymbolicChain chain =
+      symbolic::build_symbolic_chain(fixed_as_symbols ? testing::all_parameters_free(model) : model);
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = testing::random_joint_values(model, rng);
-    const Eigen::VectorXd params = testing::random_parameters(model, rng, options.fixed_parameters_as_numbers);
+    const Eigen::VectorXd params = testing::random_parameters(model, rng, !fixed_as_symbols);
     const symbolic::NumericValues values(chain, q, params);
     const Eigen::Isometry3d expected = forward_kinematics(model, q, params);
     const Eigen::Isometry3d actual = symbolic::evaluate_end_frame(chain, values);
@@ -39,10 +42,8 @@ TEST_CASE("symbolic frames of the reference robots evaluate to the numeric frame
   std::mt19937 rng(11);
   for (const Model& model : testing::reference_robots()) {
     CAPTURE(model.name);
-    check_at_random_points(model, {}, rng);
-    symbolic::SymbolicOptions all_symbols;
-    all_symbols.fixed_parameters_as_numbers = false;
-    check_at_random_points(model, all_symbols, rng);
+    check_at_random_points(model, false, rng);
+    check_at_random_points(model, true, rng);
   }
 }
 
@@ -51,10 +52,8 @@ TEST_CASE("symbolic frames of random models evaluate to the numeric frames") {
   for (int m = 0; m < 40; ++m) {
     const Model model = testing::random_model(rng);
     CAPTURE(m);
-    check_at_random_points(model, {}, rng);
-    symbolic::SymbolicOptions all_symbols;
-    all_symbols.fixed_parameters_as_numbers = false;
-    check_at_random_points(model, all_symbols, rng);
+    check_at_random_points(model, false, rng);
+    check_at_random_points(model, true, rng);
   }
 }
 

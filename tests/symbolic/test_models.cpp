@@ -22,4 +22,9 @@ Eigen::VectorXd random_parameters(const Model& model, std::mt19937& rng, bool fi
   return p;
 }
 
+Model all_parameters_free(Model model) {
+  for (Parameter& p : model.parameters) p.fixed = false;
+  return model;
+}
+
 }  // namespace kinsynth::testing

@@ -17,4 +17,8 @@ std::vector<Model> reference_robots();
 // into numbers knows only their nominal values).
 Eigen::VectorXd random_parameters(const Model& model, std::mt19937& rng, bool fixed_at_nominal);
 
+// The model with no parameter fixed: its symbolic chain has a symbol for
+// every parameter (the tool folds fixed ones into their nominal numbers).
+Model all_parameters_free(Model model);
+
 }  // namespace kinsynth::testing

@@ -1,5 +1,5 @@
 // Numeric values of a symbolic chain, for checking it against the numeric
-// kinematics and for tools that want numbers from the symbolic form.
+// kinematics (a test reference).
 #pragma once
 
 #include <Eigen/Geometry>

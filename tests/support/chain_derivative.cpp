@@ -1,4 +1,4 @@
-#include "symbolic/chain_derivative.hpp"
+#include "support/chain_derivative.hpp"
 
 namespace kinsynth::symbolic {
 

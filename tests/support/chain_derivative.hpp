@@ -1,6 +1,8 @@
 // Symbolic derivatives through a list of definitions (the chain rule in
 // forward mode), so that derivatives of the bound frame entries stay as
-// short as the entries themselves.
+// short as the entries themselves. A test reference: the generated code
+// takes its Jacobians from differential transforms, and these derivatives
+// check that the symbolic chain agrees with them.
 #pragma once
 
 #include <map>

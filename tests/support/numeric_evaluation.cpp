@@ -1,4 +1,4 @@
-#include "symbolic/numeric_evaluation.hpp"
+#include "support/numeric_evaluation.hpp"
 
 #include <sstream>
 #include <stdexcept>
