@@ -152,7 +152,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p8_0 = R6_01 * prep.Ty1 + p7_0;
   const T p8_1 = R6_11 * prep.Ty1 + p7_1;
   const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-  // Tz1 (fixed)
+  // Tz1(fixed)
   const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
   const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
   const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
@@ -204,7 +204,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p17_0 = R15_01 * prep.Ty3 + p16_0;
   const T p17_1 = R15_11 * prep.Ty3 + p16_1;
   const T p17_2 = R15_21 * prep.Ty3 + p16_2;
-  // Tz3 (fixed)
+  // Tz3(fixed)
   const T p18_0 = T(0.4) * R14_02 + p17_0;
   const T p18_1 = T(0.4) * R14_12 + p17_1;
   const T p18_2 = T(0.4) * R14_22 + p17_2;
@@ -256,7 +256,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p26_0 = R24_01 * prep.Ty5 + p25_0;
   const T p26_1 = R24_11 * prep.Ty5 + p25_1;
   const T p26_2 = R24_21 * prep.Ty5 + p25_2;
-  // Tz5 (fixed)
+  // Tz5(fixed)
   const T p27_0 = T(0.4) * R23_02 + p26_0;
   const T p27_1 = T(0.4) * R23_12 + p26_1;
   const T p27_2 = T(0.4) * R23_22 + p26_2;
@@ -297,7 +297,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p34_0 = R32_01 * prep.Ty7 + p33_0;
   const T p34_1 = R32_11 * prep.Ty7 + p33_1;
   const T p34_2 = R32_21 * prep.Ty7 + p33_2;
-  // Tz7 (fixed)
+  // Tz7(fixed)
   const T p35_0 = p34_0 - T(0.126) * R29_01;
   const T p35_1 = p34_1 - T(0.126) * R29_11;
   const T p35_2 = p34_2 - T(0.126) * R29_21;
@@ -614,7 +614,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p8_0 = R6_01 * prep.Ty1 + p7_0;
       const T p8_1 = R6_11 * prep.Ty1 + p7_1;
       const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Tz1 (fixed)
+      // Tz1(fixed)
       const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
       const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
       const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
@@ -662,7 +662,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p17_0 = R15_01 * prep.Ty3 + p16_0;
       const T p17_1 = R15_11 * prep.Ty3 + p16_1;
       const T p17_2 = R15_21 * prep.Ty3 + p16_2;
-      // Tz3 (fixed)
+      // Tz3(fixed)
       const T p18_0 = T(0.4) * R14_02 + p17_0;
       const T p18_1 = T(0.4) * R14_12 + p17_1;
       const T p18_2 = T(0.4) * R14_22 + p17_2;
@@ -710,7 +710,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p26_0 = R24_01 * prep.Ty5 + p25_0;
       const T p26_1 = R24_11 * prep.Ty5 + p25_1;
       const T p26_2 = R24_21 * prep.Ty5 + p25_2;
-      // Tz5 (fixed)
+      // Tz5(fixed)
       const T p27_0 = T(0.4) * R23_02 + p26_0;
       const T p27_1 = T(0.4) * R23_12 + p26_1;
       const T p27_2 = T(0.4) * R23_22 + p26_2;
@@ -747,7 +747,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p34_0 = R32_01 * prep.Ty7 + p33_0;
       const T p34_1 = R32_11 * prep.Ty7 + p33_1;
       const T p34_2 = R32_21 * prep.Ty7 + p33_2;
-      // Tz7 (fixed)
+      // Tz7(fixed)
       const T p35_0 = p34_0 - T(0.126) * R29_01;
       const T p35_1 = p34_1 - T(0.126) * R29_11;
       const T p35_2 = p34_2 - T(0.126) * R29_21;

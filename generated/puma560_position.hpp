@@ -194,7 +194,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p16_0 = R14_01 * prep.Ty3 + p15_0;
   const T p16_1 = R14_11 * prep.Ty3 + p15_1;
   const T p16_2 = R14_21 * prep.Ty3 + p15_2;
-  // Tz3 (fixed)
+  // Tz3(fixed)
   const T p17_0 = T(0.15005) * R13_02 + p16_0;
   const T p17_1 = T(0.15005) * R13_12 + p16_1;
   const T p17_2 = T(0.15005) * R13_22 + p16_2;
@@ -222,7 +222,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p21_0 = R19_01 * prep.Ty4 + p20_0;
   const T p21_1 = R19_11 * prep.Ty4 + p20_1;
   const T p21_2 = R19_21 * prep.Ty4 + p20_2;
-  // Tz4 (fixed)
+  // Tz4(fixed)
   const T p22_0 = T(0.4318) * R18_02 + p21_0;
   const T p22_1 = T(0.4318) * R18_12 + p21_1;
   const T p22_2 = T(0.4318) * R18_22 + p21_2;
@@ -595,7 +595,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p16_0 = R14_01 * prep.Ty3 + p15_0;
       const T p16_1 = R14_11 * prep.Ty3 + p15_1;
       const T p16_2 = R14_21 * prep.Ty3 + p15_2;
-      // Tz3 (fixed)
+      // Tz3(fixed)
       const T p17_0 = T(0.15005) * R13_02 + p16_0;
       const T p17_1 = T(0.15005) * R13_12 + p16_1;
       const T p17_2 = T(0.15005) * R13_22 + p16_2;
@@ -621,7 +621,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p21_0 = R19_01 * prep.Ty4 + p20_0;
       const T p21_1 = R19_11 * prep.Ty4 + p20_1;
       const T p21_2 = R19_21 * prep.Ty4 + p20_2;
-      // Tz4 (fixed)
+      // Tz4(fixed)
       const T p22_0 = T(0.4318) * R18_02 + p21_0;
       const T p22_1 = T(0.4318) * R18_12 + p21_1;
       const T p22_2 = T(0.4318) * R18_22 + p21_2;

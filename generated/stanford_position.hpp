@@ -137,7 +137,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p8_0 = R6_01 * prep.Ty1 + p7_0;
   const T p8_1 = R6_11 * prep.Ty1 + p7_1;
   const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-  // Tz1 (fixed)
+  // Tz1(fixed)
   const T p9_0 = T(0.412) * prep.s_Ry0 + p8_0;
   const T p9_1 = T(0.412) * prep.R5_12 + p8_1;
   const T p9_2 = T(0.412) * prep.R5_22 + p8_2;
@@ -161,7 +161,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p12_0 = R11_00 * prep.Tx2 + p9_0;
   const T p12_1 = R11_10 * prep.Tx2 + p9_1;
   const T p12_2 = R11_20 * prep.Tx2 + p9_2;
-  // Tz2 (fixed)
+  // Tz2(fixed)
   const T p13_0 = T(0.154) * R10_02 + p12_0;
   const T p13_1 = T(0.154) * R10_12 + p12_1;
   const T p13_2 = T(0.154) * R10_22 + p12_2;
@@ -244,7 +244,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p28_0 = R26_01 * prep.Ty6 + p27_0;
   const T p28_1 = R26_11 * prep.Ty6 + p27_1;
   const T p28_2 = R26_21 * prep.Ty6 + p27_2;
-  // Tz6 (fixed)
+  // Tz6(fixed)
   const T p29_0 = p28_0 - T(0.263) * R23_01;
   const T p29_1 = p28_1 - T(0.263) * R23_11;
   const T p29_2 = p28_2 - T(0.263) * R23_21;
@@ -520,7 +520,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p8_0 = R6_01 * prep.Ty1 + p7_0;
       const T p8_1 = R6_11 * prep.Ty1 + p7_1;
       const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Tz1 (fixed)
+      // Tz1(fixed)
       const T p9_0 = T(0.412) * prep.s_Ry0 + p8_0;
       const T p9_1 = T(0.412) * prep.R5_12 + p8_1;
       const T p9_2 = T(0.412) * prep.R5_22 + p8_2;
@@ -542,7 +542,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p12_0 = R11_00 * prep.Tx2 + p9_0;
       const T p12_1 = R11_10 * prep.Tx2 + p9_1;
       const T p12_2 = R11_20 * prep.Tx2 + p9_2;
-      // Tz2 (fixed)
+      // Tz2(fixed)
       const T p13_0 = T(0.154) * R10_02 + p12_0;
       const T p13_1 = T(0.154) * R10_12 + p12_1;
       const T p13_2 = T(0.154) * R10_22 + p12_2;
@@ -619,7 +619,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T p28_0 = R26_01 * prep.Ty6 + p27_0;
       const T p28_1 = R26_11 * prep.Ty6 + p27_1;
       const T p28_2 = R26_21 * prep.Ty6 + p27_2;
-      // Tz6 (fixed)
+      // Tz6(fixed)
       const T p29_0 = p28_0 - T(0.263) * R23_01;
       const T p29_1 = p28_1 - T(0.263) * R23_11;
       const T p29_2 = p28_2 - T(0.263) * R23_21;
