@@ -30,24 +30,32 @@ inline Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
   return m;
 }
 
-// Rodrigues: exp(hat(w)) = I + a hat(w) + b hat(w)^2 with a = sin(t)/t and
-// b = (1 - cos(t))/t^2, written as 2 sin^2(t/2)/t^2 so that it does not
-// cancel for small t.
-inline Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
-  const double t2 = w.squaredNorm();
-  const double t = std::sqrt(t2);
+namespace detail {
+
+// The coefficients of exp and J_l as functions of the angle t = |w|:
+// a = sin(t)/t, b = (1 - cos(t))/t^2 (as 2 sin^2(t/2)/t^2, which does not
+// cancel for small t) and c = (t - sin(t))/t^3.
+struct Coefficients {
   double a;
   double b;
-  if (t < small_angle) {
-    a = 1.0 - t2 / 6.0;
-    b = 0.5 - t2 / 24.0;
-  } else {
-    const double s = std::sin(0.5 * t) / (0.5 * t);
-    a = std::sin(t) / t;
-    b = 0.5 * s * s;
-  }
+  double c;
+};
+
+inline Coefficients coefficients(double t2) {
+  if (t2 < small_angle * small_angle) return {1.0 - t2 / 6.0, 0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0};
+  const double t = std::sqrt(t2);
+  const double s = std::sin(0.5 * t) / (0.5 * t);
+  const double sin_t = std::sin(t);
+  return {sin_t / t, 0.5 * s * s, (t - sin_t) / (t2 * t)};
+}
+
+}  // namespace detail
+
+// Rodrigues: exp(hat(w)) = I + a hat(w) + b hat(w)^2.
+inline Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
+  const detail::Coefficients k = detail::coefficients(w.squaredNorm());
   const Eigen::Matrix3d W = hat(w);
-  return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+  return Eigen::Matrix3d::Identity() + k.a * W + k.b * W * W;
 }
 
 // The rotation vector with angle in [0, pi]: generated code's algorithm
@@ -62,22 +70,11 @@ inline Eigen::Vector3d log(const Eigen::Matrix3d& R) {
   return w;
 }
 
-// J_l(w) = I + b hat(w) + c hat(w)^2, b = (1 - cos t)/t^2, c = (t - sin t)/t^3.
+// J_l(w) = I + b hat(w) + c hat(w)^2.
 inline Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& w) {
-  const double t2 = w.squaredNorm();
-  const double t = std::sqrt(t2);
-  double b;
-  double c;
-  if (t < small_angle) {
-    b = 0.5 - t2 / 24.0;
-    c = 1.0 / 6.0 - t2 / 120.0;
-  } else {
-    const double s = std::sin(0.5 * t) / (0.5 * t);
-    b = 0.5 * s * s;
-    c = (t - std::sin(t)) / (t2 * t);
-  }
+  const detail::Coefficients k = detail::coefficients(w.squaredNorm());
   const Eigen::Matrix3d W = hat(w);
-  return Eigen::Matrix3d::Identity() + b * W + c * W * W;
+  return Eigen::Matrix3d::Identity() + k.b * W + k.c * W * W;
 }
 
 // J_l(w)^-1 = I - hat(w)/2 + e hat(w)^2, e = (1 - (t/2) cot(t/2))/t^2;
