@@ -43,10 +43,14 @@ TEST_CASE("with noisy measurements the identified model is accurate to the noise
         forward_kinematics(e.model, check.col(i), e.model.nominal_parameters()) * e.model.tool_point_or_origin();
     worst = std::max(worst, (got - expected).norm());
   }
-  // 10 um noise, axis errors ~ sigma / (r sqrt(m)) amplified by the lever
-  // arms of an arm about 1 m long: well under a millimetre, far below the
-  // 2 mm / 2 mrad errors of the true geometry.
-  CHECK(worst < 2e-4);
+  // 10 um noise, axis errors ~ sigma / (r sqrt(m)) with radii down to a few
+  // centimetres near the wrist, amplified by the lever arms of an arm about
+  // 1 m long and summed over six axes: under a millimetre, below the 2 mm /
+  // 2 mrad errors of the true geometry. The worst error over the check
+  // configurations varies with the draws by a factor of ten (34 seeds:
+  // from 0.06 to 0.99 mm, median 0.27 mm), so one run is held to the
+  // millimetre, not to a typical value.
+  CHECK(worst < 1e-3);
 }
 
 TEST_CASE("a measurement that moves two joints is refused by number") {

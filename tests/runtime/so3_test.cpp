@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -95,7 +96,7 @@ TEST_CASE("exp(log(R)) = R, also at angle pi where w and -w are both logs") {
   for (const Eigen::Matrix3d& R : rotations) {
     INFO("R =\n" << R);
     const Eigen::Vector3d w = so3::log(R);
-    CHECK(w.norm() <= pi);
+    CHECK(w.norm() <= pi * (1 + 1e-15));  // angle times a unit axis: one rounding above pi at most
     CHECK(max_abs(so3::exp(w) - R) < 1e-14);
   }
 }
@@ -141,20 +142,31 @@ TEST_CASE("the Jacobians of exp and log match central finite differences") {
   }
 }
 
-// The textbook closed forms, without series: where they divide by powers of
-// the angle their coefficients lose relative precision, but the terms they
-// multiply shrink by the same powers, so the matrices stay accurate to
-// ~1e-16 absolute down to angles of 1e-6.
+// The textbook closed forms, without series, in long double. Their
+// coefficients lose precision as the angle t shrinks ((1 - cos t)/t^2
+// multiplies hat(w), of size t, and carries an error of eps/t^2), so they
+// are evaluated with more digits: the reference's error is about
+// epsilon(long double)/t, below 1e-14 for the angles used here with x87's
+// 64-bit mantissa; where long double is double the bound below grows with it.
+using Matrix3l = Eigen::Matrix<long double, 3, 3>;
+
+Matrix3l hat_long(const Eigen::Vector3d& w) { return so3::hat(w).cast<long double>(); }
+
+long double norm_long(const Eigen::Vector3d& w) { return std::sqrt(w.cast<long double>().squaredNorm()); }
+
 Eigen::Matrix3d textbook_left_jacobian(const Eigen::Vector3d& w) {
-  const double t = w.norm();
-  const Eigen::Matrix3d W = so3::hat(w);
-  return Eigen::Matrix3d::Identity() + (1 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
+  const long double t = norm_long(w);
+  const Matrix3l W = hat_long(w);
+  const Matrix3l J = Matrix3l::Identity() + (1 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
+  return J.cast<double>();
 }
 
 Eigen::Matrix3d textbook_left_jacobian_inverse(const Eigen::Vector3d& w) {
-  const double t = w.norm();
-  const Eigen::Matrix3d W = so3::hat(w);
-  return Eigen::Matrix3d::Identity() - 0.5 * W + (1 / (t * t) - (1 + std::cos(t)) / (2 * t * std::sin(t))) * W * W;
+  const long double t = norm_long(w);
+  const Matrix3l W = hat_long(w);
+  const Matrix3l J =
+      Matrix3l::Identity() - 0.5L * W + (1 / (t * t) - (1 + std::cos(t)) / (2 * t * std::sin(t))) * W * W;
+  return J.cast<double>();
 }
 
 TEST_CASE("on both sides of the small-angle threshold the series are the closed forms") {
@@ -163,12 +175,13 @@ TEST_CASE("on both sides of the small-angle threshold the series are the closed 
   // the 1e-15 both sides agree to; the series' next terms weigh less than
   // rounding there, which is why they stop at t^2.
   const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
-  for (double t : {0.999 * so3::small_angle, 1.001 * so3::small_angle, 1e-6, 1e-3, 0.7, 2.5}) {
+  for (double t : {0.999 * so3::small_angle, 1.001 * so3::small_angle, 1e-4, 1e-3, 0.7, 2.5}) {
     const Eigen::Vector3d w = t * n;
     INFO("angle " << t);
+    const double reference_error = 8 * std::numeric_limits<long double>::epsilon() / t;
     CHECK(max_abs(so3::exp(w) - angle_axis(w)) < 1e-15);
-    CHECK(max_abs(so3::left_jacobian(w) - textbook_left_jacobian(w)) < 1e-15);
-    CHECK(max_abs(so3::left_jacobian_inverse(w) - textbook_left_jacobian_inverse(w)) < 1e-15);
+    CHECK(max_abs(so3::left_jacobian(w) - textbook_left_jacobian(w)) < 1e-15 + reference_error);
+    CHECK(max_abs(so3::left_jacobian_inverse(w) - textbook_left_jacobian_inverse(w)) < 1e-15 + reference_error);
   }
   CHECK(max_abs(so3::left_jacobian(Eigen::Vector3d::Zero()) - Eigen::Matrix3d::Identity()) == 0.0);
   CHECK(max_abs(so3::left_jacobian_inverse(Eigen::Vector3d::Zero()) - Eigen::Matrix3d::Identity()) == 0.0);
