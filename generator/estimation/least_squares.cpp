@@ -10,7 +10,7 @@
 
 #include "kinsynth/runtime/covariance.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
-#include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/so3.hpp"
 
 namespace kinsynth {
 
@@ -158,8 +158,8 @@ Eigen::VectorXd measurement_residual(const Model& model, Measurement m, const Ob
   const MeasuredPose pose = measured_pose(model, obs.configurations.col(i), params);
   r.head<3>() = obs.measured.col(i).head<3>() - pose.position;
   if (m == Measurement::Pose) {
-    const Eigen::Matrix3d measured_rotation = runtime::rotation_from_vector(obs.measured.col(i).tail<3>());
-    r.tail<3>() = runtime::rotation_vector(measured_rotation * pose.rotation.transpose());
+    const Eigen::Matrix3d measured_rotation = runtime::so3::exp(obs.measured.col(i).tail<3>());
+    r.tail<3>() = runtime::so3::log(measured_rotation * pose.rotation.transpose());
   }
   return r;
 }
