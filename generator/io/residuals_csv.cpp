@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 
