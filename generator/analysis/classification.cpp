@@ -5,8 +5,6 @@
 namespace kinsynth {
 namespace {
 
-constexpr double kNullRowZero = 1e-8;
-
 // Union-find over columns.
 Eigen::Index find_root(std::vector<Eigen::Index>& parent, Eigen::Index c) {
   while (parent[static_cast<std::size_t>(c)] != c) {
@@ -29,12 +27,11 @@ std::string_view class_name(ParameterClass c) {
 
 Classification classify_columns(const RankDecision& d, const std::vector<Relation>& relations) {
   const Eigen::Index p = d.V.rows();
-  const Eigen::Index nullity = d.nonzero_columns() - d.rank;
   Classification out;
   out.class_of_column.assign(static_cast<std::size_t>(p), ParameterClass::Identifiable);
   out.group_of_column.assign(static_cast<std::size_t>(p), -1);
   for (Eigen::Index c = 0; c < p; ++c)
-    if (nullity > 0 && d.V.row(c).segment(d.rank, nullity).norm() > kNullRowZero)
+    if (!in_identifiable_subspace(d, c))
       out.class_of_column[static_cast<std::size_t>(c)] = ParameterClass::SemiIdentifiable;
   for (Eigen::Index z : d.zero_columns) out.class_of_column[static_cast<std::size_t>(z)] = ParameterClass::NonIdentifiable;
 

@@ -28,8 +28,7 @@ struct Classification {
 
 // Statement 2: a zero column is non-identifiable (left out before the SVD).
 // Statement 1: a column whose row of the null basis [V_{r+1} .. V_p] is zero
-// (norm below 1e-8; the basis is orthonormal, so members of a dependency have
-// entries of order one) is identifiable. The rest are semi-identifiable.
+// (in_identifiable_subspace, relations.hpp) is identifiable. The rest are semi-identifiable.
 // Groups: two parameters share a group when some relation binds them, directly
 // or through others. The groups are the connected components of the column
 // dependencies, so they do not depend on which relations were chosen.

@@ -25,13 +25,28 @@ struct Relation {
   std::vector<RelationTerm> terms;
 };
 
+// Statement 1's test: a column whose row of the null basis
+// [V_{r+1} .. V_p] has norm below this is identifiable (the basis is
+// orthonormal, so members of a dependency have entries of order one; exact
+// zeros come out at the rounding level, about 1e-14 of that).
+inline constexpr double identifiable_null_row = 1e-8;
+
+// Whether column c lies outside every null direction by that test (a zero
+// column does too, but it is non-identifiable; see classification.hpp).
+bool in_identifiable_subspace(const RankDecision& decision, Eigen::Index column);
+
 // One relation per null direction of the non-zero columns (their count is
-// nonzero_columns() - rank). The null basis [V_{r+1} .. V_p] is brought to
-// reduced row echelon form, eliminating from the last column towards the
-// first with partial pivoting, so each relation expresses a parameter late in
-// the chain by earlier ones and no pivot appears in another relation.
-// Elimination works on the unit-norm columns, where entries are
-// dimensionless; entries below 1e-9 there count as zero.
+// nonzero_columns() - rank), in reduced row echelon form of the null basis:
+// each relation expresses a parameter late in the chain (its pivot) by
+// earlier ones, and no pivot appears in another relation. Pivots are chosen
+// from the last column towards the first, a column being taken when its row
+// of the null basis keeps a part of norm above 1e-3 outside the span of the
+// pivots already chosen (so the pivots' block is well conditioned and no
+// rounding residue becomes a pivot); directions left over take the columns
+// with the largest such part. The rows of identifiable columns are zero
+// before the elimination, so they appear in no relation. Elimination works
+// on the unit-norm columns, where entries are dimensionless; entries below
+// 1e-9 there count as zero.
 std::vector<Relation> quasi_diagonal_relations(const RankDecision& decision);
 
 // The relation vector L in the model's units, one entry per column.

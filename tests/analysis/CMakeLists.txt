@@ -12,6 +12,7 @@ kinsynth_test(test_analysis
   classification_test.cpp
   reference_ranks_test.cpp
   random_arms_test.cpp
+  relations_test.cpp
   ../support/random_model.cpp)
 target_include_directories(test_analysis PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_analysis PRIVATE kinsynth_analysis kinsynth_parse fmt::fmt)
