@@ -100,7 +100,7 @@ void BM_GeneratedNominal_PoseAndJointJacobian(benchmark::State& state) {
   std::array<double, 6 * dof> J{};
   std::size_t c = 0;
   for (auto _ : state) {
-    nominal::pose_and_joint_jacobian(configurations[c].data(), nominal::nominal_parameters.data(), rotation.data(),
+    nominal::pose_and_joint_jacobian(configurations[c].data(), nominal::model_parameters.data(), rotation.data(),
                                      position.data(), J.data());
     benchmark::DoNotOptimize(rotation.data());
     benchmark::DoNotOptimize(position.data());
@@ -144,7 +144,7 @@ void BM_GeneratedNominal_PoseAndJointJacobianBatch(benchmark::State& state) {
   std::vector<double> rotation(9 * configuration_count), position(3 * configuration_count),
       J(6 * dof * configuration_count);
   for (auto _ : state) {
-    nominal::pose_and_joint_jacobian_batch(count, q.data(), nominal::nominal_parameters.data(), rotation.data(),
+    nominal::pose_and_joint_jacobian_batch(count, q.data(), nominal::model_parameters.data(), rotation.data(),
                                            position.data(), J.data());
     benchmark::DoNotOptimize(rotation.data());
     benchmark::DoNotOptimize(position.data());
@@ -181,7 +181,7 @@ std::vector<PoseAndJointJacobian> generated_batch_pose_and_jacobian(const std::v
   }
   const std::size_t n = qs.size();
   std::vector<double> rotation(9 * n), position(3 * n), J(6 * dof * n);
-  dh::pose_and_joint_jacobian_batch(static_cast<int>(n), q.data(), dh::nominal_parameters.data(), rotation.data(),
+  dh::pose_and_joint_jacobian_batch(static_cast<int>(n), q.data(), dh::model_parameters.data(), rotation.data(),
                                     position.data(), J.data());
   std::vector<PoseAndJointJacobian> out(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -215,8 +215,8 @@ PoseAndJointJacobian generated_pose_and_jacobian(const Eigen::VectorXd& q) {
   std::array<double, 9> rotation{};
   std::array<double, 3> position{};
   std::array<double, 6 * dof> J{};
-  dh::forward_kinematics(joints.data(), dh::nominal_parameters.data(), rotation.data(), position.data());
-  dh::joint_jacobian(joints.data(), dh::nominal_parameters.data(), J.data());
+  dh::forward_kinematics(joints.data(), dh::model_parameters.data(), rotation.data(), position.data());
+  dh::joint_jacobian(joints.data(), dh::model_parameters.data(), J.data());
   PoseAndJointJacobian out;
   out.position = Eigen::Map<const Eigen::Vector3d>(position.data());
   out.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
@@ -229,7 +229,7 @@ PoseAndJointJacobian generated_nominal_pose_and_jacobian(const Eigen::VectorXd& 
   std::array<double, 9> rotation{};
   std::array<double, 3> position{};
   std::array<double, 6 * dof> J{};
-  nominal::pose_and_joint_jacobian(joints.data(), nominal::nominal_parameters.data(), rotation.data(),
+  nominal::pose_and_joint_jacobian(joints.data(), nominal::model_parameters.data(), rotation.data(),
                                    position.data(), J.data());
   PoseAndJointJacobian out;
   out.position = Eigen::Map<const Eigen::Vector3d>(position.data());

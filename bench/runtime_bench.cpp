@@ -39,7 +39,7 @@ const Experiment& experiment() {
     Experiment x;
     x.model = load_model(KINSYNTH_PUMA560_REDUCED_MODEL);
     std::mt19937 rng(2024);
-    x.nominal = Eigen::Map<const runtime::ParameterVector<K>>(K::nominal_parameters.data());
+    x.nominal = Eigen::Map<const runtime::ParameterVector<K>>(K::model_parameters.data());
     std::uniform_real_distribution<double> error(-1e-3, 1e-3);
     x.truth = x.nominal;
     for (int i = 0; i < K::parameter_count; ++i) x.truth[i] += error(rng);

@@ -12,6 +12,8 @@
 // Kinematics of arm7 for pose measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Ty2 Rx2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4
 //       Ty4 Rx4 Rz(q5) Tx5 Ty5 Tz5(fixed) Rx5 Rz(q6) Tx6 Ty6 Rx6 Rz(q7) Tx7 Ty7 Tz7(fixed) Rx7 Ry7
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -39,7 +41,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Rx2", "dq3", "Tx3", "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5",
     "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "dq7", "Tx7", "Ty7", "Rx7", "Ry7",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -75,6 +80,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.06};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -145,7 +153,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -411,7 +419,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever38_0 = tool_0 - p36_0;
   const T lever38_1 = tool_1 - p36_1;
   const T lever38_2 = tool_2 - p36_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R38_00;
@@ -424,11 +432,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R37_21;
       rotation[8] = R38_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p36_0;
+      flange[1] = p36_1;
+      flange[2] = p36_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -712,34 +730,35 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
-      33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35,
+      36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int J_g_params_rows[] = {
-      54,  55, 55,  55,  56,  12,  57,  58,  59,  13,  60,  61,  62, 14,  63,  64,  65, 15,  66,  67,  68,  16,  69,
-      70,  71, 17,  72,  73,  74,  18,  75,  76,  77,  78,  55,  54, 55,  79,  80,  19, 81,  82,  83,  20,  84,  85,
-      86,  21, 87,  88,  89,  22,  90,  91,  92,  23,  93,  94,  95, 24,  96,  97,  98, 25,  99,  100, 101, 102, 55,
-      55,  54, 103, 104, 26,  105, 106, 107, 27,  108, 109, 110, 28, 111, 112, 113, 29, 114, 115, 116, 30,  117, 118,
-      119, 31, 120, 121, 122, 32,  123, 124, 125, 126, 55,  55,  55, 54,  55,  33,  55, 55,  57,  34,  55,  55,  60,
-      35,  55, 55,  63,  36,  55,  55,  66,  37,  55,  55,  69,  38, 55,  55,  72,  39, 55,  55,  75,  1,   55,  55,
-      55,  55, 127, 40,  55,  55,  81,  41,  55,  55,  84,  42,  55, 55,  87,  43,  55, 55,  90,  44,  55,  55,  93,
-      45,  55, 55,  96,  46,  55,  55,  99,  4,   55,  55,  55,  55, 128, 47,  55,  55, 105, 48,  55,  55,  108, 49,
-      55,  55, 111, 50,  55,  55,  114, 51,  55,  55,  117, 52,  55, 55,  120, 53,  55, 55,  123, 7,
+      57,  58, 58,  58,  59,  15,  60,  61,  62,  16,  63,  64,  65, 17,  66,  67,  68,  18,  69,  70,  71,  19,  72,
+      73,  74, 20,  75,  76,  77,  21,  78,  79,  80,  81,  58,  57, 58,  82,  83,  22,  84,  85,  86,  23,  87,  88,
+      89,  24, 90,  91,  92,  25,  93,  94,  95,  26,  96,  97,  98, 27,  99,  100, 101, 28,  102, 103, 104, 105, 58,
+      58,  57, 106, 107, 29,  108, 109, 110, 30,  111, 112, 113, 31, 114, 115, 116, 32,  117, 118, 119, 33,  120, 121,
+      122, 34, 123, 124, 125, 35,  126, 127, 128, 129, 58,  58,  58, 57,  58,  36,  58,  58,  60,  37,  58,  58,  63,
+      38,  58, 58,  66,  39,  58,  58,  69,  40,  58,  58,  72,  41, 58,  58,  75,  42,  58,  58,  78,  1,   58,  58,
+      58,  58, 130, 43,  58,  58,  84,  44,  58,  58,  87,  45,  58, 58,  90,  46,  58,  58,  93,  47,  58,  58,  96,
+      48,  58, 58,  99,  49,  58,  58,  102, 4,   58,  58,  58,  58, 131, 50,  58,  58,  108, 51,  58,  58,  111, 52,
+      58,  58, 114, 53,  58,  58,  117, 54,  58,  58,  120, 55,  58, 58,  123, 56,  58,  58,  126, 7,
   };
-  T out[129][block];
+  T out[132][block];
   for (int k = 0; k < block; ++k) {
-    out[54][k] = T(1.0);
-    out[55][k] = T(0.0);
+    out[57][k] = T(1.0);
+    out[58][k] = T(0.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -1032,150 +1051,164 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever38_0 = tool_0 - p36_0;
       const T lever38_1 = tool_1 - p36_1;
       const T lever38_2 = tool_2 - p36_2;
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
         out[0][k] = R38_00;
         out[2][k] = R38_02;
         out[3][k] = R38_10;
         out[5][k] = R38_12;
         out[6][k] = R38_20;
         out[8][k] = R38_22;
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification | support::flange)) != 0u) {
         out[1][k] = R37_01;
         out[4][k] = R37_11;
         out[7][k] = R37_21;
       }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p36_0;
+        out[13][k] = p36_1;
+        out[14][k] = p36_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[14][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-        out[15][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-        out[16][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[17][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-        out[18][k] = R32_12 * lever33_2 - R32_22 * lever33_1;
-        out[19][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[20][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[21][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-        out[22][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-        out[23][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[24][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-        out[25][k] = R32_22 * lever33_0 - R32_02 * lever33_2;
-        out[26][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[27][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[28][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-        out[29][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-        out[30][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[31][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-        out[32][k] = R32_02 * lever33_1 - R32_12 * lever33_0;
-        out[33][k] = prep.s_Ry0;
-        out[34][k] = R10_02;
-        out[35][k] = R14_02;
-        out[36][k] = R19_02;
-        out[37][k] = R23_02;
-        out[38][k] = R28_02;
-        out[39][k] = R32_02;
-        out[40][k] = prep.R5_12;
-        out[41][k] = R10_12;
-        out[42][k] = R14_12;
-        out[43][k] = R19_12;
-        out[44][k] = R23_12;
-        out[45][k] = R28_12;
-        out[46][k] = R32_12;
-        out[47][k] = prep.R5_22;
-        out[48][k] = R10_22;
-        out[49][k] = R14_22;
-        out[50][k] = R19_22;
-        out[51][k] = R23_22;
-        out[52][k] = R28_22;
-        out[53][k] = R32_22;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[17][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
+        out[18][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
+        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out[20][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
+        out[21][k] = R32_12 * lever33_2 - R32_22 * lever33_1;
+        out[22][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[23][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[24][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
+        out[25][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
+        out[26][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out[27][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
+        out[28][k] = R32_22 * lever33_0 - R32_02 * lever33_2;
+        out[29][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[30][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[31][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
+        out[32][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
+        out[33][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out[34][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
+        out[35][k] = R32_02 * lever33_1 - R32_12 * lever33_0;
+        out[36][k] = prep.s_Ry0;
+        out[37][k] = R10_02;
+        out[38][k] = R14_02;
+        out[39][k] = R19_02;
+        out[40][k] = R23_02;
+        out[41][k] = R28_02;
+        out[42][k] = R32_02;
+        out[43][k] = prep.R5_12;
+        out[44][k] = R10_12;
+        out[45][k] = R14_12;
+        out[46][k] = R19_12;
+        out[47][k] = R23_12;
+        out[48][k] = R28_12;
+        out[49][k] = R32_12;
+        out[50][k] = prep.R5_22;
+        out[51][k] = R10_22;
+        out[52][k] = R14_22;
+        out[53][k] = R19_22;
+        out[54][k] = R23_22;
+        out[55][k] = R28_22;
+        out[56][k] = R32_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[56][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[57][k] = R6_00;
-        out[58][k] = R6_01;
-        out[59][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[60][k] = R11_00;
-        out[61][k] = R11_01;
-        out[62][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[63][k] = R15_00;
-        out[64][k] = R15_01;
-        out[65][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-        out[66][k] = R20_00;
-        out[67][k] = R20_01;
-        out[68][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-        out[69][k] = R24_00;
-        out[70][k] = R24_01;
-        out[71][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-        out[72][k] = R29_00;
-        out[73][k] = R29_01;
-        out[74][k] = R29_10 * lever32_2 - R29_20 * lever32_1;
-        out[75][k] = R33_00;
-        out[76][k] = R33_01;
-        out[77][k] = R33_10 * lever37_2 - R33_20 * lever37_1;
-        out[78][k] = R37_11 * lever38_2 - R37_21 * lever38_1;
-        out[79][k] = -lever4_2;
-        out[80][k] = lever5_0 * prep.s_Rx0;
-        out[81][k] = R6_10;
-        out[82][k] = R6_11;
-        out[83][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[84][k] = R11_10;
-        out[85][k] = R11_11;
-        out[86][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[87][k] = R15_10;
-        out[88][k] = R15_11;
-        out[89][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-        out[90][k] = R20_10;
-        out[91][k] = R20_11;
-        out[92][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-        out[93][k] = R24_10;
-        out[94][k] = R24_11;
-        out[95][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-        out[96][k] = R29_10;
-        out[97][k] = R29_11;
-        out[98][k] = R29_20 * lever32_0 - R29_00 * lever32_2;
-        out[99][k] = R33_10;
-        out[100][k] = R33_11;
-        out[101][k] = R33_20 * lever37_0 - R33_00 * lever37_2;
-        out[102][k] = R37_21 * lever38_0 - R37_01 * lever38_2;
-        out[103][k] = lever4_1;
-        out[104][k] = -lever5_0 * prep.c_Rx0;
-        out[105][k] = R6_20;
-        out[106][k] = R6_21;
-        out[107][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[108][k] = R11_20;
-        out[109][k] = R11_21;
-        out[110][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[111][k] = R15_20;
-        out[112][k] = R15_21;
-        out[113][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-        out[114][k] = R20_20;
-        out[115][k] = R20_21;
-        out[116][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-        out[117][k] = R24_20;
-        out[118][k] = R24_21;
-        out[119][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-        out[120][k] = R29_20;
-        out[121][k] = R29_21;
-        out[122][k] = R29_00 * lever32_1 - R29_10 * lever32_0;
-        out[123][k] = R33_20;
-        out[124][k] = R33_21;
-        out[125][k] = R33_00 * lever37_1 - R33_10 * lever37_0;
-        out[126][k] = R37_01 * lever38_1 - R37_11 * lever38_0;
-        out[127][k] = prep.c_Rx0;
-        out[128][k] = prep.s_Rx0;
+        out[59][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[60][k] = R6_00;
+        out[61][k] = R6_01;
+        out[62][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[63][k] = R11_00;
+        out[64][k] = R11_01;
+        out[65][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[66][k] = R15_00;
+        out[67][k] = R15_01;
+        out[68][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
+        out[69][k] = R20_00;
+        out[70][k] = R20_01;
+        out[71][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
+        out[72][k] = R24_00;
+        out[73][k] = R24_01;
+        out[74][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
+        out[75][k] = R29_00;
+        out[76][k] = R29_01;
+        out[77][k] = R29_10 * lever32_2 - R29_20 * lever32_1;
+        out[78][k] = R33_00;
+        out[79][k] = R33_01;
+        out[80][k] = R33_10 * lever37_2 - R33_20 * lever37_1;
+        out[81][k] = R37_11 * lever38_2 - R37_21 * lever38_1;
+        out[82][k] = -lever4_2;
+        out[83][k] = lever5_0 * prep.s_Rx0;
+        out[84][k] = R6_10;
+        out[85][k] = R6_11;
+        out[86][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[87][k] = R11_10;
+        out[88][k] = R11_11;
+        out[89][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[90][k] = R15_10;
+        out[91][k] = R15_11;
+        out[92][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
+        out[93][k] = R20_10;
+        out[94][k] = R20_11;
+        out[95][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
+        out[96][k] = R24_10;
+        out[97][k] = R24_11;
+        out[98][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
+        out[99][k] = R29_10;
+        out[100][k] = R29_11;
+        out[101][k] = R29_20 * lever32_0 - R29_00 * lever32_2;
+        out[102][k] = R33_10;
+        out[103][k] = R33_11;
+        out[104][k] = R33_20 * lever37_0 - R33_00 * lever37_2;
+        out[105][k] = R37_21 * lever38_0 - R37_01 * lever38_2;
+        out[106][k] = lever4_1;
+        out[107][k] = -lever5_0 * prep.c_Rx0;
+        out[108][k] = R6_20;
+        out[109][k] = R6_21;
+        out[110][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[111][k] = R11_20;
+        out[112][k] = R11_21;
+        out[113][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[114][k] = R15_20;
+        out[115][k] = R15_21;
+        out[116][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
+        out[117][k] = R20_20;
+        out[118][k] = R20_21;
+        out[119][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
+        out[120][k] = R24_20;
+        out[121][k] = R24_21;
+        out[122][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
+        out[123][k] = R29_20;
+        out[124][k] = R29_21;
+        out[125][k] = R29_00 * lever32_1 - R29_10 * lever32_0;
+        out[126][k] = R33_20;
+        out[127][k] = R33_21;
+        out[128][k] = R33_00 * lever37_1 - R33_10 * lever37_0;
+        out[129][k] = R37_01 * lever38_1 - R37_11 * lever38_0;
+        out[130][k] = prep.c_Rx0;
+        out[131][k] = prep.s_Rx0;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -1215,11 +1248,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -1227,9 +1260,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {14, 235, 160};
+inline constexpr support::OperationCount flange_pose_cost = {14, 232, 157};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 277, 202};
 inline constexpr support::OperationCount measure_cost = {14, 329, 258};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {14, 235, 153};
+inline constexpr support::OperationCount flange_pose_batch_cost = {14, 232, 150};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {14, 277, 195};
 inline constexpr support::OperationCount measure_batch_cost = {14, 329, 251};
 
@@ -1241,7 +1276,18 @@ inline constexpr support::OperationCount measure_batch_cost = {14, 329, 251};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -1249,7 +1295,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -1257,7 +1304,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
@@ -1268,13 +1316,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -1287,14 +1335,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1302,7 +1357,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1310,12 +1365,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -1328,7 +1383,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -1342,6 +1398,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -1358,6 +1418,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -12,6 +12,8 @@
 // Kinematics of arm7 for position measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Ty2 Rx2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4
 //       Ty4 Rx4 Rz(q5) Tx5 Ty5 Tz5(fixed) Rx5 Rz(q6) Ty6 Rx6(fixed) Rz(q7) Tx7 Ty7 Tz7(fixed)
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -38,7 +40,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Ty2", "Rx2", "dq3", "Tx3",
     "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Ty6", "Tx7", "Ty7",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -69,6 +74,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.06};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -131,7 +139,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -360,7 +368,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever32_0 = tool_0 - p30_0;
   const T lever32_1 = tool_1 - p30_1;
   const T lever32_2 = tool_2 - p30_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R32_00;
@@ -373,11 +381,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R32_21;
       rotation[8] = -R29_21;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p35_0;
+      flange[1] = p35_1;
+      flange[2] = p35_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -533,28 +551,29 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
-      33, 34, 35, 36, 37, 38, 2,  39, 40, 41, 42, 43, 44, 5,  45, 46, 47, 48, 49, 50, 8,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35,
+      36, 37, 38, 39, 40, 41, 2,  42, 43, 44, 45, 46, 47, 5,  48, 49, 50, 51, 52, 53, 8,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int J_g_params_rows[] = {
-      51, 52, 52, 52, 53, 12, 54, 55, 56, 13, 57, 58,  59,  14, 60,  61,  62,  15, 63,  64, 65, 16,
-      66, 67, 68, 17, 69, 0,  1,  52, 51, 52, 70, 71,  19,  72, 73,  74,  20,  75, 76,  77, 21, 78,
-      79, 80, 22, 81, 82, 83, 23, 84, 85, 86, 24, 87,  3,   4,  52,  52,  51,  88, 89,  26, 90, 91,
-      92, 27, 93, 94, 95, 28, 96, 97, 98, 29, 99, 100, 101, 30, 102, 103, 104, 31, 105, 6,  7,
+      54, 55, 55, 55, 56, 15, 57, 58,  59,  16, 60,  61,  62,  17, 63,  64,  65,  18, 66,  67, 68, 19,
+      69, 70, 71, 20, 72, 0,  1,  55,  54,  55, 73,  74,  22,  75, 76,  77,  23,  78, 79,  80, 24, 81,
+      82, 83, 25, 84, 85, 86, 26, 87,  88,  89, 27,  90,  3,   4,  55,  55,  54,  91, 92,  29, 93, 94,
+      95, 30, 96, 97, 98, 31, 99, 100, 101, 32, 102, 103, 104, 33, 105, 106, 107, 34, 108, 6,  7,
   };
-  T out[106][block];
+  T out[109][block];
   for (int k = 0; k < block; ++k) {
-    out[51][k] = T(1.0);
-    out[52][k] = T(0.0);
+    out[54][k] = T(1.0);
+    out[55][k] = T(0.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -810,7 +829,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever32_0 = tool_0 - p30_0;
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
         out[0][k] = R32_00;
         out[1][k] = R32_01;
         out[3][k] = R32_10;
@@ -818,7 +837,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[6][k] = R32_20;
         out[7][k] = R32_21;
       }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::flange)) != 0u) {
         out[2][k] = -R29_01;
         out[5][k] = -R29_11;
         out[8][k] = -R29_21;
@@ -828,113 +847,125 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[10][k] = tool_1;
         out[11][k] = tool_2;
       }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p35_0;
+        out[13][k] = p35_1;
+        out[14][k] = p35_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[14][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-        out[15][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-        out[16][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[17][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-        out[19][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[20][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[21][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-        out[22][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-        out[23][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[24][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-        out[26][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[27][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[28][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-        out[29][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-        out[30][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[31][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[17][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
+        out[18][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
+        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out[20][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
+        out[22][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[23][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[24][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
+        out[25][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
+        out[26][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out[27][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
+        out[29][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[30][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[31][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
+        out[32][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
+        out[33][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out[34][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[18][k] = R29_21 * lever32_1 - R29_11 * lever32_2;
-        out[25][k] = R29_01 * lever32_2 - R29_21 * lever32_0;
-        out[32][k] = R29_11 * lever32_0 - R29_01 * lever32_1;
-        out[33][k] = prep.s_Ry0;
-        out[34][k] = R10_02;
-        out[35][k] = R14_02;
-        out[36][k] = R19_02;
-        out[37][k] = R23_02;
-        out[38][k] = R28_02;
-        out[39][k] = prep.R5_12;
-        out[40][k] = R10_12;
-        out[41][k] = R14_12;
-        out[42][k] = R19_12;
-        out[43][k] = R23_12;
-        out[44][k] = R28_12;
-        out[45][k] = prep.R5_22;
-        out[46][k] = R10_22;
-        out[47][k] = R14_22;
-        out[48][k] = R19_22;
-        out[49][k] = R23_22;
-        out[50][k] = R28_22;
+        out[21][k] = R29_21 * lever32_1 - R29_11 * lever32_2;
+        out[28][k] = R29_01 * lever32_2 - R29_21 * lever32_0;
+        out[35][k] = R29_11 * lever32_0 - R29_01 * lever32_1;
+        out[36][k] = prep.s_Ry0;
+        out[37][k] = R10_02;
+        out[38][k] = R14_02;
+        out[39][k] = R19_02;
+        out[40][k] = R23_02;
+        out[41][k] = R28_02;
+        out[42][k] = prep.R5_12;
+        out[43][k] = R10_12;
+        out[44][k] = R14_12;
+        out[45][k] = R19_12;
+        out[46][k] = R23_12;
+        out[47][k] = R28_12;
+        out[48][k] = prep.R5_22;
+        out[49][k] = R10_22;
+        out[50][k] = R14_22;
+        out[51][k] = R19_22;
+        out[52][k] = R23_22;
+        out[53][k] = R28_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[53][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[54][k] = R6_00;
-        out[55][k] = R6_01;
-        out[56][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[57][k] = R11_00;
-        out[58][k] = R11_01;
-        out[59][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[60][k] = R15_00;
-        out[61][k] = R15_01;
-        out[62][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-        out[63][k] = R20_00;
-        out[64][k] = R20_01;
-        out[65][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-        out[66][k] = R24_00;
-        out[67][k] = R24_01;
-        out[68][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-        out[69][k] = R29_01;
-        out[70][k] = -lever4_2;
-        out[71][k] = lever5_0 * prep.s_Rx0;
-        out[72][k] = R6_10;
-        out[73][k] = R6_11;
-        out[74][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[75][k] = R11_10;
-        out[76][k] = R11_11;
-        out[77][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[78][k] = R15_10;
-        out[79][k] = R15_11;
-        out[80][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-        out[81][k] = R20_10;
-        out[82][k] = R20_11;
-        out[83][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-        out[84][k] = R24_10;
-        out[85][k] = R24_11;
-        out[86][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-        out[87][k] = R29_11;
-        out[88][k] = lever4_1;
-        out[89][k] = -lever5_0 * prep.c_Rx0;
-        out[90][k] = R6_20;
-        out[91][k] = R6_21;
-        out[92][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[93][k] = R11_20;
-        out[94][k] = R11_21;
-        out[95][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[96][k] = R15_20;
-        out[97][k] = R15_21;
-        out[98][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-        out[99][k] = R20_20;
-        out[100][k] = R20_21;
-        out[101][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-        out[102][k] = R24_20;
-        out[103][k] = R24_21;
-        out[104][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-        out[105][k] = R29_21;
+        out[56][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[57][k] = R6_00;
+        out[58][k] = R6_01;
+        out[59][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[60][k] = R11_00;
+        out[61][k] = R11_01;
+        out[62][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[63][k] = R15_00;
+        out[64][k] = R15_01;
+        out[65][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
+        out[66][k] = R20_00;
+        out[67][k] = R20_01;
+        out[68][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
+        out[69][k] = R24_00;
+        out[70][k] = R24_01;
+        out[71][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
+        out[72][k] = R29_01;
+        out[73][k] = -lever4_2;
+        out[74][k] = lever5_0 * prep.s_Rx0;
+        out[75][k] = R6_10;
+        out[76][k] = R6_11;
+        out[77][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[78][k] = R11_10;
+        out[79][k] = R11_11;
+        out[80][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[81][k] = R15_10;
+        out[82][k] = R15_11;
+        out[83][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
+        out[84][k] = R20_10;
+        out[85][k] = R20_11;
+        out[86][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
+        out[87][k] = R24_10;
+        out[88][k] = R24_11;
+        out[89][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
+        out[90][k] = R29_11;
+        out[91][k] = lever4_1;
+        out[92][k] = -lever5_0 * prep.c_Rx0;
+        out[93][k] = R6_20;
+        out[94][k] = R6_21;
+        out[95][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[96][k] = R11_20;
+        out[97][k] = R11_21;
+        out[98][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[99][k] = R15_20;
+        out[100][k] = R15_21;
+        out[101][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
+        out[102][k] = R20_20;
+        out[103][k] = R20_21;
+        out[104][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
+        out[105][k] = R24_20;
+        out[106][k] = R24_21;
+        out[107][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
+        out[108][k] = R29_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -971,11 +1002,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -983,9 +1014,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {14, 196, 140};
+inline constexpr support::OperationCount flange_pose_cost = {14, 193, 137};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 238, 185};
 inline constexpr support::OperationCount measure_cost = {14, 266, 211};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {14, 196, 134};
+inline constexpr support::OperationCount flange_pose_batch_cost = {14, 193, 131};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {14, 238, 176};
 inline constexpr support::OperationCount measure_batch_cost = {14, 266, 205};
 
@@ -997,7 +1030,18 @@ inline constexpr support::OperationCount measure_batch_cost = {14, 266, 205};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -1005,7 +1049,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -1013,7 +1058,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point) and its
@@ -1024,13 +1070,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -1043,14 +1089,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1058,7 +1111,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1066,12 +1119,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -1084,7 +1137,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -1098,6 +1152,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -1114,6 +1172,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -11,6 +11,8 @@
 
 // Kinematics of planar2r for position measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -30,9 +32,15 @@ inline constexpr std::array<double, dof> joint_upper = {3.141592653589793, 3.141
 inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.0};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -73,7 +81,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -140,7 +148,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever10_0 = p11_0 - p7_0;
   const T lever10_1 = p11_1 - p7_1;
   const T lever10_2 = p11_2 - p7_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R10_00;
@@ -153,11 +161,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R10_21;
       rotation[8] = R9_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = p11_0;
       position[1] = p11_1;
       position[2] = p11_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p11_0;
+      flange[1] = p11_1;
+      flange[2] = p11_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -229,13 +247,14 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {9, 10, 11};
   static constexpr int J_pose_q_rows[] = {12, 13, 14, 15, 16, 17, 18, 2, 19, 5, 20, 8};
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int J_g_params_rows[] = {
@@ -326,22 +345,22 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever10_0 = p11_0 - p7_0;
       const T lever10_1 = p11_1 - p7_1;
       const T lever10_2 = p11_2 - p7_2;
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
         out[0][k] = R10_00;
         out[3][k] = R10_10;
         out[6][k] = R10_20;
       }
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         out[1][k] = R10_01;
         out[4][k] = R10_11;
         out[7][k] = R10_21;
       }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::flange)) != 0u) {
         out[2][k] = R9_02;
         out[5][k] = R9_12;
         out[8][k] = R9_22;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
         out[9][k] = p11_0;
         out[10][k] = p11_1;
         out[11][k] = p11_2;
@@ -378,12 +397,19 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -420,11 +446,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -432,9 +458,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {8, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {4, 52, 33};
+inline constexpr support::OperationCount flange_pose_cost = {4, 52, 33};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 64, 45};
 inline constexpr support::OperationCount measure_cost = {4, 74, 62};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {4, 52, 31};
+inline constexpr support::OperationCount flange_pose_batch_cost = {4, 52, 31};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {4, 64, 43};
 inline constexpr support::OperationCount measure_batch_cost = {4, 74, 60};
 
@@ -446,7 +474,18 @@ inline constexpr support::OperationCount measure_batch_cost = {4, 74, 60};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -454,7 +493,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -462,7 +502,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point) and its
@@ -473,13 +514,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -492,14 +533,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -507,7 +555,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -515,12 +563,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -533,7 +581,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -547,6 +596,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -563,6 +616,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -12,6 +12,8 @@
 // Kinematics of puma560 for pose measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Rx1 Rz(q2) Tx2 Rx2 Ry2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4 Ty4
 //       Tz4(fixed) Rx4 Rz(q5) Tx5 Ty5 Rx5 Rz(q6) Tx6 Ty6 Rx6 Ry6
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -38,7 +40,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Tx3",
     "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "Ry6",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -70,6 +75,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.1};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -136,7 +144,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -369,7 +377,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever32_0 = tool_0 - p30_0;
   const T lever32_1 = tool_1 - p30_1;
   const T lever32_2 = tool_2 - p30_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R32_00;
@@ -382,11 +390,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R31_21;
       rotation[8] = R32_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p30_0;
+      flange[1] = p30_1;
+      flange[2] = p30_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -640,33 +658,34 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
-      30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+      33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int J_g_params_rows[] = {
-      48, 49,  49, 49, 50, 12, 51,  52,  53, 13,  54,  55,  56, 14,  57,  58,  59,  15,  60,  61,  62,  16, 63,
-      64, 65,  17, 66, 67, 68, 69,  49,  48, 49,  70,  71,  18, 72,  73,  74,  19,  75,  76,  77,  20,  78, 79,
-      80, 21,  81, 82, 83, 22, 84,  85,  86, 23,  87,  88,  89, 90,  49,  49,  48,  91,  92,  24,  93,  94, 95,
-      25, 96,  97, 98, 26, 99, 100, 101, 27, 102, 103, 104, 28, 105, 106, 107, 29,  108, 109, 110, 111, 49, 49,
-      49, 48,  49, 30, 49, 49, 51,  31,  49, 54,  112, 32,  49, 49,  57,  33,  49,  49,  60,  34,  49,  49, 63,
-      35, 49,  49, 66, 1,  49, 49,  49,  49, 113, 36,  49,  49, 72,  37,  49,  75,  114, 38,  49,  49,  78, 39,
-      49, 49,  81, 40, 49, 49, 84,  41,  49, 49,  87,  4,   49, 49,  49,  49,  115, 42,  49,  49,  93,  43, 49,
-      96, 116, 44, 49, 49, 99, 45,  49,  49, 102, 46,  49,  49, 105, 47,  49,  49,  108, 7,
+      51, 52,  52,  52,  53, 15,  54,  55,  56, 16,  57,  58,  59, 17,  60,  61,  62,  18,  63,  64,  65,  19, 66,
+      67, 68,  20,  69,  70, 71,  72,  52,  51, 52,  73,  74,  21, 75,  76,  77,  22,  78,  79,  80,  23,  81, 82,
+      83, 24,  84,  85,  86, 25,  87,  88,  89, 26,  90,  91,  92, 93,  52,  52,  51,  94,  95,  27,  96,  97, 98,
+      28, 99,  100, 101, 29, 102, 103, 104, 30, 105, 106, 107, 31, 108, 109, 110, 32,  111, 112, 113, 114, 52, 52,
+      52, 51,  52,  33,  52, 52,  54,  34,  52, 57,  115, 35,  52, 52,  60,  36,  52,  52,  63,  37,  52,  52, 66,
+      38, 52,  52,  69,  1,  52,  52,  52,  52, 116, 39,  52,  52, 75,  40,  52,  78,  117, 41,  52,  52,  81, 42,
+      52, 52,  84,  43,  52, 52,  87,  44,  52, 52,  90,  4,   52, 52,  52,  52,  118, 45,  52,  52,  96,  46, 52,
+      99, 119, 47,  52,  52, 102, 48,  52,  52, 105, 49,  52,  52, 108, 50,  52,  52,  111, 7,
   };
-  T out[117][block];
+  T out[120][block];
   for (int k = 0; k < block; ++k) {
-    out[48][k] = T(1.0);
-    out[49][k] = T(0.0);
+    out[51][k] = T(1.0);
+    out[52][k] = T(0.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -923,138 +942,152 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever32_0 = tool_0 - p30_0;
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
         out[0][k] = R32_00;
         out[2][k] = R32_02;
         out[3][k] = R32_10;
         out[5][k] = R32_12;
         out[6][k] = R32_20;
         out[8][k] = R32_22;
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification | support::flange)) != 0u) {
         out[1][k] = R31_01;
         out[4][k] = R31_11;
         out[7][k] = R31_21;
       }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p30_0;
+        out[13][k] = p30_1;
+        out[14][k] = p30_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[14][k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[16][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[17][k] = R27_12 * lever28_2 - R27_22 * lever28_1;
-        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[19][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[20][k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[22][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[23][k] = R27_22 * lever28_0 - R27_02 * lever28_2;
-        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[25][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[26][k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[28][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[29][k] = R27_02 * lever28_1 - R27_12 * lever28_0;
-        out[30][k] = prep.s_Ry0;
-        out[31][k] = R9_02;
-        out[32][k] = R13_02;
-        out[33][k] = R18_02;
-        out[34][k] = R23_02;
-        out[35][k] = R27_02;
-        out[36][k] = prep.R5_12;
-        out[37][k] = R9_12;
-        out[38][k] = R13_12;
-        out[39][k] = R18_12;
-        out[40][k] = R23_12;
-        out[41][k] = R27_12;
-        out[42][k] = prep.R5_22;
-        out[43][k] = R9_22;
-        out[44][k] = R13_22;
-        out[45][k] = R18_22;
-        out[46][k] = R23_22;
-        out[47][k] = R27_22;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out[17][k] = R13_12 * lever14_2 - R13_22 * lever14_1;
+        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out[20][k] = R27_12 * lever28_2 - R27_22 * lever28_1;
+        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[22][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out[23][k] = R13_22 * lever14_0 - R13_02 * lever14_2;
+        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[25][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out[26][k] = R27_22 * lever28_0 - R27_02 * lever28_2;
+        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[28][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out[29][k] = R13_02 * lever14_1 - R13_12 * lever14_0;
+        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[31][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out[32][k] = R27_02 * lever28_1 - R27_12 * lever28_0;
+        out[33][k] = prep.s_Ry0;
+        out[34][k] = R9_02;
+        out[35][k] = R13_02;
+        out[36][k] = R18_02;
+        out[37][k] = R23_02;
+        out[38][k] = R27_02;
+        out[39][k] = prep.R5_12;
+        out[40][k] = R9_12;
+        out[41][k] = R13_12;
+        out[42][k] = R18_12;
+        out[43][k] = R23_12;
+        out[44][k] = R27_12;
+        out[45][k] = prep.R5_22;
+        out[46][k] = R9_22;
+        out[47][k] = R13_22;
+        out[48][k] = R18_22;
+        out[49][k] = R23_22;
+        out[50][k] = R27_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[50][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[51][k] = R6_00;
-        out[52][k] = R6_01;
-        out[53][k] = R6_10 * lever9_2 - R6_20 * lever9_1;
-        out[54][k] = R10_00;
-        out[55][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[56][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[57][k] = R14_00;
-        out[58][k] = R14_01;
-        out[59][k] = R14_10 * lever18_2 - R14_20 * lever18_1;
-        out[60][k] = R19_00;
-        out[61][k] = R19_01;
-        out[62][k] = R19_10 * lever23_2 - R19_20 * lever23_1;
-        out[63][k] = R24_00;
-        out[64][k] = R24_01;
-        out[65][k] = R24_10 * lever27_2 - R24_20 * lever27_1;
-        out[66][k] = R28_00;
-        out[67][k] = R28_01;
-        out[68][k] = R28_10 * lever31_2 - R28_20 * lever31_1;
-        out[69][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
-        out[70][k] = -lever4_2;
-        out[71][k] = lever5_0 * prep.s_Rx0;
-        out[72][k] = R6_10;
-        out[73][k] = R6_11;
-        out[74][k] = R6_20 * lever9_0 - R6_00 * lever9_2;
-        out[75][k] = R10_10;
-        out[76][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[77][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[78][k] = R14_10;
-        out[79][k] = R14_11;
-        out[80][k] = R14_20 * lever18_0 - R14_00 * lever18_2;
-        out[81][k] = R19_10;
-        out[82][k] = R19_11;
-        out[83][k] = R19_20 * lever23_0 - R19_00 * lever23_2;
-        out[84][k] = R24_10;
-        out[85][k] = R24_11;
-        out[86][k] = R24_20 * lever27_0 - R24_00 * lever27_2;
-        out[87][k] = R28_10;
-        out[88][k] = R28_11;
-        out[89][k] = R28_20 * lever31_0 - R28_00 * lever31_2;
-        out[90][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
-        out[91][k] = lever4_1;
-        out[92][k] = -lever5_0 * prep.c_Rx0;
-        out[93][k] = R6_20;
-        out[94][k] = R6_21;
-        out[95][k] = R6_00 * lever9_1 - R6_10 * lever9_0;
-        out[96][k] = R10_20;
-        out[97][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[98][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-        out[99][k] = R14_20;
-        out[100][k] = R14_21;
-        out[101][k] = R14_00 * lever18_1 - R14_10 * lever18_0;
-        out[102][k] = R19_20;
-        out[103][k] = R19_21;
-        out[104][k] = R19_00 * lever23_1 - R19_10 * lever23_0;
-        out[105][k] = R24_20;
-        out[106][k] = R24_21;
-        out[107][k] = R24_00 * lever27_1 - R24_10 * lever27_0;
-        out[108][k] = R28_20;
-        out[109][k] = R28_21;
-        out[110][k] = R28_00 * lever31_1 - R28_10 * lever31_0;
-        out[111][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
-        out[112][k] = R12_01;
-        out[113][k] = prep.c_Rx0;
-        out[114][k] = R12_11;
-        out[115][k] = prep.s_Rx0;
-        out[116][k] = R12_21;
+        out[53][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[54][k] = R6_00;
+        out[55][k] = R6_01;
+        out[56][k] = R6_10 * lever9_2 - R6_20 * lever9_1;
+        out[57][k] = R10_00;
+        out[58][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out[59][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out[60][k] = R14_00;
+        out[61][k] = R14_01;
+        out[62][k] = R14_10 * lever18_2 - R14_20 * lever18_1;
+        out[63][k] = R19_00;
+        out[64][k] = R19_01;
+        out[65][k] = R19_10 * lever23_2 - R19_20 * lever23_1;
+        out[66][k] = R24_00;
+        out[67][k] = R24_01;
+        out[68][k] = R24_10 * lever27_2 - R24_20 * lever27_1;
+        out[69][k] = R28_00;
+        out[70][k] = R28_01;
+        out[71][k] = R28_10 * lever31_2 - R28_20 * lever31_1;
+        out[72][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
+        out[73][k] = -lever4_2;
+        out[74][k] = lever5_0 * prep.s_Rx0;
+        out[75][k] = R6_10;
+        out[76][k] = R6_11;
+        out[77][k] = R6_20 * lever9_0 - R6_00 * lever9_2;
+        out[78][k] = R10_10;
+        out[79][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out[80][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out[81][k] = R14_10;
+        out[82][k] = R14_11;
+        out[83][k] = R14_20 * lever18_0 - R14_00 * lever18_2;
+        out[84][k] = R19_10;
+        out[85][k] = R19_11;
+        out[86][k] = R19_20 * lever23_0 - R19_00 * lever23_2;
+        out[87][k] = R24_10;
+        out[88][k] = R24_11;
+        out[89][k] = R24_20 * lever27_0 - R24_00 * lever27_2;
+        out[90][k] = R28_10;
+        out[91][k] = R28_11;
+        out[92][k] = R28_20 * lever31_0 - R28_00 * lever31_2;
+        out[93][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
+        out[94][k] = lever4_1;
+        out[95][k] = -lever5_0 * prep.c_Rx0;
+        out[96][k] = R6_20;
+        out[97][k] = R6_21;
+        out[98][k] = R6_00 * lever9_1 - R6_10 * lever9_0;
+        out[99][k] = R10_20;
+        out[100][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out[101][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out[102][k] = R14_20;
+        out[103][k] = R14_21;
+        out[104][k] = R14_00 * lever18_1 - R14_10 * lever18_0;
+        out[105][k] = R19_20;
+        out[106][k] = R19_21;
+        out[107][k] = R19_00 * lever23_1 - R19_10 * lever23_0;
+        out[108][k] = R24_20;
+        out[109][k] = R24_21;
+        out[110][k] = R24_00 * lever27_1 - R24_10 * lever27_0;
+        out[111][k] = R28_20;
+        out[112][k] = R28_21;
+        out[113][k] = R28_00 * lever31_1 - R28_10 * lever31_0;
+        out[114][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
+        out[115][k] = R12_01;
+        out[116][k] = prep.c_Rx0;
+        out[117][k] = R12_11;
+        out[118][k] = prep.s_Rx0;
+        out[119][k] = R12_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -1094,11 +1127,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -1106,9 +1139,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {12, 208, 137};
+inline constexpr support::OperationCount flange_pose_cost = {12, 205, 134};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 244, 173};
 inline constexpr support::OperationCount measure_cost = {12, 296, 229};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {12, 208, 131};
+inline constexpr support::OperationCount flange_pose_batch_cost = {12, 205, 128};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {12, 244, 167};
 inline constexpr support::OperationCount measure_batch_cost = {12, 296, 223};
 
@@ -1120,7 +1155,18 @@ inline constexpr support::OperationCount measure_batch_cost = {12, 296, 223};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -1128,7 +1174,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -1136,7 +1183,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
@@ -1147,13 +1195,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -1166,14 +1214,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1181,7 +1236,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1189,12 +1244,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -1207,7 +1262,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -1221,6 +1277,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -1237,6 +1297,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -12,6 +12,8 @@
 // Kinematics of puma560 for position measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Rx1 Rz(q2) Tx2 Rx2 Ry2 Rz(q3) Tx3 Ty3 Tz3(fixed) Rx3 Rz(q4) Tx4 Ty4
 //       Tz4(fixed) Rx4 Rz(q5) Ty5 Rx5(fixed) Rz(q6) Tx6 Ty6
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -38,7 +40,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2", "Ry2",
     "dq3", "Tx3", "Ty3", "Rx3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Ty5", "Tx6", "Ty6",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -65,6 +70,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.1};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -122,7 +130,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -318,7 +326,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever27_0 = tool_0 - p25_0;
   const T lever27_1 = tool_1 - p25_1;
   const T lever27_2 = tool_2 - p25_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R27_00;
@@ -331,11 +339,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R27_21;
       rotation[8] = R24_21;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p29_0;
+      flange[1] = p29_1;
+      flange[2] = p29_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -473,27 +491,28 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
-      30, 31, 32, 33, 34, 2,  35, 36, 37, 38, 39, 5,  40, 41, 42, 43, 44, 8,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+      33, 34, 35, 36, 37, 2,  38, 39, 40, 41, 42, 5,  43, 44, 45, 46, 47, 8,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int J_g_params_rows[] = {
-      45, 46, 46, 46, 47, 12, 48, 49, 50, 13, 51, 52, 53, 14, 54, 55, 56, 15, 57, 58, 59, 16, 2, 0, 1,
-      46, 45, 46, 60, 61, 18, 62, 63, 64, 19, 65, 66, 67, 20, 68, 69, 70, 21, 71, 72, 73, 22, 5, 3, 4,
-      46, 46, 45, 74, 75, 24, 76, 77, 78, 25, 79, 80, 81, 26, 82, 83, 84, 27, 85, 86, 87, 28, 8, 6, 7,
+      48, 49, 49, 49, 50, 15, 51, 52, 53, 16, 54, 55, 56, 17, 57, 58, 59, 18, 60, 61, 62, 19, 2, 0, 1,
+      49, 48, 49, 63, 64, 21, 65, 66, 67, 22, 68, 69, 70, 23, 71, 72, 73, 24, 74, 75, 76, 25, 5, 3, 4,
+      49, 49, 48, 77, 78, 27, 79, 80, 81, 28, 82, 83, 84, 29, 85, 86, 87, 30, 88, 89, 90, 31, 8, 6, 7,
   };
-  T out[88][block];
+  T out[91][block];
   for (int k = 0; k < block; ++k) {
-    out[45][k] = T(1.0);
-    out[46][k] = T(0.0);
+    out[48][k] = T(1.0);
+    out[49][k] = T(0.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -713,7 +732,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever27_0 = tool_0 - p25_0;
       const T lever27_1 = tool_1 - p25_1;
       const T lever27_2 = tool_2 - p25_2;
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
         out[0][k] = R27_00;
         out[1][k] = R27_01;
         out[3][k] = R27_10;
@@ -721,7 +740,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[6][k] = R27_20;
         out[7][k] = R27_21;
       }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::identification | support::flange)) != 0u) {
         out[2][k] = R24_01;
         out[5][k] = R24_11;
         out[8][k] = R24_21;
@@ -731,95 +750,107 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[10][k] = tool_1;
         out[11][k] = tool_2;
       }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p29_0;
+        out[13][k] = p29_1;
+        out[14][k] = p29_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[14][k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[16][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[19][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[20][k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[22][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[25][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[26][k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[28][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out[17][k] = R13_12 * lever14_2 - R13_22 * lever14_1;
+        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
+        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[22][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out[23][k] = R13_22 * lever14_0 - R13_02 * lever14_2;
+        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[25][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
+        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[28][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out[29][k] = R13_02 * lever14_1 - R13_12 * lever14_0;
+        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[31][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[17][k] = R24_11 * lever27_2 - R24_21 * lever27_1;
-        out[23][k] = R24_21 * lever27_0 - R24_01 * lever27_2;
-        out[29][k] = R24_01 * lever27_1 - R24_11 * lever27_0;
-        out[30][k] = prep.s_Ry0;
-        out[31][k] = R9_02;
-        out[32][k] = R13_02;
-        out[33][k] = R18_02;
-        out[34][k] = R23_02;
-        out[35][k] = prep.R5_12;
-        out[36][k] = R9_12;
-        out[37][k] = R13_12;
-        out[38][k] = R18_12;
-        out[39][k] = R23_12;
-        out[40][k] = prep.R5_22;
-        out[41][k] = R9_22;
-        out[42][k] = R13_22;
-        out[43][k] = R18_22;
-        out[44][k] = R23_22;
+        out[20][k] = R24_11 * lever27_2 - R24_21 * lever27_1;
+        out[26][k] = R24_21 * lever27_0 - R24_01 * lever27_2;
+        out[32][k] = R24_01 * lever27_1 - R24_11 * lever27_0;
+        out[33][k] = prep.s_Ry0;
+        out[34][k] = R9_02;
+        out[35][k] = R13_02;
+        out[36][k] = R18_02;
+        out[37][k] = R23_02;
+        out[38][k] = prep.R5_12;
+        out[39][k] = R9_12;
+        out[40][k] = R13_12;
+        out[41][k] = R18_12;
+        out[42][k] = R23_12;
+        out[43][k] = prep.R5_22;
+        out[44][k] = R9_22;
+        out[45][k] = R13_22;
+        out[46][k] = R18_22;
+        out[47][k] = R23_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[47][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[48][k] = R6_00;
-        out[49][k] = R6_01;
-        out[50][k] = R6_10 * lever9_2 - R6_20 * lever9_1;
-        out[51][k] = R10_00;
-        out[52][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[53][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[54][k] = R14_00;
-        out[55][k] = R14_01;
-        out[56][k] = R14_10 * lever18_2 - R14_20 * lever18_1;
-        out[57][k] = R19_00;
-        out[58][k] = R19_01;
-        out[59][k] = R19_10 * lever23_2 - R19_20 * lever23_1;
-        out[60][k] = -lever4_2;
-        out[61][k] = lever5_0 * prep.s_Rx0;
-        out[62][k] = R6_10;
-        out[63][k] = R6_11;
-        out[64][k] = R6_20 * lever9_0 - R6_00 * lever9_2;
-        out[65][k] = R10_10;
-        out[66][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[67][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[68][k] = R14_10;
-        out[69][k] = R14_11;
-        out[70][k] = R14_20 * lever18_0 - R14_00 * lever18_2;
-        out[71][k] = R19_10;
-        out[72][k] = R19_11;
-        out[73][k] = R19_20 * lever23_0 - R19_00 * lever23_2;
-        out[74][k] = lever4_1;
-        out[75][k] = -lever5_0 * prep.c_Rx0;
-        out[76][k] = R6_20;
-        out[77][k] = R6_21;
-        out[78][k] = R6_00 * lever9_1 - R6_10 * lever9_0;
-        out[79][k] = R10_20;
-        out[80][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[81][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-        out[82][k] = R14_20;
-        out[83][k] = R14_21;
-        out[84][k] = R14_00 * lever18_1 - R14_10 * lever18_0;
-        out[85][k] = R19_20;
-        out[86][k] = R19_21;
-        out[87][k] = R19_00 * lever23_1 - R19_10 * lever23_0;
+        out[50][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[51][k] = R6_00;
+        out[52][k] = R6_01;
+        out[53][k] = R6_10 * lever9_2 - R6_20 * lever9_1;
+        out[54][k] = R10_00;
+        out[55][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out[56][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out[57][k] = R14_00;
+        out[58][k] = R14_01;
+        out[59][k] = R14_10 * lever18_2 - R14_20 * lever18_1;
+        out[60][k] = R19_00;
+        out[61][k] = R19_01;
+        out[62][k] = R19_10 * lever23_2 - R19_20 * lever23_1;
+        out[63][k] = -lever4_2;
+        out[64][k] = lever5_0 * prep.s_Rx0;
+        out[65][k] = R6_10;
+        out[66][k] = R6_11;
+        out[67][k] = R6_20 * lever9_0 - R6_00 * lever9_2;
+        out[68][k] = R10_10;
+        out[69][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out[70][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out[71][k] = R14_10;
+        out[72][k] = R14_11;
+        out[73][k] = R14_20 * lever18_0 - R14_00 * lever18_2;
+        out[74][k] = R19_10;
+        out[75][k] = R19_11;
+        out[76][k] = R19_20 * lever23_0 - R19_00 * lever23_2;
+        out[77][k] = lever4_1;
+        out[78][k] = -lever5_0 * prep.c_Rx0;
+        out[79][k] = R6_20;
+        out[80][k] = R6_21;
+        out[81][k] = R6_00 * lever9_1 - R6_10 * lever9_0;
+        out[82][k] = R10_20;
+        out[83][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out[84][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out[85][k] = R14_20;
+        out[86][k] = R14_21;
+        out[87][k] = R14_00 * lever18_1 - R14_10 * lever18_0;
+        out[88][k] = R19_20;
+        out[89][k] = R19_21;
+        out[90][k] = R19_00 * lever23_1 - R19_10 * lever23_0;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -856,11 +887,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -868,9 +899,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {12, 169, 117};
+inline constexpr support::OperationCount flange_pose_cost = {12, 166, 114};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 205, 153};
 inline constexpr support::OperationCount measure_cost = {12, 233, 185};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {12, 169, 112};
+inline constexpr support::OperationCount flange_pose_batch_cost = {12, 166, 109};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {12, 205, 148};
 inline constexpr support::OperationCount measure_batch_cost = {12, 233, 180};
 
@@ -882,7 +915,18 @@ inline constexpr support::OperationCount measure_batch_cost = {12, 233, 180};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -890,7 +934,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -898,7 +943,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point) and its
@@ -909,13 +955,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -928,14 +974,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -943,7 +996,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -951,12 +1004,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -969,7 +1022,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -983,6 +1037,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -999,6 +1057,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

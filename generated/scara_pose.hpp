@@ -11,6 +11,8 @@
 
 // Kinematics of scara for pose measurements:
 //   T = Tx0 Ty0 Tz0(fixed) Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Rx2 Ry2 Tz(q3) Rx3 Ry3 Rz(q4) Tx4 Ty4 Rx4 Ry4
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -36,9 +38,15 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2",
     "Rx2", "Ry2", "dq3", "Rx3", "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "Ry4",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, -0.05};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -94,7 +102,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -256,7 +264,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever21_0 = tool_0 - p19_0;
   const T lever21_1 = tool_1 - p19_1;
   const T lever21_2 = tool_2 - p19_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R21_00;
@@ -269,11 +277,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R20_21;
       rotation[8] = R21_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p19_0;
+      flange[1] = p19_1;
+      flange[2] = p19_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -455,29 +473,30 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 26, 30, 31, 32, 26, 33,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 29, 33, 34, 35, 29, 36,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int J_g_params_rows[] = {
-      34, 26, 26, 35, 12, 36, 37, 38, 13, 39, 40, 41, 14, 42, 43, 15, 44, 45, 46, 47, 26, 34, 48, 49,
-      16, 50, 51, 52, 17, 53, 54, 55, 18, 56, 57, 19, 58, 59, 60, 61, 26, 26, 62, 63, 20, 64, 65, 66,
-      21, 67, 68, 69, 22, 70, 71, 23, 72, 73, 74, 75, 26, 26, 34, 26, 24, 26, 36, 76, 25, 26, 39, 77,
-      26, 78, 79, 27, 26, 26, 44, 1,  26, 26, 26, 80, 28, 26, 50, 81, 29, 26, 53, 82, 26, 83, 84, 30,
-      26, 26, 58, 4,  26, 26, 26, 85, 31, 26, 64, 86, 32, 26, 67, 87, 26, 88, 89, 33, 26, 26, 72, 7,
+      37, 29, 29, 38, 15, 39, 40, 41, 16, 42, 43, 44, 17, 45, 46, 18, 47, 48, 49, 50, 29, 37, 51, 52,
+      19, 53, 54, 55, 20, 56, 57, 58, 21, 59, 60, 22, 61, 62, 63, 64, 29, 29, 65, 66, 23, 67, 68, 69,
+      24, 70, 71, 72, 25, 73, 74, 26, 75, 76, 77, 78, 29, 29, 37, 29, 27, 29, 39, 79, 28, 29, 42, 80,
+      29, 81, 82, 30, 29, 29, 47, 1,  29, 29, 29, 83, 31, 29, 53, 84, 32, 29, 56, 85, 29, 86, 87, 33,
+      29, 29, 61, 4,  29, 29, 29, 88, 34, 29, 67, 89, 35, 29, 70, 90, 29, 91, 92, 36, 29, 29, 75, 7,
   };
-  T out[90][block];
+  T out[93][block];
   for (int k = 0; k < block; ++k) {
-    out[26][k] = T(0.0);
-    out[34][k] = T(1.0);
+    out[29][k] = T(0.0);
+    out[37][k] = T(1.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -656,111 +675,125 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever21_0 = tool_0 - p19_0;
       const T lever21_1 = tool_1 - p19_1;
       const T lever21_2 = tool_2 - p19_2;
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
         out[0][k] = R21_00;
         out[2][k] = R21_02;
         out[3][k] = R21_10;
         out[5][k] = R21_12;
         out[6][k] = R21_20;
         out[8][k] = R21_22;
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification | support::flange)) != 0u) {
         out[1][k] = R20_01;
         out[4][k] = R20_11;
         out[7][k] = R20_21;
       }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p19_0;
+        out[13][k] = p19_1;
+        out[14][k] = p19_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[14][k] = R13_02;
-        out[15][k] = R16_12 * lever17_2 - R16_22 * lever17_1;
-        out[16][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[17][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[18][k] = R13_12;
-        out[19][k] = R16_22 * lever17_0 - R16_02 * lever17_2;
-        out[20][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[21][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[22][k] = R13_22;
-        out[23][k] = R16_02 * lever17_1 - R16_12 * lever17_0;
-        out[24][k] = prep.s_Ry0;
-        out[25][k] = R9_02;
-        out[27][k] = R16_02;
-        out[28][k] = prep.R5_12;
-        out[29][k] = R9_12;
-        out[30][k] = R16_12;
-        out[31][k] = prep.R5_22;
-        out[32][k] = R9_22;
-        out[33][k] = R16_22;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out[17][k] = R13_02;
+        out[18][k] = R16_12 * lever17_2 - R16_22 * lever17_1;
+        out[19][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[20][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out[21][k] = R13_12;
+        out[22][k] = R16_22 * lever17_0 - R16_02 * lever17_2;
+        out[23][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[24][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out[25][k] = R13_22;
+        out[26][k] = R16_02 * lever17_1 - R16_12 * lever17_0;
+        out[27][k] = prep.s_Ry0;
+        out[28][k] = R9_02;
+        out[30][k] = R16_02;
+        out[31][k] = prep.R5_12;
+        out[32][k] = R9_12;
+        out[33][k] = R16_12;
+        out[34][k] = prep.R5_22;
+        out[35][k] = R9_22;
+        out[36][k] = R16_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[35][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[36][k] = R6_00;
-        out[37][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out[38][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out[39][k] = R10_00;
-        out[40][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[41][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[42][k] = R13_10 * lever15_2 - R13_20 * lever15_1;
-        out[43][k] = R15_11 * lever16_2 - R15_21 * lever16_1;
-        out[44][k] = R17_00;
-        out[45][k] = R17_01;
-        out[46][k] = R17_10 * lever20_2 - R17_20 * lever20_1;
-        out[47][k] = R20_11 * lever21_2 - R20_21 * lever21_1;
-        out[48][k] = -lever4_2;
-        out[49][k] = lever5_0 * prep.s_Rx0;
-        out[50][k] = R6_10;
-        out[51][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out[52][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out[53][k] = R10_10;
-        out[54][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[55][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[56][k] = R13_20 * lever15_0 - R13_00 * lever15_2;
-        out[57][k] = R15_21 * lever16_0 - R15_01 * lever16_2;
-        out[58][k] = R17_10;
-        out[59][k] = R17_11;
-        out[60][k] = R17_20 * lever20_0 - R17_00 * lever20_2;
-        out[61][k] = R20_21 * lever21_0 - R20_01 * lever21_2;
-        out[62][k] = lever4_1;
-        out[63][k] = -lever5_0 * prep.c_Rx0;
-        out[64][k] = R6_20;
-        out[65][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out[66][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out[67][k] = R10_20;
-        out[68][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[69][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-        out[70][k] = R13_00 * lever15_1 - R13_10 * lever15_0;
-        out[71][k] = R15_01 * lever16_1 - R15_11 * lever16_0;
-        out[72][k] = R17_20;
-        out[73][k] = R17_21;
-        out[74][k] = R17_00 * lever20_1 - R17_10 * lever20_0;
-        out[75][k] = R20_01 * lever21_1 - R20_11 * lever21_0;
-        out[76][k] = R8_01;
-        out[77][k] = R12_01;
-        out[78][k] = R13_00;
-        out[79][k] = R15_01;
-        out[80][k] = prep.c_Rx0;
-        out[81][k] = R8_11;
-        out[82][k] = R12_11;
-        out[83][k] = R13_10;
-        out[84][k] = R15_11;
-        out[85][k] = prep.s_Rx0;
-        out[86][k] = R8_21;
-        out[87][k] = R12_21;
-        out[88][k] = R13_20;
-        out[89][k] = R15_21;
+        out[38][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[39][k] = R6_00;
+        out[40][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+        out[41][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+        out[42][k] = R10_00;
+        out[43][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out[44][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out[45][k] = R13_10 * lever15_2 - R13_20 * lever15_1;
+        out[46][k] = R15_11 * lever16_2 - R15_21 * lever16_1;
+        out[47][k] = R17_00;
+        out[48][k] = R17_01;
+        out[49][k] = R17_10 * lever20_2 - R17_20 * lever20_1;
+        out[50][k] = R20_11 * lever21_2 - R20_21 * lever21_1;
+        out[51][k] = -lever4_2;
+        out[52][k] = lever5_0 * prep.s_Rx0;
+        out[53][k] = R6_10;
+        out[54][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+        out[55][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+        out[56][k] = R10_10;
+        out[57][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out[58][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out[59][k] = R13_20 * lever15_0 - R13_00 * lever15_2;
+        out[60][k] = R15_21 * lever16_0 - R15_01 * lever16_2;
+        out[61][k] = R17_10;
+        out[62][k] = R17_11;
+        out[63][k] = R17_20 * lever20_0 - R17_00 * lever20_2;
+        out[64][k] = R20_21 * lever21_0 - R20_01 * lever21_2;
+        out[65][k] = lever4_1;
+        out[66][k] = -lever5_0 * prep.c_Rx0;
+        out[67][k] = R6_20;
+        out[68][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+        out[69][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+        out[70][k] = R10_20;
+        out[71][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out[72][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out[73][k] = R13_00 * lever15_1 - R13_10 * lever15_0;
+        out[74][k] = R15_01 * lever16_1 - R15_11 * lever16_0;
+        out[75][k] = R17_20;
+        out[76][k] = R17_21;
+        out[77][k] = R17_00 * lever20_1 - R17_10 * lever20_0;
+        out[78][k] = R20_01 * lever21_1 - R20_11 * lever21_0;
+        out[79][k] = R8_01;
+        out[80][k] = R12_01;
+        out[81][k] = R13_00;
+        out[82][k] = R15_01;
+        out[83][k] = prep.c_Rx0;
+        out[84][k] = R8_11;
+        out[85][k] = R12_11;
+        out[86][k] = R13_10;
+        out[87][k] = R15_11;
+        out[88][k] = prep.s_Rx0;
+        out[89][k] = R8_21;
+        out[90][k] = R12_21;
+        out[91][k] = R13_20;
+        out[92][k] = R15_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -800,11 +833,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -812,9 +845,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {6, 148, 92};
+inline constexpr support::OperationCount flange_pose_cost = {6, 145, 89};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 166, 110};
 inline constexpr support::OperationCount measure_cost = {6, 218, 166};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 148, 89};
+inline constexpr support::OperationCount flange_pose_batch_cost = {6, 145, 86};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 166, 107};
 inline constexpr support::OperationCount measure_batch_cost = {6, 218, 163};
 
@@ -826,7 +861,18 @@ inline constexpr support::OperationCount measure_batch_cost = {6, 218, 163};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -834,7 +880,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -842,7 +889,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
@@ -853,13 +901,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -872,14 +920,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -887,7 +942,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -895,12 +950,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -913,7 +968,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -927,6 +983,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -943,6 +1003,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

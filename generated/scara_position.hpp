@@ -11,6 +11,8 @@
 
 // Kinematics of scara for position measurements:
 //   T = Tx0 Ty0 Tz0(fixed) Rx0 Ry0 Rz(q1) Tx1 Rx1 Ry1 Rz(q2) Tx2 Rx2 Ry2 Tz(q3) Rz(q4) Tx4 Ty4
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -35,9 +37,15 @@ inline constexpr std::array<double, dof> joint_upper = {2.6179938779914944, 2.53
 inline constexpr std::array<std::string_view, parameter_count> parameter_names = {
     "Tx0", "Ty0", "Rx0", "Ry0", "dq1", "Tx1", "Rx1", "Ry1", "dq2", "Tx2", "Rx2", "Ry2", "dq3", "Tx4", "Ty4",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.16, 0.0, 0.0, 0.0, 0.0, 0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, -0.05};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -84,7 +92,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -202,7 +210,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever15_0 = tool_0 - p14_0;
   const T lever15_1 = tool_1 - p14_1;
   const T lever15_2 = tool_2 - p14_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R15_00;
@@ -215,11 +223,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R15_21;
       rotation[8] = R13_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p17_0;
+      flange[1] = p17_1;
+      flange[2] = p17_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -315,25 +333,26 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 2, 14, 15, 16, 5, 17, 18, 19, 8, 20, 21, 22, 23, 2, 24, 25, 23, 5, 26, 27, 23, 8,
+      15, 16, 2, 17, 18, 19, 5, 20, 21, 22, 8, 23, 24, 25, 26, 2, 27, 28, 26, 5, 29, 30, 26, 8,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int J_g_params_rows[] = {
-      28, 23, 23, 29, 12, 30, 31, 32, 13, 33, 34, 35, 2,  0,  1,  23, 28, 36, 37, 15, 38, 39, 40,
-      16, 41, 42, 43, 5,  3,  4,  23, 23, 44, 45, 18, 46, 47, 48, 19, 49, 50, 51, 8,  6,  7,
+      31, 26, 26, 32, 15, 33, 34, 35, 16, 36, 37, 38, 2,  0,  1,  26, 31, 39, 40, 18, 41, 42, 43,
+      19, 44, 45, 46, 5,  3,  4,  26, 26, 47, 48, 21, 49, 50, 51, 22, 52, 53, 54, 8,  6,  7,
   };
-  T out[52][block];
+  T out[55][block];
   for (int k = 0; k < block; ++k) {
-    out[23][k] = T(0.0);
-    out[28][k] = T(1.0);
+    out[26][k] = T(0.0);
+    out[31][k] = T(1.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -468,7 +487,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever15_0 = tool_0 - p14_0;
       const T lever15_1 = tool_1 - p14_1;
       const T lever15_2 = tool_2 - p14_2;
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
         out[0][k] = R15_00;
         out[1][k] = R15_01;
         out[3][k] = R15_10;
@@ -476,7 +495,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[6][k] = R15_20;
         out[7][k] = R15_21;
       }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::identification | support::flange)) != 0u) {
         out[2][k] = R13_02;
         out[5][k] = R13_12;
         out[8][k] = R13_22;
@@ -486,59 +505,71 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[10][k] = tool_1;
         out[11][k] = tool_2;
       }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p17_0;
+        out[13][k] = p17_1;
+        out[14][k] = p17_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[15][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[16][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[18][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[19][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
+        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[19][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
+        out[21][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[22][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[14][k] = R13_12 * lever15_2 - R13_22 * lever15_1;
-        out[17][k] = R13_22 * lever15_0 - R13_02 * lever15_2;
-        out[20][k] = R13_02 * lever15_1 - R13_12 * lever15_0;
-        out[21][k] = prep.s_Ry0;
-        out[22][k] = R9_02;
-        out[24][k] = prep.R5_12;
-        out[25][k] = R9_12;
-        out[26][k] = prep.R5_22;
-        out[27][k] = R9_22;
+        out[17][k] = R13_12 * lever15_2 - R13_22 * lever15_1;
+        out[20][k] = R13_22 * lever15_0 - R13_02 * lever15_2;
+        out[23][k] = R13_02 * lever15_1 - R13_12 * lever15_0;
+        out[24][k] = prep.s_Ry0;
+        out[25][k] = R9_02;
+        out[27][k] = prep.R5_12;
+        out[28][k] = R9_12;
+        out[29][k] = prep.R5_22;
+        out[30][k] = R9_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[29][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[30][k] = R6_00;
-        out[31][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out[32][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out[33][k] = R10_00;
-        out[34][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[35][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[36][k] = -lever4_2;
-        out[37][k] = lever5_0 * prep.s_Rx0;
-        out[38][k] = R6_10;
-        out[39][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out[40][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out[41][k] = R10_10;
-        out[42][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[43][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[44][k] = lever4_1;
-        out[45][k] = -lever5_0 * prep.c_Rx0;
-        out[46][k] = R6_20;
-        out[47][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out[48][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out[49][k] = R10_20;
-        out[50][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[51][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
+        out[32][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[33][k] = R6_00;
+        out[34][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
+        out[35][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
+        out[36][k] = R10_00;
+        out[37][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
+        out[38][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
+        out[39][k] = -lever4_2;
+        out[40][k] = lever5_0 * prep.s_Rx0;
+        out[41][k] = R6_10;
+        out[42][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
+        out[43][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
+        out[44][k] = R10_10;
+        out[45][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
+        out[46][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
+        out[47][k] = lever4_1;
+        out[48][k] = -lever5_0 * prep.c_Rx0;
+        out[49][k] = R6_20;
+        out[50][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
+        out[51][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
+        out[52][k] = R10_20;
+        out[53][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
+        out[54][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -575,11 +606,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -587,9 +618,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {12, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {6, 100, 66};
+inline constexpr support::OperationCount flange_pose_cost = {6, 97, 63};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 118, 84};
 inline constexpr support::OperationCount measure_cost = {6, 140, 110};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 100, 64};
+inline constexpr support::OperationCount flange_pose_batch_cost = {6, 97, 61};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 118, 82};
 inline constexpr support::OperationCount measure_batch_cost = {6, 140, 108};
 
@@ -601,7 +634,18 @@ inline constexpr support::OperationCount measure_batch_cost = {6, 140, 108};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -609,7 +653,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -617,7 +662,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point) and its
@@ -628,13 +674,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -647,14 +693,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -662,7 +715,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -670,12 +723,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -688,7 +741,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -702,6 +756,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -718,6 +776,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -12,6 +12,8 @@
 // Kinematics of stanford for pose measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Tz2(fixed) Rx2 Rz2(fixed) Tz(q3) Rx3 Ry3 Rz(q4)
 //       Tx4 Ty4 Rx4 Rz(q5) Tx5 Ty5 Rx5 Rz(q6) Tx6 Ty6 Tz6(fixed) Rx6 Ry6
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -36,7 +38,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2", "dq3", "Rx3",
     "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Tx5", "Ty5", "Rx5", "dq6", "Tx6", "Ty6", "Rx6", "Ry6",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -66,6 +71,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.05};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -130,7 +138,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -350,7 +358,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever32_0 = tool_0 - p30_0;
   const T lever32_1 = tool_1 - p30_1;
   const T lever32_2 = tool_2 - p30_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R32_00;
@@ -363,11 +371,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R31_21;
       rotation[8] = R32_22;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p30_0;
+      flange[1] = p30_1;
+      flange[2] = p30_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -609,32 +627,33 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
-      30, 31, 32, 33, 34, 35, 36, 37, 32, 38, 39, 40, 41, 42, 32, 43, 44, 45,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+      33, 34, 35, 36, 37, 38, 39, 40, 35, 41, 42, 43, 44, 45, 35, 46, 47, 48,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int J_g_params_rows[] = {
-      46,  32,  32,  32, 47, 12,  48,  49, 50, 13,  51,  52,  14, 53, 54, 15, 55, 56, 57, 16, 58,  59, 60, 17,
-      61,  62,  63,  64, 32, 46,  32,  65, 66, 18,  67,  68,  69, 19, 70, 71, 20, 72, 73, 21, 74,  75, 76, 22,
-      77,  78,  79,  23, 80, 81,  82,  83, 32, 32,  46,  84,  85, 24, 86, 87, 88, 25, 89, 90, 26,  91, 92, 27,
-      93,  94,  95,  28, 96, 97,  98,  29, 99, 100, 101, 102, 32, 32, 32, 46, 32, 30, 32, 32, 48,  31, 32, 51,
-      32,  103, 104, 33, 32, 32,  55,  34, 32, 32,  58,  35,  32, 32, 61, 1,  32, 32, 32, 32, 105, 36, 32, 32,
-      67,  37,  32,  70, 32, 106, 107, 38, 32, 32,  74,  39,  32, 32, 77, 40, 32, 32, 80, 4,  32,  32, 32, 32,
-      108, 41,  32,  32, 86, 42,  32,  89, 32, 109, 110, 43,  32, 32, 93, 44, 32, 32, 96, 45, 32,  32, 99, 7,
+      49,  35,  35,  35, 50, 15,  51,  52, 53,  16,  54,  55,  17, 56, 57, 18, 58, 59, 60, 19, 61,  62, 63,  20,
+      64,  65,  66,  67, 35, 49,  35,  68, 69,  21,  70,  71,  72, 22, 73, 74, 23, 75, 76, 24, 77,  78, 79,  25,
+      80,  81,  82,  26, 83, 84,  85,  86, 35,  35,  49,  87,  88, 27, 89, 90, 91, 28, 92, 93, 29,  94, 95,  30,
+      96,  97,  98,  31, 99, 100, 101, 32, 102, 103, 104, 105, 35, 35, 35, 49, 35, 33, 35, 35, 51,  34, 35,  54,
+      35,  106, 107, 36, 35, 35,  58,  37, 35,  35,  61,  38,  35, 35, 64, 1,  35, 35, 35, 35, 108, 39, 35,  35,
+      70,  40,  35,  73, 35, 109, 110, 41, 35,  35,  77,  42,  35, 35, 80, 43, 35, 35, 83, 4,  35,  35, 35,  35,
+      111, 44,  35,  35, 89, 45,  35,  92, 35,  112, 113, 46,  35, 35, 96, 47, 35, 35, 99, 48, 35,  35, 102, 7,
   };
-  T out[111][block];
+  T out[114][block];
   for (int k = 0; k < block; ++k) {
-    out[32][k] = T(0.0);
-    out[46][k] = T(1.0);
+    out[35][k] = T(0.0);
+    out[49][k] = T(1.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -877,132 +896,146 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever32_0 = tool_0 - p30_0;
       const T lever32_1 = tool_1 - p30_1;
       const T lever32_2 = tool_2 - p30_2;
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
         out[0][k] = R32_00;
         out[2][k] = R32_02;
         out[3][k] = R32_10;
         out[5][k] = R32_12;
         out[6][k] = R32_20;
         out[8][k] = R32_22;
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::measurement | support::identification | support::flange)) != 0u) {
         out[1][k] = R31_01;
         out[4][k] = R31_11;
         out[7][k] = R31_21;
       }
+      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
+        out[9][k] = tool_0;
+        out[10][k] = tool_1;
+        out[11][k] = tool_2;
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p30_0;
+        out[13][k] = p30_1;
+        out[14][k] = p30_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[14][k] = R14_02;
-        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[16][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
-        out[17][k] = R26_12 * lever27_2 - R26_22 * lever27_1;
-        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[19][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[20][k] = R14_12;
-        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[22][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
-        out[23][k] = R26_22 * lever27_0 - R26_02 * lever27_2;
-        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[25][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[26][k] = R14_22;
-        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[28][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
-        out[29][k] = R26_02 * lever27_1 - R26_12 * lever27_0;
-        out[30][k] = prep.s_Ry0;
-        out[31][k] = R10_02;
-        out[33][k] = R18_02;
-        out[34][k] = R22_02;
-        out[35][k] = R26_02;
-        out[36][k] = prep.R5_12;
-        out[37][k] = R10_12;
-        out[38][k] = R18_12;
-        out[39][k] = R22_12;
-        out[40][k] = R26_12;
-        out[41][k] = prep.R5_22;
-        out[42][k] = R10_22;
-        out[43][k] = R18_22;
-        out[44][k] = R22_22;
-        out[45][k] = R26_22;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[17][k] = R14_02;
+        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[19][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
+        out[20][k] = R26_12 * lever27_2 - R26_22 * lever27_1;
+        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[22][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[23][k] = R14_12;
+        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[25][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
+        out[26][k] = R26_22 * lever27_0 - R26_02 * lever27_2;
+        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[28][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[29][k] = R14_22;
+        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[31][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
+        out[32][k] = R26_02 * lever27_1 - R26_12 * lever27_0;
+        out[33][k] = prep.s_Ry0;
+        out[34][k] = R10_02;
+        out[36][k] = R18_02;
+        out[37][k] = R22_02;
+        out[38][k] = R26_02;
+        out[39][k] = prep.R5_12;
+        out[40][k] = R10_12;
+        out[41][k] = R18_12;
+        out[42][k] = R22_12;
+        out[43][k] = R26_12;
+        out[44][k] = prep.R5_22;
+        out[45][k] = R10_22;
+        out[46][k] = R18_22;
+        out[47][k] = R22_22;
+        out[48][k] = R26_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[47][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[48][k] = R6_00;
-        out[49][k] = R6_01;
-        out[50][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[51][k] = R11_00;
-        out[52][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[53][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
-        out[54][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
-        out[55][k] = R19_00;
-        out[56][k] = R19_01;
-        out[57][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
-        out[58][k] = R23_00;
-        out[59][k] = R23_01;
-        out[60][k] = R23_10 * lever26_2 - R23_20 * lever26_1;
-        out[61][k] = R27_00;
-        out[62][k] = R27_01;
-        out[63][k] = R27_10 * lever31_2 - R27_20 * lever31_1;
-        out[64][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
-        out[65][k] = -lever4_2;
-        out[66][k] = lever5_0 * prep.s_Rx0;
-        out[67][k] = R6_10;
-        out[68][k] = R6_11;
-        out[69][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[70][k] = R11_10;
-        out[71][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[72][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
-        out[73][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
-        out[74][k] = R19_10;
-        out[75][k] = R19_11;
-        out[76][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
-        out[77][k] = R23_10;
-        out[78][k] = R23_11;
-        out[79][k] = R23_20 * lever26_0 - R23_00 * lever26_2;
-        out[80][k] = R27_10;
-        out[81][k] = R27_11;
-        out[82][k] = R27_20 * lever31_0 - R27_00 * lever31_2;
-        out[83][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
-        out[84][k] = lever4_1;
-        out[85][k] = -lever5_0 * prep.c_Rx0;
-        out[86][k] = R6_20;
-        out[87][k] = R6_21;
-        out[88][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[89][k] = R11_20;
-        out[90][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[91][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
-        out[92][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
-        out[93][k] = R19_20;
-        out[94][k] = R19_21;
-        out[95][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
-        out[96][k] = R23_20;
-        out[97][k] = R23_21;
-        out[98][k] = R23_00 * lever26_1 - R23_10 * lever26_0;
-        out[99][k] = R27_20;
-        out[100][k] = R27_21;
-        out[101][k] = R27_00 * lever31_1 - R27_10 * lever31_0;
-        out[102][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
-        out[103][k] = -R14_01;
-        out[104][k] = R17_01;
-        out[105][k] = prep.c_Rx0;
-        out[106][k] = -R14_11;
-        out[107][k] = R17_11;
-        out[108][k] = prep.s_Rx0;
-        out[109][k] = -R14_21;
-        out[110][k] = R17_21;
+        out[50][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[51][k] = R6_00;
+        out[52][k] = R6_01;
+        out[53][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[54][k] = R11_00;
+        out[55][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[56][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
+        out[57][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
+        out[58][k] = R19_00;
+        out[59][k] = R19_01;
+        out[60][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
+        out[61][k] = R23_00;
+        out[62][k] = R23_01;
+        out[63][k] = R23_10 * lever26_2 - R23_20 * lever26_1;
+        out[64][k] = R27_00;
+        out[65][k] = R27_01;
+        out[66][k] = R27_10 * lever31_2 - R27_20 * lever31_1;
+        out[67][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
+        out[68][k] = -lever4_2;
+        out[69][k] = lever5_0 * prep.s_Rx0;
+        out[70][k] = R6_10;
+        out[71][k] = R6_11;
+        out[72][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[73][k] = R11_10;
+        out[74][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[75][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
+        out[76][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
+        out[77][k] = R19_10;
+        out[78][k] = R19_11;
+        out[79][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
+        out[80][k] = R23_10;
+        out[81][k] = R23_11;
+        out[82][k] = R23_20 * lever26_0 - R23_00 * lever26_2;
+        out[83][k] = R27_10;
+        out[84][k] = R27_11;
+        out[85][k] = R27_20 * lever31_0 - R27_00 * lever31_2;
+        out[86][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
+        out[87][k] = lever4_1;
+        out[88][k] = -lever5_0 * prep.c_Rx0;
+        out[89][k] = R6_20;
+        out[90][k] = R6_21;
+        out[91][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[92][k] = R11_20;
+        out[93][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[94][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
+        out[95][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
+        out[96][k] = R19_20;
+        out[97][k] = R19_21;
+        out[98][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
+        out[99][k] = R23_20;
+        out[100][k] = R23_21;
+        out[101][k] = R23_00 * lever26_1 - R23_10 * lever26_0;
+        out[102][k] = R27_20;
+        out[103][k] = R27_21;
+        out[104][k] = R27_00 * lever31_1 - R27_10 * lever31_0;
+        out[105][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
+        out[106][k] = -R14_01;
+        out[107][k] = R17_01;
+        out[108][k] = prep.c_Rx0;
+        out[109][k] = -R14_11;
+        out[110][k] = R17_11;
+        out[111][k] = prep.s_Rx0;
+        out[112][k] = -R14_21;
+        out[113][k] = R17_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -1042,11 +1075,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -1054,9 +1087,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 135};
+inline constexpr support::OperationCount flange_pose_cost = {10, 193, 132};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 165};
 inline constexpr support::OperationCount measure_cost = {10, 278, 224};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {10, 196, 130};
+inline constexpr support::OperationCount flange_pose_batch_cost = {10, 193, 127};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {10, 226, 160};
 inline constexpr support::OperationCount measure_batch_cost = {10, 278, 219};
 
@@ -1068,7 +1103,18 @@ inline constexpr support::OperationCount measure_batch_cost = {10, 278, 219};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -1076,7 +1122,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -1084,7 +1131,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point, then rotation vector of the end frame) and its
@@ -1095,13 +1143,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -1114,14 +1162,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1129,7 +1184,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -1137,12 +1192,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -1155,7 +1210,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -1169,6 +1225,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -1185,6 +1245,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

@@ -12,6 +12,8 @@
 // Kinematics of stanford for position measurements:
 //   T = Tx0 Ty0 Tz0 Rx0 Ry0 Rz(q1) Tx1 Ty1 Tz1(fixed) Rx1 Rz(q2) Tx2 Tz2(fixed) Rx2 Rz2(fixed) Tz(q3) Rx3 Ry3 Rz(q4)
 //       Tx4 Ty4 Rx4 Rz(q5) Ty5 Rx5(fixed) Rz(q6) Tx6 Ty6 Tz6(fixed)
+// T is the flange (end frame, flange_pose); the tool point (tool_point in
+// that frame) is what forward_kinematics and the measurements give.
 // Conventions: lengths in metres, angles in radians; rotations row-major;
 // Jacobian rows are the tool point's position, then the orientation as a
 // small rotation vector in the base frame (dR R^T = skew(d_omega)).
@@ -36,7 +38,10 @@ inline constexpr std::array<std::string_view, parameter_count> parameter_names =
     "Tx0", "Ty0", "Tz0", "Rx0", "Ry0", "dq1", "Tx1", "Ty1", "Rx1", "dq2", "Tx2", "Rx2",
     "dq3", "Rx3", "Ry3", "dq4", "Tx4", "Ty4", "Rx4", "dq5", "Ty5", "Tx6", "Ty6",
 };
-inline constexpr std::array<double, parameter_count> nominal_parameters = {
+// The parameters' values in the model this header was generated from: the
+// nominal ones as written, or the calibrated ones when that model came
+// from `kinsynth identify --out`. Pass them, or values of your own, as params.
+inline constexpr std::array<double, parameter_count> model_parameters = {
     0.0,
     0.0,
     0.0,
@@ -61,6 +66,9 @@ inline constexpr std::array<double, parameter_count> nominal_parameters = {
     0.0,
     0.0,
 };
+// The tool point in the end frame (the flange), metres: forward_kinematics'
+// position is flange_pose's position + rotation * tool_point.
+inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.05};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -116,7 +124,7 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 // The single-pose evaluation: the outputs in the mask Outputs
 // (support::Output), nullptr outputs skipped.
 template <unsigned Outputs, class T>
-void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
+void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
   using std::cos;
   using std::sin;
@@ -299,7 +307,7 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T lever26_0 = tool_0 - p24_0;
   const T lever26_1 = tool_1 - p24_1;
   const T lever26_2 = tool_2 - p24_2;
-  if constexpr ((Outputs & support::pose) != 0u) {
+  if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
     // end-frame rotation, row-major
     if (rotation != nullptr) {
       rotation[0] = R26_00;
@@ -312,11 +320,21 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
       rotation[7] = R26_21;
       rotation[8] = -R23_21;
     }
+  }
+  if constexpr ((Outputs & support::pose) != 0u) {
     // tool point in the base frame
     if (position != nullptr) {
       position[0] = tool_0;
       position[1] = tool_1;
       position[2] = tool_2;
+    }
+  }
+  if constexpr ((Outputs & support::flange) != 0u) {
+    // flange: origin of the end frame in the base frame
+    if (flange != nullptr) {
+      flange[0] = p29_0;
+      flange[1] = p29_1;
+      flange[2] = p29_2;
     }
   }
   if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -448,27 +466,28 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* J_pose_q, T* g,
-                    T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
+                    T* J_pose_q, T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
   static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   static constexpr int position_rows[] = {9, 10, 11};
+  static constexpr int flange_rows[] = {12, 13, 14};
   static constexpr int J_pose_q_rows[] = {
-      12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29,
-      30, 31, 32, 33, 34, 2,  35, 36, 32, 37, 38, 5,  39, 40, 32, 41, 42, 8,
+      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
+      33, 34, 35, 36, 37, 2,  38, 39, 35, 40, 41, 5,  42, 43, 35, 44, 45, 8,
   };
   static constexpr int g_rows[] = {9, 10, 11};
   static constexpr int J_g_params_rows[] = {
-      43, 32, 32, 32, 44, 12, 45, 46, 47, 13, 48, 49, 14, 50, 51, 15, 52, 53, 54, 16, 55, 0, 1,
-      32, 43, 32, 56, 57, 18, 58, 59, 60, 19, 61, 62, 20, 63, 64, 21, 65, 66, 67, 22, 68, 3, 4,
-      32, 32, 43, 69, 70, 24, 71, 72, 73, 25, 74, 75, 26, 76, 77, 27, 78, 79, 80, 28, 81, 6, 7,
+      46, 35, 35, 35, 47, 15, 48, 49, 50, 16, 51, 52, 17, 53, 54, 18, 55, 56, 57, 19, 58, 0, 1,
+      35, 46, 35, 59, 60, 21, 61, 62, 63, 22, 64, 65, 23, 66, 67, 24, 68, 69, 70, 25, 71, 3, 4,
+      35, 35, 46, 72, 73, 27, 74, 75, 76, 28, 77, 78, 29, 79, 80, 30, 81, 82, 83, 31, 84, 6, 7,
   };
-  T out[82][block];
+  T out[85][block];
   for (int k = 0; k < block; ++k) {
-    out[32][k] = T(0.0);
-    out[43][k] = T(1.0);
+    out[35][k] = T(0.0);
+    out[46][k] = T(1.0);
   }
   for (int start = 0; start < count; start += block) {
     const int poses = count - start < block ? count - start : block;
@@ -674,7 +693,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       const T lever26_0 = tool_0 - p24_0;
       const T lever26_1 = tool_1 - p24_1;
       const T lever26_2 = tool_2 - p24_2;
-      if constexpr ((Outputs & (support::pose | support::identification)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
         out[0][k] = R26_00;
         out[1][k] = R26_01;
         out[3][k] = R26_10;
@@ -682,7 +701,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[6][k] = R26_20;
         out[7][k] = R26_21;
       }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian)) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::flange)) != 0u) {
         out[2][k] = -R23_01;
         out[5][k] = -R23_11;
         out[8][k] = -R23_21;
@@ -692,89 +711,101 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[10][k] = tool_1;
         out[11][k] = tool_2;
       }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        out[12][k] = p29_0;
+        out[13][k] = p29_1;
+        out[14][k] = p29_2;
+      }
       if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[14][k] = R14_02;
-        out[15][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[16][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
-        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[19][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[20][k] = R14_12;
-        out[21][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[22][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
-        out[24][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[25][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[26][k] = R14_22;
-        out[27][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[28][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
+        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
+        out[17][k] = R14_02;
+        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
+        out[19][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
+        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        out[22][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
+        out[23][k] = R14_12;
+        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
+        out[25][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
+        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        out[28][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
+        out[29][k] = R14_22;
+        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
+        out[31][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[17][k] = R23_21 * lever26_1 - R23_11 * lever26_2;
-        out[23][k] = R23_01 * lever26_2 - R23_21 * lever26_0;
-        out[29][k] = R23_11 * lever26_0 - R23_01 * lever26_1;
-        out[30][k] = prep.s_Ry0;
-        out[31][k] = R10_02;
-        out[33][k] = R18_02;
-        out[34][k] = R22_02;
-        out[35][k] = prep.R5_12;
-        out[36][k] = R10_12;
-        out[37][k] = R18_12;
-        out[38][k] = R22_12;
-        out[39][k] = prep.R5_22;
-        out[40][k] = R10_22;
-        out[41][k] = R18_22;
-        out[42][k] = R22_22;
+        out[20][k] = R23_21 * lever26_1 - R23_11 * lever26_2;
+        out[26][k] = R23_01 * lever26_2 - R23_21 * lever26_0;
+        out[32][k] = R23_11 * lever26_0 - R23_01 * lever26_1;
+        out[33][k] = prep.s_Ry0;
+        out[34][k] = R10_02;
+        out[36][k] = R18_02;
+        out[37][k] = R22_02;
+        out[38][k] = prep.R5_12;
+        out[39][k] = R10_12;
+        out[40][k] = R18_12;
+        out[41][k] = R22_12;
+        out[42][k] = prep.R5_22;
+        out[43][k] = R10_22;
+        out[44][k] = R18_22;
+        out[45][k] = R22_22;
       }
       if constexpr ((Outputs & support::identification) != 0u) {
-        out[44][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[45][k] = R6_00;
-        out[46][k] = R6_01;
-        out[47][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[48][k] = R11_00;
-        out[49][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[50][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
-        out[51][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
-        out[52][k] = R19_00;
-        out[53][k] = R19_01;
-        out[54][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
-        out[55][k] = R23_01;
-        out[56][k] = -lever4_2;
-        out[57][k] = lever5_0 * prep.s_Rx0;
-        out[58][k] = R6_10;
-        out[59][k] = R6_11;
-        out[60][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[61][k] = R11_10;
-        out[62][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[63][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
-        out[64][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
-        out[65][k] = R19_10;
-        out[66][k] = R19_11;
-        out[67][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
-        out[68][k] = R23_11;
-        out[69][k] = lever4_1;
-        out[70][k] = -lever5_0 * prep.c_Rx0;
-        out[71][k] = R6_20;
-        out[72][k] = R6_21;
-        out[73][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[74][k] = R11_20;
-        out[75][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[76][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
-        out[77][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
-        out[78][k] = R19_20;
-        out[79][k] = R19_21;
-        out[80][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
-        out[81][k] = R23_21;
+        out[47][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        out[48][k] = R6_00;
+        out[49][k] = R6_01;
+        out[50][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
+        out[51][k] = R11_00;
+        out[52][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
+        out[53][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
+        out[54][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
+        out[55][k] = R19_00;
+        out[56][k] = R19_01;
+        out[57][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
+        out[58][k] = R23_01;
+        out[59][k] = -lever4_2;
+        out[60][k] = lever5_0 * prep.s_Rx0;
+        out[61][k] = R6_10;
+        out[62][k] = R6_11;
+        out[63][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
+        out[64][k] = R11_10;
+        out[65][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
+        out[66][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
+        out[67][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
+        out[68][k] = R19_10;
+        out[69][k] = R19_11;
+        out[70][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
+        out[71][k] = R23_11;
+        out[72][k] = lever4_1;
+        out[73][k] = -lever5_0 * prep.c_Rx0;
+        out[74][k] = R6_20;
+        out[75][k] = R6_21;
+        out[76][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
+        out[77][k] = R11_20;
+        out[78][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
+        out[79][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
+        out[80][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
+        out[81][k] = R19_20;
+        out[82][k] = R19_21;
+        out[83][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
+        out[84][k] = R23_21;
       }
     }
     for (int k = 0; k < poses; ++k) {
       const int pose = start + k;
-      if constexpr ((Outputs & support::pose) != 0u) {
+      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
         if (rotation != nullptr) {
           support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
         }
+      }
+      if constexpr ((Outputs & support::pose) != 0u) {
         if (position != nullptr) {
           support::copy_rows(out, k, position_rows, position + pose * 3);
+        }
+      }
+      if constexpr ((Outputs & support::flange) != 0u) {
+        if (flange != nullptr) {
+          support::copy_rows(out, k, flange_rows, flange + pose * 3);
         }
       }
       if constexpr ((Outputs & support::joint_jacobian) != 0u) {
@@ -811,11 +842,11 @@ template <class T>
 Prepared<T> prepare(const T* params) noexcept {
   return detail::prepared(params);
 }
-// The nominal parameters, prepared at compile time (with the polynomial
+// model_parameters prepared at compile time (with the polynomial
 // support::sincos, within 2 ulp of the library's): what a controller with
 // calibrated values compiled in passes without any call to prepare().
-inline constexpr Prepared<double> prepared_nominal =
-    detail::prepare(nominal_parameters.data(), support::PolynomialSinCos{});
+inline constexpr Prepared<double> prepared_model_parameters =
+    detail::prepare(model_parameters.data(), support::PolynomialSinCos{});
 
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
@@ -823,9 +854,11 @@ inline constexpr Prepared<double> prepared_nominal =
 // measure without J_g_params as forward_kinematics.
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {10, 157, 115};
+inline constexpr support::OperationCount flange_pose_cost = {10, 154, 112};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 187, 148};
 inline constexpr support::OperationCount measure_cost = {10, 215, 174};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {10, 157, 111};
+inline constexpr support::OperationCount flange_pose_batch_cost = {10, 154, 108};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {10, 187, 141};
 inline constexpr support::OperationCount measure_batch_cost = {10, 215, 170};
 
@@ -837,7 +870,18 @@ inline constexpr support::OperationCount measure_batch_cost = {10, 215, 170};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// Flange pose at joint values q: the end frame itself, without the tool
+// point, as a controller's flange or tool-centre-point setting expects.
+// rotation 3x3 row-major (nullptr to skip; the same as forward_kinematics'),
+// position (3) of the end frame's origin. forward_kinematics' tool point is
+// position + rotation * tool_point.
+template <class T, class P>
+void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -845,7 +889,8 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // forward_kinematics and joint_jacobian in one call, sharing the frames
@@ -853,7 +898,8 @@ void joint_jacobian(const T* q, const P& params, T* J_pose_q) noexcept {
 template <class T, class P>
 void pose_and_joint_jacobian(const T* q, const P& params, T* rotation, T* position, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose | support::joint_jacobian, T>(q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  constexpr unsigned outputs = support::pose | support::joint_jacobian;
+  detail::evaluate<outputs, T>(q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 // Measurement g (measurement_size: tool point) and its
@@ -864,13 +910,13 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if (g != nullptr) {
     // g alone comes from the pose's evaluation: the tool point, then for a
     // pose measurement the rotation vector of the end frame.
     T rotation[9];
     T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr);
+    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
     if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
   }
 }
@@ -883,14 +929,21 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+}
+
+// flange_pose for `count` poses (rotation 9 and position 3 per pose).
+template <class T, class P>
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+  const auto& prep = detail::prepared<T>(params);
+  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 template <class T, class P>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -898,7 +951,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    T* J_pose_q) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
 }
 
 template <class T, class P>
@@ -906,12 +959,12 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
   } else if constexpr (measurement_size == 3) {
     // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr);
+    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -924,7 +977,8 @@ struct Kinematics {
   static constexpr int parameter_count = this_model::parameter_count;
   static constexpr int measurement_size = this_model::measurement_size;
   static constexpr const auto& parameter_names = this_model::parameter_names;
-  static constexpr const auto& nominal_parameters = this_model::nominal_parameters;
+  static constexpr const auto& model_parameters = this_model::model_parameters;
+  static constexpr const auto& tool_point = this_model::tool_point;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;
@@ -938,6 +992,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics(const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics<T>(q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose(const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose<T>(q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian(const T* q, const P& params, Out... out) noexcept {
@@ -954,6 +1012,10 @@ struct Kinematics {
   template <class T, class P, class... Out>
   static void forward_kinematics_batch(int count, const T* q, const P& params, Out... out) noexcept {
     this_model::forward_kinematics_batch<T>(count, q, params, out...);
+  }
+  template <class T, class P, class... Out>
+  static void flange_pose_batch(int count, const T* q, const P& params, Out... out) noexcept {
+    this_model::flange_pose_batch<T>(count, q, params, out...);
   }
   template <class T, class P, class... Out>
   static void joint_jacobian_batch(int count, const T* q, const P& params, Out... out) noexcept {

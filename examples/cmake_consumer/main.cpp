@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   }
   std::array<double, 9> rotation{};
   std::array<double, 3> position{};
-  robot::forward_kinematics(q.data(), robot::nominal_parameters.data(), rotation.data(), position.data());
+  robot::forward_kinematics(q.data(), robot::model_parameters.data(), rotation.data(), position.data());
 
   // Round-trip precision, so a caller can compare with its own numbers.
   std::printf("position %.17g %.17g %.17g\n", position[0], position[1], position[2]);

@@ -53,7 +53,7 @@ std::string cost_value(const OperationCount& c) {
 
 // The header's constant tables.
 std::string constants(const Model& model, const std::vector<std::size_t>& free) {
-  std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, nominal;
+  std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, values, tool;
   for (const Joint& j : model.joints) {
     joint_names.push_back(cpp_string_literal(j.variable));
     revolute.push_back(j.type == JointType::Revolute ? "true" : "false");
@@ -62,15 +62,23 @@ std::string constants(const Model& model, const std::vector<std::size_t>& free) 
   }
   for (std::size_t i : free) {
     parameter_names.push_back(cpp_string_literal(model.parameters[i].name));
-    nominal.push_back(shortest_decimal(model.parameters[i].nominal));
+    values.push_back(shortest_decimal(model.parameters[i].nominal));
   }
+  const Eigen::Vector3d tool_point = model.tool_point_or_origin();
+  for (int i = 0; i < 3; ++i) tool.push_back(shortest_decimal(tool_point[i]));
   return braced_declaration("inline constexpr std::array<std::string_view, dof> joint_names = ", joint_names) +
          braced_declaration("inline constexpr std::array<bool, dof> joint_is_revolute = ", revolute) +
          braced_declaration("inline constexpr std::array<double, dof> joint_lower = ", lower) +
          braced_declaration("inline constexpr std::array<double, dof> joint_upper = ", upper) +
          braced_declaration("inline constexpr std::array<std::string_view, parameter_count> parameter_names = ",
                             parameter_names) +
-         braced_declaration("inline constexpr std::array<double, parameter_count> nominal_parameters = ", nominal);
+         "// The parameters' values in the model this header was generated from: the\n"
+         "// nominal ones as written, or the calibrated ones when that model came\n"
+         "// from `kinsynth identify --out`. Pass them, or values of your own, as params.\n" +
+         braced_declaration("inline constexpr std::array<double, parameter_count> model_parameters = ", values) +
+         "// The tool point in the end frame (the flange), metres: forward_kinematics'\n"
+         "// position is flange_pose's position + rotation * tool_point.\n" +
+         braced_declaration("inline constexpr std::array<double, 3> tool_point = ", tool);
 }
 
 }  // namespace
@@ -108,9 +116,11 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   } costs[] = {
       {"prepare_cost", prepare.count},
       {"forward_kinematics_cost", code.cost(pose_output)},
+      {"flange_pose_cost", code.cost(flange_output)},
       {"pose_and_joint_jacobian_cost", code.cost(pose_output | joint_jacobian_output)},
       {"measure_cost", code.cost(measurement_output | identification_output)},
       {"forward_kinematics_batch_cost", code.batch_cost(pose_output)},
+      {"flange_pose_batch_cost", code.batch_cost(flange_output)},
       {"pose_and_joint_jacobian_batch_cost", code.batch_cost(pose_output | joint_jacobian_output)},
       {"measure_batch_cost", code.batch_cost(measurement_output | identification_output)},
   };

@@ -11,7 +11,8 @@ namespace {
 
 using SymbolText = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
 
-constexpr unsigned all_outputs = pose_output | joint_jacobian_output | measurement_output | identification_output;
+constexpr unsigned all_outputs =
+    pose_output | joint_jacobian_output | measurement_output | identification_output | flange_output;
 
 // Whether `code` indexes the array `name` (as `name[`, not as the end of a
 // longer identifier such as J_pose_q[).
@@ -32,7 +33,8 @@ std::string mask_condition(unsigned mask) {
   const std::pair<unsigned, const char*> names[] = {{pose_output, "support::pose"},
                                                     {joint_jacobian_output, "support::joint_jacobian"},
                                                     {measurement_output, "support::measurement"},
-                                                    {identification_output, "support::identification"}};
+                                                    {identification_output, "support::identification"},
+                                                    {flange_output, "support::flange"}};
   std::string bits;
   int count = 0;
   for (const auto& [bit, name] : names)
@@ -153,7 +155,7 @@ std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
 std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks(const std::string& suffix) const {
   std::vector<MaskedBlock> out;
   const std::string rotation = "rotation" + suffix, position = "position" + suffix, J_q = "J_pose_q" + suffix,
-                    g = "g" + suffix, J_g = "J_g_params" + suffix;
+                    g = "g" + suffix, J_g = "J_g_params" + suffix, flange = "flange" + suffix;
 
   OutputBlock rotation_block{rotation + " != nullptr", "end-frame rotation, row-major", {}, {}, {}};
   for (unsigned i = 0; i < 3; ++i)
@@ -162,8 +164,13 @@ std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks(const std
   OutputBlock position_block{position + " != nullptr", "tool point in the base frame", {}, {}, {}};
   for (unsigned i = 0; i < 3; ++i)
     position_block.assignments.push_back({position + "[" + std::to_string(i) + "]", chain_.tool_position(i, 0)});
-  out.push_back({pose_output, rotation_block});
+  // The rotation is the end frame's for the tool point and for the flange.
+  out.push_back({pose_output | flange_output, rotation_block});
   out.push_back({pose_output, position_block});
+  OutputBlock flange_block{flange + " != nullptr", "flange: origin of the end frame in the base frame", {}, {}, {}};
+  for (unsigned i = 0; i < 3; ++i)
+    flange_block.assignments.push_back({flange + "[" + std::to_string(i) + "]", chain_.end_frame(i, 3)});
+  out.push_back({flange_output, flange_block});
 
   std::vector<std::vector<GiNaC::ex>> J(6, std::vector<GiNaC::ex>(model_.dof(), 0));
   for (std::size_t k = 0; k < model_.factors.size(); ++k) {
@@ -214,6 +221,20 @@ std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks(const std
     for (std::size_t c = 0; c < free_.size(); ++c)
       identification_block.assignments.push_back({row_major(J_g, r, c, free_.size()), J_params[r][c]});
   out.push_back({identification_output, identification_block});
+  return out;
+}
+
+std::vector<unsigned> KinematicsCode::block_masks(const std::vector<MaskedBlock>& blocks) {
+  std::vector<unsigned> masks;
+  for (const MaskedBlock& b : blocks)
+    if (std::find(masks.begin(), masks.end(), b.mask) == masks.end()) masks.push_back(b.mask);
+  return masks;
+}
+
+std::vector<OutputBlock> KinematicsCode::blocks_with_mask(const std::vector<MaskedBlock>& blocks, unsigned mask) {
+  std::vector<OutputBlock> out;
+  for (const MaskedBlock& b : blocks)
+    if (b.mask == mask) out.push_back(b.block);
   return out;
 }
 
@@ -293,9 +314,9 @@ std::string KinematicsCode::evaluate() const {
   std::string body = emit_definitions(definitions_.definitions(), per_pose_needed(all_outputs), pose_printer_, "  ",
                                       count);
   const std::vector<MaskedBlock> blocks = output_blocks("");
-  for (unsigned bit : {pose_output, joint_jacobian_output, measurement_output, identification_output}) {
-    body += "  if constexpr (" + mask_condition(bit) + ") {\n";
-    body += emit_blocks(blocks_of(blocks, bit), pose_printer_, "    ", count);
+  for (unsigned block_mask : block_masks(blocks)) {
+    body += "  if constexpr (" + mask_condition(block_mask) + ") {\n";
+    body += emit_blocks(blocks_with_mask(blocks, block_mask), pose_printer_, "    ", count);
     body += "  }\n";
   }
   std::string prologue = "  using std::cos;\n  using std::sin;\n";
@@ -433,7 +454,8 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
                                                      {"position", "3"},
                                                      {"J_pose_q", "6 * dof"},
                                                      {"g", "measurement_size"},
-                                                     {"J_g_params", "measurement_size * parameter_count"}};
+                                                     {"J_g_params", "measurement_size * parameter_count"},
+                                                     {"flange", "3"}};
   const auto unsuffixed = [](std::string array) {
     const std::string suffix = "_pose";
     if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -441,10 +463,10 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
     return array;
   };
   std::string copy_body = "      const int pose = start + k;\n";
-  for (unsigned bit : {pose_output, joint_jacobian_output, measurement_output, identification_output}) {
-    copy_body += "      if constexpr (" + mask_condition(bit) + ") {\n";
+  for (unsigned block_mask : block_masks(blocks)) {
+    copy_body += "      if constexpr (" + mask_condition(block_mask) + ") {\n";
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-      if (blocks[b].mask != bit || copies[b].empty()) continue;
+      if (blocks[b].mask != block_mask || copies[b].empty()) continue;
       const OutputBlock& block = blocks[b].block;
       const std::string output = unsuffixed(copies[b].front().array);
       copy_body += "        if (" + output + " != nullptr) {\n";
@@ -498,7 +520,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   text += "    for (int k = 0; k < poses; ++k) {\n" + copy_body + "    }\n  }\n";
   if (!reads(text, "q[")) text += "  (void)q;\n";
   if (!reads(text, "prep.")) text += "  (void)prep;\n";
-  for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params"})
+  for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params", "flange"})
     if (!reads(text, std::string(output) + " != nullptr")) text += "  (void)" + std::string(output) + ";\n";
   return text;
 }

@@ -24,6 +24,7 @@ enum OutputBit : unsigned {
   joint_jacobian_output = 2u,
   measurement_output = 4u,
   identification_output = 8u,
+  flange_output = 16u,
 };
 
 class KinematicsCode {
@@ -55,6 +56,10 @@ class KinematicsCode {
   // Output blocks writing into the named arrays, each under `array != nullptr`.
   std::vector<MaskedBlock> output_blocks(const std::string& suffix) const;
   std::vector<OutputBlock> blocks_of(const std::vector<MaskedBlock>& blocks, unsigned mask) const;
+  // The blocks' distinct masks in order of first use, and the blocks of one
+  // mask: each mask's blocks are emitted under one `if constexpr`.
+  static std::vector<unsigned> block_masks(const std::vector<MaskedBlock>& blocks);
+  static std::vector<OutputBlock> blocks_with_mask(const std::vector<MaskedBlock>& blocks, unsigned mask);
   // Column of factor k's motion (position rows, then orientation rows).
   std::vector<GiNaC::ex> factor_column(std::size_t k) const;
   // Per-pose definitions needed by the outputs of `mask`.

@@ -65,7 +65,7 @@ int allocations_during_evaluation() {
   double q[Kinematics::dof];
   for (int j = 0; j < Kinematics::dof; ++j) q[j] = 0.1 * (j + 1);
   double params[Kinematics::parameter_count];
-  for (int i = 0; i < Kinematics::parameter_count; ++i) params[i] = Kinematics::nominal_parameters[static_cast<std::size_t>(i)] + 0.01;
+  for (int i = 0; i < Kinematics::parameter_count; ++i) params[i] = Kinematics::model_parameters[static_cast<std::size_t>(i)] + 0.01;
   double rotation[9], position[3], J_q[6 * Kinematics::dof];
   double g[Kinematics::measurement_size], J[Kinematics::measurement_size * Kinematics::parameter_count];
   const int before = allocations;

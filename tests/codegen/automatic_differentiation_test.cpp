@@ -53,7 +53,7 @@ void check_derivatives() {
   double q[K::dof], params[K::parameter_count];
   for (int j = 0; j < K::dof; ++j) q[j] = 0.3 * (j + 1) - 0.7;
   for (int i = 0; i < K::parameter_count; ++i)
-    params[i] = K::nominal_parameters[static_cast<std::size_t>(i)] + 0.02 * ((i % 5) - 2);
+    params[i] = K::model_parameters[static_cast<std::size_t>(i)] + 0.02 * ((i % 5) - 2);
   double J_q[6 * K::dof], J_params[K::measurement_size * K::parameter_count];
   K::joint_jacobian(q, params, J_q);
   K::measure(q, params, static_cast<double*>(nullptr), J_params);

@@ -120,7 +120,7 @@ TEST_CASE("sizes, names and nominal values describe the model") {
   CHECK(gen::Kinematics::parameter_count == gen::parameter_count);
   for (std::size_t c = 0; c < free.size(); ++c) {
     CHECK(gen::parameter_names[c] == model.parameters[free[c]].name);
-    CHECK(gen::nominal_parameters[c] == model.parameters[free[c]].nominal);
+    CHECK(gen::model_parameters[c] == model.parameters[free[c]].nominal);
   }
   for (std::size_t j = 0; j < model.dof(); ++j) {
     CHECK(gen::joint_is_revolute[j] == (model.joints[j].type == JointType::Revolute));
@@ -139,6 +139,36 @@ TEST_CASE("generated pose equals the numeric forward kinematics") {
     Eigen::Vector3d position_only;
     gen::forward_kinematics(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), position_only.data());
     CHECK(max_abs(position_only - actual.position) == 0.0);
+  }
+}
+
+TEST_CASE("flange pose: the numeric kinematics without a tool point; the tool point is flange + R tool_point") {
+  // The same model with the tool point removed: its end frame is the flange.
+  Model without_tool = robot();
+  without_tool.tool_point.reset();
+  const Eigen::Vector3d tool = robot().tool_point_or_origin();
+  for (int i = 0; i < 3; ++i) CHECK(gen::tool_point[static_cast<std::size_t>(i)] == tool[i]);
+  for (const Point& p : random_points()) {
+    const Eigen::Isometry3d flange = forward_kinematics(without_tool, p.q, p.all_params);
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R;
+    Eigen::Vector3d position;
+    gen::flange_pose(p.q.data(), p.free_params.data(), R.data(), position.data());
+    CHECK(max_abs(R - flange.linear()) < exact_tolerance);
+    CHECK(max_abs(position - flange.translation()) < exact_tolerance);
+    // A rigid tool: the tool point is the flange's origin moved by the
+    // flange's rotation of the tool point's coordinates in that frame.
+    const Pose tool_pose = generated_pose(p.q.data(), p.free_params.data());
+    const Eigen::Vector3d tool_in_flange(gen::tool_point[0], gen::tool_point[1], gen::tool_point[2]);
+    CHECK(max_abs(tool_pose.position - (position + R * tool_in_flange)) < exact_tolerance);
+    CHECK(max_abs(tool_pose.rotation - R) == 0.0);
+    // Prepared parameters, the rotation skipped, and the generic-code type.
+    const gen::Prepared<double> prep = gen::prepare(p.free_params.data());
+    Eigen::Vector3d prepared_position, kinematics_position;
+    gen::flange_pose(p.q.data(), prep, static_cast<double*>(nullptr), prepared_position.data());
+    gen::Kinematics::flange_pose(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr),
+                                 kinematics_position.data());
+    CHECK(max_abs(prepared_position - position) < 1e-15);
+    CHECK(max_abs(kinematics_position - position) == 0.0);
   }
 }
 
@@ -213,7 +243,8 @@ void check_batch_equals_single(double tolerance) {
   std::vector<T> R_both(9 * count), pos_both(3 * count), J_both(6 * n * count);
   gen::Kinematics::pose_and_joint_jacobian_batch(count, q.data(), params.data(), R_both.data(), pos_both.data(),
                                                  J_both.data());
-  std::vector<T> g_only(m * count), pos_only(3 * count);
+  std::vector<T> g_only(m * count), pos_only(3 * count), R_flange(9 * count), flange(3 * count);
+  gen::flange_pose_batch(count, q.data(), params.data(), R_flange.data(), flange.data());
   gen::measure_batch(count, q.data(), params.data(), g_only.data(), static_cast<T*>(nullptr));
   gen::forward_kinematics_batch(count, q.data(), params.data(), static_cast<T*>(nullptr), pos_only.data());
   double worst = 0;
@@ -222,10 +253,14 @@ void check_batch_equals_single(double tolerance) {
   };
   for (int i = 0; i < count; ++i) {
     T R1[9], pos1[3], J_q1[6 * gen::dof], g1[gen::measurement_size], J1[gen::measurement_size * gen::parameter_count + 1];
+    T R_flange1[9], flange1[3];
     const T* qi = q.data() + i * n;
     gen::forward_kinematics(qi, params.data(), R1, pos1);
     gen::joint_jacobian(qi, params.data(), J_q1);
     gen::measure(qi, params.data(), g1, J1);
+    gen::flange_pose(qi, params.data(), R_flange1, flange1);
+    compare(R_flange.data() + 9 * i, R_flange1, 9);
+    compare(flange.data() + 3 * i, flange1, 3);
     compare(R.data() + 9 * i, R1, 9);
     compare(pos.data() + 3 * i, pos1, 3);
     compare(pos_only.data() + 3 * i, pos1, 3);
@@ -318,16 +353,16 @@ TEST_CASE("prepared and unprepared calls agree to rounding") {
   CHECK(relative_difference(g[1].data(), g[0].data(), m * count) <= prepared_tolerance);
 }
 
-// prepared_nominal is computed at compile time with the polynomial sine and
+// prepared_model_parameters is computed at compile time with the polynomial sine and
 // cosine (within 2 ulp of the library's, test_codegen_properties): the pose
 // moves by a few ulp of the link lengths at most.
 TEST_CASE("the compile-time prepared nominal parameters equal prepare(nominal)") {
-  static_assert(sizeof(gen::prepared_nominal) == sizeof(gen::Prepared<double>));
-  const gen::Prepared<double> prepared = gen::prepare(gen::nominal_parameters.data());
+  static_assert(sizeof(gen::prepared_model_parameters) == sizeof(gen::Prepared<double>));
+  const gen::Prepared<double> prepared = gen::prepare(gen::model_parameters.data());
   for (const Point& point : random_points()) {
     double R[2][9], pos[2][3], J_q[2][6 * gen::dof];
     gen::pose_and_joint_jacobian(point.q.data(), prepared, R[0], pos[0], J_q[0]);
-    gen::pose_and_joint_jacobian(point.q.data(), gen::prepared_nominal, R[1], pos[1], J_q[1]);
+    gen::pose_and_joint_jacobian(point.q.data(), gen::prepared_model_parameters, R[1], pos[1], J_q[1]);
     CHECK(relative_difference(R[1], R[0], 9) <= 1e-14);
     CHECK(relative_difference(pos[1], pos[0], 3) <= 1e-14);
     CHECK(relative_difference(J_q[1], J_q[0], 6 * gen::dof) <= 1e-14);

@@ -50,7 +50,7 @@ TEST_CASE("polynomial sincos at the quadrant boundaries and exact values") {
   CHECK(c == 1.0);
 }
 
-// The generated headers' prepared_nominal evaluates it at compile time.
+// The generated headers' prepared_model_parameters evaluates it at compile time.
 TEST_CASE("polynomial sincos is a constant expression with the run-time result") {
   constexpr std::pair<double, double> at_compile_time = [] {
     double s = 0, c = 0;

@@ -102,10 +102,10 @@ void check_against_generic_kinematics(const std::string& robot, const std::strin
     }
     INFO("trial " << trial);
     // At nominal, the reduced model is the robot of the model file.
-    check_equal(evaluate<Kinematics>(q, Kinematics::nominal_parameters), written, q_generic,
+    check_equal(evaluate<Kinematics>(q, Kinematics::model_parameters), written, q_generic,
                 written.nominal_parameters());
     // Off nominal, it follows its own parameters.
-    std::array<double, Kinematics::parameter_count> params = Kinematics::nominal_parameters;
+    std::array<double, Kinematics::parameter_count> params = Kinematics::model_parameters;
     Eigen::VectorXd params_generic = reduced.nominal_parameters();
     for (std::size_t k = 0; k < free.size(); ++k) {
       params[k] += error(rng);

@@ -37,7 +37,7 @@ void check_nominal_closed_form() {
   for (const std::array<double, 2> q : {std::array{0.0, 0.0}, std::array{0.4, -1.3}, std::array{-2.7, 2.2}}) {
     std::array<double, 3> position{};
     std::array<double, 9> rotation{};
-    Kinematics::forward_kinematics(q.data(), Kinematics::nominal_parameters.data(), rotation.data(), position.data());
+    Kinematics::forward_kinematics(q.data(), Kinematics::model_parameters.data(), rotation.data(), position.data());
     INFO("q = " << q[0] << ", " << q[1]);
     CHECK(std::abs(position[0] - (link1 * std::cos(q[0]) + link2 * std::cos(q[0] + q[1]))) < tolerance);
     CHECK(std::abs(position[1] - (link1 * std::sin(q[0]) + link2 * std::sin(q[0] + q[1]))) < tolerance);
@@ -46,7 +46,7 @@ void check_nominal_closed_form() {
     CHECK(std::abs(rotation[3] - std::sin(q[0] + q[1])) < tolerance);
 
     std::array<double, Kinematics::measurement_size> measured{};
-    Kinematics::measure(q.data(), Kinematics::nominal_parameters.data(), measured.data(),
+    Kinematics::measure(q.data(), Kinematics::model_parameters.data(), measured.data(),
                         static_cast<double*>(nullptr));
     for (std::size_t i = 0; i < 3; ++i) CHECK(std::abs(measured[i] - position[i]) < tolerance);
   }
@@ -72,7 +72,7 @@ TEST_CASE("AS_WRITTEN keeps the model file's own parameters") {
   // planar2r.kin: Rz(q1) [Tx]_1 Rz(q2) [Tx]_2, each joint with its offset.
   using Kinematics = generated::planar2r_as_written::Kinematics;
   CHECK(names_of<Kinematics>() == std::vector<std::string_view>{"dq1", "Tx1", "dq2", "Tx2"});
-  CHECK(Kinematics::nominal_parameters == std::array{0.0, link1, 0.0, link2});
+  CHECK(Kinematics::model_parameters == std::array{0.0, link1, 0.0, link2});
   check_nominal_closed_form<Kinematics>();
 }
 

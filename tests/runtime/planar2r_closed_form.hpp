@@ -18,7 +18,7 @@ struct Planar2r {
   static constexpr int dof = 2;
   static constexpr int parameter_count = 6;
   static constexpr int measurement_size = MeasurementSize;
-  static constexpr const auto& nominal_parameters = planar2r_nominal;
+  static constexpr const auto& model_parameters = planar2r_nominal;
 
   template <class T>
   static void measure(const T* q, const T* p, T* g, T* J) noexcept {

@@ -38,7 +38,7 @@ runtime::MeasurementSamples<K> simulate(const runtime::JointSamples<K>& q, const
 
 template <class K>
 runtime::ParameterVector<K> nominal() {
-  return Eigen::Map<const runtime::ParameterVector<K>>(K::nominal_parameters.data());
+  return Eigen::Map<const runtime::ParameterVector<K>>(K::model_parameters.data());
 }
 
 }  // namespace kinsynth::testing

@@ -17,6 +17,7 @@ enum Output : unsigned {
   joint_jacobian = 2u,  // J_pose_q
   measurement = 4u,     // g
   identification = 8u,  // J_g_params, the identification Jacobian
+  flange = 16u,         // end-frame rotation and origin (the flange, without the tool point)
 };
 
 // Operations of one evaluation as the generator counted them: sine and
@@ -76,7 +77,7 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
 // How a generated `prepare` takes the sines and cosines of parameter
 // angles: from the library (found by argument-dependent lookup, so that an
 // automatic-differentiation scalar works), or from the polynomial above,
-// which is usable in constant expressions (the headers' prepared_nominal).
+// which is usable in constant expressions (the headers' prepared_model_parameters).
 struct LibrarySinCos {
   template <class T>
   void operator()(const T& x, T& s, T& c) const noexcept {

@@ -6,7 +6,7 @@
 //   using K = kinsynth::generated::robot::Kinematics;
 //   kinsynth::runtime::IdentificationWorkspace<K> ws;
 //   kinsynth::runtime::ParameterVector<K> p =
-//       Eigen::Map<const kinsynth::runtime::ParameterVector<K>>(K::nominal_parameters.data());
+//       Eigen::Map<const kinsynth::runtime::ParameterVector<K>>(K::model_parameters.data());
 //   auto summary = kinsynth::runtime::identify_parameters<K>(q, g, p, ws);
 //   kinsynth::runtime::parameter_covariance<K>(q, p, sigma, ws, cov);
 #pragma once
