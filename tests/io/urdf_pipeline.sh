@@ -3,11 +3,19 @@
 # analyze -> synthesize -> simulate -> identify -> export --format urdf, then
 # the exported URDF reloads with the calibrated kinematics (its end frame
 # equals the calibrated model's) while the original file is left untouched.
+# Usage: urdf_pipeline.sh KINSYNTH DATA_DIR [WORK_DIR]; with WORK_DIR the
+# files are kept there for urdf_pipeline_test.cpp's checks.
 set -euo pipefail
 kinsynth=$1
 data=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${3:-}" ]; then
+  work=$3
+  rm -rf "$work"
+  mkdir -p "$work"
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 cd "$work"
 
 cp "$data/ur5_ros.urdf" ur5.urdf
