@@ -2,9 +2,10 @@
 // model's non-fixed parameters from measurements (paper 5.3, 6.2), for
 // rigs that measure in the robot's base frame or, with --measure
 // relative-position|relative-pose, in a measuring frame at an unknown place.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
-#include <cmath>
 #include <numbers>
 
 #include <CLI/CLI.hpp>
@@ -34,11 +35,13 @@ struct IdentifyOptions {
   bool force = false;
 };
 
-std::string parameter_line(const ParameterEstimate& p) {
+// `width`: that of the longest name, so that URDF joint offsets
+// (dshoulder_pan_joint) keep the columns aligned.
+std::string parameter_line(const ParameterEstimate& p, std::size_t width) {
   const bool length = p.motion == Motion::Translation;
   const double scale = length ? 1e3 : 180.0 / std::numbers::pi;
   const char* unit = length ? "mm" : "deg";
-  return fmt::format("{:<8} {:>13.5f} {:<3}{:>13.5f} {:<3}{:>11.5f} {:<3}{:>11.5g} {}\n", p.name, p.nominal * scale, unit,
+  return fmt::format("{:<{}} {:>13.5f} {:<3}{:>13.5f} {:<3}{:>11.5f} {:<3}{:>11.5g} {}\n", p.name, width, p.nominal * scale, unit,
                      p.estimate * scale, unit, (p.estimate - p.nominal) * scale, unit, p.sigma * scale, unit);
 }
 
@@ -115,14 +118,17 @@ void run(const IdentifyOptions& o) {
   std::cout << fmt::format("RMS residual: {:.4g} before, {:.4g} after (per measured coordinate; metres, and radians "
                            "for rotation)\n",
                            s.rms_before, s.rms_after);
-  const std::string header = fmt::format("{:<8} {:>16} {:>16} {:>14} {:>14}\n", "param", "nominal", "estimate", "change", "std dev");
+  std::size_t width = 8;
+  for (const ParameterEstimate& p : r.parameters) width = std::max(width, p.name.size());
+  const std::string header =
+      fmt::format("{:<{}} {:>16} {:>16} {:>14} {:>14}\n", "param", width, "nominal", "estimate", "change", "std dev");
   std::cout << "robot:\n" << header;
   for (const ParameterEstimate& p : r.parameters)
-    if (!p.placement) std::cout << parameter_line(p);
+    if (!p.placement) std::cout << parameter_line(p, width);
   if (r.placement) {
     std::cout << "measuring-frame placement (the robot base in the measuring frame):\n" << header;
     for (const ParameterEstimate& p : r.parameters)
-      if (p.placement) std::cout << parameter_line(p);
+      if (p.placement) std::cout << parameter_line(p, width);
     std::cout << "placement: " << format_placement(*r.placement) << "\n";
   }
   for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
