@@ -16,6 +16,7 @@ add_library(kinsynth_cli STATIC
   placement_text.cpp
   measurement_kind.cpp
   validation_report.cpp
+  validation_html.cpp
   cmd_validate.cpp
   quantity_list.cpp
   cmd_show.cpp
@@ -24,6 +25,7 @@ add_library(kinsynth_cli STATIC
   cmd_analyze.cpp
   cmd_plan.cpp
   plan_poses.cpp
+  plan_report.cpp
   cmd_derive.cpp
   cmd_study.cpp
   identify_report.cpp

@@ -13,12 +13,15 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
+#include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
+#include "cli/plan_report.hpp"
 #include "report/synthesis_report.hpp"
 #include "estimation/axis_radius.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/plan_quality.hpp"
 #include "io/printer.hpp"
+#include "report/html_report.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -63,6 +66,8 @@ void run_axis_plans(const PlanOptions& o, const PlanSetting& setting) {
   }
   std::cout << fmt::format("== Axis plans, {} readings per joint (paper 6.1), sigma = {:.3g} mm\n", o.per_axis, sigma * 1e3);
   std::vector<std::vector<double>> optimal, uniform;
+  ReportTable axes{{"joint", "D-optimal readings", "uniform readings", "eps_w D-optimal (mrad)", "eps_w uniform (mrad)"},
+                   {}};
   for (std::size_t j = 0; j < model.dof(); ++j) {
     const Joint& joint = model.joints[j];
     optimal.push_back(optimal_axis_readings(joint.type, o.per_axis, joint.lower, joint.upper));
@@ -70,12 +75,16 @@ void run_axis_plans(const PlanOptions& o, const PlanSetting& setting) {
     std::cout << fmt::format("{}: D-optimal  {}\n{}  uniform    {}\n", joint.variable, readings_text(optimal.back(), joint.type),
                              std::string(joint.variable.size(), ' '), readings_text(uniform.back(), joint.type));
     const double r = joint.type == JointType::Revolute ? tool_point_axis_radius(model, j, reference) : 0.0;
+    axes.rows.push_back({joint.variable, readings_text(optimal.back(), joint.type),
+                         readings_text(uniform.back(), joint.type), "-", "-"});
     if (joint.type == JointType::Revolute && r < 1e-9) {
       std::cout << "    the tool point lies on this axis: its direction cannot be identified from the tool point\n";
       continue;
     }
     const double e_opt = axis_orientation_error(joint.type, optimal.back(), r, sigma);
     const double e_uni = axis_orientation_error(joint.type, uniform.back(), r, sigma);
+    axes.rows.back()[3] = report_number(e_opt * 1e3);
+    axes.rows.back()[4] = report_number(e_uni * 1e3);
     std::cout << fmt::format("    axis direction error eps_w: {:.3g} mrad (D-optimal) vs {:.3g} mrad (uniform): {:.2f}x lower{}\n",
                              e_opt * 1e3, e_uni * 1e3, e_uni / e_opt,
                              joint.type == JointType::Revolute ? fmt::format(", radius {:.3f} m", r) : "");
@@ -88,6 +97,23 @@ void run_axis_plans(const PlanOptions& o, const PlanSetting& setting) {
   const Eigen::VectorXd unit = Eigen::VectorXd::Ones(probe.J.cols());
   const PlanQuality q_opt = assess_plan(model, setting.spec, opt_plan, DesignCriterion::D, unit, sigma);
   const PlanQuality q_uni = assess_plan(model, setting.spec, uni_plan, DesignCriterion::D, unit, sigma);
+  if (!o.report.empty()) {
+    HtmlReport r(fmt::format("kinsynth plan {}: {} readings per joint and their product", o.model.path, o.per_axis));
+    r.paragraph(fmt::format("Model {} ({} measured), sigma = {:.3g} mm per coordinate. Per axis (paper 6.1), the "
+                            "D-optimal readings against readings spread uniformly over the joint's range; then the "
+                            "product of each joint's readings (paper 6.2), {} configurations.",
+                            format_chain(model), measurement_name(setting.spec.kind), sigma * 1e3, opt_plan.cols()));
+    r.heading("Axis plans");
+    r.table(axes);
+    ReportTable products{{"product plan", "configurations", "condition number", "rank"}, {}};
+    for (const auto& [name, q] : {std::pair<const char*, const PlanQuality*>{"D-optimal", &q_opt}, {"uniform", &q_uni}})
+      products.rows.push_back({name, std::to_string(q->configurations), report_number(q->condition),
+                               fmt::format("{}/{}", q->rank.rank, q->column_names.size())});
+    r.heading("Product plans compared");
+    r.table(products);
+    add_plan_comparison(r, {"D-optimal", q_opt}, {"uniform", q_uni}, sigma);
+    write_report_directory(r, o.report);
+  }
   for (const auto* q : {&q_opt, &q_uni}) {
     if (q->identifiable) continue;
     std::cout << fmt::format("the {} product plan does not identify every parameter: {}\n",
@@ -137,7 +163,6 @@ void run(const PlanOptions& o) {
     return;
   }
   if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
-  if (!o.report.empty()) throw CommandError("--report writes the report of a plan of --poses N; give --poses");
   run_axis_plans(o, setting);
 }
 
@@ -170,7 +195,8 @@ void register_plan(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
   cmd->add_option("--report", opt->report,
-                  "with --poses: write an HTML report with plots (gnuplot) and its JSON into this directory");
+                  "write an HTML report with plots (gnuplot: singular values with the rank threshold, predicted "
+                  "standard deviations) and its JSON into this directory");
   cmd->add_flag("--force", opt->force, "replace an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <tuple>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "report/gnuplot.hpp"
 #include "report/html_report.hpp"
+#include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/studies.hpp"
 #include "io/printer.hpp"
@@ -26,6 +28,7 @@ struct StudyOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string report;
+  std::string range, stroke;  // fig1: the joints' allowed ranges
   bool force = false;
 };
 
@@ -46,14 +49,24 @@ void fig1(const StudyOptions& o) {
   AxisStudyOptions a;
   a.seed = o.seed;
   if (o.runs >= 0) a.runs = o.runs;
+  if (!o.range.empty()) {
+    std::tie(a.revolute_lower, a.revolute_upper) = parse_interval(o.range, Motion::Rotation, "--range");
+    // A full turn or more puts readings at both ends on the same angle.
+    if (a.revolute_upper - a.revolute_lower >= 2 * std::numbers::pi - 1e-12)
+      throw CommandError("--range " + o.range + ": the range must be less than a full turn (360 deg): its ends "
+                         "would be the same angle");
+  }
+  if (!o.stroke.empty()) std::tie(a.prismatic_lower, a.prismatic_upper) = parse_interval(o.stroke, Motion::Translation, "--stroke");
+  const bool range_given = !o.range.empty() || !o.stroke.empty();
   std::cout << fmt::format(
       "== Fig. 1: axis direction error eps_w (x 1e3 rad) against the number of readings n (paper 6.1)\n"
-      "assumed (the scan does not give them): Rz(q) within [{:.0f}, {:.0f}] deg with the tool point at r = {} m;\n"
-      "Tz(q) over a stroke of [{}, {}] m; sigma = {} mm per coordinate; known = uniform over the range, ends "
+      "{} (the scan does not give them): Rz(q) within [{:.6g}, {:.6g}] deg (--range) with the tool point at r = {} m;\n"
+      "Tz(q) over a stroke of [{}, {}] m (--stroke); sigma = {} mm per coordinate; known = uniform over the range, ends "
       "included;\nproposed = eq. (26') / half of the readings at each end. Predicted by eq. (25, 27); 'sim' = RMS over "
       "{} simulated axis identifications (seed {}).\n",
-      a.revolute_lower * 180 / std::numbers::pi, a.revolute_upper * 180 / std::numbers::pi, a.radius,
-      a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs, a.seed);
+      range_given ? "joint ranges" : "assumed joint ranges, the defaults", a.revolute_lower * 180 / std::numbers::pi,
+      a.revolute_upper * 180 / std::numbers::pi, a.radius, a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs,
+      a.seed);
   const std::vector<AxisStudyRow> rows = axis_plan_study(a);
   std::cout << fmt::format("{:>3} | {:>8} {:>8} {:>6} {:>8} {:>8} | {:>8} {:>8} {:>6} {:>8} {:>8}\n", "n", "Rz known",
                            "proposed", "gain", "sim kn.", "sim pr.", "Tz known", "proposed", "gain", "sim kn.", "sim pr.");
@@ -74,8 +87,10 @@ void fig1(const StudyOptions& o) {
   }
   if (!o.report.empty()) {
     HtmlReport r("kinsynth study fig1: axis direction error against the number of readings");
-    r.paragraph(fmt::format("Rz(q) within [{:.0f}, {:.0f}] deg, r = {} m; Tz(q) over [{}, {}] m; sigma = {} mm; {} "
+    r.paragraph(fmt::format("Allowed joint ranges ({}; the paper's scan does not give them): Rz(q) within [{:.6g}, "
+                            "{:.6g}] deg (--range), r = {} m; Tz(q) over [{}, {}] m (--stroke); sigma = {} mm; {} "
                             "simulated identifications per point (seed {}). eps_w x 1e3 rad.",
+                            range_given ? "as given" : "assumed: the defaults",
                             a.revolute_lower * 180 / std::numbers::pi, a.revolute_upper * 180 / std::numbers::pi,
                             a.radius, a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs, a.seed));
     ReportTable t{{"n", "Rz known", "Rz proposed", "Rz sim known", "Rz sim proposed", "Tz known", "Tz proposed",
@@ -204,10 +219,17 @@ void register_study(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
   cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
   cmd->add_option("--report", opt->report, "write an HTML report with plots (gnuplot) and its JSON into this directory");
+  cmd->add_option("--range", opt->range,
+                  "fig1: the revolute joint's allowed range lo,hi, less than a full turn (default -90deg,90deg; "
+                  "radians without a unit)");
+  cmd->add_option("--stroke", opt->stroke, "fig1: the prismatic joint's allowed stroke lo,hi (default 0,0.4m; metres "
+                                           "without a unit)");
   cmd->add_flag("--force", opt->force, "replace existing CSV files");
   cmd->callback([opt] {
     if (opt->which == "fig1")
       fig1(*opt);
+    else if (opt->which == "fig2" && (!opt->range.empty() || !opt->stroke.empty()))
+      throw CommandError("--range and --stroke set fig1's joint ranges; fig2 uses the paper's SCARA plans A and B");
     else if (opt->which == "fig2")
       fig2(*opt);
     else

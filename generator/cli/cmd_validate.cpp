@@ -10,6 +10,7 @@
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/placement_text.hpp"
+#include "cli/validation_html.hpp"
 #include "cli/validation_report.hpp"
 #include "io/measurement_file.hpp"
 
@@ -17,7 +18,7 @@ namespace kinsynth::cli {
 namespace {
 
 struct ValidateOptions {
-  std::string model, data, measure, nominal;
+  std::string model, data, measure, nominal, report;
   bool per_pose = false;
 };
 
@@ -46,6 +47,7 @@ void run(const ValidateOptions& o) {
   if (models.back().validation.placement)
     std::cout << "measuring-frame placement fitted to these data: " << format_placement(*models.back().validation.placement)
               << "\n";
+  if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model + " --data " + o.data, models);
 }
 
 }  // namespace
@@ -60,6 +62,9 @@ void register_validate(CLI::App& app) {
                   "measuring frame's placement is fitted to the data first, the robot held fixed)");
   cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
   cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
+  cmd->add_option("--report", opt->report,
+                  "write an HTML report with plots (the error of every pose, before and after calibration with "
+                  "--nominal) and its JSON into this directory");
   cmd->callback([opt] { run(*opt); });
 }
 

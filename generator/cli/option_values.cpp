@@ -19,6 +19,20 @@ double parse_single_quantity(const std::string& text, Motion dimension, const st
   return values[0].value * values[0].to_si;
 }
 
+std::pair<double, double> parse_interval(const std::string& text, Motion dimension, const std::string& option) {
+  const auto values = parse_quantity_list(text, option);
+  if (values.size() != 2) throw CommandError(option + ": two values lo,hi expected, got '" + text + "'");
+  double bound[2];
+  for (int i = 0; i < 2; ++i) {
+    if (values[static_cast<std::size_t>(i)].dimension && *values[static_cast<std::size_t>(i)].dimension != dimension)
+      throw CommandError(option + ": " + std::string(dimension_name(dimension)) + " expected (units " +
+                         std::string(unit_names(dimension)) + "), got '" + text + "'");
+    bound[i] = values[static_cast<std::size_t>(i)].value * values[static_cast<std::size_t>(i)].to_si;
+  }
+  if (!(bound[0] < bound[1])) throw CommandError(option + ": the lower end must be below the upper one, got '" + text + "'");
+  return {bound[0], bound[1]};
+}
+
 CLI::Validator non_negative_integer() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

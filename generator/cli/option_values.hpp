@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,11 @@ inline constexpr int max_configurations = 100000;
 // One non-negative value of the given dimension ("0.2mm", "0.05deg"; SI
 // without a unit). Throws CommandError naming `option`.
 double parse_single_quantity(const std::string& text, Motion dimension, const std::string& option);
+
+// An interval "lo,hi" of the given dimension, lo < hi, each value with an
+// optional unit ("-90deg,90deg"; SI without a unit). Throws CommandError
+// naming `option`.
+std::pair<double, double> parse_interval(const std::string& text, Motion dimension, const std::string& option);
 
 // Accepts an integer from 0 to 2^64 - 1 written in digits only, with a
 // message that says so (CLI11's own prints its 309-digit upper bound).

@@ -15,6 +15,7 @@
 #include "cli/command_error.hpp"
 #include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
+#include "cli/plan_report.hpp"
 #include "estimation/experiment_design.hpp"
 #include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
@@ -103,38 +104,7 @@ void write_report(const PlanOptions& o, const PlanSetting& s, const PoseSelectio
   r.heading("Plans compared");
   r.table(plans);
 
-  std::string sv;
-  const Eigen::Index n = chosen.rank.singular_values.size();
-  for (Eigen::Index k = 0; k < n; ++k)
-    sv += fmt::format("{} {} {} {}\n", k + 1, report_number(chosen.rank.singular_values[k]),
-                      report_number(random.rank.singular_values[k]), report_number(chosen.rank.threshold));
-  r.heading("Singular values");
-  r.figure({"singular_values",
-            "Singular values of the identification Jacobian with unit-norm columns, log scale; a value counts "
-            "towards the rank above the threshold (1e-10 of the largest).",
-            sv,
-            "set logscale y\nset grid\nset key bottom left\nset xlabel 'index'\nset ylabel 'singular value'\n"
-            "plot 'singular_values.dat' using 1:2 with linespoints title 'chosen', '' using 1:3 with linespoints "
-            "title 'random', '' using 1:4 with lines dashtype 2 title 'rank threshold (chosen)'\n"});
-
-  ReportTable sigmas{{"parameter", "chosen", "random", "unit"}, {}};
-  std::string data;
-  for (std::size_t c = 0; c < chosen.column_names.size(); ++c) {
-    const auto i = static_cast<Eigen::Index>(c);
-    const double rs = random.identifiable ? random.sigma[i] : std::nan("");
-    sigmas.rows.push_back({chosen.column_names[c], report_number(chosen.sigma[i] * 1e3), report_number(rs * 1e3),
-                           chosen.column_is_length[c] ? "mm" : "mrad"});
-    data += fmt::format("{} {} {}\n", chosen.column_names[c], report_number(chosen.sigma[i] * 1e3), report_number(rs * 1e3));
-  }
-  r.heading("Predicted accuracy (eq. 28)");
-  r.table(sigmas);
-  r.figure({"predicted_sigma",
-            fmt::format("Predicted standard deviation of every parameter, sigma = {:.3g} mm (mm or mrad), log scale.",
-                        s.sigma * 1e3),
-            data,
-            "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-            "set logscale y\nset grid ytics\nset xtics rotate by -60\nset ylabel 'sigma (mm or mrad)'\n"
-            "plot 'predicted_sigma.dat' using 2:xtic(1) title 'chosen', '' using 3 title 'random'\n"});
+  add_plan_comparison(r, {"chosen", chosen}, {"random", random}, s.sigma);
   write_report_directory(r, o.report);
 }
 

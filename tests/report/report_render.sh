@@ -12,16 +12,24 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 
 "$kinsynth" plan scara --poses 20 --candidates 400 --per-axis 2 --report plan_report > plan.txt
+"$kinsynth" plan scara --per-axis 4 --report axis_plan_report > axis_plan.txt
 "$kinsynth" study fig2 --runs 5 --report study_report > study.txt
+"$kinsynth" study fig1 --runs 5 --range -60deg,60deg --report fig1_report > fig1.txt
+# fig1 states the joint range it assumed, here the one given.
+grep -q "within \[-60, 60\] deg (--range)" fig1.txt
+grep -q "within \[-60, 60\] deg (--range)" fig1_report/index.html
 "$kinsynth" synthesize scara --measure position > reduced.kin
 "$kinsynth" simulate reduced.kin --configurations 60 --out data.csv > /dev/null
-"$kinsynth" identify reduced.kin --data data.csv --report identify_report > identify.txt
+"$kinsynth" identify reduced.kin --data data.csv --out calibrated.kin --report identify_report > identify.txt
+"$kinsynth" simulate reduced.kin --configurations 30 --seed 2 --out check.csv > /dev/null
+"$kinsynth" validate calibrated.kin --nominal reduced.kin --data check.csv --report validate_report > validate.txt
 "$kinsynth" analyze planar2r --report analyze_report > analyze.txt
 # The analyze report's JSON twin is the analysis JSON: the same rank as the text.
 grep -q "^rank: 14 of 20 parameters identifiable" analyze.txt
 python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["rank"] == 14 and len(d["singular_values"]) > 14, d' \
   analyze_report/report.json
-for dir in plan_report study_report identify_report analyze_report; do
+reports="plan_report axis_plan_report study_report fig1_report identify_report validate_report analyze_report"
+for dir in $reports; do
   test -s "$dir/index.html"
   python3 -m json.tool "$dir/report.json" > /dev/null
   # Every <img src=...> names a file of the report.
@@ -41,14 +49,12 @@ shot() {  # URL PNG
 }
 printf '<!DOCTYPE html><html><body></body></html>\n' > blank.html
 shot "file://$work/blank.html" blank.png
-shot "file://$work/plan_report/index.html" plan.png
-shot "file://$work/study_report/index.html" study.png
-shot "file://$work/identify_report/index.html" identify.png
-shot "file://$work/analyze_report/index.html" analyze.png
+for dir in $reports; do shot "file://$work/$dir/index.html" "$dir.png"; done
 blank=$(stat -c %s blank.png)
-for png in plan.png study.png identify.png analyze.png; do
+for dir in $reports; do
+  png=$dir.png
   size=$(stat -c %s "$png")
   echo "$png: $size bytes (blank page: $blank bytes)"
   if [ "$size" -lt $((blank * 10)) ]; then echo "$png looks blank"; exit 1; fi
 done
-if [ -n "$copy" ]; then cp plan.png "$copy"; fi
+if [ -n "$copy" ]; then cp plan_report.png "$copy"; fi
