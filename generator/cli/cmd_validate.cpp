@@ -18,7 +18,8 @@ namespace kinsynth::cli {
 namespace {
 
 struct ValidateOptions {
-  std::string model, data, measure, nominal, report;
+  ModelArgument model;
+  std::string data, measure, nominal, report;
   bool per_pose = false;
 };
 
@@ -38,7 +39,7 @@ void run(const ValidateOptions& o) {
   if (!o.nominal.empty()) {
     const Model nominal = load_model_argument(o.nominal);
     if (nominal.joints.size() != model.joints.size())
-      throw CommandError("--nominal: the model has " + std::to_string(nominal.dof()) + " joints, " + o.model + " has " +
+      throw CommandError("--nominal: the model has " + std::to_string(nominal.dof()) + " joints, " + o.model.path + " has " +
                          std::to_string(model.dof()));
     models.push_back({"nominal", validated(nominal, kind, table.observations)});
   }
@@ -47,7 +48,7 @@ void run(const ValidateOptions& o) {
   if (models.back().validation.placement)
     std::cout << "measuring-frame placement fitted to these data: " << format_placement(*models.back().validation.placement)
               << "\n";
-  if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model + " --data " + o.data, models);
+  if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model.path + " --data " + o.data, models);
 }
 
 }  // namespace
@@ -55,7 +56,7 @@ void run(const ValidateOptions& o) {
 void register_validate(CLI::App& app) {
   auto opt = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Position (and orientation) errors of a model against measurements");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name, e.g. a calibrated model")->required();
+  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name, e.g. a calibrated model");
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
   cmd->add_option("--measure", opt->measure,
                   "position, pose (default: what the file holds), or relative-position / relative-pose (the "
