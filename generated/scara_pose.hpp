@@ -473,8 +473,8 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // poses whose joint sines and cosines (support::sincos) and outputs are
 // loops that the compiler vectorises across poses.
 template <unsigned Outputs, class T>
-void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange,
-                    T* J_pose_q, T* g, T* J_g_params) noexcept {
+void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
+                    T* g, T* J_g_params) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
@@ -683,7 +683,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[6][k] = R21_20;
         out[8][k] = R21_22;
       }
-      if constexpr ((Outputs & (support::pose | support::measurement | support::identification | support::flange)) != 0u) {
+      if constexpr ((Outputs & ~support::joint_jacobian) != 0u) {
         out[1][k] = R20_01;
         out[4][k] = R20_11;
         out[7][k] = R20_21;

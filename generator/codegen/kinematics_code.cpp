@@ -35,12 +35,19 @@ std::string mask_condition(unsigned mask) {
                                                     {measurement_output, "support::measurement"},
                                                     {identification_output, "support::identification"},
                                                     {flange_output, "support::flange"}};
-  std::string bits;
-  int count = 0;
-  for (const auto& [bit, name] : names)
+  std::string bits, others;
+  int count = 0, other_count = 0;
+  for (const auto& [bit, name] : names) {
     if (mask & bit) {
       bits += std::string(count++ == 0 ? "" : " | ") + name;
+    } else {
+      others += std::string(other_count++ == 0 ? "" : " | ") + name;
     }
+  }
+  // Most of the bits: written as all but the others, which keeps the line
+  // within the column limit.
+  if (count > 3 && other_count > 0)
+    return "(Outputs & ~" + (other_count > 1 ? "(" + others + ")" : others) + ") != 0u";
   return "(Outputs & " + (count > 1 ? "(" + bits + ")" : bits) + ") != 0u";
 }
 
