@@ -16,7 +16,7 @@
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
 #include "estimation/studies.hpp"
-#include "io/printer.hpp"
+#include "model/notation.hpp"
 #include "parse/parser.hpp"
 
 namespace kinsynth::cli {
