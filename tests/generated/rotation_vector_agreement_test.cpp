@@ -27,7 +27,7 @@ TEST_CASE("the generated rotation vector is so3::log at angles 0, 1e-8, near and
   REQUIRE(arm::parameter_names[3] == "Rx0");
   REQUIRE(arm::parameter_names[12] == "Rx2");
   for (double tilt : {0.0, 0.3, 1.2, -2.0, pi / 2}) {
-    std::array<double, arm::parameter_count> params = arm::nominal_parameters;
+    std::array<double, arm::parameter_count> params = arm::model_parameters;
     params[3] = tilt;
     params[12] = -tilt;
     const Eigen::Vector3d axis(0.0, -std::sin(tilt), std::cos(tilt));

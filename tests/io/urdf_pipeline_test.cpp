@@ -105,7 +105,9 @@ TEST_CASE("the identified parameters lie within three standard deviations of the
     for (const Parameter& candidate : truth.parameters)
       if (candidate.name == p.name) t = &candidate;
     REQUIRE(t != nullptr);
-    const double error = p.nominal - t->nominal;
+    double error = p.nominal - t->nominal;
+    // Angles are the same modulo a turn (a file may write 180 deg as -180).
+    if (p.motion.motion == Motion::Rotation) error = std::remainder(error, 2 * std::numbers::pi);
     CAPTURE(error);
     CAPTURE(sigma.at(p.name));
     CHECK(std::abs(error) < 3 * sigma.at(p.name));
