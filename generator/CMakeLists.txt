@@ -7,6 +7,7 @@
 # The runtime's header-only solver, covariance and rank rule (the target
 # kinsynth::runtime, defined before this directory) serve the tool too: one
 # of each.
+add_subdirectory(error)
 add_subdirectory(model)
 add_subdirectory(parse)
 add_subdirectory(kinematics)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/joint_sampling.hpp"
+#include "error/error.hpp"
 #include "kinematics/forward.hpp"
 
 namespace kinsynth {
@@ -45,10 +46,10 @@ AggregatedJacobian aggregated_jacobian(const Model& nominal, const MeasurementSp
                                        const SamplingOptions& sampling) {
   const Eigen::Index columns = static_cast<Eigen::Index>(nominal.free_parameters().size()) +
                                (is_relative(measurement.kind) ? 6 : 0);
-  if (sampling.samples < 0) throw std::invalid_argument(fmt::format("sample count {} is negative", sampling.samples));
+  if (sampling.samples < 0) throw InputError(fmt::format("sample count {} is negative", sampling.samples));
   const int m = resolved_sample_count(nominal, measurement, sampling);
   if (m < columns)
-    throw std::invalid_argument(fmt::format(
+    throw InputError(fmt::format(
         "too few samples: m = {} configurations for {} unknown columns; at least {} are needed "
         "(the paper asks for m well above the parameter count)",
         m, columns, columns));
@@ -65,7 +66,7 @@ AggregatedJacobian aggregated_jacobian_at(const Model& nominal, const Measuremen
   const int frame_columns = is_relative(measurement.kind) ? 6 : 0;
   const Eigen::Index columns = static_cast<Eigen::Index>(free.size()) + frame_columns;
   if (configurations.rows() != static_cast<Eigen::Index>(model.dof()))
-    throw std::invalid_argument(fmt::format("configurations have {} joint values each, the model has {} joints",
+    throw InputError(fmt::format("configurations have {} joint values each, the model has {} joints",
                                             configurations.rows(), model.dof()));
   const Eigen::Index m = configurations.cols();
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "analysis/measurement.hpp"
+#include "error/error.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -31,7 +32,7 @@ struct AggregatedJacobian {
 // Columns: the model's non-fixed parameters in Model::parameters order, then
 // for relative measurements the six parameters of the measuring frame's
 // unknown placement. Evaluated at the nominal parameter values.
-// Throws std::invalid_argument with a clear message on too few samples or
+// Throws InputError with a clear message on too few samples or
 // joint limits that collapse the sampling.
 AggregatedJacobian aggregated_jacobian(const Model& model, const MeasurementSpec& measurement,
                                        const SamplingOptions& sampling);

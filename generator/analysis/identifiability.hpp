@@ -12,6 +12,7 @@
 #include "analysis/measurement.hpp"
 #include "analysis/rank.hpp"
 #include "analysis/relations.hpp"
+#include "error/error.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -49,7 +50,7 @@ struct IdentifiabilityAnalysis {
   const std::string& column_name(Eigen::Index c) const { return jacobian.column_names[static_cast<std::size_t>(c)]; }
 };
 
-// Throws std::invalid_argument (sampling errors) or ModelError (a complete
+// Throws InputError (sampling errors) or ModelError (a complete
 // model that cannot be built).
 IdentifiabilityAnalysis analyze_identifiability(const Model& model, const MeasurementSpec& measurement,
                                                 const AnalysisOptions& options = {});

@@ -6,12 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 
 Eigen::MatrixXd sample_configurations(const Model& model, int samples, std::uint64_t seed) {
   for (const Joint& j : model.joints) {
     if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || !(j.upper - j.lower > 1e-9))
-      throw std::invalid_argument(fmt::format(
+      throw InputError(fmt::format(
           "joint {} has limits [{:g}, {:g}] {}: no range to sample, so its motion cannot be told apart "
           "from the fixed geometry",
           j.variable, j.lower, j.upper, j.type == JointType::Revolute ? "rad" : "m"));

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "error/error.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -13,7 +14,7 @@ namespace kinsynth {
 // dof x m, each column uniform within the limits. The generator is
 // std::mt19937_64 mapped to [0, 1) by its top 53 bits, so the same seed gives
 // the same configurations with any standard library.
-// Throws std::invalid_argument naming the joint when its limits leave no
+// Throws InputError naming the joint when its limits leave no
 // range (upper - lower below 1e-9 m or rad, or not finite).
 Eigen::MatrixXd sample_configurations(const Model& model, int samples, std::uint64_t seed);
 

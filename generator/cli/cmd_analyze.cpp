@@ -60,12 +60,7 @@ void register_analyze(CLI::App& app) {
     AnalysisOptions options;
     options.sampling = sampling_options(opt->rig);
     options.as_written = opt->as_written;
-    IdentifiabilityAnalysis analysis;
-    try {
-      analysis = analyze_identifiability(model, spec, options);
-    } catch (const std::invalid_argument& e) {
-      throw CommandError(e.what());
-    }
+    const IdentifiabilityAnalysis analysis = analyze_identifiability(model, spec, options);
     std::cout << (opt->json ? analysis_report_json(analysis) : analysis_report_text(analysis));
     if (!opt->report.empty())
       write_report_directory(analysis_html_report(analysis, "kinsynth analyze " + opt->model.path + " --measure " +

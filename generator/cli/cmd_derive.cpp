@@ -124,12 +124,7 @@ void register_derive(CLI::App& app) {
     options.orientation_rows = parse_pose_or_position(opt->measure, "--measure") == Measurement::Pose;
     options.normalise_lengths = opt->normalise;
     options.max_parameters = opt->max_parameters;
-    symbolic::DerivedInformation d;
-    try {
-      d = symbolic::derive_information(model, options);
-    } catch (const std::invalid_argument& e) {
-      throw CommandError(e.what());
-    }
+    const symbolic::DerivedInformation d = symbolic::derive_information(model, options);
     if (opt->latex)
       print_latex(model, *opt, d);
     else

@@ -18,6 +18,7 @@
 #include "cli/output_file.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
+#include "error/error.hpp"
 #include "estimation/calibration.hpp"
 #include "io/measurement_file.hpp"
 #include "estimation/validation.hpp"
@@ -73,7 +74,7 @@ void report_validation(const Model& nominal, const CalibrationResult& r, const O
   try {
     models.push_back({"nominal", validate_model(nominal, r.kind, data)});
     models.push_back({"calibrated", validate_model(r.calibrated, r.kind, data)});
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CommandError(what + ": " + e.what());
   }
   std::cout << what << ": " << validation_report(models, false);
@@ -101,7 +102,7 @@ void run(const IdentifyOptions& o) {
   CalibrationResult r;
   try {
     r = calibrate(model, kind, fit_data, options);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CommandError(std::string(e.what()) + "; reduce the model first (kinsynth synthesize --measure " +
                        std::string(measurement_name(kind)) + ") or measure more varied configurations");
   }

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
+#include "error/error.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "io/measurement_file.hpp"
 #include "io/printer.hpp"
@@ -33,7 +34,7 @@ void run(const AxesOptions& o) {
   AxisExperiment e;
   try {
     e = identify_axes(model, table.observations);
-  } catch (const std::invalid_argument& err) {
+  } catch (const InputError& err) {
     throw CommandError(o.data + ": " + err.what());
   }
   std::cout << "axes in the measuring frame (point on the axis, direction), fit residual:\n";

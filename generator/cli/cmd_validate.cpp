@@ -11,6 +11,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
+#include "error/error.hpp"
 #include "io/measurement_file.hpp"
 
 namespace kinsynth::cli {
@@ -24,7 +25,7 @@ struct ValidateOptions {
 ModelValidation validated(const Model& model, MeasurementKind kind, const Observations& obs) {
   try {
     return validate_model(model, kind, obs);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CommandError(std::string("validate: ") + e.what());
   }
 }

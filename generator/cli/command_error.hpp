@@ -1,14 +1,15 @@
 // A failure of a command that is the user's to fix (bad argument, missing
-// file); main() prints it and exits non-zero.
+// file); main() prints it and exits non-zero. The place names the option
+// and its value where one is at fault.
 #pragma once
 
-#include <stdexcept>
+#include "error/error.hpp"
 
 namespace kinsynth::cli {
 
-class CommandError : public std::runtime_error {
+class CommandError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace kinsynth::cli

@@ -4,11 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/version.hpp"
-#include "model/model_builder.hpp"
-#include "parse/parse_error.hpp"
+#include "error/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"kinsynth: analyse, synthesise and generate code for kinematic calibration models"};
@@ -31,16 +29,13 @@ int main(int argc, char** argv) {
     // --help and --version exit 0; misuse of the command line (an unknown
     // option, a value out of its range) exits 2, a failure of the work 1.
     return app.exit(e) == 0 ? 0 : 2;
-  } catch (const kinsynth::ParseError& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  } catch (const kinsynth::cli::CommandError& e) {
-    std::cerr << "kinsynth: error: " << e.what() << "\n";
-    return 1;
-  } catch (const kinsynth::ModelError& e) {
-    std::cerr << "kinsynth: error: " << e.what() << "\n";
-    return 1;
+  } catch (const kinsynth::Error& e) {
+    // A user error exits 1, a broken invariant (InternalError) 3.
+    std::cerr << e.diagnostic() << "\n";
+    return e.exit_status();
   } catch (const std::exception& e) {
+    // From a library below kinsynth (the file system, the allocator): the
+    // work failed, whatever the input.
     std::cerr << "kinsynth: error: " << e.what() << "\n";
     return 1;
   }

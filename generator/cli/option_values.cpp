@@ -11,11 +11,12 @@ namespace kinsynth::cli {
 
 double parse_single_quantity(const std::string& text, Motion dimension, const std::string& option) {
   const auto values = parse_quantity_list(text, option);
-  if (values.size() != 1) throw CommandError(option + ": one value expected, got '" + text + "'");
+  if (values.size() != 1) throw CommandError(option + ": one value expected, got '" + text + "'", {.option = option, .value = text});
   if (values[0].dimension && *values[0].dimension != dimension)
-    throw CommandError(option + ": " + std::string(dimension_name(dimension)) + " expected (units " +
-                       std::string(unit_names(dimension)) + ")");
-  if (values[0].value < 0) throw CommandError(option + ": must not be negative");
+    throw CommandError(
+        option + ": " + std::string(dimension_name(dimension)) + " expected (units " + std::string(unit_names(dimension)) + ")",
+        {.option = option, .value = text});
+  if (values[0].value < 0) throw CommandError(option + ": must not be negative", {.option = option, .value = text});
   return values[0].value * values[0].to_si;
 }
 
@@ -34,7 +35,8 @@ CLI::Validator non_negative_integer() {
 Measurement parse_pose_or_position(const std::string& text, const std::string& option) {
   if (text == "position") return Measurement::Position;
   if (text == "pose") return Measurement::Pose;
-  throw CommandError(option + ": unknown measurement '" + text + "' (expected position or pose)");
+  throw CommandError(option + ": unknown measurement '" + text + "' (expected position or pose)",
+                     {.option = option, .value = text});
 }
 
 }  // namespace kinsynth::cli

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "cli/command_error.hpp"
+#include "error/error.hpp"
 #include "report/html_report.hpp"
 
 namespace kinsynth::cli {
@@ -130,8 +131,8 @@ void write_report_directory(const HtmlReport& report, const std::filesystem::pat
 void write_report_directory(const HtmlReport& report, const std::filesystem::path& dir, std::ostream& note) {
   try {
     report.write(dir);
-  } catch (const std::runtime_error& e) {
-    throw CommandError(std::string("--report: ") + e.what());
+  } catch (const Error& e) {
+    throw CommandError(std::string("--report: ") + e.what(), {.option = "--report", .value = dir.string()});
   }
   note << "wrote the report " << (dir / "index.html").string() << "\n";
 }

@@ -15,6 +15,7 @@
 #include "cli/command_error.hpp"
 #include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
+#include "error/error.hpp"
 #include "estimation/experiment_design.hpp"
 #include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
@@ -154,12 +155,7 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
         "J with unit-norm columns, smallest {:.3g}); give other candidates or reduce the model",
         candidates.cols(), cj.J.cols(), candidate_rank.rank, candidate_rank.threshold,
         candidate_rank.singular_values[candidate_rank.singular_values.size() - 1]));
-  Eigen::VectorXd scale;
-  try {
-    scale = reference_column_scale(cj.J, rows);
-  } catch (const std::invalid_argument& e) {
-    throw CommandError(e.what());
-  }
+  const Eigen::VectorXd scale = reference_column_scale(cj.J, rows);
 
   std::cout << fmt::format("== {} poses from {} candidates, {} measured, criterion {}\n   {}\n", o.poses,
                            candidates.cols(), measurement_name(s.spec.kind), design_criterion_name(*criterion),
@@ -173,8 +169,8 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   PoseSelection selection;
   try {
     selection = select_poses(cj.J, rows, scale, options);
-  } catch (const std::invalid_argument& e) {
-    throw CommandError(std::string("--poses: ") + e.what());
+  } catch (const InputError& e) {
+    throw CommandError(std::string("--poses: ") + e.what(), {.option = "--poses", .value = std::to_string(o.poses)});
   }
   std::cout << fmt::format("{} after {} sweeps and {} exchanges: {} = {:.6g} (greedy start {:.6g})\n",
                            selection.converged ? "no exchange improves" : "sweep limit reached", selection.sweeps,

@@ -2,13 +2,13 @@
 // express, an invalid name.
 #pragma once
 
-#include <stdexcept>
+#include "error/error.hpp"
 
 namespace kinsynth {
 
-class CodegenError : public std::runtime_error {
+class CodegenError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace kinsynth

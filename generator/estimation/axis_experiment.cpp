@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "error/error.hpp"
 #include "estimation/experiment_design.hpp"
 
 namespace kinsynth {
@@ -13,8 +14,8 @@ Eigen::MatrixXd axis_experiment_plan(const Model& model, int readings) {
   for (Eigen::Index j = 0; j < n; ++j) {
     const Joint& joint = model.joints[static_cast<std::size_t>(j)];
     if (joint.lower > 0 || joint.upper < 0)
-      throw std::invalid_argument("axis experiment: zero is outside the limits of " + joint.variable +
-                                  ", but the other joints rest at zero while one moves");
+      throw InputError("axis experiment: zero is outside the limits of " + joint.variable +
+                       ", but the other joints rest at zero while one moves");
     const std::vector<double> q = optimal_axis_readings(joint.type, readings, joint.lower, joint.upper);
     for (int i = 0; i < readings; ++i) plan(j, j * readings + i) = q[static_cast<std::size_t>(i)];
   }
@@ -23,7 +24,7 @@ Eigen::MatrixXd axis_experiment_plan(const Model& model, int readings) {
 
 AxisExperiment identify_axes(const Model& model, const Observations& obs) {
   const std::size_t n = model.dof();
-  if (n == 0) throw std::invalid_argument("the model has no joints: an axis experiment identifies joint axes");
+  if (n == 0) throw InputError("the model has no joints: an axis experiment identifies joint axes");
   std::vector<AxisObservations> per_joint(n);
   std::vector<std::vector<Eigen::Vector3d>> points(n);
   for (std::size_t j = 0; j < n; ++j) per_joint[j].type = model.joints[j].type;
@@ -36,10 +37,10 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
     for (Eigen::Index j = 0; j < obs.configurations.rows(); ++j) {
       if (std::abs(obs.configurations(j, i)) <= 1e-12) continue;
       if (moving >= 0)
-        throw std::invalid_argument("measurement " + std::to_string(i + 1) + " moves both " +
-                                    model.joints[static_cast<std::size_t>(moving)].variable + " and " +
-                                    model.joints[static_cast<std::size_t>(j)].variable +
-                                    ": an axis experiment moves one joint at a time, the others at zero");
+        throw InputError("measurement " + std::to_string(i + 1) + " moves both " +
+                         model.joints[static_cast<std::size_t>(moving)].variable + " and " +
+                         model.joints[static_cast<std::size_t>(j)].variable +
+                         ": an axis experiment moves one joint at a time, the others at zero");
       moving = static_cast<int>(j);
     }
     if (moving >= 0) {
@@ -53,16 +54,16 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
   for (std::size_t j = 0; j < n; ++j) {
     AxisObservations& a = per_joint[j];
     if (a.q.size() < 3)
-      throw std::invalid_argument("joint " + model.joints[j].variable + " moves in " + std::to_string(a.q.size()) +
-                                  " measurements; its axis needs at least three");
+      throw InputError("joint " + model.joints[j].variable + " moves in " + std::to_string(a.q.size()) +
+                       " measurements; its axis needs at least three");
     a.points.resize(3, static_cast<Eigen::Index>(points[j].size()));
     for (std::size_t k = 0; k < points[j].size(); ++k) a.points.col(static_cast<Eigen::Index>(k)) = points[j][k];
     const Eigen::Vector3d mean = a.points.rowwise().mean();
     a.radius_guess = std::sqrt((a.points.colwise() - mean).colwise().squaredNorm().mean());
     const std::string& variable = model.joints[j].variable;
     if (a.radius_guess < 1e-6)
-      throw std::invalid_argument("the tool point does not move with " + variable +
-                                  (a.type == JointType::Revolute ? ": it lies on that axis, which it cannot identify"
+      throw InputError("the tool point does not move with " + variable +
+                       (a.type == JointType::Revolute ? ": it lies on that axis, which it cannot identify"
                                                                  : ", which a prismatic joint must do"));
     IdentifiedAxis axis = identify_axis(a);
     // The motion must stand out of the noise: a circle or line fitted to
@@ -73,7 +74,7 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
     // refused (a genuine motion is hundreds of times the noise).
     const double motion = a.type == JointType::Revolute ? axis.radius : a.radius_guess;
     if (!(motion >= min_motion_to_noise * axis.rms_residual))
-      throw std::invalid_argument(
+      throw InputError(
           "the tool point's motion with " + variable + " (" +
           (a.type == JointType::Revolute ? "circle radius " : "spread ") + std::to_string(motion * 1e3) +
           " mm) is within the noise of its fit (rms " + std::to_string(axis.rms_residual * 1e3) +

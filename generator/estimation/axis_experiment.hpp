@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "error/error.hpp"
 #include "estimation/axis_identification.hpp"
 #include "estimation/least_squares.hpp"
 
@@ -12,7 +13,7 @@ namespace kinsynth {
 
 // Configurations, one per column: for each joint in turn, `readings`
 // D-optimal values within its limits with every other joint at zero.
-// Throws std::invalid_argument when zero is outside a joint's limits.
+// Throws InputError when zero is outside a joint's limits.
 Eigen::MatrixXd axis_experiment_plan(const Model& model, int readings);
 
 struct AxisExperiment {
@@ -30,7 +31,7 @@ inline constexpr double min_motion_to_noise = 10.0;
 // within 1e-12; a measurement at the zero configuration counts for every
 // joint) and identifies every axis. `model` gives the joints' order
 // and types; its geometry is not used. The radius guess of a revolute
-// joint is the spread of its points. Throws std::invalid_argument naming the
+// joint is the spread of its points. Throws InputError naming the
 // measurement that moves several joints, or the joint with fewer than three
 // readings, whose axis passes through the tool point, or whose motion is not
 // min_motion_to_noise times its fit residual; also for a model without joints.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 
+#include "error/error.hpp"
 #include "estimation/point_registration.hpp"
 #include "kinematics/block_decomposition.hpp"
 #include "model/model_builder.hpp"
@@ -11,21 +12,21 @@ namespace kinsynth {
 
 IdentifiedAxis identify_axis(const AxisObservations& obs) {
   const auto m = static_cast<Eigen::Index>(obs.q.size());
-  if (m < 3) throw std::invalid_argument("axis identification needs at least three readings");
+  if (m < 3) throw InputError("axis identification needs at least three readings");
   if (obs.points.cols() != m)
-    throw std::invalid_argument("axis identification: " + std::to_string(obs.points.cols()) +
-                                " points for " + std::to_string(m) + " joint readings");
+    throw InputError("axis identification: " + std::to_string(obs.points.cols()) +
+                     " points for " + std::to_string(m) + " joint readings");
   const bool revolute = obs.type == JointType::Revolute;
   Eigen::Matrix3Xd p(3, m);
   for (Eigen::Index i = 0; i < m; ++i) p.col(i) = axis_image(obs.type, obs.q[static_cast<std::size_t>(i)], obs.radius_guess);
   // A circle needs three distinct readings: with two, the centred images
   // are collinear and the plane of the circle, hence the axis, is free.
   const Eigen::Matrix3Xd pc = p.colwise() - p.rowwise().mean();
-  if (pc.squaredNorm() < 1e-24) throw std::invalid_argument("axis identification: the joint readings do not move the joint");
+  if (pc.squaredNorm() < 1e-24) throw InputError("axis identification: the joint readings do not move the joint");
   if (revolute) {
     const Eigen::Matrix2d spread = pc.topRows<2>() * pc.topRows<2>().transpose();
     if (spread.determinant() <= 1e-12 * spread.trace() * spread.trace())
-      throw std::invalid_argument("axis identification: a revolute joint needs at least three distinct readings");
+      throw InputError("axis identification: a revolute joint needs at least three distinct readings");
   }
   // eq. (11)-(15), with the scale mu absorbing the error of the radius guess.
   const PointRegistration fit = register_points(p, obs.points, true);
@@ -63,7 +64,7 @@ Eigen::Vector3d axis_image(JointType type, double q, double radius) {
 Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& joints,
                       const Eigen::Vector3d& tool_point_at_zero, const std::string& name) {
   if (axes.empty() || axes.size() != joints.dof())
-    throw std::invalid_argument("model_from_axes: one identified axis per joint is needed");
+    throw InputError("model_from_axes: one identified axis per joint is needed");
   ModelBuilder b(name);
   Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < axes.size(); ++i) {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include "error/error.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -33,7 +34,7 @@ struct IdentifiedAxis {
   double rms_residual = 0.0;     // sqrt(F / m) at the optimum, metres
 };
 
-// Throws std::invalid_argument when fewer than three readings are given or
+// Throws InputError when fewer than three readings are given or
 // the readings do not span the motion (all equal).
 IdentifiedAxis identify_axis(const AxisObservations& obs);
 

@@ -6,14 +6,14 @@
 
 #include <Eigen/Geometry>
 
+#include "error/internal_error.hpp"
 #include "kinematics/forward.hpp"
 
 namespace kinsynth {
 
 double tool_point_axis_radius(const Model& model, std::size_t joint, const Eigen::VectorXd& q) {
-  if (joint >= model.joints.size())
-    throw std::out_of_range("joint " + std::to_string(joint) + " of a model with " + std::to_string(model.joints.size()) +
-                            " joints");
+  KINSYNTH_ASSERT_INVARIANT(joint < model.joints.size(), "joint " + std::to_string(joint) + " of a model with " +
+                                                              std::to_string(model.joints.size()) + " joints");
   std::vector<Eigen::Isometry3d> frames;
   chain_frames(model, q, model.nominal_parameters(), frames);
   std::size_t factor = 0;

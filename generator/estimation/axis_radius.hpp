@@ -11,8 +11,8 @@ namespace kinsynth {
 
 // Radius of the circle the tool point describes about joint `joint`'s axis
 // at configuration `q`, with the model's nominal geometry. Zero when the
-// tool point lies on the axis. Throws std::out_of_range for a joint index
-// beyond the model's joints.
+// tool point lies on the axis. A joint index beyond the model's joints is
+// an InternalError.
 double tool_point_axis_radius(const Model& model, std::size_t joint, const Eigen::VectorXd& q);
 
 }  // namespace kinsynth

@@ -6,9 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "error/error.hpp"
 #include "estimation/point_registration.hpp"
 #include "kinematics/forward.hpp"
-#include "model/model_builder.hpp"
+#include "model/model_error.hpp"
 
 namespace kinsynth {
 
@@ -107,7 +108,7 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
           "the measured points spread {:.4g} times as far as the model's: the measurement file's units may be wrong "
           "(values without a unit are metres; write 412.5mm, or convert the file)",
           scale));
-  } catch (const std::invalid_argument&) {
+  } catch (const InputError&) {
     // Too few or non-finite points: the estimation below says what is wrong.
   }
   r.estimation = estimate_parameters(r.fitted, observed, obs, options.solver);

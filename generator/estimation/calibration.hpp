@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "analysis/measurement.hpp"
+#include "error/error.hpp"
 #include "estimation/least_squares.hpp"
 #include "kinematics/block_decomposition.hpp"
 
@@ -31,7 +32,7 @@ Model with_measuring_frame(const Model& robot, const BlockValues& placement);
 BlockValues placement_of(const Model& augmented, const Eigen::VectorXd& params);
 
 // The closed-form placement: nominal tool points registered onto the
-// measured positions (rigid, mu = 1). Throws std::invalid_argument when the
+// measured positions (rigid, mu = 1). Throws InputError when the
 // points do not spread or the rotation sits at the block's gimbal lock.
 BlockValues register_measuring_frame(const Model& robot, const Observations& obs, double* rms_residual = nullptr);
 

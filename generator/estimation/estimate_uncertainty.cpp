@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 
 Model calibrated_model(const Model& model, const EstimationSummary& estimate) {
@@ -18,8 +20,8 @@ EstimateUncertainty estimate_uncertainty(const Model& model, Measurement m, cons
   const auto rows = observations.measured.size();
   const auto estimated = estimate.estimated.size();
   if (rows <= static_cast<Eigen::Index>(estimated))
-    throw std::invalid_argument(std::to_string(rows) + " measured values cannot determine " + std::to_string(estimated) +
-                                " parameters");
+    throw InputError(std::to_string(rows) + " measured values cannot determine " + std::to_string(estimated) +
+                     " parameters");
   EstimateUncertainty out;
   out.sigma = std::sqrt(estimate.final_cost / static_cast<double>(rows - static_cast<Eigen::Index>(estimated)));
   out.covariance = parameter_covariance(calibrated_model(model, estimate), m, observations.configurations, out.sigma);

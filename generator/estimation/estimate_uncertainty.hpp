@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "error/error.hpp"
 #include "estimation/least_squares.hpp"
 #include "model/model.hpp"
 
@@ -20,7 +21,7 @@ struct EstimateUncertainty {
 
 // sigma from the final cost with the degrees of freedom left by the
 // estimated parameters (the unbiased estimate), then sigma^2 (J^T J)^-1 at
-// the estimate. Throws std::invalid_argument when the measured values do not
+// the estimate. Throws InputError when the measured values do not
 // outnumber the estimated parameters or when J^T J is singular.
 EstimateUncertainty estimate_uncertainty(const Model& model, Measurement m, const Observations& observations,
                                          const EstimationSummary& estimate);

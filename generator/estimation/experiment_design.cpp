@@ -7,12 +7,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 namespace {
 
 void check(int m, double lower, double upper) {
-  if (m < 2) throw std::invalid_argument("an axis plan needs at least two readings, got " + std::to_string(m));
-  if (!(lower < upper)) throw std::invalid_argument("an axis plan needs a joint range with lower < upper");
+  if (m < 2) throw InputError("an axis plan needs at least two readings, got " + std::to_string(m));
+  if (!(lower < upper)) throw InputError("an axis plan needs a joint range with lower < upper");
 }
 
 // log det of the in-plane information of a revolute axis (the 2x2 covariance
@@ -105,7 +107,7 @@ double axis_orientation_error(JointType type, const std::vector<double>& reading
   // axis direction.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(info);
   const double top = eig.eigenvalues().maxCoeff();
-  if (top <= 0) throw std::invalid_argument("axis orientation error: the readings do not move the joint");
+  if (top <= 0) throw InputError("axis orientation error: the readings do not move the joint");
   double trace = 0;
   for (int k = 0; k < 3; ++k)
     if (eig.eigenvalues()[k] > 1e-12 * top) trace += 1.0 / eig.eigenvalues()[k];
@@ -132,8 +134,8 @@ Eigen::MatrixXd product_plan(const std::vector<std::vector<double>>& per_joint, 
   }
   const std::optional<Eigen::Index> size = product_plan_size(sizes, limit);
   if (!size)
-    throw std::invalid_argument("the product plan of " + product + " readings has more than " + std::to_string(limit) +
-                                " configurations");
+    throw InputError("the product plan of " + product + " readings has more than " + std::to_string(limit) +
+                     " configurations");
   const Eigen::Index count = *size;
   const auto n = static_cast<Eigen::Index>(per_joint.size());
   Eigen::MatrixXd plan(n, count);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "error/error.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -20,7 +21,7 @@ namespace kinsynth {
 // information matrix. For a revolute joint whose range holds the equally
 // spaced set 2*pi*i/m + alpha that set is returned (centred in the range);
 // otherwise the readings are optimised numerically within the range.
-// Throws std::invalid_argument for m < 2 or an empty range.
+// Throws InputError for m < 2 or an empty range.
 std::vector<double> optimal_axis_readings(JointType type, int m, double lower, double upper);
 
 // The "known" plan the paper compares against: m readings spread uniformly
@@ -43,7 +44,7 @@ std::optional<Eigen::Index> product_plan_size(const std::vector<std::size_t>& si
 inline constexpr Eigen::Index default_product_plan_limit = 1'000'000;
 
 // All combinations of per-joint reading sets: one configuration per column.
-// Throws std::invalid_argument when there would be more than `limit`.
+// Throws InputError when there would be more than `limit`.
 Eigen::MatrixXd product_plan(const std::vector<std::vector<double>>& per_joint,
                              Eigen::Index limit = default_product_plan_limit);
 

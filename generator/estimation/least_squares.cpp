@@ -8,6 +8,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
+#include "error/error.hpp"
 #include "kinsynth/runtime/covariance.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
@@ -184,7 +185,7 @@ EstimationSummary estimate_parameters(const Model& model, Measurement m, const O
     runtime::CovarianceWorkspace<Eigen::Dynamic> cw;
     cw.resize(p);
     const runtime::RankVerdict start = runtime::covariance_from_factor<Eigen::Dynamic>(ws.R, 1.0, cw, ws.covariance);
-    if (!start.full() && ws.R.allFinite()) throw std::invalid_argument(rank_problem(start));
+    if (!start.full() && ws.R.allFinite()) throw InputError(rank_problem(start));
   }
   s.solver = runtime::solve_least_squares(problem, x, ws, options);
   problem.set(x);
@@ -210,7 +211,7 @@ Eigen::MatrixXd parameter_covariance(const Model& model, Measurement m, const Ei
   cw.resize(p);
   Eigen::MatrixXd cov(p, p);
   const runtime::RankVerdict v = runtime::covariance_from_factor<Eigen::Dynamic>(triangular_factor(J), sigma, cw, cov);
-  if (!v.full()) throw std::invalid_argument("the covariance does not exist: " + rank_problem(v));
+  if (!v.full()) throw InputError("the covariance does not exist: " + rank_problem(v));
   return cov;
 }
 

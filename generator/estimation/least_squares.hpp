@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "error/error.hpp"
 #include "kinematics/jacobian.hpp"
 #include "kinsynth/runtime/identification_options.hpp"
 #include "kinsynth/runtime/identification_summary.hpp"
@@ -41,7 +42,7 @@ struct EstimationSummary {
 // Levenberg-Marquardt from the model's nominal values on its non-fixed
 // parameters. For Pose, the orientation residual is the rotation vector of
 // R_measured * R_model^T. Angles are kept in (-180 deg, 180 deg]. Throws
-// std::invalid_argument, naming the singular values, when the estimated
+// InputError, naming the singular values, when the estimated
 // parameters are not identifiable from these configurations at the start.
 EstimationSummary estimate_parameters(const Model& model, Measurement m, const Observations& obs,
                                       const runtime::IdentificationOptions& options = {});
@@ -52,7 +53,7 @@ Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen:
                                  const Eigen::VectorXd& params);
 
 // cov = sigma^2 (J^T J)^-1 (eq. 28) for the non-fixed parameters at their
-// nominal values. Throws std::invalid_argument when J_a is rank-deficient.
+// nominal values. Throws InputError when J_a is rank-deficient.
 Eigen::MatrixXd parameter_covariance(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                      double sigma);
 

@@ -6,21 +6,23 @@
 
 #include <Eigen/SVD>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 
 PointRegistration register_points(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& g, bool fit_scale) {
   const Eigen::Index m = p.cols();
   if (g.cols() != m)
-    throw std::invalid_argument("point registration: " + std::to_string(g.cols()) + " points for " + std::to_string(m) +
-                                " images");
-  if (m < 3) throw std::invalid_argument("point registration needs at least three points");
-  if (!p.allFinite() || !g.allFinite()) throw std::invalid_argument("point registration: a point is not finite");
+    throw InputError("point registration: " + std::to_string(g.cols()) + " points for " + std::to_string(m) +
+                     " images");
+  if (m < 3) throw InputError("point registration needs at least three points");
+  if (!p.allFinite() || !g.allFinite()) throw InputError("point registration: a point is not finite");
   const Eigen::Vector3d p_mean = p.rowwise().mean();
   const Eigen::Vector3d g_mean = g.rowwise().mean();
   const Eigen::Matrix3Xd pc = p.colwise() - p_mean;  // eq. (12)
   const Eigen::Matrix3Xd gc = g.colwise() - g_mean;
   const double pp = pc.squaredNorm();
-  if (!(pp > 1e-24)) throw std::invalid_argument("point registration: the points do not spread (all equal)");
+  if (!(pp > 1e-24)) throw InputError("point registration: the points do not spread (all equal)");
 
   // eq. (15): S = sum p^ g^T = U S V^T, R = V U^T maximises trace(R S).
   const Eigen::Matrix3d S = pc * gc.transpose();

@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 
 struct PointRegistration {
@@ -20,7 +22,7 @@ struct PointRegistration {
 // Minimises F = sum |g_i - mu R p_i - t|^2 (eq. 10). With fit_scale false
 // mu stays 1 (a rigid registration). A reflection is never returned: when
 // V U^T is one, the weakest singular pair is flipped. Throws
-// std::invalid_argument for fewer than three points, a column-count
+// InputError for fewer than three points, a column-count
 // mismatch, non-finite points or points p that do not spread (all equal).
 PointRegistration register_points(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& g, bool fit_scale);
 

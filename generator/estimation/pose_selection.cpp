@@ -1,4 +1,6 @@
 #include "estimation/pose_selection.hpp"
+#include "error/error.hpp"
+#include "error/internal_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -192,9 +194,9 @@ Eigen::VectorXd reference_column_scale(const Eigen::MatrixXd& J, Eigen::Index ro
   const double largest = s.size() > 0 ? s.maxCoeff() : 0.0;
   for (Eigen::Index c = 0; c < s.size(); ++c)
     if (!(s[c] > 1e-12 * largest))
-      throw std::invalid_argument("column " + std::to_string(c + 1) +
-                                  " of the identification Jacobian is zero at every candidate: no pose observes "
-                                  "that parameter");
+      throw InputError("column " + std::to_string(c + 1) +
+                       " of the identification Jacobian is zero at every candidate: no pose observes "
+                       "that parameter");
   return s;
 }
 
@@ -205,17 +207,17 @@ double plan_criterion(DesignCriterion c, const Eigen::MatrixXd& J, const Eigen::
 
 PoseSelection select_poses(const Eigen::MatrixXd& J, Eigen::Index rows, const Eigen::VectorXd& column_scale,
                            const PoseSelectionOptions& options) {
-  if (rows <= 0 || J.rows() % rows != 0) throw std::invalid_argument("pose selection: rows per pose do not divide J");
+  KINSYNTH_ASSERT_INVARIANT(rows > 0 && J.rows() % rows == 0, "pose selection: rows per pose do not divide J");
   const Eigen::Index count = J.rows() / rows;
-  if (options.poses <= 0) throw std::invalid_argument("pose selection: the number of poses must be positive");
+  if (options.poses <= 0) throw InputError("pose selection: the number of poses must be positive");
   if (options.poses > count)
-    throw std::invalid_argument("cannot choose " + std::to_string(options.poses) + " poses from " +
-                                std::to_string(count) + " candidates");
+    throw InputError("cannot choose " + std::to_string(options.poses) + " poses from " +
+                     std::to_string(count) + " candidates");
   if (options.poses * rows < J.cols())
-    throw std::invalid_argument(std::to_string(options.poses) + " poses give " + std::to_string(options.poses * rows) +
-                                " measured values for " + std::to_string(J.cols()) + " unknowns; at least " +
-                                std::to_string((J.cols() + rows - 1) / rows) + " poses are needed");
-  if (column_scale.size() != J.cols()) throw std::invalid_argument("pose selection: one scale per column needed");
+    throw InputError(std::to_string(options.poses) + " poses give " + std::to_string(options.poses * rows) +
+                     " measured values for " + std::to_string(J.cols()) + " unknowns; at least " +
+                     std::to_string((J.cols() + rows - 1) / rows) + " poses are needed");
+  KINSYNTH_ASSERT_INVARIANT(column_scale.size() == J.cols(), "pose selection: one scale per column needed");
   return Exchange(J, rows, column_scale, options).run();
 }
 

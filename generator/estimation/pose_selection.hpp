@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "error/error.hpp"
 #include "estimation/design_criterion.hpp"
 
 namespace kinsynth {
@@ -49,14 +50,14 @@ struct PoseSelection {
 };
 
 // RMS norm per candidate of every column: the reference sizes s_c of
-// design_criterion.hpp. Throws std::invalid_argument naming a column that is
+// design_criterion.hpp. Throws InputError naming a column that is
 // zero over every candidate (a parameter no candidate observes).
 Eigen::VectorXd reference_column_scale(const Eigen::MatrixXd& J, Eigen::Index rows);
 
 // The criterion of a plan's stacked Jacobian under the given scale.
 double plan_criterion(DesignCriterion c, const Eigen::MatrixXd& J, const Eigen::VectorXd& column_scale);
 
-// Throws std::invalid_argument when there are fewer candidates than poses,
+// Throws InputError when there are fewer candidates than poses,
 // or fewer measured values than columns.
 PoseSelection select_poses(const Eigen::MatrixXd& candidates_J, Eigen::Index rows, const Eigen::VectorXd& column_scale,
                            const PoseSelectionOptions& options);

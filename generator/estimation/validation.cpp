@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "error/error.hpp"
 #include "estimation/calibration.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
 
@@ -38,9 +39,9 @@ Observations select_observations(const Observations& obs, const std::vector<Eige
 }
 
 ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs) {
-  if (obs.configurations.cols() == 0) throw std::invalid_argument("no measurements to validate against");
+  if (obs.configurations.cols() == 0) throw InputError("no measurements to validate against");
   if (!obs.configurations.allFinite() || !obs.measured.allFinite())
-    throw std::invalid_argument("a joint value or a measured coordinate is not finite");
+    throw InputError("a joint value or a measured coordinate is not finite");
   ModelValidation v;
   v.poses = static_cast<long>(obs.configurations.cols());
   v.has_orientation = observed_quantity(kind) == Measurement::Pose;
@@ -52,7 +53,7 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     for (Parameter& p : fixed.parameters) p.fixed = true;
     predicting = with_measuring_frame(fixed, register_measuring_frame(robot, obs));
     const EstimationSummary fit = estimate_parameters(predicting, observed_quantity(kind), obs);
-    if (!fit.converged) throw std::invalid_argument("the measuring frame's placement could not be fitted: " + fit.message);
+    if (!fit.converged) throw InputError("the measuring frame's placement could not be fitted: " + fit.message);
     params = fit.parameters;
     v.placement = placement_of(predicting, params);
   }

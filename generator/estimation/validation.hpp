@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/measurement.hpp"
+#include "error/error.hpp"
 #include "estimation/least_squares.hpp"
 #include "kinematics/block_decomposition.hpp"
 
@@ -33,7 +34,7 @@ struct ModelValidation {
 
 ErrorStatistics error_statistics(const std::vector<double>& errors);
 
-// Throws std::invalid_argument when the data are empty or not finite, or a
+// Throws InputError when the data are empty or not finite, or a
 // relative rig's placement cannot be fitted.
 ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs);
 

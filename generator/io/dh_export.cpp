@@ -11,6 +11,7 @@
 #include "kinematics/resolution.hpp"
 #include "io/printer.hpp"
 #include "io/joint_table.hpp"
+#include "model/model_builder.hpp"
 
 namespace kinsynth {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "model/model.hpp"
-#include "model/model_builder.hpp"
+#include "model/model_error.hpp"
 
 namespace kinsynth {
 

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "model/model_builder.hpp"
+#include "model/model_error.hpp"
 #include "io/joint_table.hpp"
 
 namespace kinsynth {

@@ -15,6 +15,7 @@
 
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
+#include "model/model_builder.hpp"
 
 namespace kinsynth {
 namespace {

@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "model/model.hpp"
-#include "model/model_builder.hpp"
+#include "model/model_error.hpp"
 
 namespace kinsynth {
 

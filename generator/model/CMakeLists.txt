@@ -1,4 +1,4 @@
 add_library(kinsynth_model STATIC model.cpp model_builder.cpp)
 target_include_directories(kinsynth_model PUBLIC ${PROJECT_SOURCE_DIR}/generator)
-target_link_libraries(kinsynth_model PUBLIC Eigen3::Eigen)
+target_link_libraries(kinsynth_model PUBLIC kinsynth_error Eigen3::Eigen)
 kinsynth_warnings(kinsynth_model)

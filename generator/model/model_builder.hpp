@@ -3,18 +3,13 @@
 // model construction and the synthesis.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <unordered_set>
 
 #include "model/model.hpp"
+#include "model/model_error.hpp"
 
 namespace kinsynth {
-
-class ModelError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class ModelBuilder {
  public:

@@ -1,8 +1,9 @@
 // Errors in model input, with the place they were found.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "error/error.hpp"
 
 namespace kinsynth {
 
@@ -14,11 +15,13 @@ struct SourceLocation {
 
 // what() reads "file:line:column: error: message", the form editors jump to;
 // an error about the file as a whole (line 0) reads "file: error: message".
-class ParseError : public std::runtime_error {
+class ParseError : public Error {
  public:
   ParseError(SourceLocation where, const std::string& message);
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }
+  // what() itself: it starts with the place.
+  std::string diagnostic() const override { return what(); }
 
  private:
   SourceLocation where_;

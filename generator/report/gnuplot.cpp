@@ -1,9 +1,11 @@
-#include "report/gnuplot.hpp"
+#include "error/error.hpp"
 
 #include <cstdlib>
 #include <fstream>
 
 #include <stdexcept>
+
+#include "report/gnuplot.hpp"
 
 namespace kinsynth {
 namespace {
@@ -24,14 +26,15 @@ void plot_svg(const std::filesystem::path& svg, const std::string& script) {
     out << "set terminal svg size 720,480 dynamic enhanced font 'sans,12' background rgb 'white'\n"
         << "set output '" << svg.filename().string() << "'\n"
         << script;
-    if (!out) throw std::runtime_error("cannot write " + gp.string());
+    if (!out) throw Error("cannot write " + gp.string(), {.file = gp.string()});
   }
   const std::string dir = svg.parent_path().empty() ? "." : svg.parent_path().string();
   const std::string command = "cd " + quoted(dir) + " && gnuplot " + quoted(gp.filename().string()) + " 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0)
-    throw std::runtime_error("gnuplot failed on " + gp.string() + " (exit " + std::to_string(status) +
-                       "); is gnuplot installed? (Debian: gnuplot-nox; .ci/install-deps installs it)");
+    throw Error("gnuplot failed on " + gp.string() + " (exit " + std::to_string(status) +
+                    "); is gnuplot installed? (Debian: gnuplot-nox; .ci/install-deps installs it)",
+                {.file = gp.string()});
 }
 
 }  // namespace kinsynth

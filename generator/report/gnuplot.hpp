@@ -9,7 +9,7 @@ namespace kinsynth {
 
 // Writes `script` to `<svg without extension>.gp`, prefixed with the SVG
 // terminal and output lines, and runs gnuplot on it in the svg's directory.
-// Throws std::runtime_error when gnuplot is missing or fails.
+// Throws kinsynth::Error (naming the script) when gnuplot is missing or fails.
 void plot_svg(const std::filesystem::path& svg, const std::string& script);
 
 }  // namespace kinsynth

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "error/error.hpp"
 #include "report/gnuplot.hpp"
 #include "report/json_writer.hpp"
 
@@ -28,7 +29,7 @@ std::string escaped(const std::string& s) {
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw Error("cannot write " + path.string(), {.file = path.string()});
 }
 
 constexpr const char* style =
@@ -107,7 +108,8 @@ std::string HtmlReport::json() const {
 void HtmlReport::write(const std::filesystem::path& dir) const {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) throw std::runtime_error("cannot create the report directory '" + dir.string() + "': " + error.message());
+  if (error)
+    throw Error("cannot create the report directory '" + dir.string() + "': " + error.message(), {.file = dir.string()});
   for (const Item& item : items_) {
     if (item.kind != Item::Kind::Figure) continue;
     write_text(dir / (item.figure.name + ".dat"), item.figure.data);

@@ -33,7 +33,7 @@ class HtmlReport {
   void use_json(std::string document) { json_ = std::move(document); }
 
   // Creates `dir`, runs gnuplot for every figure, and writes index.html and
-  // report.json. Throws std::runtime_error when a file cannot be written or
+  // report.json. Throws kinsynth::Error (naming the file) when a file cannot be written or
   // gnuplot fails; existing report files in `dir` are replaced.
   void write(const std::filesystem::path& dir) const;
 

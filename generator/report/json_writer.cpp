@@ -1,9 +1,11 @@
-#include "report/json_writer.hpp"
+#include "error/internal_error.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "report/json_writer.hpp"
 
 namespace kinsynth {
 
@@ -108,7 +110,7 @@ JsonWriter& JsonWriter::null() {
 }
 
 const std::string& JsonWriter::str() const {
-  if (!has_element_.empty()) throw std::logic_error("JSON document has an open object or array");
+  KINSYNTH_ASSERT_INVARIANT(has_element_.empty(), "JSON document has an open object or array");
   return out_;
 }
 

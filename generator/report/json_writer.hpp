@@ -29,7 +29,7 @@ class JsonWriter {
   // `s` as a JSON string literal, quotes and escapes included.
   static std::string quote(std::string_view s);
 
-  // The document; throws std::logic_error when an object or array is open.
+  // The document; an object or array still open is an InternalError.
   const std::string& str() const;
 
  private:

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "error/error.hpp"
+#include "error/internal_error.hpp"
 #include "symbolic/elementary_matrix.hpp"
 #include "symbolic/number.hpp"
 
@@ -25,8 +27,8 @@ std::pair<ex, ex> exact_trig(double angle, const std::string& what) {
   const double quarter = angle / (std::numbers::pi / 2);
   const double k = std::round(quarter);
   if (std::abs(quarter - k) > 1e-12)
-    throw std::invalid_argument("derive: the nominal angle of " + what +
-                                " is not a multiple of 90 deg; its sine and cosine would not be exact");
+    throw InputError("derive: the nominal angle of " + what +
+                     " is not a multiple of 90 deg; its sine and cosine would not be exact");
   const int turn = ((static_cast<int>(k) % 4) + 4) % 4;
   static const int cosines[4] = {1, 0, -1, 0}, sines[4] = {0, 1, 0, -1};
   return {cosines[turn], sines[turn]};
@@ -39,9 +41,9 @@ class Deriver {
   DerivedInformation run() {
     const std::vector<std::size_t> free = model_.free_parameters();
     if (free.size() > options_.max_parameters)
-      throw std::invalid_argument("derive: " + std::to_string(free.size()) + " parameters to estimate, more than " +
-                                  std::to_string(options_.max_parameters) +
-                                  " (the closed-form determinant grows too fast); derive for a smaller model");
+      throw InputError("derive: " + std::to_string(free.size()) + " parameters to estimate, more than " +
+                       std::to_string(options_.max_parameters) +
+                       " (the closed-form determinant grows too fast); derive for a smaller model");
     for (std::size_t p : free) {
       out_.parameters.push_back(model_.parameters[p].name);
       eps_.emplace_back("eps_" + model_.parameters[p].name);
@@ -428,7 +430,7 @@ double evaluate_at_plan(const DerivedInformation& d, const GiNaC::ex& e, const s
     sums[c.symbol] = uv - u * v / static_cast<double>(values.size());
   }
   const GiNaC::ex value = GiNaC::evalf(e.subs(sums).subs(numbers));
-  if (!GiNaC::is_a<GiNaC::numeric>(value)) throw std::invalid_argument("evaluate_at_plan: the expression has free symbols left");
+  KINSYNTH_ASSERT_INVARIANT(GiNaC::is_a<GiNaC::numeric>(value), "evaluate_at_plan: the expression has free symbols left");
   return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
 }
 

@@ -67,7 +67,7 @@ struct DerivedInformation {
   std::vector<OptimalityCondition> conditions;
 };
 
-// Throws std::invalid_argument for a model with more than max_parameters
+// Throws InputError for a model with more than max_parameters
 // non-fixed parameters, or a non-zero nominal angle that is not a multiple
 // of 90 degrees (its sine and cosine would be inexact).
 DerivedInformation derive_information(const Model& model, const InformationOptions& options);

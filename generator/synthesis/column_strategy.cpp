@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "synthesis/synthesis_error.hpp"
+
 namespace kinsynth {
 namespace {
 
@@ -18,7 +20,7 @@ StrategyStep step_of_letter(char c, std::string_view text, std::size_t at) {
     case 'L': return StrategyStep::LeftToRight;
     case 'R': return StrategyStep::RightToLeft;
     default:
-      throw std::invalid_argument(fmt::format(
+      throw SynthesisError(fmt::format(
           "strategy '{}': unknown letter '{}' at position {} (expected J, B, T, L or R, "
           "optionally after the keyword Base)",
           text, c, at + 1));
@@ -49,7 +51,7 @@ ColumnStrategy parse_column_strategy(std::string_view text) {
   for (; at < text.size(); ++at) {
     const StrategyStep step = step_of_letter(text[at], text, at);
     if (std::find(s.steps.begin(), s.steps.end(), step) != s.steps.end())
-      throw std::invalid_argument(fmt::format("strategy '{}': letter '{}' given twice", text, text[at]));
+      throw SynthesisError(fmt::format("strategy '{}': letter '{}' given twice", text, text[at]));
     has_joints = has_joints || step == StrategyStep::Joints;
     s.steps.push_back(step);
   }

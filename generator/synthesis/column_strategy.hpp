@@ -31,7 +31,7 @@ struct ColumnStrategy {
 // behaves as if it began with J, because joint factors are kept whenever the
 // strategy does not say otherwise (the paper's table keeps every joint in its
 // L and R rows). Columns left over after the last letter are taken left to
-// right. Throws std::invalid_argument naming the offending character.
+// right. Throws SynthesisError naming the offending character.
 ColumnStrategy parse_column_strategy(std::string_view text);
 
 // Column indices of `jacobian` (built on `model`) in the order the strategy

@@ -1,14 +1,15 @@
 // A model or a request the synthesis cannot serve (e.g. the rules method on
-// axes that are neither parallel nor perpendicular); main() reports it.
+// axes that are neither parallel nor perpendicular, an unknown column
+// strategy); main() reports it.
 #pragma once
 
-#include <stdexcept>
+#include "error/error.hpp"
 
 namespace kinsynth {
 
-class SynthesisError : public std::runtime_error {
+class SynthesisError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace kinsynth

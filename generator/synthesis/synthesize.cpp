@@ -63,12 +63,7 @@ std::vector<Elimination> eliminate_dependent(const AggregatedJacobian& a, const 
 std::vector<Elimination> by_columns(const Model& complete, const MeasurementSpec& measurement,
                                     const SynthesisOptions& options, std::string& applied,
                                     SelectionEvidence& evidence) {
-  ColumnStrategy strategy;
-  try {
-    strategy = parse_column_strategy(options.strategy);
-  } catch (const std::invalid_argument& e) {
-    throw SynthesisError(e.what());
-  }
+  const ColumnStrategy strategy = parse_column_strategy(options.strategy);
   if (strategy.text.starts_with("Base") && !is_relative(measurement.kind))
     throw SynthesisError("strategy '" + strategy.text +
                          "': the keyword Base names the measuring frame of a relative measurement; "

@@ -47,7 +47,7 @@ struct SynthesisResult {
 };
 
 // Throws SynthesisError (rules on oblique axes, bad strategy, a reduction
-// whose rank proof fails) or std::invalid_argument (sampling).
+// whose rank proof fails) or InputError (sampling).
 SynthesisResult synthesize(const Model& nominal, const MeasurementSpec& measurement,
                            const SynthesisOptions& options);
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analysis/aggregated_jacobian.hpp"
+#include "error/error.hpp"
 #include "kinematics/block_decomposition.hpp"
 #include "analysis/complete_model.hpp"
 #include "analysis_fixtures.hpp"
@@ -124,17 +125,17 @@ TEST_CASE("too few samples and collapsed joint limits are refused with the offen
   try {
     aggregated_jacobian(model, {MeasurementKind::Pose, std::nullopt}, {20, 1});
     FAIL("expected an error");
-  } catch (const std::invalid_argument& e) {
+  } catch (const kinsynth::InputError& e) {
     CHECK(std::string(e.what()).find("too few samples: m = 20") != std::string::npos);
   }
-  CHECK_THROWS_AS(aggregated_jacobian(model, {MeasurementKind::Pose, std::nullopt}, {-5, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(aggregated_jacobian(model, {MeasurementKind::Pose, std::nullopt}, {-5, 1}), kinsynth::InputError);
 
   Model collapsed = model;
   collapsed.joints[2].lower = collapsed.joints[2].upper = 0.4;
   try {
     aggregated_jacobian(collapsed, {MeasurementKind::Pose, std::nullopt}, {});
     FAIL("expected an error");
-  } catch (const std::invalid_argument& e) {
+  } catch (const kinsynth::InputError& e) {
     CHECK(std::string(e.what()).find("joint q3") != std::string::npos);
   }
 }

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "estimation/axis_experiment.hpp"
+#include "error/error.hpp"
 #include "estimation/simulation.hpp"
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
@@ -59,7 +60,7 @@ TEST_CASE("a measurement that moves two joints is refused by number") {
   obs.configurations(1, 2) = 0.3;
   obs.measured = Eigen::MatrixXd::Zero(3, 4);
   CHECK_THROWS_WITH_AS(identify_axes(nominal, obs), doctest::Contains("measurement 3 moves both q1 and q2"),
-                       std::invalid_argument);
+                       kinsynth::InputError);
 }
 
 TEST_CASE("a model without joints is refused, not dereferenced") {
@@ -67,7 +68,7 @@ TEST_CASE("a model without joints is refused, not dereferenced") {
   Observations obs;
   obs.configurations = Eigen::MatrixXd::Zero(0, 3);
   obs.measured = Eigen::MatrixXd::Zero(3, 3);
-  CHECK_THROWS_WITH_AS(identify_axes(fixed, obs), doctest::Contains("the model has no joints"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(identify_axes(fixed, obs), doctest::Contains("the model has no joints"), kinsynth::InputError);
 }
 
 TEST_CASE("a prismatic joint whose readings do not move the tool point is refused") {
@@ -84,14 +85,14 @@ TEST_CASE("a prismatic joint whose readings do not move the tool point is refuse
   for (Eigen::Index i = 0; i < plan.cols(); ++i)
     if (plan(1, i) != 0) obs.measured.col(i).head<3>() = home;
   CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("the tool point does not move with s"),
-                       std::invalid_argument);
+                       kinsynth::InputError);
   // With noise on the copies the slide seems to move by the noise alone.
   std::normal_distribution<double> noise(0.0, 5e-5);
   for (Eigen::Index i = 0; i < plan.cols(); ++i)
     if (plan(1, i) != 0)
       for (int k = 0; k < 3; ++k) obs.measured(k, i) = home[k] + noise(rng);
   CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("is within the noise of its fit"),
-                       std::invalid_argument);
+                       kinsynth::InputError);
 }
 
 TEST_CASE("an axis through the tool point is not fitted from the noise") {
@@ -102,7 +103,7 @@ TEST_CASE("an axis through the tool point is not fitted from the noise") {
   std::mt19937_64 rng(4);
   const Observations obs = simulate_observations(arm, Measurement::Position, axis_experiment_plan(arm, 6),
                                                  arm.nominal_parameters(), 5e-5, rng);
-  CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("motion with q2"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(identify_axes(arm, obs), doctest::Contains("motion with q2"), kinsynth::InputError);
   // A tool point 10 cm off that axis is found through the same noise.
   const Model offset = parse_model("chain Rz(q1) [Tx]_1 Ry(q2)\nTx1 = 0.3\ntool 0.1 0 0\n");
   const Observations good = simulate_observations(offset, Measurement::Position, axis_experiment_plan(offset, 6),

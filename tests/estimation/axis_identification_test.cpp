@@ -8,6 +8,7 @@
 #include <random>
 
 #include "estimation/axis_identification.hpp"
+#include "error/error.hpp"
 #include "kinematics/forward.hpp"
 #include "parse/parser.hpp"
 
@@ -102,10 +103,10 @@ TEST_CASE("axis identification rejects unusable readings") {
   AxisObservations obs;
   obs.q = {0.1, 0.1};
   obs.points = Eigen::Matrix3Xd::Zero(3, 2);
-  CHECK_THROWS_AS(identify_axis(obs), std::invalid_argument);
+  CHECK_THROWS_AS(identify_axis(obs), kinsynth::InputError);
   obs.q = {0.1, 0.1, 0.1};
   obs.points = Eigen::Matrix3Xd::Random(3, 3);
-  CHECK_THROWS_AS(identify_axis(obs), std::invalid_argument);
+  CHECK_THROWS_AS(identify_axis(obs), kinsynth::InputError);
 }
 
 TEST_CASE("two distinct readings cannot fix a revolute axis") {
@@ -113,5 +114,5 @@ TEST_CASE("two distinct readings cannot fix a revolute axis") {
   obs.q = {-1.0, 1.0, -1.0, 1.0};
   obs.points.resize(3, 4);
   for (int i = 0; i < 4; ++i) obs.points.col(i) = Eigen::Vector3d(std::cos(obs.q[static_cast<std::size_t>(i)]), std::sin(obs.q[static_cast<std::size_t>(i)]), 0);
-  CHECK_THROWS_WITH_AS(identify_axis(obs), doctest::Contains("three distinct readings"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(identify_axis(obs), doctest::Contains("three distinct readings"), kinsynth::InputError);
 }

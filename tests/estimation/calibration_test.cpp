@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "analysis/rank.hpp"
+#include "error/error.hpp"
 #include "estimation/calibration.hpp"
 #include "estimation/simulation.hpp"
 #include "estimation/validation.hpp"
@@ -220,7 +221,7 @@ TEST_CASE("estimation never claims what it did not reach") {
       EstimationSummary s;
       try {
         s = estimate_parameters(m, Measurement::Position, obs);
-      } catch (const std::invalid_argument& e) {
+      } catch (const kinsynth::InputError& e) {
         CHECK(std::string(e.what()).find("not identifiable") != std::string::npos);
         ++refused;
         continue;

@@ -5,6 +5,8 @@
 #include <random>
 
 #include "estimation/axis_radius.hpp"
+#include "error/error.hpp"
+#include "error/internal_error.hpp"
 #include "estimation/estimate_uncertainty.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
@@ -60,7 +62,7 @@ TEST_CASE("no uncertainty from as many values as parameters") {
   s.parameters = m.nominal_parameters();
   s.estimated = m.free_parameters();
   CHECK_THROWS_WITH_AS(estimate_uncertainty(m, Measurement::Position, obs, s), doctest::Contains("cannot determine"),
-                       std::invalid_argument);
+                       kinsynth::InputError);
 }
 
 TEST_CASE("the radius of eq. (25) is the tool point's distance from the axis") {
@@ -73,5 +75,5 @@ TEST_CASE("the radius of eq. (25) is the tool point's distance from the axis") {
   CHECK(tool_point_axis_radius(m, 1, q) == doctest::Approx(0.2).epsilon(1e-12));
   CHECK(tool_point_axis_radius(m, 0, q) ==
         doctest::Approx(std::sqrt(0.3 * 0.3 + 0.2 * 0.2 + 2 * 0.3 * 0.2 * std::cos(1.1))).epsilon(1e-12));
-  CHECK_THROWS_AS(tool_point_axis_radius(m, 2, q), std::out_of_range);
+  CHECK_THROWS_AS(tool_point_axis_radius(m, 2, q), kinsynth::InternalError);
 }

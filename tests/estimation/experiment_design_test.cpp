@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "error/error.hpp"
 #include "estimation/experiment_design.hpp"
 
 using namespace kinsynth;
@@ -108,8 +109,8 @@ TEST_CASE("product plans enumerate every combination") {
 }
 
 TEST_CASE("bad plan requests are refused") {
-  CHECK_THROWS_AS(optimal_axis_readings(JointType::Revolute, 1, -1, 1), std::invalid_argument);
-  CHECK_THROWS_AS(uniform_axis_readings(JointType::Revolute, 5, 1, 1), std::invalid_argument);
+  CHECK_THROWS_AS(optimal_axis_readings(JointType::Revolute, 1, -1, 1), kinsynth::InputError);
+  CHECK_THROWS_AS(uniform_axis_readings(JointType::Revolute, 5, 1, 1), kinsynth::InputError);
 }
 
 TEST_CASE("over a full turn or more the uniform readings are distinct angles") {
@@ -153,7 +154,7 @@ TEST_CASE("a product plan larger than its limit is refused before it is built") 
   CHECK_FALSE(product_plan_size({2, 3, 4}, 23).has_value());
   CHECK(product_plan_size({}, 10) == std::optional<Eigen::Index>(1));
   const std::vector<std::vector<double>> big(7, std::vector<double>(1000, 0.0));
-  CHECK_THROWS_WITH_AS(product_plan(big), doctest::Contains("more than 1000000 configurations"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(product_plan(big), doctest::Contains("more than 1000000 configurations"), kinsynth::InputError);
   CHECK(product_plan({{1, 2}, {3, 4}}, 4).cols() == 4);
-  CHECK_THROWS_AS(product_plan({{1, 2}, {3, 4}}, 3), std::invalid_argument);
+  CHECK_THROWS_AS(product_plan({{1, 2}, {3, 4}}, 3), kinsynth::InputError);
 }

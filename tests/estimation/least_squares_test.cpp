@@ -5,6 +5,7 @@
 #include <random>
 
 #include "estimation/experiment_design.hpp"
+#include "error/error.hpp"
 #include "estimation/least_squares.hpp"
 #include "estimation/simulation.hpp"
 #include "kinematics/forward.hpp"
@@ -64,7 +65,7 @@ TEST_CASE("an unidentifiable parameter set is refused with a reason") {
   const Eigen::MatrixXd plan = product_plan({{-1.0, 0.0, 1.0}, {-1.0, 0.5, 2.0}});
   CHECK_THROWS_WITH_AS(estimate_parameters(m, Measurement::Position,
                                            noise_free(m, Measurement::Position, plan, m.nominal_parameters())),
-                       doctest::Contains("not identifiable"), std::invalid_argument);
+                       doctest::Contains("not identifiable"), kinsynth::InputError);
 }
 
 TEST_CASE("the covariance predicts the spread of noisy estimates") {

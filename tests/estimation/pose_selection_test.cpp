@@ -11,6 +11,7 @@
 
 #include "analysis/aggregated_jacobian.hpp"
 #include "analysis/joint_sampling.hpp"
+#include "error/error.hpp"
 #include "estimation/plan_quality.hpp"
 #include "estimation/pose_selection.hpp"
 #include "parse/parser.hpp"
@@ -142,12 +143,12 @@ TEST_CASE("impossible selections are refused") {
   const Eigen::VectorXd scale = reference_column_scale(J, 3);
   PoseSelectionOptions o;
   o.poses = 11;
-  CHECK_THROWS_AS(select_poses(J, 3, scale, o), std::invalid_argument);  // 10 candidates
+  CHECK_THROWS_AS(select_poses(J, 3, scale, o), kinsynth::InputError);  // 10 candidates
   o.poses = 1;
-  CHECK_THROWS_AS(select_poses(J, 3, scale, o), std::invalid_argument);  // 3 values for 4 unknowns
+  CHECK_THROWS_AS(select_poses(J, 3, scale, o), kinsynth::InputError);  // 3 values for 4 unknowns
   Eigen::MatrixXd zero = J;
   zero.col(2).setZero();
-  CHECK_THROWS_AS(reference_column_scale(zero, 3), std::invalid_argument);
+  CHECK_THROWS_AS(reference_column_scale(zero, 3), kinsynth::InputError);
   CHECK_FALSE(parse_design_criterion("x").has_value());
   CHECK(parse_design_criterion("e") == DesignCriterion::E);
 }

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "error/internal_error.hpp"
 #include "report/json_writer.hpp"
 
 using namespace kinsynth;
@@ -25,5 +26,5 @@ TEST_CASE("doubles are written in a form that reads back exactly") {
 TEST_CASE("an unfinished document is refused") {
   JsonWriter w;
   w.begin_object();
-  CHECK_THROWS_AS((void)w.str(), std::logic_error);
+  CHECK_THROWS_AS((void)w.str(), kinsynth::InternalError);
 }

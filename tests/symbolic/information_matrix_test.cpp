@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "kinematics/jacobian.hpp"
+#include "error/error.hpp"
 #include "parse/parser.hpp"
 #include "symbolic/information_matrix.hpp"
 
@@ -193,7 +194,7 @@ TEST_CASE("without the normalisation the planar determinant differs from (31) by
 
 TEST_CASE("derive refuses models it cannot write in closed form") {
   const Model big = parse_model("chain [Tx Ty Tz Rx Ry Rz]_0 Rz(q1) [Tx Ty Rx Ry]_1 Rz(q2) [Tx Ty Rx Ry]_2\n", "big");
-  CHECK_THROWS_AS(derive_information(big, {}), std::invalid_argument);
+  CHECK_THROWS_AS(derive_information(big, {}), kinsynth::InputError);
   const Model oblique = parse_model("chain [Tx]_0 Rx(30deg) Rz(q1) [Tx]_1\nTx1 = 1 m\n", "oblique");
-  CHECK_THROWS_AS(derive_information(oblique, {}), std::invalid_argument);
+  CHECK_THROWS_AS(derive_information(oblique, {}), kinsynth::InputError);
 }

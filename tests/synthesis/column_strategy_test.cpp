@@ -23,8 +23,8 @@ TEST_CASE("a strategy without J takes the joints first") {
 
 TEST_CASE("bad strategies are refused with the offending letter") {
   CHECK_THROWS_WITH_AS(parse_column_strategy("BXL"), doctest::Contains("unknown letter 'X' at position 2"),
-                       std::invalid_argument);
-  CHECK_THROWS_WITH_AS(parse_column_strategy("LL"), doctest::Contains("'L' given twice"), std::invalid_argument);
+                       SynthesisError);
+  CHECK_THROWS_WITH_AS(parse_column_strategy("LL"), doctest::Contains("'L' given twice"), SynthesisError);
   SynthesisOptions o;
   o.method = SynthesisMethod::Columns;
   o.strategy = "Base L";
