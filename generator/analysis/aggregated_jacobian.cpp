@@ -88,10 +88,8 @@ AggregatedJacobian aggregated_jacobian_at(const Model& nominal, const Measuremen
   // Reused for every sample, so that filling J does not allocate per sample.
   KinematicsWorkspace ws;
   Eigen::MatrixXd all_params(rows, static_cast<Eigen::Index>(model.parameter_count()));
-  Eigen::VectorXd q(static_cast<Eigen::Index>(model.dof()));
   for (Eigen::Index s = 0; s < m; ++s) {
-    q = a.configurations.col(s);
-    identification_jacobian(model, q, params, observed, all_params, ws);
+    identification_jacobian(model, a.configurations.col(s), params, observed, all_params, ws);
     auto block = a.J.middleRows(s * rows, rows);
     for (std::size_t c = 0; c < free.size(); ++c)
       block.col(static_cast<Eigen::Index>(c)) = all_params.col(static_cast<Eigen::Index>(free[c]));

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "kinematics/forward.hpp"
 #include "model/model.hpp"
 
 namespace kinsynth {
@@ -23,20 +24,22 @@ struct KinematicsWorkspace {
   std::vector<Eigen::Isometry3d> frames;
 };
 
+// `q` has dof() entries and `params` parameter_count() entries (see
+// VectorIn: a column of a matrix is taken in place); wrong sizes, of the
+// inputs or of `out`, throw InternalError.
+
 // J_out_params: one column per parameter of the model, in Model::parameters
 // order (fixed parameters included: callers select the columns they need).
 // `out` must be measurement_rows(m) x parameter_count().
-void identification_jacobian(const Model& model, const Eigen::VectorXd& q,
-                             const Eigen::VectorXd& params, Measurement m,
+void identification_jacobian(const Model& model, const VectorIn& q, const VectorIn& params, Measurement m,
                              Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws);
-Eigen::MatrixXd identification_jacobian(const Model& model, const Eigen::VectorXd& q,
-                                        const Eigen::VectorXd& params, Measurement m);
+Eigen::MatrixXd identification_jacobian(const Model& model, const VectorIn& q, const VectorIn& params,
+                                        Measurement m);
 
 // J_out_q: one column per joint. `out` must be measurement_rows(m) x dof().
-void joint_jacobian(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& params,
-                    Measurement m, Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws);
-Eigen::MatrixXd joint_jacobian(const Model& model, const Eigen::VectorXd& q,
-                               const Eigen::VectorXd& params, Measurement m);
+void joint_jacobian(const Model& model, const VectorIn& q, const VectorIn& params, Measurement m,
+                    Eigen::Ref<Eigen::MatrixXd> out, KinematicsWorkspace& ws);
+Eigen::MatrixXd joint_jacobian(const Model& model, const VectorIn& q, const VectorIn& params, Measurement m);
 
 // The measured quantity g(f(q, params)): tool-point position, and for Pose
 // the end-frame rotation as well.
@@ -44,7 +47,6 @@ struct MeasuredPose {
   Eigen::Vector3d position;
   Eigen::Matrix3d rotation;
 };
-MeasuredPose measured_pose(const Model& model, const Eigen::VectorXd& q,
-                           const Eigen::VectorXd& params);
+MeasuredPose measured_pose(const Model& model, const VectorIn& q, const VectorIn& params);
 
 }  // namespace kinsynth
