@@ -19,6 +19,7 @@
 #include "cli/output_file.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
+#include "error/error.hpp"
 #include "estimation/calibration.hpp"
 #include "io/measurement_file.hpp"
 #include "estimation/validation.hpp"
@@ -88,7 +89,7 @@ ValidationRecord validation_of(const Model& nominal, const CalibrationResult& r,
                                const std::string& what) {
   try {
     return {what, validate_model(nominal, r.kind, data), validate_model(r.calibrated, r.kind, data)};
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CommandError(what + ": " + e.what());
   }
 }
@@ -127,7 +128,7 @@ void run(const IdentifyOptions& o) {
   CalibrationResult r;
   try {
     r = calibrate(model, kind, fit_data, options);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CommandError(std::string(e.what()) + "; reduce the model first (kinsynth synthesize --measure " +
                        std::string(measurement_name(kind)) + ") or measure more varied configurations");
   }

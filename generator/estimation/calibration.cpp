@@ -6,10 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "error/error.hpp"
 #include "estimation/point_registration.hpp"
 #include "estimation/robust_scale.hpp"
 #include "kinematics/forward.hpp"
-#include "model/model_builder.hpp"
+#include "model/model_error.hpp"
 
 namespace kinsynth {
 
@@ -108,7 +109,7 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
           "the measured points spread {:.4g} times as far as the model's: the measurement file's units may be wrong "
           "(values without a unit are metres; write 412.5mm, or convert the file)",
           scale));
-  } catch (const std::invalid_argument&) {
+  } catch (const InputError&) {
     // Too few or non-finite points: the estimation below says what is wrong.
   }
   runtime::IdentificationOptions plain = options.solver;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "error/error.hpp"
+
 namespace kinsynth {
 
 namespace {
@@ -24,14 +26,14 @@ double chi_square_quantile(int d, double z) {
 }
 
 RobustScale robust_scale(const Eigen::MatrixXd& residuals) {
-  if (residuals.size() == 0) throw std::invalid_argument("no residuals to estimate the loss scale from");
+  if (residuals.size() == 0) throw InputError("no residuals to estimate the loss scale from");
   std::vector<double> values(residuals.data(), residuals.data() + residuals.size());
   const double centre = median(values);
   for (double& v : values) v = std::abs(v - centre);
   RobustScale s;
   s.sigma = 1.482602218505602 * median(values);
   if (!(s.sigma > 0) || !std::isfinite(s.sigma))
-    throw std::invalid_argument("the residuals have no spread to estimate the loss scale from; give --loss-scale");
+    throw InputError("the residuals have no spread to estimate the loss scale from; give --loss-scale");
   // z = Phi^-1(0.95).
   s.scale = s.sigma * std::sqrt(chi_square_quantile(static_cast<int>(residuals.rows()), 1.6448536269514722));
   return s;

@@ -21,7 +21,7 @@ struct RobustScale {
 };
 
 // From residuals with one measurement per column (d = rows). Throws
-// std::invalid_argument when there are none or they are all equal.
+// InputError when there are none or they are all equal.
 RobustScale robust_scale(const Eigen::MatrixXd& residuals);
 
 // The p-quantile of chi-square with d degrees of freedom for the normal
