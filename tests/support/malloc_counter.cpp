@@ -18,7 +18,14 @@ long allocations = 0;
 #if defined(KINSYNTH_ADDRESS_SANITIZER)
 // AddressSanitizer owns malloc and operator new; replacing them would stop
 // it at start-up. Its allocator reports every allocation to a hook instead.
+// clang ships the declaration in a header; GCC's runtime has the function
+// but not the header, so it is declared here when the header is missing.
+#if __has_include(<sanitizer/allocator_interface.h>)
 #include <sanitizer/allocator_interface.h>
+#else
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+#endif
 namespace {
 void count_allocation(const volatile void*, std::size_t) { ++allocations; }
 const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
