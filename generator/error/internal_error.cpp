@@ -13,14 +13,14 @@ std::string_view source_path(std::string_view file) {
 }
 
 std::string internal_message(const std::string& condition, const std::string& message,
-                             const std::source_location& where) {
-  return "internal error at " + std::string(source_path(where.file_name())) + ":" + std::to_string(where.line()) +
-         " in " + where.function_name() + ": " + message + " (" + condition + " does not hold)";
+                             const SourcePlace& where) {
+  return "internal error at " + std::string(source_path(where.file)) + ":" + std::to_string(where.line) + " in " +
+         where.function + ": " + message + " (" + condition + " does not hold)";
 }
 
 }  // namespace
 
-InternalError::InternalError(const std::string& condition, const std::string& message, std::source_location where)
+InternalError::InternalError(const std::string& condition, const std::string& message, SourcePlace where)
     : Error(internal_message(condition, message, where)), where_(where) {}
 
 std::string InternalError::diagnostic() const {

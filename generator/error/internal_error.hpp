@@ -9,19 +9,25 @@
 // The message is evaluated only when the condition fails.
 #pragma once
 
-#include <source_location>
 #include <string>
 
 #include "error/error.hpp"
 
 namespace kinsynth {
 
+// Where an invariant is checked. std::source_location would do, but the
+// clang 14 of the fuzz and sanitizer builds cannot compile libstdc++'s.
+struct SourcePlace {
+  const char* file;
+  int line;
+  const char* function;
+};
+
 class InternalError : public Error {
  public:
-  InternalError(const std::string& condition, const std::string& message,
-                std::source_location where = std::source_location::current());
+  InternalError(const std::string& condition, const std::string& message, SourcePlace where);
 
-  const std::source_location& where() const noexcept { return where_; }
+  const SourcePlace& where() const noexcept { return where_; }
 
   // "kinsynth: internal error at FILE:LINE in FUNCTION: ..., please report".
   std::string diagnostic() const override;
@@ -29,12 +35,13 @@ class InternalError : public Error {
   int exit_status() const noexcept override { return 3; }
 
  private:
-  std::source_location where_;
+  SourcePlace where_;
 };
 
 }  // namespace kinsynth
 
 #define KINSYNTH_ASSERT_INVARIANT(condition, message)                                                   \
   do {                                                                                                  \
-    if (!(condition)) throw ::kinsynth::InternalError(#condition, (message), std::source_location::current()); \
+    if (!(condition))                                                                                   \
+      throw ::kinsynth::InternalError(#condition, (message), ::kinsynth::SourcePlace{__FILE__, __LINE__, __func__}); \
   } while (false)
