@@ -12,7 +12,9 @@ target_link_libraries(test_runtime PRIVATE kinsynth::runtime)
 
 # Its own program: it replaces the global allocation functions and makes
 # Eigen report every heap allocation.
+# Also on the checked-in generated PUMA-560 header, which takes the batch path.
 kinsynth_test(test_runtime_allocations allocation_test.cpp allocation_counter.cpp)
+target_include_directories(test_runtime_allocations PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(test_runtime_allocations PRIVATE kinsynth::runtime)
 
 # The same on code written by `kinsynth generate` at build time.
@@ -21,7 +23,8 @@ if(COMMAND kinsynth_add_model)
     MODEL ${CMAKE_CURRENT_SOURCE_DIR}/paper_reduced_model.kin MEASURE pose AS_WRITTEN NAME paper_reduced)
   kinsynth_add_model(runtime_planar2r_model
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
-  kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
+  kinsynth_test(test_runtime_generated main.cpp generated_model_identification_test.cpp batch_normal_equations_test.cpp)
+  target_include_directories(test_runtime_generated PRIVATE ${PROJECT_SOURCE_DIR}/generated)
   target_link_libraries(test_runtime_generated PRIVATE
     kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
 endif()

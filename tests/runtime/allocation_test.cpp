@@ -20,6 +20,8 @@ inline void note_eigen_check(bool ok) { failed_eigen_checks += ok ? 0 : 1; }
 #include "allocation_counter.hpp"
 #include "kinsynth/runtime/runtime.hpp"
 #include "planar2r_closed_form.hpp"
+#include "puma560_pose.hpp"
+#include "puma560_position.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace kinsynth {
@@ -60,6 +62,12 @@ TEST_CASE("identification and covariance allocate nothing") {
   check_no_allocation<testing::Planar2rPosition>(16);
   check_no_allocation<testing::Planar2rPosition>(1000);
   check_no_allocation<testing::Planar2rPose>(50);
+}
+
+TEST_CASE("on generated code, through the prepared batch path, identification allocates nothing") {
+  check_no_allocation<generated::puma560_position::Kinematics>(13);
+  check_no_allocation<generated::puma560_position::Kinematics>(1000);
+  check_no_allocation<generated::puma560_pose::Kinematics>(50);
 }
 
 TEST_CASE("the probes work: an Eigen allocation is noticed") {

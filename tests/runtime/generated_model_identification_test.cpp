@@ -4,7 +4,6 @@
 // simulated at perturbed parameters are fitted from the nominal values; the
 // estimate must match the truth to 1e-9 (see identification_test.cpp for
 // why), which also confirms the paper's count: J_a has full rank 14.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <random>

@@ -4,9 +4,7 @@
 // J_a^T J_a and J_a^T phi_a, which are summed one measurement at a time.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/QR>
 
 #include "kinsynth/runtime/kinematics_traits.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
@@ -23,12 +21,18 @@ struct IdentificationWorkspace {
 
   // Measurements are folded into J^T J `batch` at a time: one rank-24
   // update runs 2.3 times faster per measurement than eight rank-3 updates
-  // (measured on the 25 parameters of the PUMA-560 position model).
+  // (measured on the 25 parameters of the PUMA-560 position model). It is
+  // also the block the generated batch functions vectorise over.
   static constexpr int batch = 8;
   static constexpr int batch_rows = batch * measurement_size;
 
   // One measurement.
   Eigen::Matrix<double, measurement_size, 1> measured, predicted, residual;
+  // A batch of measurements as the generated batch functions read and write
+  // them: joint values (a copy only when the caller's columns are not
+  // contiguous) and predictions, one column per measurement.
+  Eigen::Matrix<double, K::dof, batch> q_batch;
+  Eigen::Matrix<double, measurement_size, batch> predicted_batch;
   // The Jacobians and residuals of a batch, stacked; measurement k writes
   // rows k * measurement_size onwards.
   Eigen::Matrix<double, batch_rows, parameter_count, jacobian_storage> J_batch;
@@ -36,10 +40,9 @@ struct IdentificationWorkspace {
 
   // The solver's own storage (normal equations, steps, covariance).
   SolverWorkspace<parameter_count> solver;
-  // The triangular factor R of J_a, built batch by batch: the QR of
-  // [R; J_batch] gives the next R (information_factor.hpp).
-  Eigen::Matrix<double, parameter_count + batch_rows, parameter_count> stacked;
-  Eigen::HouseholderQR<Eigen::Matrix<double, parameter_count + batch_rows, parameter_count>> qr;
+  // The row of J_a being folded into the triangular factor R by Givens
+  // rotations (information_factor.hpp).
+  Eigen::Matrix<double, 1, parameter_count> factor_row;
 };
 
 }  // namespace kinsynth::runtime

@@ -4,12 +4,14 @@
 // by the iterated linearised step of eq. 19.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "kinsynth/runtime/identification_options.hpp"
 #include "kinsynth/runtime/identification_summary.hpp"
 #include "kinsynth/runtime/information_factor.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
+#include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/normal_equations.hpp"
 
 namespace kinsynth::runtime {
@@ -47,11 +49,13 @@ class GeneratedModelProblem {
   }
 
   long first_nonfinite_measurement(const Vector& x) {
-    for (Eigen::Index i = 0; i < q_.cols(); ++i) {
-      K::template measure<double>(q_.col(i).data(), x.data(), ws_.predicted.data(), nullptr);
-      ws_.measured = g_.col(i);
-      measurement_residual(ws_.measured, ws_.predicted, ws_.residual);
-      if (!std::isfinite(ws_.residual.squaredNorm())) return static_cast<long>(i);
+    const auto prepared = PreparedParameters<K>::make(x.data());
+    for (Eigen::Index start = 0; start < q_.cols(); start += ws_.batch) {
+      const int count = static_cast<int>(std::min<Eigen::Index>(ws_.batch, q_.cols() - start));
+      detail::measure_batch_of<K>(q_, start, count, prepared, ws_, true, false);
+      for (int k = 0; k < count; ++k) {
+        if (!std::isfinite(detail::batch_residual<K>(g_, start + k, k, ws_))) return static_cast<long>(start + k);
+      }
     }
     return -1;
   }

@@ -1,45 +1,68 @@
 // The triangular factor R of the aggregated Jacobian J_a (R^T R = J_a^T J_a)
-// of a generated model, built batch by batch with fixed-size Householder QR
-// steps, so that the rank rule sees J_a's singular values to full precision
-// (forming J_a^T J_a would square its condition) and nothing is allocated.
+// of a generated model, built row by row with Givens rotations, so that the
+// rank rule sees J_a's singular values to full precision (forming J_a^T J_a
+// would square its condition) and nothing is allocated. Folding a row into
+// R costs O(p^2), where a Householder QR of [R; batch] would refactor R
+// itself for every batch; and it needs no blocked QR, whose matrix kernels
+// dominated the compile time of a translation unit using the runtime.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "kinsynth/runtime/identification_workspace.hpp"
-#include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/robust_loss.hpp"
 
 namespace kinsynth::runtime {
 
 namespace detail {
 
+// Folds the first `rows` rows of ws.J_batch into the upper-triangular R:
+// [R; B] = Q [R'; 0] with Q a product of Givens rotations, so R'^T R' =
+// R^T R + B^T B. Each rotation is taken with a scaled hypotenuse, which
+// neither overflows nor underflows for any finite entries.
+template <GeneratedKinematics K>
+void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int rows, ParameterMatrix<K>& R) {
+  constexpr int p = K::parameter_count;
+  for (int i = 0; i < rows; ++i) {
+    ws.factor_row = ws.J_batch.row(i);
+    for (int k = 0; k < p; ++k) {
+      const double b = ws.factor_row[k];
+      if (b == 0.0) continue;
+      const double a = R(k, k);
+      const double scale = std::max(std::abs(a), std::abs(b));
+      const double r = scale * std::sqrt((a / scale) * (a / scale) + (b / scale) * (b / scale));
+      const double c = a / r, s = b / r;
+      R(k, k) = r;
+      for (int j = k + 1; j < p; ++j) {
+        const double x = R(k, j), y = ws.factor_row[j];
+        R(k, j) = c * x + s * y;
+        ws.factor_row[j] = c * y - s * x;
+      }
+    }
+  }
+}
+
 // R of the Jacobian whose measurement i's rows are scaled by
-// root_weight(i) (called after measurement i is evaluated into ws).
+// root_weight(i, k), called once measurement i is evaluated into column
+// (row block) k of the batch.
 template <GeneratedKinematics K, class RootWeight>
 void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
-                             IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R, RootWeight&& root_weight) {
-  constexpr int p = K::parameter_count;
+                             IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R, bool with_prediction,
+                             RootWeight&& root_weight) {
   constexpr int m = K::measurement_size;
   R.setZero();
-  int filled = 0;
-  const auto fold = [&] {
-    ws.stacked.template topRows<p>() = R;
-    ws.stacked.template bottomRows<IdentificationWorkspace<K>::batch_rows>() = ws.J_batch;
-    if (filled < ws.batch)
-      ws.stacked.bottomRows(static_cast<Eigen::Index>(ws.batch - filled) * m).setZero();
-    ws.qr.compute(ws.stacked);
-    R = ws.qr.matrixQR().template topRows<p>().template triangularView<Eigen::Upper>();
-    filled = 0;
-  };
-  for (Eigen::Index i = 0; i < q.cols(); ++i) {
-    K::template measure<double>(q.col(i).data(), params.data(), ws.predicted.data(),
-                                ws.J_batch.data() + static_cast<Eigen::Index>(filled) * m * p);
-    const double root = root_weight(i);
-    if (root != 1.0) ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(filled) * m) *= root;
-    if (++filled == ws.batch) fold();
+  const auto prepared = PreparedParameters<K>::make(params.data());
+  for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
+    const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
+    measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction, true);
+    for (int k = 0; k < filled; ++k) {
+      const double root = root_weight(start + k, k);
+      if (root != 1.0) ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(k) * m) *= root;
+    }
+    fold_rows_into_factor<K>(ws, filled * m, R);
   }
-  if (filled > 0) fold();
 }
 
 }  // namespace detail
@@ -48,7 +71,7 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
 template <GeneratedKinematics K>
 void evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
-  detail::fold_information_factor<K>(q, params, ws, R, [](Eigen::Index) { return 1.0; });
+  detail::fold_information_factor<K>(q, params, ws, R, false, [](Eigen::Index, int) { return 1.0; });
 }
 
 // R with R^T R = J_a^T W J_a at the weights of `loss` on the measurements;
@@ -59,10 +82,8 @@ double evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q,
                                    const ParameterVector<K>& params, const RobustLoss& loss,
                                    IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
   double weighted_squares = 0.0;
-  detail::fold_information_factor<K>(q, params, ws, R, [&](Eigen::Index i) {
-    ws.measured = g_measured.col(i);
-    measurement_residual(ws.measured, ws.predicted, ws.residual);
-    const double s = ws.residual.squaredNorm();
+  detail::fold_information_factor<K>(q, params, ws, R, true, [&](Eigen::Index i, int k) {
+    const double s = detail::batch_residual<K>(g_measured, i, k, ws);
     const double w = loss(s).weight;
     weighted_squares += w * s;
     return loss.is_squared() ? 1.0 : std::sqrt(w);

@@ -26,6 +26,47 @@ concept GeneratedKinematics =
       K::template measure<double>(q, params, g, J);
     } && (K::measurement_size == 3 || K::measurement_size == 6) && K::dof > 0 && K::parameter_count > 0;
 
+// A generated header's prepared, batched path: prepare(params) once per
+// parameter vector, then measure_batch(count, q, prepared, g, J_g_params)
+// for `count` poses stored one after the other (q: count x dof, g: count x
+// measurement_size, J_g_params: count row-major blocks).
+template <class K>
+concept PreparedBatchKinematics =
+    GeneratedKinematics<K> && requires(int count, const double* q, const double* params, double* g, double* J) {
+      K::template prepare<double>(params);
+      K::template measure_batch<double>(count, q, K::template prepare<double>(params), g, J);
+    };
+
+// What the runtime evaluates a parameter vector through: the generated
+// Prepared<double> where the model has one, else the parameters themselves
+// (a hand-written model with only `measure`).
+template <GeneratedKinematics K>
+struct PreparedParameters {
+  using type = const double*;
+  static type make(const double* params) noexcept { return params; }
+};
+template <PreparedBatchKinematics K>
+struct PreparedParameters<K> {
+  using type = typename K::template Prepared<double>;
+  static type make(const double* params) noexcept { return K::template prepare<double>(params); }
+};
+
+// g and J_g_params (either may be nullptr) of `count` consecutive poses,
+// through measure_batch where the model has it, else pose by pose.
+template <GeneratedKinematics K>
+void measure_poses(int count, const double* q, const typename PreparedParameters<K>::type& prepared, double* g,
+                   double* J_g_params) noexcept {
+  if constexpr (PreparedBatchKinematics<K>) {
+    K::template measure_batch<double>(count, q, prepared, g, J_g_params);
+  } else {
+    constexpr int m = K::measurement_size;
+    constexpr int jacobian_size = K::measurement_size * K::parameter_count;
+    for (int k = 0; k < count; ++k)
+      K::template measure<double>(q + k * K::dof, prepared, g != nullptr ? g + k * m : nullptr,
+                                  J_g_params != nullptr ? J_g_params + k * jacobian_size : nullptr);
+  }
+}
+
 // One column per measurement: the joint values it was taken at, and what
 // was measured (tool position, then for pose measurements the rotation
 // vector of the end frame, as the generated `measure` writes g).

@@ -3,23 +3,21 @@
 // squared loss), J^T W J = sum w_i J_i^T J_i and J^T W r = sum w_i J_i^T r_i
 // with w_i = rho'(r_i^T r_i) (robust_loss.hpp). A weighted measurement is
 // folded in as sqrt(w_i) J_i and sqrt(w_i) r_i.
+//
+// The parameters are prepared once per evaluation and the measurements are
+// evaluated a batch at a time by the generated batch path (measure_batch).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "kinsynth/runtime/identification_workspace.hpp"
-#include "kinsynth/runtime/measurement_residual.hpp"
+#include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/robust_loss.hpp"
 
 namespace kinsynth::runtime {
 
 namespace detail {
-
-// Where measurement `slot` of the batch writes its Jacobian rows.
-template <GeneratedKinematics K>
-double* batch_jacobian_rows(IdentificationWorkspace<K>& ws, int slot) {
-  return ws.J_batch.data() + static_cast<Eigen::Index>(slot) * K::measurement_size * K::parameter_count;
-}
 
 // Adds the first `filled` measurements of the batch to J^T J (lower
 // triangle) and, when Jtr is given, to J^T r. Unused rows are zeroed, so
@@ -49,31 +47,25 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
     JtJ->setZero();
     Jtr->setZero();
   }
+  const auto prepared = PreparedParameters<K>::make(params.data());
   double cost = 0.0;
-  int filled = 0;
-  for (Eigen::Index i = 0; i < q.cols(); ++i) {
-    K::template measure<double>(q.col(i).data(), params.data(), ws.predicted.data(),
-                                with_jacobian ? detail::batch_jacobian_rows(ws, filled) : nullptr);
-    ws.measured = g_measured.col(i);
-    measurement_residual(ws.measured, ws.predicted, ws.residual);
-    const LossValue value = loss(ws.residual.squaredNorm());
-    cost += value.rho;
-    if (!with_jacobian) continue;
-    ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(filled) * m) = ws.residual;
-    if (!loss.is_squared()) {
-      const double root_weight = std::sqrt(value.weight);
-      ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(filled) * m) *= root_weight;
-      ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(filled) * m) *= root_weight;
+  for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
+    const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
+    detail::measure_batch_of<K>(q, start, filled, prepared, ws, true, with_jacobian);
+    for (int k = 0; k < filled; ++k) {
+      const LossValue value = loss(detail::batch_residual<K>(g_measured, start + k, k, ws));
+      cost += value.rho;
+      if (!with_jacobian) continue;
+      ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(k) * m) = ws.residual;
+      if (!loss.is_squared()) {
+        const double root_weight = std::sqrt(value.weight);
+        ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(k) * m) *= root_weight;
+        ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(k) * m) *= root_weight;
+      }
     }
-    if (++filled == ws.batch) {
-      detail::fold_batch(ws, filled, *JtJ, Jtr);
-      filled = 0;
-    }
+    if (with_jacobian) detail::fold_batch(ws, filled, *JtJ, Jtr);
   }
-  if (with_jacobian) {
-    if (filled > 0) detail::fold_batch(ws, filled, *JtJ, Jtr);
-    *JtJ = JtJ->template selfadjointView<Eigen::Lower>();
-  }
+  if (with_jacobian) *JtJ = JtJ->template selfadjointView<Eigen::Lower>();
   return cost;
 }
 
@@ -82,15 +74,12 @@ template <GeneratedKinematics K>
 void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
   JtJ.setZero();
-  int filled = 0;
-  for (Eigen::Index i = 0; i < q.cols(); ++i) {
-    K::template measure<double>(q.col(i).data(), params.data(), nullptr, detail::batch_jacobian_rows(ws, filled));
-    if (++filled == ws.batch) {
-      detail::fold_batch<K>(ws, filled, JtJ, nullptr);
-      filled = 0;
-    }
+  const auto prepared = PreparedParameters<K>::make(params.data());
+  for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
+    const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
+    detail::measure_batch_of<K>(q, start, filled, prepared, ws, false, true);
+    detail::fold_batch<K>(ws, filled, JtJ, nullptr);
   }
-  if (filled > 0) detail::fold_batch<K>(ws, filled, JtJ, nullptr);
   JtJ = JtJ.template selfadjointView<Eigen::Lower>();
 }
 

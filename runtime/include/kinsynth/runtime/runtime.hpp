@@ -19,6 +19,7 @@
 #include "kinsynth/runtime/information_factor.hpp"
 #include "kinsynth/runtime/kinematics_traits.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
+#include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
 #include "kinsynth/runtime/normal_equations.hpp"
 #include "kinsynth/runtime/parameter_covariance.hpp"

@@ -1,0 +1,37 @@
+// A batch of measurements of a generated model evaluated in one call of its
+// prepared batch path, into the identification workspace.
+#pragma once
+
+#include "kinsynth/runtime/identification_workspace.hpp"
+#include "kinsynth/runtime/kinematics_traits.hpp"
+#include "kinsynth/runtime/measurement_residual.hpp"
+
+namespace kinsynth::runtime::detail {
+
+// Predictions (into ws.predicted_batch) and, when `with_jacobian`, the
+// Jacobians (into ws.J_batch) of the `count` measurements from `start` on.
+template <GeneratedKinematics K>
+void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index start, int count,
+                      const typename PreparedParameters<K>::type& prepared, IdentificationWorkspace<K>& ws,
+                      bool with_prediction, bool with_jacobian) {
+  const double* joints = q.col(start).data();
+  if (q.outerStride() != K::dof) {
+    ws.q_batch.leftCols(count) = q.middleCols(start, count);
+    joints = ws.q_batch.data();
+  }
+  measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr,
+                   with_jacobian ? ws.J_batch.data() : nullptr);
+}
+
+// The residual of measurement i, evaluated as column k of the batch, into
+// ws.residual; returns its squared norm r^T r.
+template <GeneratedKinematics K>
+double batch_residual(const Eigen::Ref<const MeasurementSamples<K>>& g_measured, Eigen::Index i, int k,
+                      IdentificationWorkspace<K>& ws) {
+  ws.measured = g_measured.col(i);
+  ws.predicted = ws.predicted_batch.col(k);
+  measurement_residual(ws.measured, ws.predicted, ws.residual);
+  return ws.residual.squaredNorm();
+}
+
+}  // namespace kinsynth::runtime::detail
