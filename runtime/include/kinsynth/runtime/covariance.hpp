@@ -66,7 +66,9 @@ RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double 
   if (!v.full()) return v;
   // (J^T J)^-1 = D (D J^T J D)^-1 D = D V S^-2 V^T D with D the column scale.
   ws.inverse_square = s.cwiseAbs2().cwiseInverse();
-  cov.noalias() = ws.svd.matrixV() * ws.inverse_square.asDiagonal() * ws.svd.matrixV().transpose();
+  // A coefficient-wise product: p x p once per estimate, where Eigen's
+  // blocked matrix product would cost more to compile than to run.
+  cov.noalias() = (ws.svd.matrixV() * ws.inverse_square.asDiagonal()).lazyProduct(ws.svd.matrixV().transpose());
   cov = ws.column_scale.asDiagonal() * cov * ws.column_scale.asDiagonal();
   cov *= sigma * sigma;
   return v;

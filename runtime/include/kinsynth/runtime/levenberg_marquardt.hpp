@@ -48,15 +48,15 @@ template <int N>
 struct SolverWorkspace {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
-  Matrix JtJ, trial_JtJ, damped, inverse, R, covariance;
-  Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale;
+  Matrix JtJ, trial_JtJ, damped, R, covariance;
+  Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale, unit;
   Eigen::LDLT<Matrix> solver;
   CovarianceWorkspace<N> covariance_workspace;
 
   // Sizes everything for n parameters; needed only when N is Dynamic.
   void resize(Eigen::Index n) {
-    for (Matrix* m : {&JtJ, &trial_JtJ, &damped, &inverse, &R, &covariance}) m->resize(n, n);
-    for (Vector* v : {&Jtr, &trial_Jtr, &step, &gauss_newton_step, &trial, &damping_scale}) v->resize(n);
+    for (Matrix* m : {&JtJ, &trial_JtJ, &damped, &R, &covariance}) m->resize(n, n);
+    for (Vector* v : {&Jtr, &trial_Jtr, &step, &gauss_newton_step, &trial, &damping_scale, &unit}) v->resize(n);
     solver = Eigen::LDLT<Matrix>(n);
     covariance_workspace.resize(n);
   }
@@ -90,12 +90,16 @@ double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<
   ws.solver.compute(ws.JtJ);
   if (is_singular(ws.solver)) return std::numeric_limits<double>::infinity();
   ws.gauss_newton_step = ws.solver.solve(ws.Jtr);
-  ws.inverse.setIdentity();
-  ws.solver.solveInPlace(ws.inverse);
   const double s2 = redundancy > 0 ? cost / redundancy : 0.0;
   double worst = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double sigma = std::sqrt(std::max(0.0, s2 * ws.inverse(i, i)));
+    // (J^T J)^-1_ii from one solve per unit vector: only the diagonal is
+    // needed, and vector solves keep Eigen's matrix kernels (and their
+    // compile time) out of every user of the solver.
+    ws.unit.setZero();
+    ws.unit[i] = 1.0;
+    ws.solver.solveInPlace(ws.unit);
+    const double sigma = std::sqrt(std::max(0.0, s2 * ws.unit[i]));
     const double precision = step_tolerance * (std::abs(x[i]) + 1.0);
     worst = std::max(worst, std::abs(ws.gauss_newton_step[i]) / std::max(sigma, precision));
   }
