@@ -669,27 +669,27 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       joint_values_5[k] = q[(start + k) * dof + 5];
     }
     // Sines and cosines of the joint angles.
-    T table_c_q1[block], table_s_q1[block], table_c_q2[block], table_s_q2[block], table_c_q4[block], table_s_q4[block];
-    T table_c_q5[block], table_s_q5[block], table_c_q6[block], table_s_q6[block];
+    T joint_angle[5][block], joint_sine[5][block], joint_cosine[5][block];
     for (int k = 0; k < block; ++k) {
-      support::sincos(joint_values_0[k] + prep.dq1, table_s_q1[k], table_c_q1[k]);
-      support::sincos(joint_values_1[k] + prep.dq2, table_s_q2[k], table_c_q2[k]);
-      support::sincos(joint_values_3[k] + prep.dq4, table_s_q4[k], table_c_q4[k]);
-      support::sincos(joint_values_4[k] + prep.dq5, table_s_q5[k], table_c_q5[k]);
-      support::sincos(joint_values_5[k] + prep.dq6, table_s_q6[k], table_c_q6[k]);
+      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
+      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
+      joint_angle[2][k] = joint_values_3[k] + prep.dq4;
+      joint_angle[3][k] = joint_values_4[k] + prep.dq5;
+      joint_angle[4][k] = joint_values_5[k] + prep.dq6;
     }
+    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
     // The outputs of all 8 poses.
     for (int k = 0; k < block; ++k) {
-      const T c_q1 = table_c_q1[k];
-      const T s_q1 = table_s_q1[k];
-      const T c_q2 = table_c_q2[k];
-      const T s_q2 = table_s_q2[k];
-      const T c_q4 = table_c_q4[k];
-      const T s_q4 = table_s_q4[k];
-      const T c_q5 = table_c_q5[k];
-      const T s_q5 = table_s_q5[k];
-      const T c_q6 = table_c_q6[k];
-      const T s_q6 = table_s_q6[k];
+      const T c_q1 = joint_cosine[0][k];
+      const T s_q1 = joint_sine[0][k];
+      const T c_q2 = joint_cosine[1][k];
+      const T s_q2 = joint_sine[1][k];
+      const T c_q4 = joint_cosine[2][k];
+      const T s_q4 = joint_sine[2][k];
+      const T c_q5 = joint_cosine[3][k];
+      const T s_q5 = joint_sine[3][k];
+      const T c_q6 = joint_cosine[4][k];
+      const T s_q6 = joint_sine[4][k];
       // Rz(q1)
       const T R6_00 = c_q1 * prep.c_Ry0;
       const T R6_01 = -prep.c_Ry0 * s_q1;
@@ -1084,14 +1084,15 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // Operations per pose as the generator counted them (support::OperationCount:
 // sine and cosine evaluations, multiplications, additions); prepare_cost is
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
-// measure without J_g_params as forward_kinematics.
+// flange_pose and measure without J_g_params as forward_kinematics (one
+// evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
 inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 135};
-inline constexpr support::OperationCount flange_pose_cost = {10, 193, 132};
+inline constexpr support::OperationCount flange_pose_cost = {10, 196, 135};
 inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 165};
 inline constexpr support::OperationCount measure_cost = {10, 278, 224};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {10, 196, 130};
-inline constexpr support::OperationCount flange_pose_batch_cost = {10, 193, 127};
+inline constexpr support::OperationCount flange_pose_batch_cost = {10, 196, 130};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {10, 226, 160};
 inline constexpr support::OperationCount measure_batch_cost = {10, 278, 219};
 
@@ -1103,7 +1104,7 @@ inline constexpr support::OperationCount measure_batch_cost = {10, 278, 219};
 template <class T, class P>
 void forward_kinematics(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::pose, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose_outputs, T>(q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
 }
 
 // Flange pose at joint values q: the end frame itself, without the tool
@@ -1114,7 +1115,7 @@ void forward_kinematics(const T* q, const P& params, T* rotation, T* position) n
 template <class T, class P>
 void flange_pose(const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate<support::flange, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
+  detail::evaluate<support::pose_outputs, T>(q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
 }
 
 // Joint Jacobian J_pose_q, 6 x dof row-major: position rows of the tool
@@ -1144,13 +1145,9 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
     detail::evaluate<outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
-  } else if (g != nullptr) {
-    // g alone comes from the pose's evaluation: the tool point, then for a
-    // pose measurement the rotation vector of the end frame.
-    T rotation[9];
-    T* const end_rotation = measurement_size == 6 ? rotation : nullptr;
-    detail::evaluate<support::pose, T>(q, prep, end_rotation, g, nullptr, nullptr, nullptr, nullptr);
-    if constexpr (measurement_size == 6) support::rotation_vector(rotation, g + 3);
+  } else {
+    // g alone comes from the pose's evaluation.
+    detail::evaluate<support::pose_outputs, T>(q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 
@@ -1162,14 +1159,16 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
+                                                   nullptr);
 }
 
 // flange_pose for `count` poses (rotation 9 and position 3 per pose).
 template <class T, class P>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::flange, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr, nullptr);
+  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
+                                                   nullptr);
 }
 
 template <class T, class P>
@@ -1193,11 +1192,9 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) 
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
     detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
-  } else if constexpr (measurement_size == 3) {
-    // A position measurement alone is the pose's position.
-    detail::evaluate_batch<support::pose, T>(count, q, prep, nullptr, g, nullptr, nullptr, nullptr, nullptr);
   } else {
-    detail::evaluate_batch<support::measurement, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
+    // g alone comes from the pose's evaluation.
+    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
   }
 }
 

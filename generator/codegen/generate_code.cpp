@@ -98,17 +98,20 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["evaluate_body"] = code.evaluate();
   values["evaluate_batch_body"] = code.evaluate_batch();
 
+  // forward_kinematics, flange_pose and measure without its Jacobian share
+  // one evaluation (support::pose_outputs in the template).
+  const unsigned pose_outputs = pose_output | flange_output | measurement_output;
   const struct {
     const char* name;
     OperationCount count;
   } costs[] = {
       {"prepare_cost", prepare.count},
-      {"forward_kinematics_cost", code.cost(pose_output)},
-      {"flange_pose_cost", code.cost(flange_output)},
+      {"forward_kinematics_cost", code.cost(pose_outputs)},
+      {"flange_pose_cost", code.cost(pose_outputs)},
       {"pose_and_joint_jacobian_cost", code.cost(pose_output | joint_jacobian_output)},
       {"measure_cost", code.cost(measurement_output | identification_output)},
-      {"forward_kinematics_batch_cost", code.batch_cost(pose_output)},
-      {"flange_pose_batch_cost", code.batch_cost(flange_output)},
+      {"forward_kinematics_batch_cost", code.batch_cost(pose_outputs)},
+      {"flange_pose_batch_cost", code.batch_cost(pose_outputs)},
       {"pose_and_joint_jacobian_batch_cost", code.batch_cost(pose_output | joint_jacobian_output)},
       {"measure_batch_cost", code.batch_cost(measurement_output | identification_output)},
   };

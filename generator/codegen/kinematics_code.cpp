@@ -356,10 +356,10 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   const std::vector<bool> needed = per_pose_needed(all_outputs);
   const std::vector<bool> counted = per_pose_needed(mask);
   const std::vector<const symbolic::TrigDefinition*> pose_trig = joint_trig(needed);
-  SymbolText from_table;  // per-pose sin/cos -> its table
-  for (const symbolic::TrigDefinition* t : pose_trig) {
-    from_table[t->cosine] = "table_" + t->cosine.get_name();
-    from_table[t->sine] = "table_" + t->sine.get_name();
+  SymbolText from_table;  // per-pose sin/cos -> its row of the block's tables
+  for (std::size_t j = 0; j < pose_trig.size(); ++j) {
+    from_table[pose_trig[j]->cosine] = "joint_cosine[" + std::to_string(j) + "]";
+    from_table[pose_trig[j]->sine] = "joint_sine[" + std::to_string(j) + "]";
   }
   std::vector<bool> each_pose(defs.size()), each_pose_counted(defs.size());
   for (std::size_t i = 0; i < defs.size(); ++i) {
@@ -444,11 +444,14 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       for (std::size_t r : c.rows) items.push_back(std::to_string(r));
       tables += braced_declaration("static constexpr int " + table_name(c.array) + "[] = ", items, "  ");
     }
+  // The angles go into one table whose sines and cosines one loop computes
+  // (support::sincos_rows): a single copy of the polynomial per evaluation
+  // to compile and vectorise, however many joints there are.
   std::string trig_body;
-  for (const symbolic::TrigDefinition* t : pose_trig) {
+  for (std::size_t j = 0; j < pose_trig.size(); ++j) {
+    const symbolic::TrigDefinition* t = pose_trig[j];
     OperationCount angle_count;
-    trig_body += "      support::sincos(" + block_printer_.print(t->angle, angle_count) + ", " + from_table[t->sine] +
-                 "[k], " + from_table[t->cosine] + "[k]);\n";
+    trig_body += "      joint_angle[" + std::to_string(j) + "][k] = " + block_printer_.print(t->angle, angle_count) + ";\n";
     const bool used = counted[static_cast<std::size_t>(definitions_.index_of(t->cosine))] ||
                       counted[static_cast<std::size_t>(definitions_.index_of(t->sine))];
     if (used) {
@@ -491,17 +494,13 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   }
 
   // Arrays of 8, declared only when used.
-  std::vector<std::string> joint_arrays, trig_tables;
+  std::vector<std::string> joint_arrays;
   std::string gather;
   for (std::size_t j = 0; j < chain_.joints.size(); ++j) {
     const std::string name = "joint_values_" + std::to_string(j);
     if (!reads(trig_body + compute_body, name + "[")) continue;
     joint_arrays.push_back(name);
     gather += "      " + name + "[k] = q[(start + k) * dof + " + std::to_string(j) + "];\n";
-  }
-  for (const symbolic::TrigDefinition* t : pose_trig) {
-    trig_tables.push_back(from_table[t->cosine]);
-    trig_tables.push_back(from_table[t->sine]);
   }
 
   std::string text =
@@ -519,8 +518,10 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   }
   if (!trig_body.empty()) {
     text += "    // Sines and cosines of the joint angles.\n";
-    text += declarations(trig_tables, "    ", "[block]");
+    const std::string rows = std::to_string(pose_trig.size());
+    text += "    T joint_angle[" + rows + "][block], joint_sine[" + rows + "][block], joint_cosine[" + rows + "][block];\n";
     text += "    for (int k = 0; k < block; ++k) {\n" + trig_body + "    }\n";
+    text += "    support::sincos_rows(joint_angle, joint_sine, joint_cosine);\n";
   }
   text += "    // The outputs of all 8 poses.\n";
   text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";

@@ -20,6 +20,12 @@ enum Output : unsigned {
   flange = 16u,         // end-frame rotation and origin (the flange, without the tool point)
 };
 
+// The outputs of one pose evaluation, which forward_kinematics, flange_pose
+// and measure without its Jacobian share: the flange and the measurement are
+// values the pose's evaluation computes anyway, so a header instantiates
+// that evaluation once for the three instead of once each.
+inline constexpr unsigned pose_outputs = pose | flange | measurement;
+
 // Operations of one evaluation as the generator counted them: sine and
 // cosine evaluations (library calls in single-pose code, the polynomial
 // below in batch code), multiplications, and additions (with subtractions
@@ -72,6 +78,27 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
   sincos(static_cast<double>(x), s_double, c_double);
   s = static_cast<T>(s_double);
   c = static_cast<T>(c_double);
+}
+
+// The sines and cosines of a table of angles (the joint angles of a block of
+// poses, one row per joint): one loop over all of them, which the compiler
+// vectorises, and one copy of the polynomial for every batch function of a
+// header. It works on local copies, so that the compiler knows the tables
+// apart and vectorises without run-time overlap checks (GCC's -O2 does not
+// vectorise a loop that needs them).
+template <class T, int Rows, int Block>
+void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Block]) noexcept {
+  T angle[Rows][Block], sine[Rows][Block], cosine[Rows][Block];
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
+  for (int j = 0; j < Rows; ++j) {
+    for (int k = 0; k < Block; ++k) {
+      s[j][k] = sine[j][k];
+      c[j][k] = cosine[j][k];
+    }
+  }
 }
 
 // How a generated `prepare` takes the sines and cosines of parameter
