@@ -28,7 +28,10 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(con
 #endif
 namespace {
 void count_allocation(const volatile void*, std::size_t) { ++allocations; }
-const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
+// The runtime refuses a null hook (it returns 0 and installs neither), so
+// frees get a hook that does nothing.
+void ignore_free(const volatile void*) {}
+const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
 }  // namespace
 #else
 namespace {

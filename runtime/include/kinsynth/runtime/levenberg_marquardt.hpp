@@ -57,7 +57,10 @@ struct SolverWorkspace {
   void resize(Eigen::Index n) {
     for (Matrix* m : {&JtJ, &trial_JtJ, &damped, &inverse, &R, &covariance}) m->resize(n, n);
     for (Vector* v : {&Jtr, &trial_Jtr, &step, &gauss_newton_step, &trial, &damping_scale}) v->resize(n);
-    solver = Eigen::LDLT<Matrix>(n);
+    // Factorising the identity sizes the solver's storage and gives it a
+    // defined state: Eigen's LDLT(size) leaves its status unset, and moving
+    // that unset value is undefined behaviour (UBSan reports it).
+    solver.compute(Matrix::Identity(n, n));
     covariance_workspace.resize(n);
   }
 };
