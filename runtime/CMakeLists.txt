@@ -1,21 +1,23 @@
+# kinsynth_header_library(<name>): the INTERFACE target kinsynth_<name> of the
+# headers under include/, with its alias kinsynth::<name> and that name when
+# exported.
+function(kinsynth_header_library name)
+  add_library(kinsynth_${name} INTERFACE)
+  add_library(kinsynth::${name} ALIAS kinsynth_${name})
+  set_target_properties(kinsynth_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(kinsynth_${name} INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
+
 # The support header of generated code (standard library only, no Eigen):
 # every header `kinsynth generate` writes includes it.
-add_library(kinsynth_generated_support INTERFACE)
-add_library(kinsynth::generated_support ALIAS kinsynth_generated_support)
-set_target_properties(kinsynth_generated_support PROPERTIES EXPORT_NAME generated_support)
-target_include_directories(kinsynth_generated_support INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+kinsynth_header_library(generated_support)
 target_compile_features(kinsynth_generated_support INTERFACE cxx_std_17)
 
 # Header-only identification on top of generated models; needs Eigen only
 # (never GiNaC or the generator's libraries).
-add_library(kinsynth_runtime INTERFACE)
-add_library(kinsynth::runtime ALIAS kinsynth_runtime)
-set_target_properties(kinsynth_runtime PROPERTIES EXPORT_NAME runtime)
-target_include_directories(kinsynth_runtime INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+kinsynth_header_library(runtime)
 target_link_libraries(kinsynth_runtime INTERFACE Eigen3::Eigen kinsynth::generated_support)
 target_compile_features(kinsynth_runtime INTERFACE cxx_std_20)
 

@@ -1,17 +1,6 @@
 find_package(CLI11 REQUIRED)
 
-# The reference robots are compiled in, so `kinsynth demo` and
-# `kinsynth show puma560` work without the model files at hand.
-set(KINSYNTH_BUILTIN_ROBOTS planar2r scara puma560 stanford arm7)
-set(named_robots "")
-foreach(robot IN LISTS KINSYNTH_BUILTIN_ROBOTS)
-  list(APPEND named_robots "${robot}" "${PROJECT_SOURCE_DIR}/examples/robots/${robot}.kin")
-endforeach()
-kinsynth_text_entries(builtin_entries kin ${named_robots})
-configure_file(builtin_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp @ONLY)
-
 add_library(kinsynth_cli STATIC
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp
   model_argument.cpp
   placement_text.cpp
   measurement_kind.cpp
@@ -35,11 +24,20 @@ add_library(kinsynth_cli STATIC
   option_values.cpp
   rig_options.cpp
   output_file.cpp
+  output_options.cpp
+  loss_options.cpp
   cmd_synthesize.cpp
   cmd_generate.cpp
   cmd_demo.cpp
   cmd_export.cpp
   commands.cpp)
+# The reference robots are compiled in, so `kinsynth demo` and
+# `kinsynth show puma560` work without the model files at hand.
+set(KINSYNTH_BUILTIN_ROBOTS planar2r scara puma560 stanford arm7)
+list(TRANSFORM KINSYNTH_BUILTIN_ROBOTS REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/examples/robots/\\1.kin"
+     OUTPUT_VARIABLE builtin_robot_files)
+kinsynth_embed_text_files(kinsynth_cli builtin_robots.cpp.in kin NAME_WE ${builtin_robot_files})
+
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt)
 kinsynth_warnings(kinsynth_cli)

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "cli/rig_options.hpp"
 
 namespace kinsynth::cli {
@@ -45,15 +46,14 @@ void register_analyze(CLI::App& app) {
       "analyze",
       "Identifiability analysis: how many geometric parameters a measuring rig identifies, which ones, and the "
       "relations binding the others (SVD of the aggregated Jacobian)");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   add_rig_options(*cmd, opt->rig, "pose, position, relative-pose or relative-position");
-  cmd->add_flag("--json", opt->json, "write the result as one JSON object");
+  add_json_flag(*cmd, opt->json);
   cmd->add_flag("--as-written", opt->as_written,
                 "analyse the model's own parameters instead of its complete model (for models written with "
                 "explicit blocks, e.g. a reduced model)");
-  cmd->add_option("--report", opt->report,
-                  "also write an HTML report with plots (singular values on a log scale with the rank threshold, the "
-                  "classification and relations) and its JSON (the --json object) into this directory");
+  add_report_option(*cmd, opt->report,
+                    "singular values on a log scale with the rank threshold, the classification and relations");
   cmd->callback([opt] {
     const Model model = load_model_argument(opt->model);
     const MeasurementSpec spec = measurement_from(*opt, model);

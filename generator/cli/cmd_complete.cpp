@@ -20,7 +20,7 @@ void register_complete(CLI::App& app) {
       "complete",
       "Print the complete redundant model (paper eq. 5): a block [Tx Ty Tz Rx Ry Rz] at the base and after every "
       "joint plus a joint offset per joint, carrying the nominal geometry; the output is a model file");
-  add_model_argument(*cmd, *model_path, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, *model_path);
   cmd->callback([model_path] {
     const Model nominal = load_model_argument(*model_path);
     const Model complete = complete_model(nominal);

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "io/printer.hpp"
 #include "io/dh_export.hpp"
 #include "io/joint_table.hpp"
@@ -56,7 +57,7 @@ void register_export(CLI::App& app) {
       "export",
       "Write a model (typically a calibrated one) as URDF, a standard or modified DH table, per-joint transforms in "
       "YAML, or a model file");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   cmd->add_option("--format", opt->format,
                   "urdf: the original URDF (--urdf) with the chain's joint origins carrying the model, or a fresh "
                   "chain; dh / mdh: a standard / modified (Craig, with Hayati's beta for nearly parallel axes) "
@@ -68,7 +69,7 @@ void register_export(CLI::App& app) {
   cmd->add_option("--urdf", opt->original,
                   "the robot's original URDF, which is copied with only the joint origins of the chain --base..--tip "
                   "changed (never modified itself)");
-  cmd->add_flag("--force", opt->force, "replace an existing output file");
+  add_force_flag(*cmd, opt->force, "an existing output file");
   cmd->callback([opt] {
     // --base/--tip select the chain of the URDF: MODEL's when it is one, else the original's.
     ModelArgument source = opt->model;

@@ -42,7 +42,7 @@ void apply_overrides(const Model& model, const std::vector<std::string>& overrid
 void register_fk(CLI::App& app) {
   auto opt = std::make_shared<FkOptions>();
   CLI::App* cmd = app.add_subcommand("fk", "Forward kinematics: the end pose at given joint values");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   cmd->add_option("--q", opt->q,
                   "joint values, comma- or blank-separated; radians and metres unless a unit is given "
                   "(e.g. \"0, 30deg, -45deg, 0, 10deg, 0\")")

@@ -50,7 +50,7 @@ std::string command_line(const GenerateOptions& o, const std::string& name) {
 void register_generate(CLI::App& app) {
   auto opt = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Write specialised, allocation-free C++ for a model");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   add_rig_options(*cmd, opt->rig,
                   "position (the tool point), pose, or relative-position / relative-pose (the measuring frame's "
                   "six placement parameters come last)");

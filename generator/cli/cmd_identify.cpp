@@ -13,10 +13,12 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/loss_options.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/identify_report.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
 #include "error/error.hpp"
@@ -35,18 +37,12 @@ namespace {
 
 struct IdentifyOptions {
   ModelArgument model;
-  std::string data, measure, out, placement_out, validate, report, loss = "squared", loss_scale, residuals_out;
+  std::string data, measure, out, placement_out, validate, report, residuals_out;
+  LossArguments loss;
   double holdout = 0, outlier_k = 3;
   int max_iterations = 100;
   bool force = false, json = false;
 };
-
-runtime::LossKind parse_loss(const std::string& text) {
-  for (runtime::LossKind k : {runtime::LossKind::Squared, runtime::LossKind::Huber, runtime::LossKind::Cauchy,
-                              runtime::LossKind::SoftL1})
-    if (text == runtime::loss_name(k)) return k;
-  throw CommandError("--loss: '" + text + "' is not a loss; use squared, huber, cauchy or soft-l1");
-}
 
 // `width`: that of the longest name, so that URDF joint offsets
 // (dshoulder_pan_joint) keep the columns aligned.
@@ -119,12 +115,7 @@ void run(const IdentifyOptions& o) {
   require_distinct_outputs({{"--out", o.out}, {"--placement-out", o.placement_out}, {"--residuals-out", o.residuals_out}});
   CalibrationOptions options;
   options.solver.max_iterations = o.max_iterations;
-  options.solver.loss.kind = parse_loss(o.loss);
-  if (!o.loss_scale.empty()) {
-    if (options.solver.loss.is_squared()) throw CommandError("--loss-scale: applies to a robust --loss only");
-    options.loss_scale = parse_single_quantity(o.loss_scale, Motion::Translation, "--loss-scale");
-    if (!(*options.loss_scale > 0)) throw CommandError("--loss-scale: must be positive, e.g. 0.1mm");
-  }
+  apply_loss_options(o.loss, options);
   CalibrationResult r;
   try {
     r = calibrate(model, kind, fit_data, options);
@@ -202,11 +193,9 @@ void run(const IdentifyOptions& o) {
 void register_identify(CLI::App& app) {
   auto opt = std::make_shared<IdentifyOptions>();
   CLI::App* cmd = app.add_subcommand("identify", "Estimate the model's non-fixed parameters from measurements (least squares)");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name; best a reduced model");
-  cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
-  cmd->add_option("--measure", opt->measure,
-                  "position, pose (default: what the file holds), or relative-position / relative-pose for a "
-                  "measuring system at an unknown place (its placement is estimated too)");
+  add_model_argument(*cmd, opt->model, "best a reduced model");
+  add_measurement_file_options(*cmd, opt->data, opt->measure,
+                               "for a measuring system at an unknown place (its placement is estimated too)");
   cmd->add_option("--out", opt->out, "write the calibrated robot model (without the placement) to this file");
   cmd->add_option("--placement-out", opt->placement_out,
                   "relative rigs: write the estimated placement (x,y,z,rx,ry,rz) to this file");
@@ -217,22 +206,15 @@ void register_identify(CLI::App& app) {
                   "the held-out ones");
   cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit, 1 to 10000 (default 100)")
       ->check(CLI::Range(1, 10000));
-  cmd->add_option("--loss", opt->loss,
-                  "squared (plain least squares, the default), or a robust loss that discounts outlying measurements: "
-                  "huber, cauchy or soft-l1 (docs/estimation.md)");
-  cmd->add_option("--loss-scale", opt->loss_scale,
-                  "the robust loss's scale, a residual length such as 0.1mm (default: estimated from the plain "
-                  "least-squares residuals, stated in the report)");
+  add_loss_options(*cmd, opt->loss);
   cmd->add_option("--residuals-out", opt->residuals_out,
                   "write every measurement's residual before and after calibration, and its standardised residual, "
                   "to this CSV file");
   cmd->add_option("--outlier-k", opt->outlier_k,
                   "name measurements whose standardised residual exceeds this many sigma (default 3)");
-  cmd->add_flag("--json", opt->json, "print the result as one JSON object (docs/estimation.md)");
-  cmd->add_flag("--force", opt->force, "replace existing output files");
-  cmd->add_option("--report", opt->report,
-                  "write an HTML report with plots (estimates with error bars, residuals per pose before and after) "
-                  "and its JSON into this directory");
+  add_json_flag(*cmd, opt->json);
+  add_force_flag(*cmd, opt->force);
+  add_report_option(*cmd, opt->report, "estimates with error bars, residuals per pose before and after");
   cmd->callback([opt] { run(*opt); });
 }
 

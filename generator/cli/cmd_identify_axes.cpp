@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "error/error.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "io/measurement_file.hpp"
@@ -68,10 +69,10 @@ void register_identify_axes(CLI::App& app) {
   auto opt = std::make_shared<AxesOptions>();
   CLI::App* cmd = app.add_subcommand("identify-axes",
                                      "Identify every joint axis in closed form from measurements moving one joint at a time");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name: its joints and their types");
+  add_model_argument(*cmd, opt->model, "its joints and their types");
   cmd->add_option("--data", opt->data, "measurement file; each row moves one joint, the others at zero")->required();
   cmd->add_option("--out", opt->out, "write the identified model to this file");
-  cmd->add_flag("--force", opt->force, "replace an existing output file");
+  add_force_flag(*cmd, opt->force, "an existing output file");
   cmd->callback([opt] { run(*opt); });
 }
 

@@ -14,6 +14,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "cli/plan_options.hpp"
 #include "cli/plan_report.hpp"
 #include "report/synthesis_report.hpp"
@@ -173,7 +174,7 @@ void register_plan(CLI::App& app) {
   opt->rig.measure = "position";
   CLI::App* cmd = app.add_subcommand("plan", "Measurement plans: D-optimal readings per axis and their product, or N "
                                              "poses chosen from candidates (--poses)");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   add_rig_options(*cmd, opt->rig, "position, pose, relative-position or relative-pose");
   add_synthesis_options(*cmd, opt->synthesis);
   cmd->add_flag("--as-written", opt->as_written,
@@ -195,10 +196,8 @@ void register_plan(CLI::App& app) {
   cmd->add_option("--max-sweeps", opt->max_sweeps, "with --poses: exchange sweeps at most (default 50)")
       ->check(integer_in(1, 10000));
   cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
-  cmd->add_option("--report", opt->report,
-                  "write an HTML report with plots (gnuplot: singular values with the rank threshold, predicted "
-                  "standard deviations) and its JSON into this directory");
-  cmd->add_flag("--force", opt->force, "replace an existing --out file");
+  add_report_option(*cmd, opt->report, "singular values with the rank threshold, predicted standard deviations");
+  add_force_flag(*cmd, opt->force, "an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }
 

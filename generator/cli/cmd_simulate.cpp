@@ -12,6 +12,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "cli/placement_text.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "estimation/calibration.hpp"
@@ -109,7 +110,7 @@ void run(const SimulateOptions& o) {
 void register_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "Write measurements of a simulated arm whose geometry is off nominal");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   cmd->add_option("--out", opt->out, "measurement file to write")->required();
   cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
   cmd->add_option("--measure", opt->measure,
@@ -131,7 +132,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
   cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(non_negative_integer());
-  cmd->add_flag("--force", opt->force, "replace existing output files");
+  add_force_flag(*cmd, opt->force);
   cmd->callback([opt] { run(*opt); });
 }
 

@@ -14,8 +14,8 @@
 #include "cli/option_values.hpp"
 #include "report/gnuplot.hpp"
 #include "report/html_report.hpp"
-#include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "estimation/studies.hpp"
 #include "model/notation.hpp"
 #include "parse/parser.hpp"
@@ -44,6 +44,16 @@ std::filesystem::path output_dir(const StudyOptions& o) {
   std::filesystem::create_directories(dir, error);
   if (error) throw CommandError("--out: cannot create directory '" + o.out + "': " + error.message());
   return dir;
+}
+
+// --out DIR: the study's data as NAME.csv and its gnuplot figure as NAME.svg.
+void write_figure_files(const StudyOptions& o, const std::string& name, const std::string& csv,
+                        const std::string& gnuplot_script) {
+  if (o.out.empty()) return;
+  const std::filesystem::path dir = output_dir(o);
+  write_output_file(dir / (name + ".csv"), csv, o.force);
+  plot_svg(dir / (name + ".svg"), gnuplot_script);
+  std::cout << "wrote " << (dir / (name + ".csv")).string() << " and " << (dir / (name + ".svg")).string() << "\n";
 }
 
 void fig1(const StudyOptions& o) {
@@ -119,10 +129,7 @@ void fig1(const StudyOptions& o) {
               "notitle, '' using 1:8 with points pt 1 notitle, '' using 1:9 with points pt 1 notitle\n"});
     write_report(o, r);
   }
-  if (o.out.empty()) return;
-  const std::filesystem::path dir = output_dir(o);
-  write_output_file(dir / "fig1.csv", csv, o.force);
-  plot_svg(dir / "fig1.svg",
+  write_figure_files(o, "fig1", csv,
            "set datafile separator ','\nset key top right\nset grid\nset xlabel 'number of readings n'\n"
            "set ylabel 'eps_{/Symbol w} x 10^3'\nset title 'Fig. 1: axis direction error, known (1) vs proposed (2) plan'\n"
            "plot 'fig1.csv' using 1:($2*1e3) with linespoints title 'Rz(q) known (1)', "
@@ -130,7 +137,6 @@ void fig1(const StudyOptions& o) {
            "'' using 1:($6*1e3) with linespoints title 'Tz(q) known (1)', "
            "'' using 1:($7*1e3) with linespoints title 'Tz(q) proposed (2)', "
            "'' using 1:($3*1e3):(0) with points pt 6 notitle\n");
-  std::cout << "wrote " << (dir / "fig1.csv").string() << " and " << (dir / "fig1.svg").string() << "\n";
 }
 
 void fig2(const StudyOptions& o) {
@@ -198,15 +204,11 @@ void fig2(const StudyOptions& o) {
                 "'B predicted', '' using 5 title 'B empirical'\n"});
     write_report(o, rep);
   }
-  if (o.out.empty()) return;
-  const std::filesystem::path dir = output_dir(o);
-  write_output_file(dir / "fig2.csv", csv, o.force);
-  plot_svg(dir / "fig2.svg",
+  write_figure_files(o, "fig2", csv,
            "set datafile separator ','\nset style data histograms\nset style histogram clustered gap 1\n"
            "set style fill solid 0.8 border -1\nset key top left\nset grid ytics\nset ylabel 'RMS error (mm or mrad)'\n"
            "set title 'Fig. 2: parameter estimation error, plan A (known) vs plan B (proposed)'\n"
            "plot 'fig2.csv' using ($2*1e3):xtic(1) title 'plan A (known)', '' using ($3*1e3) title 'plan B (proposed)'\n");
-  std::cout << "wrote " << (dir / "fig2.csv").string() << " and " << (dir / "fig2.svg").string() << "\n";
 }
 
 }  // namespace
@@ -219,13 +221,13 @@ void register_study(CLI::App& app) {
       ->check(integer_in(1, max_configurations));
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
   cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
-  cmd->add_option("--report", opt->report, "write an HTML report with plots (gnuplot) and its JSON into this directory");
+  add_report_option(*cmd, opt->report, "the study's figures");
   cmd->add_option("--range", opt->range,
                   "fig1: the revolute joint's allowed range lo,hi, less than a full turn (default -90deg,90deg; "
                   "radians without a unit)");
   cmd->add_option("--stroke", opt->stroke, "fig1: the prismatic joint's allowed stroke lo,hi (default 0,0.4m; metres "
                                            "without a unit)");
-  cmd->add_flag("--force", opt->force, "replace existing CSV files");
+  add_force_flag(*cmd, opt->force, "existing CSV files");
   cmd->callback([opt] {
     if (opt->which == "fig1")
       fig1(*opt);

@@ -7,6 +7,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_options.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/rig_options.hpp"
 #include "report/synthesis_report.hpp"
@@ -29,10 +30,10 @@ void register_synthesize(CLI::App& app) {
       "synthesize",
       "A complete, irreducible calibration model for a measuring rig, by the paper's rules or by column "
       "selection; the output is a model file");
-  add_model_argument(*cmd, args->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, args->model);
   add_rig_options(*cmd, args->rig, "pose, position, relative-pose or relative-position");
   add_synthesis_options(*cmd, args->synthesis);
-  cmd->add_flag("--json", args->json, "print the result as JSON");
+  add_json_flag(*cmd, args->json);
   cmd->callback([args] {
     const Model nominal = load_model_argument(args->model);
     const MeasurementSpec spec = measurement_spec(args->rig);

@@ -7,6 +7,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_options.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/placement_text.hpp"
@@ -57,16 +58,12 @@ void run(const ValidateOptions& o) {
 void register_validate(CLI::App& app) {
   auto opt = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Position (and orientation) errors of a model against measurements");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name, e.g. a calibrated model");
-  cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
-  cmd->add_option("--measure", opt->measure,
-                  "position, pose (default: what the file holds), or relative-position / relative-pose (the "
-                  "measuring frame's placement is fitted to the data first, the robot held fixed)");
+  add_model_argument(*cmd, opt->model, "e.g. a calibrated model");
+  add_measurement_file_options(*cmd, opt->data, opt->measure,
+                               "(the measuring frame's placement is fitted to the data first, the robot held fixed)");
   cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
   cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
-  cmd->add_option("--report", opt->report,
-                  "write an HTML report with plots (the error of every pose, before and after calibration with "
-                  "--nominal) and its JSON into this directory");
+  add_report_option(*cmd, opt->report, "the error of every pose, before and after calibration with --nominal");
   cmd->callback([opt] { run(*opt); });
 }
 

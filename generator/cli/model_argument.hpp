@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "model/model.hpp"
 
@@ -19,8 +20,9 @@ struct ModelArgument {
   std::string tip;   // URDF only: last link of the chain (default: the only leaf)
 };
 
-// Registers the positional MODEL and the --base/--tip options on `command`.
-void add_model_argument(CLI::App& command, ModelArgument& argument, const std::string& description);
+// Registers the positional MODEL and the --base/--tip options on `command`;
+// `hint` (e.g. "best a reduced model") follows the common description.
+void add_model_argument(CLI::App& command, ModelArgument& argument, std::string_view hint = {});
 
 // Throws ParseError (bad model text), UrdfError (bad URDF) or CommandError
 // (nothing by that name; --base/--tip given for a model that is no URDF).

@@ -2,25 +2,28 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 namespace kinsynth {
 
+namespace {
+// Each criterion's name, the letter of its classical name in lower case.
+constexpr std::pair<DesignCriterion, std::string_view> criterion_names[] = {
+    {DesignCriterion::D, "d"}, {DesignCriterion::A, "a"}, {DesignCriterion::E, "e"}};
+}  // namespace
+
 std::optional<DesignCriterion> parse_design_criterion(std::string_view name) {
-  if (name == "d" || name == "D") return DesignCriterion::D;
-  if (name == "a" || name == "A") return DesignCriterion::A;
-  if (name == "e" || name == "E") return DesignCriterion::E;
+  for (const auto& [criterion, lower] : criterion_names)
+    if (name.size() == 1 && (name[0] == lower[0] || name[0] == lower[0] - 'a' + 'A')) return criterion;
   return std::nullopt;
 }
 
 std::string_view design_criterion_name(DesignCriterion c) {
-  switch (c) {
-    case DesignCriterion::D: return "d";
-    case DesignCriterion::A: return "a";
-    case DesignCriterion::E: return "e";
-  }
+  for (const auto& [criterion, name] : criterion_names)
+    if (criterion == c) return name;
   return "?";
 }
 

@@ -5,12 +5,8 @@
 namespace kinsynth {
 
 char axis_letter(Axis a) {
-  switch (a) {
-    case Axis::X: return 'x';
-    case Axis::Y: return 'y';
-    case Axis::Z: return 'z';
-  }
-  return '?';
+  constexpr char letters[] = {'x', 'y', 'z'};  // in the order of Axis's values
+  return letters[static_cast<int>(a)];
 }
 
 std::string elementary_name(Elementary e) {

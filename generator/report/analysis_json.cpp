@@ -90,9 +90,7 @@ std::string analysis_report_json(const IdentifiabilityAnalysis& a) {
   }
   w.end_array();
   write_relations(w, a);
-  w.key("warnings").begin_array();
-  for (const std::string& s : a.warnings) w.value(s);
-  w.end_array();
+  w.key("warnings").value(a.warnings);
   w.end_object();
   return w.str() + "\n";
 }

@@ -117,9 +117,7 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
     j.end_object();
   }
   j.end_array();
-  j.key("warnings").begin_array();
-  for (const std::string& w : r.warnings) j.value(w);
-  j.end_array();
+  j.key("warnings").value(r.warnings);
   j.end_object();
   return j.str() + "\n";
 }

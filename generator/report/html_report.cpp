@@ -12,16 +12,25 @@
 namespace kinsynth {
 namespace {
 
+// The entity HTML needs in place of `c`, or none.
+std::string_view html_entity(char c) {
+  switch (c) {
+    case '&': return "&amp;";
+    case '<': return "&lt;";
+    case '>': return "&gt;";
+    case '"': return "&quot;";
+    default: return {};
+  }
+}
+
 std::string escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
+    const std::string_view entity = html_entity(c);
+    if (entity.empty())
+      out += c;
+    else
+      out += entity;
   }
   return out;
 }
@@ -84,14 +93,8 @@ std::string HtmlReport::json() const {
       case Item::Kind::Heading: w.key("heading").value(item.text); break;
       case Item::Kind::Paragraph: w.key("paragraph").value(item.text); break;
       case Item::Kind::Table:
-        w.key("table").begin_object().key("header").begin_array();
-        for (const std::string& h : item.table.header) w.value(h);
-        w.end_array().key("rows").begin_array();
-        for (const auto& row : item.table.rows) {
-          w.begin_array();
-          for (const std::string& c : row) w.value(c);
-          w.end_array();
-        }
+        w.key("table").begin_object().key("header").value(item.table.header).key("rows").begin_array();
+        for (const auto& row : item.table.rows) w.value(row);
         w.end_array().end_object();
         break;
       case Item::Kind::Figure:

@@ -25,6 +25,8 @@ class JsonWriter {
   JsonWriter& value(long v);
   JsonWriter& value(bool v);
   JsonWriter& null();
+  // An array of strings.
+  JsonWriter& value(const std::vector<std::string>& strings);
 
   // `s` as a JSON string literal, quotes and escapes included.
   static std::string quote(std::string_view s);
@@ -34,6 +36,9 @@ class JsonWriter {
 
  private:
   void before_value();
+  // An object or array: its opening or closing bracket.
+  JsonWriter& open(char bracket);
+  JsonWriter& close(char bracket);
   std::string out_;
   // One entry per open container: whether it already holds an element.
   std::vector<bool> has_element_;

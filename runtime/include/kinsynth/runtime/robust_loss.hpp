@@ -26,13 +26,8 @@ namespace kinsynth::runtime {
 enum class LossKind { Squared, Huber, Cauchy, SoftL1 };
 
 inline const char* loss_name(LossKind k) {
-  switch (k) {
-    case LossKind::Squared: return "squared";
-    case LossKind::Huber: return "huber";
-    case LossKind::Cauchy: return "cauchy";
-    case LossKind::SoftL1: return "soft-l1";
-  }
-  return "?";
+  constexpr const char* names[] = {"squared", "huber", "cauchy", "soft-l1"};  // in LossKind's order
+  return names[static_cast<int>(k)];
 }
 
 struct LossValue {
