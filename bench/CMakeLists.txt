@@ -29,16 +29,25 @@ kinsynth_add_model(bench_puma560_reduced_model
 
 find_package(orocos_kdl QUIET)
 set(bench_puma560_sources
-  puma560_bench_main.cpp puma560_inputs.cpp ratio_reporter.cpp generic_benchmarks.cpp generated_benchmarks.cpp)
+  puma560_bench_main.cpp puma560_inputs.cpp ratio_reporter.cpp generic_benchmarks.cpp generated_benchmarks.cpp
+  lean_chain.cpp lean_benchmarks.cpp floor_benchmarks.cpp floor_batch_benchmarks.cpp)
+# The floor's scalar costs are those of one-pose code: no auto-vectorisation
+# of the timing loops there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(floor_benchmarks.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize")
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_source_files_properties(floor_benchmarks.cpp PROPERTIES COMPILE_OPTIONS "-fno-vectorize;-fno-slp-vectorize")
+endif()
 if(orocos_kdl_FOUND)
-  list(APPEND bench_puma560_sources kdl_benchmarks.cpp kdl_puma560.cpp)
+  list(APPEND bench_puma560_sources kdl_benchmarks.cpp kdl_puma560.cpp kdl_reduced_chain.cpp)
 else()
   message(STATUS "Orocos KDL not found: bench_puma560 runs without the KDL baseline")
   list(APPEND bench_puma560_sources kdl_unavailable.cpp)
 endif()
 add_executable(bench_puma560 ${bench_puma560_sources})
 target_link_libraries(bench_puma560 PRIVATE
-  bench_puma560_dh_model bench_puma560_nominal_model bench_puma560_reduced_model kinsynth_parse kinsynth_kinematics benchmark::benchmark)
+  bench_puma560_dh_model bench_puma560_nominal_model bench_puma560_reduced_model kinsynth_parse kinsynth_kinematics
+  kinsynth::generated_support benchmark::benchmark)
 target_compile_definitions(bench_puma560 PRIVATE
   KINSYNTH_PUMA560_MODEL="${bench_puma560_model_file}"
   KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "puma560_dh_position.hpp"
@@ -171,7 +172,127 @@ void BM_Generated_IdentificationJacobianBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_Generated_IdentificationJacobianBatch);
 
+// With prepared parameters: the parameter-only work (trigonometry of the
+// parameter angles, the frame before the first joint) done once outside the
+// timed loop, as an identification does it once per iteration and a
+// controller once for ever; the per-pose calls do the joints' part.
+void BM_GeneratedPrepared_ForwardKinematics(benchmark::State& state) {
+  const std::vector<JointArray> configurations = generated_configurations();
+  const dh::Prepared<double> prep = dh::prepare(puma560_dh_inputs().free_parameters.data());
+  std::array<double, 9> rotation{};
+  std::array<double, 3> position{};
+  std::size_t c = 0;
+  for (auto _ : state) {
+    dh::forward_kinematics(configurations[c].data(), prep, rotation.data(), position.data());
+    benchmark::DoNotOptimize(rotation.data());
+    benchmark::DoNotOptimize(position.data());
+    benchmark::ClobberMemory();
+    c = next_configuration(c);
+  }
+}
+BENCHMARK(BM_GeneratedPrepared_ForwardKinematics);
+
+void BM_GeneratedPrepared_PoseAndJointJacobian(benchmark::State& state) {
+  const std::vector<JointArray> configurations = generated_configurations();
+  const dh::Prepared<double> prep = dh::prepare(puma560_dh_inputs().free_parameters.data());
+  std::array<double, 9> rotation{};
+  std::array<double, 3> position{};
+  std::array<double, 6 * dof> J{};
+  std::size_t c = 0;
+  for (auto _ : state) {
+    dh::pose_and_joint_jacobian(configurations[c].data(), prep, rotation.data(), position.data(), J.data());
+    benchmark::DoNotOptimize(rotation.data());
+    benchmark::DoNotOptimize(position.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    c = next_configuration(c);
+  }
+}
+BENCHMARK(BM_GeneratedPrepared_PoseAndJointJacobian);
+
+void BM_GeneratedPrepared_PoseAndJointJacobianBatch(benchmark::State& state) {
+  const std::vector<double> q = packed_configurations();
+  const dh::Prepared<double> prep = dh::prepare(puma560_dh_inputs().free_parameters.data());
+  constexpr int count = static_cast<int>(configuration_count);
+  std::vector<double> rotation(9 * configuration_count), position(3 * configuration_count),
+      J(6 * dof * configuration_count);
+  for (auto _ : state) {
+    dh::pose_and_joint_jacobian_batch(count, q.data(), prep, rotation.data(), position.data(), J.data());
+    benchmark::DoNotOptimize(rotation.data());
+    benchmark::DoNotOptimize(position.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["poses"] = count;
+}
+BENCHMARK(BM_GeneratedPrepared_PoseAndJointJacobianBatch);
+
+void BM_GeneratedPrepared_IdentificationJacobian(benchmark::State& state) {
+  const std::vector<JointArray> configurations = generated_configurations();
+  const reduced::Prepared<double> prep = reduced::prepare(puma560_reduced_inputs().free_parameters.data());
+  std::array<double, reduced::measurement_size> g{};
+  std::array<double, reduced::measurement_size * reduced::parameter_count> J{};
+  std::size_t c = 0;
+  for (auto _ : state) {
+    reduced::measure(configurations[c].data(), prep, g.data(), J.data());
+    benchmark::DoNotOptimize(g.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    c = next_configuration(c);
+  }
+}
+BENCHMARK(BM_GeneratedPrepared_IdentificationJacobian);
+
+void BM_GeneratedPrepared_IdentificationJacobianBatch(benchmark::State& state) {
+  const std::vector<double> q = packed_configurations();
+  const reduced::Prepared<double> prep = reduced::prepare(puma560_reduced_inputs().free_parameters.data());
+  constexpr int count = static_cast<int>(configuration_count);
+  std::vector<double> g(reduced::measurement_size * configuration_count),
+      J(reduced::measurement_size * reduced::parameter_count * configuration_count);
+  for (auto _ : state) {
+    reduced::measure_batch(count, q.data(), prep, g.data(), J.data());
+    benchmark::DoNotOptimize(g.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["poses"] = count;
+}
+BENCHMARK(BM_GeneratedPrepared_IdentificationJacobianBatch);
+
+// A function's floor: its joints' sincos (a count of sines and cosines, two
+// per sincos) and its multiplications and additions at the costs measured
+// in floor_benchmarks.cpp (library calls and scalar flops for one pose) or
+// floor_batch_benchmarks.cpp (the polynomial and vectorised flops).
+DerivedTime floor_of(const char* benchmark, support::OperationCount cost, bool batch) {
+  return {std::string("floor of ") + benchmark,
+          {{batch ? "BM_Floor_BatchSinCos" : "BM_Floor_SinCos", cost.sin_cos / 2.0},
+           {batch ? "BM_Floor_BatchFlop" : "BM_Floor_Flop", cost.multiplications + cost.additions}}};
+}
+
+support::OperationCount operator+(support::OperationCount a, support::OperationCount b) {
+  return {a.sin_cos + b.sin_cos, a.multiplications + b.multiplications, a.additions + b.additions};
+}
+
 }  // namespace
+
+std::vector<DerivedTime> generated_floors() {
+  return {
+      // joint_jacobian costs as pose_and_joint_jacobian (the header says so).
+      floor_of("BM_Generated_FkAndJointJacobian", dh::forward_kinematics_cost + dh::pose_and_joint_jacobian_cost,
+               false),
+      floor_of("BM_Generated_PoseAndJointJacobian", dh::pose_and_joint_jacobian_cost, false),
+      floor_of("BM_GeneratedPrepared_ForwardKinematics", dh::forward_kinematics_cost, false),
+      floor_of("BM_GeneratedPrepared_PoseAndJointJacobian", dh::pose_and_joint_jacobian_cost, false),
+      floor_of("BM_Generated_PoseAndJointJacobianBatch", dh::pose_and_joint_jacobian_batch_cost, true),
+      floor_of("BM_GeneratedPrepared_PoseAndJointJacobianBatch", dh::pose_and_joint_jacobian_batch_cost, true),
+      floor_of("BM_GeneratedNominal_PoseAndJointJacobian", nominal::pose_and_joint_jacobian_cost, false),
+      floor_of("BM_GeneratedNominal_PoseAndJointJacobianBatch", nominal::pose_and_joint_jacobian_batch_cost, true),
+      floor_of("BM_Generated_IdentificationJacobian", reduced::measure_cost, false),
+      floor_of("BM_GeneratedPrepared_IdentificationJacobian", reduced::measure_cost, false),
+      floor_of("BM_Generated_IdentificationJacobianBatch", reduced::measure_batch_cost, true),
+      floor_of("BM_GeneratedPrepared_IdentificationJacobianBatch", reduced::measure_batch_cost, true),
+  };
+}
 
 std::vector<PoseAndJointJacobian> generated_batch_pose_and_jacobian(const std::vector<Eigen::VectorXd>& qs) {
   std::vector<double> q;
@@ -222,6 +343,29 @@ PoseAndJointJacobian generated_pose_and_jacobian(const Eigen::VectorXd& q) {
   out.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
   out.joint_jacobian = Eigen::Map<const Eigen::Matrix<double, 6, dof, Eigen::RowMajor>>(J.data());
   return out;
+}
+
+PoseAndJointJacobian generated_prepared_pose_and_jacobian(const Eigen::VectorXd& q) {
+  const JointArray joints = as_array(q);
+  const dh::Prepared<double> prep = dh::prepare(dh::model_parameters.data());
+  std::array<double, 9> rotation{};
+  std::array<double, 3> position{};
+  std::array<double, 6 * dof> J{};
+  dh::pose_and_joint_jacobian(joints.data(), prep, rotation.data(), position.data(), J.data());
+  PoseAndJointJacobian out;
+  out.position = Eigen::Map<const Eigen::Vector3d>(position.data());
+  out.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+  out.joint_jacobian = Eigen::Map<const Eigen::Matrix<double, 6, dof, Eigen::RowMajor>>(J.data());
+  return out;
+}
+
+Eigen::MatrixXd generated_prepared_identification_jacobian(const Eigen::VectorXd& q) {
+  const JointArray joints = as_array(q);
+  const reduced::Prepared<double> prep = reduced::prepare(puma560_reduced_inputs().free_parameters.data());
+  std::array<double, reduced::measurement_size * reduced::parameter_count> J{};
+  reduced::measure(joints.data(), prep, static_cast<double*>(nullptr), J.data());
+  return Eigen::Map<
+      const Eigen::Matrix<double, reduced::measurement_size, reduced::parameter_count, Eigen::RowMajor>>(J.data());
 }
 
 PoseAndJointJacobian generated_nominal_pose_and_jacobian(const Eigen::VectorXd& q) {

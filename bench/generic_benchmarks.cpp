@@ -101,6 +101,11 @@ Eigen::MatrixXd finite_difference_identification_jacobian(const Eigen::VectorXd&
   return ws.J_position_free;
 }
 
+Eigen::Vector3d generic_reduced_position(const Eigen::VectorXd& q) {
+  const Puma560Inputs& in = puma560_reduced_inputs();
+  return forward_kinematics(in.model, q, in.parameters) * in.model.tool_point_or_origin();
+}
+
 Eigen::MatrixXd generic_identification_jacobian(const Eigen::VectorXd& q) {
   const Puma560Inputs& in = puma560_reduced_inputs();
   const Eigen::MatrixXd all = identification_jacobian(in.model, q, in.parameters, Measurement::Position);

@@ -8,6 +8,7 @@
 #include <kdl/jntarray.hpp>
 
 #include "kdl_puma560.hpp"
+#include "kdl_reduced_chain.hpp"
 #include "puma560_inputs.hpp"
 #include "reference_evaluations.hpp"
 
@@ -45,6 +46,25 @@ void BM_KDL_FkAndJointJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_KDL_FkAndJointJacobian);
 
+// Central differences with the step of the generic finite differences
+// (generic_benchmarks.cpp: 1e-6, error ~1e-10).
+constexpr double kdl_fd_step = 1e-6;
+
+void BM_KDLFiniteDifference_IdentificationJacobian(benchmark::State& state) {
+  const Puma560Inputs& in = puma560_reduced_inputs();
+  KdlReducedChain chain(in.model, in.parameters);
+  const std::vector<KDL::JntArray> configurations = kdl_configurations();
+  Eigen::Matrix<double, 3, 25> J;
+  std::size_t c = 0;
+  for (auto _ : state) {
+    chain.identification_jacobian(configurations[c], kdl_fd_step, J);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    c = next_configuration(c);
+  }
+}
+BENCHMARK(BM_KDLFiniteDifference_IdentificationJacobian);
+
 }  // namespace
 
 bool kdl_available() { return true; }
@@ -63,6 +83,16 @@ PoseAndJointJacobian kdl_pose_and_jacobian(const Eigen::VectorXd& q) {
     for (int c = 0; c < 3; ++c) out.rotation(r, c) = end.M(r, c);
   out.joint_jacobian = J.data;
   return out;
+}
+
+Eigen::MatrixXd kdl_finite_difference_identification_jacobian(const Eigen::VectorXd& q) {
+  const Puma560Inputs& in = puma560_reduced_inputs();
+  KdlReducedChain chain(in.model, in.parameters);
+  KDL::JntArray joints(static_cast<unsigned>(q.size()));
+  joints.data = q;
+  Eigen::Matrix<double, 3, 25> J;
+  chain.identification_jacobian(joints, kdl_fd_step, J);
+  return J;
 }
 
 }  // namespace kinsynth::bench

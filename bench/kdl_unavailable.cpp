@@ -8,4 +8,6 @@ bool kdl_available() { return false; }
 
 PoseAndJointJacobian kdl_pose_and_jacobian(const Eigen::VectorXd&) { return {}; }
 
+Eigen::MatrixXd kdl_finite_difference_identification_jacobian(const Eigen::VectorXd&) { return {}; }
+
 }  // namespace kinsynth::bench

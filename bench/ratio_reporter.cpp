@@ -37,8 +37,8 @@ benchmark::ConsoleReporter::OutputOptions console_options() {
 
 }  // namespace
 
-RatioReporter::RatioReporter(std::vector<SpeedupTarget> targets)
-    : ConsoleReporter(console_options()), targets_(std::move(targets)) {}
+RatioReporter::RatioReporter(std::vector<SpeedupTarget> targets, std::vector<DerivedTime> derived)
+    : ConsoleReporter(console_options()), targets_(std::move(targets)), derived_(std::move(derived)) {}
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
   ConsoleReporter::ReportRuns(runs);
@@ -53,14 +53,31 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
     // the time other processes hold the core.
     const double per_iteration = to_nanoseconds(run.GetAdjustedCPUTime(), run.time_unit);
     // A batch benchmark evaluates "poses" poses per iteration; its time per
-    // pose is what compares with a one-pose call.
-    const auto poses = run.counters.find("poses");
-    const double per_pose = poses == run.counters.end() ? per_iteration : per_iteration / poses->second.value;
+    // pose is what compares with a one-pose call. A cost benchmark times
+    // "operations" operations (sincos calls, flops) per iteration.
+    double per_pose = per_iteration;
+    for (const char* count : {"poses", "operations"})
+      if (const auto found = run.counters.find(count); found != run.counters.end())
+        per_pose = per_iteration / found->second.value;
     (repetition ? nanoseconds_ : median_nanoseconds_)[run.run_name.function_name].push_back(per_pose);
   }
 }
 
 std::optional<double> RatioReporter::median_time(const std::string& benchmark) const {
+  for (const DerivedTime& d : derived_) {
+    if (d.name != benchmark) continue;
+    double sum = 0;
+    for (const auto& [term, weight] : d.terms) {
+      const std::optional<double> t = measured_time(term);
+      if (!t) return std::nullopt;
+      sum += weight * *t;
+    }
+    return sum;
+  }
+  return measured_time(benchmark);
+}
+
+std::optional<double> RatioReporter::measured_time(const std::string& benchmark) const {
   if (const auto found = nanoseconds_.find(benchmark); found != nanoseconds_.end()) return median(found->second);
   if (const auto found = median_nanoseconds_.find(benchmark); found != median_nanoseconds_.end())
     return found->second.front();
@@ -71,21 +88,27 @@ void RatioReporter::Finalize() {
   ConsoleReporter::Finalize();
   std::FILE* out = stdout;
   std::fprintf(out, "\nSpeed-ups measured in this run (median CPU time per call, per pose for batches):\n");
-  std::fprintf(out, "%-62s %12s %12s %9s %8s  %s\n", "comparison", "baseline ns", "candidate ns", "ratio",
+  std::fprintf(out, "(ratio: baseline / candidate; for a target \"<= x\", candidate / baseline)\n");
+  std::fprintf(out, "%-70s %12s %12s %9s %8s  %s\n", "comparison", "baseline ns", "candidate ns", "ratio",
                "target", "");
   for (const SpeedupTarget& t : targets_) {
+    char target[32] = "-";
+    if (t.within > 0)
+      std::snprintf(target, sizeof target, "<=%.3gx", t.within);
+    else if (t.at_least > 0)
+      std::snprintf(target, sizeof target, "%.3gx", t.at_least);
     const std::optional<double> base_ns = median_time(t.baseline);
     const std::optional<double> cand_ns = median_time(t.candidate);
     if (!base_ns || !cand_ns) {
-      std::fprintf(out, "%-62s %12s %12s %9s %7.0fx  not measured\n", t.label.c_str(), "-", "-", "-",
-                   t.at_least);
+      std::fprintf(out, "%-70s %12s %12s %9s %8s  not measured\n", t.label.c_str(), "-", "-", "-", target);
       continue;
     }
-    const double ratio = *base_ns / *cand_ns;
-    const bool met = ratio >= t.at_least;
-    all_met_ = all_met_ && met;
-    std::fprintf(out, "%-62s %12.1f %12.1f %8.1fx %7.0fx  %s\n", t.label.c_str(), *base_ns, *cand_ns, ratio,
-                 t.at_least, met ? "met" : "NOT met");
+    const double ratio = t.within != 0 ? *cand_ns / *base_ns : *base_ns / *cand_ns;
+    const bool has_target = t.within > 0 || (t.within == 0 && t.at_least > 0);
+    const bool met = t.within > 0 ? ratio <= t.within : ratio >= t.at_least;
+    if (has_target) all_met_ = all_met_ && met;
+    std::fprintf(out, "%-70s %12.1f %12.1f %8.2fx %8s  %s\n", t.label.c_str(), *base_ns, *cand_ns, ratio, target,
+                 !has_target ? "" : met ? "met" : "NOT met");
   }
   std::fflush(out);
 }

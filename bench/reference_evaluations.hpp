@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "ratio_reporter.hpp"
+
 namespace kinsynth::bench {
 
 // Tool-point position, end rotation and the 6 x dof joint Jacobian of the
@@ -26,6 +28,10 @@ PoseAndJointJacobian generated_nominal_pose_and_jacobian(const Eigen::VectorXd& 
 std::vector<PoseAndJointJacobian> generated_batch_pose_and_jacobian(const std::vector<Eigen::VectorXd>& qs);
 bool kdl_available();
 PoseAndJointJacobian kdl_pose_and_jacobian(const Eigen::VectorXd& q);
+// The lean hand-written chain (lean_chain.hpp), and the generated code
+// called with prepared parameters.
+PoseAndJointJacobian lean_pose_and_jacobian(const Eigen::VectorXd& q);
+PoseAndJointJacobian generated_prepared_pose_and_jacobian(const Eigen::VectorXd& q);
 
 // 3 x free-parameter identification Jacobians of the tool position at the
 // benchmarks' perturbed parameters.
@@ -33,5 +39,15 @@ Eigen::MatrixXd finite_difference_identification_jacobian(const Eigen::VectorXd&
 Eigen::MatrixXd generic_identification_jacobian(const Eigen::VectorXd& q);
 Eigen::MatrixXd generated_identification_jacobian(const Eigen::VectorXd& q);
 std::vector<Eigen::MatrixXd> generated_batch_identification_jacobian(const std::vector<Eigen::VectorXd>& qs);
+Eigen::MatrixXd generated_prepared_identification_jacobian(const Eigen::VectorXd& q);
+Eigen::MatrixXd kdl_finite_difference_identification_jacobian(const Eigen::VectorXd& q);
+// The lean chain's, and the tool point it computes on the way in g.
+Eigen::MatrixXd lean_identification_jacobian(const Eigen::VectorXd& q, Eigen::Vector3d& g);
+// The reduced model's tool point by the generic chain.
+Eigen::Vector3d generic_reduced_position(const Eigen::VectorXd& q);
+
+// Floors of the generated functions (floor_benchmarks.cpp): named
+// "floor of <benchmark>", their sincos and flops at the measured costs.
+std::vector<DerivedTime> generated_floors();
 
 }  // namespace kinsynth::bench

@@ -1,0 +1,49 @@
+// The batch counterpart of floor_benchmarks.cpp: the polynomial sincos of
+// the batch code (support::sincos) and multiplications and additions, both
+// over arrays of poses as the batch code lays them out, so the compiler
+// vectorises them as it vectorises that code.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <vector>
+
+#include "kinsynth/generated_support.hpp"
+#include "puma560_inputs.hpp"
+
+namespace kinsynth::bench {
+namespace {
+
+void BM_Floor_BatchSinCos(benchmark::State& state) {
+  std::vector<double> angles;
+  for (const Eigen::VectorXd& q : puma560_dh_inputs().configurations) angles.push_back(q[1]);
+  std::vector<double> s(angles.size()), c(angles.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < angles.size(); ++i) support::sincos(angles[i], s[i], c[i]);
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(c.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["operations"] = static_cast<double>(angles.size());
+}
+BENCHMARK(BM_Floor_BatchSinCos);
+
+// Independent multiply-add chains across a block of poses, as the batch
+// code's inner loops are.
+void BM_Floor_BatchFlop(benchmark::State& state) {
+  constexpr int lanes = 16, rounds = 64;
+  double a = 0.9999999, b = 1e-9;
+  benchmark::DoNotOptimize(a);
+  benchmark::DoNotOptimize(b);
+  std::array<double, lanes> x{};
+  for (int k = 0; k < lanes; ++k) x[static_cast<std::size_t>(k)] = 1.0 + 1e-3 * k;
+  for (auto _ : state) {
+    for (int r = 0; r < rounds; ++r)
+      for (double& v : x) v = v * a + b;
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["operations"] = 2.0 * lanes * rounds;
+}
+BENCHMARK(BM_Floor_BatchFlop);
+
+}  // namespace
+}  // namespace kinsynth::bench
