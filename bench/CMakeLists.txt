@@ -85,12 +85,40 @@ if(KINSYNTH_BUILD_TESTS)
   add_test(NAME bench_synthesis_smoke COMMAND bench_synthesis --benchmark_min_time=0.001)
 endif()
 
-# bench_runtime: runtime/ identification on the generated PUMA-560 reduced
-# position model against the generic identification on the Model.
-add_executable(bench_runtime runtime_bench.cpp ratio_reporter.cpp)
+# bench_runtime: runtime/ identification on generated code against the
+# generic identification on the Model and against Ceres (optional, like
+# KDL): the PUMA-560's reduced position model, and a UR5 measured by a
+# tracker at an unknown place, whose code carries the placement too.
+set(bench_ur5_model_file "${PROJECT_SOURCE_DIR}/examples/robots/ur5.kin")
+set(ur5_reduced_model "${CMAKE_CURRENT_BINARY_DIR}/ur5_reduced_relative_position.kin")
+add_custom_command(
+  OUTPUT "${ur5_reduced_model}"
+  COMMAND kinsynth::kinsynth synthesize "${bench_ur5_model_file}" --measure relative-position > "${ur5_reduced_model}.tmp"
+  COMMAND "${CMAKE_COMMAND}" -E rename "${ur5_reduced_model}.tmp" "${ur5_reduced_model}"
+  DEPENDS "${bench_ur5_model_file}" kinsynth::kinsynth
+  COMMENT "kinsynth: synthesizing the UR5's reduced relative-position model"
+  VERBATIM)
+kinsynth_add_model(bench_ur5_relative_model
+  MODEL "${ur5_reduced_model}" MEASURE relative-position AS_WRITTEN NAME ur5_relative_position)
+
+find_package(Ceres QUIET)
+set(bench_runtime_sources runtime_bench.cpp ratio_reporter.cpp identification_experiments.cpp)
+if(Ceres_FOUND)
+  list(APPEND bench_runtime_sources ceres_identification.cpp)
+else()
+  message(STATUS "Ceres not found: bench_runtime runs without the Ceres baselines")
+  list(APPEND bench_runtime_sources ceres_unavailable.cpp)
+endif()
+add_executable(bench_runtime ${bench_runtime_sources})
 target_link_libraries(bench_runtime PRIVATE
-  bench_puma560_reduced_model kinsynth::runtime kinsynth_estimation kinsynth_parse benchmark::benchmark)
-target_compile_definitions(bench_runtime PRIVATE KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")
+  bench_puma560_reduced_model bench_ur5_relative_model kinsynth::runtime kinsynth_estimation kinsynth_parse
+  benchmark::benchmark)
+if(Ceres_FOUND)
+  target_link_libraries(bench_runtime PRIVATE Ceres::ceres)
+endif()
+target_compile_definitions(bench_runtime PRIVATE
+  KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}"
+  KINSYNTH_UR5_REDUCED_MODEL="${ur5_reduced_model}")
 kinsynth_warnings(bench_runtime)
 if(KINSYNTH_BUILD_TESTS)
   add_test(NAME bench_runtime_smoke COMMAND bench_runtime --benchmark_min_time=0.001)

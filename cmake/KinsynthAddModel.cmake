@@ -1,4 +1,5 @@
-# kinsynth_add_model(<target> MODEL <file.kin|.urdf|.yaml> MEASURE position|pose
+# kinsynth_add_model(<target> MODEL <file.kin|.urdf|.yaml>
+#                    MEASURE position|pose|relative-position|relative-pose
 #                    [METHOD rules|columns] [STRATEGY <strategy> | AS_WRITTEN]
 #                    [TOOL_POINT <x,y,z>] [SEED <n>] [NAME <name>])
 #
@@ -14,7 +15,9 @@
 # method (rules by default, which give way to columns where they do not
 # apply), TOOL_POINT the measured point in the end frame (metres, "x,y,z";
 # required for a position rig when the model has none, e.g. a URDF), SEED the
-# seed of the sampled configurations.
+# seed of the sampled configurations. With relative-position or
+# relative-pose (a measuring system at an unknown place) the code also
+# carries the measuring frame's placement, its six parameters last.
 #
 # The generated header needs C++17; <target> requires cxx_std_17 of its
 # consumers (the runtime library, which uses concepts, needs C++20).
@@ -39,10 +42,11 @@ function(kinsynth_add_model target)
     message(FATAL_ERROR "kinsynth_add_model(${target}): MODEL <file.kin> is required")
   endif()
   if(NOT arg_MEASURE)
-    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE position|pose is required")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE position|pose|relative-position|relative-pose is required")
   endif()
-  if(NOT arg_MEASURE MATCHES "^(position|pose)$")
-    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE must be position or pose, got '${arg_MEASURE}'")
+  if(NOT arg_MEASURE MATCHES "^(position|pose|relative-position|relative-pose)$")
+    message(FATAL_ERROR "kinsynth_add_model(${target}): MEASURE must be position, pose, relative-position or "
+                        "relative-pose, got '${arg_MEASURE}'")
   endif()
   if(arg_AS_WRITTEN AND (arg_STRATEGY OR arg_METHOD))
     message(FATAL_ERROR "kinsynth_add_model(${target}): METHOD and STRATEGY choose how the model is synthesised; "

@@ -52,8 +52,9 @@ TEST_CASE("a correct call configures") {
 }
 
 TEST_CASE("wrong calls of kinsynth_add_model name the mistake") {
-  check_rejected("unknown_measure", "MEASURE must be position or pose, got 'velocity'");
-  check_rejected("missing_measure", "MEASURE position|pose is required");
+  check_rejected("unknown_measure",
+                 "MEASURE must be position, pose, relative-position or relative-pose, got 'velocity'");
+  check_rejected("missing_measure", "MEASURE position|pose|relative-position|relative-pose is required");
   check_rejected("missing_model_file", "no_such_robot.kin' does not exist");
   check_rejected("name_not_identifier", "NAME 'planar-2r' is not a C++ identifier");
   check_rejected("stem_not_identifier", "the model file's stem 'planar-2r' is not a C++ identifier; give NAME");
