@@ -14,7 +14,7 @@ target_link_libraries(test_runtime PRIVATE kinsynth::runtime)
 # Eigen report every heap allocation.
 # Also on the checked-in generated PUMA-560 header, which takes the batch path.
 kinsynth_test(test_runtime_allocations allocation_test.cpp allocation_counter.cpp)
-target_include_directories(test_runtime_allocations PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_include_directories(test_runtime_allocations PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_runtime_allocations PRIVATE kinsynth::runtime)
 
 # The same on code written by `kinsynth generate` at build time.
@@ -24,7 +24,7 @@ if(COMMAND kinsynth_add_model)
   kinsynth_add_model(runtime_planar2r_model
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
   kinsynth_test(test_runtime_generated main.cpp generated_model_identification_test.cpp batch_normal_equations_test.cpp)
-  target_include_directories(test_runtime_generated PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+  target_include_directories(test_runtime_generated PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_runtime_generated PRIVATE
     kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
 endif()

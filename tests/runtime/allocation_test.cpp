@@ -20,8 +20,8 @@ inline void note_eigen_check(bool ok) { failed_eigen_checks += ok ? 0 : 1; }
 #include "allocation_counter.hpp"
 #include "kinsynth/runtime/runtime.hpp"
 #include "planar2r_closed_form.hpp"
-#include "puma560_pose.hpp"
-#include "puma560_position.hpp"
+#include "generated/puma560_pose.hpp"
+#include "generated/puma560_position.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace kinsynth {

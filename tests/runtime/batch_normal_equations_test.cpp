@@ -13,8 +13,8 @@
 #include <random>
 
 #include "kinsynth/runtime/runtime.hpp"
-#include "puma560_pose.hpp"
-#include "puma560_position.hpp"
+#include "generated/puma560_pose.hpp"
+#include "generated/puma560_position.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace kinsynth {
