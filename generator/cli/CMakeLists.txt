@@ -19,6 +19,7 @@ add_library(kinsynth_cli STATIC
   validation_html.cpp
   cmd_validate.cpp
   quantity_list.cpp
+  data_options.cpp
   cmd_show.cpp
   cmd_fk.cpp
   cmd_complete.cpp

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli/command_error.hpp"
+#include "cli/data_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
@@ -35,6 +36,8 @@ namespace {
 
 struct IdentifyOptions {
   ModelArgument model;
+  DataFormatArguments format;
+  SigmaArguments sigma;
   std::string data, measure, out, placement_out, validate, report, loss = "squared", loss_scale, residuals_out;
   double holdout = 0, outlier_k = 3;
   int max_iterations = 100;
@@ -101,8 +104,10 @@ std::string validation_text(const ValidationRecord& v) {
 void run(const IdentifyOptions& o) {
   if (o.max_iterations < 0) throw CommandError("--max-iterations: must not be negative");
   const Model model = load_model_argument(o.model);
-  const MeasurementTable table = load_measurements(model, o.data);
+  const MeasurementFormat format = measurement_format(o.format);
+  MeasurementTable table = load_measurements(model, o.data, format);
   const MeasurementKind kind = measurement_kind(o.measure, table.kind, o.data);
+  apply_sigmas(o.sigma, observed_quantity(kind), table.observations);
   if (!(o.holdout >= 0 && o.holdout < 1)) throw CommandError("--holdout: a fraction in [0, 1), e.g. 0.2");
   if (o.holdout > 0 && !o.validate.empty()) throw CommandError("--holdout and --validate: choose one");
   Observations fit_data = table.observations, held_data;
@@ -140,7 +145,7 @@ void run(const IdentifyOptions& o) {
   if (s.converged && o.holdout > 0)
     validations.push_back(validation_of(model, r, held_data, fmt::format("held out ({} poses)", held_data.configurations.cols())));
   if (s.converged && !o.validate.empty())
-    validations.push_back(validation_of(model, r, load_measurements(model, o.validate).observations, "--validate " + o.validate));
+    validations.push_back(validation_of(model, r, load_measurements(model, o.validate, format).observations, "--validate " + o.validate));
   // With --json stdout carries the JSON alone; notes go to stderr.
   std::ostream& note = o.json ? std::cerr : std::cout;
   if (o.json) {
@@ -204,6 +209,8 @@ void register_identify(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("identify", "Estimate the model's non-fixed parameters from measurements (least squares)");
   add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name; best a reduced model");
   cmd->add_option("--data", opt->data, "measurement file (docs/estimation.md)")->required();
+  add_data_format_options(*cmd, opt->format);
+  add_sigma_options(*cmd, opt->sigma);
   cmd->add_option("--measure", opt->measure,
                   "position, pose (default: what the file holds), or relative-position / relative-pose for a "
                   "measuring system at an unknown place (its placement is estimated too)");

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/command_error.hpp"
+#include "cli/data_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
@@ -23,6 +24,7 @@ namespace {
 
 struct AxesOptions {
   ModelArgument model;
+  DataFormatArguments format;
   std::string data, out;
   bool force = false;
 };
@@ -31,7 +33,7 @@ void run(const AxesOptions& o) {
   const Model model = load_model_argument(o.model);
   if (model.dof() == 0)
     throw CommandError(o.model.path + ": the model has no joints; identify-axes identifies the axes of its joints");
-  const MeasurementTable table = load_measurements(model, o.data);
+  const MeasurementTable table = load_measurements(model, o.data, measurement_format(o.format));
   AxisExperiment e;
   try {
     e = identify_axes(model, table.observations);
@@ -71,6 +73,7 @@ void register_identify_axes(CLI::App& app) {
   add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name: its joints and their types");
   cmd->add_option("--data", opt->data, "measurement file; each row moves one joint, the others at zero")->required();
   cmd->add_option("--out", opt->out, "write the identified model to this file");
+  add_data_format_options(*cmd, opt->format);
   cmd->add_flag("--force", opt->force, "replace an existing output file");
   cmd->callback([opt] { run(*opt); });
 }

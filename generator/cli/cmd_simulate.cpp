@@ -9,6 +9,7 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/data_options.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
@@ -28,6 +29,8 @@ struct SimulateOptions {
   ModelArgument model;
   std::string out, truth_out, plan, measure = "position", noise = "0.05mm", placement;
   std::string length_error = "1mm", angle_error = "0.05deg";
+  std::string units, orientation = "rotation-vector";
+  bool point_ids = false;
   int configurations = 0, per_axis = 0, axes = 0;
   int max_configurations = 100000;
   std::uint64_t seed = 1;
@@ -91,7 +94,15 @@ void run(const SimulateOptions& o) {
   }
   const std::string comment = fmt::format("simulated {} measurements of {}: noise {} m, seed {}", plan.cols(),
                                           model.name.empty() ? "the model" : model.name, format_number(noise), o.seed);
-  write_output_file(o.out, format_measurements(model, table, comment), o.force);
+  MeasurementLayout layout;
+  layout.units = measurement_format({.units = o.units, .columns = ""}).units;
+  if (o.orientation != "rotation-vector" && o.orientation != "quaternion")
+    throw CommandError("--orientation: '" + o.orientation + "' is not a form; use rotation-vector or quaternion");
+  layout.quaternions = o.orientation == "quaternion";
+  if (layout.quaternions && kind != Measurement::Pose)
+    throw CommandError("--orientation quaternion: only pose measurements have an orientation");
+  layout.point_ids = o.point_ids;
+  write_output_file(o.out, format_measurements(model, table, comment, layout), o.force);
   std::cout << fmt::format("wrote {} {} measurements to {}\n", plan.cols(), o.measure, o.out);
   if (!o.truth_out.empty()) {
     Model true_model = model;
@@ -131,6 +142,14 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
   cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
   cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(non_negative_integer());
+  cmd->add_option("--units", opt->units,
+                  "write the values in these units, declared in the file ('# units: mm deg'); default metres and radians");
+  cmd->add_option("--orientation", opt->orientation,
+                  "pose measurements: the orientation as rotation-vector (rx, ry, rz; the default) or quaternion (qw, "
+                  "qx, qy, qz)");
+  cmd->add_flag("--point-ids", opt->point_ids,
+                "a first column 'point' numbering the measurements, as trackers write (read it with --columns "
+                "point=ignore)");
   cmd->add_flag("--force", opt->force, "replace existing output files");
   cmd->callback([opt] { run(*opt); });
 }

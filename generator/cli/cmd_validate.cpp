@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/command_error.hpp"
+#include "cli/data_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
@@ -20,6 +21,7 @@ namespace {
 
 struct ValidateOptions {
   ModelArgument model;
+  DataFormatArguments format;
   std::string data, measure, nominal, report;
   bool per_pose = false;
 };
@@ -34,7 +36,7 @@ ModelValidation validated(const Model& model, MeasurementKind kind, const Observ
 
 void run(const ValidateOptions& o) {
   const Model model = load_model_argument(o.model);
-  const MeasurementTable table = load_measurements(model, o.data);
+  const MeasurementTable table = load_measurements(model, o.data, measurement_format(o.format));
   const MeasurementKind kind = measurement_kind(o.measure, table.kind, o.data);
   std::vector<NamedValidation> models;
   if (!o.nominal.empty()) {
@@ -62,6 +64,7 @@ void register_validate(CLI::App& app) {
   cmd->add_option("--measure", opt->measure,
                   "position, pose (default: what the file holds), or relative-position / relative-pose (the "
                   "measuring frame's placement is fitted to the data first, the robot held fixed)");
+  add_data_format_options(*cmd, opt->format);
   cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
   cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
   cmd->add_option("--report", opt->report,

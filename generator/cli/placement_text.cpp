@@ -24,7 +24,7 @@ BlockValues parse_placement(const std::string& text, const std::string& option) 
   for (std::size_t k = 0; k < 6; ++k) {
     const Motion expected = k < 3 ? Motion::Translation : Motion::Rotation;
     if (values[k].dimension && *values[k].dimension != expected)
-      throw CommandError(fmt::format("{}: value {} must be {} (x,y,z are lengths, rx,ry,rz angles)", option, k + 1,
+      throw CommandError(fmt::format("{}: value {} must be {} (x,y,z are lengths, rx,ry,rz angles; a unit at the end of the list applies to every value)", option, k + 1,
                                      expected == Motion::Translation ? "a length" : "an angle"));
     out[k] = values[k].value * values[k].to_si;
   }

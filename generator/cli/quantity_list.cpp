@@ -10,6 +10,31 @@
 
 namespace kinsynth::cli {
 
+namespace {
+
+// One unit at the end of a list applies to every value: "20,10,50mm" is
+// 20 mm, 10 mm, 50 mm, never 20 m and 10 m. Any other mix of values with
+// and without units is refused, except zeros, which need no unit.
+void apply_list_units(std::vector<QuantityText>& values, const std::string& text, const std::string& what) {
+  if (values.size() < 2) return;
+  std::size_t with_unit = 0;
+  for (const QuantityText& v : values) with_unit += v.dimension.has_value();
+  if (with_unit == 0 || with_unit == values.size()) return;
+  if (with_unit == 1 && values.back().dimension) {
+    for (QuantityText& v : values) {
+      v.dimension = values.back().dimension;
+      v.to_si = values.back().to_si;
+    }
+    return;
+  }
+  for (const QuantityText& v : values)
+    if (!v.dimension && v.value != 0)
+      throw CommandError(what + ": '" + text + "' mixes values with and without units; give every value its unit, "
+                         "none (metres and radians), or one unit at the end for all (e.g. 20,10,50mm)");
+}
+
+}  // namespace
+
 std::vector<QuantityText> parse_quantity_list(const std::string& text, const std::string& what) {
   std::vector<Token> tokens;
   try {
@@ -39,6 +64,7 @@ std::vector<QuantityText> parse_quantity_list(const std::string& text, const std
                          format_number(max_model_magnitude) + " (m or rad)");
     out.push_back(q);
   }
+  apply_list_units(out, text, what);
   return out;
 }
 

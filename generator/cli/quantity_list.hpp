@@ -15,7 +15,9 @@ struct QuantityText {
   double to_si;                     // unit factor (1 without a unit)
 };
 
-// Values separated by commas or blanks, each with an optional unit.
+// Values separated by commas or blanks, each with an optional unit. A unit
+// on the last value alone applies to all ("20,10,50mm"); another mix of
+// values with and without a unit is refused unless those without are 0.
 // `what` names the option in error messages. Throws CommandError.
 std::vector<QuantityText> parse_quantity_list(const std::string& text, const std::string& what);
 

@@ -107,15 +107,34 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
     if (scale > 3.0 || scale < 1.0 / 3.0)
       r.warnings.push_back(fmt::format(
           "the measured points spread {:.4g} times as far as the model's: the measurement file's units may be wrong "
-          "(values without a unit are metres; write 412.5mm, or convert the file)",
+          "(values without a unit are metres and radians unless the file declares '# units: mm deg' or --units "
+          "says so)",
           scale));
   } catch (const InputError&) {
     // Too few or non-finite points: the estimation below says what is wrong.
   }
+  // Degrees read as radians show as revolute joints beyond a turn.
+  for (std::size_t j = 0; j < robot.dof() && static_cast<Eigen::Index>(j) < obs.configurations.rows(); ++j) {
+    if (robot.joints[j].type != JointType::Revolute || obs.configurations.cols() == 0) continue;
+    const double largest = obs.configurations.row(static_cast<Eigen::Index>(j)).cwiseAbs().maxCoeff();
+    if (largest > 2.0 * std::numbers::pi + 1e-9) {
+      r.warnings.push_back(fmt::format("joint {} reaches {:.4g} rad, more than a turn: were degrees read as radians? "
+                                       "(declare '# units: deg' in the file or give --units deg)",
+                                       robot.joints[j].variable, largest));
+      break;
+    }
+  }
   runtime::IdentificationOptions plain = options.solver;
   plain.loss = runtime::RobustLoss{};
   r.estimation = estimate_parameters(r.fitted, observed, obs, plain);
-  if (!options.solver.loss.is_squared() && r.estimation.parameters.allFinite()) {
+  // Noise-free data: the plain fit leaves rounding, which a robust loss
+  // would scale itself to and then "discount"; the plain estimate stands.
+  r.rounding_level = r.estimation.parameters.allFinite() && at_rounding_level(r.estimation.rms_after, obs);
+  if (!options.solver.loss.is_squared() && r.rounding_level)
+    r.warnings.push_back(fmt::format("the residuals are at rounding level (RMS {:.3g}): noise-free data, so the {} "
+                                     "loss has nothing to discount and the plain least-squares estimate is kept",
+                                     r.estimation.rms_after, runtime::loss_name(options.solver.loss.kind)));
+  if (!options.solver.loss.is_squared() && r.estimation.parameters.allFinite() && !r.rounding_level) {
     // Reweighting needs residuals that reflect the noise, not the nominal
     // model's geometric errors: start from the plain estimate.
     runtime::IdentificationOptions robust = options.solver;
@@ -128,14 +147,14 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
       // overstates the noise; the scale is re-estimated from each robust
       // fit until it settles (within 1 %, at most five rounds).
       r.loss_scale_estimated = true;
-      RobustScale scale = robust_scale(measurement_residuals(r.fitted, observed, obs, r.plain->parameters));
+      RobustScale scale = robust_scale(weighted_residuals(r.fitted, observed, obs, r.plain->parameters));
       for (int round = 0; round < 5; ++round) {
         robust.loss.scale = scale.scale;
         r.robust_sigma = scale.sigma;
         const Eigen::VectorXd start = r.estimation.parameters;
         r.estimation = estimate_parameters(r.fitted, observed, obs, robust, &start);
         if (!r.estimation.parameters.allFinite()) break;
-        scale = robust_scale(measurement_residuals(r.fitted, observed, obs, r.estimation.parameters));
+        scale = robust_scale(weighted_residuals(r.fitted, observed, obs, r.estimation.parameters));
         if (std::abs(scale.scale - robust.loss.scale) <= 0.01 * robust.loss.scale) break;
       }
     }
@@ -146,7 +165,7 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
     // keeps the final weights.
     const EstimationSummary& e = r.estimation;
     if (e.parameters.allFinite() && e.residual_sigma > 0) {
-      const double sigma = robust_scale(measurement_residuals(r.fitted, observed, obs, e.parameters)).sigma;
+      const double sigma = robust_scale(weighted_residuals(r.fitted, observed, obs, e.parameters)).sigma;
       r.estimation.covariance *= (sigma / e.residual_sigma) * (sigma / e.residual_sigma);
       r.estimation.residual_sigma = sigma;
       r.estimation.solver.residual_sigma = sigma;

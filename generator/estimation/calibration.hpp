@@ -68,6 +68,9 @@ struct CalibrationResult {
   std::optional<EstimationSummary> plain;
   bool loss_scale_estimated = false;
   double robust_sigma = 0;       // 1.4826 MAD of the plain fit's residual coordinates, when estimated
+  // The plain fit's residuals are rounding (at_rounding_level): noise-free
+  // data; a robust loss is not applied.
+  bool rounding_level = false;
   std::vector<ParameterEstimate> parameters;  // robot ones, then the placement
   std::vector<std::string> warnings;
 };

@@ -15,12 +15,26 @@
 
 namespace kinsynth {
 
+bool at_rounding_level(double rms, const Observations& obs) {
+  const double extent = obs.measured.size() > 0 ? std::max(1.0, obs.measured.cwiseAbs().maxCoeff()) : 1.0;
+  return rms <= 1e-10 * extent;
+}
+
 double wrapped_angle(double radians) {
   const double w = std::remainder(radians, 2.0 * std::numbers::pi);
   return w <= -std::numbers::pi ? w + 2.0 * std::numbers::pi : w;
 }
 
 namespace {
+
+// Rows of measurement i's residual (or Jacobian) scaled as the solver
+// weighs them: sqrt(w_i) * coordinate_scale.
+template <class Rows>
+void apply_weights(const Observations& obs, Eigen::Index i, Rows&& rows) {
+  if (obs.coordinate_scale.size() == rows.rows())
+    for (Eigen::Index k = 0; k < rows.rows(); ++k) rows.row(k) *= obs.coordinate_scale[k];
+  if (obs.weights.size() > i) rows *= std::sqrt(obs.weights[i]);
+}
 
 // The solver's view of measurements of the numeric model: x holds the
 // non-fixed parameters, the fixed ones stay at nominal.
@@ -49,10 +63,20 @@ class ModelProblem {
     *measurement = -1;
     if (obs_.configurations.cols() != obs_.measured.cols()) return "the joint samples and the measurements differ in number";
     if (obs_.measured.rows() != rows_) return "the measurements have the wrong number of coordinates";
+    if (obs_.weights.size() != 0 && obs_.weights.size() != obs_.configurations.cols())
+      return "the weights and the measurements differ in number";
+    if (obs_.coordinate_scale.size() != 0 && obs_.coordinate_scale.size() != rows_)
+      return "the coordinate scales and the measured coordinates differ in number";
+    if (obs_.coordinate_scale.size() != 0 && !(obs_.coordinate_scale.array() > 0).all())
+      return "a coordinate scale is not positive";
     for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
       if (!obs_.configurations.col(i).allFinite() || !obs_.measured.col(i).allFinite()) {
         *measurement = static_cast<long>(i);
         return "a joint value or a measured coordinate is not finite";
+      }
+      if (obs_.weights.size() != 0 && !(obs_.weights[i] > 0 && std::isfinite(obs_.weights[i]))) {
+        *measurement = static_cast<long>(i);
+        return "a weight is not positive and finite";
       }
     }
     return nullptr;
@@ -94,6 +118,8 @@ class ModelProblem {
     double weighted_squares = 0.0;
     for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
       residual(i);
+      auto rows = J.middleRows(i * rows_, rows_);
+      apply_weights(obs_, i, rows);
       const double w = loss(r_.squaredNorm()).weight;
       weighted_squares += w * r_.squaredNorm();
       J.middleRows(i * rows_, rows_) *= std::sqrt(w);
@@ -115,11 +141,15 @@ class ModelProblem {
   }
 
  private:
-  void residual(Eigen::Index i) { r_ = measurement_residual(model_, kind_, obs_, i, full_); }
+  void residual(Eigen::Index i) {
+    r_ = measurement_residual(model_, kind_, obs_, i, full_);
+    apply_weights(obs_, i, r_);
+  }
   void jacobian(Eigen::Index i) {
     identification_jacobian(model_, obs_.configurations.col(i), full_, kind_, J_all_, ws_);
     for (std::size_t c = 0; c < free_.size(); ++c)
       J_.col(static_cast<Eigen::Index>(c)) = J_all_.col(static_cast<Eigen::Index>(free_[c]));
+    apply_weights(obs_, i, J_);
   }
 
   const Model& model_;
@@ -169,6 +199,13 @@ Eigen::MatrixXd measurement_residuals(const Model& model, Measurement m, const O
                                       const Eigen::VectorXd& params) {
   Eigen::MatrixXd r(measurement_rows(m), obs.configurations.cols());
   for (Eigen::Index i = 0; i < r.cols(); ++i) r.col(i) = measurement_residual(model, m, obs, i, params);
+  return r;
+}
+
+Eigen::MatrixXd weighted_residuals(const Model& model, Measurement m, const Observations& obs,
+                                   const Eigen::VectorXd& params) {
+  Eigen::MatrixXd r = measurement_residuals(model, m, obs, params);
+  for (Eigen::Index i = 0; i < r.cols(); ++i) apply_weights(obs, i, r.col(i));
   return r;
 }
 

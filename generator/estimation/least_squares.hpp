@@ -21,7 +21,19 @@ namespace kinsynth {
 struct Observations {
   Eigen::MatrixXd configurations;  // dof x m
   Eigen::MatrixXd measured;        // rows(measurement) x m: tool point, then rotation vector for Pose
+  // Weighted least squares: the solver sees coordinate k of measurement i
+  // as sqrt(weights[i]) * coordinate_scale[k] * r_ik. Empty means 1. The
+  // weights are relative (the covariance carries the residuals' own scale
+  // s^2): with coordinate_scale = sigma_position / sigma_coordinate the
+  // position residuals stay metres, so a robust loss's scale stays a length.
+  Eigen::VectorXd weights;           // per measurement, positive
+  Eigen::VectorXd coordinate_scale;  // per coordinate, rows(measurement), positive
 };
+
+// The residuals as the solver weighs them (Observations::weights and
+// coordinate_scale applied to measurement_residuals), one per column.
+Eigen::MatrixXd weighted_residuals(const Model& model, Measurement m, const Observations& obs,
+                                   const Eigen::VectorXd& params);
 
 struct EstimationSummary {
   Eigen::VectorXd parameters;          // all model parameters, estimated ones updated
@@ -78,6 +90,14 @@ Eigen::MatrixXd triangular_factor(const Eigen::MatrixXd& J);
 // nominal values. Throws InputError when J_a is rank-deficient.
 Eigen::MatrixXd parameter_covariance(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,
                                      double sigma);
+
+// Whether residuals of RMS `rms` (SI) are rounding rather than noise: below
+// 1e-10 of the measured coordinates' largest magnitude (at least 1 m or
+// 1 rad), i.e. 0.1 nm over a metre-sized workspace, some 10^5 times the
+// rounding of the kinematics in double and far below any measuring system.
+// Noise-free (simulated) data end there; the noise statistics (robust
+// scale, outlier test) then measure rounding and mean nothing.
+bool at_rounding_level(double rms, const Observations& obs);
 
 // An angle brought into (-pi, pi].
 double wrapped_angle(double radians);

@@ -57,8 +57,9 @@ ResidualReport residual_report(const Model& model, Measurement m, const Observat
     return std::isfinite(v) ? v : -1.0;
   };
   std::stable_sort(order.begin(), order.end(), [&](long a, long b) { return t(a) > t(b); });
+  r.rounding_level = at_rounding_level(fit.rms_after, obs);
   for (long i : order)
-    if (t(i) > outlier_k) r.outliers.push_back(i);
+    if (t(i) > outlier_k && !r.rounding_level) r.outliers.push_back(i);
   for (std::size_t k = 0; k < order.size() && k < 5; ++k) r.largest.push_back(order[k]);
   return r;
 }

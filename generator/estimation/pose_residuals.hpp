@@ -43,6 +43,9 @@ struct ResidualReport {
   std::vector<MeasurementResidual> before, after;  // at the starting and at the estimated parameters
   std::vector<long> outliers;                      // 0-based, after calibration t_i > outlier_k, largest first
   std::vector<long> largest;                       // 0-based, the (up to) five largest t_i after calibration
+  // The fit's residuals are rounding (at_rounding_level): t then compares
+  // roundings with each other, and no measurement is called an outlier.
+  bool rounding_level = false;
 };
 
 // Before: the start with plain weights (the loss is fitted to the

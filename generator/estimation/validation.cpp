@@ -35,6 +35,11 @@ Observations select_observations(const Observations& obs, const std::vector<Eige
     out.configurations.col(static_cast<Eigen::Index>(k)) = obs.configurations.col(columns[k]);
     out.measured.col(static_cast<Eigen::Index>(k)) = obs.measured.col(columns[k]);
   }
+  if (obs.weights.size() == obs.configurations.cols()) {
+    out.weights.resize(static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k) out.weights[static_cast<Eigen::Index>(k)] = obs.weights[columns[k]];
+  }
+  out.coordinate_scale = obs.coordinate_scale;
   return out;
 }
 

@@ -86,6 +86,7 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
   j.key("residuals").begin_object();
   j.key("sigma").value(residuals.sigma);
   j.key("outlier_k").value(residuals.outlier_k);
+  j.key("rounding_level").value(residuals.rounding_level);
   j.key("outliers").begin_array();
   for (long i : residuals.outliers) j.value(i + 1);
   j.end_array();

@@ -62,7 +62,9 @@ std::string residuals_text(const ResidualReport& report, Measurement m) {
     if (i != report.largest.back()) text += ",";
   }
   text += "\n";
-  if (report.outliers.empty()) {
+  if (report.rounding_level) {
+    text += "  the residuals are at rounding level (noise-free data): no outlier test\n";
+  } else if (report.outliers.empty()) {
     text += fmt::format("  no measurement beyond {:g} sigma\n", report.outlier_k);
   } else {
     text += fmt::format("  outliers beyond {:g} sigma ({} of {}):", report.outlier_k, report.outliers.size(),

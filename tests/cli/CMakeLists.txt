@@ -8,6 +8,7 @@ kinsynth_test(test_cli
   command_errors_test.cpp
   bad_input_catalogue_test.cpp
   plan_test.cpp
+  data_input_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_io kinsynth_kinematics)

@@ -182,3 +182,29 @@ TEST_CASE("correlations and condition number equal an independent computation") 
     for (Eigen::Index l = k + 1; l < rho.cols(); ++l) strong += std::abs(rho(k, l)) > 0.9;
   CHECK(pairs.size() == std::max<std::size_t>(5, static_cast<std::size_t>(strong)));
 }
+
+TEST_CASE("noise-free data: a robust loss is not fitted to rounding, and no pose is called an outlier") {
+  // With zero noise the plain fit leaves residuals of ~1e-16 m; a scale
+  // estimated from them would make every rounding difference look like an
+  // outlier (the loss discounted 17 of 80 poses and the report named one).
+  std::mt19937_64 rng(12);
+  const Eigen::VectorXd truth = perturbed_parameters(ur5(), 1e-3, 1e-3, rng);
+  const Observations obs =
+      simulate_observations(ur5(), Measurement::Position, random_configurations(ur5(), 80, rng), truth, 0.0, rng);
+  const CalibrationResult plain = fit(obs, LossKind::Squared);
+  const CalibrationResult huber = fit(obs, LossKind::Huber);
+  CHECK(huber.rounding_level);
+  CHECK(huber.estimation.parameters == plain.estimation.parameters);
+  CHECK((huber.estimation.parameters - truth).cwiseAbs().maxCoeff() < 1e-10);
+  bool warned = false;
+  for (const std::string& w : huber.warnings) warned = warned || w.find("rounding level") != std::string::npos;
+  CHECK(warned);
+  const ResidualReport report =
+      residual_report(huber.fitted, Measurement::Position, obs, huber.fitted.nominal_parameters(), huber.estimation, 3.0);
+  CHECK(report.rounding_level);
+  CHECK(report.outliers.empty());
+  // With noise the same rule stays out of the way.
+  const Observations noisy =
+      simulate_observations(ur5(), Measurement::Position, random_configurations(ur5(), 80, rng), truth, noise, rng);
+  CHECK_FALSE(fit(noisy, LossKind::Huber).rounding_level);
+}

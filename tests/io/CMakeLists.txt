@@ -1,6 +1,6 @@
 # The file formats: measurement files; robot descriptions (URDF import
 # against hand-written models, bad files, export round trips).
-kinsynth_test(test_io main.cpp measurement_file_test.cpp)
+kinsynth_test(test_io main.cpp measurement_file_test.cpp measurement_format_test.cpp)
 target_link_libraries(test_io PRIVATE kinsynth_io kinsynth_parse)
 
 kinsynth_test(test_robot_descriptions

@@ -1,0 +1,83 @@
+#include "cli/data_options.hpp"
+
+#include <algorithm>
+
+#include "cli/command_error.hpp"
+#include "cli/quantity_list.hpp"
+#include "parse/parse_error.hpp"
+
+namespace kinsynth::cli {
+
+void add_data_format_options(CLI::App& cmd, DataFormatArguments& args) {
+  cmd.add_option("--units", args.units,
+                 "units of the measurement file's values written without one, e.g. 'mm deg' (the same as a '# units: "
+                 "mm deg' line in the file, which must agree; default metres and radians)");
+  cmd.add_option("--columns", args.columns,
+                 "the file's column names mapped to what they hold, NAME=ROLE,...: a joint variable, x, y, z, rx, ry, "
+                 "rz, qw, qx, qy, qz, weight, or ignore (e.g. 'X=x,Y=y,Z=z,point=ignore')");
+}
+
+MeasurementFormat measurement_format(const DataFormatArguments& args) {
+  MeasurementFormat f;
+  try {
+    if (!args.units.empty()) {
+      f.units = parse_unit_declaration(args.units, "--units", 1);
+      if (f.units.empty()) throw CommandError("--units: no unit given (e.g. --units 'mm deg')");
+    }
+    if (!args.columns.empty()) f.columns = parse_column_map(args.columns, "--columns");
+  } catch (const ParseError& e) {
+    const std::string& option = e.where().file;
+    const std::string& value = option == "--units" ? args.units : args.columns;
+    throw CommandError(option + ": " + e.message() + " at character " + std::to_string(e.where().column) + " of '" +
+                           value + "'",
+                       {.option = option, .value = value});
+  }
+  return f;
+}
+
+void add_sigma_options(CLI::App& cmd, SigmaArguments& args) {
+  cmd.add_option("--position-sigma", args.position,
+                 "the measuring system's position uncertainty, one value or x,y,z (e.g. 0.02mm or 0.01,0.01,0.03mm): "
+                 "coordinates are weighted by 1/sigma");
+  cmd.add_option("--orientation-sigma", args.orientation,
+                 "pose data: the orientation uncertainty, one value or about x,y,z (e.g. 0.01deg); weighs orientation "
+                 "against position residuals (needs --position-sigma)");
+}
+
+namespace {
+
+// One value for all three coordinates or one each, positive.
+Eigen::Vector3d sigmas(const std::string& text, Motion dimension, const std::string& option) {
+  const std::vector<QuantityText> values = parse_quantity_list(text, option);
+  if (values.size() != 1 && values.size() != 3)
+    throw CommandError(option + ": one value or three (x,y,z) expected, got '" + text + "'", {.option = option, .value = text});
+  Eigen::Vector3d s;
+  for (int k = 0; k < 3; ++k) {
+    const QuantityText& v = values[values.size() == 1 ? 0 : static_cast<std::size_t>(k)];
+    if (v.dimension && *v.dimension != dimension)
+      throw CommandError(option + ": " + std::string(dimension_name(dimension)) + "s expected (units " +
+                             std::string(unit_names(dimension)) + "), got '" + text + "'",
+                         {.option = option, .value = text});
+    s[k] = v.value * v.to_si;
+    if (!(s[k] > 0)) throw CommandError(option + ": must be positive, got '" + text + "'", {.option = option, .value = text});
+  }
+  return s;
+}
+
+}  // namespace
+
+void apply_sigmas(const SigmaArguments& args, Measurement observed, Observations& obs) {
+  if (args.position.empty() && args.orientation.empty()) return;
+  if (args.position.empty()) throw CommandError("--orientation-sigma: give --position-sigma too; the two are weighed against each other");
+  const bool pose = observed == Measurement::Pose;
+  if (!args.orientation.empty() && !pose) throw CommandError("--orientation-sigma: the data measure positions only");
+  if (args.orientation.empty() && pose)
+    throw CommandError("--position-sigma: pose data need --orientation-sigma too, to weigh orientation against position");
+  const Eigen::Vector3d position = sigmas(args.position, Motion::Translation, "--position-sigma");
+  const double reference = position.minCoeff();
+  obs.coordinate_scale.resize(pose ? 6 : 3);
+  obs.coordinate_scale.head<3>() = reference * position.cwiseInverse();
+  if (pose) obs.coordinate_scale.tail<3>() = reference * sigmas(args.orientation, Motion::Rotation, "--orientation-sigma").cwiseInverse();
+}
+
+}  // namespace kinsynth::cli

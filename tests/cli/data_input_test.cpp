@@ -1,0 +1,159 @@
+// Measurement data and option values as users bring them: a unit written
+// once at the end of a list, files in millimetres and degrees, trackers'
+// column names, point ids, quaternions; and the refusals.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "tool_runner.hpp"
+
+namespace kinsynth {
+namespace {
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The numbers after `"key":[` in a JSON text, up to the closing bracket.
+std::vector<double> json_numbers(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":[");
+  REQUIRE(at != std::string::npos);
+  std::vector<double> out;
+  std::istringstream in(json.substr(at + key.size() + 4, json.find(']', at) - at - key.size() - 4));
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
+// The "estimate" values of identify --json, in order.
+std::vector<double> estimates(const std::string& json) {
+  std::vector<double> out;
+  for (auto at = json.find("\"estimate\":"); at != std::string::npos; at = json.find("\"estimate\":", at + 1))
+    out.push_back(std::stod(json.substr(at + 11)));
+  return out;
+}
+
+// The reduced model of `robot` for `measure`, written to the scratch directory.
+std::string reduced_model(const std::string& robot, const std::string& measure) {
+  const auto syn = testing::run_kinsynth({"synthesize", robot, "--measure", measure});
+  REQUIRE(syn.exit_status == 0);
+  return testing::write_scratch_file(robot + "_" + measure + "_reduced.kin", syn.output.substr(0, syn.output.find("kinsynth:")))
+      .string();
+}
+
+void check_same_estimates(const std::string& a, const std::string& b) {
+  const std::vector<double> x = estimates(a), y = estimates(b);
+  REQUIRE(x.size() == y.size());
+  REQUIRE(x.size() > 2);
+  // Both read the same simulated values, once in SI and once scaled by
+  // 1e3 or 180/pi and back: a few roundings apart (1e-16 relative), which
+  // moves the estimates by far less than 1e-9 (m or rad).
+  for (std::size_t i = 0; i < x.size(); ++i) CHECK(std::abs(x[i] - y[i]) < 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("a unit at the end of a value list applies to every value") {
+  const auto si = testing::run_kinsynth({"analyze", "puma560", "--tool-point", "0.02,0.01,0.05", "--json"});
+  const auto mm = testing::run_kinsynth({"analyze", "puma560", "--tool-point", "20,10,50mm", "--json"});
+  REQUIRE(si.exit_status == 0);
+  REQUIRE(mm.exit_status == 0);
+  const std::vector<double> p = json_numbers(mm.output, "tool_point");
+  REQUIRE(p.size() == 3);
+  CHECK(p[0] == doctest::Approx(0.02));
+  CHECK(p[1] == doctest::Approx(0.01));
+  CHECK(p[2] == doctest::Approx(0.05));
+  CHECK(json_numbers(si.output, "tool_point") == p);
+  // Joint values: 90 deg on every joint of the planar arm, as written once.
+  const auto once = testing::run_kinsynth({"fk", "planar2r", "--q", "90,90deg"});
+  const auto each = testing::run_kinsynth({"fk", "planar2r", "--q", "90deg,90deg"});
+  REQUIRE(once.exit_status == 0);
+  CHECK(once.output == each.output);
+}
+
+TEST_CASE("a list mixing values with and without units is refused, never read as metres") {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"analyze", "puma560", "--tool-point", "20,10mm,50mm"},
+           {"analyze", "puma560", "--tool-point", "20mm,10,50mm"},
+           {"fk", "planar2r", "--q", "30deg,0.5"},
+       }) {
+    CAPTURE(args[3]);
+    const auto r = testing::run_kinsynth(args);
+    CHECK(r.exit_status == 1);
+    CHECK(has(r.output, "mixes values with and without units"));
+  }
+  // A zero needs no unit.
+  CHECK(testing::run_kinsynth({"analyze", "puma560", "--tool-point", "0,0,50mm"}).exit_status == 0);
+  // The placement holds lengths and angles: one trailing unit cannot serve both.
+  const std::string data = testing::write_scratch_file("placement_plan.csv", "q1, q2\n0, 0\n1, 1\n").string();
+  const auto placement = testing::run_kinsynth({"simulate", "planar2r", "--plan", data, "--measure", "relative-position",
+                                                "--placement", "1,2,3,0,0,145deg", "--out",
+                                                (testing::write_scratch_file("unused.csv", "").string() + ".out")});
+  CHECK(placement.exit_status == 1);
+  CHECK(has(placement.output, "must be a length"));
+}
+
+TEST_CASE("simulate writes millimetres, degrees, point ids and quaternions that identify reads") {
+  const std::string dir = testing::write_scratch_file("data_input.keep", "").parent_path().string();
+  const std::string si = dir + "/pose_si.csv", mm = dir + "/pose_mm.csv";
+  const std::string model = reduced_model("puma560", "pose");
+  const std::vector<std::string> common = {"simulate", model, "--configurations", "60", "--measure", "pose",
+                                           "--noise", "0.01mm", "--seed", "4", "--force"};
+  std::vector<std::string> a = common, b = common;
+  a.insert(a.end(), {"--out", si});
+  b.insert(b.end(), {"--out", mm, "--units", "mm deg", "--orientation", "quaternion", "--point-ids"});
+  REQUIRE(testing::run_kinsynth(a).exit_status == 0);
+  REQUIRE(testing::run_kinsynth(b).exit_status == 0);
+  const std::string text = read_file(mm);
+  CHECK(has(text, "# units: mm deg\npoint, q1, q2, q3, q4, q5, q6, x, y, z, qw, qx, qy, qz\n1, "));
+  // Without the map, the point column is refused with its place.
+  const auto unmapped = testing::run_kinsynth({"identify", model, "--data", mm});
+  CHECK(unmapped.exit_status == 1);
+  CHECK(has(unmapped.output, "pose_mm.csv:3:1: error: unknown column 'point'"));
+  // The same measurements, once in SI with rotation vectors and once in
+  // mm/deg with quaternions and ids: the same estimates.
+  const auto from_si = testing::run_kinsynth({"identify", model, "--data", si, "--json"});
+  const auto from_mm = testing::run_kinsynth({"identify", model, "--data", mm, "--columns", "point=ignore", "--json"});
+  REQUIRE(from_si.exit_status == 0);
+  REQUIRE(from_mm.exit_status == 0);
+  check_same_estimates(from_si.output, from_mm.output);
+}
+
+TEST_CASE("identify: the file's units and --units must agree; both say the same as a unit on every value") {
+  const std::string dir = testing::write_scratch_file("units.keep", "").parent_path().string();
+  const std::string reduced = reduced_model("planar2r", "position"), data = dir + "/planar_mm.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", reduced, "--configurations", "30", "--noise", "0.01mm", "--units", "mm,deg",
+                                 "--out", data, "--force"})
+              .exit_status == 0);
+  const auto declared = testing::run_kinsynth({"identify", reduced, "--data", data, "--json"});
+  const auto agreed = testing::run_kinsynth({"identify", reduced, "--data", data, "--units", "deg mm", "--json"});
+  REQUIRE(declared.exit_status == 0);
+  REQUIRE(agreed.exit_status == 0);
+  check_same_estimates(agreed.output, declared.output);
+  const auto conflict = testing::run_kinsynth({"identify", reduced, "--data", data, "--units", "m"});
+  CHECK(conflict.exit_status == 1);
+  CHECK(has(conflict.output, "planar_mm.csv:2:10: error: the file declares mm but --units says m"));
+  const auto bad = testing::run_kinsynth({"identify", reduced, "--data", data, "--units", "mm furlong"});
+  CHECK(bad.exit_status == 1);
+  CHECK(has(bad.output, "--units: 'furlong' is not a unit"));
+  // The same file with its declaration removed reads as metres: the scale
+  // warning names the units.
+  std::string text = read_file(data);
+  text.erase(text.find("# units: mm deg\n"), 16);
+  const std::string undeclared = testing::write_scratch_file("planar_undeclared.csv", text).string();
+  const auto wrong = testing::run_kinsynth({"identify", reduced, "--data", undeclared});
+  CHECK(has(wrong.output, "units may be wrong"));
+  // Declared on the command line instead: the same estimates as declared in the file.
+  const auto by_option = testing::run_kinsynth({"identify", reduced, "--data", undeclared, "--units", "mm deg", "--json"});
+  REQUIRE(by_option.exit_status == 0);
+  check_same_estimates(by_option.output, declared.output);
+}
+
+}  // namespace kinsynth
