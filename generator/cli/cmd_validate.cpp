@@ -15,6 +15,7 @@
 #include "cli/validation_report.hpp"
 #include "error/error.hpp"
 #include "io/measurement_file.hpp"
+#include "report/validation_json.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -23,7 +24,7 @@ struct ValidateOptions {
   ModelArgument model;
   DataFormatArguments format;
   std::string data, measure, nominal, report;
-  bool per_pose = false;
+  bool per_pose = false, json = false;
 };
 
 ModelValidation validated(const Model& model, MeasurementKind kind, const Observations& obs) {
@@ -47,8 +48,14 @@ void run(const ValidateOptions& o) {
     models.push_back({"nominal", validated(nominal, kind, table.observations)});
   }
   models.push_back({o.nominal.empty() ? "model" : "calibrated", validated(model, kind, table.observations)});
-  std::cout << validation_report(models, o.per_pose);
-  if (models.back().validation.placement)
+  if (o.json) {
+    std::vector<std::pair<std::string, ModelValidation>> named;
+    for (const NamedValidation& m : models) named.emplace_back(m.name, m.validation);
+    std::cout << validation_json(o.data, named) << "\n";
+  } else {
+    std::cout << validation_report(models, o.per_pose);
+  }
+  if (!o.json && models.back().validation.placement)
     std::cout << "measuring-frame placement fitted to these data: " << format_placement(*models.back().validation.placement)
               << "\n";
   if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model.path + " --data " + o.data, models);
@@ -67,6 +74,7 @@ void register_validate(CLI::App& app) {
   add_data_format_options(*cmd, opt->format);
   cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
   cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
+  cmd->add_flag("--json", opt->json, "print the errors (overall and per pose) as one JSON object (docs/estimation.md)");
   cmd->add_option("--report", opt->report,
                   "write an HTML report with plots (the error of every pose, before and after calibration with "
                   "--nominal) and its JSON into this directory");

@@ -11,6 +11,7 @@ add_library(kinsynth_report STATIC
   html_report.cpp
   analysis_html.cpp
   calibration_text.cpp
-  calibration_json.cpp)
+  calibration_json.cpp
+  validation_json.cpp)
 target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis kinsynth_estimation PRIVATE kinsynth_io fmt::fmt)
 kinsynth_warnings(kinsynth_report)

@@ -2,28 +2,10 @@
 
 #include "estimation/parameter_correlation.hpp"
 #include "report/json_writer.hpp"
+#include "report/validation_json.hpp"
 
 namespace kinsynth {
 
-namespace {
-
-void statistics(JsonWriter& j, const char* name, const ErrorStatistics& e) {
-  j.key(name).begin_object();
-  j.key("mean").value(e.mean);
-  j.key("rms").value(e.rms);
-  j.key("max").value(e.max);
-  j.key("worst_pose").value(e.worst + 1);
-  j.end_object();
-}
-
-void validation(JsonWriter& j, const char* name, const ModelValidation& v) {
-  j.key(name).begin_object();
-  statistics(j, "position", v.position);
-  if (v.has_orientation) statistics(j, "orientation", v.orientation);
-  j.end_object();
-}
-
-}  // namespace
 
 std::string calibration_json(const CalibrationResult& r, const std::string& data_file, const ResidualReport& residuals,
                              const std::vector<ValidationRecord>& validations) {
@@ -113,8 +95,8 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
     j.begin_object();
     j.key("data").value(v.data);
     j.key("poses").value(v.calibrated.poses);
-    validation(j, "nominal", v.nominal);
-    validation(j, "calibrated", v.calibrated);
+    write_validation(j, "nominal", v.nominal);
+    write_validation(j, "calibrated", v.calibrated);
     j.end_object();
   }
   j.end_array();

@@ -157,3 +157,42 @@ TEST_CASE("identify: the file's units and --units must agree; both say the same 
 }
 
 }  // namespace kinsynth
+
+namespace kinsynth {
+
+TEST_CASE("validate --json: per-pose errors whose mean, RMS and maximum are the stated ones") {
+  const std::string dir = testing::write_scratch_file("validate_json.keep", "").parent_path().string();
+  const std::string model = reduced_model("puma560", "position"), data = dir + "/validate_json.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", model, "--configurations", "25", "--measure", "position", "--seed", "7",
+                                 "--out", data, "--force"})
+              .exit_status == 0);
+  const auto r = testing::run_kinsynth({"validate", model, "--data", data, "--json"});
+  REQUIRE(r.exit_status == 0);
+  CHECK(has(r.output, "\"poses\":25"));
+  CHECK(has(r.output, "\"name\":\"model\""));
+  const std::vector<double> e = json_numbers(r.output, "position_errors");
+  REQUIRE(e.size() == 25);
+  double sum = 0, squares = 0, largest = 0;
+  long worst = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    sum += e[i];
+    squares += e[i] * e[i];
+    if (e[i] > largest) largest = e[i], worst = static_cast<long>(i) + 1;
+  }
+  const auto field = [&](const std::string& key) {
+    const auto at = r.output.find("\"" + key + "\":", r.output.find("\"position\":{"));
+    REQUIRE(at != std::string::npos);
+    return std::stod(r.output.substr(at + key.size() + 3));
+  };
+  // The errors are printed with 17 digits: the statistics agree to rounding.
+  CHECK(field("mean") == doctest::Approx(sum / 25).epsilon(1e-12));
+  CHECK(field("rms") == doctest::Approx(std::sqrt(squares / 25)).epsilon(1e-12));
+  CHECK(field("max") == largest);
+  CHECK(field("worst_pose") == static_cast<double>(worst));
+  // The simulated arm is off nominal by about a millimetre: the errors are
+  // of that order, not zero and not metres.
+  CHECK(largest > 1e-4);
+  CHECK(largest < 0.05);
+}
+
+}  // namespace kinsynth

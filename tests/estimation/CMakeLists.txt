@@ -10,3 +10,6 @@ kinsynth_test(test_calibration main.cpp calibration_test.cpp robust_calibration_
 target_link_libraries(test_calibration PRIVATE kinsynth_estimation kinsynth_synthesis kinsynth_parse fmt::fmt)
 add_test(NAME cli_robust_pipeline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robust_pipeline.sh $<TARGET_FILE:kinsynth> ${PROJECT_SOURCE_DIR}/examples/robots)
+# docs/rig-walkthrough.md: a UR10-type arm and a tracker at an unknown place.
+add_test(NAME cli_rig_walkthrough
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_walkthrough.sh $<TARGET_FILE:kinsynth> ${PROJECT_SOURCE_DIR}/examples/rig/ur10.kin)
