@@ -154,7 +154,7 @@ void run(const PlanOptions& o) {
     // whose parameters have a covariance.
     const SynthesisResult reduced = synthesize(nominal, setting.spec, synthesis_options(o.synthesis, o.rig));
     setting.model = reduced.reduced;
-    std::cout << "reduced model: " << format_chain(setting.model) << "\nproof: " << proof_line(reduced.proof) << "\n\n";
+    (o.json ? std::cerr : std::cout) << "reduced model: " << format_chain(setting.model) << "\nproof: " << proof_line(reduced.proof) << "\n\n";
   } else if (!o.synthesis.method.empty() || !o.synthesis.strategy.empty()) {
     throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
   }
@@ -163,6 +163,8 @@ void run(const PlanOptions& o) {
     return;
   }
   if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
+  if (o.json)
+    throw CommandError("--json: for plans of --poses N; the per-axis plans' figures are in --report DIR (report.json)");
   run_axis_plans(o, setting);
 }
 
@@ -198,6 +200,9 @@ void register_plan(CLI::App& app) {
   cmd->add_option("--report", opt->report,
                   "write an HTML report with plots (gnuplot: singular values with the rank threshold, predicted "
                   "standard deviations) and its JSON into this directory");
+  cmd->add_flag("--json", opt->json,
+                "with --poses: print the plan (poses, the plans compared, predicted sigmas) as one JSON object; the "
+                "text goes to stderr (docs/estimation.md)");
   cmd->add_flag("--force", opt->force, "replace an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }

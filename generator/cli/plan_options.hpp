@@ -16,7 +16,7 @@ struct PlanOptions {
   ModelArgument model;
   RigArguments rig;
   SynthesisArguments synthesis;
-  bool as_written = false;
+  bool as_written = false, json = false;
   int per_axis = 4;
   std::string sigma = "0.2mm";
   int max_configurations = 20000;

@@ -24,6 +24,7 @@
 #include "estimation/pose_selection.hpp"
 #include "model/notation.hpp"
 #include "report/html_report.hpp"
+#include "report/plan_json.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -55,27 +56,28 @@ Eigen::MatrixXd columns_of(const Eigen::MatrixXd& q, const std::vector<Eigen::In
 // and exchanges at most once a second so that long runs show progress.
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(std::string_view criterion) : name_(criterion), last_(Clock::now()) {}
+  ProgressPrinter(std::string_view criterion, std::ostream& out) : name_(criterion), out_(&out), last_(Clock::now()) {}
   void operator()(const PoseSelectionProgress& p) {
     using P = PoseSelectionProgress::Phase;
     if (p.phase == P::Greedy) {
-      std::cout << fmt::format("greedy D-optimal start: {} poses, {} = {:.6g}\n", p.poses, name_, p.value);
+      (*out_) << fmt::format("greedy D-optimal start: {} poses, {} = {:.6g}\n", p.poses, name_, p.value);
     } else if (p.phase == P::SweepDone) {
-      std::cout << fmt::format("exchange sweep {}: {} exchanges so far, {} = {:.6g}\n", p.sweep, p.exchanges, name_,
+      (*out_) << fmt::format("exchange sweep {}: {} exchanges so far, {} = {:.6g}\n", p.sweep, p.exchanges, name_,
                                p.value);
     } else if (Clock::now() - last_ > std::chrono::seconds(1)) {
-      std::cout << fmt::format("  sweep {}, pose {}/{}: {} exchanges, {} = {:.6g}\n", p.sweep, p.slot + 1, p.poses,
+      (*out_) << fmt::format("  sweep {}, pose {}/{}: {} exchanges, {} = {:.6g}\n", p.sweep, p.slot + 1, p.poses,
                                p.exchanges, name_, p.value);
     } else {
       return;
     }
-    std::cout.flush();
+    out_->flush();
     last_ = Clock::now();
   }
 
  private:
   using Clock = std::chrono::steady_clock;
   std::string name_;
+  std::ostream* out_;
   Clock::time_point last_;
 };
 
@@ -116,6 +118,8 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   const auto criterion = parse_design_criterion(o.criterion);
   if (!criterion) throw CommandError("--criterion: unknown criterion '" + o.criterion + "' (expected d, a or e)");
   const Model& model = s.model;
+  // With --json stdout carries the JSON alone; the text goes to stderr.
+  std::ostream& out = o.json ? std::cerr : std::cout;
   const Eigen::MatrixXd candidates = candidate_poses(o, model);
   const AggregatedJacobian cj = aggregated_jacobian_at(model, s.spec, candidates);
   const Eigen::Index rows = measurement_rows(observed_quantity(s.spec.kind));
@@ -128,14 +132,14 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
         candidate_rank.singular_values[candidate_rank.singular_values.size() - 1]));
   const Eigen::VectorXd scale = reference_column_scale(cj.J, rows);
 
-  std::cout << fmt::format("== {} poses from {} candidates, {} measured, criterion {}\n   {}\n", o.poses,
+  out << fmt::format("== {} poses from {} candidates, {} measured, criterion {}\n   {}\n", o.poses,
                            candidates.cols(), measurement_name(s.spec.kind), design_criterion_name(*criterion),
                            design_criterion_meaning(*criterion));
   PoseSelectionOptions options;
   options.poses = o.poses;
   options.criterion = *criterion;
   options.max_sweeps = o.max_sweeps;
-  ProgressPrinter printer(design_criterion_name(*criterion));
+  ProgressPrinter printer(design_criterion_name(*criterion), out);
   options.progress = std::ref(printer);
   PoseSelection selection;
   try {
@@ -143,7 +147,7 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   } catch (const InputError& e) {
     throw CommandError(std::string("--poses: ") + e.what(), {.option = "--poses", .value = std::to_string(o.poses)});
   }
-  std::cout << fmt::format("{} after {} sweeps and {} exchanges: {} = {:.6g} (greedy start {:.6g})\n",
+  out << fmt::format("{} after {} sweeps and {} exchanges: {} = {:.6g} (greedy start {:.6g})\n",
                            selection.converged ? "no exchange improves" : "sweep limit reached", selection.sweeps,
                            selection.exchanges, design_criterion_name(*criterion), selection.value,
                            selection.greedy_value);
@@ -171,23 +175,23 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
                                o.per_axis, o.max_configurations);
   }
 
-  std::cout << fmt::format("\n{:<22} {:>8} {:>14} {:>14} {:>10}\n", "plan", "poses", design_criterion_name(*criterion),
+  out << fmt::format("\n{:<22} {:>8} {:>14} {:>14} {:>10}\n", "plan", "poses", design_criterion_name(*criterion),
                            "cond", "rank");
   auto row = [&](const std::string& name, const PlanQuality& q) {
-    std::cout << fmt::format("{:<22} {:>8} {:>14.6g} {:>14.4g} {:>6}/{}\n", name, q.configurations, q.criterion,
+    out << fmt::format("{:<22} {:>8} {:>14.6g} {:>14.4g} {:>6}/{}\n", name, q.configurations, q.criterion,
                              q.condition, q.rank.rank, q.column_names.size());
   };
   row("chosen", chosen);
   row("random", baseline);
   if (product) row(fmt::format("product {}^{}", o.per_axis, model.dof()), *product);
-  std::cout << product_note;
+  out << product_note;
   if (!chosen.identifiable) throw CommandError("the chosen poses do not identify the model: choose more poses");
 
-  std::cout << fmt::format("\npredicted standard deviation (eq. 28, sigma = {:.3g} mm), mm or mrad:\n", s.sigma * 1e3);
+  out << fmt::format("\npredicted standard deviation (eq. 28, sigma = {:.3g} mm), mm or mrad:\n", s.sigma * 1e3);
   // The product plan has more poses; scaled by sqrt(M / N) its sigma is what
   // N poses of the same kind would give, which compares plans per pose.
   const double per_pose = product ? std::sqrt(static_cast<double>(product->configurations) / o.poses) : 1.0;
-  std::cout << fmt::format("  {:<8} {:>12} {:>12}{}\n", "param", "chosen", "random",
+  out << fmt::format("  {:<8} {:>12} {:>12}{}\n", "param", "chosen", "random",
                            product ? fmt::format(" {:>12} {:>14}", "product", fmt::format("product@{}", o.poses)) : "");
   for (std::size_t c = 0; c < chosen.column_names.size(); ++c) {
     std::string line = fmt::format("  {:<8} {} {}", chosen.column_names[c], sigma_text(chosen, c), sigma_text(baseline, c));
@@ -197,24 +201,30 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
                   ? fmt::format(" {:>14.4g}", product->sigma[static_cast<Eigen::Index>(c)] * 1e3 * per_pose)
                   : fmt::format(" {:>14}", "-");
     }
-    std::cout << line << "\n";
+    out << line << "\n";
   }
-  if (product) std::cout << fmt::format("  (product@{}: the product plan's sigma x sqrt({} / {}), per pose)\n", o.poses,
+  if (product) out << fmt::format("  (product@{}: the product plan's sigma x sqrt({} / {}), per pose)\n", o.poses,
                                         product->configurations, o.poses);
   if (baseline.identifiable)
-    std::cout << fmt::format("worst sigma: chosen {:.4g}, random {:.4g}; random/chosen per parameter {:.2f}x to {:.2f}x\n",
+    out << fmt::format("worst sigma: chosen {:.4g}, random {:.4g}; random/chosen per parameter {:.2f}x to {:.2f}x\n",
                              chosen.sigma.maxCoeff() * 1e3, baseline.sigma.maxCoeff() * 1e3,
                              baseline.sigma.cwiseQuotient(chosen.sigma).minCoeff(),
                              baseline.sigma.cwiseQuotient(chosen.sigma).maxCoeff());
 
   if (!o.report.empty()) write_report(o, s, selection, chosen, baseline, product);
+  if (o.json) {
+    PlanDocument d{&model, std::string(measurement_name(s.spec.kind)), o.criterion, s.sigma,
+                   static_cast<long>(candidates.cols()), &selection, &plan, {{"chosen", &chosen}, {"random", &baseline}}};
+    if (product) d.plans.emplace_back("product", &*product);
+    std::cout << plan_json(d);
+  }
   if (!o.out.empty()) {
     const std::string comment = fmt::format("kinsynth plan: {} poses for {} measurements of {}, criterion {} = {:.6g}",
                                             o.poses, measurement_name(s.spec.kind),
                                             model.name.empty() ? "the model" : model.name,
                                             design_criterion_name(*criterion), selection.value);
     write_output_file(o.out, format_configurations(model, plan, comment), o.force);
-    std::cout << "wrote the plan's " << o.poses << " poses to " << o.out << "\n";
+    out << "wrote the plan's " << o.poses << " poses to " << o.out << "\n";
   }
 }
 

@@ -15,6 +15,13 @@
 
 namespace kinsynth {
 
+Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eigen::Index rows) {
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(rows);
+  if (obs.coordinate_scale.size() == rows) s = obs.coordinate_scale;
+  if (obs.weights.size() > i) s *= std::sqrt(obs.weights[i]);
+  return s;
+}
+
 bool at_rounding_level(double rms, const Observations& obs) {
   const double extent = obs.measured.size() > 0 ? std::max(1.0, obs.measured.cwiseAbs().maxCoeff()) : 1.0;
   return rms <= 1e-10 * extent;
@@ -31,9 +38,8 @@ namespace {
 // weighs them: sqrt(w_i) * coordinate_scale.
 template <class Rows>
 void apply_weights(const Observations& obs, Eigen::Index i, Rows&& rows) {
-  if (obs.coordinate_scale.size() == rows.rows())
-    for (Eigen::Index k = 0; k < rows.rows(); ++k) rows.row(k) *= obs.coordinate_scale[k];
-  if (obs.weights.size() > i) rows *= std::sqrt(obs.weights[i]);
+  if (obs.coordinate_scale.size() == 0 && obs.weights.size() == 0) return;
+  rows = coordinate_weights(obs, i, rows.rows()).asDiagonal() * rows;
 }
 
 // The solver's view of measurements of the numeric model: x holds the

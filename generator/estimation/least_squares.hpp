@@ -30,6 +30,11 @@ struct Observations {
   Eigen::VectorXd coordinate_scale;  // per coordinate, rows(measurement), positive
 };
 
+// sqrt(weights[i]) * coordinate_scale: what the solver multiplies
+// coordinate k of measurement i's residual (and Jacobian row) by; `rows`
+// coordinates, ones without weights.
+Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eigen::Index rows);
+
 // The residuals as the solver weighs them (Observations::weights and
 // coordinate_scale applied to measurement_residuals), one per column.
 Eigen::MatrixXd weighted_residuals(const Model& model, Measurement m, const Observations& obs,

@@ -15,12 +15,18 @@ std::vector<MeasurementResidual> standardized_residuals(const Model& model, Meas
   const Eigen::MatrixXd residuals = measurement_residuals(model, m, obs, params);
   Eigen::MatrixXd J = stacked_jacobian(model, m, obs.configurations, params);
   std::vector<MeasurementResidual> out(static_cast<std::size_t>(n));
+  // The residuals and rows as the solver weighed them (data weights and
+  // coordinate scales, then the loss's weight); the residual reported stays
+  // the plain one, in metres and radians.
+  Eigen::MatrixXd weighted(d, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     MeasurementResidual& r = out[static_cast<std::size_t>(i)];
     r.residual = residuals.col(i);
     r.norm = r.residual.norm();
-    r.weight = loss(r.residual.squaredNorm()).weight;
-    J.middleRows(i * d, d) *= std::sqrt(r.weight);
+    const Eigen::VectorXd s = coordinate_weights(obs, i, d);
+    weighted.col(i) = s.cwiseProduct(r.residual);
+    r.weight = loss(weighted.col(i).squaredNorm()).weight;
+    J.middleRows(i * d, d) = (std::sqrt(r.weight) * s).asDiagonal() * J.middleRows(i * d, d);
   }
   // (J^T W J)^-1 by the one covariance computation, for unit sigma.
   const Eigen::Index p = J.cols();
@@ -32,10 +38,10 @@ std::vector<MeasurementResidual> standardized_residuals(const Model& model, Meas
     MeasurementResidual& r = out[static_cast<std::size_t>(i)];
     r.standardized.resize(d);
     for (Eigen::Index j = 0; j < d; ++j) {
-      // J's rows already carry sqrt(w_i): h_jj = w_i J_j A J_j^T.
+      // J's rows already carry the weights: h_jj = w_i J_j A J_j^T.
       const auto row = J.row(i * d + j);
       const double h = full ? (row * inverse).dot(row) : NAN;
-      r.standardized[j] = r.residual[j] / (sigma * std::sqrt(std::max(0.0, 1.0 - h)));
+      r.standardized[j] = weighted(j, i) / (sigma * std::sqrt(std::max(0.0, 1.0 - h)));
     }
     r.standardized_rms = std::sqrt(r.standardized.squaredNorm() / static_cast<double>(d));
   }

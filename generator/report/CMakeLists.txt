@@ -12,6 +12,7 @@ add_library(kinsynth_report STATIC
   analysis_html.cpp
   calibration_text.cpp
   calibration_json.cpp
-  validation_json.cpp)
+  validation_json.cpp
+  plan_json.cpp)
 target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis kinsynth_estimation PRIVATE kinsynth_io fmt::fmt)
 kinsynth_warnings(kinsynth_report)

@@ -3,6 +3,7 @@
 // column names, point ids, quaternions; and the refusals.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -193,6 +194,37 @@ TEST_CASE("validate --json: per-pose errors whose mean, RMS and maximum are the 
   // of that order, not zero and not metres.
   CHECK(largest > 1e-4);
   CHECK(largest < 0.05);
+}
+
+}  // namespace kinsynth
+
+namespace kinsynth {
+
+TEST_CASE("plan --poses --json: the plan on stdout, its text on stderr, sigmas linear in the noise (eq. 28)") {
+  const std::string dir = testing::write_scratch_file("plan_json.keep", "").parent_path().string();
+  const auto plan = [&](const std::string& sigma) {
+    return testing::run_command(std::string(KINSYNTH_TOOL) + " plan planar2r --poses 8 --sigma " + sigma +
+                                " --json 2>" + dir + "/plan_json.err");
+  };
+  const auto a = plan("0.2mm"), b = plan("0.4mm");
+  REQUIRE(a.exit_status == 0);
+  REQUIRE(b.exit_status == 0);
+  CHECK(a.output.front() == '{');
+  CHECK(has(read_file(dir + "/plan_json.err"), "predicted standard deviation"));
+  CHECK(has(a.output, "\"name\":\"chosen\",\"poses\":8"));
+  const std::vector<double> sa = json_numbers(a.output, "sigma"), sb = json_numbers(b.output, "sigma");
+  REQUIRE(!sa.empty());
+  REQUIRE(sa.size() == sb.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) CHECK(sb[i] == doctest::Approx(2 * sa[i]).epsilon(1e-12));
+  // Eight poses of two joints: eight rows of two values.
+  const auto at = a.output.find("\"configurations\":[");
+  REQUIRE(at != std::string::npos);
+  const std::string rows = a.output.substr(at);
+  CHECK(std::count(rows.begin(), rows.end(), '[') == 1 + 8);
+  // The per-axis plans have no JSON form: refused, not ignored.
+  const auto axis = testing::run_kinsynth({"plan", "planar2r", "--json"});
+  CHECK(axis.exit_status == 1);
+  CHECK(has(axis.output, "--json: for plans of --poses N"));
 }
 
 }  // namespace kinsynth

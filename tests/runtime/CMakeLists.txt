@@ -21,7 +21,16 @@ if(COMMAND kinsynth_add_model)
     MODEL ${CMAKE_CURRENT_SOURCE_DIR}/paper_reduced_model.kin MEASURE pose AS_WRITTEN NAME paper_reduced)
   kinsynth_add_model(runtime_planar2r_model
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
-  kinsynth_test(test_runtime_generated generated_model_identification_test.cpp)
+  kinsynth_add_model(runtime_puma560_model
+    MODEL ${PROJECT_SOURCE_DIR}/examples/robots/puma560.kin MEASURE position NAME puma560_position)
+  kinsynth_test(test_runtime_generated generated_model_identification_test.cpp three_way_agreement_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
+  target_include_directories(test_runtime_generated PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(test_runtime_generated PRIVATE
-    kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model kinsynth_estimation kinsynth_analysis kinsynth_parse)
+    kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model runtime_puma560_model
+    kinsynth_estimation kinsynth_synthesis kinsynth_analysis kinsynth_io kinsynth_parse)
+  target_compile_definitions(test_runtime_generated PRIVATE
+    KINSYNTH_TOOL="$<TARGET_FILE:kinsynth>"
+    KINSYNTH_THREE_WAY_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/three_way")
+  add_dependencies(test_runtime_generated kinsynth)
 endif()
