@@ -13,6 +13,7 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
+#include "cli/output_options.hpp"
 #include "cli/placement_text.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "estimation/calibration.hpp"
@@ -120,7 +121,7 @@ void run(const SimulateOptions& o) {
 void register_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "Write measurements of a simulated arm whose geometry is off nominal");
-  add_model_argument(*cmd, opt->model, "model file (.kin, .urdf or .yaml) or built-in robot name");
+  add_model_argument(*cmd, opt->model);
   cmd->add_option("--out", opt->out, "measurement file to write")->required();
   cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
   cmd->add_option("--measure", opt->measure,
@@ -150,7 +151,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_flag("--point-ids", opt->point_ids,
                 "a first column 'point' numbering the measurements, as trackers write (read it with --columns "
                 "point=ignore)");
-  cmd->add_flag("--force", opt->force, "replace existing output files");
+  add_force_flag(*cmd, opt->force);
   cmd->callback([opt] { run(*opt); });
 }
 
