@@ -155,7 +155,7 @@ void run(const PlanOptions& o) {
     // whose parameters have a covariance.
     const SynthesisResult reduced = synthesize(nominal, setting.spec, synthesis_options(o.synthesis, o.rig));
     setting.model = reduced.reduced;
-    std::cout << "reduced model: " << format_chain(setting.model) << "\nproof: " << proof_line(reduced.proof) << "\n\n";
+    (o.json ? std::cerr : std::cout) << "reduced model: " << format_chain(setting.model) << "\nproof: " << proof_line(reduced.proof) << "\n\n";
   } else if (!o.synthesis.method.empty() || !o.synthesis.strategy.empty()) {
     throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
   }
@@ -164,6 +164,8 @@ void run(const PlanOptions& o) {
     return;
   }
   if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
+  if (o.json)
+    throw CommandError("--json: for plans of --poses N; the per-axis plans' figures are in --report DIR (report.json)");
   run_axis_plans(o, setting);
 }
 
@@ -197,6 +199,7 @@ void register_plan(CLI::App& app) {
       ->check(integer_in(1, 10000));
   cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
   add_report_option(*cmd, opt->report, "singular values with the rank threshold, predicted standard deviations");
+  add_json_flag(*cmd, opt->json);
   add_force_flag(*cmd, opt->force, "an existing --out file");
   cmd->callback([opt] { run(*opt); });
 }

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/command_error.hpp"
+#include "cli/data_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_options.hpp"
 #include "cli/measurement_kind.hpp"
@@ -15,14 +16,16 @@
 #include "cli/validation_report.hpp"
 #include "error/error.hpp"
 #include "io/measurement_file.hpp"
+#include "report/validation_json.hpp"
 
 namespace kinsynth::cli {
 namespace {
 
 struct ValidateOptions {
   ModelArgument model;
+  DataFormatArguments format;
   std::string data, measure, nominal, report;
-  bool per_pose = false;
+  bool per_pose = false, json = false;
 };
 
 ModelValidation validated(const Model& model, MeasurementKind kind, const Observations& obs) {
@@ -35,7 +38,7 @@ ModelValidation validated(const Model& model, MeasurementKind kind, const Observ
 
 void run(const ValidateOptions& o) {
   const Model model = load_model_argument(o.model);
-  const MeasurementTable table = load_measurements(model, o.data);
+  const MeasurementTable table = load_measurements(model, o.data, measurement_format(o.format));
   const MeasurementKind kind = measurement_kind(o.measure, table.kind, o.data);
   std::vector<NamedValidation> models;
   if (!o.nominal.empty()) {
@@ -46,8 +49,14 @@ void run(const ValidateOptions& o) {
     models.push_back({"nominal", validated(nominal, kind, table.observations)});
   }
   models.push_back({o.nominal.empty() ? "model" : "calibrated", validated(model, kind, table.observations)});
-  std::cout << validation_report(models, o.per_pose);
-  if (models.back().validation.placement)
+  if (o.json) {
+    std::vector<std::pair<std::string, ModelValidation>> named;
+    for (const NamedValidation& m : models) named.emplace_back(m.name, m.validation);
+    std::cout << validation_json(o.data, named) << "\n";
+  } else {
+    std::cout << validation_report(models, o.per_pose);
+  }
+  if (!o.json && models.back().validation.placement)
     std::cout << "measuring-frame placement fitted to these data: " << format_placement(*models.back().validation.placement)
               << "\n";
   if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model.path + " --data " + o.data, models);
@@ -61,8 +70,10 @@ void register_validate(CLI::App& app) {
   add_model_argument(*cmd, opt->model, "e.g. a calibrated model");
   add_measurement_file_options(*cmd, opt->data, opt->measure,
                                "(the measuring frame's placement is fitted to the data first, the robot held fixed)");
+  add_data_format_options(*cmd, opt->format);
   cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
   cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
+  add_json_flag(*cmd, opt->json);
   add_report_option(*cmd, opt->report, "the error of every pose, before and after calibration with --nominal");
   cmd->callback([opt] { run(*opt); });
 }

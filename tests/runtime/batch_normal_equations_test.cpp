@@ -13,8 +13,8 @@
 #include <random>
 
 #include "kinsynth/runtime/runtime.hpp"
-#include "generated/puma560_pose.hpp"
-#include "generated/puma560_position.hpp"
+#include "generated/puma560_pose.hpp"     // checked in
+#include "puma560_position.hpp"  // generated at build time (runtime_puma560_model)
 #include "synthetic_measurements.hpp"
 
 namespace kinsynth {
