@@ -259,3 +259,20 @@ TEST_CASE("a file in millimetres read as metres is warned about") {
   for (const std::string& w : wrong.warnings) warned = warned || w.find("units may be wrong") != std::string::npos;
   CHECK(warned);
 }
+
+TEST_CASE("joint values in degrees read as radians are warned about") {
+  // Random configurations within the UR5's limits (at most a half turn);
+  // the same numbers in degrees reach tens of radians.
+  const Model robot = reduced_for("ur5.kin", MeasurementKind::Position);
+  std::mt19937_64 rng(13);
+  Observations obs = simulate_observations(robot, Measurement::Position, random_configurations(robot, 40, rng),
+                                           robot.nominal_parameters(), 25e-6, rng);
+  CHECK(obs.configurations.cwiseAbs().maxCoeff() <= 3.14159265358979323846 + 1e-12);
+  const CalibrationResult right = calibrate(robot, MeasurementKind::Position, obs);
+  for (const std::string& w : right.warnings) CHECK(w.find("degrees read as radians") == std::string::npos);
+  obs.configurations *= 180.0 / 3.14159265358979323846;
+  const CalibrationResult wrong = calibrate(robot, MeasurementKind::Position, obs);
+  bool warned = false;
+  for (const std::string& w : wrong.warnings) warned = warned || w.find("were degrees read as radians?") != std::string::npos;
+  CHECK(warned);
+}
