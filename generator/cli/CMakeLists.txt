@@ -1,6 +1,9 @@
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_library(kinsynth_cli STATIC
+  command_spec.cpp
+  command_builder.cpp
   model_argument.cpp
   placement_text.cpp
   measurement_kind.cpp
@@ -11,7 +14,6 @@ add_library(kinsynth_cli STATIC
   data_options.cpp
   cmd_show.cpp
   cmd_fk.cpp
-  cmd_complete.cpp
   cmd_analyze.cpp
   cmd_plan.cpp
   plan_poses.cpp
@@ -25,7 +27,6 @@ add_library(kinsynth_cli STATIC
   option_values.cpp
   rig_options.cpp
   output_file.cpp
-  output_options.cpp
   loss_options.cpp
   cmd_synthesize.cpp
   cmd_generate.cpp
@@ -38,9 +39,12 @@ set(KINSYNTH_BUILTIN_ROBOTS planar2r scara puma560 stanford arm7)
 list(TRANSFORM KINSYNTH_BUILTIN_ROBOTS REPLACE "(.+)" "${PROJECT_SOURCE_DIR}/examples/robots/\\1.kin"
      OUTPUT_VARIABLE builtin_robot_files)
 kinsynth_embed_text_files(kinsynth_cli builtin_robots.cpp.in kin NAME_WE ${builtin_robot_files})
+# Every command's description, options and their help, read at start-up.
+kinsynth_embed_text_files(kinsynth_cli command_line_text.cpp.in yaml NAME ${CMAKE_CURRENT_SOURCE_DIR}/command_line.yaml)
 
 target_include_directories(kinsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt)
+target_link_libraries(kinsynth_cli PUBLIC kinsynth_parse kinsynth_io kinsynth_report kinsynth_kinematics kinsynth_analysis kinsynth_synthesis kinsynth_estimation kinsynth_symbolic kinsynth_codegen CLI11::CLI11 fmt::fmt
+                      PRIVATE yaml-cpp)
 kinsynth_warnings(kinsynth_cli)
 
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.hpp @ONLY)

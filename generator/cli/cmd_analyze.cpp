@@ -13,7 +13,6 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "cli/rig_options.hpp"
 
 namespace kinsynth::cli {
@@ -38,35 +37,28 @@ MeasurementSpec measurement_from(const AnalyzeOptions& opt, const Model& model) 
   return spec;
 }
 
+void bind_options(CommandBuilder& cmd, AnalyzeOptions& o) {
+  cmd.bind({{"--json", &o.json}, {"--as-written", &o.as_written}, {"--report", &o.report}});
+  bind_model_argument(cmd, o.model);
+  bind_rig_options(cmd, o.rig);
+}
+
+void run(const AnalyzeOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const MeasurementSpec spec = measurement_from(o, model);
+  AnalysisOptions options;
+  options.sampling = sampling_options(o.rig);
+  options.as_written = o.as_written;
+  const IdentifiabilityAnalysis analysis = analyze_identifiability(model, spec, options);
+  std::cout << (o.json ? analysis_report_json(analysis) : analysis_report_text(analysis));
+  if (!o.report.empty())
+    write_report_directory(analysis_html_report(analysis, "kinsynth analyze " + o.model.path + " --measure " +
+                                                               std::string(measurement_name(spec.kind))),
+                           o.report, o.json ? std::cerr : std::cout);
+}
+
 }  // namespace
 
-void register_analyze(CLI::App& app) {
-  auto opt = std::make_shared<AnalyzeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "analyze",
-      "Identifiability analysis: how many geometric parameters a measuring rig identifies, which ones, and the "
-      "relations binding the others (SVD of the aggregated Jacobian)");
-  add_model_argument(*cmd, opt->model);
-  add_rig_options(*cmd, opt->rig, "pose, position, relative-pose or relative-position");
-  add_json_flag(*cmd, opt->json);
-  cmd->add_flag("--as-written", opt->as_written,
-                "analyse the model's own parameters instead of its complete model (for models written with "
-                "explicit blocks, e.g. a reduced model)");
-  add_report_option(*cmd, opt->report,
-                    "singular values on a log scale with the rank threshold, the classification and relations");
-  cmd->callback([opt] {
-    const Model model = load_model_argument(opt->model);
-    const MeasurementSpec spec = measurement_from(*opt, model);
-    AnalysisOptions options;
-    options.sampling = sampling_options(opt->rig);
-    options.as_written = opt->as_written;
-    const IdentifiabilityAnalysis analysis = analyze_identifiability(model, spec, options);
-    std::cout << (opt->json ? analysis_report_json(analysis) : analysis_report_text(analysis));
-    if (!opt->report.empty())
-      write_report_directory(analysis_html_report(analysis, "kinsynth analyze " + opt->model.path + " --measure " +
-                                                                 std::string(measurement_name(spec.kind))),
-                             opt->report, opt->json ? std::cerr : std::cout);
-  });
-}
+void register_analyze(CLI::App& app) { add_command(app, "analyze", bind_options, run); }
 
 }  // namespace kinsynth::cli

@@ -98,8 +98,8 @@ void demo_codegen(const Model& reduced) {
 }  // namespace
 
 void register_demo(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("demo", "Run the main job on the built-in PUMA-560");
-  cmd->callback([] {
+  CommandBuilder cmd(app, "demo");
+  cmd.run([] {
     const Model model = load_model_argument("puma560");
     std::cout << "== PUMA-560 model (built in; `kinsynth show puma560` prints it as a file)\n"
               << "T = " << format_chain(model) << "\n\n"

@@ -23,7 +23,7 @@ struct DeriveOptions {
   std::string measure = "position";
   bool normalise = false;
   bool latex = false;
-  std::size_t max_parameters = 10;
+  std::uint64_t max_parameters = 10;
 };
 
 template <class T>
@@ -104,32 +104,26 @@ void print_latex(const Model& model, const DeriveOptions& o, const symbolic::Der
   }
 }
 
+void bind_options(CommandBuilder& cmd, DeriveOptions& o) {
+  cmd.bind({{"MODEL", &o.model}, {"--measure", &o.measure}, {"--normalise", &o.normalise}, {"--latex", &o.latex},
+             {"--max-parameters", &o.max_parameters}});
+}
+
+void run(const DeriveOptions& o) {
+  const Model model = load_model_argument(o.model);
+  symbolic::InformationOptions options;
+  options.orientation_rows = parse_pose_or_position(o.measure, "--measure") == Measurement::Pose;
+  options.normalise_lengths = o.normalise;
+  options.max_parameters = static_cast<std::size_t>(o.max_parameters);
+  const symbolic::DerivedInformation d = symbolic::derive_information(model, options);
+  if (o.latex)
+    print_latex(model, o, d);
+  else
+    print_text(model, o, d);
+}
+
 }  // namespace
 
-void register_derive(CLI::App& app) {
-  auto opt = std::make_shared<DeriveOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "derive", "J_a^T J_a and its determinant in closed form (GiNaC), with the D-optimal plan's conditions");
-  cmd->add_option("MODEL", opt->model, "model file (.kin) or built-in robot name; its non-fixed parameters are the columns")
-      ->required();
-  cmd->add_option("--measure", opt->measure, "position (default) or pose");
-  cmd->add_flag("--normalise", opt->normalise,
-                "estimate each non-zero length L as dL / L, turning lengths into angles (the paper's eq. 31)");
-  cmd->add_flag("--latex", opt->latex, "print LaTeX instead of text");
-  cmd->add_option("--max-parameters", opt->max_parameters, "refuse models with more columns (default 10)")
-      ->check(integer_in(1, 100));
-  cmd->callback([opt] {
-    const Model model = load_model_argument(opt->model);
-    symbolic::InformationOptions options;
-    options.orientation_rows = parse_pose_or_position(opt->measure, "--measure") == Measurement::Pose;
-    options.normalise_lengths = opt->normalise;
-    options.max_parameters = opt->max_parameters;
-    const symbolic::DerivedInformation d = symbolic::derive_information(model, options);
-    if (opt->latex)
-      print_latex(model, *opt, d);
-    else
-      print_text(model, *opt, d);
-  });
-}
+void register_derive(CLI::App& app) { add_command(app, "derive", bind_options, run); }
 
 }  // namespace kinsynth::cli

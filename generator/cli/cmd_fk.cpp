@@ -37,30 +37,27 @@ void apply_overrides(const Model& model, const std::vector<std::string>& overrid
   }
 }
 
+void bind_options(CommandBuilder& cmd, FkOptions& o) {
+  cmd.bind({{"--q", &o.q}, {"--set", &o.set}});
+  bind_model_argument(cmd, o.model);
+}
+
+void run(const FkOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const Eigen::VectorXd q = parse_joint_values(model, o.q);
+  Eigen::VectorXd params = model.nominal_parameters();
+  apply_overrides(model, o.set, params);
+  const Eigen::Isometry3d end = forward_kinematics(model, q, params);
+  std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
+            << describe_pose(end);
+  if (model.tool_point) {
+    const Eigen::Vector3d t = end * *model.tool_point;
+    std::cout << "tool point: x = " << t.x() << " m, y = " << t.y() << " m, z = " << t.z() << " m\n";
+  }
+}
+
 }  // namespace
 
-void register_fk(CLI::App& app) {
-  auto opt = std::make_shared<FkOptions>();
-  CLI::App* cmd = app.add_subcommand("fk", "Forward kinematics: the end pose at given joint values");
-  add_model_argument(*cmd, opt->model);
-  cmd->add_option("--q", opt->q,
-                  "joint values, comma- or blank-separated; radians and metres unless a unit is given "
-                  "(e.g. \"0, 30deg, -45deg, 0, 10deg, 0\")")
-      ->required();
-  cmd->add_option("--set", opt->set, "override a parameter value, NAME=VALUE (repeatable)");
-  cmd->callback([opt] {
-    const Model model = load_model_argument(opt->model);
-    const Eigen::VectorXd q = parse_joint_values(model, opt->q);
-    Eigen::VectorXd params = model.nominal_parameters();
-    apply_overrides(model, opt->set, params);
-    const Eigen::Isometry3d end = forward_kinematics(model, q, params);
-    std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
-              << describe_pose(end);
-    if (model.tool_point) {
-      const Eigen::Vector3d t = end * *model.tool_point;
-      std::cout << "tool point: x = " << t.x() << " m, y = " << t.y() << " m, z = " << t.z() << " m\n";
-    }
-  });
-}
+void register_fk(CLI::App& app) { add_command(app, "fk", bind_options, run); }
 
 }  // namespace kinsynth::cli

@@ -45,62 +45,55 @@ std::string command_line(const GenerateOptions& o, const std::string& name) {
   return c + " --name " + name;
 }
 
+void bind_options(CommandBuilder& cmd, GenerateOptions& o) {
+  cmd.bind({{"--as-written", &o.as_written}, {"--name", &o.name}, {"--out", &o.out}, {"--force", &o.force}});
+  bind_rig_options(cmd, o.rig);
+  bind_model_argument(cmd, o.model);
+  bind_synthesis_options(cmd, o.synthesis);
+}
+
+void run(const GenerateOptions& o) {
+  const Model nominal = load_model_argument(o.model);
+  const std::string name = o.name.empty() ? nominal.name : o.name;
+  if (const auto problem = cpp_identifier_problem(name))
+    throw CommandError(o.name.empty() ? "the robot name '" + cpp_comment_text(name) +
+                                               "' cannot name the generated code (" + *problem + "); give --name"
+                                         : "--name '" + cpp_comment_text(name) + "' is not usable as a C++ identifier: " +
+                                               *problem);
+  MeasurementSpec spec = measurement_spec(o.rig);
+  Model model = nominal;
+  if (spec.tool_point) model.tool_point = spec.tool_point;
+  if (!o.as_written) {
+    const SynthesisResult reduced = synthesize(nominal, spec, synthesis_options(o.synthesis, o.rig));
+    model = reduced.reduced;
+    if (!reduced.fallback_reason.empty())
+      std::cout << "the rules method gave way to the columns method (strategy " << reduced.strategy_applied
+                << "): " << reduced.fallback_reason << "\n";
+    std::cout << "reduced model: " << format_chain(model) << "\nproof: " << proof_line(reduced.proof) << "\n";
+  } else if (!o.synthesis.method.empty() || !o.synthesis.strategy.empty()) {
+    throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
+  }
+  // A relative rig measures M p: the code carries the measuring frame's
+  // block in front of the robot, its six parameters (mTx .. mRz) last,
+  // nominally the identity; start them from a registration of the nominal
+  // tool points onto the measured ones (kinsynth identify prints one).
+  if (is_relative(spec.kind)) model = with_measuring_frame(model, BlockValues{});
+  CodegenOptions options;
+  options.name = name;
+  options.command = command_line(o, options.name);
+  const std::vector<GeneratedFile> files = generate_code(model, observed_quantity(spec.kind), options);
+  const std::filesystem::path dir(o.out);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw CommandError("cannot create directory '" + dir.string() + "': " + error.message());
+  for (const GeneratedFile& f : files) {
+    write_generated_file(dir / f.name, f.contents, o.force, generated_marker);
+    std::cout << "wrote " << (dir / f.name).string() << "\n";
+  }
+}
+
 }  // namespace
 
-void register_generate(CLI::App& app) {
-  auto opt = std::make_shared<GenerateOptions>();
-  CLI::App* cmd = app.add_subcommand("generate", "Write specialised, allocation-free C++ for a model");
-  add_model_argument(*cmd, opt->model);
-  add_rig_options(*cmd, opt->rig,
-                  "position (the tool point), pose, or relative-position / relative-pose (the measuring frame's "
-                  "six placement parameters come last)");
-  add_synthesis_options(*cmd, opt->synthesis);
-  cmd->add_flag("--as-written", opt->as_written,
-                "generate for the model as written (its non-fixed parameters) instead of synthesising its "
-                "complete, irreducible model for the rig");
-  cmd->add_option("--name", opt->name,
-                  "namespace kinsynth::generated::NAME and file NAME.hpp (default: the model's robot name)");
-  cmd->add_option("--out", opt->out, "output directory (created if missing)")->required();
-  cmd->add_flag("--force", opt->force, "overwrite files even if kinsynth did not write them");
-  cmd->callback([opt] {
-    const Model nominal = load_model_argument(opt->model);
-    const std::string name = opt->name.empty() ? nominal.name : opt->name;
-    if (const auto problem = cpp_identifier_problem(name))
-      throw CommandError(opt->name.empty() ? "the robot name '" + cpp_comment_text(name) +
-                                                 "' cannot name the generated code (" + *problem + "); give --name"
-                                           : "--name '" + cpp_comment_text(name) + "' is not usable as a C++ identifier: " +
-                                                 *problem);
-    MeasurementSpec spec = measurement_spec(opt->rig);
-    Model model = nominal;
-    if (spec.tool_point) model.tool_point = spec.tool_point;
-    if (!opt->as_written) {
-      const SynthesisResult reduced = synthesize(nominal, spec, synthesis_options(opt->synthesis, opt->rig));
-      model = reduced.reduced;
-      if (!reduced.fallback_reason.empty())
-        std::cout << "the rules method gave way to the columns method (strategy " << reduced.strategy_applied
-                  << "): " << reduced.fallback_reason << "\n";
-      std::cout << "reduced model: " << format_chain(model) << "\nproof: " << proof_line(reduced.proof) << "\n";
-    } else if (!opt->synthesis.method.empty() || !opt->synthesis.strategy.empty()) {
-      throw CommandError("--method and --strategy choose how the model is synthesised; they do not go with --as-written");
-    }
-    // A relative rig measures M p: the code carries the measuring frame's
-    // block in front of the robot, its six parameters (mTx .. mRz) last,
-    // nominally the identity; start them from a registration of the nominal
-    // tool points onto the measured ones (kinsynth identify prints one).
-    if (is_relative(spec.kind)) model = with_measuring_frame(model, BlockValues{});
-    CodegenOptions options;
-    options.name = name;
-    options.command = command_line(*opt, options.name);
-    const std::vector<GeneratedFile> files = generate_code(model, observed_quantity(spec.kind), options);
-    const std::filesystem::path dir(opt->out);
-    std::error_code error;
-    std::filesystem::create_directories(dir, error);
-    if (error) throw CommandError("cannot create directory '" + dir.string() + "': " + error.message());
-    for (const GeneratedFile& f : files) {
-      write_generated_file(dir / f.name, f.contents, opt->force, generated_marker);
-      std::cout << "wrote " << (dir / f.name).string() << "\n";
-    }
-  });
-}
+void register_generate(CLI::App& app) { add_command(app, "generate", bind_options, run); }
 
 }  // namespace kinsynth::cli

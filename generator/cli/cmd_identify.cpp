@@ -19,7 +19,6 @@
 #include "cli/model_argument.hpp"
 #include "cli/identify_report.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "cli/placement_text.hpp"
 #include "cli/validation_report.hpp"
 #include "error/error.hpp"
@@ -193,36 +192,19 @@ void run(const IdentifyOptions& o) {
   }
 }
 
+void bind_options(CommandBuilder& cmd, IdentifyOptions& o) {
+  bind_model_argument(cmd, o.model);
+  bind_measurement_file_options(cmd, o.data, o.measure);
+  bind_data_format_options(cmd, o.format);
+  bind_sigma_options(cmd, o.sigma);
+  bind_loss_options(cmd, o.loss);
+  cmd.bind({{"--out", &o.out}, {"--placement-out", &o.placement_out}, {"--validate", &o.validate},
+             {"--holdout", &o.holdout}, {"--max-iterations", &o.max_iterations}, {"--residuals-out", &o.residuals_out},
+             {"--outlier-k", &o.outlier_k}, {"--json", &o.json}, {"--force", &o.force}, {"--report", &o.report}});
+}
+
 }  // namespace
 
-void register_identify(CLI::App& app) {
-  auto opt = std::make_shared<IdentifyOptions>();
-  CLI::App* cmd = app.add_subcommand("identify", "Estimate the model's non-fixed parameters from measurements (least squares)");
-  add_model_argument(*cmd, opt->model, "best a reduced model");
-  add_measurement_file_options(*cmd, opt->data, opt->measure,
-                               "for a measuring system at an unknown place (its placement is estimated too)");
-  add_data_format_options(*cmd, opt->format);
-  add_sigma_options(*cmd, opt->sigma);
-  cmd->add_option("--out", opt->out, "write the calibrated robot model (without the placement) to this file");
-  cmd->add_option("--placement-out", opt->placement_out,
-                  "relative rigs: write the estimated placement (x,y,z,rx,ry,rz) to this file");
-  cmd->add_option("--validate", opt->validate,
-                  "also report the nominal and the calibrated model's errors on this measurement file");
-  cmd->add_option("--holdout", opt->holdout,
-                  "fit to all but this fraction of the poses (spread evenly over the file) and report the errors on "
-                  "the held-out ones");
-  cmd->add_option("--max-iterations", opt->max_iterations, "Levenberg-Marquardt iteration limit, 1 to 10000 (default 100)")
-      ->check(CLI::Range(1, 10000));
-  add_loss_options(*cmd, opt->loss);
-  cmd->add_option("--residuals-out", opt->residuals_out,
-                  "write every measurement's residual before and after calibration, and its standardised residual, "
-                  "to this CSV file");
-  cmd->add_option("--outlier-k", opt->outlier_k,
-                  "name measurements whose standardised residual exceeds this many sigma (default 3)");
-  add_json_flag(*cmd, opt->json);
-  add_force_flag(*cmd, opt->force);
-  add_report_option(*cmd, opt->report, "estimates with error bars, residuals per pose before and after");
-  cmd->callback([opt] { run(*opt); });
-}
+void register_identify(CLI::App& app) { add_command(app, "identify", bind_options, run); }
 
 }  // namespace kinsynth::cli

@@ -13,7 +13,6 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "error/error.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "io/measurement_file.hpp"
@@ -65,18 +64,14 @@ void run(const AxesOptions& o) {
   }
 }
 
+void bind_options(CommandBuilder& cmd, AxesOptions& o) {
+  cmd.bind({{"--data", &o.data}, {"--out", &o.out}, {"--force", &o.force}});
+  bind_model_argument(cmd, o.model);
+  bind_data_format_options(cmd, o.format);
+}
+
 }  // namespace
 
-void register_identify_axes(CLI::App& app) {
-  auto opt = std::make_shared<AxesOptions>();
-  CLI::App* cmd = app.add_subcommand("identify-axes",
-                                     "Identify every joint axis in closed form from measurements moving one joint at a time");
-  add_model_argument(*cmd, opt->model, "its joints and their types");
-  cmd->add_option("--data", opt->data, "measurement file; each row moves one joint, the others at zero")->required();
-  cmd->add_option("--out", opt->out, "write the identified model to this file");
-  add_data_format_options(*cmd, opt->format);
-  add_force_flag(*cmd, opt->force, "an existing output file");
-  cmd->callback([opt] { run(*opt); });
-}
+void register_identify_axes(CLI::App& app) { add_command(app, "identify-axes", bind_options, run); }
 
 }  // namespace kinsynth::cli

@@ -14,7 +14,6 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "cli/plan_options.hpp"
 #include "cli/plan_report.hpp"
 #include "report/synthesis_report.hpp"
@@ -169,39 +168,18 @@ void run(const PlanOptions& o) {
   run_axis_plans(o, setting);
 }
 
+void bind_options(CommandBuilder& cmd, PlanOptions& o) {
+  cmd.bind({{"--as-written", &o.as_written}, {"--per-axis", &o.per_axis}, {"--sigma", &o.sigma},
+             {"--max-configurations", &o.max_configurations}, {"--poses", &o.poses}, {"--candidates", &o.candidates},
+             {"--criterion", &o.criterion}, {"--max-sweeps", &o.max_sweeps}, {"--out", &o.out}, {"--report", &o.report},
+             {"--json", &o.json}, {"--force", &o.force}});
+  bind_rig_options(cmd, o.rig);
+  bind_model_argument(cmd, o.model);
+  bind_synthesis_options(cmd, o.synthesis);
+}
+
 }  // namespace
 
-void register_plan(CLI::App& app) {
-  auto opt = std::make_shared<PlanOptions>();
-  opt->rig.measure = "position";
-  CLI::App* cmd = app.add_subcommand("plan", "Measurement plans: D-optimal readings per axis and their product, or N "
-                                             "poses chosen from candidates (--poses)");
-  add_model_argument(*cmd, opt->model);
-  add_rig_options(*cmd, opt->rig, "position, pose, relative-position or relative-pose");
-  add_synthesis_options(*cmd, opt->synthesis);
-  cmd->add_flag("--as-written", opt->as_written,
-                "plan for the model as written instead of synthesising its complete, irreducible model for the rig");
-  cmd->add_option("--per-axis", opt->per_axis, "readings per joint of the axis and product plans (default 4)");
-  cmd->add_option("--sigma", opt->sigma, "measurement noise per coordinate (default 0.2mm)");
-  cmd->add_option("--max-configurations", opt->max_configurations,
-                  "largest product plan to evaluate (default 20000); checked before any plan is computed")
-      ->check(integer_in(1, max_configurations));
-  cmd->add_option("--poses", opt->poses, "choose N poses from the candidates (greedy D-optimal start, then exchanges)")
-      ->check(integer_in(1, max_configurations));
-  cmd->add_option("--candidates", opt->candidates,
-                  "with --poses: a count M of random poses within the joint limits (default max(1000, 20 N)), or a "
-                  "file of reachable poses in the measurement-file format (joint columns; x, y, z optional)");
-  cmd->add_option("--criterion", opt->criterion,
-                  "with --poses: d (maximise det of the information: smallest confidence volume, default), a "
-                  "(minimise the sum of the scaled variances), e (maximise the smallest eigenvalue: best worst "
-                  "direction); see docs/estimation.md");
-  cmd->add_option("--max-sweeps", opt->max_sweeps, "with --poses: exchange sweeps at most (default 50)")
-      ->check(integer_in(1, 10000));
-  cmd->add_option("--out", opt->out, "with --poses: write the plan's joint columns in the measurement-file format");
-  add_report_option(*cmd, opt->report, "singular values with the rank threshold, predicted standard deviations");
-  add_json_flag(*cmd, opt->json);
-  add_force_flag(*cmd, opt->force, "an existing --out file");
-  cmd->callback([opt] { run(*opt); });
-}
+void register_plan(CLI::App& app) { add_command(app, "plan", bind_options, run); }
 
 }  // namespace kinsynth::cli

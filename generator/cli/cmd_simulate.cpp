@@ -13,7 +13,6 @@
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "cli/placement_text.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "estimation/calibration.hpp"
@@ -116,43 +115,18 @@ void run(const SimulateOptions& o) {
   }
 }
 
+void bind_options(CommandBuilder& cmd, SimulateOptions& o) {
+  cmd.bind({{"--out", &o.out}, {"--truth-out", &o.truth_out}, {"--measure", &o.measure},
+             {"--placement", &o.placement}, {"--configurations", &o.configurations}, {"--per-axis", &o.per_axis},
+             {"--axes", &o.axes}, {"--plan", &o.plan}, {"--max-configurations", &o.max_configurations},
+             {"--noise", &o.noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},
+             {"--seed", &o.seed}, {"--units", &o.units}, {"--orientation", &o.orientation},
+             {"--point-ids", &o.point_ids}, {"--force", &o.force}});
+  bind_model_argument(cmd, o.model);
+}
+
 }  // namespace
 
-void register_simulate(CLI::App& app) {
-  auto opt = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Write measurements of a simulated arm whose geometry is off nominal");
-  add_model_argument(*cmd, opt->model);
-  cmd->add_option("--out", opt->out, "measurement file to write")->required();
-  cmd->add_option("--truth-out", opt->truth_out, "also write the simulated arm's true parameters as a model file");
-  cmd->add_option("--measure", opt->measure,
-                  "position (default), pose, or relative-position / relative-pose: measured in a frame at "
-                  "--placement");
-  cmd->add_option("--placement", opt->placement,
-                  "relative rigs: the robot base's pose in the measuring frame, x,y,z,rx,ry,rz (block Tx Ty Tz Rx Ry "
-                  "Rz; every value with its unit, or none for metres and radians)");
-  cmd->add_option("--configurations", opt->configurations,
-                  "N random configurations within the joint limits, at most " + std::to_string(max_configurations))
-      ->check(CLI::Range(0, max_configurations));
-  cmd->add_option("--per-axis", opt->per_axis, "product of n D-optimal readings per joint");
-  cmd->add_option("--axes", opt->axes, "axis experiment: each joint alone through n D-optimal readings")
-      ->check(CLI::Range(0, max_configurations));
-  cmd->add_option("--plan", opt->plan, "the configurations of a plan file (kinsynth plan --poses N --out FILE)");
-  cmd->add_option("--max-configurations", opt->max_configurations, "largest plan to simulate (default 100000)")
-      ->check(integer_in(1, max_configurations));
-  cmd->add_option("--noise", opt->noise, "measurement noise per coordinate (default 0.05mm)");
-  cmd->add_option("--length-error", opt->length_error, "spread of the true length errors (default 1mm)");
-  cmd->add_option("--angle-error", opt->angle_error, "spread of the true angle errors (default 0.05deg)");
-  cmd->add_option("--seed", opt->seed, "random seed, a non-negative integer (default 1)")->check(non_negative_integer());
-  cmd->add_option("--units", opt->units,
-                  "write the values in these units, declared in the file ('# units: mm deg'); default metres and radians");
-  cmd->add_option("--orientation", opt->orientation,
-                  "pose measurements: the orientation as rotation-vector (rx, ry, rz; the default) or quaternion (qw, "
-                  "qx, qy, qz)");
-  cmd->add_flag("--point-ids", opt->point_ids,
-                "a first column 'point' numbering the measurements, as trackers write (read it with --columns "
-                "point=ignore)");
-  add_force_flag(*cmd, opt->force);
-  cmd->callback([opt] { run(*opt); });
-}
+void register_simulate(CLI::App& app) { add_command(app, "simulate", bind_options, run); }
 
 }  // namespace kinsynth::cli

@@ -7,6 +7,8 @@
 #include <tuple>
 
 #include <CLI/CLI.hpp>
+
+#include "cli/command_builder.hpp"
 #include <fmt/format.h>
 
 #include "cli/command_error.hpp"
@@ -15,7 +17,6 @@
 #include "report/gnuplot.hpp"
 #include "report/html_report.hpp"
 #include "cli/output_file.hpp"
-#include "cli/output_options.hpp"
 #include "estimation/studies.hpp"
 #include "model/notation.hpp"
 #include "parse/parser.hpp"
@@ -211,33 +212,24 @@ void fig2(const StudyOptions& o) {
            "plot 'fig2.csv' using ($2*1e3):xtic(1) title 'plan A (known)', '' using ($3*1e3) title 'plan B (proposed)'\n");
 }
 
+void bind_options(CommandBuilder& cmd, StudyOptions& o) {
+  cmd.bind({{"WHICH", &o.which}, {"--runs", &o.runs}, {"--seed", &o.seed}, {"--out", &o.out},
+             {"--report", &o.report}, {"--range", &o.range}, {"--stroke", &o.stroke}, {"--force", &o.force}});
+}
+
+void run(const StudyOptions& o) {
+  if (o.which == "fig1")
+    fig1(o);
+  else if (o.which == "fig2" && (!o.range.empty() || !o.stroke.empty()))
+    throw CommandError("--range and --stroke set fig1's joint ranges; fig2 uses the paper's SCARA plans A and B");
+  else if (o.which == "fig2")
+    fig2(o);
+  else
+    throw CommandError("study: unknown study '" + o.which + "' (expected fig1 or fig2)");
+}
+
 }  // namespace
 
-void register_study(CLI::App& app) {
-  auto opt = std::make_shared<StudyOptions>();
-  CLI::App* cmd = app.add_subcommand("study", "The paper's simulation studies: fig1 (axis plans) or fig2 (SCARA plans)");
-  cmd->add_option("WHICH", opt->which, "fig1 or fig2")->required();
-  cmd->add_option("--runs", opt->runs, "simulated runs (default 200 per point for fig1, 100 for fig2)")
-      ->check(integer_in(1, max_configurations));
-  cmd->add_option("--seed", opt->seed, "random seed (default 1)");
-  cmd->add_option("--out", opt->out, "directory for the CSV data and the SVG plot (gnuplot)");
-  add_report_option(*cmd, opt->report, "the study's figures");
-  cmd->add_option("--range", opt->range,
-                  "fig1: the revolute joint's allowed range lo,hi, less than a full turn (default -90deg,90deg; "
-                  "radians without a unit)");
-  cmd->add_option("--stroke", opt->stroke, "fig1: the prismatic joint's allowed stroke lo,hi (default 0,0.4m; metres "
-                                           "without a unit)");
-  add_force_flag(*cmd, opt->force, "existing CSV files");
-  cmd->callback([opt] {
-    if (opt->which == "fig1")
-      fig1(*opt);
-    else if (opt->which == "fig2" && (!opt->range.empty() || !opt->stroke.empty()))
-      throw CommandError("--range and --stroke set fig1's joint ranges; fig2 uses the paper's SCARA plans A and B");
-    else if (opt->which == "fig2")
-      fig2(*opt);
-    else
-      throw CommandError("study: unknown study '" + opt->which + "' (expected fig1 or fig2)");
-  });
-}
+void register_study(CLI::App& app) { add_command(app, "study", bind_options, run); }
 
 }  // namespace kinsynth::cli

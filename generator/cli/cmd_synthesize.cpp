@@ -7,7 +7,6 @@
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/rig_options.hpp"
 #include "report/synthesis_report.hpp"
@@ -22,26 +21,24 @@ struct SynthesizeArguments {
   bool json = false;
 };
 
+void bind_options(CommandBuilder& cmd, SynthesizeArguments& o) {
+  cmd.bind({{"--json", &o.json}});
+  bind_model_argument(cmd, o.model);
+  bind_rig_options(cmd, o.rig);
+  bind_synthesis_options(cmd, o.synthesis);
+}
+
+void run(const SynthesizeArguments& o) {
+  const Model nominal = load_model_argument(o.model);
+  const MeasurementSpec spec = measurement_spec(o.rig);
+  const SynthesisOptions options = synthesis_options(o.synthesis, o.rig);
+  const SynthesisResult result = synthesize(nominal, spec, options);
+  std::cout << (o.json ? synthesis_json_report(result, spec, options)
+                           : synthesis_text_report(result, spec, options));
+}
+
 }  // namespace
 
-void register_synthesize(CLI::App& app) {
-  auto args = std::make_shared<SynthesizeArguments>();
-  CLI::App* cmd = app.add_subcommand(
-      "synthesize",
-      "A complete, irreducible calibration model for a measuring rig, by the paper's rules or by column "
-      "selection; the output is a model file");
-  add_model_argument(*cmd, args->model);
-  add_rig_options(*cmd, args->rig, "pose, position, relative-pose or relative-position");
-  add_synthesis_options(*cmd, args->synthesis);
-  add_json_flag(*cmd, args->json);
-  cmd->callback([args] {
-    const Model nominal = load_model_argument(args->model);
-    const MeasurementSpec spec = measurement_spec(args->rig);
-    const SynthesisOptions options = synthesis_options(args->synthesis, args->rig);
-    const SynthesisResult result = synthesize(nominal, spec, options);
-    std::cout << (args->json ? synthesis_json_report(result, spec, options)
-                             : synthesis_text_report(result, spec, options));
-  });
-}
+void register_synthesize(CLI::App& app) { add_command(app, "synthesize", bind_options, run); }
 
 }  // namespace kinsynth::cli

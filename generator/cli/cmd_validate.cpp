@@ -8,7 +8,6 @@
 #include "cli/command_error.hpp"
 #include "cli/data_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
 #include "cli/measurement_kind.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/placement_text.hpp"
@@ -62,20 +61,15 @@ void run(const ValidateOptions& o) {
   if (!o.report.empty()) write_validation_report(o.report, "kinsynth validate " + o.model.path + " --data " + o.data, models);
 }
 
+void bind_options(CommandBuilder& cmd, ValidateOptions& o) {
+  cmd.bind({{"--nominal", &o.nominal}, {"--per-pose", &o.per_pose}, {"--json", &o.json}, {"--report", &o.report}});
+  bind_measurement_file_options(cmd, o.data, o.measure);
+  bind_model_argument(cmd, o.model);
+  bind_data_format_options(cmd, o.format);
+}
+
 }  // namespace
 
-void register_validate(CLI::App& app) {
-  auto opt = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = app.add_subcommand("validate", "Position (and orientation) errors of a model against measurements");
-  add_model_argument(*cmd, opt->model, "e.g. a calibrated model");
-  add_measurement_file_options(*cmd, opt->data, opt->measure,
-                               "(the measuring frame's placement is fitted to the data first, the robot held fixed)");
-  add_data_format_options(*cmd, opt->format);
-  cmd->add_option("--nominal", opt->nominal, "also report this model (e.g. the nominal one) for comparison");
-  cmd->add_flag("--per-pose", opt->per_pose, "list the error of every pose");
-  add_json_flag(*cmd, opt->json);
-  add_report_option(*cmd, opt->report, "the error of every pose, before and after calibration with --nominal");
-  cmd->callback([opt] { run(*opt); });
-}
+void register_validate(CLI::App& app) { add_command(app, "validate", bind_options, run); }
 
 }  // namespace kinsynth::cli

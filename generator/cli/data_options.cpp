@@ -8,13 +8,8 @@
 
 namespace kinsynth::cli {
 
-void add_data_format_options(CLI::App& cmd, DataFormatArguments& args) {
-  cmd.add_option("--units", args.units,
-                 "units of the measurement file's values written without one, e.g. 'mm deg' (the same as a '# units: "
-                 "mm deg' line in the file, which must agree; default metres and radians)");
-  cmd.add_option("--columns", args.columns,
-                 "the file's column names mapped to what they hold, NAME=ROLE,...: a joint variable, x, y, z, rx, ry, "
-                 "rz, qw, qx, qy, qz, weight, or ignore (e.g. 'X=x,Y=y,Z=z,point=ignore')");
+void bind_data_format_options(CommandBuilder& command, DataFormatArguments& args) {
+  command.bind({{"--units", &args.units}, {"--columns", &args.columns}});
 }
 
 MeasurementFormat measurement_format(const DataFormatArguments& args) {
@@ -35,13 +30,8 @@ MeasurementFormat measurement_format(const DataFormatArguments& args) {
   return f;
 }
 
-void add_sigma_options(CLI::App& cmd, SigmaArguments& args) {
-  cmd.add_option("--position-sigma", args.position,
-                 "the measuring system's position uncertainty, one value or x,y,z (e.g. 0.02mm or 0.01,0.01,0.03mm): "
-                 "coordinates are weighted by 1/sigma");
-  cmd.add_option("--orientation-sigma", args.orientation,
-                 "pose data: the orientation uncertainty, one value or about x,y,z (e.g. 0.01deg); weighs orientation "
-                 "against position residuals (needs --position-sigma)");
+void bind_sigma_options(CommandBuilder& command, SigmaArguments& args) {
+  command.bind({{"--position-sigma", &args.position}, {"--orientation-sigma", &args.orientation}});
 }
 
 namespace {

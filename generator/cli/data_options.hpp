@@ -5,8 +5,7 @@
 
 #include <string>
 
-#include <CLI/CLI.hpp>
-
+#include "cli/command_builder.hpp"
 #include "io/measurement_file.hpp"
 
 namespace kinsynth::cli {
@@ -15,7 +14,8 @@ struct DataFormatArguments {
   std::string units, columns;
 };
 
-void add_data_format_options(CLI::App& cmd, DataFormatArguments& args);
+// Binds --units, --columns.
+void bind_data_format_options(CommandBuilder& command, DataFormatArguments& args);
 // Throws CommandError naming the option and the place in its value.
 MeasurementFormat measurement_format(const DataFormatArguments& args);
 
@@ -23,7 +23,8 @@ struct SigmaArguments {
   std::string position, orientation;
 };
 
-void add_sigma_options(CLI::App& cmd, SigmaArguments& args);
+// Binds --position-sigma, --orientation-sigma.
+void bind_sigma_options(CommandBuilder& command, SigmaArguments& args);
 
 // Sets obs.coordinate_scale from the given sigmas: sigma_ref / sigma_k
 // with sigma_ref the smallest position sigma, so that the weighted

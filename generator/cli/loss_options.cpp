@@ -1,7 +1,5 @@
 #include "cli/loss_options.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include "cli/command_error.hpp"
 #include "cli/option_values.hpp"
 
@@ -17,13 +15,8 @@ runtime::LossKind parse_loss(const std::string& text) {
 
 }  // namespace
 
-void add_loss_options(CLI::App& command, LossArguments& arguments) {
-  command.add_option("--loss", arguments.loss,
-                     "squared (plain least squares, the default), or a robust loss that discounts outlying "
-                     "measurements: huber, cauchy or soft-l1 (docs/estimation.md)");
-  command.add_option("--loss-scale", arguments.scale,
-                     "the robust loss's scale, a residual length such as 0.1mm (default: estimated from the plain "
-                     "least-squares residuals, stated in the report)");
+void bind_loss_options(CommandBuilder& command, LossArguments& arguments) {
+  command.bind({{"--loss", &arguments.loss}, {"--loss-scale", &arguments.scale}});
 }
 
 void apply_loss_options(const LossArguments& arguments, CalibrationOptions& options) {

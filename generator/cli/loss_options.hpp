@@ -3,11 +3,8 @@
 
 #include <string>
 
+#include "cli/command_builder.hpp"
 #include "estimation/calibration.hpp"
-
-namespace CLI {
-class App;
-}
 
 namespace kinsynth::cli {
 
@@ -16,7 +13,8 @@ struct LossArguments {
   std::string scale;  // a length with its unit; empty: estimated from the data
 };
 
-void add_loss_options(CLI::App& command, LossArguments& arguments);
+// Binds --loss, --loss-scale.
+void bind_loss_options(CommandBuilder& command, LossArguments& arguments);
 
 // Sets the loss and its scale of `options`; CommandError for an unknown
 // loss, a scale that is not a positive length, or a scale for plain least

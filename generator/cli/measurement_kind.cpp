@@ -1,18 +1,13 @@
 #include "cli/measurement_kind.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "cli/command_error.hpp"
 
 namespace kinsynth::cli {
 
-void add_measurement_file_options(CLI::App& command, std::string& data, std::string& measure,
-                                  std::string_view relative_rig) {
-  command.add_option("--data", data, "measurement file (docs/estimation.md)")->required();
-  command.add_option("--measure", measure,
-                     "position, pose (default: what the file holds), or relative-position / relative-pose " +
-                         std::string(relative_rig));
+void bind_measurement_file_options(CommandBuilder& command, std::string& data, std::string& measure) {
+  command.bind({{"--data", &data}, {"--measure", &measure}});
 }
 
 MeasurementKind measurement_kind(const std::string& measure, Measurement in_file, const std::string& data) {

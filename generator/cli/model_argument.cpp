@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include <CLI/CLI.hpp>
 
 #include "cli/builtin_robots.hpp"
 #include "cli/command_error.hpp"
@@ -12,13 +11,8 @@
 
 namespace kinsynth::cli {
 
-void add_model_argument(CLI::App& command, ModelArgument& argument, std::string_view hint) {
-  std::string description = "model file (.kin, .urdf or .yaml) or built-in robot name";
-  if (!hint.empty()) description += "; " + std::string(hint);
-  command.add_option("MODEL", argument.path, description)->required();
-  command.add_option("--base", argument.base, "URDF: the chain's first link, of MODEL or of the --urdf original (default: the root link)");
-  command.add_option("--tip", argument.tip, "URDF MODEL: the chain's last link, whose frame is the end frame "
-                                            "(default: the only leaf link)");
+void bind_model_argument(CommandBuilder& command, ModelArgument& argument) {
+  command.bind({{"MODEL", &argument.path}, {"--base", &argument.base}, {"--tip", &argument.tip}});
 }
 
 Model load_model_argument(const ModelArgument& argument) {

@@ -6,11 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "cli/command_builder.hpp"
 #include "model/model.hpp"
-
-namespace CLI {
-class App;
-}
 
 namespace kinsynth::cli {
 
@@ -20,9 +17,8 @@ struct ModelArgument {
   std::string tip;   // URDF only: last link of the chain (default: the only leaf)
 };
 
-// Registers the positional MODEL and the --base/--tip options on `command`;
-// `hint` (e.g. "best a reduced model") follows the common description.
-void add_model_argument(CLI::App& command, ModelArgument& argument, std::string_view hint = {});
+// Binds the positional MODEL and the --base/--tip options.
+void bind_model_argument(CommandBuilder& command, ModelArgument& argument);
 
 // Throws ParseError (bad model text), UrdfError (bad URDF) or CommandError
 // (nothing by that name; --base/--tip given for a model that is no URDF).

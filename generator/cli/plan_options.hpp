@@ -14,7 +14,7 @@ namespace kinsynth::cli {
 
 struct PlanOptions {
   ModelArgument model;
-  RigArguments rig;
+  RigArguments rig{.measure = "position"};
   SynthesisArguments synthesis;
   bool as_written = false, json = false;
   int per_axis = 4;

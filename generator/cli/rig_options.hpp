@@ -7,25 +7,21 @@
 #include <string>
 
 #include "analysis/aggregated_jacobian.hpp"
+#include "cli/command_builder.hpp"
 #include "analysis/measurement.hpp"
 #include "synthesis/synthesize.hpp"
-
-namespace CLI {
-class App;
-}
 
 namespace kinsynth::cli {
 
 struct RigArguments {
   std::string measure = "pose";
-  std::string tool_point;
+  std::string tool_point{};
   int samples = 0;
   std::uint64_t seed = 1;
 };
 
-// --measure (with `measures` listing the accepted names in its help),
-// --tool-point, --samples, --seed.
-void add_rig_options(CLI::App& cmd, RigArguments& args, const std::string& measures);
+// Binds --measure, --tool-point, --samples, --seed.
+void bind_rig_options(CommandBuilder& command, RigArguments& args);
 // Throws CommandError for an unknown measurement or a bad tool point.
 MeasurementSpec measurement_spec(const RigArguments& args);
 SamplingOptions sampling_options(const RigArguments& args);
@@ -35,8 +31,8 @@ struct SynthesisArguments {
   std::string strategy;
 };
 
-// --method, --strategy.
-void add_synthesis_options(CLI::App& cmd, SynthesisArguments& args);
+// Binds --method, --strategy.
+void bind_synthesis_options(CommandBuilder& command, SynthesisArguments& args);
 // Throws CommandError for an unknown method, or a strategy with the rules.
 SynthesisOptions synthesis_options(const SynthesisArguments& args, const RigArguments& rig);
 

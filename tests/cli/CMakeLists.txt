@@ -17,3 +17,7 @@ target_compile_definitions(test_cli PRIVATE
   KINSYNTH_PROJECT_VERSION="${PROJECT_VERSION}"
   KINSYNTH_CLI_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_dependencies(test_cli kinsynth)
+
+# The command-line specification and its binding to the commands' fields.
+kinsynth_test(test_command_line main.cpp command_spec_test.cpp)
+target_link_libraries(test_command_line PRIVATE kinsynth_cli)

@@ -155,15 +155,15 @@ std::vector<Case> catalogue() {
   add("a tool point beyond range", {"analyze", "planar2r", "--tool-point", "0, 0, 1e308"},
       {"--tool-point: value '1e308' is out of range"});
   add("a huge sample count", {"analyze", "puma560", "--samples", "1000000000"},
-      {"--samples", "1000000000", "not in range", "100000"});
+      {"--samples", "1000000000", "must be an integer from 0 to 100000"});
   add("a negative seed", {"analyze", "puma560", "--seed", "-1"}, {"--seed: must be a non-negative integer of at most 20 digits, got '-1'"});
   add("a negative seed of simulate", {"simulate", "planar2r", "--configurations", "3", "--seed", "-1", "--out", out},
       {"--seed: must be a non-negative integer of at most 20 digits, got '-1'"});
   add("a huge configuration count",
       {"simulate", "planar2r", "--configurations", "1000000000", "--out", out, "--force"},
-      {"--configurations", "not in range"});
+      {"--configurations", "1000000000", "must be an integer from 0 to 100000"});
   add("negative iterations", {"identify", "planar2r", "--data", data, "--max-iterations", "-5"},
-      {"--max-iterations", "-5", "not in range"});
+      {"--max-iterations", "-5", "must be an integer from 1 to 10000"});
   // Integer options state their own bounds, never the largest double.
   add("a negative plan limit of simulate", {"simulate", "planar2r", "--per-axis", "3", "--max-configurations", "-1", "--out", out},
       {"--max-configurations: must be an integer from 1 to 100000, got '-1'"});
