@@ -12,7 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
+#include "cli/output_options.hpp"
 #include "model/notation.hpp"
+#include "report/derive_json.hpp"
 #include "symbolic/information_matrix.hpp"
 
 namespace kinsynth::cli {
@@ -23,6 +25,7 @@ struct DeriveOptions {
   std::string measure = "position";
   bool normalise = false;
   bool latex = false;
+  bool json = false;
   std::size_t max_parameters = 10;
 };
 
@@ -116,6 +119,7 @@ void register_derive(CLI::App& app) {
   cmd->add_flag("--normalise", opt->normalise,
                 "estimate each non-zero length L as dL / L, turning lengths into angles (the paper's eq. 31)");
   cmd->add_flag("--latex", opt->latex, "print LaTeX instead of text");
+  add_json_flag(*cmd, opt->json);
   cmd->add_option("--max-parameters", opt->max_parameters, "refuse models with more columns (default 10)")
       ->check(integer_in(1, 100));
   cmd->callback([opt] {
@@ -125,7 +129,10 @@ void register_derive(CLI::App& app) {
     options.normalise_lengths = opt->normalise;
     options.max_parameters = opt->max_parameters;
     const symbolic::DerivedInformation d = symbolic::derive_information(model, options);
-    if (opt->latex)
+    if (opt->json && opt->latex) throw CommandError("--json and --latex: choose one");
+    if (opt->json)
+      std::cout << derive_json(model, opt->measure, opt->normalise, d) << "\n";
+    else if (opt->latex)
       print_latex(model, *opt, d);
     else
       print_text(model, *opt, d);

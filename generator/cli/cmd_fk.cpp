@@ -7,8 +7,10 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/output_options.hpp"
 #include "cli/quantity_list.hpp"
 #include "report/describe.hpp"
+#include "report/fk_json.hpp"
 #include "kinematics/forward.hpp"
 
 namespace kinsynth::cli {
@@ -18,6 +20,7 @@ struct FkOptions {
   ModelArgument model;
   std::string q;
   std::vector<std::string> set;
+  bool json = false;
 };
 
 // "--set Tx1=0.44" overrides a parameter's value for this evaluation.
@@ -48,12 +51,17 @@ void register_fk(CLI::App& app) {
                   "(e.g. \"0, 30deg, -45deg, 0, 10deg, 0\")")
       ->required();
   cmd->add_option("--set", opt->set, "override a parameter value, NAME=VALUE (repeatable)");
+  add_json_flag(*cmd, opt->json);
   cmd->callback([opt] {
     const Model model = load_model_argument(opt->model);
     const Eigen::VectorXd q = parse_joint_values(model, opt->q);
     Eigen::VectorXd params = model.nominal_parameters();
     apply_overrides(model, opt->set, params);
     const Eigen::Isometry3d end = forward_kinematics(model, q, params);
+    if (opt->json) {
+      std::cout << fk_json(model, q, end) << "\n";
+      return;
+    }
     std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
               << describe_pose(end);
     if (model.tool_point) {

@@ -19,6 +19,7 @@
 #include "io/measurement_file.hpp"
 #include "io/printer.hpp"
 #include "model/notation.hpp"
+#include "report/axes_json.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -27,8 +28,16 @@ struct AxesOptions {
   ModelArgument model;
   DataFormatArguments format;
   std::string data, out;
-  bool force = false;
+  bool force = false, json = false;
 };
+
+// --out: the first-approximation model; the note goes to stderr with
+// --json, whose stdout is the document alone.
+void write_model(const AxesOptions& o, const AxisExperiment& e) {
+  if (o.out.empty()) return;
+  write_output_file(o.out, print_model(e.model), o.force);
+  (o.json ? std::cerr : std::cout) << "wrote the first-approximation model to " << o.out << "\n";
+}
 
 void run(const AxesOptions& o) {
   const Model model = load_model_argument(o.model);
@@ -40,6 +49,11 @@ void run(const AxesOptions& o) {
     e = identify_axes(model, table.observations);
   } catch (const InputError& err) {
     throw CommandError(o.data + ": " + err.what());
+  }
+  if (o.json) {
+    std::cout << axes_json(o.data, model, e) << "\n";
+    write_model(o, e);
+    return;
   }
   std::cout << "axes in the measuring frame (point on the axis, direction), fit residual:\n";
   for (std::size_t j = 0; j < e.axes.size(); ++j) {
@@ -59,10 +73,7 @@ void run(const AxesOptions& o) {
     }
   }
   std::cout << "\nfirst-approximation model (eq. 17):\n" << format_chain(e.model) << "\n";
-  if (!o.out.empty()) {
-    write_output_file(o.out, print_model(e.model), o.force);
-    std::cout << "wrote it to " << o.out << "\n";
-  }
+  write_model(o, e);
 }
 
 }  // namespace
@@ -76,6 +87,7 @@ void register_identify_axes(CLI::App& app) {
   cmd->add_option("--out", opt->out, "write the identified model to this file");
   add_data_format_options(*cmd, opt->format);
   add_force_flag(*cmd, opt->force, "an existing output file");
+  add_json_flag(*cmd, opt->json);
   cmd->callback([opt] { run(*opt); });
 }
 

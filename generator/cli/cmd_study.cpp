@@ -17,6 +17,7 @@
 #include "cli/output_file.hpp"
 #include "cli/output_options.hpp"
 #include "estimation/studies.hpp"
+#include "report/study_json.hpp"
 #include "model/notation.hpp"
 #include "parse/parser.hpp"
 
@@ -30,8 +31,15 @@ struct StudyOptions {
   std::string out;
   std::string report;
   std::string range, stroke;  // fig1: the joints' allowed ranges
-  bool force = false;
+  bool force = false, json = false;
 };
+
+// Where the text report goes: stdout, or nowhere with --json, whose stdout
+// is the document alone (a stream without a buffer drops what it is given).
+std::ostream& text_out(const StudyOptions& o) {
+  static std::ostream nowhere(nullptr);
+  return o.json ? nowhere : std::cout;
+}
 
 void write_report(const StudyOptions& o, const HtmlReport& r) {
   if (o.report.empty()) return;
@@ -53,7 +61,7 @@ void write_figure_files(const StudyOptions& o, const std::string& name, const st
   const std::filesystem::path dir = output_dir(o);
   write_output_file(dir / (name + ".csv"), csv, o.force);
   plot_svg(dir / (name + ".svg"), gnuplot_script);
-  std::cout << "wrote " << (dir / (name + ".csv")).string() << " and " << (dir / (name + ".svg")).string() << "\n";
+  (o.json ? std::cerr : std::cout) << "wrote " << (dir / (name + ".csv")).string() << " and " << (dir / (name + ".svg")).string() << "\n";
 }
 
 void fig1(const StudyOptions& o) {
@@ -69,7 +77,7 @@ void fig1(const StudyOptions& o) {
   }
   if (!o.stroke.empty()) std::tie(a.prismatic_lower, a.prismatic_upper) = parse_interval(o.stroke, Motion::Translation, "--stroke");
   const bool range_given = !o.range.empty() || !o.stroke.empty();
-  std::cout << fmt::format(
+  text_out(o) << fmt::format(
       "== Fig. 1: axis direction error eps_w (x 1e3 rad) against the number of readings n (paper 6.1)\n"
       "{} (the scan does not give them): Rz(q) within [{:.6g}, {:.6g}] deg (--range) with the tool point at r = {} m;\n"
       "Tz(q) over a stroke of [{}, {}] m (--stroke); sigma = {} mm per coordinate; known = uniform over the range, ends "
@@ -79,13 +87,14 @@ void fig1(const StudyOptions& o) {
       a.revolute_upper * 180 / std::numbers::pi, a.radius, a.prismatic_lower, a.prismatic_upper, a.sigma * 1e3, a.runs,
       a.seed);
   const std::vector<AxisStudyRow> rows = axis_plan_study(a);
-  std::cout << fmt::format("{:>3} | {:>8} {:>8} {:>6} {:>8} {:>8} | {:>8} {:>8} {:>6} {:>8} {:>8}\n", "n", "Rz known",
+  if (o.json) std::cout << axis_study_json(a, rows) << "\n";
+  text_out(o) << fmt::format("{:>3} | {:>8} {:>8} {:>6} {:>8} {:>8} | {:>8} {:>8} {:>6} {:>8} {:>8}\n", "n", "Rz known",
                            "proposed", "gain", "sim kn.", "sim pr.", "Tz known", "proposed", "gain", "sim kn.", "sim pr.");
   std::string csv =
       "# kinsynth study fig1: eps_w in rad\nn, rz_known, rz_proposed, rz_known_sim, rz_proposed_sim, tz_known, "
       "tz_proposed, tz_known_sim, tz_proposed_sim\n";
   for (const AxisStudyRow& r : rows) {
-    std::cout << fmt::format("{:>3} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f}\n",
+    text_out(o) << fmt::format("{:>3} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f} | {:>8.4f} {:>8.4f} {:>5.2f}x {:>8.4f} {:>8.4f}\n",
                              r.n, r.revolute_known * 1e3, r.revolute_proposed * 1e3, r.revolute_known / r.revolute_proposed,
                              r.revolute_known_sim * 1e3, r.revolute_proposed_sim * 1e3, r.prismatic_known * 1e3,
                              r.prismatic_proposed * 1e3, r.prismatic_known / r.prismatic_proposed,
@@ -144,14 +153,15 @@ void fig2(const StudyOptions& o) {
   s.seed = o.seed;
   if (o.runs >= 0) s.runs = o.runs;
   if (s.runs < 2) throw CommandError("--runs: fig2 needs at least 2 runs");
-  std::cout << fmt::format(
+  text_out(o) << fmt::format(
       "== Fig. 2: RMS estimation error of the SCARA's six parameters (paper 7), {} runs, seed {}\n"
       "planar RzRz, a1 = 250 mm, a2 = 160 mm, base offsets x0 (Tx0), y0 (Ty0); 16 position measurements, sigma = {} "
       "mm;\nplan A (known): {{0,30,60,90}}^2 deg; plan B (proposed): {{+90,-90}}^2 deg, each combination 4 times.\n"
       "'offset' columns: the same runs with a constant ({}, {}) mm added to every measurement.\n",
       s.runs, s.seed, s.sigma * 1e3, s.offset.x() * 1e3, s.offset.y() * 1e3);
   const ScaraStudy r = scara_plan_study(parse_model(scara_planar_model_text, "section 7"), s);
-  std::cout << fmt::format("{:<5} {:>10} {:>10} {:>7} | {:>10} {:>10} {:>7} | {:>10} {:>10}\n", "param", "RMS A", "RMS B",
+  if (o.json) std::cout << scara_study_json(s, r) << "\n";
+  text_out(o) << fmt::format("{:<5} {:>10} {:>10} {:>7} | {:>10} {:>10} {:>7} | {:>10} {:>10}\n", "param", "RMS A", "RMS B",
                            "A/B", "pred. A", "pred. B", "A/B", "A offset", "B offset");
   std::string csv = "# kinsynth study fig2: RMS errors in m and rad\nparameter, rms_a, rms_b, predicted_a, predicted_b, "
                     "rms_a_offset, rms_b_offset\n";
@@ -159,7 +169,7 @@ void fig2(const StudyOptions& o) {
     const auto i = static_cast<Eigen::Index>(c);
     const bool length = r.names[c][0] == 'T';
     const double u = 1e3;  // mm or mrad
-    std::cout << fmt::format("{:<5} {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {}\n",
+    text_out(o) << fmt::format("{:<5} {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {:>6.2f}x | {:>10.4f} {:>10.4f} {}\n",
                              r.names[c], r.rms_known[i] * u, r.rms_proposed[i] * u, r.rms_known[i] / r.rms_proposed[i],
                              r.predicted_known[i] * u, r.predicted_proposed[i] * u,
                              r.predicted_known[i] / r.predicted_proposed[i], r.rms_known_offset[i] * u,
@@ -169,7 +179,7 @@ void fig2(const StudyOptions& o) {
                        format_number(r.predicted_proposed[i]), format_number(r.rms_known_offset[i]),
                        format_number(r.rms_proposed_offset[i]));
   }
-  std::cout << fmt::format(
+  text_out(o) << fmt::format(
       "constant offset: the robot parameters (dq1, Tx1, dq2, Tx2) changed by at most {:.3g} (m or rad) over all runs;\n"
       "the base offsets took it up: mean change of Tx0 {:.4f} mm, Ty0 {:.4f} mm\n",
       r.largest_robot_change, r.base_change.x() * 1e3, r.base_change.y() * 1e3);
@@ -228,6 +238,7 @@ void register_study(CLI::App& app) {
   cmd->add_option("--stroke", opt->stroke, "fig1: the prismatic joint's allowed stroke lo,hi (default 0,0.4m; metres "
                                            "without a unit)");
   add_force_flag(*cmd, opt->force, "existing CSV files");
+  add_json_flag(*cmd, opt->json);
   cmd->callback([opt] {
     if (opt->which == "fig1")
       fig1(*opt);

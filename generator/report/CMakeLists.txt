@@ -13,6 +13,10 @@ add_library(kinsynth_report STATIC
   calibration_text.cpp
   calibration_json.cpp
   validation_json.cpp
-  plan_json.cpp)
-target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis kinsynth_estimation PRIVATE kinsynth_io fmt::fmt)
+  plan_json.cpp
+  fk_json.cpp
+  axes_json.cpp
+  derive_json.cpp
+  study_json.cpp)
+target_link_libraries(kinsynth_report PUBLIC kinsynth_analysis kinsynth_synthesis kinsynth_estimation PRIVATE kinsynth_io kinsynth_symbolic fmt::fmt)
 kinsynth_warnings(kinsynth_report)

@@ -51,6 +51,11 @@ double shown(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
 
 }  // namespace
 
+Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& r) {
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
 std::string describe_pose(const Eigen::Isometry3d& pose) {
   std::string out = "transform:\n";
   const Eigen::Matrix4d m = pose.matrix().unaryExpr([](double v) { return shown(v); });
@@ -64,14 +69,10 @@ std::string describe_pose(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d axis = angle > 0 ? Eigen::Vector3d(w / angle) : Eigen::Vector3d::UnitX();
   out += fmt::format("rotation: angle {:.6f} deg about ({:.6f}, {:.6f}, {:.6f})\n",
                      angle * 180.0 / std::numbers::pi, shown(axis.x()), shown(axis.y()), shown(axis.z()));
-  // R = Rz(yaw) Ry(pitch) Rx(roll)
-  const Eigen::Matrix3d& r = pose.linear();
-  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
-  const double roll = std::atan2(r(2, 1), r(2, 2));
-  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const Eigen::Vector3d rpy = roll_pitch_yaw(pose.linear());
   constexpr double deg = 180.0 / std::numbers::pi;
   out += fmt::format("roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)): {:.6f} {:.6f} {:.6f} deg\n",
-                     shown(roll * deg), shown(pitch * deg), shown(yaw * deg));
+                     shown(rpy[0] * deg), shown(rpy[1] * deg), shown(rpy[2] * deg));
   return out;
 }
 

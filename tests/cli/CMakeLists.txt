@@ -9,9 +9,10 @@ kinsynth_test(test_cli
   bad_input_catalogue_test.cpp
   plan_test.cpp
   data_input_test.cpp
+  json_reports_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_io kinsynth_kinematics)
+target_link_libraries(test_cli PRIVATE kinsynth_parse kinsynth_io kinsynth_kinematics kinsynth_symbolic)
 target_compile_definitions(test_cli PRIVATE
   KINSYNTH_TOOL="$<TARGET_FILE:kinsynth>"
   KINSYNTH_PROJECT_VERSION="${PROJECT_VERSION}"
