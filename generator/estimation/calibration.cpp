@@ -46,7 +46,9 @@ BlockValues register_measuring_frame(const Model& robot, const Observations& obs
   Eigen::Matrix3Xd nominal(3, m);
   const Eigen::VectorXd params = robot.nominal_parameters();
   for (Eigen::Index i = 0; i < m; ++i) nominal.col(i) = measured_pose(robot, obs.configurations.col(i), params).position;
-  const PointRegistration fit = register_points(nominal, obs.measured.topRows<3>(), false);
+  // The measurements' own weights (1/sigma^2 per point): a point the file
+  // trusts little pulls the start as little as it pulls the fit.
+  const PointRegistration fit = register_points(nominal, obs.measured.topRows<3>(), false, obs.weights);
   if (rms_residual) *rms_residual = fit.rms_residual;
   Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
   M.linear() = fit.rotation;

@@ -19,11 +19,16 @@ struct PointRegistration {
   Eigen::Vector3d singular_values = Eigen::Vector3d::Zero();  // of S = sum p^ g^T (eq. 15)
 };
 
-// Minimises F = sum |g_i - mu R p_i - t|^2 (eq. 10). With fit_scale false
-// mu stays 1 (a rigid registration). A reflection is never returned: when
-// V U^T is one, the weakest singular pair is flipped. Throws
-// InputError for fewer than three points, a column-count
-// mismatch, non-finite points or points p that do not spread (all equal).
-PointRegistration register_points(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& g, bool fit_scale);
+// Minimises F = sum w_i |g_i - mu R p_i - t|^2 (eq. 10, weighted). With
+// fit_scale false mu stays 1 (a rigid registration). The weights enter as
+// weighted centroids and a weighted cross-covariance S = sum w_i p^ g^T,
+// so the closed form stays exact; empty weights are all 1, and
+// rms_residual is then sqrt(F / m), else sqrt(F / sum w_i). A reflection is
+// never returned: when V U^T is one, the weakest singular pair is flipped.
+// Throws InputError for fewer than three points, a column-count or
+// weight-count mismatch, non-finite points, a weight not positive and
+// finite, or points p that do not spread (all equal).
+PointRegistration register_points(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& g, bool fit_scale,
+                                  const Eigen::VectorXd& weights = {});
 
 }  // namespace kinsynth

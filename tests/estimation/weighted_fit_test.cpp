@@ -2,11 +2,17 @@
 // scales reach the solver's residuals.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
+#include "estimation/calibration.hpp"
 #include "estimation/experiment_design.hpp"
 #include "estimation/least_squares.hpp"
+#include "estimation/point_registration.hpp"
 #include "estimation/simulation.hpp"
+#include "kinematics/block_decomposition.hpp"
+#include "kinematics/jacobian.hpp"
 #include "parse/parser.hpp"
 
 using namespace kinsynth;
@@ -100,4 +106,67 @@ TEST_CASE("per-coordinate scales: the estimate zeroes the gradient of the scaled
   const Eigen::MatrixXd r = measurement_residuals(m, Measurement::Position, o, s.parameters);
   CHECK((w.row(1) - 0.1 * r.row(1)).cwiseAbs().maxCoeff() < 1e-18);
   CHECK(w.row(0) == r.row(0));
+}
+
+TEST_CASE("the closed-form placement start weighs the measurements: a distrusted wrong point does not move it") {
+  // A UR5 measured exactly from a tracker at a known place, one point
+  // 0.3 m off. The weighted registration minimises sum w_i |g_i - M p_i|^2
+  // in closed form: with the wrong point's weight 1e-12 against 1 it moves
+  // the centroid by about 0.3 m * 1e-12 / 20, so the start is the truth to
+  // rounding; with equal weights the centroid alone moves by 0.3 m / 20.
+  const Model robot = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/ur5.kin");
+  const BlockValues truth{0.8, -1.1, 0.35, 0.4, -0.7, 2.6};
+  const Eigen::Isometry3d M = compose_block(truth);
+  std::mt19937_64 rng(17);
+  Observations o;
+  o.configurations = random_configurations(robot, 20, rng);
+  o.measured.resize(3, 20);
+  for (Eigen::Index i = 0; i < 20; ++i)
+    o.measured.col(i) = M * measured_pose(robot, o.configurations.col(i), robot.nominal_parameters()).position;
+  o.measured(0, 19) += 0.3;
+  const auto distance = [&](const BlockValues& v) {
+    double d = 0;
+    for (std::size_t k = 0; k < 6; ++k) d = std::max(d, std::abs(v[k] - truth[k]));
+    return d;
+  };
+  o.weights = Eigen::VectorXd::Ones(20);
+  o.weights[19] = 1e-12;
+  CHECK(distance(register_measuring_frame(robot, o)) < 1e-9);
+  o.weights = Eigen::VectorXd::Ones(20);
+  CHECK(distance(register_measuring_frame(robot, o)) > 1e-3);
+}
+
+TEST_CASE("a weighted registration equals the unweighted one of the points repeated by their weight") {
+  // sum_i w_i |g_i - mu R p_i - t|^2 with w_i = n_i is the plain sum over
+  // the repeated points: the same centroids and cross-covariance.
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Matrix3Xd p(3, 6), g(3, 6);
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    p.col(i) = Eigen::Vector3d(n(rng), n(rng), n(rng));
+    g.col(i) = Eigen::Vector3d(n(rng), n(rng), n(rng));  // no exact fit: the weights matter
+  }
+  const std::vector<int> times{1, 3, 1, 2, 1, 4};
+  Eigen::Matrix3Xd pr(3, 12), gr(3, 12);
+  Eigen::VectorXd w(6);
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    w[i] = times[static_cast<std::size_t>(i)];
+    for (int t = 0; t < times[static_cast<std::size_t>(i)]; ++t, ++k) {
+      pr.col(k) = p.col(i);
+      gr.col(k) = g.col(i);
+    }
+  }
+  for (const bool scale : {false, true}) {
+    const PointRegistration weighted = register_points(p, g, scale, w), copies = register_points(pr, gr, scale);
+    CHECK((weighted.rotation - copies.rotation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((weighted.translation - copies.translation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(std::abs(weighted.scale - copies.scale) < 1e-12);
+    CHECK(std::abs(weighted.rms_residual - copies.rms_residual) < 1e-12);
+    CHECK((weighted.rotation - register_points(p, g, scale).rotation).cwiseAbs().maxCoeff() > 1e-6);
+  }
+  CHECK_THROWS_AS(register_points(p, g, false, Eigen::VectorXd::Ones(5)), InputError);
+  Eigen::VectorXd bad = w;
+  bad[2] = 0;
+  CHECK_THROWS_AS(register_points(p, g, false, bad), InputError);
 }
