@@ -12,7 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
+#include "cli/output_options.hpp"
 #include "model/notation.hpp"
+#include "report/derive_json.hpp"
 #include "symbolic/information_matrix.hpp"
 
 namespace kinsynth::cli {
@@ -23,6 +25,7 @@ struct DeriveOptions {
   std::string measure = "position";
   bool normalise = false;
   bool latex = false;
+  bool json = false;
   std::uint64_t max_parameters = 10;
 };
 
@@ -106,6 +109,7 @@ void print_latex(const Model& model, const DeriveOptions& o, const symbolic::Der
 
 void bind_options(CommandBuilder& cmd, DeriveOptions& o) {
   cmd.bind({{"MODEL", &o.model}, {"--measure", &o.measure}, {"--normalise", &o.normalise}, {"--latex", &o.latex},
+             {"--json", &o.json},
              {"--max-parameters", &o.max_parameters}});
 }
 
@@ -116,7 +120,10 @@ void run(const DeriveOptions& o) {
   options.normalise_lengths = o.normalise;
   options.max_parameters = static_cast<std::size_t>(o.max_parameters);
   const symbolic::DerivedInformation d = symbolic::derive_information(model, options);
-  if (o.latex)
+  if (o.json && o.latex) throw CommandError("--json and --latex: choose one");
+  if (o.json)
+    std::cout << derive_json(model, o.measure, o.normalise, d) << "\n";
+  else if (o.latex)
     print_latex(model, o, d);
   else
     print_text(model, o, d);

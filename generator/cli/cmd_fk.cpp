@@ -7,8 +7,10 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/output_options.hpp"
 #include "cli/quantity_list.hpp"
 #include "report/describe.hpp"
+#include "report/fk_json.hpp"
 #include "kinematics/forward.hpp"
 
 namespace kinsynth::cli {
@@ -18,6 +20,7 @@ struct FkOptions {
   ModelArgument model;
   std::string q;
   std::vector<std::string> set;
+  bool json = false;
 };
 
 // "--set Tx1=0.44" overrides a parameter's value for this evaluation.
@@ -38,7 +41,7 @@ void apply_overrides(const Model& model, const std::vector<std::string>& overrid
 }
 
 void bind_options(CommandBuilder& cmd, FkOptions& o) {
-  cmd.bind({{"--q", &o.q}, {"--set", &o.set}});
+  cmd.bind({{"--q", &o.q}, {"--set", &o.set}, {"--json", &o.json}});
   bind_model_argument(cmd, o.model);
 }
 
@@ -48,6 +51,10 @@ void run(const FkOptions& o) {
   Eigen::VectorXd params = model.nominal_parameters();
   apply_overrides(model, o.set, params);
   const Eigen::Isometry3d end = forward_kinematics(model, q, params);
+  if (o.json) {
+    std::cout << fk_json(model, q, end) << "\n";
+    return;
+  }
   std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
             << describe_pose(end);
   if (model.tool_point) {

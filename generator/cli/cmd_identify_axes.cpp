@@ -18,6 +18,7 @@
 #include "io/measurement_file.hpp"
 #include "io/printer.hpp"
 #include "model/notation.hpp"
+#include "report/axes_json.hpp"
 
 namespace kinsynth::cli {
 namespace {
@@ -26,8 +27,16 @@ struct AxesOptions {
   ModelArgument model;
   DataFormatArguments format;
   std::string data, out;
-  bool force = false;
+  bool force = false, json = false;
 };
+
+// --out: the first-approximation model; the note goes to stderr with
+// --json, whose stdout is the document alone.
+void write_model(const AxesOptions& o, const AxisExperiment& e) {
+  if (o.out.empty()) return;
+  write_output_file(o.out, print_model(e.model), o.force);
+  (o.json ? std::cerr : std::cout) << "wrote the first-approximation model to " << o.out << "\n";
+}
 
 void run(const AxesOptions& o) {
   const Model model = load_model_argument(o.model);
@@ -39,6 +48,11 @@ void run(const AxesOptions& o) {
     e = identify_axes(model, table.observations);
   } catch (const InputError& err) {
     throw CommandError(o.data + ": " + err.what());
+  }
+  if (o.json) {
+    std::cout << axes_json(o.data, model, e) << "\n";
+    write_model(o, e);
+    return;
   }
   std::cout << "axes in the measuring frame (point on the axis, direction), fit residual:\n";
   for (std::size_t j = 0; j < e.axes.size(); ++j) {
@@ -58,14 +72,11 @@ void run(const AxesOptions& o) {
     }
   }
   std::cout << "\nfirst-approximation model (eq. 17):\n" << format_chain(e.model) << "\n";
-  if (!o.out.empty()) {
-    write_output_file(o.out, print_model(e.model), o.force);
-    std::cout << "wrote it to " << o.out << "\n";
-  }
+  write_model(o, e);
 }
 
 void bind_options(CommandBuilder& cmd, AxesOptions& o) {
-  cmd.bind({{"--data", &o.data}, {"--out", &o.out}, {"--force", &o.force}});
+  cmd.bind({{"--data", &o.data}, {"--out", &o.out}, {"--force", &o.force}, {"--json", &o.json}});
   bind_model_argument(cmd, o.model);
   bind_data_format_options(cmd, o.format);
 }

@@ -115,6 +115,7 @@ commands:
           -45deg, 0, 10deg, 0")
       - name: --set
         help: override a parameter value, NAME=VALUE (repeatable)
+      - use: json
 
   - name: complete
     about: >-
@@ -209,6 +210,7 @@ commands:
         help: estimate each non-zero length L as dL / L, turning lengths into angles (the paper's eq. 31)
       - name: --latex
         help: print LaTeX instead of text
+      - use: json
       - name: --max-parameters
         integers: [1, 100]
         help: refuse models with more columns (default 10)
@@ -238,6 +240,7 @@ commands:
       - use: force
       - name: --force
         help: replace existing CSV files
+      - use: json
 
   - name: simulate
     about: Write measurements of a simulated arm whose geometry is off nominal
@@ -307,6 +310,7 @@ commands:
       - use: force
       - name: --force
         help: replace an existing output file
+      - use: json
 
   - name: identify
     about: Estimate the model's non-fixed parameters from measurements (least squares)
