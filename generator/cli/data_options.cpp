@@ -68,6 +68,8 @@ Eigen::Vector3d sigmas(const std::string& text, Motion dimension, const std::str
 
 void apply_sigmas(const SigmaArguments& args, Measurement observed, Observations& obs) {
   if (args.position.empty() && args.orientation.empty()) return;
+  if (obs.measurement_scale.size() != 0)
+    throw CommandError("--position-sigma, --orientation-sigma: the data file gives each row's sigma_p already; use one or the other");
   if (args.position.empty()) throw CommandError("--orientation-sigma: give --position-sigma too; the two are weighed against each other");
   const bool pose = observed == Measurement::Pose;
   if (!args.orientation.empty() && !pose) throw CommandError("--orientation-sigma: the data measure positions only");

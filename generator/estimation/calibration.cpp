@@ -46,9 +46,14 @@ BlockValues register_measuring_frame(const Model& robot, const Observations& obs
   Eigen::Matrix3Xd nominal(3, m);
   const Eigen::VectorXd params = robot.nominal_parameters();
   for (Eigen::Index i = 0; i < m; ++i) nominal.col(i) = measured_pose(robot, obs.configurations.col(i), params).position;
-  // The measurements' own weights (1/sigma^2 per point): a point the file
-  // trusts little pulls the start as little as it pulls the fit.
-  const PointRegistration fit = register_points(nominal, obs.measured.topRows<3>(), false, obs.weights);
+  // The measurements' own weights, as the fit weighs their positions (the
+  // mean over x, y, z of the squared coordinate weights: 1/sigma^2 per
+  // point): a point the file trusts little pulls the start as little as it
+  // pulls the fit.
+  Eigen::VectorXd weights(m);
+  for (Eigen::Index i = 0; i < m; ++i)
+    weights[i] = coordinate_weights(obs, i, obs.measured.rows()).head<3>().squaredNorm() / 3.0;
+  const PointRegistration fit = register_points(nominal, obs.measured.topRows<3>(), false, weights);
   if (rms_residual) *rms_residual = fit.rms_residual;
   Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
   M.linear() = fit.rotation;

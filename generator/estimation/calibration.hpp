@@ -32,7 +32,8 @@ Model with_measuring_frame(const Model& robot, const BlockValues& placement);
 BlockValues placement_of(const Model& augmented, const Eigen::VectorXd& params);
 
 // The closed-form placement: nominal tool points registered onto the
-// measured positions (rigid, mu = 1). Throws InputError when the
+// measured positions (rigid, mu = 1), each point weighted as the fit
+// weighs its position coordinates (coordinate_weights). Throws InputError when the
 // points do not spread or the rotation sits at the block's gimbal lock.
 BlockValues register_measuring_frame(const Model& robot, const Observations& obs, double* rms_residual = nullptr);
 

@@ -19,6 +19,8 @@ Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eige
   Eigen::VectorXd s = Eigen::VectorXd::Ones(rows);
   if (obs.coordinate_scale.size() == rows) s = obs.coordinate_scale;
   if (obs.weights.size() > i) s *= std::sqrt(obs.weights[i]);
+  if (obs.measurement_scale.rows() == rows && obs.measurement_scale.cols() > i)
+    s = s.cwiseProduct(obs.measurement_scale.col(i));
   return s;
 }
 
@@ -38,7 +40,7 @@ namespace {
 // weighs them: sqrt(w_i) * coordinate_scale.
 template <class Rows>
 void apply_weights(const Observations& obs, Eigen::Index i, Rows&& rows) {
-  if (obs.coordinate_scale.size() == 0 && obs.weights.size() == 0) return;
+  if (obs.coordinate_scale.size() == 0 && obs.weights.size() == 0 && obs.measurement_scale.size() == 0) return;
   rows = coordinate_weights(obs, i, rows.rows()).asDiagonal() * rows;
 }
 
@@ -75,6 +77,9 @@ class ModelProblem {
       return "the coordinate scales and the measured coordinates differ in number";
     if (obs_.coordinate_scale.size() != 0 && !(obs_.coordinate_scale.array() > 0).all())
       return "a coordinate scale is not positive";
+    if (obs_.measurement_scale.size() != 0 &&
+        (obs_.measurement_scale.rows() != rows_ || obs_.measurement_scale.cols() != obs_.configurations.cols()))
+      return "the per-measurement scales do not match the measured coordinates";
     for (Eigen::Index i = 0; i < obs_.configurations.cols(); ++i) {
       if (!obs_.configurations.col(i).allFinite() || !obs_.measured.col(i).allFinite()) {
         *measurement = static_cast<long>(i);
@@ -83,6 +88,11 @@ class ModelProblem {
       if (obs_.weights.size() != 0 && !(obs_.weights[i] > 0 && std::isfinite(obs_.weights[i]))) {
         *measurement = static_cast<long>(i);
         return "a weight is not positive and finite";
+      }
+      if (obs_.measurement_scale.size() != 0 &&
+          !(obs_.measurement_scale.col(i).array() > 0 && obs_.measurement_scale.col(i).array().isFinite()).all()) {
+        *measurement = static_cast<long>(i);
+        return "a per-measurement scale (from sigma) is not positive and finite";
       }
     }
     return nullptr;

@@ -28,11 +28,15 @@ struct Observations {
   // position residuals stay metres, so a robust loss's scale stays a length.
   Eigen::VectorXd weights;           // per measurement, positive
   Eigen::VectorXd coordinate_scale;  // per coordinate, rows(measurement), positive
+  // A further factor per coordinate and measurement, rows(measurement) x
+  // m, positive, or empty: sigma_ref / sigma_ik from a file's per-row
+  // sigma columns.
+  Eigen::MatrixXd measurement_scale;
 };
 
-// sqrt(weights[i]) * coordinate_scale: what the solver multiplies
-// coordinate k of measurement i's residual (and Jacobian row) by; `rows`
-// coordinates, ones without weights.
+// sqrt(weights[i]) * coordinate_scale * measurement_scale.col(i): what the
+// solver multiplies coordinate k of measurement i's residual (and Jacobian
+// row) by; `rows` coordinates, ones without weights.
 Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eigen::Index rows);
 
 // The residuals as the solver weighs them (Observations::weights and

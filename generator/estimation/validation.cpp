@@ -40,6 +40,11 @@ Observations select_observations(const Observations& obs, const std::vector<Eige
     for (std::size_t k = 0; k < columns.size(); ++k) out.weights[static_cast<Eigen::Index>(k)] = obs.weights[columns[k]];
   }
   out.coordinate_scale = obs.coordinate_scale;
+  if (obs.measurement_scale.size() != 0) {
+    out.measurement_scale.resize(obs.measurement_scale.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      out.measurement_scale.col(static_cast<Eigen::Index>(k)) = obs.measurement_scale.col(columns[k]);
+  }
   return out;
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 // What one column of the file holds.
 struct Column {
-  enum class Kind { Joint, Position, Rotation, Quaternion, Weight, Ignored } kind;
+  enum class Kind { Joint, Position, Rotation, Quaternion, Weight, PositionSigma, RotationSigma, Ignored } kind;
   int index = 0;  // joint index, coordinate 0..2, or quaternion component 0..3 (w, x, y, z)
 };
 
@@ -103,6 +103,12 @@ class TableReader {
     t.observations.configurations.resize(static_cast<Eigen::Index>(model_.dof()), m);
     t.observations.measured.resize(position_seen_ ? measurement_rows(t.kind) : 0, m);
     if (weight_seen_) t.observations.weights.resize(m);
+    // Per-row sigmas: 1/sigma^2 per coordinate, as sigma_ref / sigma with
+    // sigma_ref the smallest position sigma, so that the weighted position
+    // residuals stay lengths (as with --position-sigma).
+    Eigen::VectorXd position_sigma, rotation_sigma;
+    if (position_sigma_seen_) position_sigma.resize(m);
+    if (rotation_sigma_seen_) rotation_sigma.resize(m);
     for (Eigen::Index i = 0; i < m; ++i) {
       const Eigen::VectorXd& r = rows[static_cast<std::size_t>(i)];
       Eigen::Vector4d q = Eigen::Vector4d::Zero();  // w, x, y, z
@@ -114,6 +120,8 @@ class TableReader {
         if (col.kind == Column::Kind::Rotation) t.observations.measured(3 + col.index, i) = v;
         if (col.kind == Column::Kind::Quaternion) q[col.index] = v;
         if (col.kind == Column::Kind::Weight) t.observations.weights[i] = v;
+        if (col.kind == Column::Kind::PositionSigma) position_sigma[i] = v;
+        if (col.kind == Column::Kind::RotationSigma) rotation_sigma[i] = v;
       }
       if (quaternions_) {
         // Normalised here (row() refused a zero one); q and -q give the
@@ -121,6 +129,13 @@ class TableReader {
         const Eigen::Quaterniond unit = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
         t.observations.measured.col(i).tail<3>() = runtime::so3::log(unit.toRotationMatrix());
       }
+    }
+    if (position_sigma_seen_ && position_seen_) {
+      const double reference = position_sigma.minCoeff();
+      Eigen::MatrixXd& scale = t.observations.measurement_scale;
+      scale.resize(t.observations.measured.rows(), m);
+      scale.topRows<3>() = (reference * position_sigma.cwiseInverse()).transpose().replicate<3, 1>();
+      if (rotation_sigma_seen_) scale.bottomRows<3>() = (reference * rotation_sigma.cwiseInverse()).transpose().replicate<3, 1>();
     }
     return t;
   }
@@ -192,11 +207,16 @@ class TableReader {
       } else if (role == "weight") {
         once(weight_seen_);
         c = {Column::Kind::Weight, 0};
+      } else if (role == "sigma_p" || role == "sigma_r") {
+        const bool position = role == "sigma_p";
+        once(position ? position_sigma_seen_ : rotation_sigma_seen_);
+        c = {position ? Column::Kind::PositionSigma : Column::Kind::RotationSigma, 0};
+        if (!position) rotation_sigma_column_ = t.column;
       } else {
         throw ParseError({file_, line, t.column},
                          "unknown column " + shown +
                              " (expected the model's joint variables, x, y, z, optionally rx, ry, rz or qw, qx, qy, qz, "
-                             "and weight; map other names with --columns NAME=x,..., NAME=ignore)");
+                             "weight, sigma_p and sigma_r; map other names with --columns NAME=x,..., NAME=ignore)");
       }
       columns_.push_back(c);
     }
@@ -219,6 +239,13 @@ class TableReader {
     quaternions_ = count(quaternion_seen) == 4;
     orientation_ = quaternions_ || count(rotation_seen) == 3;
     position_seen_ = true;
+    // Orientation is weighed against position: a pose's sigmas come in pairs.
+    if (rotation_sigma_seen_ && !orientation_)
+      throw ParseError({file_, line, rotation_sigma_column_}, "column sigma_r: the file measures positions only");
+    if (rotation_sigma_seen_ && !position_sigma_seen_)
+      throw ParseError({file_, line, rotation_sigma_column_}, "column sigma_r needs sigma_p too; the two are weighed against each other");
+    if (position_sigma_seen_ && orientation_ && !rotation_sigma_seen_)
+      throw ParseError({file_, line, 1}, "column sigma_p: pose data need sigma_r too, to weigh orientation against position");
   }
 
   // A row of a file with ignored columns: split at commas first, so that an
@@ -288,6 +315,10 @@ class TableReader {
         throw ParseError({file_, line, t.column}, "a weight must be positive, got '" + t.text + "'");
       return v;
     }
+    if (is_sigma(col) && !(v > 0))
+      throw ParseError({file_, line, t.column},
+                       std::string(col.kind == Column::Kind::PositionSigma ? "sigma_p" : "sigma_r") +
+                           " must be positive, got '" + t.text + "'");
     const Motion dim = dimension(col);
     if (tokens[i + 1].kind == Token::Kind::Word) {
       const Token& u = tokens[++i];
@@ -318,9 +349,13 @@ class TableReader {
                                                   format_number(std::sqrt(norm2)) + "): it gives no orientation");
   }
 
+  static bool is_sigma(const Column& c) {
+    return c.kind == Column::Kind::PositionSigma || c.kind == Column::Kind::RotationSigma;
+  }
+
   Motion dimension(const Column& c) const {
-    if (c.kind == Column::Kind::Position) return Motion::Translation;
-    if (c.kind == Column::Kind::Rotation) return Motion::Rotation;
+    if (c.kind == Column::Kind::Position || c.kind == Column::Kind::PositionSigma) return Motion::Translation;
+    if (c.kind == Column::Kind::Rotation || c.kind == Column::Kind::RotationSigma) return Motion::Rotation;
     return model_.joints[static_cast<std::size_t>(c.index)].type == JointType::Revolute ? Motion::Rotation
                                                                                        : Motion::Translation;
   }
@@ -338,6 +373,8 @@ class TableReader {
   bool orientation_ = false;
   bool quaternions_ = false;
   bool weight_seen_ = false;
+  bool position_sigma_seen_ = false, rotation_sigma_seen_ = false;
+  int rotation_sigma_column_ = 1;
   bool position_seen_ = false;
 };
 

@@ -4,7 +4,10 @@
 // measurements, the end frame's orientation: rx, ry, rz (its rotation
 // vector) or qw, qx, qy, qz (a unit quaternion, normalised on reading; q
 // and -q are the same rotation). An optional column `weight` gives each
-// measurement's relative weight in the fit. Values are metres and radians
+// measurement's relative weight in the fit; optional columns `sigma_p` and
+// `sigma_r` (with it, for poses) give each row's standard deviation per
+// position and per orientation coordinate, weighing each coordinate by
+// 1/sigma^2 (Observations::measurement_scale). Values are metres and radians
 // unless a unit follows the number ("30deg", "412.5mm") or the file
 // declares other units before its header ("# units: mm deg"); any other
 // '#' starts a comment.
@@ -58,7 +61,7 @@ struct MeasurementFormat {
   UnitDeclaration units;
   std::string units_source = "--units";
   // The file's column name -> what it holds: a joint variable, x y z, rx ry
-  // rz, qw qx qy qz, weight, or ignore.
+  // rz, qw qx qy qz, weight, sigma_p, sigma_r, or ignore.
   std::vector<std::pair<std::string, std::string>> columns;
 };
 
@@ -68,7 +71,9 @@ std::vector<std::pair<std::string, std::string>> parse_column_map(std::string_vi
 
 // Throws ParseError (file, line, column) for a malformed file: unknown or
 // missing columns, a row with the wrong number of values, a bad number or
-// unit, a zero quaternion, a weight that is not positive, units that
+// unit, a zero quaternion, a weight or sigma that is not positive, sigma_r
+// without sigma_p or with position data, sigma_p without sigma_r for pose
+// data, units that
 // disagree with `format.units`, no rows.
 MeasurementTable parse_measurements(const Model& model, std::string_view text, const std::string& file,
                                     const MeasurementFormat& format = {});

@@ -11,9 +11,7 @@ namespace kinsynth {
 namespace {
 
 void vector(JsonWriter& j, const char* name, const Eigen::Vector3d& v) {
-  j.key(name).begin_array();
-  for (int k = 0; k < 3; ++k) j.value(v[k]);
-  j.end_array();
+  j.key(name).value(std::span<const double>(v.data(), 3));
 }
 
 Eigen::Vector3d direction(const IdentifiedAxis& a) { return a.frame.linear().col(2); }

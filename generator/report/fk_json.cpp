@@ -8,9 +8,7 @@ namespace kinsynth {
 namespace {
 
 void vector(JsonWriter& j, const char* name, const Eigen::Vector3d& v) {
-  j.key(name).begin_array();
-  for (int k = 0; k < 3; ++k) j.value(v[k]);
-  j.end_array();
+  j.key(name).value(std::span<const double>(v.data(), 3));
 }
 
 }  // namespace
@@ -22,9 +20,7 @@ std::string fk_json(const Model& model, const Eigen::VectorXd& q, const Eigen::I
   j.key("joints").begin_array();
   for (const Joint& joint : model.joints) j.value(joint.variable);
   j.end_array();
-  j.key("q").begin_array();
-  for (Eigen::Index k = 0; k < q.size(); ++k) j.value(q[k]);
-  j.end_array();
+  j.key("q").value(std::span<const double>(q.data(), static_cast<std::size_t>(q.size())));
   j.key("transform").begin_array();
   for (int r = 0; r < 4; ++r) {
     j.begin_array();

@@ -44,6 +44,12 @@ JsonWriter& JsonWriter::value(const std::vector<std::string>& strings) {
   return end_array();
 }
 
+JsonWriter& JsonWriter::value(std::span<const double> numbers) {
+  begin_array();
+  for (double v : numbers) value(v);
+  return end_array();
+}
+
 JsonWriter& JsonWriter::key(std::string_view name) {
   value(name);
   out_ += ':';

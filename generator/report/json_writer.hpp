@@ -2,6 +2,7 @@
 // and null, with commas and escaping handled; enough for the reports.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,8 @@ class JsonWriter {
   JsonWriter& null();
   // An array of strings.
   JsonWriter& value(const std::vector<std::string>& strings);
+  // An array of numbers (e.g. an Eigen vector's data()).
+  JsonWriter& value(std::span<const double> numbers);
 
   // `s` as a JSON string literal, quotes and escapes included.
   static std::string quote(std::string_view s);

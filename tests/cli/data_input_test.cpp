@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
+#include "model/notation.hpp"
 #include "tool_runner.hpp"
 
 namespace kinsynth {
@@ -45,7 +47,8 @@ std::vector<double> estimates(const std::string& json) {
 std::string reduced_model(const std::string& robot, const std::string& measure) {
   const auto syn = testing::run_kinsynth({"synthesize", robot, "--measure", measure});
   REQUIRE(syn.exit_status == 0);
-  return testing::write_scratch_file(robot + "_" + measure + "_reduced.kin", syn.output.substr(0, syn.output.find("kinsynth:")))
+  const std::string name = std::filesystem::path(robot).stem().string();  // a built-in's name, or a file's
+  return testing::write_scratch_file(name + "_" + measure + "_reduced.kin", syn.output.substr(0, syn.output.find("kinsynth:")))
       .string();
 }
 
@@ -227,4 +230,109 @@ TEST_CASE("plan --poses --json: the plan on stdout, its text on stderr, sigmas l
   CHECK(has(axis.output, "--json: for plans of --poses N"));
 }
 
+}  // namespace kinsynth
+
+namespace kinsynth {
+namespace {
+
+// `csv` (a file simulate wrote) with `extra` appended to the header and
+// `row(i)` to the i-th measurement line.
+std::string with_columns(const std::string& csv, const std::string& extra,
+                         const std::function<std::string(int)>& row) {
+  std::istringstream in(csv);
+  std::string line, out;
+  int index = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out += line + "\n";
+    } else {
+      out += line + (index < 0 ? ", " + extra : ", " + row(index)) + "\n";
+      ++index;
+    }
+  }
+  return out;
+}
+
+TEST_CASE("sigma columns weigh each coordinate by 1/sigma^2: the same fit as the equivalent weights") {
+  // Row i measured with sigma_p = a_i s_p and sigma_r = a_i s_r weighs its
+  // position coordinates by 1/(a_i s_p)^2 and its orientation ones by
+  // 1/(a_i s_r)^2: the weight 1/a_i^2 with --position-sigma s_p and
+  // --orientation-sigma s_r, up to one common factor, which leaves the
+  // optimum where it is.
+  const std::string dir = testing::write_scratch_file("sigma.keep", "").parent_path().string();
+  const std::string ur5 = std::string(KINSYNTH_ROBOTS_DIR) + "/ur5.kin";
+  const std::string model = reduced_model(ur5, "pose"), data = dir + "/ur5_pose.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", model, "--configurations", "40", "--measure", "pose", "--noise", "0.02mm",
+                                 "--seed", "11", "--out", data, "--force"})
+              .exit_status == 0);
+  const std::string csv = read_file(data);
+  const auto a = [](int i) { return 1.0 + (i % 4); };
+  const std::string sigmas = testing::write_scratch_file("ur5_pose_sigma.csv", with_columns(csv, "sigma_p, sigma_r", [&](int i) {
+                               return format_number(0.02 * a(i)) + "mm, " + format_number(0.001 * a(i)) + "deg";
+                             })).string();
+  const std::string weights = testing::write_scratch_file("ur5_pose_weight.csv", with_columns(csv, "weight", [&](int i) {
+                                return format_number(1.0 / (a(i) * a(i)));
+                              })).string();
+  const auto by_sigma = testing::run_kinsynth({"identify", model, "--data", sigmas, "--json"});
+  const auto by_weight = testing::run_kinsynth({"identify", model, "--data", weights, "--position-sigma", "0.02mm",
+                                                "--orientation-sigma", "0.001deg", "--json"});
+  const auto plain = testing::run_kinsynth({"identify", model, "--data", data, "--json"});
+  REQUIRE(by_sigma.exit_status == 0);
+  REQUIRE(by_weight.exit_status == 0);
+  REQUIRE(plain.exit_status == 0);
+  check_same_estimates(by_sigma.output, by_weight.output);
+  // ... and the sigmas matter: unweighted, the estimates differ by far more.
+  const std::vector<double> x = estimates(by_sigma.output), y = estimates(plain.output);
+  REQUIRE(x.size() == y.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) largest = std::max(largest, std::abs(x[i] - y[i]));
+  CHECK(largest > 1e-7);
+}
+
+TEST_CASE("sigma columns: position data take sigma_p alone; bad sigmas are refused at their place") {
+  const std::string dir = testing::write_scratch_file("sigma_p.keep", "").parent_path().string();
+  const std::string model = reduced_model("puma560", "position"), data = dir + "/puma_position.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", model, "--configurations", "40", "--noise", "0.02mm", "--seed", "12",
+                                 "--out", data, "--force"})
+              .exit_status == 0);
+  const std::string csv = read_file(data);
+  const auto sigma = [](int i) { return 0.01 * (1 + i % 3); };  // mm
+  const std::string sigmas = testing::write_scratch_file("puma_sigma.csv", with_columns(csv, "sigma_p", [&](int i) {
+                               return format_number(sigma(i)) + "mm";
+                             })).string();
+  const std::string weights = testing::write_scratch_file("puma_weight.csv", with_columns(csv, "weight", [&](int i) {
+                                return format_number(1.0 / (sigma(i) * sigma(i)));
+                              })).string();
+  const auto by_sigma = testing::run_kinsynth({"identify", model, "--data", sigmas, "--json"});
+  const auto by_weight = testing::run_kinsynth({"identify", model, "--data", weights, "--json"});
+  REQUIRE(by_sigma.exit_status == 0);
+  REQUIRE(by_weight.exit_status == 0);
+  check_same_estimates(by_sigma.output, by_weight.output);
+
+  // A zero sigma on the third row, named with its column.
+  std::string zero = with_columns(csv, "sigma_p", [&](int i) { return i == 2 ? std::string("0mm") : std::string("0.01mm"); });
+  const std::string bad = testing::write_scratch_file("puma_sigma_zero.csv", zero).string();
+  const auto refused = testing::run_kinsynth({"identify", model, "--data", bad});
+  CHECK(refused.exit_status == 1);
+  const auto line_start = zero.find('\n', zero.find('\n', zero.find('\n', zero.find("q1")) + 1) + 1) + 1;
+  const auto column = zero.find(", 0mm", line_start) - line_start + 3;
+  CHECK(has(refused.output, "puma_sigma_zero.csv:5:" + std::to_string(column) + ": error: sigma_p must be positive, got '0'"));
+  // sigma_r belongs to pose data; a length is no angle.
+  const auto rotation = testing::run_kinsynth(
+      {"identify", model, "--data",
+       testing::write_scratch_file("puma_sigma_r.csv", with_columns(csv, "sigma_p, sigma_r", [](int) { return std::string("0.01mm, 0.001deg"); })).string()});
+  CHECK(rotation.exit_status == 1);
+  CHECK(has(rotation.output, "column sigma_r: the file measures positions only"));
+  const auto unit = testing::run_kinsynth(
+      {"identify", model, "--data",
+       testing::write_scratch_file("puma_sigma_deg.csv", with_columns(csv, "sigma_p", [](int) { return std::string("0.01deg"); })).string()});
+  CHECK(unit.exit_status == 1);
+  CHECK(has(unit.output, "this column holds lengths"));
+  // Per-row sigmas and --position-sigma would weigh twice.
+  const auto twice = testing::run_kinsynth({"identify", model, "--data", sigmas, "--position-sigma", "0.01mm"});
+  CHECK(twice.exit_status == 1);
+  CHECK(has(twice.output, "gives each row's sigma_p already"));
+}
+
+}  // namespace
 }  // namespace kinsynth
