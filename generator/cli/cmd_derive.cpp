@@ -12,7 +12,6 @@
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
 #include "cli/option_values.hpp"
-#include "cli/output_options.hpp"
 #include "model/notation.hpp"
 #include "report/derive_json.hpp"
 #include "symbolic/information_matrix.hpp"

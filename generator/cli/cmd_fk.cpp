@@ -7,7 +7,6 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/output_options.hpp"
 #include "cli/quantity_list.hpp"
 #include "report/describe.hpp"
 #include "report/fk_json.hpp"

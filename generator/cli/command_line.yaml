@@ -59,7 +59,7 @@ groups:
     - name: --columns
       help: >-
         the file's column names mapped to what they hold, NAME=ROLE,...: a joint variable, x, y, z, rx, ry,
-        rz, qw, qx, qy, qz, weight, or ignore (e.g. 'X=x,Y=y,Z=z,point=ignore')
+        rz, qw, qx, qy, qz, weight, sigma_p, sigma_r, or ignore (e.g. 'X=x,Y=y,Z=z,point=ignore')
 
   sigma:
     - name: --position-sigma
