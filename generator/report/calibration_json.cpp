@@ -32,16 +32,9 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
   j.key("rank").value(s.solver.rank.rank);
   j.key("condition_number").value(s.condition_number);
   j.key("parameters").begin_array();
-  for (const ParameterEstimate& p : r.parameters) {
-    j.begin_object();
-    j.key("name").value(p.name);
-    j.key("unit").value(p.motion == Motion::Translation ? "m" : "rad");
-    j.key("nominal").value(p.nominal);
-    j.key("estimate").value(p.estimate);
-    j.key("sigma").value(p.sigma);
-    j.key("placement").value(p.placement);
-    j.end_object();
-  }
+  for (const ParameterEstimate& p : r.parameters)
+    j.object({{"name", p.name}, {"unit", p.motion == Motion::Translation ? "m" : "rad"}, {"nominal", p.nominal},
+              {"estimate", p.estimate}, {"sigma", p.sigma}, {"placement", p.placement}});
   j.end_array();
   j.key("correlation");
   if (s.covariance.size() == 0) {

@@ -40,47 +40,26 @@ std::string derive_json(const Model& model, const std::string& measure, bool nor
                         const symbolic::DerivedInformation& d) {
   JsonWriter j;
   j.begin_object();
-  j.key("model").value(model.name);
-  j.key("chain").value(format_chain(model));
-  j.key("measure").value(measure);
-  j.key("normalised").value(normalised);
+  j.members({{"model", model.name}, {"chain", format_chain(model)}, {"measure", measure}, {"normalised", normalised}});
   j.key("parameters").value(d.parameters);
   j.key("per_configuration").begin_array();
-  for (std::size_t k = 0; k < d.per_configuration.size(); ++k) {
-    j.begin_object();
-    j.key("symbol").value(d.per_configuration[k].get_name());
-    j.key("meaning").value(d.per_configuration_meaning[k]);
-    j.end_object();
-  }
+  for (std::size_t k = 0; k < d.per_configuration.size(); ++k)
+    j.object({{"symbol", d.per_configuration[k].get_name()}, {"meaning", d.per_configuration_meaning[k]}});
   j.end_array();
   j.key("lengths").begin_array();
-  for (std::size_t k = 0; k < d.lengths.size(); ++k) {
-    j.begin_object();
-    j.key("symbol").value(d.lengths[k].get_name());
-    j.key("nominal").value(d.length_values[k]);
-    j.end_object();
-  }
+  for (std::size_t k = 0; k < d.lengths.size(); ++k)
+    j.object({{"symbol", d.lengths[k].get_name()}, {"nominal", d.length_values[k]}});
   j.end_array();
   j.key("sums").begin_array();
-  for (const symbolic::PlanSum& s : d.sums) {
-    j.begin_object();
-    j.key("symbol").value(s.symbol.get_name());
-    j.key("monomial").value(text(s.monomial));
-    j.end_object();
-  }
+  for (const symbolic::PlanSum& s : d.sums) j.object({{"symbol", s.symbol.get_name()}, {"monomial", text(s.monomial)}});
   j.end_array();
   matrix(j, "jacobian", d.jacobian);
   matrix(j, "information", d.information);
   j.key("determinant").value(text(d.factored));
   if (!d.centred.empty()) j.key("centred_determinant").value(text(d.centred_factored));
   j.key("conditions").begin_array();
-  for (const symbolic::OptimalityCondition& c : d.conditions) {
-    j.begin_object();
-    j.key("kind").value(kind_name(c.kind));
-    j.key("text").value(c.text);
-    j.key("latex").value(c.latex);
-    j.end_object();
-  }
+  for (const symbolic::OptimalityCondition& c : d.conditions)
+    j.object({{"kind", kind_name(c.kind)}, {"text", c.text}, {"latex", c.latex}});
   j.end_array();
   j.end_object();
   return j.str();

@@ -50,6 +50,20 @@ JsonWriter& JsonWriter::value(std::span<const double> numbers) {
   return end_array();
 }
 
+JsonWriter& JsonWriter::members(std::initializer_list<Member> named) {
+  for (const auto& [name, scalar] : named) {
+    key(name);
+    std::visit([this](auto v) { value(v); }, scalar);
+  }
+  return *this;
+}
+
+JsonWriter& JsonWriter::object(std::initializer_list<Member> named) {
+  begin_object();
+  members(named);
+  return end_object();
+}
+
 JsonWriter& JsonWriter::key(std::string_view name) {
   value(name);
   out_ += ':';

@@ -2,9 +2,12 @@
 // and null, with commas and escaping handled; enough for the reports.
 #pragma once
 
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace kinsynth {
@@ -30,6 +33,14 @@ class JsonWriter {
   JsonWriter& value(const std::vector<std::string>& strings);
   // An array of numbers (e.g. an Eigen vector's data()).
   JsonWriter& value(std::span<const double> numbers);
+
+  // One named scalar of a row of members; the text is copied at once, so a
+  // temporary string may be named.
+  using Member = std::pair<std::string_view, std::variant<std::string_view, double, int, long, bool>>;
+  // Members of the open object, in order: a record written in one call.
+  JsonWriter& members(std::initializer_list<Member> named);
+  // An object holding just these members.
+  JsonWriter& object(std::initializer_list<Member> named);
 
   // `s` as a JSON string literal, quotes and escapes included.
   static std::string quote(std::string_view s);

@@ -14,27 +14,16 @@ void pair(JsonWriter& j, const char* name, double lower, double upper) {
 std::string axis_study_json(const AxisStudyOptions& o, const std::vector<AxisStudyRow>& rows) {
   JsonWriter j;
   j.begin_object();
-  j.key("study").value("fig1");
-  j.key("runs").value(o.runs);
-  j.key("seed").value(static_cast<long>(o.seed));
-  j.key("sigma").value(o.sigma);
-  j.key("radius").value(o.radius);
+  j.members({{"study", "fig1"}, {"runs", o.runs}, {"seed", static_cast<long>(o.seed)}, {"sigma", o.sigma},
+             {"radius", o.radius}});
   pair(j, "range", o.revolute_lower, o.revolute_upper);
   pair(j, "stroke", o.prismatic_lower, o.prismatic_upper);
   j.key("rows").begin_array();
-  for (const AxisStudyRow& r : rows) {
-    j.begin_object();
-    j.key("n").value(r.n);
-    j.key("revolute_known").value(r.revolute_known);
-    j.key("revolute_proposed").value(r.revolute_proposed);
-    j.key("revolute_known_sim").value(r.revolute_known_sim);
-    j.key("revolute_proposed_sim").value(r.revolute_proposed_sim);
-    j.key("prismatic_known").value(r.prismatic_known);
-    j.key("prismatic_proposed").value(r.prismatic_proposed);
-    j.key("prismatic_known_sim").value(r.prismatic_known_sim);
-    j.key("prismatic_proposed_sim").value(r.prismatic_proposed_sim);
-    j.end_object();
-  }
+  for (const AxisStudyRow& r : rows)
+    j.object({{"n", r.n}, {"revolute_known", r.revolute_known}, {"revolute_proposed", r.revolute_proposed},
+              {"revolute_known_sim", r.revolute_known_sim}, {"revolute_proposed_sim", r.revolute_proposed_sim},
+              {"prismatic_known", r.prismatic_known}, {"prismatic_proposed", r.prismatic_proposed},
+              {"prismatic_known_sim", r.prismatic_known_sim}, {"prismatic_proposed_sim", r.prismatic_proposed_sim}});
   j.end_array();
   j.end_object();
   return j.str();
@@ -43,24 +32,15 @@ std::string axis_study_json(const AxisStudyOptions& o, const std::vector<AxisStu
 std::string scara_study_json(const ScaraStudyOptions& o, const ScaraStudy& s) {
   JsonWriter j;
   j.begin_object();
-  j.key("study").value("fig2");
-  j.key("runs").value(o.runs);
-  j.key("seed").value(static_cast<long>(o.seed));
-  j.key("sigma").value(o.sigma);
+  j.members({{"study", "fig2"}, {"runs", o.runs}, {"seed", static_cast<long>(o.seed)}, {"sigma", o.sigma}});
   j.key("offset").begin_array().value(o.offset.x()).value(o.offset.y()).value(o.offset.z()).end_array();
   j.key("parameters").begin_array();
   for (std::size_t c = 0; c < s.names.size(); ++c) {
     const auto i = static_cast<Eigen::Index>(c);
-    j.begin_object();
-    j.key("name").value(s.names[c]);
-    j.key("robot").value(static_cast<bool>(s.robot_parameter[c]));
-    j.key("predicted_known").value(s.predicted_known[i]);
-    j.key("predicted_proposed").value(s.predicted_proposed[i]);
-    j.key("rms_known").value(s.rms_known[i]);
-    j.key("rms_proposed").value(s.rms_proposed[i]);
-    j.key("rms_known_offset").value(s.rms_known_offset[i]);
-    j.key("rms_proposed_offset").value(s.rms_proposed_offset[i]);
-    j.end_object();
+    j.object({{"name", s.names[c]}, {"robot", static_cast<bool>(s.robot_parameter[c])},
+              {"predicted_known", s.predicted_known[i]}, {"predicted_proposed", s.predicted_proposed[i]},
+              {"rms_known", s.rms_known[i]}, {"rms_proposed", s.rms_proposed[i]},
+              {"rms_known_offset", s.rms_known_offset[i]}, {"rms_proposed_offset", s.rms_proposed_offset[i]}});
   }
   j.end_array();
   j.key("largest_robot_change").value(s.largest_robot_change);

@@ -28,3 +28,10 @@ TEST_CASE("an unfinished document is refused") {
   w.begin_object();
   CHECK_THROWS_AS((void)w.str(), kinsynth::InternalError);
 }
+
+TEST_CASE("a record of members is the same document as its keys and values one by one") {
+  JsonWriter by_members;
+  by_members.begin_object().members({{"name", std::string("q1")}, {"n", 3}, {"seed", 7L}, {"sigma", 0.25}, {"ok", false}});
+  by_members.key("rows").begin_array().object({{"a", "x"}}).object({}).end_array().end_object();
+  CHECK(by_members.str() == R"({"name":"q1","n":3,"seed":7,"sigma":0.25,"ok":false,"rows":[{"a":"x"},{}]})");
+}
