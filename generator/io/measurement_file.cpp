@@ -56,6 +56,13 @@ std::vector<Field> comma_fields(std::string_view line) {
   return out;
 }
 
+// The characters of UTF-8 text (the lexer's columns count characters).
+int characters(std::string_view text) {
+  return static_cast<int>(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
+}
+
 class TableReader {
  public:
   // With `joints_only`, the measured columns x, y, z (rx, ry, rz) may be
@@ -180,6 +187,7 @@ class TableReader {
       if (t.kind != Token::Kind::Word)
         throw ParseError({file_, line, t.column}, "expected a column name in the header, found '" + t.text + "'");
       const std::string role = role_of(t.text);
+      names_.push_back(t.text);
       const std::string shown = role == t.text ? "'" + t.text + "'" : "'" + t.text + "' (" + role + ")";
       const auto once = [&](bool& seen) {
         if (seen) throw ParseError({file_, line, t.column}, "column " + shown + " given twice");
@@ -283,8 +291,17 @@ class TableReader {
       if (count == columns_.size())
         throw ParseError({file_, line, t.column}, "more values than the header's " + std::to_string(columns_.size()) + " columns");
       if (columns_[count].kind == Column::Kind::Ignored) {
-        // Blank-separated: an ignored field is one number (with its unit) or one word.
+        // Blank-separated: an ignored field is one number (with its unit) or
+        // one word; a token that continues it without a blank (a time
+        // "12:04:31", an id "P-12") would be read as the next column's.
         if (t.kind == Token::Kind::Number && tokens[i + 1].kind == Token::Kind::Word) ++i;
+        const Token& next = tokens[i + 1];
+        if (next.kind != Token::Kind::End && next.column == tokens[i].column + characters(tokens[i].text) &&
+            !(next.kind == Token::Kind::Punct && next.text == ","))
+          throw ParseError({file_, line, t.column},
+                           "column '" + names_[count] + "' is ignored, but in a blank-separated file an ignored value "
+                           "must be one word or one number, and '" + next.text + "' continues it; separate the "
+                           "columns with commas, where an ignored field may hold anything");
         ++count;
         continue;
       }
@@ -365,6 +382,7 @@ class TableReader {
   const MeasurementFormat& format_;
   UnitDeclaration units_;
   std::vector<Column> columns_;
+  std::vector<std::string> names_;  // each column's name in the header
   std::vector<bool> mapped_;
   std::vector<int> value_column_;  // of each column's value in the row being read
   bool joints_only_ = false;

@@ -336,3 +336,24 @@ TEST_CASE("sigma columns: position data take sigma_p alone; bad sigmas are refus
 
 }  // namespace
 }  // namespace kinsynth
+
+namespace kinsynth {
+namespace {
+
+TEST_CASE("blank-separated files: an ignored value of several tokens is refused naming its column") {
+  const std::string text = "stamp q1 q2 x y z\nP12 0.1 0.2 0.3 0.1 0\n12:04:31 0.3 0.2 0.3 0.1 0\n";
+  const std::string data = testing::write_scratch_file("blank_stamp.txt", text).string();
+  const auto r = testing::run_kinsynth({"validate", "planar2r", "--data", data, "--columns", "stamp=ignore"});
+  CHECK(r.exit_status == 1);
+  CHECK(has(r.output, "blank_stamp.txt:3:1: error: column 'stamp' is ignored, but in a blank-separated file"));
+  CHECK(has(r.output, "':' continues it; separate the columns with commas"));
+  // The same rows with commas: the ignored field may hold anything.
+  std::string commas = text;
+  for (char& c : commas)
+    if (c == ' ') c = ',';
+  const std::string comma_data = testing::write_scratch_file("comma_stamp.csv", commas).string();
+  CHECK(testing::run_kinsynth({"validate", "planar2r", "--data", comma_data, "--columns", "stamp=ignore"}).exit_status == 0);
+}
+
+}  // namespace
+}  // namespace kinsynth
