@@ -7,7 +7,6 @@
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
-#include "cli/output_options.hpp"
 #include "cli/quantity_list.hpp"
 #include "report/describe.hpp"
 #include "report/fk_json.hpp"
@@ -40,35 +39,31 @@ void apply_overrides(const Model& model, const std::vector<std::string>& overrid
   }
 }
 
+void bind_options(CommandBuilder& cmd, FkOptions& o) {
+  cmd.bind({{"--q", &o.q}, {"--set", &o.set}, {"--json", &o.json}});
+  bind_model_argument(cmd, o.model);
+}
+
+void run(const FkOptions& o) {
+  const Model model = load_model_argument(o.model);
+  const Eigen::VectorXd q = parse_joint_values(model, o.q);
+  Eigen::VectorXd params = model.nominal_parameters();
+  apply_overrides(model, o.set, params);
+  const Eigen::Isometry3d end = forward_kinematics(model, q, params);
+  if (o.json) {
+    std::cout << fk_json(model, q, end) << "\n";
+    return;
+  }
+  std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
+            << describe_pose(end);
+  if (model.tool_point) {
+    const Eigen::Vector3d t = end * *model.tool_point;
+    std::cout << "tool point: x = " << t.x() << " m, y = " << t.y() << " m, z = " << t.z() << " m\n";
+  }
+}
+
 }  // namespace
 
-void register_fk(CLI::App& app) {
-  auto opt = std::make_shared<FkOptions>();
-  CLI::App* cmd = app.add_subcommand("fk", "Forward kinematics: the end pose at given joint values");
-  add_model_argument(*cmd, opt->model);
-  cmd->add_option("--q", opt->q,
-                  "joint values, comma- or blank-separated; radians and metres unless a unit is given "
-                  "(e.g. \"0, 30deg, -45deg, 0, 10deg, 0\")")
-      ->required();
-  cmd->add_option("--set", opt->set, "override a parameter value, NAME=VALUE (repeatable)");
-  add_json_flag(*cmd, opt->json);
-  cmd->callback([opt] {
-    const Model model = load_model_argument(opt->model);
-    const Eigen::VectorXd q = parse_joint_values(model, opt->q);
-    Eigen::VectorXd params = model.nominal_parameters();
-    apply_overrides(model, opt->set, params);
-    const Eigen::Isometry3d end = forward_kinematics(model, q, params);
-    if (opt->json) {
-      std::cout << fk_json(model, q, end) << "\n";
-      return;
-    }
-    std::cout << "end frame of " << (model.name.empty() ? "the model" : model.name) << ":\n"
-              << describe_pose(end);
-    if (model.tool_point) {
-      const Eigen::Vector3d t = end * *model.tool_point;
-      std::cout << "tool point: x = " << t.x() << " m, y = " << t.y() << " m, z = " << t.z() << " m\n";
-    }
-  });
-}
+void register_fk(CLI::App& app) { add_command(app, "fk", bind_options, run); }
 
 }  // namespace kinsynth::cli
