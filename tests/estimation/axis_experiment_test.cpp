@@ -2,6 +2,9 @@
 // geometry is off nominal, identification of every axis.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "estimation/axis_experiment.hpp"
 #include "error/error.hpp"
 #include "estimation/simulation.hpp"
@@ -52,6 +55,56 @@ TEST_CASE("with noisy measurements the identified model is accurate to the noise
   // from 0.06 to 0.99 mm, median 0.27 mm), so one run is held to the
   // millimetre, not to a typical value.
   CHECK(worst < 1e-3);
+}
+
+namespace {
+
+// The worst tool-point error over 20 random configurations of the model the
+// axis experiment identifies from measurements with this noise, for a
+// PUMA-560 whose tool point is off the last axis.
+double worst_axis_model_error(double noise, std::uint64_t seed) {
+  Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
+  // Off axis 6, so that its circle is centimetres wide whatever the draws.
+  nominal.tool_point = Eigen::Vector3d(0.04, 0.02, 0.1);
+  std::mt19937_64 rng(seed);
+  const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
+  const Observations obs = simulate_observations(nominal, Measurement::Position, axis_experiment_plan(nominal, 12), truth, noise, rng);
+  const AxisExperiment e = identify_axes(nominal, obs);
+  const Eigen::MatrixXd check = random_configurations(nominal, 20, rng);
+  double worst = 0;
+  for (Eigen::Index i = 0; i < check.cols(); ++i) {
+    const Eigen::Vector3d expected = forward_kinematics(nominal, check.col(i), truth) * nominal.tool_point_or_origin();
+    const Eigen::Vector3d got =
+        forward_kinematics(e.model, check.col(i), e.model.nominal_parameters()) * e.model.tool_point_or_origin();
+    worst = std::max(worst, (got - expected).norm());
+  }
+  return worst;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+TEST_CASE("over many draws the axis model's error is typically a tenth of a millimetre and linear in the noise") {
+  // One run varies by a factor of ten with the draws; the median over 15
+  // seeds does not. Axis errors ~ sigma / (r sqrt(m)), r >= 4 cm here, times
+  // lever arms under a metre: about 0.1 mm at 10 um noise for the worst
+  // configuration. The closed-form axis fit is, to first order, linear in
+  // the noise, and each seed draws the same standard normals at both noise
+  // levels, so a tenth of the noise gives a tenth of the error up to
+  // second-order terms (noise / radius ~ 1e-4): within 10 %.
+  std::vector<double> at_10um, at_1um;
+  for (std::uint64_t seed = 100; seed < 115; ++seed) {
+    at_10um.push_back(worst_axis_model_error(1e-5, seed));
+    at_1um.push_back(worst_axis_model_error(1e-6, seed));
+  }
+  const double typical = median(at_10um);
+  INFO("median worst error: " << typical << " m at 10 um noise, " << median(at_1um) << " m at 1 um");
+  CHECK(typical < 1e-4);
+  CHECK(typical / median(at_1um) == doctest::Approx(10).epsilon(0.1));
 }
 
 TEST_CASE("a measurement that moves two joints is refused by number") {
