@@ -141,11 +141,27 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[7] = {
+      prep.dq1 + q[0], prep.dq2 + q[1], prep.dq3 + q[2], prep.dq4 + q[3], prep.dq5 + q[4], prep.dq6 + q[5], q[6],
+  };
+  T joint_sine[7], joint_cosine[7];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
+  const T c_q3 = joint_cosine[2];
+  const T s_q3 = joint_sine[2];
+  const T c_q4 = joint_cosine[3];
+  const T s_q4 = joint_sine[3];
+  const T c_q5 = joint_cosine[4];
+  const T s_q5 = joint_sine[4];
+  const T c_q6 = joint_cosine[5];
+  const T s_q6 = joint_sine[5];
+  const T c_q7 = joint_cosine[6];
+  const T s_q7 = joint_sine[6];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -172,8 +188,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
   const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
   const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
   const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
@@ -196,8 +210,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
   const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
   // Rz(q3)
-  const T c_q3 = cos(prep.dq3 + q[2]);
-  const T s_q3 = sin(prep.dq3 + q[2]);
   const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
   const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
   const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
@@ -224,8 +236,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
   const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
   // Rz(q4)
-  const T c_q4 = cos(prep.dq4 + q[3]);
-  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
   const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
   const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
@@ -248,8 +258,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
   const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
   // Rz(q5)
-  const T c_q5 = cos(prep.dq5 + q[4]);
-  const T s_q5 = sin(prep.dq5 + q[4]);
   const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
   const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
   const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
@@ -276,8 +284,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
   const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
   // Rz(q6)
-  const T c_q6 = cos(prep.dq6 + q[5]);
-  const T s_q6 = sin(prep.dq6 + q[5]);
   const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
   const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
   const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
@@ -289,8 +295,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p30_1 = R29_11 * prep.Ty6 + p27_1;
   const T p30_2 = R29_21 * prep.Ty6 + p27_2;
   // Rz(q7)
-  const T c_q7 = cos(q[6]);
-  const T s_q7 = sin(q[6]);
   const T R32_00 = R28_02 * s_q7 + R29_00 * c_q7;
   const T R32_01 = R28_02 * c_q7 - R29_00 * s_q7;
   const T R32_10 = R28_12 * s_q7 + R29_10 * c_q7;
@@ -1013,10 +1017,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {14, 196, 140};
-inline constexpr support::OperationCount flange_pose_cost = {14, 196, 140};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 238, 185};
-inline constexpr support::OperationCount measure_cost = {14, 266, 211};
+inline constexpr support::OperationCount forward_kinematics_cost = {14, 196, 134};
+inline constexpr support::OperationCount flange_pose_cost = {14, 196, 134};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 238, 179};
+inline constexpr support::OperationCount measure_cost = {14, 266, 205};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {14, 196, 134};
 inline constexpr support::OperationCount flange_pose_batch_cost = {14, 196, 134};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {14, 238, 176};

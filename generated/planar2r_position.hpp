@@ -83,11 +83,15 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[2] = {prep.dq1 + q[0], prep.dq2 + q[1]};
+  T joint_sine[2], joint_cosine[2];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -113,8 +117,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
   const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
   const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
   const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
@@ -459,10 +461,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {8, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {4, 52, 33};
-inline constexpr support::OperationCount flange_pose_cost = {4, 52, 33};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 64, 45};
-inline constexpr support::OperationCount measure_cost = {4, 74, 62};
+inline constexpr support::OperationCount forward_kinematics_cost = {4, 52, 31};
+inline constexpr support::OperationCount flange_pose_cost = {4, 52, 31};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 64, 43};
+inline constexpr support::OperationCount measure_cost = {4, 74, 60};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {4, 52, 31};
 inline constexpr support::OperationCount flange_pose_batch_cost = {4, 52, 31};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {4, 64, 43};

@@ -132,11 +132,23 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[6] = {prep.dq1 + q[0], prep.dq2 + q[1], prep.dq3 + q[2], prep.dq4 + q[3], prep.dq5 + q[4], q[5]};
+  T joint_sine[6], joint_cosine[6];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
+  const T c_q3 = joint_cosine[2];
+  const T s_q3 = joint_sine[2];
+  const T c_q4 = joint_cosine[3];
+  const T s_q4 = joint_sine[3];
+  const T c_q5 = joint_cosine[4];
+  const T s_q5 = joint_sine[4];
+  const T c_q6 = joint_cosine[5];
+  const T s_q6 = joint_sine[5];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -159,8 +171,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
   const T R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
   const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
   const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
@@ -186,8 +196,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
   const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
   // Rz(q3)
-  const T c_q3 = cos(prep.dq3 + q[2]);
-  const T s_q3 = sin(prep.dq3 + q[2]);
   const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
   const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
   const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
@@ -214,8 +222,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
   const T R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
   // Rz(q4)
-  const T c_q4 = cos(prep.dq4 + q[3]);
-  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
   const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
   const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
@@ -242,8 +248,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
   const T R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
   // Rz(q5)
-  const T c_q5 = cos(prep.dq5 + q[4]);
-  const T s_q5 = sin(prep.dq5 + q[4]);
   const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
   const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
   const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
@@ -255,8 +259,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p25_1 = R24_11 * prep.Ty5 + p22_1;
   const T p25_2 = R24_21 * prep.Ty5 + p22_2;
   // Rz(q6)
-  const T c_q6 = cos(q[5]);
-  const T s_q6 = sin(q[5]);
   const T R27_00 = R24_00 * c_q6 - R23_02 * s_q6;
   const T R27_01 = -R23_02 * c_q6 - R24_00 * s_q6;
   const T R27_10 = R24_10 * c_q6 - R23_12 * s_q6;
@@ -899,10 +901,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {12, 169, 117};
-inline constexpr support::OperationCount flange_pose_cost = {12, 169, 117};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 205, 153};
-inline constexpr support::OperationCount measure_cost = {12, 233, 185};
+inline constexpr support::OperationCount forward_kinematics_cost = {12, 169, 112};
+inline constexpr support::OperationCount flange_pose_cost = {12, 169, 112};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 205, 148};
+inline constexpr support::OperationCount measure_cost = {12, 233, 180};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {12, 169, 112};
 inline constexpr support::OperationCount flange_pose_batch_cost = {12, 169, 112};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {12, 205, 148};

@@ -104,11 +104,17 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[3] = {prep.dq1 + q[0], prep.dq2 + q[1], prep.dq4 + q[3]};
+  T joint_sine[3], joint_cosine[3];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
+  const T c_q4 = joint_cosine[2];
+  const T s_q4 = joint_sine[2];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -134,8 +140,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
   const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
   const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
   const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
@@ -179,8 +183,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R16_20 = R13_20 * prep.c_Ry3 - R15_22 * prep.s_Ry3;
   const T R16_22 = R13_20 * prep.s_Ry3 + R15_22 * prep.c_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(prep.dq4 + q[3]);
-  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
   const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
   const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
@@ -846,10 +848,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {6, 148, 92};
-inline constexpr support::OperationCount flange_pose_cost = {6, 148, 92};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 166, 110};
-inline constexpr support::OperationCount measure_cost = {6, 218, 166};
+inline constexpr support::OperationCount forward_kinematics_cost = {6, 148, 89};
+inline constexpr support::OperationCount flange_pose_cost = {6, 148, 89};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 166, 107};
+inline constexpr support::OperationCount measure_cost = {6, 218, 163};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 148, 89};
 inline constexpr support::OperationCount flange_pose_batch_cost = {6, 148, 89};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 166, 107};

@@ -94,11 +94,17 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[3] = {prep.dq1 + q[0], prep.dq2 + q[1], q[3]};
+  T joint_sine[3], joint_cosine[3];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
+  const T c_q4 = joint_cosine[2];
+  const T s_q4 = joint_sine[2];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -124,8 +130,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
   const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
   const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
   const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
@@ -155,8 +159,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T p14_1 = (prep.dq3 + q[2]) * R13_12 + p11_1;
   const T p14_2 = (prep.dq3 + q[2]) * R13_22 + p11_2;
   // Rz(q4)
-  const T c_q4 = cos(q[3]);
-  const T s_q4 = sin(q[3]);
   const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
   const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
   const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
@@ -619,10 +621,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {12, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {6, 100, 66};
-inline constexpr support::OperationCount flange_pose_cost = {6, 100, 66};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 118, 84};
-inline constexpr support::OperationCount measure_cost = {6, 140, 110};
+inline constexpr support::OperationCount forward_kinematics_cost = {6, 100, 64};
+inline constexpr support::OperationCount flange_pose_cost = {6, 100, 64};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 118, 82};
+inline constexpr support::OperationCount measure_cost = {6, 140, 108};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 100, 64};
 inline constexpr support::OperationCount flange_pose_batch_cost = {6, 100, 64};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 118, 82};

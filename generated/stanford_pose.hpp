@@ -140,11 +140,21 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
-  using std::cos;
-  using std::sin;
+  // Sines and cosines of the joint angles.
+  const T joint_angle[5] = {prep.dq1 + q[0], prep.dq2 + q[1], prep.dq4 + q[3], prep.dq5 + q[4], prep.dq6 + q[5]};
+  T joint_sine[5], joint_cosine[5];
+  support::sincos_all(joint_angle, joint_sine, joint_cosine);
+  const T c_q1 = joint_cosine[0];
+  const T s_q1 = joint_sine[0];
+  const T c_q2 = joint_cosine[1];
+  const T s_q2 = joint_sine[1];
+  const T c_q4 = joint_cosine[2];
+  const T s_q4 = joint_sine[2];
+  const T c_q5 = joint_cosine[3];
+  const T s_q5 = joint_sine[3];
+  const T c_q6 = joint_cosine[4];
+  const T s_q6 = joint_sine[4];
   // Rz(q1)
-  const T c_q1 = cos(prep.dq1 + q[0]);
-  const T s_q1 = sin(prep.dq1 + q[0]);
   const T R6_00 = c_q1 * prep.c_Ry0;
   const T R6_01 = -prep.c_Ry0 * s_q1;
   const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
@@ -171,8 +181,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
   const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
   // Rz(q2)
-  const T c_q2 = cos(prep.dq2 + q[1]);
-  const T s_q2 = sin(prep.dq2 + q[1]);
   const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
   const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
   const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
@@ -213,8 +221,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R18_20 = -R14_21 * prep.c_Ry3 - R17_22 * prep.s_Ry3;
   const T R18_22 = R17_22 * prep.c_Ry3 - R14_21 * prep.s_Ry3;
   // Rz(q4)
-  const T c_q4 = cos(prep.dq4 + q[3]);
-  const T s_q4 = sin(prep.dq4 + q[3]);
   const T R19_00 = R17_01 * s_q4 + R18_00 * c_q4;
   const T R19_01 = R17_01 * c_q4 - R18_00 * s_q4;
   const T R19_10 = R17_11 * s_q4 + R18_10 * c_q4;
@@ -237,8 +243,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R22_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
   const T R22_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
   // Rz(q5)
-  const T c_q5 = cos(prep.dq5 + q[4]);
-  const T s_q5 = sin(prep.dq5 + q[4]);
   const T R23_00 = R19_00 * c_q5 + R22_01 * s_q5;
   const T R23_01 = R22_01 * c_q5 - R19_00 * s_q5;
   const T R23_10 = R19_10 * c_q5 + R22_11 * s_q5;
@@ -261,8 +265,6 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T R26_21 = R22_22 * prep.s_Rx5 + R23_21 * prep.c_Rx5;
   const T R26_22 = R22_22 * prep.c_Rx5 - R23_21 * prep.s_Rx5;
   // Rz(q6)
-  const T c_q6 = cos(prep.dq6 + q[5]);
-  const T s_q6 = sin(prep.dq6 + q[5]);
   const T R27_00 = R23_00 * c_q6 + R26_01 * s_q6;
   const T R27_01 = R26_01 * c_q6 - R23_00 * s_q6;
   const T R27_10 = R23_10 * c_q6 + R26_11 * s_q6;
@@ -1087,10 +1089,10 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
 inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 135};
-inline constexpr support::OperationCount flange_pose_cost = {10, 196, 135};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 165};
-inline constexpr support::OperationCount measure_cost = {10, 278, 224};
+inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 130};
+inline constexpr support::OperationCount flange_pose_cost = {10, 196, 130};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 160};
+inline constexpr support::OperationCount measure_cost = {10, 278, 219};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {10, 196, 130};
 inline constexpr support::OperationCount flange_pose_batch_cost = {10, 196, 130};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {10, 226, 160};

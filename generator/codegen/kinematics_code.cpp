@@ -316,17 +316,44 @@ EmittedCode KinematicsCode::prepare() const {
   return out;
 }
 
+// The per-pose definitions of one pose for the outputs of `mask`: the
+// joints' sines and cosines from one support::sincos_all over a table of
+// the joint angles, then the rest in order.
+std::string KinematicsCode::pose_definitions(unsigned mask, OperationCount& count) const {
+  const std::vector<symbolic::Definition>& defs = definitions_.definitions();
+  std::vector<bool> needed = per_pose_needed(mask);
+  const std::vector<const symbolic::TrigDefinition*> pose_trig = joint_trig(needed);
+  std::string text;
+  if (!pose_trig.empty()) {
+    std::vector<std::string> angles;
+    for (const symbolic::TrigDefinition* t : pose_trig) angles.push_back(pose_printer_.print(t->angle, count));
+    count.trig_calls += 2 * static_cast<int>(pose_trig.size());
+    const std::string n = std::to_string(pose_trig.size());
+    text += "  // Sines and cosines of the joint angles.\n";
+    text += braced_declaration("const T joint_angle[" + n + "] = ", angles, "  ");
+    text += "  T joint_sine[" + n + "], joint_cosine[" + n + "];\n";
+    text += "  support::sincos_all(joint_angle, joint_sine, joint_cosine);\n";
+    for (std::size_t j = 0; j < pose_trig.size(); ++j)
+      for (const auto& [symbol, table] : {std::pair{pose_trig[j]->cosine, "joint_cosine"}, std::pair{pose_trig[j]->sine, "joint_sine"}}) {
+        const auto i = static_cast<std::size_t>(definitions_.index_of(symbol));
+        if (!needed[i]) continue;
+        text += "  const T " + symbol.get_name() + " = " + table + "[" + std::to_string(j) + "];\n";
+        needed[i] = false;
+      }
+  }
+  return text + emit_definitions(defs, needed, pose_printer_, "  ", count);
+}
+
 std::string KinematicsCode::evaluate() const {
   OperationCount count;
-  std::string body = emit_definitions(definitions_.definitions(), per_pose_needed(all_outputs), pose_printer_, "  ",
-                                      count);
+  std::string body = pose_definitions(all_outputs, count);
   const std::vector<MaskedBlock> blocks = output_blocks("");
   for (unsigned block_mask : block_masks(blocks)) {
     body += "  if constexpr (" + mask_condition(block_mask) + ") {\n";
     body += emit_blocks(blocks_with_mask(blocks, block_mask), pose_printer_, "    ", count);
     body += "  }\n";
   }
-  std::string prologue = "  using std::cos;\n  using std::sin;\n";
+  std::string prologue = reads(body, "cos(") || reads(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
   if (!reads(body, "q[")) prologue += "  (void)q;\n";
   if (!reads(body, "prep.")) prologue += "  (void)prep;\n";
   return prologue + body;
@@ -334,7 +361,7 @@ std::string KinematicsCode::evaluate() const {
 
 OperationCount KinematicsCode::cost(unsigned mask) const {
   OperationCount count;
-  emit_definitions(definitions_.definitions(), per_pose_needed(mask), pose_printer_, "", count);
+  pose_definitions(mask, count);
   emit_blocks(blocks_of(output_blocks(""), mask), pose_printer_, "", count);
   return count;
 }

@@ -66,6 +66,7 @@ class KinematicsCode {
   std::vector<bool> per_pose_needed(unsigned mask) const;
   // The sine and cosine definitions of joint angles.
   std::vector<const symbolic::TrigDefinition*> joint_trig(const std::vector<bool>& needed) const;
+  std::string pose_definitions(unsigned mask, OperationCount& count) const;
   std::string batch_body(OperationCount* count, unsigned mask) const;
 
   const Model& model_;

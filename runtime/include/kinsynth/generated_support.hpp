@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 namespace kinsynth::support {
 
@@ -78,6 +79,32 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
   sincos(static_cast<double>(x), s_double, c_double);
   s = static_cast<T>(s_double);
   c = static_cast<T>(c_double);
+}
+
+// The sines and cosines of one pose's joint angles: for float and double
+// one loop of the polynomial above over all of them, which the compiler
+// vectorises (the library would make two calls per angle, each with its
+// own range reduction); for an automatic-differentiation scalar the
+// library's, found by argument-dependent lookup. Local copies, as in
+// sincos_rows, so that no run-time overlap check is needed.
+template <class T, int N>
+constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
+  if constexpr (std::is_floating_point_v<T>) {
+    T angle[N], sine[N], cosine[N];
+    for (int j = 0; j < N; ++j) angle[j] = x[j];
+    for (int j = 0; j < N; ++j) sincos(angle[j], sine[j], cosine[j]);
+    for (int j = 0; j < N; ++j) {
+      s[j] = sine[j];
+      c[j] = cosine[j];
+    }
+  } else {
+    using std::cos;
+    using std::sin;
+    for (int j = 0; j < N; ++j) {
+      s[j] = sin(x[j]);
+      c[j] = cos(x[j]);
+    }
+  }
 }
 
 // The sines and cosines of a table of angles (the joint angles of a block of
