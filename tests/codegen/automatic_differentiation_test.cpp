@@ -78,15 +78,21 @@ void check_derivatives() {
       CHECK(std::abs(position[r].derivative - J_params[r * K::parameter_count + i]) < tolerance);
   }
   // measure and joint_jacobian instantiate with the dual type as well, and
-  // their values match the double ones.
+  // their values match the double ones: to rounding, since the dual type
+  // takes the joints' sines and cosines from the library and double from
+  // the polynomial support::sincos (within 2 ulp of it; see
+  // support::sincos_all), a difference of a few units in the last place.
+  const auto same_value = [](double dual_value, double value) {
+    return std::abs(dual_value - value) <= 1e-15 * (1.0 + std::abs(value));
+  };
   Dual dq[K::dof], dp[K::parameter_count];
   for (int j = 0; j < K::dof; ++j) dq[j] = Dual(q[j]);
   for (int i = 0; i < K::parameter_count; ++i) dp[i] = Dual(params[i]);
   Dual g[K::measurement_size], J[K::measurement_size * K::parameter_count], Jq[6 * K::dof];
   K::measure(dq, dp, g, J);
   K::joint_jacobian(dq, dp, Jq);
-  for (int k = 0; k < K::measurement_size * K::parameter_count; ++k) CHECK(J[k].value == J_params[k]);
-  for (int k = 0; k < 6 * K::dof; ++k) CHECK(Jq[k].value == J_q[k]);
+  for (int k = 0; k < K::measurement_size * K::parameter_count; ++k) CHECK(same_value(J[k].value, J_params[k]));
+  for (int k = 0; k < 6 * K::dof; ++k) CHECK(same_value(Jq[k].value, J_q[k]));
   // Prepared dual parameters carry the same derivatives.
   const typename K::template Prepared<Dual> prepared = K::prepare(dp);
   Dual J_prepared[K::measurement_size * K::parameter_count];
