@@ -7,7 +7,8 @@ kinsynth_test(test_runtime
   identification_test.cpp
   covariance_test.cpp
   robust_loss_test.cpp
-  so3_test.cpp)
+  so3_test.cpp
+  dense_factorisations_test.cpp)
 target_link_libraries(test_runtime PRIVATE kinsynth::runtime)
 
 # Its own program: it replaces the global allocation functions and makes

@@ -9,8 +9,11 @@
 // relative leaves room for that and fails on any wrong row, weight or pose.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
+
+#include <Eigen/QR>
 
 #include "kinsynth/runtime/runtime.hpp"
 #include "generated/puma560_pose.hpp"     // checked in
@@ -107,6 +110,68 @@ TEST_CASE("the batch path gives the normal equations of the single-pose path, to
   SUBCASE("position, Huber loss") { check_batch_equals_single_pose<Position>(huber); }
   SUBCASE("pose, squared loss") { check_batch_equals_single_pose<Pose>(squared); }
   SUBCASE("pose, Cauchy loss") { check_batch_equals_single_pose<Pose>(cauchy); }
+}
+
+// The whole identification against a second method written out here:
+// Gauss-Newton steps solved by a QR of the stacked Jacobian (single-pose
+// `measure`, the library's sin/cos), iterated to rounding, and the
+// covariance s^2 R^-1 R^-T from that QR. The runtime sums J^T J instead and
+// stops once the Gauss-Newton step is below 1e-3 standard deviations.
+TEST_CASE("identification: the estimate and covariance equal those of a QR solve of the stacked Jacobian") {
+  using K = generated::puma560_position::Kinematics;
+  constexpr int p = K::parameter_count;
+  std::mt19937 rng(1712);
+  runtime::ParameterVector<K> truth = testing::nominal<K>();
+  std::uniform_real_distribution<double> error(-1e-3, 1e-3);
+  for (int i = 0; i < p; ++i) truth[i] += error(rng);
+  const int count = 300;
+  const auto q = testing::random_configurations<K>(count, 2.5, rng);
+  const auto g = testing::simulate<K>(q, truth, 5e-5, rng);
+
+  auto ws = std::make_unique<runtime::IdentificationWorkspace<K>>();
+  runtime::ParameterVector<K> estimate = testing::nominal<K>();
+  const runtime::IdentificationSummary summary = runtime::identify_parameters<K>(q, g, estimate, *ws);
+  REQUIRE_MESSAGE(summary.converged(), summary.message());
+
+  const Eigen::Index rows = 3 * count;
+  Eigen::MatrixXd J(rows, p);
+  Eigen::VectorXd r(rows);
+  runtime::ParameterVector<K> reference = testing::nominal<K>();
+  const auto stack = [&](const runtime::ParameterVector<K>& at) {
+    for (Eigen::Index i = 0; i < count; ++i) {
+      Eigen::Matrix<double, 3, 1> predicted;
+      Eigen::Matrix<double, 3, p, Eigen::RowMajor> Ji;
+      K::measure(q.col(i).data(), at.data(), predicted.data(), Ji.data());
+      J.middleRows(3 * i, 3) = Ji;
+      r.segment(3 * i, 3) = g.col(i) - predicted;
+    }
+  };
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    stack(reference);
+    const Eigen::VectorXd step = J.colPivHouseholderQr().solve(r);
+    reference += step;
+    if (step.cwiseAbs().maxCoeff() < 1e-13) break;
+  }
+  stack(reference);
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd R_inverse = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
+  const double s2 = r.squaredNorm() / static_cast<double>(rows - p);
+  const Eigen::MatrixXd covariance = s2 * R_inverse * R_inverse.transpose();
+
+  // The estimate within the stop rule's 1e-3 standard deviations (twice,
+  // for the reference's own rounding); the covariance within the 1e-4
+  // relative the normal equations are allowed (covariance.hpp), per entry
+  // against the standard deviations it combines; s to the same.
+  const runtime::ParameterMatrix<K>& cov = ws->solver.covariance;
+  for (int i = 0; i < p; ++i) {
+    INFO("parameter " << i);
+    CHECK(std::abs(estimate[i] - reference[i]) <= 2e-3 * std::sqrt(covariance(i, i)));
+    for (int j = 0; j < p; ++j)
+      CHECK(std::abs(cov(i, j) - covariance(i, j)) <=
+            runtime::information_relative_tolerance * std::sqrt(covariance(i, i) * covariance(j, j)));
+  }
+  CHECK(summary.residual_sigma == doctest::Approx(std::sqrt(s2)).epsilon(runtime::information_relative_tolerance));
 }
 
 }  // namespace

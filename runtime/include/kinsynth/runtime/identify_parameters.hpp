@@ -35,8 +35,13 @@ class GeneratedModelProblem {
   const char* data_problem(long* measurement) const {
     *measurement = -1;
     if (q_.cols() != g_.cols()) return "the joint samples and the measurements differ in number";
+    const auto finite = [](const double* v, int n) {
+      for (int k = 0; k < n; ++k)
+        if (!std::isfinite(v[k])) return false;
+      return true;
+    };
     for (Eigen::Index i = 0; i < q_.cols(); ++i) {
-      if (!q_.col(i).allFinite() || !g_.col(i).allFinite()) {
+      if (!finite(q_.col(i).data(), K::dof) || !finite(g_.col(i).data(), K::measurement_size)) {
         *measurement = static_cast<long>(i);
         return "a joint value or a measured coordinate is not finite";
       }
@@ -44,15 +49,15 @@ class GeneratedModelProblem {
     return nullptr;
   }
 
-  double evaluate(const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr) {
-    return evaluate_normal_equations<K>(q_, g_, x, loss, ws_, JtJ, Jtr);
+  double evaluate(const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr, double* weighted_squares) {
+    return evaluate_normal_equations<K>(q_, g_, x, loss, ws_, JtJ, Jtr, weighted_squares);
   }
 
   long first_nonfinite_measurement(const Vector& x) {
     const auto prepared = PreparedParameters<K>::make(x.data());
     for (Eigen::Index start = 0; start < q_.cols(); start += ws_.batch) {
       const int count = static_cast<int>(std::min<Eigen::Index>(ws_.batch, q_.cols() - start));
-      detail::measure_batch_of<K>(q_, start, count, prepared, ws_, true, false);
+      detail::measure_batch_of<K>(q_, start, count, prepared, ws_, true);
       for (int k = 0; k < count; ++k) {
         if (!std::isfinite(detail::batch_residual<K>(g_, start + k, k, ws_))) return static_cast<long>(start + k);
       }

@@ -8,8 +8,8 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 
+#include "kinsynth/runtime/dense_kernels.hpp"
 #include "kinsynth/runtime/identification_workspace.hpp"
 #include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/robust_loss.hpp"
@@ -24,23 +24,9 @@ namespace detail {
 // neither overflows nor underflows for any finite entries.
 template <GeneratedKinematics K>
 void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int rows, ParameterMatrix<K>& R) {
-  constexpr int p = K::parameter_count;
   for (int i = 0; i < rows; ++i) {
     ws.factor_row = ws.J_batch.row(i);
-    for (int k = 0; k < p; ++k) {
-      const double b = ws.factor_row[k];
-      if (b == 0.0) continue;
-      const double a = R(k, k);
-      const double scale = std::max(std::abs(a), std::abs(b));
-      const double r = scale * std::sqrt((a / scale) * (a / scale) + (b / scale) * (b / scale));
-      const double c = a / r, s = b / r;
-      R(k, k) = r;
-      for (int j = k + 1; j < p; ++j) {
-        const double x = R(k, j), y = ws.factor_row[j];
-        R(k, j) = c * x + s * y;
-        ws.factor_row[j] = c * y - s * x;
-      }
-    }
+    kernels::givens_fold_row(R.data(), K::parameter_count, ws.factor_row.data());
   }
 }
 
@@ -56,7 +42,7 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
-    measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction, true);
+    measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction);
     for (int k = 0; k < filled; ++k) {
       const double root = root_weight(start + k, k);
       if (root != 1.0) ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(k) * m) *= root;

@@ -21,6 +21,10 @@
 //   // J^T W r, W = diag(rho'(r_i^T r_i)) per measurement. May return inf
 //   // or NaN: the solver rejects such points.
 //   double evaluate(const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr);
+//   // ... or, better, the same with a fifth argument that receives
+//   // sum w_i r_i^T r_i: then the covariance at the estimate comes from the
+//   // last accepted normal equations without another pass over the data
+//   // (with the squared loss that sum is the cost, and either form does).
 //   // The first measurement whose residual at x is not finite, or -1.
 //   long first_nonfinite_measurement(const Vector& x);
 //   // Upper-triangular R with R^T R = J^T W J at x (the R of a QR of
@@ -34,12 +38,12 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "kinsynth/runtime/identification_options.hpp"
 #include "kinsynth/runtime/identification_summary.hpp"
 #include "kinsynth/runtime/covariance.hpp"
+#include "kinsynth/runtime/scaled_cholesky.hpp"
 #include "kinsynth/runtime/singular_normal_equations.hpp"
 
 namespace kinsynth::runtime {
@@ -50,17 +54,14 @@ struct SolverWorkspace {
   using Matrix = Eigen::Matrix<double, N, N>;
   Matrix JtJ, trial_JtJ, damped, R, covariance;
   Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale, unit;
-  Eigen::LDLT<Matrix> solver;
+  ScaledCholesky<N> solver;
   CovarianceWorkspace<N> covariance_workspace;
 
   // Sizes everything for n parameters; needed only when N is Dynamic.
   void resize(Eigen::Index n) {
     for (Matrix* m : {&JtJ, &trial_JtJ, &damped, &R, &covariance}) m->resize(n, n);
     for (Vector* v : {&Jtr, &trial_Jtr, &step, &gauss_newton_step, &trial, &damping_scale, &unit}) v->resize(n);
-    // Factorising the identity sizes the solver's storage and gives it a
-    // defined state: Eigen's LDLT(size) leaves its status unset, and moving
-    // that unset value is undefined behaviour (UBSan reports it).
-    solver.compute(Matrix::Identity(n, n));
+    solver.resize(n);
     covariance_workspace.resize(n);
   }
 };
@@ -90,23 +91,33 @@ double gradient_cosine(const Eigen::Matrix<double, N, N>& JtJ, const Eigen::Matr
 template <int N>
 double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<double, N, 1>& x, double cost,
                                     double redundancy, double step_tolerance) {
-  ws.solver.compute(ws.JtJ);
-  if (is_singular(ws.solver)) return std::numeric_limits<double>::infinity();
-  ws.gauss_newton_step = ws.solver.solve(ws.Jtr);
+  if (!ws.solver.compute(ws.JtJ) || is_singular(ws.solver)) return std::numeric_limits<double>::infinity();
+  ws.gauss_newton_step = ws.Jtr;
+  ws.solver.solve_in_place(ws.gauss_newton_step);
   const double s2 = redundancy > 0 ? cost / redundancy : 0.0;
   double worst = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    // (J^T J)^-1_ii from one solve per unit vector: only the diagonal is
-    // needed, and vector solves keep Eigen's matrix kernels (and their
-    // compile time) out of every user of the solver.
-    ws.unit.setZero();
-    ws.unit[i] = 1.0;
-    ws.solver.solveInPlace(ws.unit);
-    const double sigma = std::sqrt(std::max(0.0, s2 * ws.unit[i]));
+    // Only the diagonal of (J^T J)^-1 is needed: one triangular solve each.
+    const double sigma = std::sqrt(std::max(0.0, s2 * ws.solver.inverse_diagonal(i, ws.unit)));
     const double precision = step_tolerance * (std::abs(x[i]) + 1.0);
     worst = std::max(worst, std::abs(ws.gauss_newton_step[i]) / std::max(sigma, precision));
   }
   return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
+}
+
+// The problem's cost at x, with the normal equations when JtJ and Jtr are
+// given; *weighted_squares receives sum w_i r_i^T r_i, or NaN when the
+// problem does not report it and the loss is not the squared one.
+template <class Problem, class Vector, class Matrix>
+double evaluate(Problem& problem, const Vector& x, const RobustLoss& loss, Matrix* JtJ, Vector* Jtr,
+                double* weighted_squares) {
+  if constexpr (requires { problem.evaluate(x, loss, JtJ, Jtr, weighted_squares); }) {
+    return problem.evaluate(x, loss, JtJ, Jtr, weighted_squares);
+  } else {
+    const double cost = problem.evaluate(x, loss, JtJ, Jtr);
+    *weighted_squares = loss.is_squared() ? cost : std::numeric_limits<double>::quiet_NaN();
+    return cost;
+  }
 }
 
 }  // namespace detail
@@ -145,7 +156,10 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
     }
   }
   problem.normalize(x);
-  double cost = problem.evaluate(x, options.loss, &ws.JtJ, &ws.Jtr);
+  // sum w_i r_i^T r_i at x, as the normal equations ws.JtJ, ws.Jtr are:
+  // each accepted step's evaluation becomes the next linearisation point.
+  double weighted_squares = 0.0, trial_weighted_squares = 0.0;
+  double cost = detail::evaluate(problem, x, options.loss, &ws.JtJ, &ws.Jtr, &weighted_squares);
   s.evaluations = 1;
   s.initial_cost = cost;
   if (!std::isfinite(cost) || !ws.JtJ.allFinite() || !ws.Jtr.allFinite()) {
@@ -181,6 +195,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       break;
     }
     ++s.iterations;
+    bool solved = true;
     if (damped) {
       // Marquardt's scaling by diag(J^T J) makes the damping independent of
       // the parameters' units; the floor keeps a parameter the measurements
@@ -189,8 +204,14 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       ws.damping_scale = ws.JtJ.diagonal().cwiseMax(floor);
       ws.damped = ws.JtJ;
       ws.damped.diagonal() += mu * ws.damping_scale;
-      ws.solver.compute(ws.damped);
-      ws.step = ws.solver.solve(ws.Jtr);
+      // Positive definite in exact arithmetic; a factorisation that fails in
+      // rounding (mu underflowing against a rank defect) counts as a
+      // rejected step, which raises mu.
+      solved = ws.solver.compute(ws.damped);
+      if (solved) {
+        ws.step = ws.Jtr;
+        ws.solver.solve_in_place(ws.step);
+      }
     } else {
       if (!std::isfinite(s.step_over_sigma)) {
         s.reason = StopReason::SingularNormalEquations;
@@ -198,15 +219,19 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       }
       ws.step = ws.gauss_newton_step;
     }
-    if (!ws.step.allFinite()) {
+    if (solved && !ws.step.allFinite()) {
       s.reason = damped ? StopReason::NoDescent : StopReason::SingularNormalEquations;
       break;
     }
-    ws.trial = x + ws.step;
-    problem.normalize(ws.trial);
-    const double trial_cost = problem.evaluate(ws.trial, options.loss, &ws.trial_JtJ, &ws.trial_Jtr);
-    ++s.evaluations;
-    const bool finite = std::isfinite(trial_cost) && ws.trial_JtJ.allFinite() && ws.trial_Jtr.allFinite();
+    double trial_cost = std::numeric_limits<double>::infinity();
+    if (solved) {
+      ws.trial = x + ws.step;
+      problem.normalize(ws.trial);
+      trial_cost =
+          detail::evaluate(problem, ws.trial, options.loss, &ws.trial_JtJ, &ws.trial_Jtr, &trial_weighted_squares);
+      ++s.evaluations;
+    }
+    const bool finite = solved && std::isfinite(trial_cost) && ws.trial_JtJ.allFinite() && ws.trial_Jtr.allFinite();
     if (finite && trial_cost < cost) {
       // Gain ratio: actual over predicted decrease of the linearised cost,
       // dPi^T (mu D dPi + J^T r); it steers the damping (Nielsen's rule).
@@ -218,6 +243,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       std::swap(ws.JtJ, ws.trial_JtJ);
       std::swap(ws.Jtr, ws.trial_Jtr);
       cost = trial_cost;
+      weighted_squares = trial_weighted_squares;
       mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
       mu_growth = 2.0;
     } else if (!damped) {
@@ -238,10 +264,22 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
   s.final_cost = cost;
   // The estimate is unique only where J_a has full rank; the same rule as
   // the analysis decides it. A rank-deficient optimum is no convergence.
-  const double weighted_squares = problem.information_factor(x, options.loss, ws.R);
+  // ws.JtJ is J^T W J at x (the last accepted evaluation): where it decides
+  // as J_a would (covariance.hpp), no further pass over the data is needed.
+  const auto sigma_of = [&](double squares) {
+    const double sigma = redundancy > 0 ? std::sqrt(squares / redundancy) : 0.0;
+    return std::isfinite(sigma) ? sigma : 0.0;
+  };
   if (redundancy > 0) s.residual_sigma = std::sqrt(weighted_squares / redundancy);
-  s.rank = covariance_from_factor<Problem::parameters>(ws.R, std::isfinite(s.residual_sigma) ? s.residual_sigma : 0.0,
-                                                       ws.covariance_workspace, ws.covariance);
+  if (!std::isfinite(weighted_squares) ||
+      !covariance_from_information<Problem::parameters>(ws.JtJ, static_cast<double>(problem.residual_count()),
+                                                        sigma_of(weighted_squares), ws.covariance_workspace,
+                                                        ws.covariance, s.rank)) {
+    const double squares = problem.information_factor(x, options.loss, ws.R);
+    if (redundancy > 0) s.residual_sigma = std::sqrt(squares / redundancy);
+    s.rank = covariance_from_factor<Problem::parameters>(ws.R, sigma_of(squares), ws.covariance_workspace,
+                                                         ws.covariance);
+  }
   if (!s.rank.full() && (s.converged() || s.reason == StopReason::NoDescent)) s.reason = StopReason::NotIdentifiable;
   return s;
 }

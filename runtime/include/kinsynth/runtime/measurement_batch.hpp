@@ -8,19 +8,21 @@
 
 namespace kinsynth::runtime::detail {
 
-// Predictions (into ws.predicted_batch) and, when `with_jacobian`, the
+// Predictions (into ws.predicted_batch, when `with_prediction`) and the
 // Jacobians (into ws.J_batch) of the `count` measurements from `start` on.
+// The Jacobian is always evaluated, also where only predictions are
+// wanted (the search for a non-finite residual, on bad input only): one
+// evaluation path of the generated code, compiled once, rather than two.
 template <GeneratedKinematics K>
 void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index start, int count,
                       const typename PreparedParameters<K>::type& prepared, IdentificationWorkspace<K>& ws,
-                      bool with_prediction, bool with_jacobian) {
+                      bool with_prediction) {
   const double* joints = q.col(start).data();
   if (q.outerStride() != K::dof) {
     ws.q_batch.leftCols(count) = q.middleCols(start, count);
     joints = ws.q_batch.data();
   }
-  measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr,
-                   with_jacobian ? ws.J_batch.data() : nullptr);
+  measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr, ws.J_batch.data());
 }
 
 // The residual of measurement i, evaluated as column k of the batch, into

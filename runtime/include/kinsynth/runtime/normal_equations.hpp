@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinsynth/runtime/dense_kernels.hpp"
 #include "kinsynth/runtime/identification_workspace.hpp"
 #include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/robust_loss.hpp"
@@ -22,25 +23,41 @@ namespace detail {
 // Adds the first `filled` measurements of the batch to J^T J (lower
 // triangle) and, when Jtr is given, to J^T r. Unused rows are zeroed, so
 // the update keeps its fixed size.
+//
+// Written as plain loops rather than Eigen's rank update: four rows of J at
+// a time are added into each column of the lower triangle, so each entry
+// of J^T J is loaded and stored once per four rows and the inner loop runs
+// down a contiguous column (vectorised by the compiler at -O3). At p = 25
+// this takes 0.75 times the time of Eigen's blocked rankUpdate per
+// measurement (1.25 times at -O2, where GCC does not vectorise it), and it
+// keeps Eigen's matrix-product kernels, about two seconds of compile time,
+// out of every user of the runtime.
 template <GeneratedKinematics K>
 void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterMatrix<K>& JtJ, ParameterVector<K>* Jtr) {
+  constexpr int p = K::parameter_count;
+  constexpr int rows = IdentificationWorkspace<K>::batch_rows;
+  static_assert(rows % 4 == 0, "the batch is folded four rows at a time");
   const Eigen::Index used = static_cast<Eigen::Index>(filled) * K::measurement_size;
-  if (used < ws.batch_rows) {
-    ws.J_batch.bottomRows(ws.batch_rows - used).setZero();
-    ws.residual_batch.tail(ws.batch_rows - used).setZero();
-  }
-  JtJ.template selfadjointView<Eigen::Lower>().rankUpdate(ws.J_batch.transpose());
-  if (Jtr) Jtr->noalias() += ws.J_batch.transpose() * ws.residual_batch;
+  // The unused rows are the storage's tail (row-major, or a single column).
+  std::fill(ws.J_batch.data() + used * p, ws.J_batch.data() + rows * p, 0.0);
+  std::fill(ws.residual_batch.data() + used, ws.residual_batch.data() + rows, 0.0);
+  // Row r of the batch's Jacobian starts at J + r p, whatever the storage
+  // order Eigen is told (row-major, or a single column).
+  kernels::add_gram_lower(ws.J_batch.data(), rows, p, JtJ.data());
+  if (Jtr) kernels::add_transposed_product(ws.J_batch.data(), ws.residual_batch.data(), rows, p, Jtr->data());
 }
 
 }  // namespace detail
 
-// Cost at `params`; with `JtJ` and `Jtr` non-null also the normal equations.
+// Cost at `params`; with `JtJ` and `Jtr` non-null also the normal equations,
+// and with `weighted_squares` non-null sum w_i r_i^T r_i (for the noise
+// level of the covariance at these weights).
 template <GeneratedKinematics K>
 double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
                                  const Eigen::Ref<const MeasurementSamples<K>>& g_measured,
                                  const ParameterVector<K>& params, const RobustLoss& loss,
-                                 IdentificationWorkspace<K>& ws, ParameterMatrix<K>* JtJ, ParameterVector<K>* Jtr) {
+                                 IdentificationWorkspace<K>& ws, ParameterMatrix<K>* JtJ, ParameterVector<K>* Jtr,
+                                 double* weighted_squares = nullptr) {
   constexpr int m = K::measurement_size;
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
   if (with_jacobian) {
@@ -48,13 +65,15 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
     Jtr->setZero();
   }
   const auto prepared = PreparedParameters<K>::make(params.data());
-  double cost = 0.0;
+  double cost = 0.0, weighted = 0.0;
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
-    detail::measure_batch_of<K>(q, start, filled, prepared, ws, true, with_jacobian);
+    detail::measure_batch_of<K>(q, start, filled, prepared, ws, true);
     for (int k = 0; k < filled; ++k) {
-      const LossValue value = loss(detail::batch_residual<K>(g_measured, start + k, k, ws));
+      const double squared_norm = detail::batch_residual<K>(g_measured, start + k, k, ws);
+      const LossValue value = loss(squared_norm);
       cost += value.rho;
+      weighted += value.weight * squared_norm;
       if (!with_jacobian) continue;
       ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(k) * m) = ws.residual;
       if (!loss.is_squared()) {
@@ -66,6 +85,7 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
     if (with_jacobian) detail::fold_batch(ws, filled, *JtJ, Jtr);
   }
   if (with_jacobian) *JtJ = JtJ->template selfadjointView<Eigen::Lower>();
+  if (weighted_squares) *weighted_squares = weighted;
   return cost;
 }
 
@@ -77,7 +97,7 @@ void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, con
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
-    detail::measure_batch_of<K>(q, start, filled, prepared, ws, false, true);
+    detail::measure_batch_of<K>(q, start, filled, prepared, ws, false);
     detail::fold_batch<K>(ws, filled, JtJ, nullptr);
   }
   JtJ = JtJ.template selfadjointView<Eigen::Lower>();

@@ -6,6 +6,7 @@
 
 #include "kinsynth/runtime/covariance.hpp"
 #include "kinsynth/runtime/information_factor.hpp"
+#include "kinsynth/runtime/normal_equations.hpp"
 
 namespace kinsynth::runtime {
 
@@ -16,6 +17,13 @@ namespace kinsynth::runtime {
 template <GeneratedKinematics K>
 bool parameter_covariance(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params, double sigma,
                           IdentificationWorkspace<K>& ws, ParameterMatrix<K>& cov) {
+  // J_a^T J_a by blocked rank updates first; J_a row by row only where the
+  // normal equations cannot decide (covariance.hpp).
+  evaluate_information_matrix<K>(q, params, ws, ws.solver.JtJ);
+  RankVerdict verdict;
+  if (covariance_from_information<K::parameter_count>(ws.solver.JtJ, static_cast<double>(q.cols() * K::measurement_size),
+                                                      sigma, ws.solver.covariance_workspace, cov, verdict))
+    return true;
   evaluate_information_factor<K>(q, params, ws, ws.solver.R);
   return covariance_from_factor<K::parameter_count>(ws.solver.R, sigma, ws.solver.covariance_workspace, cov).full();
 }

@@ -4,23 +4,25 @@
 // on J_a itself, as the analysis decides it.
 #pragma once
 
-#include <Eigen/Cholesky>
+#include "kinsynth/runtime/scaled_cholesky.hpp"
 
 namespace kinsynth::runtime {
 
-// The smallest pivot of the pivoted LDL^T factorisation below this fraction
-// of the largest: the condition of J_a would exceed 1e6, where some
-// combination of parameters is a million times less certain than the
+// The smallest pivot of the Jacobi-scaled Cholesky factorisation below this
+// fraction of the largest: the condition of J_a would exceed 1e6, where
+// some combination of parameters is a million times less certain than the
 // measurements. Semi-identifiable pairs give pivots at the rounding level,
-// ~1e-16. Pivoting puts the largest remaining diagonal first, so a rank
-// defect shows in the last pivots.
+// ~1e-16 (or no positive pivot at all). Cholesky of J_a^T J_a is
+// Gram-Schmidt on the columns of J_a: pivot j is the squared distance of
+// scaled column j from the span of the columns before it, so an exact
+// dependency leaves the last column it involves with a pivot at the
+// rounding level, and every pivot is at least the smallest eigenvalue.
 inline constexpr double singular_pivot_ratio = 1e-12;
 
-template <class Matrix>
-bool is_singular(const Eigen::LDLT<Matrix>& factorisation) {
-  if (factorisation.info() != Eigen::Success || !factorisation.isPositive()) return true;
-  const auto pivots = factorisation.vectorD();
-  return !(pivots.minCoeff() > singular_pivot_ratio * pivots.maxCoeff());
+template <int N>
+bool is_singular(const ScaledCholesky<N>& factorisation) {
+  if (!factorisation.positive()) return true;
+  return !(factorisation.smallest_pivot() > singular_pivot_ratio * factorisation.largest_pivot());
 }
 
 }  // namespace kinsynth::runtime

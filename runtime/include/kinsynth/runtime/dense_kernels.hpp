@@ -1,0 +1,215 @@
+// The runtime's dense arithmetic on small matrices (p <= ~30 parameters) as
+// plain functions of the size, not templates on it: a column-major p x p
+// matrix is a pointer and p. Compiled once per translation unit whatever the
+// model, and with no compile-time trip counts for the compiler to unroll
+// (fixed-size loops and Eigen's fixed-size decompositions cost seconds of
+// compile time in every user of the runtime); at -O3 they vectorise as well
+// as the fixed-size code. The numerics are stated where each is used:
+// scaled_cholesky.hpp, jacobi_svd.hpp, covariance.hpp, normal_equations.hpp.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+namespace kinsynth::runtime::kernels {
+
+using Index = Eigen::Index;
+
+// L L^T = D A D, D = diag(A_ii)^-1/2, left-looking, from the lower triangle
+// of A; writes D into `scale`, the pivots' range into smallest / largest.
+// False when A is not positive definite to working precision.
+inline bool scaled_cholesky(const double* A, Index n, double* L, double* scale, double& smallest, double& largest) {
+  smallest = largest = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    const double d = A[i + i * n];
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    scale[i] = 1.0 / std::sqrt(d);
+  }
+  for (Index j = 0; j < n; ++j) {
+    double* column = L + j * n;
+    for (Index i = j; i < n; ++i) column[i] = scale[i] * A[i + j * n] * scale[j];
+    // Column j minus the contributions of the columns before it; the inner
+    // loop runs down a contiguous column.
+    for (Index k = 0; k < j; ++k) {
+      const double* previous = L + k * n;
+      const double ljk = previous[j];
+      for (Index i = j; i < n; ++i) column[i] -= previous[i] * ljk;
+    }
+    const double pivot = column[j];
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    smallest = j == 0 ? pivot : std::min(smallest, pivot);
+    largest = std::max(largest, pivot);
+    const double root = std::sqrt(pivot);
+    column[j] = root;
+    for (Index i = j + 1; i < n; ++i) column[i] /= root;
+  }
+  return true;
+}
+
+// b := D L^-T L^-1 D b.
+inline void scaled_cholesky_solve(const double* L, const double* scale, Index n, double* b) {
+  for (Index i = 0; i < n; ++i) b[i] *= scale[i];
+  for (Index j = 0; j < n; ++j) {  // L y = b, by columns
+    const double* column = L + j * n;
+    b[j] /= column[j];
+    for (Index i = j + 1; i < n; ++i) b[i] -= column[i] * b[j];
+  }
+  for (Index j = n - 1; j >= 0; --j) {  // L^T x = y: column j of L is row j of L^T
+    const double* column = L + j * n;
+    double sum = b[j];
+    for (Index i = j + 1; i < n; ++i) sum -= column[i] * b[i];
+    b[j] = sum / column[j];
+  }
+  for (Index i = 0; i < n; ++i) b[i] *= scale[i];
+}
+
+// |L^-1 e_i|^2, by forward substitution from row i on; `work` has n entries.
+inline double inverse_column_squares(const double* L, Index n, Index i, double* work) {
+  for (Index k = i; k < n; ++k) work[k] = 0.0;
+  work[i] = 1.0;
+  double squares = 0.0;
+  for (Index k = i; k < n; ++k) {
+    const double* column = L + k * n;
+    work[k] /= column[k];
+    for (Index m = k + 1; m < n; ++m) work[m] -= column[m] * work[k];
+    squares += work[k] * work[k];
+  }
+  return squares;
+}
+
+// One-sided Jacobi on the columns of G (overwritten); the singular values,
+// largest first, into `values`; `squared_norms` is scratch. False when G is
+// not finite.
+inline bool jacobi_singular_values(double* G, Index n, double* squared_norms, double* values) {
+  for (Index j = 0; j < n; ++j) values[j] = 0.0;
+  for (Index k = 0; k < n * n; ++k)
+    if (!std::isfinite(G[k])) return false;
+  // A pair counts as orthogonal when |g_p . g_q| <= n u |g_p| |g_q|: the
+  // rounding level of the dot product itself.
+  const double tolerance = static_cast<double>(n) * std::numeric_limits<double>::epsilon();
+  constexpr int max_sweeps = 60;  // convergence is quadratic; ~6-10 sweeps in practice
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    bool rotated = false;
+    // The squared column norms, fresh each sweep and updated by each
+    // rotation in between: it keeps alpha + beta and moves t gamma from one
+    // to the other.
+    for (Index j = 0; j < n; ++j) {
+      double s = 0.0;
+      for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
+      squared_norms[j] = s;
+    }
+    for (Index p = 0; p + 1 < n; ++p) {
+      double* gp = G + p * n;
+      for (Index q = p + 1; q < n; ++q) {
+        double* gq = G + q * n;
+        const double alpha = squared_norms[p], beta = squared_norms[q];
+        double gamma_even = 0.0, gamma_odd = 0.0;  // two sums: independent multiply-adds
+        Index i = 0;
+        for (; i + 1 < n; i += 2) {
+          gamma_even += gp[i] * gq[i];
+          gamma_odd += gp[i + 1] * gq[i + 1];
+        }
+        if (i < n) gamma_even += gp[i] * gq[i];
+        const double gamma = gamma_even + gamma_odd;
+        // Zero columns (and orthogonal pairs) need no rotation.
+        if (!(std::abs(gamma) > tolerance * std::sqrt(alpha) * std::sqrt(beta))) continue;
+        rotated = true;
+        // The rotation that makes the pair orthogonal, the smaller root of
+        // t^2 + 2 zeta t - 1 = 0 (angle at most pi / 4).
+        const double zeta = (beta - alpha) / (2.0 * gamma);
+        const double t = std::abs(zeta) > 1e150 ? 0.5 / zeta
+                                                : std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+        const double c = 1.0 / std::sqrt(1.0 + t * t), s = c * t;
+        squared_norms[p] = alpha - t * gamma;
+        squared_norms[q] = beta + t * gamma;
+        for (Index k = 0; k < n; ++k) {
+          const double a = gp[k], b = gq[k];
+          gp[k] = c * a - s * b;
+          gq[k] = s * a + c * b;
+        }
+      }
+    }
+    if (!rotated) break;
+  }
+  for (Index j = 0; j < n; ++j) {
+    double s = 0.0;
+    for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
+    values[j] = std::sqrt(s);
+  }
+  std::sort(values, values + n, [](double a, double b) { return a > b; });
+  return true;
+}
+
+// cov = factor D X X^T D with X = G^-1, G upper triangular (back
+// substitution, column by column); X is scratch.
+inline void triangular_covariance(const double* G, const double* scale, Index n, double factor, double* X,
+                                  double* cov) {
+  for (Index k = 0; k < n * n; ++k) X[k] = 0.0;
+  for (Index j = 0; j < n; ++j) {
+    double* x = X + j * n;
+    x[j] = 1.0 / G[j + j * n];
+    for (Index i = j - 1; i >= 0; --i) {
+      double sum = 0.0;
+      for (Index k = i + 1; k <= j; ++k) sum += G[i + k * n] * x[k];
+      x[i] = -sum / G[i + i * n];
+    }
+  }
+  // (X X^T)_ik = sum over m >= max(i, k) of X_im X_km.
+  for (Index k = 0; k < n; ++k) {
+    for (Index i = k; i < n; ++i) {
+      double sum = 0.0;
+      for (Index m = i; m < n; ++m) sum += X[i + m * n] * X[k + m * n];
+      cov[i + k * n] = cov[k + i * n] = factor * scale[i] * scale[k] * sum;
+    }
+  }
+}
+
+// A (lower triangle) += J^T J for `rows` rows of J (row r at J + r p; rows a
+// multiple of four), four rows at a time into each column.
+inline void add_gram_lower(const double* J, Index rows, Index p, double* A) {
+  for (Index r = 0; r < rows; r += 4) {
+    const double* j0 = J + r * p;
+    const double* j1 = j0 + p;
+    const double* j2 = j1 + p;
+    const double* j3 = j2 + p;
+    for (Index c = 0; c < p; ++c) {
+      const double b0 = j0[c], b1 = j1[c], b2 = j2[c], b3 = j3[c];
+      double* column = A + c * p;
+      for (Index i = c; i < p; ++i) column[i] += j0[i] * b0 + j1[i] * b1 + j2[i] * b2 + j3[i] * b3;
+    }
+  }
+}
+
+// g += J^T r for `rows` rows of J (row r at J + r p).
+inline void add_transposed_product(const double* J, const double* r, Index rows, Index p, double* g) {
+  for (Index k = 0; k < rows; ++k) {
+    const double* row = J + k * p;
+    for (Index i = 0; i < p; ++i) g[i] += row[i] * r[k];
+  }
+}
+
+// Folds one row b (overwritten) into the upper-triangular R: [R; b] =
+// Q [R'; 0] with Q a product of Givens rotations, so R'^T R' = R^T R +
+// b^T b. Each rotation is taken with a scaled hypotenuse, which neither
+// overflows nor underflows for any finite entries.
+inline void givens_fold_row(double* R, Index p, double* b) {
+  for (Index k = 0; k < p; ++k) {
+    const double bk = b[k];
+    if (bk == 0.0) continue;
+    const double a = R[k + k * p];
+    const double scale = std::max(std::abs(a), std::abs(bk));
+    const double r = scale * std::sqrt((a / scale) * (a / scale) + (bk / scale) * (bk / scale));
+    const double c = a / r, s = bk / r;
+    R[k + k * p] = r;
+    for (Index j = k + 1; j < p; ++j) {
+      const double x = R[k + j * p], y = b[j];
+      R[k + j * p] = c * x + s * y;
+      b[j] = c * y - s * x;
+    }
+  }
+}
+
+}  // namespace kinsynth::runtime::kernels

@@ -1,0 +1,45 @@
+// The singular values of a small square matrix by one-sided (Hestenes)
+// Jacobi rotations: columns are rotated in pairs until every pair is
+// orthogonal to working precision; then G V = U S, and the singular values
+// S are the column norms (V itself is not needed and not kept). It computes even the small
+// singular values of a column-scaled factor to high relative accuracy
+// (Demmel and Veselic, SIAM J. Matrix Anal. Appl. 13, 1992), which is what
+// the rank rule needs, with no blocked kernels: a few plain loops
+// (dense_kernels.hpp), where Eigen's SVD module costs a second of compile
+// time in every user of the runtime. Nothing is allocated.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "kinsynth/runtime/dense_kernels.hpp"
+
+namespace kinsynth::runtime {
+
+template <int N>
+class JacobiSvd {
+ public:
+  using Matrix = Eigen::Matrix<double, N, N>;
+  using Vector = Eigen::Matrix<double, N, 1>;
+
+  // Sizes the storage for n x n; needed only when N is Dynamic.
+  void resize(Eigen::Index n) {
+    G_.setZero(n, n);
+    squared_norms_.setZero(n);
+    descending_.setZero(n);
+  }
+
+  // False when the input is not finite (nothing then is meaningful).
+  bool compute(const Matrix& A) {
+    G_ = A;
+    return kernels::jacobi_singular_values(G_.data(), A.cols(), squared_norms_.data(), descending_.data());
+  }
+
+  // The singular values, largest first.
+  const Vector& singular_values() const { return descending_; }
+
+ private:
+  Matrix G_;
+  Vector squared_norms_, descending_;
+};
+
+}  // namespace kinsynth::runtime
