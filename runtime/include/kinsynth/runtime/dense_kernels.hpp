@@ -151,9 +151,9 @@ inline void triangular_covariance(const double* G, const double* scale, Index n,
   for (Index j = 0; j < n; ++j) {
     double* x = X + j * n;
     x[j] = 1.0 / G[j + j * n];
-    for (Index i = j - 1; i >= 0; --i) {
+    for (Index i = j; i-- > 0;) {  // rows j - 1 down to 0
       double sum = 0.0;
-      for (Index k = i + 1; k <= j; ++k) sum += G[i + k * n] * x[k];
+      for (Index k = j; k > i; --k) sum += G[i + k * n] * x[k];
       x[i] = -sum / G[i + i * n];
     }
   }
