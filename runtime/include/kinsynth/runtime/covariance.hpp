@@ -13,6 +13,7 @@
 // covariance_from_information).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -84,8 +85,13 @@ RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double 
   const Eigen::Index n = R.cols();
   int zero_columns = 0;
   // Column norms of R equal those of J_a: Q is orthogonal.
-  ws.column_scale = R.colwise().norm().transpose();
-  const double largest = n > 0 ? ws.column_scale.maxCoeff() : 0.0;
+  double largest = 0.0;
+  for (Eigen::Index c = 0; c < n; ++c) {
+    double squares = 0.0;
+    for (Eigen::Index r = 0; r < n; ++r) squares += R(r, c) * R(r, c);
+    ws.column_scale[c] = std::sqrt(squares);
+    largest = std::max(largest, ws.column_scale[c]);
+  }
   for (Eigen::Index c = 0; c < n; ++c) {
     if (RankRule::is_zero_column(ws.column_scale[c], largest)) {
       ws.column_scale[c] = 0.0;
@@ -94,7 +100,8 @@ RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double 
       ws.column_scale[c] = 1.0 / ws.column_scale[c];
     }
   }
-  ws.scaled.noalias() = R * ws.column_scale.asDiagonal();
+  for (Eigen::Index c = 0; c < n; ++c)
+    for (Eigen::Index r = 0; r < n; ++r) ws.scaled(r, c) = R(r, c) * ws.column_scale[c];
   return detail::covariance_from_scaled_factor<N>(n, zero_columns, sigma, ws, cov);
 }
 
@@ -137,7 +144,9 @@ bool covariance_from_information(const Eigen::Matrix<double, N, N>& A, double ro
   }
   if (!ws.cholesky.compute(A)) return false;
   // R = L^T D^-1 with L L^T = D A D, so R D = L^T has unit columns.
-  ws.scaled = ws.cholesky.factor().template triangularView<Eigen::Lower>().transpose();
+  const auto& L = ws.cholesky.factor();
+  for (Eigen::Index c = 0; c < n; ++c)
+    for (Eigen::Index r = 0; r < n; ++r) ws.scaled(r, c) = r <= c ? L(c, r) : 0.0;
   ws.column_scale = ws.cholesky.scale();
   const RankVerdict v = detail::covariance_from_scaled_factor<N>(n, 0, sigma, ws, cov);
   const double u = std::numeric_limits<double>::epsilon() / 2;

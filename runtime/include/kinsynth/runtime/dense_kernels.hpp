@@ -18,6 +18,19 @@ namespace kinsynth::runtime::kernels {
 
 using Index = Eigen::Index;
 
+// Whether all n values are finite.
+inline bool all_finite(const double* v, Index n) {
+  for (Index k = 0; k < n; ++k)
+    if (!std::isfinite(v[k])) return false;
+  return true;
+}
+
+// The upper triangle of the n x n A from its lower one.
+inline void mirror_lower(double* A, Index n) {
+  for (Index c = 0; c < n; ++c)
+    for (Index r = 0; r < c; ++r) A[r + c * n] = A[c + r * n];
+}
+
 // L L^T = D A D, D = diag(A_ii)^-1/2, left-looking, from the lower triangle
 // of A; writes D into `scale`, the pivots' range into smallest / largest.
 // False when A is not positive definite to working precision.

@@ -42,7 +42,7 @@ struct IdentificationWorkspace {
   SolverWorkspace<parameter_count> solver;
   // The row of J_a being folded into the triangular factor R by Givens
   // rotations (information_factor.hpp).
-  Eigen::Matrix<double, 1, parameter_count> factor_row;
+  ParameterVector<K> factor_row;
 };
 
 }  // namespace kinsynth::runtime

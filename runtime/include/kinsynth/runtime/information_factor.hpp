@@ -24,9 +24,11 @@ namespace detail {
 // neither overflows nor underflows for any finite entries.
 template <GeneratedKinematics K>
 void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int rows, ParameterMatrix<K>& R) {
+  constexpr int p = K::parameter_count;
   for (int i = 0; i < rows; ++i) {
-    ws.factor_row = ws.J_batch.row(i);
-    kernels::givens_fold_row(R.data(), K::parameter_count, ws.factor_row.data());
+    const double* row = ws.J_batch.data() + i * p;  // row-major, or a single column
+    std::copy(row, row + p, ws.factor_row.data());
+    kernels::givens_fold_row(R.data(), p, ws.factor_row.data());
   }
 }
 
@@ -38,14 +40,16 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
                              IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R, bool with_prediction,
                              RootWeight&& root_weight) {
   constexpr int m = K::measurement_size;
-  R.setZero();
+  std::fill(R.data(), R.data() + R.size(), 0.0);
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
     measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction);
     for (int k = 0; k < filled; ++k) {
       const double root = root_weight(start + k, k);
-      if (root != 1.0) ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(k) * m) *= root;
+      if (root == 1.0) continue;
+      double* rows = ws.J_batch.data() + k * m * K::parameter_count;
+      for (int e = 0; e < m * K::parameter_count; ++e) rows[e] *= root;
     }
     fold_rows_into_factor<K>(ws, filled * m, R);
   }

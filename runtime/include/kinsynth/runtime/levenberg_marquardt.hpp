@@ -133,6 +133,8 @@ template <class Problem>
 IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double, Problem::parameters, 1>& x,
                                           SolverWorkspace<Problem::parameters>& ws,
                                           const IdentificationOptions& options = {}) {
+  using Matrix = typename SolverWorkspace<Problem::parameters>::Matrix;
+  using Vector = typename SolverWorkspace<Problem::parameters>::Vector;
   IdentificationSummary s;
   s.measurements = problem.measurement_count();
   const Eigen::Index p = problem.parameter_count();
@@ -162,7 +164,10 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
   double cost = detail::evaluate(problem, x, options.loss, &ws.JtJ, &ws.Jtr, &weighted_squares);
   s.evaluations = 1;
   s.initial_cost = cost;
-  if (!std::isfinite(cost) || !ws.JtJ.allFinite() || !ws.Jtr.allFinite()) {
+  const auto finite_system = [](const Matrix& JtJ, const Vector& Jtr) {
+    return kernels::all_finite(JtJ.data(), JtJ.size()) && kernels::all_finite(Jtr.data(), Jtr.size());
+  };
+  if (!std::isfinite(cost) || !finite_system(ws.JtJ, ws.Jtr)) {
     // Finite data whose residual is not: values so large that their squares
     // overflow (1e308), or a start at which the model is undefined.
     s.reason = StopReason::InvalidInput;
@@ -200,10 +205,14 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       // Marquardt's scaling by diag(J^T J) makes the damping independent of
       // the parameters' units; the floor keeps a parameter the measurements
       // do not see (a zero column) from making the system singular.
-      const double floor = 1e-12 * std::max(ws.JtJ.diagonal().maxCoeff(), 1e-300);
-      ws.damping_scale = ws.JtJ.diagonal().cwiseMax(floor);
+      double largest = 1e-300;
+      for (Eigen::Index i = 0; i < p; ++i) largest = std::max(largest, ws.JtJ(i, i));
+      const double floor = 1e-12 * largest;
       ws.damped = ws.JtJ;
-      ws.damped.diagonal() += mu * ws.damping_scale;
+      for (Eigen::Index i = 0; i < p; ++i) {
+        ws.damping_scale[i] = std::max(ws.JtJ(i, i), floor);
+        ws.damped(i, i) += mu * ws.damping_scale[i];
+      }
       // Positive definite in exact arithmetic; a factorisation that fails in
       // rounding (mu underflowing against a rank defect) counts as a
       // rejected step, which raises mu.
@@ -219,24 +228,25 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       }
       ws.step = ws.gauss_newton_step;
     }
-    if (solved && !ws.step.allFinite()) {
+    if (solved && !kernels::all_finite(ws.step.data(), p)) {
       s.reason = damped ? StopReason::NoDescent : StopReason::SingularNormalEquations;
       break;
     }
     double trial_cost = std::numeric_limits<double>::infinity();
     if (solved) {
-      ws.trial = x + ws.step;
+      for (Eigen::Index i = 0; i < p; ++i) ws.trial[i] = x[i] + ws.step[i];
       problem.normalize(ws.trial);
       trial_cost =
           detail::evaluate(problem, ws.trial, options.loss, &ws.trial_JtJ, &ws.trial_Jtr, &trial_weighted_squares);
       ++s.evaluations;
     }
-    const bool finite = solved && std::isfinite(trial_cost) && ws.trial_JtJ.allFinite() && ws.trial_Jtr.allFinite();
+    const bool finite = solved && std::isfinite(trial_cost) && finite_system(ws.trial_JtJ, ws.trial_Jtr);
     if (finite && trial_cost < cost) {
       // Gain ratio: actual over predicted decrease of the linearised cost,
       // dPi^T (mu D dPi + J^T r); it steers the damping (Nielsen's rule).
-      const double predicted = damped ? ws.step.dot(mu * ws.damping_scale.cwiseProduct(ws.step) + ws.Jtr)
-                                      : ws.step.dot(ws.Jtr);
+      double predicted = 0.0;
+      for (Eigen::Index i = 0; i < p; ++i)
+        predicted += ws.step[i] * ((damped ? mu * ws.damping_scale[i] * ws.step[i] : 0.0) + ws.Jtr[i]);
       const double rho = predicted > 0 ? (cost - trial_cost) / predicted : 1.0;
       stalled = cost - trial_cost <= options.cost_tolerance * cost;
       x = ws.trial;

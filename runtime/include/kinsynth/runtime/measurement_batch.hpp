@@ -19,7 +19,8 @@ void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index s
                       bool with_prediction) {
   const double* joints = q.col(start).data();
   if (q.outerStride() != K::dof) {
-    ws.q_batch.leftCols(count) = q.middleCols(start, count);
+    for (int k = 0; k < count; ++k)
+      for (int j = 0; j < K::dof; ++j) ws.q_batch(j, k) = q(j, start + k);
     joints = ws.q_batch.data();
   }
   measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr, ws.J_batch.data());
@@ -30,10 +31,15 @@ void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index s
 template <GeneratedKinematics K>
 double batch_residual(const Eigen::Ref<const MeasurementSamples<K>>& g_measured, Eigen::Index i, int k,
                       IdentificationWorkspace<K>& ws) {
-  ws.measured = g_measured.col(i);
-  ws.predicted = ws.predicted_batch.col(k);
+  constexpr int m = K::measurement_size;
+  for (int r = 0; r < m; ++r) {
+    ws.measured[r] = g_measured(r, i);
+    ws.predicted[r] = ws.predicted_batch(r, k);
+  }
   measurement_residual(ws.measured, ws.predicted, ws.residual);
-  return ws.residual.squaredNorm();
+  double squares = 0.0;
+  for (int r = 0; r < m; ++r) squares += ws.residual[r] * ws.residual[r];
+  return squares;
 }
 
 }  // namespace kinsynth::runtime::detail

@@ -17,7 +17,7 @@ void measurement_residual(const Eigen::Matrix<double, MeasurementSize, 1>& measu
                           const Eigen::Matrix<double, MeasurementSize, 1>& predicted,
                           Eigen::Matrix<double, MeasurementSize, 1>& residual) {
   static_assert(MeasurementSize == 3 || MeasurementSize == 6, "position (3) or pose (6) measurements");
-  residual.template head<3>() = measured.template head<3>() - predicted.template head<3>();
+  for (int k = 0; k < 3; ++k) residual[k] = measured[k] - predicted[k];
   if constexpr (MeasurementSize == 6) {
     const Eigen::Matrix3d R_measured = so3::exp(measured.template tail<3>());
     const Eigen::Matrix3d R_predicted = so3::exp(predicted.template tail<3>());

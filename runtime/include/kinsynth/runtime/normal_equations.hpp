@@ -60,9 +60,10 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
                                  double* weighted_squares = nullptr) {
   constexpr int m = K::measurement_size;
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
+  constexpr int p = K::parameter_count;
   if (with_jacobian) {
-    JtJ->setZero();
-    Jtr->setZero();
+    std::fill(JtJ->data(), JtJ->data() + p * p, 0.0);
+    std::fill(Jtr->data(), Jtr->data() + p, 0.0);
   }
   const auto prepared = PreparedParameters<K>::make(params.data());
   double cost = 0.0, weighted = 0.0;
@@ -75,16 +76,18 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
       cost += value.rho;
       weighted += value.weight * squared_norm;
       if (!with_jacobian) continue;
-      ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(k) * m) = ws.residual;
+      // Measurement k's rows: m residuals, m p Jacobian entries (row-major).
+      const double root_weight = loss.is_squared() ? 1.0 : std::sqrt(value.weight);
+      double* residual = ws.residual_batch.data() + k * m;
+      for (int r = 0; r < m; ++r) residual[r] = root_weight * ws.residual[r];
       if (!loss.is_squared()) {
-        const double root_weight = std::sqrt(value.weight);
-        ws.residual_batch.template segment<m>(static_cast<Eigen::Index>(k) * m) *= root_weight;
-        ws.J_batch.template middleRows<m>(static_cast<Eigen::Index>(k) * m) *= root_weight;
+        double* rows = ws.J_batch.data() + k * m * p;
+        for (int e = 0; e < m * p; ++e) rows[e] *= root_weight;
       }
     }
     if (with_jacobian) detail::fold_batch(ws, filled, *JtJ, Jtr);
   }
-  if (with_jacobian) *JtJ = JtJ->template selfadjointView<Eigen::Lower>();
+  if (with_jacobian) kernels::mirror_lower(JtJ->data(), p);
   if (weighted_squares) *weighted_squares = weighted;
   return cost;
 }
@@ -93,14 +96,14 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
 template <GeneratedKinematics K>
 void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
-  JtJ.setZero();
+  std::fill(JtJ.data(), JtJ.data() + JtJ.size(), 0.0);
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
     detail::measure_batch_of<K>(q, start, filled, prepared, ws, false);
     detail::fold_batch<K>(ws, filled, JtJ, nullptr);
   }
-  JtJ = JtJ.template selfadjointView<Eigen::Lower>();
+  kernels::mirror_lower(JtJ.data(), K::parameter_count);
 }
 
 }  // namespace kinsynth::runtime
