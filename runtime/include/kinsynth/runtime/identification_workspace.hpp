@@ -19,10 +19,9 @@ struct IdentificationWorkspace {
   // stored the same either way, and Eigen only accepts it column-major.
   static constexpr int jacobian_storage = parameter_count == 1 ? Eigen::ColMajor : Eigen::RowMajor;
 
-  // Measurements are folded into J^T J `batch` at a time: one rank-24
-  // update runs 2.3 times faster per measurement than eight rank-3 updates
-  // (measured on the 25 parameters of the PUMA-560 position model). It is
-  // also the block the generated batch functions vectorise over.
+  // Measurements are evaluated and folded into J^T J `batch` at a time
+  // (normal_equations.hpp, four rows of J per pass over J^T J): the block
+  // the generated batch functions vectorise over.
   static constexpr int batch = 8;
   static constexpr int batch_rows = batch * measurement_size;
 
