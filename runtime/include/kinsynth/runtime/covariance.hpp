@@ -61,6 +61,7 @@ RankVerdict covariance_from_scaled_factor(Eigen::Index n, int zero_columns, doub
   RankVerdict v;
   v.parameters = static_cast<int>(n);
   v.zero_columns = zero_columns;
+  if (cov.rows() != n || cov.cols() != n) cov.resize(n, n);  // Dynamic only
   if (n == 0 || !ws.svd.compute(ws.scaled)) return v;
   const auto& s = ws.svd.singular_values();
   v.rank = RankRule::rank(s, n - v.zero_columns);
@@ -83,6 +84,7 @@ template <int N>
 RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double sigma, CovarianceWorkspace<N>& ws,
                                    Eigen::Matrix<double, N, N>& cov) {
   const Eigen::Index n = R.cols();
+  if (ws.column_scale.size() != n) ws.resize(n);  // Dynamic only; sizes once
   int zero_columns = 0;
   // Column norms of R equal those of J_a: Q is orthogonal.
   double largest = 0.0;
@@ -136,6 +138,7 @@ bool covariance_from_information(const Eigen::Matrix<double, N, N>& A, double ro
                                  CovarianceWorkspace<N>& ws, Eigen::Matrix<double, N, N>& cov, RankVerdict& verdict) {
   const Eigen::Index n = A.cols();
   if (n == 0) return false;
+  if (ws.column_scale.size() != n) ws.resize(n);  // Dynamic only; sizes once
   double largest = 0.0;
   for (Eigen::Index c = 0; c < n; ++c) largest = std::max(largest, A(c, c));
   for (Eigen::Index c = 0; c < n; ++c) {

@@ -30,6 +30,7 @@ class JacobiSvd {
 
   // False when the input is not finite (nothing then is meaningful).
   bool compute(const Matrix& A) {
+    if (descending_.size() != A.cols()) resize(A.cols());  // Dynamic only; sizes once
     G_ = A;
     return kernels::jacobi_singular_values(G_.data(), A.cols(), squared_norms_.data(), descending_.data());
   }

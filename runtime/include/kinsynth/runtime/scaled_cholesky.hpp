@@ -36,6 +36,7 @@ class ScaledCholesky {
   // is not positive definite to working precision: a diagonal entry that is
   // not positive and finite, or a pivot that is not.
   bool compute(const Matrix& A) {
+    if (scale_.size() != A.rows()) resize(A.rows());  // Dynamic only; sizes once
     positive_ = kernels::scaled_cholesky(A.data(), A.rows(), L_.data(), scale_.data(), smallest_pivot_, largest_pivot_);
     return positive_;
   }
