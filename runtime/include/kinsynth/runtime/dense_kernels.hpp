@@ -14,6 +14,17 @@
 
 #include <Eigen/Core>
 
+namespace kinsynth::runtime {
+
+// The normal-equation matrix and the vectors of an N-parameter problem
+// (N may be Eigen::Dynamic), as the factorisations below take them.
+template <int N>
+using SquareMatrix = Eigen::Matrix<double, N, N>;
+template <int N>
+using ParameterVector = Eigen::Matrix<double, N, 1>;
+
+}  // namespace kinsynth::runtime
+
 namespace kinsynth::runtime::kernels {
 
 using Index = Eigen::Index;

@@ -18,9 +18,6 @@ namespace kinsynth::runtime {
 template <int N>
 class JacobiSvd {
  public:
-  using Matrix = Eigen::Matrix<double, N, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
-
   // Sizes the storage for n x n; needed only when N is Dynamic.
   void resize(Eigen::Index n) {
     G_.setZero(n, n);
@@ -29,18 +26,18 @@ class JacobiSvd {
   }
 
   // False when the input is not finite (nothing then is meaningful).
-  bool compute(const Matrix& A) {
+  bool compute(const SquareMatrix<N>& A) {
     if (descending_.size() != A.cols()) resize(A.cols());  // Dynamic only; sizes once
     G_ = A;
     return kernels::jacobi_singular_values(G_.data(), A.cols(), squared_norms_.data(), descending_.data());
   }
 
   // The singular values, largest first.
-  const Vector& singular_values() const { return descending_; }
+  const ParameterVector<N>& singular_values() const { return descending_; }
 
  private:
-  Matrix G_;
-  Vector squared_norms_, descending_;
+  SquareMatrix<N> G_;
+  ParameterVector<N> squared_norms_, descending_;
 };
 
 }  // namespace kinsynth::runtime

@@ -50,8 +50,8 @@ namespace kinsynth::runtime {
 
 template <int N>
 struct SolverWorkspace {
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
+  using Vector = ParameterVector<N>;
+  using Matrix = SquareMatrix<N>;
   Matrix JtJ, trial_JtJ, damped, R, covariance;
   Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale, unit;
   ScaledCholesky<N> solver;

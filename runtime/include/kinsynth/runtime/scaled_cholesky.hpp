@@ -23,8 +23,14 @@ namespace kinsynth::runtime {
 template <int N>
 class ScaledCholesky {
  public:
-  using Matrix = Eigen::Matrix<double, N, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
+  // Factorises the symmetric A (its lower triangle is read). False when A
+  // is not positive definite to working precision: a diagonal entry that is
+  // not positive and finite, or a pivot that is not.
+  bool compute(const SquareMatrix<N>& A) {
+    if (scale_.size() != A.rows()) resize(A.rows());  // Dynamic only; sizes once
+    positive_ = kernels::scaled_cholesky(A.data(), A.rows(), L_.data(), scale_.data(), smallest_pivot_, largest_pivot_);
+    return positive_;
+  }
 
   // Sizes the storage for n parameters; needed only when N is Dynamic.
   void resize(Eigen::Index n) {
@@ -32,22 +38,15 @@ class ScaledCholesky {
     scale_.setZero(n);
   }
 
-  // Factorises the symmetric A (its lower triangle is read). False when A
-  // is not positive definite to working precision: a diagonal entry that is
-  // not positive and finite, or a pivot that is not.
-  bool compute(const Matrix& A) {
-    if (scale_.size() != A.rows()) resize(A.rows());  // Dynamic only; sizes once
-    positive_ = kernels::scaled_cholesky(A.data(), A.rows(), L_.data(), scale_.data(), smallest_pivot_, largest_pivot_);
-    return positive_;
-  }
-
   // b := A^-1 b = D L^-T L^-1 D b. Only after a successful compute.
-  void solve_in_place(Vector& b) const { kernels::scaled_cholesky_solve(L_.data(), scale_.data(), b.size(), b.data()); }
+  void solve_in_place(ParameterVector<N>& b) const {
+    kernels::scaled_cholesky_solve(L_.data(), scale_.data(), b.size(), b.data());
+  }
 
   // (A^-1)_ii = D_i^2 (S^-1)_ii = D_i^2 |L^-1 e_i|^2: one forward
   // substitution from row i on ((n - i)^2 / 2 multiply-adds), `work` its
   // scratch. Only after a successful compute.
-  double inverse_diagonal(Eigen::Index i, Vector& work) const {
+  double inverse_diagonal(Eigen::Index i, ParameterVector<N>& work) const {
     return scale_[i] * scale_[i] * kernels::inverse_column_squares(L_.data(), scale_.size(), i, work.data());
   }
 
@@ -56,12 +55,12 @@ class ScaledCholesky {
   double smallest_pivot() const { return smallest_pivot_; }
   double largest_pivot() const { return largest_pivot_; }
   // L (lower triangle; the strict upper triangle is unspecified) and D.
-  const Matrix& factor() const { return L_; }
-  const Vector& scale() const { return scale_; }
+  const SquareMatrix<N>& factor() const { return L_; }
+  const ParameterVector<N>& scale() const { return scale_; }
 
  private:
-  Matrix L_;
-  Vector scale_;
+  SquareMatrix<N> L_;
+  ParameterVector<N> scale_;
   double smallest_pivot_ = 0.0, largest_pivot_ = 0.0;
   bool positive_ = false;
 };
