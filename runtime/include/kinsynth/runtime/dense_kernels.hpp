@@ -21,7 +21,7 @@ namespace kinsynth::runtime {
 template <int N>
 using SquareMatrix = Eigen::Matrix<double, N, N>;
 template <int N>
-using ParameterVector = Eigen::Matrix<double, N, 1>;
+using SizedVector = Eigen::Matrix<double, N, 1>;
 
 }  // namespace kinsynth::runtime
 

@@ -33,11 +33,11 @@ class JacobiSvd {
   }
 
   // The singular values, largest first.
-  const ParameterVector<N>& singular_values() const { return descending_; }
+  const SizedVector<N>& singular_values() const { return descending_; }
 
  private:
   SquareMatrix<N> G_;
-  ParameterVector<N> squared_norms_, descending_;
+  SizedVector<N> squared_norms_, descending_;
 };
 
 }  // namespace kinsynth::runtime

@@ -50,7 +50,7 @@ namespace kinsynth::runtime {
 
 template <int N>
 struct SolverWorkspace {
-  using Vector = ParameterVector<N>;
+  using Vector = SizedVector<N>;
   using Matrix = SquareMatrix<N>;
   Matrix JtJ, trial_JtJ, damped, R, covariance;
   Vector Jtr, trial_Jtr, step, gauss_newton_step, trial, damping_scale, unit;

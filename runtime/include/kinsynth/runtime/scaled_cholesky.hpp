@@ -39,14 +39,14 @@ class ScaledCholesky {
   }
 
   // b := A^-1 b = D L^-T L^-1 D b. Only after a successful compute.
-  void solve_in_place(ParameterVector<N>& b) const {
+  void solve_in_place(SizedVector<N>& b) const {
     kernels::scaled_cholesky_solve(L_.data(), scale_.data(), b.size(), b.data());
   }
 
   // (A^-1)_ii = D_i^2 (S^-1)_ii = D_i^2 |L^-1 e_i|^2: one forward
   // substitution from row i on ((n - i)^2 / 2 multiply-adds), `work` its
   // scratch. Only after a successful compute.
-  double inverse_diagonal(Eigen::Index i, ParameterVector<N>& work) const {
+  double inverse_diagonal(Eigen::Index i, SizedVector<N>& work) const {
     return scale_[i] * scale_[i] * kernels::inverse_column_squares(L_.data(), scale_.size(), i, work.data());
   }
 
@@ -56,11 +56,11 @@ class ScaledCholesky {
   double largest_pivot() const { return largest_pivot_; }
   // L (lower triangle; the strict upper triangle is unspecified) and D.
   const SquareMatrix<N>& factor() const { return L_; }
-  const ParameterVector<N>& scale() const { return scale_; }
+  const SizedVector<N>& scale() const { return scale_; }
 
  private:
   SquareMatrix<N> L_;
-  ParameterVector<N> scale_;
+  SizedVector<N> scale_;
   double smallest_pivot_ = 0.0, largest_pivot_ = 0.0;
   bool positive_ = false;
 };
