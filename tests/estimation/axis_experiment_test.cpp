@@ -33,39 +33,12 @@ TEST_CASE("the axis experiment identifies a model that matches the true arm") {
   CHECK(e.model.joints[2].variable == "q3");
 }
 
-TEST_CASE("with noisy measurements the identified model is accurate to the noise level") {
-  const Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
-  std::mt19937_64 rng(22);
-  const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
-  const Observations obs = simulate_observations(nominal, Measurement::Position, axis_experiment_plan(nominal, 12), truth, 1e-5, rng);
-  const AxisExperiment e = identify_axes(nominal, obs);
-  const Eigen::MatrixXd check = random_configurations(nominal, 20, rng);
-  double worst = 0;
-  for (Eigen::Index i = 0; i < check.cols(); ++i) {
-    const Eigen::Vector3d expected = forward_kinematics(nominal, check.col(i), truth) * nominal.tool_point_or_origin();
-    const Eigen::Vector3d got =
-        forward_kinematics(e.model, check.col(i), e.model.nominal_parameters()) * e.model.tool_point_or_origin();
-    worst = std::max(worst, (got - expected).norm());
-  }
-  // 10 um noise, axis errors ~ sigma / (r sqrt(m)) with radii down to a few
-  // centimetres near the wrist, amplified by the lever arms of an arm about
-  // 1 m long and summed over six axes: under a millimetre, below the 2 mm /
-  // 2 mrad errors of the true geometry. The worst error over the check
-  // configurations varies with the draws by a factor of ten (34 seeds:
-  // from 0.06 to 0.99 mm, median 0.27 mm), so one run is held to the
-  // millimetre, not to a typical value.
-  CHECK(worst < 1e-3);
-}
-
 namespace {
 
 // The worst tool-point error over 20 random configurations of the model the
-// axis experiment identifies from measurements with this noise, for a
-// PUMA-560 whose tool point is off the last axis.
-double worst_axis_model_error(double noise, std::uint64_t seed) {
-  Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
-  // Off axis 6, so that its circle is centimetres wide whatever the draws.
-  nominal.tool_point = Eigen::Vector3d(0.04, 0.02, 0.1);
+// axis experiment identifies from measurements with this noise, the true
+// arm `nominal` with its geometry off by up to 2 mm / 2 mrad.
+double worst_axis_model_error(const Model& nominal, double noise, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
   const Observations obs = simulate_observations(nominal, Measurement::Position, axis_experiment_plan(nominal, 12), truth, noise, rng);
@@ -88,6 +61,20 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+TEST_CASE("with noisy measurements the identified model is accurate to the noise level") {
+  const Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
+  const double worst = worst_axis_model_error(nominal, 1e-5, 22);
+  // 10 um noise, axis errors ~ sigma / (r sqrt(m)) with radii down to a few
+  // centimetres near the wrist, amplified by the lever arms of an arm about
+  // 1 m long and summed over six axes: under a millimetre, below the 2 mm /
+  // 2 mrad errors of the true geometry. The worst error over the check
+  // configurations varies with the draws by a factor of ten (34 seeds:
+  // from 0.06 to 0.99 mm, median 0.27 mm), so one run is held to the
+  // millimetre, not to a typical value.
+  CHECK(worst < 1e-3);
+}
+
+
 TEST_CASE("over many draws the axis model's error is typically a tenth of a millimetre and linear in the noise") {
   // One run varies by a factor of ten with the draws; the median over 15
   // seeds does not. Axis errors ~ sigma / (r sqrt(m)), r >= 4 cm here, times
@@ -96,10 +83,13 @@ TEST_CASE("over many draws the axis model's error is typically a tenth of a mill
   // the noise, and each seed draws the same standard normals at both noise
   // levels, so a tenth of the noise gives a tenth of the error up to
   // second-order terms (noise / radius ~ 1e-4): within 10 %.
+  Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
+  // Off axis 6, so that its circle is centimetres wide whatever the draws.
+  nominal.tool_point = Eigen::Vector3d(0.04, 0.02, 0.1);
   std::vector<double> at_10um, at_1um;
   for (std::uint64_t seed = 100; seed < 115; ++seed) {
-    at_10um.push_back(worst_axis_model_error(1e-5, seed));
-    at_1um.push_back(worst_axis_model_error(1e-6, seed));
+    at_10um.push_back(worst_axis_model_error(nominal, 1e-5, seed));
+    at_1um.push_back(worst_axis_model_error(nominal, 1e-6, seed));
   }
   const double typical = median(at_10um);
   INFO("median worst error: " << typical << " m at 10 um noise, " << median(at_1um) << " m at 1 um");
