@@ -12,7 +12,14 @@ int main(int argc, char** argv) {
   CLI::App app{"kinsynth: analyse, synthesise and generate code for kinematic calibration models"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("kinsynth ") + kinsynth::cli::version);
-  kinsynth::cli::register_commands(app);
+  try {
+    kinsynth::cli::register_commands(app);
+  } catch (const kinsynth::Error& e) {
+    // Only a command-line specification that disagrees with the commands'
+    // code (an InternalError) gets here.
+    std::cerr << e.diagnostic() << "\n";
+    return e.exit_status();
+  }
   // CLI11 would answer an unknown command with "a subcommand is required";
   // name the word that was not understood instead.
   if (argc > 1 && argv[1][0] != '-') {
