@@ -15,6 +15,19 @@ option(KINSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_T
 option(KINSYNTH_WERROR "Treat warnings in kinsynth's own code as errors" OFF)
 option(KINSYNTH_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; see .ci/fuzz)" OFF)
 
+# The instruction set to compile for, as a controller build chooses it
+# (x86-64-v3, native, ...); empty: the compiler's default target. Debian's
+# KDL and Ceres, which the benchmarks link and which take Eigen objects in
+# their interfaces, are built for the default target with Eigen's 16-byte
+# alignment; this build keeps that alignment so that the objects pass
+# between them unchanged (with AVX's default of 32 bytes, bench_puma560
+# crashed).
+set(KINSYNTH_ARCH "" CACHE STRING "-march to compile for (e.g. x86-64-v3 or native; empty: the compiler's default)")
+if(KINSYNTH_ARCH)
+  add_compile_options("-march=${KINSYNTH_ARCH}")
+  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16)
+endif()
+
 # ccache when it is installed, unless switched off or the user chose a
 # compiler launcher of their own (CMAKE_CXX_COMPILER_LAUNCHER, as a variable
 # or in the environment), which is always respected.

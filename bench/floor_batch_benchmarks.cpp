@@ -1,7 +1,9 @@
-// The batch counterpart of floor_benchmarks.cpp: the polynomial sincos of
-// the batch code (support::sincos) and multiplications and additions, both
-// over arrays of poses as the batch code lays them out, so the compiler
-// vectorises them as it vectorises that code.
+// The joints' sines and cosines as the generated code takes them, and the
+// batch code's multiplications and additions: the polynomial over one
+// pose's joint angles (support::sincos_all, the single-pose code's loop),
+// the polynomial over arrays of poses and multiply-add chains across poses
+// (the batch code's), all compiled as that code is, so that the compiler
+// vectorises them as it vectorises the generated code.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -12,6 +14,25 @@
 
 namespace kinsynth::bench {
 namespace {
+
+// One pose's six joint angles per iteration, taken in turn from the
+// configuration pool, so the arguments are those the generated code sees.
+void BM_Floor_SinCos(benchmark::State& state) {
+  const std::vector<double> angles = packed_configurations();
+  constexpr std::size_t joints = 6;
+  std::size_t offset = 0;
+  for (auto _ : state) {
+    double x[joints], s[joints], c[joints];
+    for (std::size_t j = 0; j < joints; ++j) x[j] = angles[offset + j];
+    support::sincos_all(x, s, c);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+    benchmark::ClobberMemory();
+    offset = (offset + joints) % angles.size();
+  }
+  state.counters["operations"] = joints;
+}
+BENCHMARK(BM_Floor_SinCos);
 
 void BM_Floor_BatchSinCos(benchmark::State& state) {
   std::vector<double> angles;

@@ -1,10 +1,10 @@
-// The cost of the two things a kinematic evaluation cannot avoid, measured
-// on this machine in the same run: one joint's sine and cosine (a library
-// call, as in the single-pose code) and one floating-point operation
-// (multiplication or addition) at full throughput. A function's floor is
-// its joints' sincos plus its counted flops at these costs. This file is
-// compiled without auto-vectorisation (CMakeLists.txt): it measures scalar
-// operations, those of one-pose code.
+// The scalar costs of one-pose code, measured on this machine in the same
+// run: one floating-point operation (multiplication or addition) at full
+// throughput, the flop unit of a single-pose function's floor, and, for
+// comparison, a joint's sine and cosine by library calls (what the
+// single-pose code's polynomial loop, timed in floor_batch_benchmarks.cpp,
+// replaces). This file is compiled without auto-vectorisation
+// (CMakeLists.txt): it measures scalar operations.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -16,19 +16,10 @@
 namespace kinsynth::bench {
 namespace {
 
-// Joint angles of the configuration pool, so the arguments are those the
-// generated code sees.
-std::vector<double> joint_angles() {
-  std::vector<double> angles;
-  for (const Eigen::VectorXd& q : puma560_dh_inputs().configurations)
-    angles.insert(angles.end(), q.data(), q.data() + q.size());
-  return angles;
-}
-
-// sin and cos of one argument, as the generated code writes them (the
-// compiler may fuse them into one sincos call, as it may there).
-void BM_Floor_SinCos(benchmark::State& state) {
-  const std::vector<double> angles = joint_angles();
+// sin and cos of one argument by the library (the compiler may fuse them
+// into one sincos call).
+void BM_Floor_LibrarySinCos(benchmark::State& state) {
+  const std::vector<double> angles = packed_configurations();  // the arguments the generated code sees
   constexpr std::size_t per_iteration = 6;
   std::size_t offset = 0;
   for (auto _ : state) {
@@ -44,7 +35,7 @@ void BM_Floor_SinCos(benchmark::State& state) {
   }
   state.counters["operations"] = per_iteration;
 }
-BENCHMARK(BM_Floor_SinCos);
+BENCHMARK(BM_Floor_LibrarySinCos);
 
 // Twelve independent multiply-add chains: enough in flight to cover the
 // latency of both operations, so the time is the throughput of scalar

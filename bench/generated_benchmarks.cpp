@@ -112,14 +112,6 @@ void BM_GeneratedNominal_PoseAndJointJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_GeneratedNominal_PoseAndJointJacobian);
 
-// The configuration pool as one contiguous q array (pose i at i * dof), the
-// layout of the batch entry points.
-std::vector<double> packed_configurations() {
-  std::vector<double> packed;
-  for (const JointArray& q : generated_configurations()) packed.insert(packed.end(), q.begin(), q.end());
-  return packed;
-}
-
 // One call evaluates the whole pool; the "poses" counter lets the ratio
 // report divide the time of a call into the time of a pose.
 void BM_Generated_PoseAndJointJacobianBatch(benchmark::State& state) {

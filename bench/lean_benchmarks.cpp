@@ -5,6 +5,7 @@
 // once, outside the timed loop, as the generated code's prepared calls are.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -16,15 +17,6 @@ namespace kinsynth::bench {
 namespace {
 
 constexpr int dof = 6;
-
-// The pool as one contiguous array (pose i at i * dof), so that the chain
-// reads plain doubles like the generated code.
-std::vector<double> packed_configurations() {
-  std::vector<double> packed;
-  for (const Eigen::VectorXd& q : puma560_dh_inputs().configurations)
-    packed.insert(packed.end(), q.data(), q.data() + q.size());
-  return packed;
-}
 
 void BM_Lean_ForwardKinematics(benchmark::State& state) {
   const Puma560Inputs& in = puma560_dh_inputs();
@@ -127,12 +119,19 @@ PoseAndJointJacobian lean_pose_and_jacobian(const Eigen::VectorXd& q) {
   std::array<double, 3> position{}, fk_position{};
   std::array<double, 6 * dof> J{};
   lean::dh_pose_and_joint_jacobian(chain, q.data(), rotation.data(), position.data(), J.data());
-  // The forward kinematics alone must give the same pose; a difference
-  // shows as a wrong position in the comparison.
+  // The forward kinematics alone must give the same pose to rounding (the
+  // two may contract different products into fused multiply-adds); a
+  // difference shows as a wrong position in the comparison.
   lean::dh_forward_kinematics(chain, q.data(), fk_rotation.data(), fk_position.data());
   PoseAndJointJacobian out;
   out.position = Eigen::Map<const Eigen::Vector3d>(position.data());
-  if (fk_position != position || fk_rotation != rotation) out.position += Eigen::Vector3d::Ones();
+  const double pose_difference =
+      std::max((Eigen::Map<const Eigen::Vector3d>(fk_position.data()) - out.position).cwiseAbs().maxCoeff(),
+               (Eigen::Map<const Eigen::Matrix<double, 9, 1>>(fk_rotation.data()) -
+                Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation.data()))
+                   .cwiseAbs()
+                   .maxCoeff());
+  if (pose_difference > 1e-14) out.position += Eigen::Vector3d::Ones();
   out.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
   out.joint_jacobian = Eigen::Map<const Eigen::Matrix<double, 6, dof, Eigen::RowMajor>>(J.data());
   return out;

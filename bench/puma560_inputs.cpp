@@ -45,4 +45,11 @@ const Puma560Inputs& puma560_reduced_inputs() {
   return inputs;
 }
 
+std::vector<double> packed_configurations() {
+  std::vector<double> packed;
+  for (const Eigen::VectorXd& q : puma560_dh_inputs().configurations)
+    packed.insert(packed.end(), q.data(), q.data() + q.size());
+  return packed;
+}
+
 }  // namespace kinsynth::bench

@@ -27,6 +27,10 @@ const Puma560Inputs& puma560_dh_inputs();
 // identifiable parameters): for the identification Jacobian.
 const Puma560Inputs& puma560_reduced_inputs();
 
+// The DH inputs' configuration pool as one contiguous array (pose i at
+// i * dof), the layout of the batch entry points.
+std::vector<double> packed_configurations();
+
 // Cycles through the configurations; the pool is a power of two.
 inline constexpr std::size_t configuration_count = 256;
 inline std::size_t next_configuration(std::size_t i) { return (i + 1) % configuration_count; }

@@ -398,37 +398,34 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         out[36][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
       }
     }
-    for (int k = 0; k < poses; ++k) {
-      const int pose = start + k;
-      if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-        if (rotation != nullptr) {
-          support::copy_rows(out, k, rotation_rows, rotation + pose * 9);
-        }
+    if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
+      if (rotation != nullptr) {
+        support::copy_rows(out, start, poses, rotation_rows, rotation, 9);
       }
-      if constexpr ((Outputs & support::pose) != 0u) {
-        if (position != nullptr) {
-          support::copy_rows(out, k, position_rows, position + pose * 3);
-        }
+    }
+    if constexpr ((Outputs & support::pose) != 0u) {
+      if (position != nullptr) {
+        support::copy_rows(out, start, poses, position_rows, position, 3);
       }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        if (flange != nullptr) {
-          support::copy_rows(out, k, flange_rows, flange + pose * 3);
-        }
+    }
+    if constexpr ((Outputs & support::flange) != 0u) {
+      if (flange != nullptr) {
+        support::copy_rows(out, start, poses, flange_rows, flange, 3);
       }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        if (J_pose_q != nullptr) {
-          support::copy_rows(out, k, J_pose_q_rows, J_pose_q + pose * 6 * dof);
-        }
+    }
+    if constexpr ((Outputs & support::joint_jacobian) != 0u) {
+      if (J_pose_q != nullptr) {
+        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof);
       }
-      if constexpr ((Outputs & support::measurement) != 0u) {
-        if (g != nullptr) {
-          support::copy_rows(out, k, g_rows, g + pose * measurement_size);
-        }
+    }
+    if constexpr ((Outputs & support::measurement) != 0u) {
+      if (g != nullptr) {
+        support::copy_rows(out, start, poses, g_rows, g, measurement_size);
       }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        if (J_g_params != nullptr) {
-          support::copy_rows(out, k, J_g_params_rows, J_g_params + pose * measurement_size * parameter_count);
-        }
+    }
+    if constexpr ((Outputs & support::identification) != 0u) {
+      if (J_g_params != nullptr) {
+        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count);
       }
     }
   }

@@ -499,25 +499,38 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       array.erase(array.size() - suffix.size());
     return array;
   };
-  std::string copy_body = "      const int pose = start + k;\n";
+  // Each output is copied row by row for the whole block (a row of out is
+  // contiguous; copying pose by pose instead would read every row at each
+  // pose, just after the vector stores that wrote it). A pose measurement's
+  // rotation vector is then computed pose by pose from the end frame.
+  std::string copy_body;
   for (unsigned block_mask : block_masks(blocks)) {
-    copy_body += "      if constexpr (" + mask_condition(block_mask) + ") {\n";
+    copy_body += "    if constexpr (" + mask_condition(block_mask) + ") {\n";
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       if (blocks[b].mask != block_mask || copies[b].empty()) continue;
       const OutputBlock& block = blocks[b].block;
       const std::string output = unsuffixed(copies[b].front().array);
-      copy_body += "        if (" + output + " != nullptr) {\n";
-      for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
+      copy_body += "      if (" + output + " != nullptr) {\n";
+      std::string per_pose;
       for (const Copy& c : copies[b]) {
         const std::string array = unsuffixed(c.array);
-        const std::string target = stride.count(array) ? array + " + pose * " + stride.at(array) : array;
-        copy_body += "          support::copy_rows(out, k, " + table_name(c.array) + ", " + target + ");\n";
+        if (stride.count(array))
+          copy_body += "        support::copy_rows(out, start, poses, " + table_name(c.array) + ", " + array + ", " +
+                       stride.at(array) + ");\n";
+        else  // a local array of pose k
+          per_pose += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + array + "[e] = out[" +
+                      table_name(c.array) + "[e]][k];\n";
       }
-      if (!block.lines_after.empty())  // the rotation vector of a pose measurement
-        copy_body += "          support::rotation_vector(end_rotation, g + pose * measurement_size + 3);\n";
-      copy_body += "        }\n";
+      if (!block.lines_after.empty()) {  // the rotation vector of a pose measurement
+        copy_body += "        for (int k = 0; k < poses; ++k) {\n";
+        for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
+        copy_body += per_pose;
+        copy_body += "          support::rotation_vector(end_rotation, g + (start + k) * measurement_size + 3);\n";
+        copy_body += "        }\n";
+      }
+      copy_body += "      }\n";
     }
-    copy_body += "      }\n";
+    copy_body += "    }\n";
   }
 
   // Arrays of 8, declared only when used.
@@ -552,7 +565,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   }
   text += "    // The outputs of all 8 poses.\n";
   text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";
-  text += "    for (int k = 0; k < poses; ++k) {\n" + copy_body + "    }\n  }\n";
+  text += copy_body + "  }\n";
   if (!reads(text, "q[")) text += "  (void)q;\n";
   if (!reads(text, "prep.")) text += "  (void)prep;\n";
   for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params", "flange"})

@@ -28,9 +28,9 @@ enum Output : unsigned {
 inline constexpr unsigned pose_outputs = pose | flange | measurement;
 
 // Operations of one evaluation as the generator counted them: sine and
-// cosine evaluations (library calls in single-pose code, the polynomial
-// below in batch code), multiplications, and additions (with subtractions
-// and negations).
+// cosine evaluations (for float and double, the polynomial below, in one
+// loop over a pose's joints or a block's), multiplications, and additions
+// (with subtractions and negations).
 struct OperationCount {
   int sin_cos;
   int multiplications;
@@ -149,10 +149,17 @@ struct PolynomialSinCos {
 };
 
 // Batch code keeps output value r of pose k of a block in out[r][k]; this
-// copies pose k's values of one output, element e from row rows[e].
+// copies one output of the block's poses, which are poses start .. start +
+// poses - 1 of the call: element e of block pose k, from row rows[e], to
+// output[(start + k) * stride + e]. Row by row, so that each row is read
+// once, contiguously.
 template <class T, int Block, int N>
-void copy_rows(const T (*out)[Block], int k, const int (&rows)[N], T* output) noexcept {
-  for (int e = 0; e < N; ++e) output[e] = out[rows[e]][k];
+void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int stride) noexcept {
+  for (int e = 0; e < N; ++e) {
+    const T* row = out[rows[e]];
+    T* column = output + start * stride + e;
+    for (int k = 0; k < poses; ++k) column[k * stride] = row[k];
+  }
 }
 
 // The rotation vector (axis times angle, angle in [0, pi]) of a row-major
