@@ -1,7 +1,8 @@
 // The runtime's own small dense factorisations against Eigen's (a second,
 // independent implementation): the Jacobi-scaled Cholesky of the normal
 // equations, the one-sided Jacobi SVD of the rank rule, and the choice
-// between the covariance from the normal equations and from J_a itself.
+// between the covariance from the normal equations and from J_a itself;
+// and the fold of J^T J against Eigen's product.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -124,6 +125,35 @@ TEST_CASE("the covariance from the normal equations is that of J_a's QR factor w
     CHECK_FALSE(runtime::covariance_from_information<P>(A, 3000.0, sigma, ws, from_information, fast));
     CHECK(runtime::covariance_from_factor<P>(qr_factor(J), sigma, ws, from_factor).zero_columns == 1);
   }
+}
+
+// The fold of J^T J against Eigen's product, for several sizes and row
+// counts (multiples of four, as the fold takes them): the lower triangle
+// gains J^T J (to rounding of sums taken in another order), the strict
+// upper triangle is left alone.
+void check_gram_lower(int rows, int p, std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor J = RowMajor::NullaryExpr(rows, p, [&] { return normal(rng); });
+  const Eigen::MatrixXd start = Eigen::MatrixXd::NullaryExpr(p, p, [&] { return normal(rng); });
+  Eigen::MatrixXd A = start;
+  runtime::kernels::add_gram_lower(J.data(), rows, p, A.data());
+  const Eigen::MatrixXd expected = start + J.transpose() * J;
+  for (int c = 0; c < p; ++c)
+    for (int i = 0; i < p; ++i) {
+      if (i >= c)
+        CHECK(std::abs(A(i, c) - expected(i, c)) <= 1e-13 * (1.0 + std::abs(expected(i, c))));
+      else
+        CHECK(A(i, c) == start(i, c));
+    }
+}
+
+TEST_CASE("the fold adds the lower triangle of J^T J and nothing else") {
+  std::mt19937 rng(11);
+  check_gram_lower(24, 12, rng);
+  check_gram_lower(4, 7, rng);
+  check_gram_lower(48, 25, rng);
+  check_gram_lower(8, 1, rng);
 }
 
 }  // namespace
