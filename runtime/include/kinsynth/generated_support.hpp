@@ -151,14 +151,31 @@ struct PolynomialSinCos {
 // Batch code keeps output value r of pose k of a block in out[r][k]; this
 // copies one output of the block's poses, which are poses start .. start +
 // poses - 1 of the call: element e of block pose k, from row rows[e], to
-// output[(start + k) * stride + e]. Row by row, so that each row is read
-// once, contiguously.
+// output[(start + k) * stride + e]. Each row is read contiguously, as the
+// vector stores that wrote it; in a full block, four rows at a time, so that
+// the compiler can write a pose's four consecutive elements with one store.
 template <class T, int Block, int N>
 void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int stride) noexcept {
-  for (int e = 0; e < N; ++e) {
+  T* first = output + start * stride;
+  int e = 0;
+  if (poses == Block) {
+    for (; e + 4 <= N; e += 4) {
+      const T* row0 = out[rows[e]];
+      const T* row1 = out[rows[e + 1]];
+      const T* row2 = out[rows[e + 2]];
+      const T* row3 = out[rows[e + 3]];
+      for (int k = 0; k < Block; ++k) {
+        T* pose = first + k * stride + e;
+        pose[0] = row0[k];
+        pose[1] = row1[k];
+        pose[2] = row2[k];
+        pose[3] = row3[k];
+      }
+    }
+  }
+  for (; e < N; ++e) {
     const T* row = out[rows[e]];
-    T* column = output + start * stride + e;
-    for (int k = 0; k < poses; ++k) column[k * stride] = row[k];
+    for (int k = 0; k < poses; ++k) first[k * stride + e] = row[k];
   }
 }
 
