@@ -553,10 +553,11 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 
 // The batch evaluation: the same outputs for `count` poses, in blocks of 8
 // poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses.
+// loops that the compiler vectorises across poses; the outputs laid out as
+// `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
-                    T* g, T* J_g_params) noexcept {
+                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int block = 8;
   // The rows of out that each output copies.
@@ -956,32 +957,32 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9);
+        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3);
+        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3);
+        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof);
+        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size);
+        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count);
+        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
       }
     }
   }
@@ -1079,49 +1080,56 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 }
 
 // Batch entry points (float and double): `count` poses in one call, all with
-// the same parameters. Pose i reads q + i * dof and writes each output at
-// i times its single-pose size (rotation 9, position 3, J_pose_q 6 * dof,
-// g measurement_size, J_g_params measurement_size * parameter_count);
-// nullptr skips an optional output as above.
+// the same parameters. Pose i reads q + i * dof and by default writes each
+// output at i times its single-pose size (rotation 9, position 3, J_pose_q
+// 6 * dof, g measurement_size, J_g_params measurement_size *
+// parameter_count); with support::element_major(leading), element e of
+// pose i goes to output[e * leading + i] instead. nullptr skips an optional
+// output as above.
 template <class T, class P>
-void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                              support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
-                                                   nullptr);
+                                                   nullptr, layout);
 }
 
 // flange_pose for `count` poses (rotation 9 and position 3 per pose).
 template <class T, class P>
-void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position) noexcept {
+void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
+                       support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
-                                                   nullptr);
+                                                   nullptr, layout);
 }
 
 template <class T, class P>
-void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q) noexcept {
+void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
+                          support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
-void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                                   T* J_pose_q) noexcept {
+void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position, T* J_pose_q,
+                                   support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr);
+  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
-void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params) noexcept {
+void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
+                   support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params);
+    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr);
+    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
+                                                     layout);
   }
 }
 

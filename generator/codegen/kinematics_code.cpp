@@ -486,7 +486,8 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       ops.trig_calls += 2;  // polynomial, not library, sin and cos
     }
   }
-  // Pose k of the block writes output X at X + (start + k) * stride.
+  // The number of elements per pose of each output, which lays it out
+  // (support::BatchLayout).
   const std::map<std::string, std::string> stride = {{"rotation", "9"},
                                                      {"position", "3"},
                                                      {"J_pose_q", "6 * dof"},
@@ -516,7 +517,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
         const std::string array = unsuffixed(c.array);
         if (stride.count(array))
           copy_body += "        support::copy_rows(out, start, poses, " + table_name(c.array) + ", " + array + ", " +
-                       stride.at(array) + ");\n";
+                       stride.at(array) + ", layout);\n";
         else  // a local array of pose k
           per_pose += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + array + "[e] = out[" +
                       table_name(c.array) + "[e]][k];\n";
@@ -525,7 +526,9 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
         copy_body += "        for (int k = 0; k < poses; ++k) {\n";
         for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
         copy_body += per_pose;
-        copy_body += "          support::rotation_vector(end_rotation, g + (start + k) * measurement_size + 3);\n";
+        copy_body += "          T w[3];\n";
+        copy_body += "          support::rotation_vector(end_rotation, w);\n";
+        copy_body += "          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];\n";
         copy_body += "        }\n";
       }
       copy_body += "      }\n";

@@ -281,6 +281,64 @@ TEST_CASE("batch entry points equal the single-pose functions") {
   check_batch_equals_single<float>(float_tolerance);
 }
 
+// Element by element (support::element_major), each output holds the same
+// values as pose by pose, element e of pose i at [e * leading + i]: the same
+// code computes them, so they are equal exactly. With leading > count, the
+// entries past the last pose are left as they were.
+TEST_CASE("batch outputs element by element are the pose-by-pose ones, transposed") {
+  const std::vector<Point> points = random_points();
+  const int count = 19, leading = 21;  // two full blocks and a partial one
+  std::vector<double> q;
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < gen::dof; ++j) q.push_back(points[static_cast<std::size_t>(i)].q[j]);
+  const double* params = points[0].free_params.data();
+  const int m = gen::measurement_size, p = gen::parameter_count, n = gen::dof;
+  const double untouched = -12345.0;
+  const auto check_transposed = [&](const std::vector<double>& by_pose, const std::vector<double>& by_element,
+                                    int elements) {
+    int wrong = 0;
+    for (int e = 0; e < elements; ++e) {
+      for (int i = 0; i < count; ++i)
+        if (by_element[static_cast<std::size_t>(e * leading + i)] != by_pose[static_cast<std::size_t>(i * elements + e)])
+          ++wrong;
+      for (int i = count; i < leading; ++i)
+        if (by_element[static_cast<std::size_t>(e * leading + i)] != untouched) ++wrong;
+    }
+    CHECK(wrong == 0);
+  };
+  const auto by_element = [&](int elements) { return std::vector<double>(elements * leading, untouched); };
+  const kinsynth::support::BatchLayout layout = kinsynth::support::element_major(leading);
+
+  std::vector<double> g(m * count), J(m * p * count), g_e = by_element(m), J_e = by_element(m * p);
+  gen::measure_batch(count, q.data(), params, g.data(), J.data());
+  gen::Kinematics::measure_batch(count, q.data(), params, g_e.data(), J_e.data(), layout);
+  check_transposed(g, g_e, m);
+  check_transposed(J, J_e, m * p);
+  std::vector<double> g_only_e = by_element(m);
+  gen::measure_batch(count, q.data(), params, g_only_e.data(), static_cast<double*>(nullptr), layout);
+  check_transposed(g, g_only_e, m);
+
+  std::vector<double> R(9 * count), pos(3 * count), J_q(6 * n * count);
+  std::vector<double> R_e = by_element(9), pos_e = by_element(3), J_q_e = by_element(6 * n);
+  gen::pose_and_joint_jacobian_batch(count, q.data(), params, R.data(), pos.data(), J_q.data());
+  gen::pose_and_joint_jacobian_batch(count, q.data(), params, R_e.data(), pos_e.data(), J_q_e.data(), layout);
+  check_transposed(R, R_e, 9);
+  check_transposed(pos, pos_e, 3);
+  check_transposed(J_q, J_q_e, 6 * n);
+  std::vector<double> J_q_only_e = by_element(6 * n), R_fk_e = by_element(9), pos_fk_e = by_element(3);
+  gen::joint_jacobian_batch(count, q.data(), params, J_q_only_e.data(), layout);
+  check_transposed(J_q, J_q_only_e, 6 * n);
+  gen::forward_kinematics_batch(count, q.data(), params, R_fk_e.data(), pos_fk_e.data(), layout);
+  check_transposed(R, R_fk_e, 9);
+  check_transposed(pos, pos_fk_e, 3);
+
+  std::vector<double> R_f(9 * count), flange(3 * count), R_f_e = by_element(9), flange_e = by_element(3);
+  gen::flange_pose_batch(count, q.data(), params, R_f.data(), flange.data());
+  gen::flange_pose_batch(count, q.data(), params, R_f_e.data(), flange_e.data(), layout);
+  check_transposed(R_f, R_f_e, 9);
+  check_transposed(flange, flange_e, 3);
+}
+
 // Relative difference, with values below 1 compared absolutely.
 double relative_difference(const double* a, const double* b, int size) {
   double worst = 0;

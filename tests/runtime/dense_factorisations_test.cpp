@@ -127,33 +127,58 @@ TEST_CASE("the covariance from the normal equations is that of J_a's QR factor w
   }
 }
 
-// The fold of J^T J against Eigen's product, for several sizes and row
-// counts (multiples of four, as the fold takes them): the lower triangle
-// gains J^T J (to rounding of sums taken in another order), the strict
-// upper triangle is left alone.
-void check_gram_lower(int rows, int p, std::mt19937& rng) {
+// The lane-wise fold of J^T J and J^T r against Eigen's products, for
+// several sizes, over two batches (the lanes accumulate across them): the
+// lower triangle gains J^T J (to rounding of sums taken in another order),
+// the strict upper triangle is left alone, and g gains J^T r.
+template <int M, int P>
+void check_gram_lanes(std::mt19937& rng) {
+  constexpr int batch = 8;
   std::normal_distribution<double> normal;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const RowMajor J = RowMajor::NullaryExpr(rows, p, [&] { return normal(rng); });
-  const Eigen::MatrixXd start = Eigen::MatrixXd::NullaryExpr(p, p, [&] { return normal(rng); });
+  // Element by element: column r P + i holds entry (r, i) of the batch's
+  // M x P Jacobians, one row per measurement.
+  using Batch = Eigen::Matrix<double, batch, M * P>;
+  using Residuals = Eigen::Matrix<double, batch, M>;
+  const Eigen::MatrixXd start = Eigen::MatrixXd::NullaryExpr(P, P, [&] { return normal(rng); });
+  const Eigen::VectorXd g_start = Eigen::VectorXd::NullaryExpr(P, [&] { return normal(rng); });
   Eigen::MatrixXd A = start;
-  runtime::kernels::add_gram_lower(J.data(), rows, p, A.data());
-  const Eigen::MatrixXd expected = start + J.transpose() * J;
-  for (int c = 0; c < p; ++c)
-    for (int i = 0; i < p; ++i) {
+  Eigen::VectorXd g = g_start;
+  Eigen::MatrixXd expected = start;
+  Eigen::VectorXd g_expected = g_start;
+  Eigen::VectorXd lanes = Eigen::VectorXd::Zero(runtime::kernels::gram_lane_count<P>);
+  for (int round = 0; round < 2; ++round) {
+    const Batch X = Batch::NullaryExpr([&] { return normal(rng); });
+    const Residuals R = Residuals::NullaryExpr([&] { return normal(rng); });
+    runtime::kernels::add_gram_lanes<M, P, batch>(X.data(), lanes.data());
+    runtime::kernels::add_transposed_product_lanes<M, P, batch>(X.data(), R.data(), g.data());
+    // The same measurements stacked: row k M + r is row r of measurement k.
+    Eigen::MatrixXd J(batch * M, P);
+    Eigen::VectorXd r(batch * M);
+    for (int k = 0; k < batch; ++k)
+      for (int row = 0; row < M; ++row) {
+        r(k * M + row) = R(k, row);
+        for (int i = 0; i < P; ++i) J(k * M + row, i) = X(k, row * P + i);
+      }
+    expected += J.transpose() * J;
+    g_expected += J.transpose() * r;
+  }
+  runtime::kernels::add_gram_lane_sums<P>(lanes.data(), A.data());
+  for (int c = 0; c < P; ++c)
+    for (int i = 0; i < P; ++i) {
       if (i >= c)
         CHECK(std::abs(A(i, c) - expected(i, c)) <= 1e-13 * (1.0 + std::abs(expected(i, c))));
       else
         CHECK(A(i, c) == start(i, c));
     }
+  for (int i = 0; i < P; ++i) CHECK(std::abs(g(i) - g_expected(i)) <= 1e-13 * (1.0 + std::abs(g_expected(i))));
 }
 
-TEST_CASE("the fold adds the lower triangle of J^T J and nothing else") {
+TEST_CASE("the lane-wise fold adds the lower triangle of J^T J and J^T r, and nothing else") {
   std::mt19937 rng(11);
-  check_gram_lower(24, 12, rng);
-  check_gram_lower(4, 7, rng);
-  check_gram_lower(48, 25, rng);
-  check_gram_lower(8, 1, rng);
+  check_gram_lanes<3, 25>(rng);
+  check_gram_lanes<6, 12>(rng);
+  check_gram_lanes<3, 1>(rng);
+  check_gram_lanes<6, 7>(rng);
 }
 
 }  // namespace

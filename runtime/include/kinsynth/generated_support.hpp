@@ -148,15 +148,48 @@ struct PolynomialSinCos {
   }
 };
 
+// Where a batch function writes element e (of N) of pose i of an output:
+// pose by pose, output[i * N + e], as the single-pose functions do (the
+// default); or element by element, output[e * leading + i] with leading >=
+// count, as the batch code holds its values, for a caller that is itself
+// vectorised across poses (the runtime's fold of J^T J).
+struct BatchLayout {
+  int leading = 0;  // 0: pose by pose
+
+  constexpr int index(int pose, int element, int elements) const noexcept {
+    return leading == 0 ? pose * elements + element : element * leading + pose;
+  }
+};
+inline constexpr BatchLayout pose_major{};
+constexpr BatchLayout element_major(int leading) noexcept { return BatchLayout{leading}; }
+
 // Batch code keeps output value r of pose k of a block in out[r][k]; this
-// copies one output of the block's poses, which are poses start .. start +
-// poses - 1 of the call: element e of block pose k, from row rows[e], to
-// output[(start + k) * stride + e]. Each row is read contiguously, as the
-// vector stores that wrote it; in a full block, four rows at a time, so that
-// the compiler can write a pose's four consecutive elements with one store.
+// copies elements 0 .. N - 1 of an output of `elements` per pose (N <
+// elements where the rest is computed pose by pose) for the block's poses,
+// which are poses start .. start + poses - 1 of the call: element e of block
+// pose k, from row rows[e], to output[layout.index(start + k, e, elements)]. Each row is
+// read contiguously, as the vector stores that wrote it. Pose by pose, a
+// full block goes four rows at a time, so that the compiler can write a
+// pose's four consecutive elements with one store; element by element, a
+// row is written contiguously.
 template <class T, int Block, int N>
-void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int stride) noexcept {
-  T* first = output + start * stride;
+void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int elements,
+               BatchLayout layout) noexcept {
+  if (layout.leading != 0) {
+    // A full block with the trip count known, which the compiler copies
+    // with vector moves (with a run-time count it calls a string move,
+    // whose start-up costs more than 8 elements).
+    for (int e = 0; e < N; ++e) {
+      const T* row = out[rows[e]];
+      T* element = output + e * layout.leading + start;
+      if (poses == Block)
+        for (int k = 0; k < Block; ++k) element[k] = row[k];
+      else
+        for (int k = 0; k < poses; ++k) element[k] = row[k];
+    }
+    return;
+  }
+  T* first = output + start * elements;
   int e = 0;
   if (poses == Block) {
     for (; e + 4 <= N; e += 4) {
@@ -165,7 +198,7 @@ void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N]
       const T* row2 = out[rows[e + 2]];
       const T* row3 = out[rows[e + 3]];
       for (int k = 0; k < Block; ++k) {
-        T* pose = first + k * stride + e;
+        T* pose = first + k * elements + e;
         pose[0] = row0[k];
         pose[1] = row1[k];
         pose[2] = row2[k];
@@ -175,7 +208,7 @@ void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N]
   }
   for (; e < N; ++e) {
     const T* row = out[rows[e]];
-    for (int k = 0; k < poses; ++k) first[k * stride + e] = row[k];
+    for (int k = 0; k < poses; ++k) first[k * elements + e] = row[k];
   }
 }
 

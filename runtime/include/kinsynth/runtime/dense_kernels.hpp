@@ -191,30 +191,6 @@ inline void triangular_covariance(const double* G, const double* scale, Index n,
   }
 }
 
-// A (lower triangle) += J^T J for `rows` rows of J (row r at J + r p; rows a
-// multiple of four), four rows at a time into each column.
-inline void add_gram_lower(const double* J, Index rows, Index p, double* A) {
-  for (Index r = 0; r < rows; r += 4) {
-    const double* j0 = J + r * p;
-    const double* j1 = j0 + p;
-    const double* j2 = j1 + p;
-    const double* j3 = j2 + p;
-    for (Index c = 0; c < p; ++c) {
-      const double b0 = j0[c], b1 = j1[c], b2 = j2[c], b3 = j3[c];
-      double* column = A + c * p;
-      for (Index i = c; i < p; ++i) column[i] += j0[i] * b0 + j1[i] * b1 + j2[i] * b2 + j3[i] * b3;
-    }
-  }
-}
-
-// g += J^T r for `rows` rows of J (row r at J + r p).
-inline void add_transposed_product(const double* J, const double* r, Index rows, Index p, double* g) {
-  for (Index k = 0; k < rows; ++k) {
-    const double* row = J + k * p;
-    for (Index i = 0; i < p; ++i) g[i] += row[i] * r[k];
-  }
-}
-
 // Folds one row b (overwritten) into the upper-triangular R: [R; b] =
 // Q [R'; 0] with Q a product of Givens rotations, so R'^T R' = R^T R +
 // b^T b. Each rotation is taken with a scaled hypotenuse, which neither

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "kinsynth/runtime/gram_lanes.hpp"
 #include "kinsynth/runtime/kinematics_traits.hpp"
 #include "kinsynth/runtime/levenberg_marquardt.hpp"
 
@@ -15,27 +16,26 @@ template <GeneratedKinematics K>
 struct IdentificationWorkspace {
   static constexpr int parameter_count = K::parameter_count;
   static constexpr int measurement_size = K::measurement_size;
-  // The generated code writes its Jacobian row-major; a single column is
-  // stored the same either way, and Eigen only accepts it column-major.
-  static constexpr int jacobian_storage = parameter_count == 1 ? Eigen::ColMajor : Eigen::RowMajor;
 
-  // Measurements are evaluated and folded into J^T J `batch` at a time
-  // (normal_equations.hpp, four rows of J per pass over J^T J): the block
-  // the generated batch functions vectorise over.
+  // Measurements are evaluated and folded into J^T J `batch` at a time: the
+  // block the generated batch functions vectorise over.
   static constexpr int batch = 8;
-  static constexpr int batch_rows = batch * measurement_size;
 
   // One measurement.
   Eigen::Matrix<double, measurement_size, 1> measured, predicted, residual;
-  // A batch of measurements as the generated batch functions read and write
-  // them: joint values (a copy only when the caller's columns are not
-  // contiguous) and predictions, one column per measurement.
+  // A batch of measurements: the joint values as the generated batch
+  // functions read them, one column per measurement (a copy only when the
+  // caller's columns are not contiguous); the predictions, residuals and
+  // Jacobians element by element, as they write them with
+  // support::element_major(batch): row k is measurement k, column e element
+  // e (residual row r; Jacobian entry (r, i) at column r parameter_count +
+  // i), so that each element's values for the batch are contiguous
+  // (gram_lanes.hpp).
   Eigen::Matrix<double, K::dof, batch> q_batch;
-  Eigen::Matrix<double, measurement_size, batch> predicted_batch;
-  // The Jacobians and residuals of a batch, stacked; measurement k writes
-  // rows k * measurement_size onwards.
-  Eigen::Matrix<double, batch_rows, parameter_count, jacobian_storage> J_batch;
-  Eigen::Matrix<double, batch_rows, 1> residual_batch;
+  Eigen::Matrix<double, batch, measurement_size> predicted_batch, residual_batch;
+  Eigen::Matrix<double, batch, measurement_size * parameter_count> J_batch;
+  // J^T J summed lane by lane over the batches of one evaluation.
+  Eigen::Matrix<double, kernels::gram_lane_count<parameter_count>, 1> gram_lanes;
 
   // The solver's own storage (normal equations, steps, covariance).
   SolverWorkspace<parameter_count> solver;

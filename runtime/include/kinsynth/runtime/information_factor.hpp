@@ -18,28 +18,29 @@ namespace kinsynth::runtime {
 
 namespace detail {
 
-// Folds the first `rows` rows of ws.J_batch into the upper-triangular R:
+// Folds the Jacobians of the batch's first `filled` measurements into the
+// upper-triangular R:
 // [R; B] = Q [R'; 0] with Q a product of Givens rotations, so R'^T R' =
 // R^T R + B^T B. Each rotation is taken with a scaled hypotenuse, which
 // neither overflows nor underflows for any finite entries.
 template <GeneratedKinematics K>
-void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int rows, ParameterMatrix<K>& R) {
+void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int filled, ParameterMatrix<K>& R) {
   constexpr int p = K::parameter_count;
-  for (int i = 0; i < rows; ++i) {
-    const double* row = ws.J_batch.data() + i * p;  // row-major, or a single column
-    std::copy(row, row + p, ws.factor_row.data());
-    kernels::givens_fold_row(R.data(), p, ws.factor_row.data());
+  for (int k = 0; k < filled; ++k) {
+    for (int r = 0; r < K::measurement_size; ++r) {
+      for (int i = 0; i < p; ++i) ws.factor_row[i] = ws.J_batch(k, r * p + i);
+      kernels::givens_fold_row(R.data(), p, ws.factor_row.data());
+    }
   }
 }
 
 // R of the Jacobian whose measurement i's rows are scaled by
-// root_weight(i, k), called once measurement i is evaluated into column
-// (row block) k of the batch.
+// root_weight(i, k), called once measurement i is evaluated as measurement
+// k of the batch.
 template <GeneratedKinematics K, class RootWeight>
 void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                              IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R, bool with_prediction,
                              RootWeight&& root_weight) {
-  constexpr int m = K::measurement_size;
   std::fill(R.data(), R.data() + R.size(), 0.0);
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
@@ -47,11 +48,9 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
     measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction);
     for (int k = 0; k < filled; ++k) {
       const double root = root_weight(start + k, k);
-      if (root == 1.0) continue;
-      double* rows = ws.J_batch.data() + k * m * K::parameter_count;
-      for (int e = 0; e < m * K::parameter_count; ++e) rows[e] *= root;
+      if (root != 1.0) ws.J_batch.row(k) *= root;
     }
-    fold_rows_into_factor<K>(ws, filled * m, R);
+    fold_rows_into_factor<K>(ws, filled, R);
   }
 }
 

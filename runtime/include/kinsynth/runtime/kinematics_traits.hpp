@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "kinsynth/generated_support.hpp"
+
 namespace kinsynth::runtime {
 
 // K::measure(q, params, g, J_g_params) writes the measurement g
@@ -27,14 +29,15 @@ concept GeneratedKinematics =
     } && (K::measurement_size == 3 || K::measurement_size == 6) && K::dof > 0 && K::parameter_count > 0;
 
 // A generated header's prepared, batched path: prepare(params) once per
-// parameter vector, then measure_batch(count, q, prepared, g, J_g_params)
-// for `count` poses stored one after the other (q: count x dof, g: count x
-// measurement_size, J_g_params: count row-major blocks).
+// parameter vector, then measure_batch(count, q, prepared, g, J_g_params,
+// layout) for `count` poses stored one after the other (q: count x dof),
+// the outputs laid out element by element (support::BatchLayout).
 template <class K>
 concept PreparedBatchKinematics =
     GeneratedKinematics<K> && requires(int count, const double* q, const double* params, double* g, double* J) {
       K::template prepare<double>(params);
-      K::template measure_batch<double>(count, q, K::template prepare<double>(params), g, J);
+      K::template measure_batch<double>(count, q, K::template prepare<double>(params), g, J,
+                                        support::element_major(count));
     };
 
 // What the runtime evaluates a parameter vector through: the generated
@@ -52,18 +55,24 @@ struct PreparedParameters<K> {
 };
 
 // g and J_g_params (either may be nullptr) of `count` consecutive poses,
-// through measure_batch where the model has it, else pose by pose.
+// element by element: element e of pose k at [e * leading + k], leading >=
+// count. Through measure_batch where the model has it, else pose by pose.
 template <GeneratedKinematics K>
 void measure_poses(int count, const double* q, const typename PreparedParameters<K>::type& prepared, double* g,
-                   double* J_g_params) noexcept {
+                   double* J_g_params, int leading) noexcept {
   if constexpr (PreparedBatchKinematics<K>) {
-    K::template measure_batch<double>(count, q, prepared, g, J_g_params);
+    K::template measure_batch<double>(count, q, prepared, g, J_g_params, support::element_major(leading));
   } else {
     constexpr int m = K::measurement_size;
     constexpr int jacobian_size = K::measurement_size * K::parameter_count;
-    for (int k = 0; k < count; ++k)
-      K::template measure<double>(q + k * K::dof, prepared, g != nullptr ? g + k * m : nullptr,
-                                  J_g_params != nullptr ? J_g_params + k * jacobian_size : nullptr);
+    double g_pose[m], J_pose[jacobian_size];
+    for (int k = 0; k < count; ++k) {
+      K::template measure<double>(q + k * K::dof, prepared, g_pose, J_pose);
+      if (g != nullptr)
+        for (int e = 0; e < m; ++e) g[e * leading + k] = g_pose[e];
+      if (J_g_params != nullptr)
+        for (int e = 0; e < jacobian_size; ++e) J_g_params[e * leading + k] = J_pose[e];
+    }
   }
 }
 

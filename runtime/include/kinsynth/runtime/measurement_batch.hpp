@@ -23,18 +23,19 @@ void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index s
       for (int j = 0; j < K::dof; ++j) ws.q_batch(j, k) = q(j, start + k);
     joints = ws.q_batch.data();
   }
-  measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr, ws.J_batch.data());
+  measure_poses<K>(count, joints, prepared, with_prediction ? ws.predicted_batch.data() : nullptr, ws.J_batch.data(),
+                   ws.batch);
 }
 
-// The residual of measurement i, evaluated as column k of the batch, into
-// ws.residual; returns its squared norm r^T r.
+// The residual of measurement i, evaluated as measurement k of the batch,
+// into ws.residual; returns its squared norm r^T r.
 template <GeneratedKinematics K>
 double batch_residual(const Eigen::Ref<const MeasurementSamples<K>>& g_measured, Eigen::Index i, int k,
                       IdentificationWorkspace<K>& ws) {
   constexpr int m = K::measurement_size;
   for (int r = 0; r < m; ++r) {
     ws.measured[r] = g_measured(r, i);
-    ws.predicted[r] = ws.predicted_batch(r, k);
+    ws.predicted[r] = ws.predicted_batch(k, r);
   }
   measurement_residual(ws.measured, ws.predicted, ws.residual);
   double squares = 0.0;

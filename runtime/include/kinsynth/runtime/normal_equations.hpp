@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "kinsynth/runtime/dense_kernels.hpp"
+#include "kinsynth/runtime/gram_lanes.hpp"
 #include "kinsynth/runtime/identification_workspace.hpp"
 #include "kinsynth/runtime/measurement_batch.hpp"
 #include "kinsynth/runtime/robust_loss.hpp"
@@ -20,31 +21,34 @@ namespace kinsynth::runtime {
 
 namespace detail {
 
-// Adds the first `filled` measurements of the batch to J^T J (lower
-// triangle) and, when Jtr is given, to J^T r. Unused rows are zeroed, so
-// the update keeps its fixed size.
+// Adds the first `filled` measurements of the batch to the lane sums of
+// J^T J (ws.gram_lanes) and, when Jtr is given, to J^T r. The unused
+// measurements are zeroed, so that the update keeps its fixed size.
 //
-// Written as plain loops rather than Eigen's rank update: four rows of J at
-// a time are added into each column of the lower triangle, so each entry
-// of J^T J is loaded and stored once per four rows and the inner loop runs
-// down a contiguous column (vectorised by the compiler at -O3). At p = 25
-// this takes 0.75 times the time of Eigen's blocked rankUpdate per
-// measurement (1.25 times at -O2, where GCC does not vectorise it), and it
-// keeps Eigen's matrix-product kernels, about two seconds of compile time,
-// out of every user of the runtime.
+// The batch is held element by element, so that the fold runs with vectors
+// across measurements (gram_lanes.hpp). Plain loops rather than Eigen's rank
+// update also keep Eigen's matrix-product kernels, about two seconds of
+// compile time, out of every user of the runtime.
 template <GeneratedKinematics K>
-void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterMatrix<K>& JtJ, ParameterVector<K>* Jtr) {
+void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterVector<K>* Jtr) {
   constexpr int p = K::parameter_count;
-  constexpr int rows = IdentificationWorkspace<K>::batch_rows;
-  static_assert(rows % 4 == 0, "the batch is folded four rows at a time");
-  const Eigen::Index used = static_cast<Eigen::Index>(filled) * K::measurement_size;
-  // The unused rows are the storage's tail (row-major, or a single column).
-  std::fill(ws.J_batch.data() + used * p, ws.J_batch.data() + rows * p, 0.0);
-  std::fill(ws.residual_batch.data() + used, ws.residual_batch.data() + rows, 0.0);
-  // Row r of the batch's Jacobian starts at J + r p, whatever the storage
-  // order Eigen is told (row-major, or a single column).
-  kernels::add_gram_lower(ws.J_batch.data(), rows, p, JtJ.data());
-  if (Jtr) kernels::add_transposed_product(ws.J_batch.data(), ws.residual_batch.data(), rows, p, Jtr->data());
+  constexpr int m = K::measurement_size;
+  constexpr int batch = IdentificationWorkspace<K>::batch;
+  if (filled < batch) {
+    ws.J_batch.bottomRows(batch - filled).setZero();
+    ws.residual_batch.bottomRows(batch - filled).setZero();
+  }
+  kernels::add_gram_lanes<m, p, batch>(ws.J_batch.data(), ws.gram_lanes.data());
+  if (Jtr) kernels::add_transposed_product_lanes<m, p, batch>(ws.J_batch.data(), ws.residual_batch.data(), Jtr->data());
+}
+
+// J^T J (all of it) from the lane sums of an evaluation.
+template <GeneratedKinematics K>
+void gram_from_lanes(const IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
+  constexpr int p = K::parameter_count;
+  std::fill(JtJ.data(), JtJ.data() + p * p, 0.0);
+  kernels::add_gram_lane_sums<p>(ws.gram_lanes.data(), JtJ.data());
+  kernels::mirror_lower(JtJ.data(), p);
 }
 
 }  // namespace detail
@@ -60,10 +64,9 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
                                  double* weighted_squares = nullptr) {
   constexpr int m = K::measurement_size;
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
-  constexpr int p = K::parameter_count;
   if (with_jacobian) {
-    std::fill(JtJ->data(), JtJ->data() + p * p, 0.0);
-    std::fill(Jtr->data(), Jtr->data() + p, 0.0);
+    ws.gram_lanes.setZero();
+    Jtr->setZero();
   }
   const auto prepared = PreparedParameters<K>::make(params.data());
   double cost = 0.0, weighted = 0.0;
@@ -76,18 +79,14 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
       cost += value.rho;
       weighted += value.weight * squared_norm;
       if (!with_jacobian) continue;
-      // Measurement k's rows: m residuals, m p Jacobian entries (row-major).
+      // Measurement k of the batch: row k of the residuals and Jacobians.
       const double root_weight = loss.is_squared() ? 1.0 : std::sqrt(value.weight);
-      double* residual = ws.residual_batch.data() + k * m;
-      for (int r = 0; r < m; ++r) residual[r] = root_weight * ws.residual[r];
-      if (!loss.is_squared()) {
-        double* rows = ws.J_batch.data() + k * m * p;
-        for (int e = 0; e < m * p; ++e) rows[e] *= root_weight;
-      }
+      for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = root_weight * ws.residual[r];
+      if (!loss.is_squared()) ws.J_batch.row(k) *= root_weight;
     }
-    if (with_jacobian) detail::fold_batch(ws, filled, *JtJ, Jtr);
+    if (with_jacobian) detail::fold_batch(ws, filled, Jtr);
   }
-  if (with_jacobian) kernels::mirror_lower(JtJ->data(), p);
+  if (with_jacobian) detail::gram_from_lanes(ws, *JtJ);
   if (weighted_squares) *weighted_squares = weighted;
   return cost;
 }
@@ -96,14 +95,14 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
 template <GeneratedKinematics K>
 void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
-  std::fill(JtJ.data(), JtJ.data() + JtJ.size(), 0.0);
+  ws.gram_lanes.setZero();
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
     detail::measure_batch_of<K>(q, start, filled, prepared, ws, false);
-    detail::fold_batch<K>(ws, filled, JtJ, nullptr);
+    detail::fold_batch<K>(ws, filled, nullptr);
   }
-  kernels::mirror_lower(JtJ.data(), K::parameter_count);
+  detail::gram_from_lanes(ws, JtJ);
 }
 
 }  // namespace kinsynth::runtime

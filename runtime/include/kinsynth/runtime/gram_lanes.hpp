@@ -1,0 +1,99 @@
+// J^T J and J^T r of a batch of measurements held element by element, as the
+// generated batch functions write them with support::element_major: the
+// Batch values of element e (row r, parameter i: e = r P + i) of the batch's
+// M x P Jacobians are contiguous, at X + e Batch. Lane l of a SIMD vector
+// then always holds the same measurement of the batch, so J^T J is summed
+// lane by lane with one vector multiply-add per vector of products, without
+// the short horizontal sums of a dot product, and the lanes are added up
+// once per evaluation rather than once per batch.
+//
+// Against the rank updates it replaced (J row-major, four rows at a time into
+// each column of the lower triangle), at P = 25, M = 3, Batch = 8, in one
+// microbenchmark run: 0.74x the time at -O3 for SSE2, 0.55x for AVX2, 0.63x
+// at -O2.
+//
+// Eigen's packet primitives are what vectorise it for whichever instruction
+// set the build targets; loads and stores are unaligned ones, because the
+// build may keep Eigen's alignment at 16 bytes with 32-byte vectors
+// (KINSYNTH_ARCH, for the ABI of Debian's KDL and Ceres).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace kinsynth::runtime::kernels {
+
+using Packet = Eigen::internal::packet_traits<double>::type;
+inline constexpr int packet_size = Eigen::internal::packet_traits<double>::size;
+
+// The lane accumulators of a P-parameter J^T J: one vector per entry (i, j)
+// of the lower triangle (j <= i), entry (i, j) at vector i (i + 1) / 2 + j.
+template <int P>
+inline constexpr int gram_lane_count = packet_size * (P * (P + 1) / 2);
+
+// lanes += lane-wise products of the batch's columns i and j, for each
+// entry (i, j) of the lower triangle, summed over the M rows.
+template <int M, int P, int Batch>
+void add_gram_lanes(const double* X, double* lanes) noexcept {
+  static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
+  constexpr int vectors = Batch / packet_size;
+  using Eigen::internal::pmadd;
+  using Eigen::internal::ploadu;
+  using Eigen::internal::pstoreu;
+  for (int i = 0; i < P; ++i) {
+    // Column i, held across the row of the triangle.
+    Packet a[M][vectors];
+    for (int r = 0; r < M; ++r)
+      for (int c = 0; c < vectors; ++c) a[r][c] = ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size);
+    double* row = lanes + (i * (i + 1) / 2) * packet_size;
+    int j = 0;
+    for (; j + 1 <= i; j += 2) {  // two entries at a time, sharing column i's loads
+      Packet acc0 = ploadu<Packet>(row + j * packet_size);
+      Packet acc1 = ploadu<Packet>(row + (j + 1) * packet_size);
+      for (int r = 0; r < M; ++r) {
+        const double* b = X + (r * P + j) * Batch;
+        for (int c = 0; c < vectors; ++c) {
+          acc0 = pmadd(a[r][c], ploadu<Packet>(b + c * packet_size), acc0);
+          acc1 = pmadd(a[r][c], ploadu<Packet>(b + Batch + c * packet_size), acc1);
+        }
+      }
+      pstoreu(row + j * packet_size, acc0);
+      pstoreu(row + (j + 1) * packet_size, acc1);
+    }
+    for (; j <= i; ++j) {
+      Packet acc = ploadu<Packet>(row + j * packet_size);
+      for (int r = 0; r < M; ++r) {
+        const double* b = X + (r * P + j) * Batch;
+        for (int c = 0; c < vectors; ++c) acc = pmadd(a[r][c], ploadu<Packet>(b + c * packet_size), acc);
+      }
+      pstoreu(row + j * packet_size, acc);
+    }
+  }
+}
+
+// A (column-major P x P, lower triangle) += the lane sums of `lanes`.
+template <int P>
+void add_gram_lane_sums(const double* lanes, double* A) noexcept {
+  for (int i = 0; i < P; ++i)
+    for (int j = 0; j <= i; ++j)
+      A[i + j * P] += Eigen::internal::predux(Eigen::internal::ploadu<Packet>(lanes + (i * (i + 1) / 2 + j) * packet_size));
+}
+
+// g += J^T r for the batch: r is held like X, the Batch values of residual
+// row r at R + r Batch.
+template <int M, int P, int Batch>
+void add_transposed_product_lanes(const double* X, const double* R, double* g) noexcept {
+  static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
+  constexpr int vectors = Batch / packet_size;
+  using Eigen::internal::pmadd;
+  using Eigen::internal::ploadu;
+  for (int i = 0; i < P; ++i) {
+    Packet acc = Eigen::internal::pset1<Packet>(0.0);
+    for (int r = 0; r < M; ++r)
+      for (int c = 0; c < vectors; ++c)
+        acc = pmadd(ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size),
+                    ploadu<Packet>(R + r * Batch + c * packet_size), acc);
+    g[i] += Eigen::internal::predux(acc);
+  }
+}
+
+}  // namespace kinsynth::runtime::kernels
