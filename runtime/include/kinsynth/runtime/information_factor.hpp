@@ -48,7 +48,8 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
     measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction);
     for (int k = 0; k < filled; ++k) {
       const double root = root_weight(start + k, k);
-      if (root != 1.0) ws.J_batch.row(k) *= root;
+      if (root == 1.0) continue;
+      for (int e = 0; e < K::measurement_size * K::parameter_count; ++e) ws.J_batch(k, e) *= root;
     }
     fold_rows_into_factor<K>(ws, filled, R);
   }

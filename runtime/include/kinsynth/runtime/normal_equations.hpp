@@ -34,9 +34,10 @@ void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterVector<K>* 
   constexpr int p = K::parameter_count;
   constexpr int m = K::measurement_size;
   constexpr int batch = IdentificationWorkspace<K>::batch;
-  if (filled < batch) {
-    ws.J_batch.bottomRows(batch - filled).setZero();
-    ws.residual_batch.bottomRows(batch - filled).setZero();
+  // Element by element: a measurement is a row, every element a column.
+  for (int k = filled; k < batch; ++k) {
+    for (int e = 0; e < m * p; ++e) ws.J_batch(k, e) = 0.0;
+    for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = 0.0;
   }
   kernels::add_gram_lanes<m, p, batch>(ws.J_batch.data(), ws.gram_lanes.data());
   if (Jtr) kernels::add_transposed_product_lanes<m, p, batch>(ws.J_batch.data(), ws.residual_batch.data(), Jtr->data());
@@ -65,8 +66,8 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
   constexpr int m = K::measurement_size;
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
   if (with_jacobian) {
-    ws.gram_lanes.setZero();
-    Jtr->setZero();
+    std::fill(ws.gram_lanes.data(), ws.gram_lanes.data() + ws.gram_lanes.size(), 0.0);
+    std::fill(Jtr->data(), Jtr->data() + Jtr->size(), 0.0);
   }
   const auto prepared = PreparedParameters<K>::make(params.data());
   double cost = 0.0, weighted = 0.0;
@@ -82,7 +83,8 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
       // Measurement k of the batch: row k of the residuals and Jacobians.
       const double root_weight = loss.is_squared() ? 1.0 : std::sqrt(value.weight);
       for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = root_weight * ws.residual[r];
-      if (!loss.is_squared()) ws.J_batch.row(k) *= root_weight;
+      if (!loss.is_squared())
+        for (int e = 0; e < m * K::parameter_count; ++e) ws.J_batch(k, e) *= root_weight;
     }
     if (with_jacobian) detail::fold_batch(ws, filled, Jtr);
   }
@@ -95,7 +97,7 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
 template <GeneratedKinematics K>
 void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
-  ws.gram_lanes.setZero();
+  std::fill(ws.gram_lanes.data(), ws.gram_lanes.data() + ws.gram_lanes.size(), 0.0);
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
