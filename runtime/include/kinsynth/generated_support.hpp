@@ -174,15 +174,88 @@ struct BatchLayout {
 inline constexpr BatchLayout pose_major{};
 constexpr BatchLayout element_major(int leading) noexcept { return BatchLayout{leading}; }
 
+namespace detail {
+
+// Pose by pose, a full block's copy is a transpose of out[row][k]. With
+// GCC's and Clang's vector extensions, where a native vector holds 4
+// values (floats, or doubles with AVX), it goes 4 rows by 4 poses at a
+// time: 4 vector loads, the 8 shuffles of a 4 x 4 transpose and 4 vector
+// stores, where element by element it takes 16 scalar loads and stores
+// (with AVX, the PUMA-560's joint Jacobian and rotation copied 2.4 times as
+// fast). With 2 doubles per vector the 2 x 2 transpose was no faster than
+// scalar moves at -O3 and slower at -O2, so doubles without AVX are copied
+// element by element.
+#if defined(__GNUC__) && defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define KINSYNTH_SUPPORT_VECTOR_TRANSPOSE 1
+typedef double double_lanes __attribute__((vector_size(32)));
+typedef float float_lanes __attribute__((vector_size(16)));
+template <class T>
+struct Lanes;
+template <>
+struct Lanes<double> {
+  using type = double_lanes;
+#if defined(__AVX__)
+  static constexpr bool native = true;
+#else
+  static constexpr bool native = false;
+#endif
+};
+template <>
+struct Lanes<float> {
+  using type = float_lanes;
+  static constexpr bool native = true;
+};
+
+// Copies rows rows[e] .. rows[e + 3] of a full block to elements e .. e + 3
+// of each pose (pose k at first + k * elements), for e = 0, 4, ... while 4
+// rows remain; returns the first element not copied.
+template <class T, int Block, int N>
+int copy_full_block_transposed(const T (*out)[Block], const int (&rows)[N], T* first, int elements) noexcept {
+  using V = typename Lanes<T>::type;
+  constexpr int W = 4;
+  static_assert(sizeof(V) == W * sizeof(T) && Block % W == 0, "a block is a whole number of vectors of 4");
+  int e = 0;
+  for (; e + W <= N; e += W) {
+    for (int k = 0; k < Block; k += W) {
+      T* pose = first + k * elements + e;  // pose k of the block, element e
+      // Named vectors, not arrays: GCC keeps an array of vectors in memory.
+      V a, b, c, d;
+      __builtin_memcpy(&a, out[rows[e]] + k, sizeof(V));
+      __builtin_memcpy(&b, out[rows[e + 1]] + k, sizeof(V));
+      __builtin_memcpy(&c, out[rows[e + 2]] + k, sizeof(V));
+      __builtin_memcpy(&d, out[rows[e + 3]] + k, sizeof(V));
+      const V t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
+      const V t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
+      const V t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+      const V t3 = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+      const V o0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);  // a0 b0 c0 d0
+      const V o1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      const V o2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+      const V o3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+      __builtin_memcpy(pose, &o0, sizeof(V));
+      __builtin_memcpy(pose + elements, &o1, sizeof(V));
+      __builtin_memcpy(pose + 2 * elements, &o2, sizeof(V));
+      __builtin_memcpy(pose + 3 * elements, &o3, sizeof(V));
+    }
+  }
+  return e;
+}
+#endif
+#endif
+
+}  // namespace detail
+
 // Batch code keeps output value r of pose k of a block in out[r][k]; this
 // copies elements 0 .. N - 1 of an output of `elements` per pose (N <
 // elements where the rest is computed pose by pose) for the block's poses,
 // which are poses start .. start + poses - 1 of the call: element e of block
-// pose k, from row rows[e], to output[layout.index(start + k, e, elements)]. Each row is
-// read contiguously, as the vector stores that wrote it. Pose by pose, a
-// full block goes four rows at a time, so that the compiler can write a
-// pose's four consecutive elements with one store; element by element, a
-// row is written contiguously.
+// pose k, from row rows[e], to output[layout.index(start + k, e, elements)].
+// Each row is read contiguously, as the vector stores that wrote it. Pose by
+// pose, a full block goes four rows at a time: as a vector transpose where
+// that is faster (above), else so that the compiler can write a pose's four
+// consecutive elements with one store; element by element, a row is written
+// contiguously.
 template <class T, int Block, int N>
 void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int elements,
                BatchLayout layout) noexcept {
@@ -203,6 +276,9 @@ void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N]
   T* first = output + start * elements;
   int e = 0;
   if (poses == Block) {
+#if defined(KINSYNTH_SUPPORT_VECTOR_TRANSPOSE)
+    if constexpr (detail::Lanes<T>::native) e = detail::copy_full_block_transposed(out, rows, first, elements);
+#endif
     for (; e + 4 <= N; e += 4) {
       const T* row0 = out[rows[e]];
       const T* row1 = out[rows[e + 1]];
