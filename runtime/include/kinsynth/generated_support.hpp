@@ -131,12 +131,13 @@ void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Bl
     for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
   for (int j = 0; j < Rows; ++j)
     for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
-  for (int j = 0; j < Rows; ++j) {
-    for (int k = 0; k < Block; ++k) {
-      s[j][k] = sine[j][k];
-      c[j][k] = cosine[j][k];
-    }
-  }
+  // Two loops, each with one stream of stores, which the compiler copies
+  // with vector moves (one loop storing to both tables went element by
+  // element: the tables might overlap).
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) s[j][k] = sine[j][k];
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) c[j][k] = cosine[j][k];
 }
 
 // How a generated `prepare` takes the sines and cosines of parameter
