@@ -88,19 +88,15 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
 // library's, found by argument-dependent lookup. Local copies, as in
 // sincos_rows, so that no run-time overlap check is needed.
 //
-// Without AVX the loop runs over a multiple of four angles (zeros past the
-// last): GCC vectorises it four angles at a time (the quadrant's 32-bit
-// integers fill a vector), and a remainder would run scalar, with branches
-// on the quadrant that cost more than the padding lanes (6 joints with SSE2:
-// 37 ns, padded to 8: 30 ns). With AVX the remainder is the cheaper one.
+// The loop runs over a multiple of four angles (zeros past the last): GCC
+// vectorises it four angles at a time, and a remainder would run scalar,
+// with branches on the quadrant that cost more than the padding lanes. For
+// the PUMA-560's 6 joints, prepared FK + joint Jacobian: 90 ns unpadded,
+// 78 ns padded with SSE2; 78-84 and 72-74 ns with AVX2 (same run).
 template <class T, int N>
 constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
   if constexpr (std::is_floating_point_v<T>) {
-#if defined(__AVX__)
-    constexpr int padded = N;
-#else
     constexpr int padded = (N + 3) / 4 * 4;
-#endif
     T angle[padded] = {}, sine[padded] = {}, cosine[padded] = {};
     for (int j = 0; j < N; ++j) angle[j] = x[j];
     for (int j = 0; j < padded; ++j) sincos(angle[j], sine[j], cosine[j]);
