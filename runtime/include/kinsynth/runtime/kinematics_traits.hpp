@@ -67,7 +67,8 @@ void measure_poses(int count, const double* q, const typename PreparedParameters
     constexpr int jacobian_size = K::measurement_size * K::parameter_count;
     double g_pose[m], J_pose[jacobian_size];
     for (int k = 0; k < count; ++k) {
-      K::template measure<double>(q + k * K::dof, prepared, g_pose, J_pose);
+      K::template measure<double>(q + k * K::dof, prepared, g != nullptr ? g_pose : nullptr,
+                                  J_g_params != nullptr ? J_pose : nullptr);
       if (g != nullptr)
         for (int e = 0; e < m; ++e) g[e * leading + k] = g_pose[e];
       if (J_g_params != nullptr)
