@@ -486,14 +486,16 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       ops.trig_calls += 2;  // polynomial, not library, sin and cos
     }
   }
-  // The number of elements per pose of each output, which lays it out
-  // (support::BatchLayout).
-  const std::map<std::string, std::string> stride = {{"rotation", "9"},
-                                                     {"position", "3"},
-                                                     {"J_pose_q", "6 * dof"},
-                                                     {"g", "measurement_size"},
-                                                     {"J_g_params", "measurement_size * parameter_count"},
-                                                     {"flange", "3"}};
+  // The number of elements per pose of each output, from which
+  // support::BatchLayout places pose i's elements.
+  const std::map<std::string, std::string> elements_per_pose = {
+      {"rotation", "9"},
+      {"position", "3"},
+      {"J_pose_q", "6 * dof"},
+      {"g", "measurement_size"},
+      {"J_g_params", "measurement_size * parameter_count"},
+      {"flange", "3"},
+  };
   const auto unsuffixed = [](std::string array) {
     const std::string suffix = "_pose";
     if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -515,9 +517,9 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       std::string per_pose;
       for (const Copy& c : copies[b]) {
         const std::string array = unsuffixed(c.array);
-        if (stride.count(array))
+        if (elements_per_pose.count(array))
           copy_body += "        support::copy_rows(out, start, poses, " + table_name(c.array) + ", " + array + ", " +
-                       stride.at(array) + ", layout);\n";
+                       elements_per_pose.at(array) + ", layout);\n";
         else  // a local array of pose k
           per_pose += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + array + "[e] = out[" +
                       table_name(c.array) + "[e]][k];\n";
