@@ -92,6 +92,10 @@ struct Prepared {
   T Tx0, Ty0, Tz0, dq1, Tx1, Ty1, dq2, Tx2, Ty2, dq3, Tx3, Ty3, dq4, Tx4, Ty4, dq5, Tx5, Ty5, dq6, Tx6, Ty6, dq7, Tx7;
   T Ty7, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Rx2, s_Rx2, c_Rx3, s_Rx3, c_Rx4, s_Rx4;
   T c_Rx5, s_Rx5, c_Rx6, s_Rx6, c_Rx7, s_Rx7, c_Ry7, s_Ry7;
+  // For evaluate(): parameter values it reads, the frame before the first joint
+  // and the axes and origins of the free factors before it.
+  T base_frame[12];
+  T base_motions[30];
 };
 
 namespace detail {
@@ -147,11 +151,24 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[32], prep.s_Rx7, prep.c_Rx7);
   // Ry7
   sincos(params[33], prep.s_Ry7, prep.c_Ry7);
+  // The frame before the first joint: Tx0 Ty0 Tz0 Rx0 Ry0.
+  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::translate<0>(base, params[0]);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::translate<1>(base, params[1]);
+  support::store_motion(base.axis[2], base.origin, prep.base_motions + 12);
+  support::translate<2>(base, params[2]);
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 18);
+  support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 24);
+  support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
+  support::store_frame(base, prep.base_frame);
   return prep;
 }
 
 // The single-pose evaluation: the outputs in the mask Outputs
-// (support::Output), nullptr outputs skipped.
+// (support::Output), nullptr outputs skipped; frame by frame (support_frame.hpp).
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
@@ -162,571 +179,196 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   };
   T joint_sine[7], joint_cosine[7];
   support::sincos_all(joint_angle, joint_sine, joint_cosine);
-  const T c_q1 = joint_cosine[0];
-  const T s_q1 = joint_sine[0];
-  const T c_q2 = joint_cosine[1];
-  const T s_q2 = joint_sine[1];
-  const T c_q3 = joint_cosine[2];
-  const T s_q3 = joint_sine[2];
-  const T c_q4 = joint_cosine[3];
-  const T s_q4 = joint_sine[3];
-  const T c_q5 = joint_cosine[4];
-  const T s_q5 = joint_sine[4];
-  const T c_q6 = joint_cosine[5];
-  const T s_q6 = joint_sine[5];
-  const T c_q7 = joint_cosine[6];
-  const T s_q7 = joint_sine[6];
+  constexpr bool joint_jacobian = (Outputs & support::joint_jacobian) != 0u;
+  support::JointAxes<T, dof> joints;  // for the joint Jacobian
+  (void)joints;
+  const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 18);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 18 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 24);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 24 + 3);
+  support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
-  const T R6_00 = c_q1 * prep.c_Ry0;
-  const T R6_01 = -prep.c_Ry0 * s_q1;
-  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+  support::rotate<2>(f, joint_cosine[0], joint_sine[0]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 0, f);
+  const support::Column<T> axis_dq1 = f.axis[2];
+  const support::Column<T> origin_dq1 = f.origin;
   // Tx1
-  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+  const support::Column<T> axis_Tx1 = f.axis[0];
+  support::translate<0>(f, prep.Tx1);
   // Ty1
-  const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-  const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-  const T p8_2 = R6_21 * prep.Ty1 + p7_2;
+  const support::Column<T> axis_Ty1 = f.axis[1];
+  support::translate<1>(f, prep.Ty1);
   // Tz1(fixed)
-  const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
-  const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
-  const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
+  support::translate<2>(f, T(0.34));
   // Rx1
-  const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-  const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-  const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-  const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-  const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-  const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+  const support::Column<T> axis_Rx1 = f.axis[0];
+  const support::Column<T> origin_Rx1 = f.origin;
+  support::rotate<0>(f, prep.c_Rx1, prep.s_Rx1);
   // Rz(q2)
-  const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-  const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-  const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-  const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-  const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-  const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
+  support::rotate<2>(f, joint_cosine[1], joint_sine[1]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 1, f);
+  const support::Column<T> axis_dq2 = f.axis[2];
+  const support::Column<T> origin_dq2 = f.origin;
   // Tx2
-  const T p12_0 = R11_00 * prep.Tx2 + p9_0;
-  const T p12_1 = R11_10 * prep.Tx2 + p9_1;
-  const T p12_2 = R11_20 * prep.Tx2 + p9_2;
+  const support::Column<T> axis_Tx2 = f.axis[0];
+  support::translate<0>(f, prep.Tx2);
   // Ty2
-  const T p13_0 = R11_01 * prep.Ty2 + p12_0;
-  const T p13_1 = R11_11 * prep.Ty2 + p12_1;
-  const T p13_2 = R11_21 * prep.Ty2 + p12_2;
+  const support::Column<T> axis_Ty2 = f.axis[1];
+  support::translate<1>(f, prep.Ty2);
   // Rx2
-  const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
-  const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
-  const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
-  const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
-  const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
-  const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
+  const support::Column<T> axis_Rx2 = f.axis[0];
+  const support::Column<T> origin_Rx2 = f.origin;
+  support::rotate<0>(f, prep.c_Rx2, prep.s_Rx2);
   // Rz(q3)
-  const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-  const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-  const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-  const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-  const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-  const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
+  support::rotate<2>(f, joint_cosine[2], joint_sine[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 2, f);
+  const support::Column<T> axis_dq3 = f.axis[2];
+  const support::Column<T> origin_dq3 = f.origin;
   // Tx3
-  const T p16_0 = R15_00 * prep.Tx3 + p13_0;
-  const T p16_1 = R15_10 * prep.Tx3 + p13_1;
-  const T p16_2 = R15_20 * prep.Tx3 + p13_2;
+  const support::Column<T> axis_Tx3 = f.axis[0];
+  support::translate<0>(f, prep.Tx3);
   // Ty3
-  const T p17_0 = R15_01 * prep.Ty3 + p16_0;
-  const T p17_1 = R15_11 * prep.Ty3 + p16_1;
-  const T p17_2 = R15_21 * prep.Ty3 + p16_2;
+  const support::Column<T> axis_Ty3 = f.axis[1];
+  support::translate<1>(f, prep.Ty3);
   // Tz3(fixed)
-  const T p18_0 = T(0.4) * R14_02 + p17_0;
-  const T p18_1 = T(0.4) * R14_12 + p17_1;
-  const T p18_2 = T(0.4) * R14_22 + p17_2;
+  support::translate<2>(f, T(0.4));
   // Rx3
-  const T R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
-  const T R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
-  const T R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
-  const T R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
-  const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
-  const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
+  const support::Column<T> axis_Rx3 = f.axis[0];
+  const support::Column<T> origin_Rx3 = f.origin;
+  support::rotate<0>(f, prep.c_Rx3, prep.s_Rx3);
   // Rz(q4)
-  const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-  const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-  const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-  const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-  const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-  const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
+  support::rotate<2>(f, joint_cosine[3], joint_sine[3]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 3, f);
+  const support::Column<T> axis_dq4 = f.axis[2];
+  const support::Column<T> origin_dq4 = f.origin;
   // Tx4
-  const T p21_0 = R20_00 * prep.Tx4 + p18_0;
-  const T p21_1 = R20_10 * prep.Tx4 + p18_1;
-  const T p21_2 = R20_20 * prep.Tx4 + p18_2;
+  const support::Column<T> axis_Tx4 = f.axis[0];
+  support::translate<0>(f, prep.Tx4);
   // Ty4
-  const T p22_0 = R20_01 * prep.Ty4 + p21_0;
-  const T p22_1 = R20_11 * prep.Ty4 + p21_1;
-  const T p22_2 = R20_21 * prep.Ty4 + p21_2;
+  const support::Column<T> axis_Ty4 = f.axis[1];
+  support::translate<1>(f, prep.Ty4);
   // Rx4
-  const T R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
-  const T R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
-  const T R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
-  const T R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
-  const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
-  const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
+  const support::Column<T> axis_Rx4 = f.axis[0];
+  const support::Column<T> origin_Rx4 = f.origin;
+  support::rotate<0>(f, prep.c_Rx4, prep.s_Rx4);
   // Rz(q5)
-  const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-  const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-  const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
+  support::rotate<2>(f, joint_cosine[4], joint_sine[4]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 4, f);
+  const support::Column<T> axis_dq5 = f.axis[2];
+  const support::Column<T> origin_dq5 = f.origin;
   // Tx5
-  const T p25_0 = R24_00 * prep.Tx5 + p22_0;
-  const T p25_1 = R24_10 * prep.Tx5 + p22_1;
-  const T p25_2 = R24_20 * prep.Tx5 + p22_2;
+  const support::Column<T> axis_Tx5 = f.axis[0];
+  support::translate<0>(f, prep.Tx5);
   // Ty5
-  const T p26_0 = R24_01 * prep.Ty5 + p25_0;
-  const T p26_1 = R24_11 * prep.Ty5 + p25_1;
-  const T p26_2 = R24_21 * prep.Ty5 + p25_2;
+  const support::Column<T> axis_Ty5 = f.axis[1];
+  support::translate<1>(f, prep.Ty5);
   // Tz5(fixed)
-  const T p27_0 = T(0.4) * R23_02 + p26_0;
-  const T p27_1 = T(0.4) * R23_12 + p26_1;
-  const T p27_2 = T(0.4) * R23_22 + p26_2;
+  support::translate<2>(f, T(0.4));
   // Rx5
-  const T R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
-  const T R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
-  const T R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
-  const T R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
-  const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
-  const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
+  const support::Column<T> axis_Rx5 = f.axis[0];
+  const support::Column<T> origin_Rx5 = f.origin;
+  support::rotate<0>(f, prep.c_Rx5, prep.s_Rx5);
   // Rz(q6)
-  const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-  const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-  const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-  const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-  const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-  const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
+  support::rotate<2>(f, joint_cosine[5], joint_sine[5]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 5, f);
+  const support::Column<T> axis_dq6 = f.axis[2];
+  const support::Column<T> origin_dq6 = f.origin;
   // Tx6
-  const T p30_0 = R29_00 * prep.Tx6 + p27_0;
-  const T p30_1 = R29_10 * prep.Tx6 + p27_1;
-  const T p30_2 = R29_20 * prep.Tx6 + p27_2;
+  const support::Column<T> axis_Tx6 = f.axis[0];
+  support::translate<0>(f, prep.Tx6);
   // Ty6
-  const T p31_0 = R29_01 * prep.Ty6 + p30_0;
-  const T p31_1 = R29_11 * prep.Ty6 + p30_1;
-  const T p31_2 = R29_21 * prep.Ty6 + p30_2;
+  const support::Column<T> axis_Ty6 = f.axis[1];
+  support::translate<1>(f, prep.Ty6);
   // Rx6
-  const T R32_01 = R28_02 * prep.s_Rx6 + R29_01 * prep.c_Rx6;
-  const T R32_02 = R28_02 * prep.c_Rx6 - R29_01 * prep.s_Rx6;
-  const T R32_11 = R28_12 * prep.s_Rx6 + R29_11 * prep.c_Rx6;
-  const T R32_12 = R28_12 * prep.c_Rx6 - R29_11 * prep.s_Rx6;
-  const T R32_21 = R28_22 * prep.s_Rx6 + R29_21 * prep.c_Rx6;
-  const T R32_22 = R28_22 * prep.c_Rx6 - R29_21 * prep.s_Rx6;
+  const support::Column<T> axis_Rx6 = f.axis[0];
+  const support::Column<T> origin_Rx6 = f.origin;
+  support::rotate<0>(f, prep.c_Rx6, prep.s_Rx6);
   // Rz(q7)
-  const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-  const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-  const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-  const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-  const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-  const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
+  support::rotate<2>(f, joint_cosine[6], joint_sine[6]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 6, f);
+  const support::Column<T> axis_dq7 = f.axis[2];
+  const support::Column<T> origin_dq7 = f.origin;
   // Tx7
-  const T p34_0 = R33_00 * prep.Tx7 + p31_0;
-  const T p34_1 = R33_10 * prep.Tx7 + p31_1;
-  const T p34_2 = R33_20 * prep.Tx7 + p31_2;
+  const support::Column<T> axis_Tx7 = f.axis[0];
+  support::translate<0>(f, prep.Tx7);
   // Ty7
-  const T p35_0 = R33_01 * prep.Ty7 + p34_0;
-  const T p35_1 = R33_11 * prep.Ty7 + p34_1;
-  const T p35_2 = R33_21 * prep.Ty7 + p34_2;
+  const support::Column<T> axis_Ty7 = f.axis[1];
+  support::translate<1>(f, prep.Ty7);
   // Tz7(fixed)
-  const T p36_0 = T(0.126) * R32_02 + p35_0;
-  const T p36_1 = T(0.126) * R32_12 + p35_1;
-  const T p36_2 = T(0.126) * R32_22 + p35_2;
+  support::translate<2>(f, T(0.126));
   // Rx7
-  const T R37_01 = R32_02 * prep.s_Rx7 + R33_01 * prep.c_Rx7;
-  const T R37_02 = R32_02 * prep.c_Rx7 - R33_01 * prep.s_Rx7;
-  const T R37_11 = R32_12 * prep.s_Rx7 + R33_11 * prep.c_Rx7;
-  const T R37_12 = R32_12 * prep.c_Rx7 - R33_11 * prep.s_Rx7;
-  const T R37_21 = R32_22 * prep.s_Rx7 + R33_21 * prep.c_Rx7;
-  const T R37_22 = R32_22 * prep.c_Rx7 - R33_21 * prep.s_Rx7;
+  const support::Column<T> axis_Rx7 = f.axis[0];
+  const support::Column<T> origin_Rx7 = f.origin;
+  support::rotate<0>(f, prep.c_Rx7, prep.s_Rx7);
   // Ry7
-  const T R38_00 = R33_00 * prep.c_Ry7 - R37_02 * prep.s_Ry7;
-  const T R38_02 = R33_00 * prep.s_Ry7 + R37_02 * prep.c_Ry7;
-  const T R38_10 = R33_10 * prep.c_Ry7 - R37_12 * prep.s_Ry7;
-  const T R38_12 = R33_10 * prep.s_Ry7 + R37_12 * prep.c_Ry7;
-  const T R38_20 = R33_20 * prep.c_Ry7 - R37_22 * prep.s_Ry7;
-  const T R38_22 = R33_20 * prep.s_Ry7 + R37_22 * prep.c_Ry7;
-  // tool point
-  const T tool_0 = T(0.06) * R38_02 + p36_0;
-  const T tool_1 = T(0.06) * R38_12 + p36_1;
-  const T tool_2 = T(0.06) * R38_22 + p36_2;
-  // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - prep.Ty0;
-  const T lever4_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - prep.Tx0;
-  const T lever5_1 = tool_1 - prep.Ty0;
-  const T lever5_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - prep.Tx0;
-  const T lever6_1 = tool_1 - prep.Ty0;
-  const T lever6_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rx1
-  const T lever10_0 = tool_0 - p9_0;
-  const T lever10_1 = tool_1 - p9_1;
-  const T lever10_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rz(q2)
-  const T lever11_0 = tool_0 - p9_0;
-  const T lever11_1 = tool_1 - p9_1;
-  const T lever11_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rx2
-  const T lever14_0 = tool_0 - p13_0;
-  const T lever14_1 = tool_1 - p13_1;
-  const T lever14_2 = tool_2 - p13_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever15_0 = tool_0 - p13_0;
-  const T lever15_1 = tool_1 - p13_1;
-  const T lever15_2 = tool_2 - p13_2;
-  // tool point relative to the frame after Rx3
-  const T lever19_0 = tool_0 - p18_0;
-  const T lever19_1 = tool_1 - p18_1;
-  const T lever19_2 = tool_2 - p18_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever20_0 = tool_0 - p18_0;
-  const T lever20_1 = tool_1 - p18_1;
-  const T lever20_2 = tool_2 - p18_2;
-  // tool point relative to the frame after Rx4
-  const T lever23_0 = tool_0 - p22_0;
-  const T lever23_1 = tool_1 - p22_1;
-  const T lever23_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rx5
-  const T lever28_0 = tool_0 - p27_0;
-  const T lever28_1 = tool_1 - p27_1;
-  const T lever28_2 = tool_2 - p27_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever29_0 = tool_0 - p27_0;
-  const T lever29_1 = tool_1 - p27_1;
-  const T lever29_2 = tool_2 - p27_2;
-  // tool point relative to the frame after Rx6
-  const T lever32_0 = tool_0 - p31_0;
-  const T lever32_1 = tool_1 - p31_1;
-  const T lever32_2 = tool_2 - p31_2;
-  // tool point relative to the frame after Rz(q7)
-  const T lever33_0 = tool_0 - p31_0;
-  const T lever33_1 = tool_1 - p31_1;
-  const T lever33_2 = tool_2 - p31_2;
-  // tool point relative to the frame after Rx7
-  const T lever37_0 = tool_0 - p36_0;
-  const T lever37_1 = tool_1 - p36_1;
-  const T lever37_2 = tool_2 - p36_2;
-  // tool point relative to the frame after Ry7
-  const T lever38_0 = tool_0 - p36_0;
-  const T lever38_1 = tool_1 - p36_1;
-  const T lever38_2 = tool_2 - p36_2;
+  const support::Column<T> axis_Ry7 = f.axis[1];
+  const support::Column<T> origin_Ry7 = f.origin;
+  support::rotate<1>(f, prep.c_Ry7, prep.s_Ry7);
+  support::Column<T> tool = f.origin;
+  if constexpr ((Outputs & ~support::flange) != 0u) {
+    support::move_along(tool, f.axis[2], T(0.06));
+  }
   if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-    // end-frame rotation, row-major
-    if (rotation != nullptr) {
-      rotation[0] = R38_00;
-      rotation[1] = R37_01;
-      rotation[2] = R38_02;
-      rotation[3] = R38_10;
-      rotation[4] = R37_11;
-      rotation[5] = R38_12;
-      rotation[6] = R38_20;
-      rotation[7] = R37_21;
-      rotation[8] = R38_22;
-    }
+    if (rotation != nullptr) support::store_rotation(f, rotation);
   }
   if constexpr ((Outputs & support::pose) != 0u) {
-    // tool point in the base frame
-    if (position != nullptr) {
-      position[0] = tool_0;
-      position[1] = tool_1;
-      position[2] = tool_2;
-    }
+    if (position != nullptr) support::store(tool, position);
   }
   if constexpr ((Outputs & support::flange) != 0u) {
-    // flange: origin of the end frame in the base frame
-    if (flange != nullptr) {
-      flange[0] = p36_0;
-      flange[1] = p36_1;
-      flange[2] = p36_2;
-    }
+    if (flange != nullptr) support::store(f.origin, flange);
   }
-  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-    // joint Jacobian, 6 x 7, row-major
+  if constexpr (joint_jacobian) {
     if (J_pose_q != nullptr) {
-      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_pose_q[1] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      J_pose_q[2] = R14_12 * lever15_2 - R14_22 * lever15_1;
-      J_pose_q[3] = R19_12 * lever20_2 - R19_22 * lever20_1;
-      J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      J_pose_q[5] = R28_12 * lever29_2 - R28_22 * lever29_1;
-      J_pose_q[6] = R32_12 * lever33_2 - R32_22 * lever33_1;
-      J_pose_q[7] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_pose_q[8] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      J_pose_q[9] = R14_22 * lever15_0 - R14_02 * lever15_2;
-      J_pose_q[10] = R19_22 * lever20_0 - R19_02 * lever20_2;
-      J_pose_q[11] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      J_pose_q[12] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      J_pose_q[13] = R32_22 * lever33_0 - R32_02 * lever33_2;
-      J_pose_q[14] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_pose_q[15] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      J_pose_q[16] = R14_02 * lever15_1 - R14_12 * lever15_0;
-      J_pose_q[17] = R19_02 * lever20_1 - R19_12 * lever20_0;
-      J_pose_q[18] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      J_pose_q[19] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      J_pose_q[20] = R32_02 * lever33_1 - R32_12 * lever33_0;
-      J_pose_q[21] = prep.s_Ry0;
-      J_pose_q[22] = R10_02;
-      J_pose_q[23] = R14_02;
-      J_pose_q[24] = R19_02;
-      J_pose_q[25] = R23_02;
-      J_pose_q[26] = R28_02;
-      J_pose_q[27] = R32_02;
-      J_pose_q[28] = prep.R5_12;
-      J_pose_q[29] = R10_12;
-      J_pose_q[30] = R14_12;
-      J_pose_q[31] = R19_12;
-      J_pose_q[32] = R23_12;
-      J_pose_q[33] = R28_12;
-      J_pose_q[34] = R32_12;
-      J_pose_q[35] = prep.R5_22;
-      J_pose_q[36] = R10_22;
-      J_pose_q[37] = R14_22;
-      J_pose_q[38] = R19_22;
-      J_pose_q[39] = R23_22;
-      J_pose_q[40] = R28_22;
-      J_pose_q[41] = R32_22;
+      support::store_joint_jacobian(joints, tool, J_pose_q);
     }
   }
   if constexpr ((Outputs & support::measurement) != 0u) {
-    // measurement: tool point, then rotation vector of the end frame
     if (g != nullptr) {
+      support::store(tool, g);
       T end_rotation[9];
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
-      end_rotation[0] = R38_00;
-      end_rotation[1] = R37_01;
-      end_rotation[2] = R38_02;
-      end_rotation[3] = R38_10;
-      end_rotation[4] = R37_11;
-      end_rotation[5] = R38_12;
-      end_rotation[6] = R38_20;
-      end_rotation[7] = R37_21;
-      end_rotation[8] = R38_22;
+      support::store_rotation(f, end_rotation);
       support::rotation_vector(end_rotation, g + 3);
     }
   }
   if constexpr ((Outputs & support::identification) != 0u) {
-    // identification Jacobian, 6 x 34, row-major
     if (J_g_params != nullptr) {
-      J_g_params[0] = T(1.0);
-      J_g_params[1] = T(0.0);
-      J_g_params[2] = T(0.0);
-      J_g_params[3] = T(0.0);
-      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_g_params[6] = R6_00;
-      J_g_params[7] = R6_01;
-      J_g_params[8] = R6_10 * lever10_2 - R6_20 * lever10_1;
-      J_g_params[9] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      J_g_params[10] = R11_00;
-      J_g_params[11] = R11_01;
-      J_g_params[12] = R11_10 * lever14_2 - R11_20 * lever14_1;
-      J_g_params[13] = R14_12 * lever15_2 - R14_22 * lever15_1;
-      J_g_params[14] = R15_00;
-      J_g_params[15] = R15_01;
-      J_g_params[16] = R15_10 * lever19_2 - R15_20 * lever19_1;
-      J_g_params[17] = R19_12 * lever20_2 - R19_22 * lever20_1;
-      J_g_params[18] = R20_00;
-      J_g_params[19] = R20_01;
-      J_g_params[20] = R20_10 * lever23_2 - R20_20 * lever23_1;
-      J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      J_g_params[22] = R24_00;
-      J_g_params[23] = R24_01;
-      J_g_params[24] = R24_10 * lever28_2 - R24_20 * lever28_1;
-      J_g_params[25] = R28_12 * lever29_2 - R28_22 * lever29_1;
-      J_g_params[26] = R29_00;
-      J_g_params[27] = R29_01;
-      J_g_params[28] = R29_10 * lever32_2 - R29_20 * lever32_1;
-      J_g_params[29] = R32_12 * lever33_2 - R32_22 * lever33_1;
-      J_g_params[30] = R33_00;
-      J_g_params[31] = R33_01;
-      J_g_params[32] = R33_10 * lever37_2 - R33_20 * lever37_1;
-      J_g_params[33] = R37_11 * lever38_2 - R37_21 * lever38_1;
-      J_g_params[34] = T(0.0);
-      J_g_params[35] = T(1.0);
-      J_g_params[36] = T(0.0);
-      J_g_params[37] = -lever4_2;
-      J_g_params[38] = lever5_0 * prep.s_Rx0;
-      J_g_params[39] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_g_params[40] = R6_10;
-      J_g_params[41] = R6_11;
-      J_g_params[42] = R6_20 * lever10_0 - R6_00 * lever10_2;
-      J_g_params[43] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      J_g_params[44] = R11_10;
-      J_g_params[45] = R11_11;
-      J_g_params[46] = R11_20 * lever14_0 - R11_00 * lever14_2;
-      J_g_params[47] = R14_22 * lever15_0 - R14_02 * lever15_2;
-      J_g_params[48] = R15_10;
-      J_g_params[49] = R15_11;
-      J_g_params[50] = R15_20 * lever19_0 - R15_00 * lever19_2;
-      J_g_params[51] = R19_22 * lever20_0 - R19_02 * lever20_2;
-      J_g_params[52] = R20_10;
-      J_g_params[53] = R20_11;
-      J_g_params[54] = R20_20 * lever23_0 - R20_00 * lever23_2;
-      J_g_params[55] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      J_g_params[56] = R24_10;
-      J_g_params[57] = R24_11;
-      J_g_params[58] = R24_20 * lever28_0 - R24_00 * lever28_2;
-      J_g_params[59] = R28_22 * lever29_0 - R28_02 * lever29_2;
-      J_g_params[60] = R29_10;
-      J_g_params[61] = R29_11;
-      J_g_params[62] = R29_20 * lever32_0 - R29_00 * lever32_2;
-      J_g_params[63] = R32_22 * lever33_0 - R32_02 * lever33_2;
-      J_g_params[64] = R33_10;
-      J_g_params[65] = R33_11;
-      J_g_params[66] = R33_20 * lever37_0 - R33_00 * lever37_2;
-      J_g_params[67] = R37_21 * lever38_0 - R37_01 * lever38_2;
-      J_g_params[68] = T(0.0);
-      J_g_params[69] = T(0.0);
-      J_g_params[70] = T(1.0);
-      J_g_params[71] = lever4_1;
-      J_g_params[72] = -lever5_0 * prep.c_Rx0;
-      J_g_params[73] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_g_params[74] = R6_20;
-      J_g_params[75] = R6_21;
-      J_g_params[76] = R6_00 * lever10_1 - R6_10 * lever10_0;
-      J_g_params[77] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      J_g_params[78] = R11_20;
-      J_g_params[79] = R11_21;
-      J_g_params[80] = R11_00 * lever14_1 - R11_10 * lever14_0;
-      J_g_params[81] = R14_02 * lever15_1 - R14_12 * lever15_0;
-      J_g_params[82] = R15_20;
-      J_g_params[83] = R15_21;
-      J_g_params[84] = R15_00 * lever19_1 - R15_10 * lever19_0;
-      J_g_params[85] = R19_02 * lever20_1 - R19_12 * lever20_0;
-      J_g_params[86] = R20_20;
-      J_g_params[87] = R20_21;
-      J_g_params[88] = R20_00 * lever23_1 - R20_10 * lever23_0;
-      J_g_params[89] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      J_g_params[90] = R24_20;
-      J_g_params[91] = R24_21;
-      J_g_params[92] = R24_00 * lever28_1 - R24_10 * lever28_0;
-      J_g_params[93] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      J_g_params[94] = R29_20;
-      J_g_params[95] = R29_21;
-      J_g_params[96] = R29_00 * lever32_1 - R29_10 * lever32_0;
-      J_g_params[97] = R32_02 * lever33_1 - R32_12 * lever33_0;
-      J_g_params[98] = R33_20;
-      J_g_params[99] = R33_21;
-      J_g_params[100] = R33_00 * lever37_1 - R33_10 * lever37_0;
-      J_g_params[101] = R37_01 * lever38_1 - R37_11 * lever38_0;
-      J_g_params[102] = T(0.0);
-      J_g_params[103] = T(0.0);
-      J_g_params[104] = T(0.0);
-      J_g_params[105] = T(1.0);
-      J_g_params[106] = T(0.0);
-      J_g_params[107] = prep.s_Ry0;
-      J_g_params[108] = T(0.0);
-      J_g_params[109] = T(0.0);
-      J_g_params[110] = R6_00;
-      J_g_params[111] = R10_02;
-      J_g_params[112] = T(0.0);
-      J_g_params[113] = T(0.0);
-      J_g_params[114] = R11_00;
-      J_g_params[115] = R14_02;
-      J_g_params[116] = T(0.0);
-      J_g_params[117] = T(0.0);
-      J_g_params[118] = R15_00;
-      J_g_params[119] = R19_02;
-      J_g_params[120] = T(0.0);
-      J_g_params[121] = T(0.0);
-      J_g_params[122] = R20_00;
-      J_g_params[123] = R23_02;
-      J_g_params[124] = T(0.0);
-      J_g_params[125] = T(0.0);
-      J_g_params[126] = R24_00;
-      J_g_params[127] = R28_02;
-      J_g_params[128] = T(0.0);
-      J_g_params[129] = T(0.0);
-      J_g_params[130] = R29_00;
-      J_g_params[131] = R32_02;
-      J_g_params[132] = T(0.0);
-      J_g_params[133] = T(0.0);
-      J_g_params[134] = R33_00;
-      J_g_params[135] = R37_01;
-      J_g_params[136] = T(0.0);
-      J_g_params[137] = T(0.0);
-      J_g_params[138] = T(0.0);
-      J_g_params[139] = T(0.0);
-      J_g_params[140] = prep.c_Rx0;
-      J_g_params[141] = prep.R5_12;
-      J_g_params[142] = T(0.0);
-      J_g_params[143] = T(0.0);
-      J_g_params[144] = R6_10;
-      J_g_params[145] = R10_12;
-      J_g_params[146] = T(0.0);
-      J_g_params[147] = T(0.0);
-      J_g_params[148] = R11_10;
-      J_g_params[149] = R14_12;
-      J_g_params[150] = T(0.0);
-      J_g_params[151] = T(0.0);
-      J_g_params[152] = R15_10;
-      J_g_params[153] = R19_12;
-      J_g_params[154] = T(0.0);
-      J_g_params[155] = T(0.0);
-      J_g_params[156] = R20_10;
-      J_g_params[157] = R23_12;
-      J_g_params[158] = T(0.0);
-      J_g_params[159] = T(0.0);
-      J_g_params[160] = R24_10;
-      J_g_params[161] = R28_12;
-      J_g_params[162] = T(0.0);
-      J_g_params[163] = T(0.0);
-      J_g_params[164] = R29_10;
-      J_g_params[165] = R32_12;
-      J_g_params[166] = T(0.0);
-      J_g_params[167] = T(0.0);
-      J_g_params[168] = R33_10;
-      J_g_params[169] = R37_11;
-      J_g_params[170] = T(0.0);
-      J_g_params[171] = T(0.0);
-      J_g_params[172] = T(0.0);
-      J_g_params[173] = T(0.0);
-      J_g_params[174] = prep.s_Rx0;
-      J_g_params[175] = prep.R5_22;
-      J_g_params[176] = T(0.0);
-      J_g_params[177] = T(0.0);
-      J_g_params[178] = R6_20;
-      J_g_params[179] = R10_22;
-      J_g_params[180] = T(0.0);
-      J_g_params[181] = T(0.0);
-      J_g_params[182] = R11_20;
-      J_g_params[183] = R14_22;
-      J_g_params[184] = T(0.0);
-      J_g_params[185] = T(0.0);
-      J_g_params[186] = R15_20;
-      J_g_params[187] = R19_22;
-      J_g_params[188] = T(0.0);
-      J_g_params[189] = T(0.0);
-      J_g_params[190] = R20_20;
-      J_g_params[191] = R23_22;
-      J_g_params[192] = T(0.0);
-      J_g_params[193] = T(0.0);
-      J_g_params[194] = R24_20;
-      J_g_params[195] = R28_22;
-      J_g_params[196] = T(0.0);
-      J_g_params[197] = T(0.0);
-      J_g_params[198] = R29_20;
-      J_g_params[199] = R32_22;
-      J_g_params[200] = T(0.0);
-      J_g_params[201] = T(0.0);
-      J_g_params[202] = R33_20;
-      J_g_params[203] = R37_21;
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 0, axis_Tx0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 1, axis_Ty0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 2, axis_Tz0);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 3, axis_Rx0, origin_Rx0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 4, axis_Ry0, origin_Ry0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 5, axis_dq1, origin_dq1, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 6, axis_Tx1);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 7, axis_Ty1);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 8, axis_Rx1, origin_Rx1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 9, axis_dq2, origin_dq2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 10, axis_Tx2);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 11, axis_Ty2);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 12, axis_Rx2, origin_Rx2, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 13, axis_dq3, origin_dq3, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 14, axis_Tx3);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 15, axis_Ty3);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 16, axis_Rx3, origin_Rx3, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 17, axis_dq4, origin_dq4, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 18, axis_Tx4);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 19, axis_Ty4);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 20, axis_Rx4, origin_Rx4, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 21, axis_dq5, origin_dq5, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 22, axis_Tx5);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 23, axis_Ty5);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 24, axis_Rx5, origin_Rx5, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 25, axis_dq6, origin_dq6, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 26, axis_Tx6);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 27, axis_Ty6);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 28, axis_Rx6, origin_Rx6, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 29, axis_dq7, origin_dq7, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 30, axis_Tx7);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 31, axis_Ty7);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 32, axis_Rx7, origin_Rx7, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 33, axis_Ry7, origin_Ry7, tool);
     }
   }
 }
@@ -1265,11 +907,11 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
-inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {14, 235, 153};
-inline constexpr support::OperationCount flange_pose_cost = {14, 235, 153};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 277, 195};
-inline constexpr support::OperationCount measure_cost = {14, 329, 251};
+inline constexpr support::OperationCount prepare_cost = {20, 37, 23};
+inline constexpr support::OperationCount forward_kinematics_cost = {14, 237, 154};
+inline constexpr support::OperationCount flange_pose_cost = {14, 237, 154};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {14, 279, 196};
+inline constexpr support::OperationCount measure_cost = {14, 339, 256};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {14, 235, 153};
 inline constexpr support::OperationCount flange_pose_batch_cost = {14, 235, 153};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {14, 277, 195};

@@ -49,6 +49,10 @@ template <class T>
 struct Prepared {
   T Tx0, Ty0, Tz0, dq1, Tx1, dq2, Tx2, Ty2, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Ry1;
   T s_Ry1, c_Rx2, s_Rx2, c_Ry2, s_Ry2;
+  // For evaluate(): parameter values it reads, the frame before the first joint
+  // and the axes and origins of the free factors before it.
+  T base_frame[12];
+  T base_motions[30];
 };
 
 namespace detail {
@@ -80,11 +84,24 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[12], prep.s_Rx2, prep.c_Rx2);
   // Ry2
   sincos(params[13], prep.s_Ry2, prep.c_Ry2);
+  // The frame before the first joint: Tx0 Ty0 Tz0 Rx0 Ry0.
+  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::translate<0>(base, params[0]);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::translate<1>(base, params[1]);
+  support::store_motion(base.axis[2], base.origin, prep.base_motions + 12);
+  support::translate<2>(base, params[2]);
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 18);
+  support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 24);
+  support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
+  support::store_frame(base, prep.base_frame);
   return prep;
 }
 
 // The single-pose evaluation: the outputs in the mask Outputs
-// (support::Output), nullptr outputs skipped.
+// (support::Output), nullptr outputs skipped; frame by frame (support_frame.hpp).
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
@@ -92,240 +109,91 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T joint_angle[2] = {prep.dq1 + q[0], prep.dq2 + q[1]};
   T joint_sine[2], joint_cosine[2];
   support::sincos_all(joint_angle, joint_sine, joint_cosine);
-  const T c_q1 = joint_cosine[0];
-  const T s_q1 = joint_sine[0];
-  const T c_q2 = joint_cosine[1];
-  const T s_q2 = joint_sine[1];
+  constexpr bool joint_jacobian = (Outputs & support::joint_jacobian) != 0u;
+  support::JointAxes<T, dof> joints;  // for the joint Jacobian
+  (void)joints;
+  const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 18);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 18 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 24);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 24 + 3);
+  support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
-  const T R6_00 = c_q1 * prep.c_Ry0;
-  const T R6_01 = -prep.c_Ry0 * s_q1;
-  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+  support::rotate<2>(f, joint_cosine[0], joint_sine[0]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 0, f);
+  const support::Column<T> axis_dq1 = f.axis[2];
+  const support::Column<T> origin_dq1 = f.origin;
   // Tx1
-  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+  const support::Column<T> axis_Tx1 = f.axis[0];
+  support::translate<0>(f, prep.Tx1);
   // Rx1
-  const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-  const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-  const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-  const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-  const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-  const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+  const support::Column<T> axis_Rx1 = f.axis[0];
+  const support::Column<T> origin_Rx1 = f.origin;
+  support::rotate<0>(f, prep.c_Rx1, prep.s_Rx1);
   // Ry1
-  const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
-  const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
-  const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
-  const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
-  const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
-  const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
+  const support::Column<T> axis_Ry1 = f.axis[1];
+  const support::Column<T> origin_Ry1 = f.origin;
+  support::rotate<1>(f, prep.c_Ry1, prep.s_Ry1);
   // Rz(q2)
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
+  support::rotate<2>(f, joint_cosine[1], joint_sine[1]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 1, f);
+  const support::Column<T> axis_dq2 = f.axis[2];
+  const support::Column<T> origin_dq2 = f.origin;
   // Tx2
-  const T p11_0 = R10_00 * prep.Tx2 + p7_0;
-  const T p11_1 = R10_10 * prep.Tx2 + p7_1;
-  const T p11_2 = R10_20 * prep.Tx2 + p7_2;
+  const support::Column<T> axis_Tx2 = f.axis[0];
+  support::translate<0>(f, prep.Tx2);
   // Ty2
-  const T p12_0 = R10_01 * prep.Ty2 + p11_0;
-  const T p12_1 = R10_11 * prep.Ty2 + p11_1;
-  const T p12_2 = R10_21 * prep.Ty2 + p11_2;
+  const support::Column<T> axis_Ty2 = f.axis[1];
+  support::translate<1>(f, prep.Ty2);
   // Rx2
-  const T R13_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-  const T R13_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-  const T R13_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-  const T R13_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-  const T R13_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-  const T R13_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+  const support::Column<T> axis_Rx2 = f.axis[0];
+  const support::Column<T> origin_Rx2 = f.origin;
+  support::rotate<0>(f, prep.c_Rx2, prep.s_Rx2);
   // Ry2
-  const T R14_00 = R10_00 * prep.c_Ry2 - R13_02 * prep.s_Ry2;
-  const T R14_02 = R10_00 * prep.s_Ry2 + R13_02 * prep.c_Ry2;
-  const T R14_10 = R10_10 * prep.c_Ry2 - R13_12 * prep.s_Ry2;
-  const T R14_12 = R10_10 * prep.s_Ry2 + R13_12 * prep.c_Ry2;
-  const T R14_20 = R10_20 * prep.c_Ry2 - R13_22 * prep.s_Ry2;
-  const T R14_22 = R10_20 * prep.s_Ry2 + R13_22 * prep.c_Ry2;
-  // tool point relative to the frame after Rx0
-  const T lever4_1 = p12_1 - prep.Ty0;
-  const T lever4_2 = p12_2 - prep.Tz0;
-  // tool point relative to the frame after Ry0
-  const T lever5_0 = p12_0 - prep.Tx0;
-  const T lever5_1 = p12_1 - prep.Ty0;
-  const T lever5_2 = p12_2 - prep.Tz0;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = p12_0 - prep.Tx0;
-  const T lever6_1 = p12_1 - prep.Ty0;
-  const T lever6_2 = p12_2 - prep.Tz0;
-  // tool point relative to the frame after Rx1
-  const T lever8_0 = p12_0 - p7_0;
-  const T lever8_1 = p12_1 - p7_1;
-  const T lever8_2 = p12_2 - p7_2;
-  // tool point relative to the frame after Ry1
-  const T lever9_0 = p12_0 - p7_0;
-  const T lever9_1 = p12_1 - p7_1;
-  const T lever9_2 = p12_2 - p7_2;
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = p12_0 - p7_0;
-  const T lever10_1 = p12_1 - p7_1;
-  const T lever10_2 = p12_2 - p7_2;
+  const support::Column<T> axis_Ry2 = f.axis[1];
+  const support::Column<T> origin_Ry2 = f.origin;
+  support::rotate<1>(f, prep.c_Ry2, prep.s_Ry2);
+  support::Column<T> tool = f.origin;
   if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-    // end-frame rotation, row-major
-    if (rotation != nullptr) {
-      rotation[0] = R14_00;
-      rotation[1] = R13_01;
-      rotation[2] = R14_02;
-      rotation[3] = R14_10;
-      rotation[4] = R13_11;
-      rotation[5] = R14_12;
-      rotation[6] = R14_20;
-      rotation[7] = R13_21;
-      rotation[8] = R14_22;
-    }
+    if (rotation != nullptr) support::store_rotation(f, rotation);
   }
   if constexpr ((Outputs & support::pose) != 0u) {
-    // tool point in the base frame
-    if (position != nullptr) {
-      position[0] = p12_0;
-      position[1] = p12_1;
-      position[2] = p12_2;
-    }
+    if (position != nullptr) support::store(tool, position);
   }
   if constexpr ((Outputs & support::flange) != 0u) {
-    // flange: origin of the end frame in the base frame
-    if (flange != nullptr) {
-      flange[0] = p12_0;
-      flange[1] = p12_1;
-      flange[2] = p12_2;
-    }
+    if (flange != nullptr) support::store(f.origin, flange);
   }
-  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-    // joint Jacobian, 6 x 2, row-major
+  if constexpr (joint_jacobian) {
     if (J_pose_q != nullptr) {
-      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_pose_q[2] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_pose_q[3] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_pose_q[4] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_pose_q[5] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_pose_q[6] = prep.s_Ry0;
-      J_pose_q[7] = R9_02;
-      J_pose_q[8] = prep.R5_12;
-      J_pose_q[9] = R9_12;
-      J_pose_q[10] = prep.R5_22;
-      J_pose_q[11] = R9_22;
+      support::store_joint_jacobian(joints, tool, J_pose_q);
     }
   }
   if constexpr ((Outputs & support::measurement) != 0u) {
-    // measurement: tool point, then rotation vector of the end frame
     if (g != nullptr) {
+      support::store(tool, g);
       T end_rotation[9];
-      g[0] = p12_0;
-      g[1] = p12_1;
-      g[2] = p12_2;
-      end_rotation[0] = R14_00;
-      end_rotation[1] = R13_01;
-      end_rotation[2] = R14_02;
-      end_rotation[3] = R14_10;
-      end_rotation[4] = R13_11;
-      end_rotation[5] = R14_12;
-      end_rotation[6] = R14_20;
-      end_rotation[7] = R13_21;
-      end_rotation[8] = R14_22;
+      support::store_rotation(f, end_rotation);
       support::rotation_vector(end_rotation, g + 3);
     }
   }
   if constexpr ((Outputs & support::identification) != 0u) {
-    // identification Jacobian, 6 x 14, row-major
     if (J_g_params != nullptr) {
-      J_g_params[0] = T(1.0);
-      J_g_params[1] = T(0.0);
-      J_g_params[2] = T(0.0);
-      J_g_params[3] = T(0.0);
-      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_g_params[6] = R6_00;
-      J_g_params[7] = R6_10 * lever8_2 - R6_20 * lever8_1;
-      J_g_params[8] = R8_11 * lever9_2 - R8_21 * lever9_1;
-      J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_g_params[10] = R10_00;
-      J_g_params[11] = R10_01;
-      J_g_params[12] = T(0.0);
-      J_g_params[13] = T(0.0);
-      J_g_params[14] = T(0.0);
-      J_g_params[15] = T(1.0);
-      J_g_params[16] = T(0.0);
-      J_g_params[17] = -lever4_2;
-      J_g_params[18] = lever5_0 * prep.s_Rx0;
-      J_g_params[19] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_g_params[20] = R6_10;
-      J_g_params[21] = R6_20 * lever8_0 - R6_00 * lever8_2;
-      J_g_params[22] = R8_21 * lever9_0 - R8_01 * lever9_2;
-      J_g_params[23] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_g_params[24] = R10_10;
-      J_g_params[25] = R10_11;
-      J_g_params[26] = T(0.0);
-      J_g_params[27] = T(0.0);
-      J_g_params[28] = T(0.0);
-      J_g_params[29] = T(0.0);
-      J_g_params[30] = T(1.0);
-      J_g_params[31] = lever4_1;
-      J_g_params[32] = -lever5_0 * prep.c_Rx0;
-      J_g_params[33] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_g_params[34] = R6_20;
-      J_g_params[35] = R6_00 * lever8_1 - R6_10 * lever8_0;
-      J_g_params[36] = R8_01 * lever9_1 - R8_11 * lever9_0;
-      J_g_params[37] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_g_params[38] = R10_20;
-      J_g_params[39] = R10_21;
-      J_g_params[40] = T(0.0);
-      J_g_params[41] = T(0.0);
-      J_g_params[42] = T(0.0);
-      J_g_params[43] = T(0.0);
-      J_g_params[44] = T(0.0);
-      J_g_params[45] = T(1.0);
-      J_g_params[46] = T(0.0);
-      J_g_params[47] = prep.s_Ry0;
-      J_g_params[48] = T(0.0);
-      J_g_params[49] = R6_00;
-      J_g_params[50] = R8_01;
-      J_g_params[51] = R9_02;
-      J_g_params[52] = T(0.0);
-      J_g_params[53] = T(0.0);
-      J_g_params[54] = R10_00;
-      J_g_params[55] = R13_01;
-      J_g_params[56] = T(0.0);
-      J_g_params[57] = T(0.0);
-      J_g_params[58] = T(0.0);
-      J_g_params[59] = T(0.0);
-      J_g_params[60] = prep.c_Rx0;
-      J_g_params[61] = prep.R5_12;
-      J_g_params[62] = T(0.0);
-      J_g_params[63] = R6_10;
-      J_g_params[64] = R8_11;
-      J_g_params[65] = R9_12;
-      J_g_params[66] = T(0.0);
-      J_g_params[67] = T(0.0);
-      J_g_params[68] = R10_10;
-      J_g_params[69] = R13_11;
-      J_g_params[70] = T(0.0);
-      J_g_params[71] = T(0.0);
-      J_g_params[72] = T(0.0);
-      J_g_params[73] = T(0.0);
-      J_g_params[74] = prep.s_Rx0;
-      J_g_params[75] = prep.R5_22;
-      J_g_params[76] = T(0.0);
-      J_g_params[77] = R6_20;
-      J_g_params[78] = R8_21;
-      J_g_params[79] = R9_22;
-      J_g_params[80] = T(0.0);
-      J_g_params[81] = T(0.0);
-      J_g_params[82] = R10_20;
-      J_g_params[83] = R13_21;
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 0, axis_Tx0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 1, axis_Ty0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 2, axis_Tz0);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 3, axis_Rx0, origin_Rx0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 4, axis_Ry0, origin_Ry0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 5, axis_dq1, origin_dq1, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 6, axis_Tx1);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 7, axis_Rx1, origin_Rx1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 8, axis_Ry1, origin_Ry1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 9, axis_dq2, origin_dq2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 10, axis_Tx2);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 11, axis_Ty2);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 12, axis_Rx2, origin_Rx2, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 13, axis_Ry2, origin_Ry2, tool);
     }
   }
 }
@@ -578,11 +446,11 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
-inline constexpr support::OperationCount prepare_cost = {12, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {4, 79, 46};
-inline constexpr support::OperationCount flange_pose_cost = {4, 79, 46};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 91, 58};
-inline constexpr support::OperationCount measure_cost = {4, 107, 78};
+inline constexpr support::OperationCount prepare_cost = {12, 37, 23};
+inline constexpr support::OperationCount forward_kinematics_cost = {4, 81, 47};
+inline constexpr support::OperationCount flange_pose_cost = {4, 81, 47};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {4, 93, 59};
+inline constexpr support::OperationCount measure_cost = {4, 129, 95};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {4, 79, 46};
 inline constexpr support::OperationCount flange_pose_batch_cost = {4, 79, 46};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {4, 91, 58};

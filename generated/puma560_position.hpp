@@ -81,6 +81,10 @@ template <class T>
 struct Prepared {
   T Tx0, Ty0, Tz0, dq1, Tx1, Ty1, dq2, Tx2, dq3, Tx3, Ty3, dq4, Tx4, Ty4, dq5, Ty5, Tx6, Ty6, c_Rx0, s_Rx0, c_Ry0;
   T s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Rx2, s_Rx2, c_Ry2, s_Ry2, c_Rx3, s_Rx3, c_Rx4, s_Rx4;
+  // For evaluate(): parameter values it reads, the frame before the first joint
+  // and the axes and origins of the free factors before it.
+  T base_frame[12];
+  T base_motions[30];
 };
 
 namespace detail {
@@ -124,11 +128,24 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[16], prep.s_Rx3, prep.c_Rx3);
   // Rx4
   sincos(params[20], prep.s_Rx4, prep.c_Rx4);
+  // The frame before the first joint: Tx0 Ty0 Tz0 Rx0 Ry0.
+  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::translate<0>(base, params[0]);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::translate<1>(base, params[1]);
+  support::store_motion(base.axis[2], base.origin, prep.base_motions + 12);
+  support::translate<2>(base, params[2]);
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 18);
+  support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 24);
+  support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
+  support::store_frame(base, prep.base_frame);
   return prep;
 }
 
 // The single-pose evaluation: the outputs in the mask Outputs
-// (support::Output), nullptr outputs skipped.
+// (support::Output), nullptr outputs skipped; frame by frame (support_frame.hpp).
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
@@ -136,355 +153,151 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T joint_angle[6] = {prep.dq1 + q[0], prep.dq2 + q[1], prep.dq3 + q[2], prep.dq4 + q[3], prep.dq5 + q[4], q[5]};
   T joint_sine[6], joint_cosine[6];
   support::sincos_all(joint_angle, joint_sine, joint_cosine);
-  const T c_q1 = joint_cosine[0];
-  const T s_q1 = joint_sine[0];
-  const T c_q2 = joint_cosine[1];
-  const T s_q2 = joint_sine[1];
-  const T c_q3 = joint_cosine[2];
-  const T s_q3 = joint_sine[2];
-  const T c_q4 = joint_cosine[3];
-  const T s_q4 = joint_sine[3];
-  const T c_q5 = joint_cosine[4];
-  const T s_q5 = joint_sine[4];
-  const T c_q6 = joint_cosine[5];
-  const T s_q6 = joint_sine[5];
+  constexpr bool joint_jacobian = (Outputs & support::joint_jacobian) != 0u;
+  support::JointAxes<T, dof> joints;  // for the joint Jacobian
+  (void)joints;
+  const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 18);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 18 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 24);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 24 + 3);
+  support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
-  const T R6_00 = c_q1 * prep.c_Ry0;
-  const T R6_01 = -prep.c_Ry0 * s_q1;
-  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+  support::rotate<2>(f, joint_cosine[0], joint_sine[0]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 0, f);
+  const support::Column<T> axis_dq1 = f.axis[2];
+  const support::Column<T> origin_dq1 = f.origin;
   // Tx1
-  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+  const support::Column<T> axis_Tx1 = f.axis[0];
+  support::translate<0>(f, prep.Tx1);
   // Ty1
-  const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-  const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-  const T p8_2 = R6_21 * prep.Ty1 + p7_2;
+  const support::Column<T> axis_Ty1 = f.axis[1];
+  support::translate<1>(f, prep.Ty1);
   // Rx1
-  const T R9_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-  const T R9_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-  const T R9_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-  const T R9_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-  const T R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-  const T R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+  const support::Column<T> axis_Rx1 = f.axis[0];
+  const support::Column<T> origin_Rx1 = f.origin;
+  support::rotate<0>(f, prep.c_Rx1, prep.s_Rx1);
   // Rz(q2)
-  const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-  const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-  const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-  const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-  const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-  const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
+  support::rotate<2>(f, joint_cosine[1], joint_sine[1]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 1, f);
+  const support::Column<T> axis_dq2 = f.axis[2];
+  const support::Column<T> origin_dq2 = f.origin;
   // Tx2
-  const T p11_0 = R10_00 * prep.Tx2 + p8_0;
-  const T p11_1 = R10_10 * prep.Tx2 + p8_1;
-  const T p11_2 = R10_20 * prep.Tx2 + p8_2;
+  const support::Column<T> axis_Tx2 = f.axis[0];
+  support::translate<0>(f, prep.Tx2);
   // Rx2
-  const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-  const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-  const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-  const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-  const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-  const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+  const support::Column<T> axis_Rx2 = f.axis[0];
+  const support::Column<T> origin_Rx2 = f.origin;
+  support::rotate<0>(f, prep.c_Rx2, prep.s_Rx2);
   // Ry2
-  const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
-  const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
-  const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
-  const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
-  const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
-  const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
+  const support::Column<T> axis_Ry2 = f.axis[1];
+  const support::Column<T> origin_Ry2 = f.origin;
+  support::rotate<1>(f, prep.c_Ry2, prep.s_Ry2);
   // Rz(q3)
-  const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-  const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-  const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-  const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-  const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-  const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
+  support::rotate<2>(f, joint_cosine[2], joint_sine[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 2, f);
+  const support::Column<T> axis_dq3 = f.axis[2];
+  const support::Column<T> origin_dq3 = f.origin;
   // Tx3
-  const T p15_0 = R14_00 * prep.Tx3 + p11_0;
-  const T p15_1 = R14_10 * prep.Tx3 + p11_1;
-  const T p15_2 = R14_20 * prep.Tx3 + p11_2;
+  const support::Column<T> axis_Tx3 = f.axis[0];
+  support::translate<0>(f, prep.Tx3);
   // Ty3
-  const T p16_0 = R14_01 * prep.Ty3 + p15_0;
-  const T p16_1 = R14_11 * prep.Ty3 + p15_1;
-  const T p16_2 = R14_21 * prep.Ty3 + p15_2;
+  const support::Column<T> axis_Ty3 = f.axis[1];
+  support::translate<1>(f, prep.Ty3);
   // Tz3(fixed)
-  const T p17_0 = T(0.15005) * R13_02 + p16_0;
-  const T p17_1 = T(0.15005) * R13_12 + p16_1;
-  const T p17_2 = T(0.15005) * R13_22 + p16_2;
+  support::translate<2>(f, T(0.15005));
   // Rx3
-  const T R18_01 = R13_02 * prep.s_Rx3 + R14_01 * prep.c_Rx3;
-  const T R18_02 = R13_02 * prep.c_Rx3 - R14_01 * prep.s_Rx3;
-  const T R18_11 = R13_12 * prep.s_Rx3 + R14_11 * prep.c_Rx3;
-  const T R18_12 = R13_12 * prep.c_Rx3 - R14_11 * prep.s_Rx3;
-  const T R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
-  const T R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
+  const support::Column<T> axis_Rx3 = f.axis[0];
+  const support::Column<T> origin_Rx3 = f.origin;
+  support::rotate<0>(f, prep.c_Rx3, prep.s_Rx3);
   // Rz(q4)
-  const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-  const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-  const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-  const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-  const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-  const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
+  support::rotate<2>(f, joint_cosine[3], joint_sine[3]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 3, f);
+  const support::Column<T> axis_dq4 = f.axis[2];
+  const support::Column<T> origin_dq4 = f.origin;
   // Tx4
-  const T p20_0 = R19_00 * prep.Tx4 + p17_0;
-  const T p20_1 = R19_10 * prep.Tx4 + p17_1;
-  const T p20_2 = R19_20 * prep.Tx4 + p17_2;
+  const support::Column<T> axis_Tx4 = f.axis[0];
+  support::translate<0>(f, prep.Tx4);
   // Ty4
-  const T p21_0 = R19_01 * prep.Ty4 + p20_0;
-  const T p21_1 = R19_11 * prep.Ty4 + p20_1;
-  const T p21_2 = R19_21 * prep.Ty4 + p20_2;
+  const support::Column<T> axis_Ty4 = f.axis[1];
+  support::translate<1>(f, prep.Ty4);
   // Tz4(fixed)
-  const T p22_0 = T(0.4318) * R18_02 + p21_0;
-  const T p22_1 = T(0.4318) * R18_12 + p21_1;
-  const T p22_2 = T(0.4318) * R18_22 + p21_2;
+  support::translate<2>(f, T(0.4318));
   // Rx4
-  const T R23_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
-  const T R23_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
-  const T R23_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
-  const T R23_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
-  const T R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
-  const T R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
+  const support::Column<T> axis_Rx4 = f.axis[0];
+  const support::Column<T> origin_Rx4 = f.origin;
+  support::rotate<0>(f, prep.c_Rx4, prep.s_Rx4);
   // Rz(q5)
-  const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-  const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-  const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-  const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-  const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-  const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
+  support::rotate<2>(f, joint_cosine[4], joint_sine[4]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 4, f);
+  const support::Column<T> axis_dq5 = f.axis[2];
+  const support::Column<T> origin_dq5 = f.origin;
   // Ty5
-  const T p25_0 = R24_01 * prep.Ty5 + p22_0;
-  const T p25_1 = R24_11 * prep.Ty5 + p22_1;
-  const T p25_2 = R24_21 * prep.Ty5 + p22_2;
+  const support::Column<T> axis_Ty5 = f.axis[1];
+  support::translate<1>(f, prep.Ty5);
+  // Rx5(fixed)
+  support::rotate_quarters<0, 3>(f);
   // Rz(q6)
-  const T R27_00 = R24_00 * c_q6 - R23_02 * s_q6;
-  const T R27_01 = -R23_02 * c_q6 - R24_00 * s_q6;
-  const T R27_10 = R24_10 * c_q6 - R23_12 * s_q6;
-  const T R27_11 = -R23_12 * c_q6 - R24_10 * s_q6;
-  const T R27_20 = R24_20 * c_q6 - R23_22 * s_q6;
-  const T R27_21 = -R23_22 * c_q6 - R24_20 * s_q6;
+  support::rotate<2>(f, joint_cosine[5], joint_sine[5]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 5, f);
   // Tx6
-  const T p28_0 = R27_00 * prep.Tx6 + p25_0;
-  const T p28_1 = R27_10 * prep.Tx6 + p25_1;
-  const T p28_2 = R27_20 * prep.Tx6 + p25_2;
+  const support::Column<T> axis_Tx6 = f.axis[0];
+  support::translate<0>(f, prep.Tx6);
   // Ty6
-  const T p29_0 = R27_01 * prep.Ty6 + p28_0;
-  const T p29_1 = R27_11 * prep.Ty6 + p28_1;
-  const T p29_2 = R27_21 * prep.Ty6 + p28_2;
-  // tool point
-  const T tool_0 = T(0.1) * R24_01 + p29_0;
-  const T tool_1 = T(0.1) * R24_11 + p29_1;
-  const T tool_2 = T(0.1) * R24_21 + p29_2;
-  // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - prep.Ty0;
-  const T lever4_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - prep.Tx0;
-  const T lever5_1 = tool_1 - prep.Ty0;
-  const T lever5_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - prep.Tx0;
-  const T lever6_1 = tool_1 - prep.Ty0;
-  const T lever6_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rx1
-  const T lever9_0 = tool_0 - p8_0;
-  const T lever9_1 = tool_1 - p8_1;
-  const T lever9_2 = tool_2 - p8_2;
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p8_0;
-  const T lever10_1 = tool_1 - p8_1;
-  const T lever10_2 = tool_2 - p8_2;
-  // tool point relative to the frame after Rx2
-  const T lever12_0 = tool_0 - p11_0;
-  const T lever12_1 = tool_1 - p11_1;
-  const T lever12_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Ry2
-  const T lever13_0 = tool_0 - p11_0;
-  const T lever13_1 = tool_1 - p11_1;
-  const T lever13_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Rz(q3)
-  const T lever14_0 = tool_0 - p11_0;
-  const T lever14_1 = tool_1 - p11_1;
-  const T lever14_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Rx3
-  const T lever18_0 = tool_0 - p17_0;
-  const T lever18_1 = tool_1 - p17_1;
-  const T lever18_2 = tool_2 - p17_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever19_0 = tool_0 - p17_0;
-  const T lever19_1 = tool_1 - p17_1;
-  const T lever19_2 = tool_2 - p17_2;
-  // tool point relative to the frame after Rx4
-  const T lever23_0 = tool_0 - p22_0;
-  const T lever23_1 = tool_1 - p22_1;
-  const T lever23_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever24_0 = tool_0 - p22_0;
-  const T lever24_1 = tool_1 - p22_1;
-  const T lever24_2 = tool_2 - p22_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever27_0 = tool_0 - p25_0;
-  const T lever27_1 = tool_1 - p25_1;
-  const T lever27_2 = tool_2 - p25_2;
+  const support::Column<T> axis_Ty6 = f.axis[1];
+  support::translate<1>(f, prep.Ty6);
+  support::Column<T> tool = f.origin;
+  if constexpr ((Outputs & ~support::flange) != 0u) {
+    support::move_along(tool, f.axis[2], T(0.1));
+  }
   if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-    // end-frame rotation, row-major
-    if (rotation != nullptr) {
-      rotation[0] = R27_00;
-      rotation[1] = R27_01;
-      rotation[2] = R24_01;
-      rotation[3] = R27_10;
-      rotation[4] = R27_11;
-      rotation[5] = R24_11;
-      rotation[6] = R27_20;
-      rotation[7] = R27_21;
-      rotation[8] = R24_21;
-    }
+    if (rotation != nullptr) support::store_rotation(f, rotation);
   }
   if constexpr ((Outputs & support::pose) != 0u) {
-    // tool point in the base frame
-    if (position != nullptr) {
-      position[0] = tool_0;
-      position[1] = tool_1;
-      position[2] = tool_2;
-    }
+    if (position != nullptr) support::store(tool, position);
   }
   if constexpr ((Outputs & support::flange) != 0u) {
-    // flange: origin of the end frame in the base frame
-    if (flange != nullptr) {
-      flange[0] = p29_0;
-      flange[1] = p29_1;
-      flange[2] = p29_2;
-    }
+    if (flange != nullptr) support::store(f.origin, flange);
   }
-  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-    // joint Jacobian, 6 x 6, row-major
+  if constexpr (joint_jacobian) {
     if (J_pose_q != nullptr) {
-      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_pose_q[2] = R13_12 * lever14_2 - R13_22 * lever14_1;
-      J_pose_q[3] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      J_pose_q[4] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      J_pose_q[5] = R24_11 * lever27_2 - R24_21 * lever27_1;
-      J_pose_q[6] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_pose_q[7] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_pose_q[8] = R13_22 * lever14_0 - R13_02 * lever14_2;
-      J_pose_q[9] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      J_pose_q[10] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      J_pose_q[11] = R24_21 * lever27_0 - R24_01 * lever27_2;
-      J_pose_q[12] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_pose_q[13] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_pose_q[14] = R13_02 * lever14_1 - R13_12 * lever14_0;
-      J_pose_q[15] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      J_pose_q[16] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      J_pose_q[17] = R24_01 * lever27_1 - R24_11 * lever27_0;
-      J_pose_q[18] = prep.s_Ry0;
-      J_pose_q[19] = R9_02;
-      J_pose_q[20] = R13_02;
-      J_pose_q[21] = R18_02;
-      J_pose_q[22] = R23_02;
-      J_pose_q[23] = R24_01;
-      J_pose_q[24] = prep.R5_12;
-      J_pose_q[25] = R9_12;
-      J_pose_q[26] = R13_12;
-      J_pose_q[27] = R18_12;
-      J_pose_q[28] = R23_12;
-      J_pose_q[29] = R24_11;
-      J_pose_q[30] = prep.R5_22;
-      J_pose_q[31] = R9_22;
-      J_pose_q[32] = R13_22;
-      J_pose_q[33] = R18_22;
-      J_pose_q[34] = R23_22;
-      J_pose_q[35] = R24_21;
+      support::store_joint_jacobian(joints, tool, J_pose_q);
     }
   }
   if constexpr ((Outputs & support::measurement) != 0u) {
-    // measurement: tool point
     if (g != nullptr) {
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
+      support::store(tool, g);
     }
   }
   if constexpr ((Outputs & support::identification) != 0u) {
-    // identification Jacobian, 3 x 25, row-major
     if (J_g_params != nullptr) {
-      J_g_params[0] = T(1.0);
-      J_g_params[1] = T(0.0);
-      J_g_params[2] = T(0.0);
-      J_g_params[3] = T(0.0);
-      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_g_params[6] = R6_00;
-      J_g_params[7] = R6_01;
-      J_g_params[8] = R6_10 * lever9_2 - R6_20 * lever9_1;
-      J_g_params[9] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_g_params[10] = R10_00;
-      J_g_params[11] = R10_10 * lever12_2 - R10_20 * lever12_1;
-      J_g_params[12] = R12_11 * lever13_2 - R12_21 * lever13_1;
-      J_g_params[13] = R13_12 * lever14_2 - R13_22 * lever14_1;
-      J_g_params[14] = R14_00;
-      J_g_params[15] = R14_01;
-      J_g_params[16] = R14_10 * lever18_2 - R14_20 * lever18_1;
-      J_g_params[17] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      J_g_params[18] = R19_00;
-      J_g_params[19] = R19_01;
-      J_g_params[20] = R19_10 * lever23_2 - R19_20 * lever23_1;
-      J_g_params[21] = R23_12 * lever24_2 - R23_22 * lever24_1;
-      J_g_params[22] = R24_01;
-      J_g_params[23] = R27_00;
-      J_g_params[24] = R27_01;
-      J_g_params[25] = T(0.0);
-      J_g_params[26] = T(1.0);
-      J_g_params[27] = T(0.0);
-      J_g_params[28] = -lever4_2;
-      J_g_params[29] = lever5_0 * prep.s_Rx0;
-      J_g_params[30] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_g_params[31] = R6_10;
-      J_g_params[32] = R6_11;
-      J_g_params[33] = R6_20 * lever9_0 - R6_00 * lever9_2;
-      J_g_params[34] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_g_params[35] = R10_10;
-      J_g_params[36] = R10_20 * lever12_0 - R10_00 * lever12_2;
-      J_g_params[37] = R12_21 * lever13_0 - R12_01 * lever13_2;
-      J_g_params[38] = R13_22 * lever14_0 - R13_02 * lever14_2;
-      J_g_params[39] = R14_10;
-      J_g_params[40] = R14_11;
-      J_g_params[41] = R14_20 * lever18_0 - R14_00 * lever18_2;
-      J_g_params[42] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      J_g_params[43] = R19_10;
-      J_g_params[44] = R19_11;
-      J_g_params[45] = R19_20 * lever23_0 - R19_00 * lever23_2;
-      J_g_params[46] = R23_22 * lever24_0 - R23_02 * lever24_2;
-      J_g_params[47] = R24_11;
-      J_g_params[48] = R27_10;
-      J_g_params[49] = R27_11;
-      J_g_params[50] = T(0.0);
-      J_g_params[51] = T(0.0);
-      J_g_params[52] = T(1.0);
-      J_g_params[53] = lever4_1;
-      J_g_params[54] = -lever5_0 * prep.c_Rx0;
-      J_g_params[55] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_g_params[56] = R6_20;
-      J_g_params[57] = R6_21;
-      J_g_params[58] = R6_00 * lever9_1 - R6_10 * lever9_0;
-      J_g_params[59] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_g_params[60] = R10_20;
-      J_g_params[61] = R10_00 * lever12_1 - R10_10 * lever12_0;
-      J_g_params[62] = R12_01 * lever13_1 - R12_11 * lever13_0;
-      J_g_params[63] = R13_02 * lever14_1 - R13_12 * lever14_0;
-      J_g_params[64] = R14_20;
-      J_g_params[65] = R14_21;
-      J_g_params[66] = R14_00 * lever18_1 - R14_10 * lever18_0;
-      J_g_params[67] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      J_g_params[68] = R19_20;
-      J_g_params[69] = R19_21;
-      J_g_params[70] = R19_00 * lever23_1 - R19_10 * lever23_0;
-      J_g_params[71] = R23_02 * lever24_1 - R23_12 * lever24_0;
-      J_g_params[72] = R24_21;
-      J_g_params[73] = R27_20;
-      J_g_params[74] = R27_21;
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 0, axis_Tx0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 1, axis_Ty0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 2, axis_Tz0);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 3, axis_Rx0, origin_Rx0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 4, axis_Ry0, origin_Ry0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 5, axis_dq1, origin_dq1, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 6, axis_Tx1);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 7, axis_Ty1);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 8, axis_Rx1, origin_Rx1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 9, axis_dq2, origin_dq2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 10, axis_Tx2);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 11, axis_Rx2, origin_Rx2, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 12, axis_Ry2, origin_Ry2, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 13, axis_dq3, origin_dq3, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 14, axis_Tx3);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 15, axis_Ty3);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 16, axis_Rx3, origin_Rx3, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 17, axis_dq4, origin_dq4, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 18, axis_Tx4);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 19, axis_Ty4);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 20, axis_Rx4, origin_Rx4, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 21, axis_dq5, origin_dq5, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 22, axis_Ty5);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 23, axis_Tx6);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 24, axis_Ty6);
     }
   }
 }
@@ -898,11 +711,11 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
-inline constexpr support::OperationCount prepare_cost = {14, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {12, 169, 112};
-inline constexpr support::OperationCount flange_pose_cost = {12, 169, 112};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 205, 148};
-inline constexpr support::OperationCount measure_cost = {12, 233, 180};
+inline constexpr support::OperationCount prepare_cost = {14, 37, 23};
+inline constexpr support::OperationCount forward_kinematics_cost = {12, 171, 113};
+inline constexpr support::OperationCount flange_pose_cost = {12, 171, 113};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {12, 207, 149};
+inline constexpr support::OperationCount measure_cost = {12, 243, 185};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {12, 169, 112};
 inline constexpr support::OperationCount flange_pose_batch_cost = {12, 169, 112};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {12, 205, 148};

@@ -54,6 +54,10 @@ template <class T>
 struct Prepared {
   T Tx0, Ty0, dq1, Tx1, dq2, Tx2, dq3, Tx4, Ty4, c_Rx0, s_Rx0, c_Ry0, s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1;
   T c_Ry1, s_Ry1, c_Rx2, s_Rx2, c_Ry2, s_Ry2;
+  // For evaluate(): parameter values it reads, the frame before the first joint
+  // and the axes and origins of the free factors before it.
+  T base_frame[12];
+  T base_motions[24];
 };
 
 namespace detail {
@@ -86,11 +90,23 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[10], prep.s_Rx2, prep.c_Rx2);
   // Ry2
   sincos(params[11], prep.s_Ry2, prep.c_Ry2);
+  // The frame before the first joint: Tx0 Ty0 Tz0(fixed) Rx0 Ry0.
+  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::translate<0>(base, params[0]);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::translate<1>(base, params[1]);
+  support::translate<2>(base, T(0.4));
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 12);
+  support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 18);
+  support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
+  support::store_frame(base, prep.base_frame);
   return prep;
 }
 
 // The single-pose evaluation: the outputs in the mask Outputs
-// (support::Output), nullptr outputs skipped.
+// (support::Output), nullptr outputs skipped; frame by frame (support_frame.hpp).
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
@@ -98,235 +114,102 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T joint_angle[3] = {prep.dq1 + q[0], prep.dq2 + q[1], q[3]};
   T joint_sine[3], joint_cosine[3];
   support::sincos_all(joint_angle, joint_sine, joint_cosine);
-  const T c_q1 = joint_cosine[0];
-  const T s_q1 = joint_sine[0];
-  const T c_q2 = joint_cosine[1];
-  const T s_q2 = joint_sine[1];
-  const T c_q4 = joint_cosine[2];
-  const T s_q4 = joint_sine[2];
+  constexpr bool joint_jacobian = (Outputs & support::joint_jacobian) != 0u;
+  support::JointAxes<T, dof> joints;  // for the joint Jacobian
+  (void)joints;
+  const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 12 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 18);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 18 + 3);
+  support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
-  const T R6_00 = c_q1 * prep.c_Ry0;
-  const T R6_01 = -prep.c_Ry0 * s_q1;
-  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+  support::rotate<2>(f, joint_cosine[0], joint_sine[0]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 0, f);
+  const support::Column<T> axis_dq1 = f.axis[2];
+  const support::Column<T> origin_dq1 = f.origin;
   // Tx1
-  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-  const T p7_2 = R6_20 * prep.Tx1 + T(0.4);
+  const support::Column<T> axis_Tx1 = f.axis[0];
+  support::translate<0>(f, prep.Tx1);
   // Rx1
-  const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-  const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-  const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-  const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-  const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-  const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+  const support::Column<T> axis_Rx1 = f.axis[0];
+  const support::Column<T> origin_Rx1 = f.origin;
+  support::rotate<0>(f, prep.c_Rx1, prep.s_Rx1);
   // Ry1
-  const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
-  const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
-  const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
-  const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
-  const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
-  const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
+  const support::Column<T> axis_Ry1 = f.axis[1];
+  const support::Column<T> origin_Ry1 = f.origin;
+  support::rotate<1>(f, prep.c_Ry1, prep.s_Ry1);
   // Rz(q2)
-  const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-  const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-  const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-  const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-  const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-  const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
+  support::rotate<2>(f, joint_cosine[1], joint_sine[1]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 1, f);
+  const support::Column<T> axis_dq2 = f.axis[2];
+  const support::Column<T> origin_dq2 = f.origin;
   // Tx2
-  const T p11_0 = R10_00 * prep.Tx2 + p7_0;
-  const T p11_1 = R10_10 * prep.Tx2 + p7_1;
-  const T p11_2 = R10_20 * prep.Tx2 + p7_2;
+  const support::Column<T> axis_Tx2 = f.axis[0];
+  support::translate<0>(f, prep.Tx2);
   // Rx2
-  const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-  const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-  const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-  const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-  const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-  const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+  const support::Column<T> axis_Rx2 = f.axis[0];
+  const support::Column<T> origin_Rx2 = f.origin;
+  support::rotate<0>(f, prep.c_Rx2, prep.s_Rx2);
   // Ry2
-  const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
-  const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
-  const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
-  const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
-  const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
-  const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
+  const support::Column<T> axis_Ry2 = f.axis[1];
+  const support::Column<T> origin_Ry2 = f.origin;
+  support::rotate<1>(f, prep.c_Ry2, prep.s_Ry2);
   // Tz(q3)
-  const T p14_0 = (prep.dq3 + q[2]) * R13_02 + p11_0;
-  const T p14_1 = (prep.dq3 + q[2]) * R13_12 + p11_1;
-  const T p14_2 = (prep.dq3 + q[2]) * R13_22 + p11_2;
+  support::translate<2>(f, prep.dq3 + q[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 2, f);
+  const support::Column<T> axis_dq3 = f.axis[2];
   // Rz(q4)
-  const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
-  const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
-  const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
-  const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
-  const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
-  const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+  support::rotate<2>(f, joint_cosine[2], joint_sine[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 3, f);
   // Tx4
-  const T p16_0 = R15_00 * prep.Tx4 + p14_0;
-  const T p16_1 = R15_10 * prep.Tx4 + p14_1;
-  const T p16_2 = R15_20 * prep.Tx4 + p14_2;
+  const support::Column<T> axis_Tx4 = f.axis[0];
+  support::translate<0>(f, prep.Tx4);
   // Ty4
-  const T p17_0 = R15_01 * prep.Ty4 + p16_0;
-  const T p17_1 = R15_11 * prep.Ty4 + p16_1;
-  const T p17_2 = R15_21 * prep.Ty4 + p16_2;
-  // tool point
-  const T tool_0 = p17_0 - T(0.05) * R13_02;
-  const T tool_1 = p17_1 - T(0.05) * R13_12;
-  const T tool_2 = p17_2 - T(0.05) * R13_22;
-  // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - prep.Ty0;
-  const T lever4_2 = tool_2 - T(0.4);
-  // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - prep.Tx0;
-  const T lever5_1 = tool_1 - prep.Ty0;
-  const T lever5_2 = tool_2 - T(0.4);
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - prep.Tx0;
-  const T lever6_1 = tool_1 - prep.Ty0;
-  const T lever6_2 = tool_2 - T(0.4);
-  // tool point relative to the frame after Rx1
-  const T lever8_0 = tool_0 - p7_0;
-  const T lever8_1 = tool_1 - p7_1;
-  const T lever8_2 = tool_2 - p7_2;
-  // tool point relative to the frame after Ry1
-  const T lever9_0 = tool_0 - p7_0;
-  const T lever9_1 = tool_1 - p7_1;
-  const T lever9_2 = tool_2 - p7_2;
-  // tool point relative to the frame after Rz(q2)
-  const T lever10_0 = tool_0 - p7_0;
-  const T lever10_1 = tool_1 - p7_1;
-  const T lever10_2 = tool_2 - p7_2;
-  // tool point relative to the frame after Rx2
-  const T lever12_0 = tool_0 - p11_0;
-  const T lever12_1 = tool_1 - p11_1;
-  const T lever12_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Ry2
-  const T lever13_0 = tool_0 - p11_0;
-  const T lever13_1 = tool_1 - p11_1;
-  const T lever13_2 = tool_2 - p11_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever15_0 = tool_0 - p14_0;
-  const T lever15_1 = tool_1 - p14_1;
-  const T lever15_2 = tool_2 - p14_2;
+  const support::Column<T> axis_Ty4 = f.axis[1];
+  support::translate<1>(f, prep.Ty4);
+  support::Column<T> tool = f.origin;
+  if constexpr ((Outputs & ~support::flange) != 0u) {
+    support::move_along(tool, f.axis[2], T(-0.05));
+  }
   if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-    // end-frame rotation, row-major
-    if (rotation != nullptr) {
-      rotation[0] = R15_00;
-      rotation[1] = R15_01;
-      rotation[2] = R13_02;
-      rotation[3] = R15_10;
-      rotation[4] = R15_11;
-      rotation[5] = R13_12;
-      rotation[6] = R15_20;
-      rotation[7] = R15_21;
-      rotation[8] = R13_22;
-    }
+    if (rotation != nullptr) support::store_rotation(f, rotation);
   }
   if constexpr ((Outputs & support::pose) != 0u) {
-    // tool point in the base frame
-    if (position != nullptr) {
-      position[0] = tool_0;
-      position[1] = tool_1;
-      position[2] = tool_2;
-    }
+    if (position != nullptr) support::store(tool, position);
   }
   if constexpr ((Outputs & support::flange) != 0u) {
-    // flange: origin of the end frame in the base frame
-    if (flange != nullptr) {
-      flange[0] = p17_0;
-      flange[1] = p17_1;
-      flange[2] = p17_2;
-    }
+    if (flange != nullptr) support::store(f.origin, flange);
   }
-  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-    // joint Jacobian, 6 x 4, row-major
+  if constexpr (joint_jacobian) {
     if (J_pose_q != nullptr) {
-      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_pose_q[1] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_pose_q[2] = R13_02;
-      J_pose_q[3] = R13_12 * lever15_2 - R13_22 * lever15_1;
-      J_pose_q[4] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_pose_q[5] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_pose_q[6] = R13_12;
-      J_pose_q[7] = R13_22 * lever15_0 - R13_02 * lever15_2;
-      J_pose_q[8] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_pose_q[9] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_pose_q[10] = R13_22;
-      J_pose_q[11] = R13_02 * lever15_1 - R13_12 * lever15_0;
-      J_pose_q[12] = prep.s_Ry0;
-      J_pose_q[13] = R9_02;
-      J_pose_q[14] = T(0.0);
-      J_pose_q[15] = R13_02;
-      J_pose_q[16] = prep.R5_12;
-      J_pose_q[17] = R9_12;
-      J_pose_q[18] = T(0.0);
-      J_pose_q[19] = R13_12;
-      J_pose_q[20] = prep.R5_22;
-      J_pose_q[21] = R9_22;
-      J_pose_q[22] = T(0.0);
-      J_pose_q[23] = R13_22;
+      support::store_joint_jacobian(joints, tool, J_pose_q);
+      support::set_prismatic_column(joints, 2, J_pose_q);
     }
   }
   if constexpr ((Outputs & support::measurement) != 0u) {
-    // measurement: tool point
     if (g != nullptr) {
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
+      support::store(tool, g);
     }
   }
   if constexpr ((Outputs & support::identification) != 0u) {
-    // identification Jacobian, 3 x 15, row-major
     if (J_g_params != nullptr) {
-      J_g_params[0] = T(1.0);
-      J_g_params[1] = T(0.0);
-      J_g_params[2] = T(0.0);
-      J_g_params[3] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-      J_g_params[4] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_g_params[5] = R6_00;
-      J_g_params[6] = R6_10 * lever8_2 - R6_20 * lever8_1;
-      J_g_params[7] = R8_11 * lever9_2 - R8_21 * lever9_1;
-      J_g_params[8] = R9_12 * lever10_2 - R9_22 * lever10_1;
-      J_g_params[9] = R10_00;
-      J_g_params[10] = R10_10 * lever12_2 - R10_20 * lever12_1;
-      J_g_params[11] = R12_11 * lever13_2 - R12_21 * lever13_1;
-      J_g_params[12] = R13_02;
-      J_g_params[13] = R15_00;
-      J_g_params[14] = R15_01;
-      J_g_params[15] = T(0.0);
-      J_g_params[16] = T(1.0);
-      J_g_params[17] = -lever4_2;
-      J_g_params[18] = lever5_0 * prep.s_Rx0;
-      J_g_params[19] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_g_params[20] = R6_10;
-      J_g_params[21] = R6_20 * lever8_0 - R6_00 * lever8_2;
-      J_g_params[22] = R8_21 * lever9_0 - R8_01 * lever9_2;
-      J_g_params[23] = R9_22 * lever10_0 - R9_02 * lever10_2;
-      J_g_params[24] = R10_10;
-      J_g_params[25] = R10_20 * lever12_0 - R10_00 * lever12_2;
-      J_g_params[26] = R12_21 * lever13_0 - R12_01 * lever13_2;
-      J_g_params[27] = R13_12;
-      J_g_params[28] = R15_10;
-      J_g_params[29] = R15_11;
-      J_g_params[30] = T(0.0);
-      J_g_params[31] = T(0.0);
-      J_g_params[32] = lever4_1;
-      J_g_params[33] = -lever5_0 * prep.c_Rx0;
-      J_g_params[34] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_g_params[35] = R6_20;
-      J_g_params[36] = R6_00 * lever8_1 - R6_10 * lever8_0;
-      J_g_params[37] = R8_01 * lever9_1 - R8_11 * lever9_0;
-      J_g_params[38] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      J_g_params[39] = R10_20;
-      J_g_params[40] = R10_00 * lever12_1 - R10_10 * lever12_0;
-      J_g_params[41] = R12_01 * lever13_1 - R12_11 * lever13_0;
-      J_g_params[42] = R13_22;
-      J_g_params[43] = R15_20;
-      J_g_params[44] = R15_21;
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 0, axis_Tx0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 1, axis_Ty0);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 2, axis_Rx0, origin_Rx0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 3, axis_Ry0, origin_Ry0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 4, axis_dq1, origin_dq1, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 5, axis_Tx1);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 6, axis_Rx1, origin_Rx1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 7, axis_Ry1, origin_Ry1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 8, axis_dq2, origin_dq2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 9, axis_Tx2);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 10, axis_Rx2, origin_Rx2, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 11, axis_Ry2, origin_Ry2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 12, axis_dq3);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 13, axis_Tx4);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 14, axis_Ty4);
     }
   }
 }
@@ -618,11 +501,11 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
-inline constexpr support::OperationCount prepare_cost = {12, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {6, 100, 64};
-inline constexpr support::OperationCount flange_pose_cost = {6, 100, 64};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 118, 82};
-inline constexpr support::OperationCount measure_cost = {6, 140, 108};
+inline constexpr support::OperationCount prepare_cost = {12, 37, 23};
+inline constexpr support::OperationCount forward_kinematics_cost = {6, 102, 63};
+inline constexpr support::OperationCount flange_pose_cost = {6, 102, 63};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {6, 126, 87};
+inline constexpr support::OperationCount measure_cost = {6, 150, 111};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {6, 100, 64};
 inline constexpr support::OperationCount flange_pose_batch_cost = {6, 100, 64};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {6, 118, 82};

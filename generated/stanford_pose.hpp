@@ -83,6 +83,10 @@ struct Prepared {
   T Tx0, Ty0, Tz0, dq1, Tx1, Ty1, dq2, Tx2, dq3, dq4, Tx4, Ty4, dq5, Tx5, Ty5, dq6, Tx6, Ty6, c_Rx0, s_Rx0, c_Ry0;
   T s_Ry0, R5_10, R5_12, R5_20, R5_22, c_Rx1, s_Rx1, c_Rx2, s_Rx2, c_Rx3, s_Rx3, c_Ry3, s_Ry3, c_Rx4, s_Rx4, c_Rx5;
   T s_Rx5, c_Rx6, s_Rx6, c_Ry6, s_Ry6;
+  // For evaluate(): parameter values it reads, the frame before the first joint
+  // and the axes and origins of the free factors before it.
+  T base_frame[12];
+  T base_motions[30];
 };
 
 namespace detail {
@@ -132,11 +136,24 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[26], prep.s_Rx6, prep.c_Rx6);
   // Ry6
   sincos(params[27], prep.s_Ry6, prep.c_Ry6);
+  // The frame before the first joint: Tx0 Ty0 Tz0 Rx0 Ry0.
+  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::translate<0>(base, params[0]);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::translate<1>(base, params[1]);
+  support::store_motion(base.axis[2], base.origin, prep.base_motions + 12);
+  support::translate<2>(base, params[2]);
+  support::store_motion(base.axis[0], base.origin, prep.base_motions + 18);
+  support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
+  support::store_motion(base.axis[1], base.origin, prep.base_motions + 24);
+  support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
+  support::store_frame(base, prep.base_frame);
   return prep;
 }
 
 // The single-pose evaluation: the outputs in the mask Outputs
-// (support::Output), nullptr outputs skipped.
+// (support::Output), nullptr outputs skipped; frame by frame (support_frame.hpp).
 template <unsigned Outputs, class T>
 void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q, T* g,
               T* J_g_params) noexcept {
@@ -144,483 +161,170 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const T joint_angle[5] = {prep.dq1 + q[0], prep.dq2 + q[1], prep.dq4 + q[3], prep.dq5 + q[4], prep.dq6 + q[5]};
   T joint_sine[5], joint_cosine[5];
   support::sincos_all(joint_angle, joint_sine, joint_cosine);
-  const T c_q1 = joint_cosine[0];
-  const T s_q1 = joint_sine[0];
-  const T c_q2 = joint_cosine[1];
-  const T s_q2 = joint_sine[1];
-  const T c_q4 = joint_cosine[2];
-  const T s_q4 = joint_sine[2];
-  const T c_q5 = joint_cosine[3];
-  const T s_q5 = joint_sine[3];
-  const T c_q6 = joint_cosine[4];
-  const T s_q6 = joint_sine[4];
+  constexpr bool joint_jacobian = (Outputs & support::joint_jacobian) != 0u;
+  support::JointAxes<T, dof> joints;  // for the joint Jacobian
+  (void)joints;
+  const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 18);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 18 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 24);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 24 + 3);
+  support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
-  const T R6_00 = c_q1 * prep.c_Ry0;
-  const T R6_01 = -prep.c_Ry0 * s_q1;
-  const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-  const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-  const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-  const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+  support::rotate<2>(f, joint_cosine[0], joint_sine[0]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 0, f);
+  const support::Column<T> axis_dq1 = f.axis[2];
+  const support::Column<T> origin_dq1 = f.origin;
   // Tx1
-  const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-  const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-  const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+  const support::Column<T> axis_Tx1 = f.axis[0];
+  support::translate<0>(f, prep.Tx1);
   // Ty1
-  const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-  const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-  const T p8_2 = R6_21 * prep.Ty1 + p7_2;
+  const support::Column<T> axis_Ty1 = f.axis[1];
+  support::translate<1>(f, prep.Ty1);
   // Tz1(fixed)
-  const T p9_0 = T(0.412) * prep.s_Ry0 + p8_0;
-  const T p9_1 = T(0.412) * prep.R5_12 + p8_1;
-  const T p9_2 = T(0.412) * prep.R5_22 + p8_2;
+  support::translate<2>(f, T(0.412));
   // Rx1
-  const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-  const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-  const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-  const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-  const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-  const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+  const support::Column<T> axis_Rx1 = f.axis[0];
+  const support::Column<T> origin_Rx1 = f.origin;
+  support::rotate<0>(f, prep.c_Rx1, prep.s_Rx1);
   // Rz(q2)
-  const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-  const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-  const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-  const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-  const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-  const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
+  support::rotate<2>(f, joint_cosine[1], joint_sine[1]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 1, f);
+  const support::Column<T> axis_dq2 = f.axis[2];
+  const support::Column<T> origin_dq2 = f.origin;
   // Tx2
-  const T p12_0 = R11_00 * prep.Tx2 + p9_0;
-  const T p12_1 = R11_10 * prep.Tx2 + p9_1;
-  const T p12_2 = R11_20 * prep.Tx2 + p9_2;
+  const support::Column<T> axis_Tx2 = f.axis[0];
+  support::translate<0>(f, prep.Tx2);
   // Tz2(fixed)
-  const T p13_0 = T(0.154) * R10_02 + p12_0;
-  const T p13_1 = T(0.154) * R10_12 + p12_1;
-  const T p13_2 = T(0.154) * R10_22 + p12_2;
+  support::translate<2>(f, T(0.154));
   // Rx2
-  const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
-  const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
-  const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
-  const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
-  const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
-  const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
+  const support::Column<T> axis_Rx2 = f.axis[0];
+  const support::Column<T> origin_Rx2 = f.origin;
+  support::rotate<0>(f, prep.c_Rx2, prep.s_Rx2);
+  // Rz2(fixed)
+  support::rotate_quarters<2, 3>(f);
   // Tz(q3)
-  const T p16_0 = (prep.dq3 + q[2]) * R14_02 + p13_0;
-  const T p16_1 = (prep.dq3 + q[2]) * R14_12 + p13_1;
-  const T p16_2 = (prep.dq3 + q[2]) * R14_22 + p13_2;
+  support::translate<2>(f, prep.dq3 + q[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 2, f);
+  const support::Column<T> axis_dq3 = f.axis[2];
   // Rx3
-  const T R17_01 = R11_00 * prep.c_Rx3 + R14_02 * prep.s_Rx3;
-  const T R17_02 = R14_02 * prep.c_Rx3 - R11_00 * prep.s_Rx3;
-  const T R17_11 = R11_10 * prep.c_Rx3 + R14_12 * prep.s_Rx3;
-  const T R17_12 = R14_12 * prep.c_Rx3 - R11_10 * prep.s_Rx3;
-  const T R17_21 = R11_20 * prep.c_Rx3 + R14_22 * prep.s_Rx3;
-  const T R17_22 = R14_22 * prep.c_Rx3 - R11_20 * prep.s_Rx3;
+  const support::Column<T> axis_Rx3 = f.axis[0];
+  const support::Column<T> origin_Rx3 = f.origin;
+  support::rotate<0>(f, prep.c_Rx3, prep.s_Rx3);
   // Ry3
-  const T R18_00 = -R14_01 * prep.c_Ry3 - R17_02 * prep.s_Ry3;
-  const T R18_02 = R17_02 * prep.c_Ry3 - R14_01 * prep.s_Ry3;
-  const T R18_10 = -R14_11 * prep.c_Ry3 - R17_12 * prep.s_Ry3;
-  const T R18_12 = R17_12 * prep.c_Ry3 - R14_11 * prep.s_Ry3;
-  const T R18_20 = -R14_21 * prep.c_Ry3 - R17_22 * prep.s_Ry3;
-  const T R18_22 = R17_22 * prep.c_Ry3 - R14_21 * prep.s_Ry3;
+  const support::Column<T> axis_Ry3 = f.axis[1];
+  const support::Column<T> origin_Ry3 = f.origin;
+  support::rotate<1>(f, prep.c_Ry3, prep.s_Ry3);
   // Rz(q4)
-  const T R19_00 = R17_01 * s_q4 + R18_00 * c_q4;
-  const T R19_01 = R17_01 * c_q4 - R18_00 * s_q4;
-  const T R19_10 = R17_11 * s_q4 + R18_10 * c_q4;
-  const T R19_11 = R17_11 * c_q4 - R18_10 * s_q4;
-  const T R19_20 = R17_21 * s_q4 + R18_20 * c_q4;
-  const T R19_21 = R17_21 * c_q4 - R18_20 * s_q4;
+  support::rotate<2>(f, joint_cosine[2], joint_sine[2]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 3, f);
+  const support::Column<T> axis_dq4 = f.axis[2];
+  const support::Column<T> origin_dq4 = f.origin;
   // Tx4
-  const T p20_0 = R19_00 * prep.Tx4 + p16_0;
-  const T p20_1 = R19_10 * prep.Tx4 + p16_1;
-  const T p20_2 = R19_20 * prep.Tx4 + p16_2;
+  const support::Column<T> axis_Tx4 = f.axis[0];
+  support::translate<0>(f, prep.Tx4);
   // Ty4
-  const T p21_0 = R19_01 * prep.Ty4 + p20_0;
-  const T p21_1 = R19_11 * prep.Ty4 + p20_1;
-  const T p21_2 = R19_21 * prep.Ty4 + p20_2;
+  const support::Column<T> axis_Ty4 = f.axis[1];
+  support::translate<1>(f, prep.Ty4);
   // Rx4
-  const T R22_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
-  const T R22_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
-  const T R22_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
-  const T R22_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
-  const T R22_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
-  const T R22_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
+  const support::Column<T> axis_Rx4 = f.axis[0];
+  const support::Column<T> origin_Rx4 = f.origin;
+  support::rotate<0>(f, prep.c_Rx4, prep.s_Rx4);
   // Rz(q5)
-  const T R23_00 = R19_00 * c_q5 + R22_01 * s_q5;
-  const T R23_01 = R22_01 * c_q5 - R19_00 * s_q5;
-  const T R23_10 = R19_10 * c_q5 + R22_11 * s_q5;
-  const T R23_11 = R22_11 * c_q5 - R19_10 * s_q5;
-  const T R23_20 = R19_20 * c_q5 + R22_21 * s_q5;
-  const T R23_21 = R22_21 * c_q5 - R19_20 * s_q5;
+  support::rotate<2>(f, joint_cosine[3], joint_sine[3]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 4, f);
+  const support::Column<T> axis_dq5 = f.axis[2];
+  const support::Column<T> origin_dq5 = f.origin;
   // Tx5
-  const T p24_0 = R23_00 * prep.Tx5 + p21_0;
-  const T p24_1 = R23_10 * prep.Tx5 + p21_1;
-  const T p24_2 = R23_20 * prep.Tx5 + p21_2;
+  const support::Column<T> axis_Tx5 = f.axis[0];
+  support::translate<0>(f, prep.Tx5);
   // Ty5
-  const T p25_0 = R23_01 * prep.Ty5 + p24_0;
-  const T p25_1 = R23_11 * prep.Ty5 + p24_1;
-  const T p25_2 = R23_21 * prep.Ty5 + p24_2;
+  const support::Column<T> axis_Ty5 = f.axis[1];
+  support::translate<1>(f, prep.Ty5);
   // Rx5
-  const T R26_01 = R22_02 * prep.s_Rx5 + R23_01 * prep.c_Rx5;
-  const T R26_02 = R22_02 * prep.c_Rx5 - R23_01 * prep.s_Rx5;
-  const T R26_11 = R22_12 * prep.s_Rx5 + R23_11 * prep.c_Rx5;
-  const T R26_12 = R22_12 * prep.c_Rx5 - R23_11 * prep.s_Rx5;
-  const T R26_21 = R22_22 * prep.s_Rx5 + R23_21 * prep.c_Rx5;
-  const T R26_22 = R22_22 * prep.c_Rx5 - R23_21 * prep.s_Rx5;
+  const support::Column<T> axis_Rx5 = f.axis[0];
+  const support::Column<T> origin_Rx5 = f.origin;
+  support::rotate<0>(f, prep.c_Rx5, prep.s_Rx5);
   // Rz(q6)
-  const T R27_00 = R23_00 * c_q6 + R26_01 * s_q6;
-  const T R27_01 = R26_01 * c_q6 - R23_00 * s_q6;
-  const T R27_10 = R23_10 * c_q6 + R26_11 * s_q6;
-  const T R27_11 = R26_11 * c_q6 - R23_10 * s_q6;
-  const T R27_20 = R23_20 * c_q6 + R26_21 * s_q6;
-  const T R27_21 = R26_21 * c_q6 - R23_20 * s_q6;
+  support::rotate<2>(f, joint_cosine[4], joint_sine[4]);
+  if constexpr (joint_jacobian) support::record_joint<2>(joints, 5, f);
+  const support::Column<T> axis_dq6 = f.axis[2];
+  const support::Column<T> origin_dq6 = f.origin;
   // Tx6
-  const T p28_0 = R27_00 * prep.Tx6 + p25_0;
-  const T p28_1 = R27_10 * prep.Tx6 + p25_1;
-  const T p28_2 = R27_20 * prep.Tx6 + p25_2;
+  const support::Column<T> axis_Tx6 = f.axis[0];
+  support::translate<0>(f, prep.Tx6);
   // Ty6
-  const T p29_0 = R27_01 * prep.Ty6 + p28_0;
-  const T p29_1 = R27_11 * prep.Ty6 + p28_1;
-  const T p29_2 = R27_21 * prep.Ty6 + p28_2;
+  const support::Column<T> axis_Ty6 = f.axis[1];
+  support::translate<1>(f, prep.Ty6);
   // Tz6(fixed)
-  const T p30_0 = T(0.263) * R26_02 + p29_0;
-  const T p30_1 = T(0.263) * R26_12 + p29_1;
-  const T p30_2 = T(0.263) * R26_22 + p29_2;
+  support::translate<2>(f, T(0.263));
   // Rx6
-  const T R31_01 = R26_02 * prep.s_Rx6 + R27_01 * prep.c_Rx6;
-  const T R31_02 = R26_02 * prep.c_Rx6 - R27_01 * prep.s_Rx6;
-  const T R31_11 = R26_12 * prep.s_Rx6 + R27_11 * prep.c_Rx6;
-  const T R31_12 = R26_12 * prep.c_Rx6 - R27_11 * prep.s_Rx6;
-  const T R31_21 = R26_22 * prep.s_Rx6 + R27_21 * prep.c_Rx6;
-  const T R31_22 = R26_22 * prep.c_Rx6 - R27_21 * prep.s_Rx6;
+  const support::Column<T> axis_Rx6 = f.axis[0];
+  const support::Column<T> origin_Rx6 = f.origin;
+  support::rotate<0>(f, prep.c_Rx6, prep.s_Rx6);
   // Ry6
-  const T R32_00 = R27_00 * prep.c_Ry6 - R31_02 * prep.s_Ry6;
-  const T R32_02 = R27_00 * prep.s_Ry6 + R31_02 * prep.c_Ry6;
-  const T R32_10 = R27_10 * prep.c_Ry6 - R31_12 * prep.s_Ry6;
-  const T R32_12 = R27_10 * prep.s_Ry6 + R31_12 * prep.c_Ry6;
-  const T R32_20 = R27_20 * prep.c_Ry6 - R31_22 * prep.s_Ry6;
-  const T R32_22 = R27_20 * prep.s_Ry6 + R31_22 * prep.c_Ry6;
-  // tool point
-  const T tool_0 = T(0.05) * R32_02 + p30_0;
-  const T tool_1 = T(0.05) * R32_12 + p30_1;
-  const T tool_2 = T(0.05) * R32_22 + p30_2;
-  // tool point relative to the frame after Rx0
-  const T lever4_1 = tool_1 - prep.Ty0;
-  const T lever4_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Ry0
-  const T lever5_0 = tool_0 - prep.Tx0;
-  const T lever5_1 = tool_1 - prep.Ty0;
-  const T lever5_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rz(q1)
-  const T lever6_0 = tool_0 - prep.Tx0;
-  const T lever6_1 = tool_1 - prep.Ty0;
-  const T lever6_2 = tool_2 - prep.Tz0;
-  // tool point relative to the frame after Rx1
-  const T lever10_0 = tool_0 - p9_0;
-  const T lever10_1 = tool_1 - p9_1;
-  const T lever10_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rz(q2)
-  const T lever11_0 = tool_0 - p9_0;
-  const T lever11_1 = tool_1 - p9_1;
-  const T lever11_2 = tool_2 - p9_2;
-  // tool point relative to the frame after Rx2
-  const T lever14_0 = tool_0 - p13_0;
-  const T lever14_1 = tool_1 - p13_1;
-  const T lever14_2 = tool_2 - p13_2;
-  // tool point relative to the frame after Rx3
-  const T lever17_0 = tool_0 - p16_0;
-  const T lever17_1 = tool_1 - p16_1;
-  const T lever17_2 = tool_2 - p16_2;
-  // tool point relative to the frame after Ry3
-  const T lever18_0 = tool_0 - p16_0;
-  const T lever18_1 = tool_1 - p16_1;
-  const T lever18_2 = tool_2 - p16_2;
-  // tool point relative to the frame after Rz(q4)
-  const T lever19_0 = tool_0 - p16_0;
-  const T lever19_1 = tool_1 - p16_1;
-  const T lever19_2 = tool_2 - p16_2;
-  // tool point relative to the frame after Rx4
-  const T lever22_0 = tool_0 - p21_0;
-  const T lever22_1 = tool_1 - p21_1;
-  const T lever22_2 = tool_2 - p21_2;
-  // tool point relative to the frame after Rz(q5)
-  const T lever23_0 = tool_0 - p21_0;
-  const T lever23_1 = tool_1 - p21_1;
-  const T lever23_2 = tool_2 - p21_2;
-  // tool point relative to the frame after Rx5
-  const T lever26_0 = tool_0 - p25_0;
-  const T lever26_1 = tool_1 - p25_1;
-  const T lever26_2 = tool_2 - p25_2;
-  // tool point relative to the frame after Rz(q6)
-  const T lever27_0 = tool_0 - p25_0;
-  const T lever27_1 = tool_1 - p25_1;
-  const T lever27_2 = tool_2 - p25_2;
-  // tool point relative to the frame after Rx6
-  const T lever31_0 = tool_0 - p30_0;
-  const T lever31_1 = tool_1 - p30_1;
-  const T lever31_2 = tool_2 - p30_2;
-  // tool point relative to the frame after Ry6
-  const T lever32_0 = tool_0 - p30_0;
-  const T lever32_1 = tool_1 - p30_1;
-  const T lever32_2 = tool_2 - p30_2;
+  const support::Column<T> axis_Ry6 = f.axis[1];
+  const support::Column<T> origin_Ry6 = f.origin;
+  support::rotate<1>(f, prep.c_Ry6, prep.s_Ry6);
+  support::Column<T> tool = f.origin;
+  if constexpr ((Outputs & ~support::flange) != 0u) {
+    support::move_along(tool, f.axis[2], T(0.05));
+  }
   if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
-    // end-frame rotation, row-major
-    if (rotation != nullptr) {
-      rotation[0] = R32_00;
-      rotation[1] = R31_01;
-      rotation[2] = R32_02;
-      rotation[3] = R32_10;
-      rotation[4] = R31_11;
-      rotation[5] = R32_12;
-      rotation[6] = R32_20;
-      rotation[7] = R31_21;
-      rotation[8] = R32_22;
-    }
+    if (rotation != nullptr) support::store_rotation(f, rotation);
   }
   if constexpr ((Outputs & support::pose) != 0u) {
-    // tool point in the base frame
-    if (position != nullptr) {
-      position[0] = tool_0;
-      position[1] = tool_1;
-      position[2] = tool_2;
-    }
+    if (position != nullptr) support::store(tool, position);
   }
   if constexpr ((Outputs & support::flange) != 0u) {
-    // flange: origin of the end frame in the base frame
-    if (flange != nullptr) {
-      flange[0] = p30_0;
-      flange[1] = p30_1;
-      flange[2] = p30_2;
-    }
+    if (flange != nullptr) support::store(f.origin, flange);
   }
-  if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-    // joint Jacobian, 6 x 6, row-major
+  if constexpr (joint_jacobian) {
     if (J_pose_q != nullptr) {
-      J_pose_q[0] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_pose_q[1] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      J_pose_q[2] = R14_02;
-      J_pose_q[3] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      J_pose_q[4] = R22_12 * lever23_2 - R22_22 * lever23_1;
-      J_pose_q[5] = R26_12 * lever27_2 - R26_22 * lever27_1;
-      J_pose_q[6] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_pose_q[7] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      J_pose_q[8] = R14_12;
-      J_pose_q[9] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      J_pose_q[10] = R22_22 * lever23_0 - R22_02 * lever23_2;
-      J_pose_q[11] = R26_22 * lever27_0 - R26_02 * lever27_2;
-      J_pose_q[12] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_pose_q[13] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      J_pose_q[14] = R14_22;
-      J_pose_q[15] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      J_pose_q[16] = R22_02 * lever23_1 - R22_12 * lever23_0;
-      J_pose_q[17] = R26_02 * lever27_1 - R26_12 * lever27_0;
-      J_pose_q[18] = prep.s_Ry0;
-      J_pose_q[19] = R10_02;
-      J_pose_q[20] = T(0.0);
-      J_pose_q[21] = R18_02;
-      J_pose_q[22] = R22_02;
-      J_pose_q[23] = R26_02;
-      J_pose_q[24] = prep.R5_12;
-      J_pose_q[25] = R10_12;
-      J_pose_q[26] = T(0.0);
-      J_pose_q[27] = R18_12;
-      J_pose_q[28] = R22_12;
-      J_pose_q[29] = R26_12;
-      J_pose_q[30] = prep.R5_22;
-      J_pose_q[31] = R10_22;
-      J_pose_q[32] = T(0.0);
-      J_pose_q[33] = R18_22;
-      J_pose_q[34] = R22_22;
-      J_pose_q[35] = R26_22;
+      support::store_joint_jacobian(joints, tool, J_pose_q);
+      support::set_prismatic_column(joints, 2, J_pose_q);
     }
   }
   if constexpr ((Outputs & support::measurement) != 0u) {
-    // measurement: tool point, then rotation vector of the end frame
     if (g != nullptr) {
+      support::store(tool, g);
       T end_rotation[9];
-      g[0] = tool_0;
-      g[1] = tool_1;
-      g[2] = tool_2;
-      end_rotation[0] = R32_00;
-      end_rotation[1] = R31_01;
-      end_rotation[2] = R32_02;
-      end_rotation[3] = R32_10;
-      end_rotation[4] = R31_11;
-      end_rotation[5] = R32_12;
-      end_rotation[6] = R32_20;
-      end_rotation[7] = R31_21;
-      end_rotation[8] = R32_22;
+      support::store_rotation(f, end_rotation);
       support::rotation_vector(end_rotation, g + 3);
     }
   }
   if constexpr ((Outputs & support::identification) != 0u) {
-    // identification Jacobian, 6 x 28, row-major
     if (J_g_params != nullptr) {
-      J_g_params[0] = T(1.0);
-      J_g_params[1] = T(0.0);
-      J_g_params[2] = T(0.0);
-      J_g_params[3] = T(0.0);
-      J_g_params[4] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-      J_g_params[5] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-      J_g_params[6] = R6_00;
-      J_g_params[7] = R6_01;
-      J_g_params[8] = R6_10 * lever10_2 - R6_20 * lever10_1;
-      J_g_params[9] = R10_12 * lever11_2 - R10_22 * lever11_1;
-      J_g_params[10] = R11_00;
-      J_g_params[11] = R11_10 * lever14_2 - R11_20 * lever14_1;
-      J_g_params[12] = R14_02;
-      J_g_params[13] = R14_21 * lever17_1 - R14_11 * lever17_2;
-      J_g_params[14] = R17_11 * lever18_2 - R17_21 * lever18_1;
-      J_g_params[15] = R18_12 * lever19_2 - R18_22 * lever19_1;
-      J_g_params[16] = R19_00;
-      J_g_params[17] = R19_01;
-      J_g_params[18] = R19_10 * lever22_2 - R19_20 * lever22_1;
-      J_g_params[19] = R22_12 * lever23_2 - R22_22 * lever23_1;
-      J_g_params[20] = R23_00;
-      J_g_params[21] = R23_01;
-      J_g_params[22] = R23_10 * lever26_2 - R23_20 * lever26_1;
-      J_g_params[23] = R26_12 * lever27_2 - R26_22 * lever27_1;
-      J_g_params[24] = R27_00;
-      J_g_params[25] = R27_01;
-      J_g_params[26] = R27_10 * lever31_2 - R27_20 * lever31_1;
-      J_g_params[27] = R31_11 * lever32_2 - R31_21 * lever32_1;
-      J_g_params[28] = T(0.0);
-      J_g_params[29] = T(1.0);
-      J_g_params[30] = T(0.0);
-      J_g_params[31] = -lever4_2;
-      J_g_params[32] = lever5_0 * prep.s_Rx0;
-      J_g_params[33] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-      J_g_params[34] = R6_10;
-      J_g_params[35] = R6_11;
-      J_g_params[36] = R6_20 * lever10_0 - R6_00 * lever10_2;
-      J_g_params[37] = R10_22 * lever11_0 - R10_02 * lever11_2;
-      J_g_params[38] = R11_10;
-      J_g_params[39] = R11_20 * lever14_0 - R11_00 * lever14_2;
-      J_g_params[40] = R14_12;
-      J_g_params[41] = R14_01 * lever17_2 - R14_21 * lever17_0;
-      J_g_params[42] = R17_21 * lever18_0 - R17_01 * lever18_2;
-      J_g_params[43] = R18_22 * lever19_0 - R18_02 * lever19_2;
-      J_g_params[44] = R19_10;
-      J_g_params[45] = R19_11;
-      J_g_params[46] = R19_20 * lever22_0 - R19_00 * lever22_2;
-      J_g_params[47] = R22_22 * lever23_0 - R22_02 * lever23_2;
-      J_g_params[48] = R23_10;
-      J_g_params[49] = R23_11;
-      J_g_params[50] = R23_20 * lever26_0 - R23_00 * lever26_2;
-      J_g_params[51] = R26_22 * lever27_0 - R26_02 * lever27_2;
-      J_g_params[52] = R27_10;
-      J_g_params[53] = R27_11;
-      J_g_params[54] = R27_20 * lever31_0 - R27_00 * lever31_2;
-      J_g_params[55] = R31_21 * lever32_0 - R31_01 * lever32_2;
-      J_g_params[56] = T(0.0);
-      J_g_params[57] = T(0.0);
-      J_g_params[58] = T(1.0);
-      J_g_params[59] = lever4_1;
-      J_g_params[60] = -lever5_0 * prep.c_Rx0;
-      J_g_params[61] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-      J_g_params[62] = R6_20;
-      J_g_params[63] = R6_21;
-      J_g_params[64] = R6_00 * lever10_1 - R6_10 * lever10_0;
-      J_g_params[65] = R10_02 * lever11_1 - R10_12 * lever11_0;
-      J_g_params[66] = R11_20;
-      J_g_params[67] = R11_00 * lever14_1 - R11_10 * lever14_0;
-      J_g_params[68] = R14_22;
-      J_g_params[69] = R14_11 * lever17_0 - R14_01 * lever17_1;
-      J_g_params[70] = R17_01 * lever18_1 - R17_11 * lever18_0;
-      J_g_params[71] = R18_02 * lever19_1 - R18_12 * lever19_0;
-      J_g_params[72] = R19_20;
-      J_g_params[73] = R19_21;
-      J_g_params[74] = R19_00 * lever22_1 - R19_10 * lever22_0;
-      J_g_params[75] = R22_02 * lever23_1 - R22_12 * lever23_0;
-      J_g_params[76] = R23_20;
-      J_g_params[77] = R23_21;
-      J_g_params[78] = R23_00 * lever26_1 - R23_10 * lever26_0;
-      J_g_params[79] = R26_02 * lever27_1 - R26_12 * lever27_0;
-      J_g_params[80] = R27_20;
-      J_g_params[81] = R27_21;
-      J_g_params[82] = R27_00 * lever31_1 - R27_10 * lever31_0;
-      J_g_params[83] = R31_01 * lever32_1 - R31_11 * lever32_0;
-      J_g_params[84] = T(0.0);
-      J_g_params[85] = T(0.0);
-      J_g_params[86] = T(0.0);
-      J_g_params[87] = T(1.0);
-      J_g_params[88] = T(0.0);
-      J_g_params[89] = prep.s_Ry0;
-      J_g_params[90] = T(0.0);
-      J_g_params[91] = T(0.0);
-      J_g_params[92] = R6_00;
-      J_g_params[93] = R10_02;
-      J_g_params[94] = T(0.0);
-      J_g_params[95] = R11_00;
-      J_g_params[96] = T(0.0);
-      J_g_params[97] = -R14_01;
-      J_g_params[98] = R17_01;
-      J_g_params[99] = R18_02;
-      J_g_params[100] = T(0.0);
-      J_g_params[101] = T(0.0);
-      J_g_params[102] = R19_00;
-      J_g_params[103] = R22_02;
-      J_g_params[104] = T(0.0);
-      J_g_params[105] = T(0.0);
-      J_g_params[106] = R23_00;
-      J_g_params[107] = R26_02;
-      J_g_params[108] = T(0.0);
-      J_g_params[109] = T(0.0);
-      J_g_params[110] = R27_00;
-      J_g_params[111] = R31_01;
-      J_g_params[112] = T(0.0);
-      J_g_params[113] = T(0.0);
-      J_g_params[114] = T(0.0);
-      J_g_params[115] = T(0.0);
-      J_g_params[116] = prep.c_Rx0;
-      J_g_params[117] = prep.R5_12;
-      J_g_params[118] = T(0.0);
-      J_g_params[119] = T(0.0);
-      J_g_params[120] = R6_10;
-      J_g_params[121] = R10_12;
-      J_g_params[122] = T(0.0);
-      J_g_params[123] = R11_10;
-      J_g_params[124] = T(0.0);
-      J_g_params[125] = -R14_11;
-      J_g_params[126] = R17_11;
-      J_g_params[127] = R18_12;
-      J_g_params[128] = T(0.0);
-      J_g_params[129] = T(0.0);
-      J_g_params[130] = R19_10;
-      J_g_params[131] = R22_12;
-      J_g_params[132] = T(0.0);
-      J_g_params[133] = T(0.0);
-      J_g_params[134] = R23_10;
-      J_g_params[135] = R26_12;
-      J_g_params[136] = T(0.0);
-      J_g_params[137] = T(0.0);
-      J_g_params[138] = R27_10;
-      J_g_params[139] = R31_11;
-      J_g_params[140] = T(0.0);
-      J_g_params[141] = T(0.0);
-      J_g_params[142] = T(0.0);
-      J_g_params[143] = T(0.0);
-      J_g_params[144] = prep.s_Rx0;
-      J_g_params[145] = prep.R5_22;
-      J_g_params[146] = T(0.0);
-      J_g_params[147] = T(0.0);
-      J_g_params[148] = R6_20;
-      J_g_params[149] = R10_22;
-      J_g_params[150] = T(0.0);
-      J_g_params[151] = R11_20;
-      J_g_params[152] = T(0.0);
-      J_g_params[153] = -R14_21;
-      J_g_params[154] = R17_21;
-      J_g_params[155] = R18_22;
-      J_g_params[156] = T(0.0);
-      J_g_params[157] = T(0.0);
-      J_g_params[158] = R19_20;
-      J_g_params[159] = R22_22;
-      J_g_params[160] = T(0.0);
-      J_g_params[161] = T(0.0);
-      J_g_params[162] = R23_20;
-      J_g_params[163] = R26_22;
-      J_g_params[164] = T(0.0);
-      J_g_params[165] = T(0.0);
-      J_g_params[166] = R27_20;
-      J_g_params[167] = R31_21;
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 0, axis_Tx0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 1, axis_Ty0);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 2, axis_Tz0);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 3, axis_Rx0, origin_Rx0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 4, axis_Ry0, origin_Ry0, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 5, axis_dq1, origin_dq1, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 6, axis_Tx1);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 7, axis_Ty1);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 8, axis_Rx1, origin_Rx1, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 9, axis_dq2, origin_dq2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 10, axis_Tx2);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 11, axis_Rx2, origin_Rx2, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 12, axis_dq3);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 13, axis_Rx3, origin_Rx3, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 14, axis_Ry3, origin_Ry3, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 15, axis_dq4, origin_dq4, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 16, axis_Tx4);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 17, axis_Ty4);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 18, axis_Rx4, origin_Rx4, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 19, axis_dq5, origin_dq5, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 20, axis_Tx5);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 21, axis_Ty5);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 22, axis_Rx5, origin_Rx5, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 23, axis_dq6, origin_dq6, tool);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 24, axis_Tx6);
+      support::store_translation_column<measurement_size, parameter_count>(J_g_params, 25, axis_Ty6);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 26, axis_Rx6, origin_Rx6, tool);
+      support::store_rotation_column<measurement_size, parameter_count>(J_g_params, 27, axis_Ry6, origin_Ry6, tool);
     }
   }
 }
@@ -1090,11 +794,11 @@ inline constexpr Prepared<double> prepared_model_parameters =
 // per parameter vector. joint_jacobian costs as pose_and_joint_jacobian, and
 // flange_pose and measure without J_g_params as forward_kinematics (one
 // evaluation gives all three: support::pose_outputs).
-inline constexpr support::OperationCount prepare_cost = {20, 4, 2};
-inline constexpr support::OperationCount forward_kinematics_cost = {10, 196, 130};
-inline constexpr support::OperationCount flange_pose_cost = {10, 196, 130};
-inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 226, 160};
-inline constexpr support::OperationCount measure_cost = {10, 278, 219};
+inline constexpr support::OperationCount prepare_cost = {20, 37, 23};
+inline constexpr support::OperationCount forward_kinematics_cost = {10, 198, 129};
+inline constexpr support::OperationCount flange_pose_cost = {10, 198, 129};
+inline constexpr support::OperationCount pose_and_joint_jacobian_cost = {10, 234, 165};
+inline constexpr support::OperationCount measure_cost = {10, 288, 219};
 inline constexpr support::OperationCount forward_kinematics_batch_cost = {10, 196, 130};
 inline constexpr support::OperationCount flange_pose_batch_cost = {10, 196, 130};
 inline constexpr support::OperationCount pose_and_joint_jacobian_batch_cost = {10, 226, 160};

@@ -8,6 +8,8 @@ add_library(kinsynth_codegen STATIC
   straight_line_code.cpp
   braced_list.cpp
   kinematics_code.cpp
+  frame_chain_code.cpp
+  choose_evaluation.cpp
   generate_code.cpp)
 file(GLOB KINSYNTH_TEMPLATE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/templates/*.in")
 kinsynth_embed_text_files(kinsynth_codegen embedded_templates.cpp.in ks_template NAME ${KINSYNTH_TEMPLATE_FILES})

@@ -3,10 +3,12 @@
 #include <map>
 
 #include "codegen/braced_list.hpp"
+#include "codegen/choose_evaluation.hpp"
 #include "codegen/codegen_error.hpp"
 #include "codegen/cpp_printer.hpp"
 #include "codegen/cpp_text.hpp"
 #include "codegen/embedded_templates.hpp"
+#include "codegen/frame_chain_code.hpp"
 #include "codegen/kinematics_code.hpp"
 #include "codegen/template_engine.hpp"
 #include "model/notation.hpp"
@@ -76,6 +78,7 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
     throw CodegenError("the generated code's name must be a C++ identifier (letters, digits, '_'), got '" +
                        cpp_comment_text(options.name) + "': " + *problem);
   const KinematicsCode code(model, measurement);
+  const FrameChainCode frames(model, measurement, code.prepared_names());
   const std::vector<std::size_t> free = code.free_parameters();
   std::map<std::string, std::string> values;
   values["preamble"] = preamble(model, measurement, options);
@@ -92,24 +95,44 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["measurement_size"] = std::to_string(measurement_rows(measurement));
   values["constants"] = constants(model, free);
   values["constants"].pop_back();
-  values["prepared_members"] = code.prepared_members();
-  const EmittedCode prepare = code.prepare();
-  values["prepare_body"] = prepare.text;
-  values["evaluate_body"] = code.evaluate();
-  values["evaluate_batch_body"] = code.evaluate_batch();
-
+  // The single-pose evaluation, in the form that is faster for this model;
   // forward_kinematics, flange_pose and measure without its Jacobian share
   // one evaluation (support::pose_outputs in the template).
   const unsigned pose_outputs = pose_output | flange_output | measurement_output;
+  const unsigned single_pose_masks[] = {pose_outputs, pose_output | joint_jacobian_output,
+                                        measurement_output | identification_output};
+  std::vector<OperationCount> element_costs, frame_costs;
+  for (unsigned mask : single_pose_masks) {
+    element_costs.push_back(code.cost(mask));
+    frame_costs.push_back(frames.cost(mask));
+  }
+  const bool by_frame = choose_single_pose_form(element_costs, frame_costs) == SinglePoseForm::FrameByFrame;
+  const std::vector<OperationCount>& single_pose_costs = by_frame ? frame_costs : element_costs;
+
+  values["prepared_members"] = code.prepared_members() + (by_frame ? frames.prepared_members() : "");
+  if (values["prepared_members"].empty()) values["prepared_members"] = "  // Nothing: the evaluations read no parameter.\n";
+  EmittedCode prepare = code.prepare();
+  if (by_frame) {
+    const EmittedCode frames_prepare = frames.prepare();
+    prepare.text += frames_prepare.text;
+    prepare.count += frames_prepare.count;
+  }
+  if (!mentions(prepare.text, "params[")) prepare.text = "  (void)params;\n" + prepare.text;
+  if (!mentions(prepare.text, "sincos(")) prepare.text = "  (void)sincos;\n" + prepare.text;
+  values["prepare_body"] = prepare.text;
+  values["evaluate_form"] = by_frame ? "frame by frame (support_frame.hpp)" : "element by element";
+  values["evaluate_body"] = by_frame ? frames.evaluate() : code.evaluate();
+  values["evaluate_batch_body"] = code.evaluate_batch();
+
   const struct {
     const char* name;
     OperationCount count;
   } costs[] = {
       {"prepare_cost", prepare.count},
-      {"forward_kinematics_cost", code.cost(pose_outputs)},
-      {"flange_pose_cost", code.cost(pose_outputs)},
-      {"pose_and_joint_jacobian_cost", code.cost(pose_output | joint_jacobian_output)},
-      {"measure_cost", code.cost(measurement_output | identification_output)},
+      {"forward_kinematics_cost", single_pose_costs[0]},
+      {"flange_pose_cost", single_pose_costs[0]},
+      {"pose_and_joint_jacobian_cost", single_pose_costs[1]},
+      {"measure_cost", single_pose_costs[2]},
       {"forward_kinematics_batch_cost", code.batch_cost(pose_outputs)},
       {"flange_pose_batch_cost", code.batch_cost(pose_outputs)},
       {"pose_and_joint_jacobian_batch_cost", code.batch_cost(pose_output | joint_jacobian_output)},

@@ -3,7 +3,6 @@
 #include "codegen/braced_list.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 
 namespace kinsynth {
@@ -13,16 +12,6 @@ using SymbolText = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
 
 constexpr unsigned all_outputs =
     pose_output | joint_jacobian_output | measurement_output | identification_output | flange_output;
-
-// Whether `code` indexes the array `name` (as `name[`, not as the end of a
-// longer identifier such as J_pose_q[).
-bool reads(const std::string& code, const std::string& pattern) {
-  for (std::size_t at = code.find(pattern); at != std::string::npos; at = code.find(pattern, at + 1)) {
-    const char before = at == 0 ? ' ' : code[at - 1];
-    if (!(std::isalnum(static_cast<unsigned char>(before)) || before == '_')) return true;
-  }
-  return false;
-}
 
 std::string row_major(const std::string& array, std::size_t row, std::size_t column, std::size_t columns) {
   return array + "[" + std::to_string(row * columns + column) + "]";
@@ -136,8 +125,8 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
     pose_text[chain_.joints[i]] = "q[" + std::to_string(i) + "]";
     block_text[chain_.joints[i]] = "joint_values_" + std::to_string(i) + "[k]";
   }
-  prepare_printer_ = CppPrinter(prepare_text);
   pose_printer_ = CppPrinter(pose_text);
+  prepare_printer_ = CppPrinter(prepare_text);
   block_printer_ = CppPrinter(block_text);
 }
 
@@ -268,19 +257,23 @@ std::vector<const symbolic::TrigDefinition*> KinematicsCode::joint_trig(const st
   return out;
 }
 
-std::string KinematicsCode::prepared_members() const {
+std::vector<std::string> KinematicsCode::prepared_names() const {
   std::vector<std::string> names;
   for (const GiNaC::symbol& p : prepared_parameters_) names.push_back(p.get_name());
   const std::vector<symbolic::Definition>& defs = definitions_.definitions();
   for (std::size_t i = 0; i < defs.size(); ++i)
     if (prepared_[i]) names.push_back(defs[i].symbol.get_name());
-  if (names.empty()) return "  // Nothing: the evaluations read no parameter.\n";
-  return declarations(names, "  ", "");
+  return names;
+}
+
+std::string KinematicsCode::prepared_members() const {
+  const std::vector<std::string> names = prepared_names();
+  return names.empty() ? "" : declarations(names, "  ", "");
 }
 
 EmittedCode KinematicsCode::prepare() const {
   EmittedCode out;
-  std::string body = "  Prepared<T> prep{};\n";
+  std::string body;
   OperationCount copies;  // copies of parameters: nothing to count
   for (const GiNaC::symbol& p : prepared_parameters_)
     body += "  prep." + p.get_name() + " = " + prepare_printer_.print(p, copies) + ";\n";
@@ -309,9 +302,6 @@ EmittedCode KinematicsCode::prepare() const {
                                            trig->second->cosine.get_name() + ")");
     out.count.trig_calls += 2;
   }
-  body += "  return prep;\n";
-  if (!reads(body, "params[")) body = "  (void)params;\n" + body;
-  if (!reads(body, "sincos(")) body = "  (void)sincos;\n" + body;
   out.text = body;
   return out;
 }
@@ -353,16 +343,21 @@ std::string KinematicsCode::evaluate() const {
     body += emit_blocks(blocks_with_mask(blocks, block_mask), pose_printer_, "    ", count);
     body += "  }\n";
   }
-  std::string prologue = reads(body, "cos(") || reads(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
-  if (!reads(body, "q[")) prologue += "  (void)q;\n";
-  if (!reads(body, "prep.")) prologue += "  (void)prep;\n";
+  std::string prologue = mentions(body, "cos(") || mentions(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
+  if (!mentions(body, "q[")) prologue += "  (void)q;\n";
+  if (!mentions(body, "prep.")) prologue += "  (void)prep;\n";
   return prologue + body;
 }
 
+// The arithmetic the outputs of `mask` need (evaluate() writes out that of
+// every output, and the compiler drops the rest), and the sines and
+// cosines of every joint angle in evaluate()'s table: one vectorised loop
+// computes them all.
 OperationCount KinematicsCode::cost(unsigned mask) const {
   OperationCount count;
   pose_definitions(mask, count);
   emit_blocks(blocks_of(output_blocks(""), mask), pose_printer_, "", count);
+  count.trig_calls = 2 * static_cast<int>(joint_trig(per_pose_needed(all_outputs)).size());
   return count;
 }
 
@@ -543,7 +538,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   std::string gather;
   for (std::size_t j = 0; j < chain_.joints.size(); ++j) {
     const std::string name = "joint_values_" + std::to_string(j);
-    if (!reads(trig_body + compute_body, name + "[")) continue;
+    if (!mentions(trig_body + compute_body, name + "[")) continue;
     joint_arrays.push_back(name);
     gather += "      " + name + "[k] = q[(start + k) * dof + " + std::to_string(j) + "];\n";
   }
@@ -571,10 +566,10 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   text += "    // The outputs of all 8 poses.\n";
   text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";
   text += copy_body + "  }\n";
-  if (!reads(text, "q[")) text += "  (void)q;\n";
-  if (!reads(text, "prep.")) text += "  (void)prep;\n";
+  if (!mentions(text, "q[")) text += "  (void)q;\n";
+  if (!mentions(text, "prep.")) text += "  (void)prep;\n";
   for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params", "flange"})
-    if (!reads(text, std::string(output) + " != nullptr")) text += "  (void)" + std::string(output) + ";\n";
+    if (!mentions(text, std::string(output) + " != nullptr")) text += "  (void)" + std::string(output) + ";\n";
   return text;
 }
 

@@ -1,8 +1,9 @@
 // The bodies of the generated kinematics functions, built from the symbolic
 // chain: what depends only on the parameters (prepared once per parameter
-// vector), one single-pose evaluation and one batch evaluation, each with
-// its outputs selected at compile time by a mask (support::Output in the
-// emitted code). Jacobian columns come from differential transforms (as in
+// vector), a single-pose evaluation written out element by element (one of
+// the two a header may have; the other is frame_chain_code.hpp's) and the
+// batch evaluation, each with its outputs selected at compile time by a
+// mask (support::Output in the emitted code). Jacobian columns come from differential transforms (as in
 // kinematics/jacobian.cpp), written on the frame temporaries, so they share
 // all the work of the pose.
 #pragma once
@@ -31,10 +32,14 @@ class KinematicsCode {
  public:
   KinematicsCode(const Model& model, Measurement measurement);
 
-  // The members of the emitted Prepared<T> (declarations, one line per
-  // factor), and the body of detail::prepare(params, sincos).
+  // The members of the emitted Prepared<T> (declarations, or nothing), and
+  // the statements of detail::prepare(params, sincos) that fill them.
   std::string prepared_members() const;
   EmittedCode prepare() const;
+  // The names of those members: parameters by their names (Tx1), the sine
+  // and cosine of a parameter angle as s_<name> and c_<name>, other
+  // definitions by theirs.
+  std::vector<std::string> prepared_names() const;
 
   // The bodies of detail::evaluate<Outputs> and detail::evaluate_batch<Outputs>.
   std::string evaluate() const;

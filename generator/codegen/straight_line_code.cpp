@@ -1,5 +1,6 @@
 #include "codegen/straight_line_code.hpp"
 
+#include <cctype>
 #include <map>
 
 namespace kinsynth {
@@ -21,6 +22,14 @@ std::vector<bool> needed_definitions(const std::vector<symbolic::Definition>& de
   for (std::size_t i = definitions.size(); i-- > 0;)
     if (needed[i]) mark(definitions[i].value);
   return needed;
+}
+
+bool mentions(const std::string& code, const std::string& pattern) {
+  for (std::size_t at = code.find(pattern); at != std::string::npos; at = code.find(pattern, at + 1)) {
+    const char before = at == 0 ? ' ' : code[at - 1];
+    if (!(std::isalnum(static_cast<unsigned char>(before)) || before == '_')) return true;
+  }
+  return false;
 }
 
 std::string statement(const std::string& indent, const std::string& head, const std::string& expression) {

@@ -33,6 +33,10 @@ struct OutputBlock {
   std::vector<std::string> lines_after;
 };
 
+// Whether `code` contains `pattern` ("params[", "sincos(") where it is not
+// the end of a longer identifier (as J_pose_q[ would be for q[).
+bool mentions(const std::string& code, const std::string& pattern);
+
 struct EmittedCode {
   std::string text;
   OperationCount count;

@@ -38,6 +38,10 @@ GiNaC::ex symbolic_factor_value(const Model& model, const SymbolicChain& chain, 
   return 0;
 }
 
+NumericCosSin numeric_cos_sin(double angle, const SymbolicOptions& options) {
+  return {snap(std::cos(angle), options.snap_tolerance), snap(std::sin(angle), options.snap_tolerance)};
+}
+
 SymbolicChain build_symbolic_chain(const Model& model, const SymbolicOptions& options) {
   SymbolicChain chain;
   for (const Joint& j : model.joints) {
@@ -64,9 +68,8 @@ SymbolicChain build_symbolic_chain(const Model& model, const SymbolicOptions& op
     if (f.motion.motion == Motion::Translation) {
       factor_matrix = translation_matrix(f.motion.axis, value);
     } else if (GiNaC::is_a<GiNaC::numeric>(value)) {
-      const double angle = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
-      factor_matrix = rotation_matrix(f.motion.axis, number(snap(std::cos(angle), options.snap_tolerance)),
-                                      number(snap(std::sin(angle), options.snap_tolerance)));
+      const NumericCosSin cs = numeric_cos_sin(GiNaC::ex_to<GiNaC::numeric>(value).to_double(), options);
+      factor_matrix = rotation_matrix(f.motion.axis, number(cs.cosine), number(cs.sine));
     } else {
       const std::string name = angle_name(model, f);
       const GiNaC::symbol c = chain.definitions.bind_always("c_" + name, GiNaC::cos(value), label);

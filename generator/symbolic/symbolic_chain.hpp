@@ -26,6 +26,14 @@ struct SymbolicOptions {
   double snap_tolerance = 1e-15;
 };
 
+// The cosine and sine of a numeric angle, each snapped to 0 or +-1 within
+// the tolerance, as the chain's rotation factors take them.
+struct NumericCosSin {
+  double cosine;
+  double sine;
+};
+NumericCosSin numeric_cos_sin(double angle, const SymbolicOptions& options = {});
+
 // The cosine and sine bound for one rotation factor with a symbolic angle.
 struct TrigDefinition {
   GiNaC::symbol cosine;

@@ -53,10 +53,11 @@ foreach(model puma560_reduced mixed_chain all_fixed single_slide)
   endforeach()
 endforeach()
 
-# No allocation, an automatic-differentiation scalar, and the polynomial
+# No allocation, an automatic-differentiation scalar, the stated operation
+# counts, and the polynomial
 # sin/cos of the batch entry points, on generated headers.
 kinsynth_test(test_codegen_properties main.cpp allocation_test.cpp automatic_differentiation_test.cpp
-  polynomial_sincos_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/malloc_counter.cpp
+  polynomial_sincos_test.cpp operation_count_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/malloc_counter.cpp
   ${generated_dir}/puma560_pose.hpp ${generated_dir}/arm7_position.hpp ${generated_dir}/scara_position.hpp)
 target_include_directories(test_codegen_properties PRIVATE ${generated_dir} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_codegen_properties PRIVATE kinsynth::generated_support)

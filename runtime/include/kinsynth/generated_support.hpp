@@ -1,11 +1,14 @@
 // What every header written by `kinsynth generate` shares: the selection of
-// outputs of its evaluation functions, the polynomial sine and cosine of the
-// batch functions, the rotation vector of a pose measurement and the
+// outputs of its evaluation functions, the frame recurrence of its
+// single-pose kinematics (support_frame.hpp), the polynomial sine and cosine
+// of the batch functions, the rotation vector of a pose measurement and the
 // operation counts the headers state. Standard library only (no Eigen), C++17.
 #pragma once
 
 #include <cmath>
 #include <type_traits>
+
+#include "kinsynth/support_frame.hpp"
 
 namespace kinsynth::support {
 
