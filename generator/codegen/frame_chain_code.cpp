@@ -24,6 +24,34 @@ int quarter_turns(const symbolic::NumericCosSin& cs) {
   return 0;
 }
 
+// The statement applying a factor that is not a joint to `frame`: a
+// numeric value folded in (a quarter turn without multiplications), a free
+// one as `value` (a translation) or `cosine` and `sine` (a rotation).
+std::string factor_statement(const Factor& f, const std::string& frame, bool numeric, double number,
+                             const std::string& value, const std::string& cosine, const std::string& sine,
+                             OperationCount& count) {
+  const std::string axis = axis_text(f);
+  if (f.motion.motion == Motion::Translation) {
+    count.multiplications += 3;
+    count.additions += 3;
+    return "  support::translate<" + axis + ">(" + frame + ", " + (numeric ? scalar_literal(number) : value) + ");\n";
+  }
+  if (!numeric) {
+    count.multiplications += 12;
+    count.additions += 6;
+    return "  support::rotate<" + axis + ">(" + frame + ", " + cosine + ", " + sine + ");\n";
+  }
+  const symbolic::NumericCosSin cs = symbolic::numeric_cos_sin(number);
+  if (const int quarters = quarter_turns(cs); quarters > 0) {
+    count.additions += quarters == 2 ? 6 : 3;
+    return "  support::rotate_quarters<" + axis + ", " + std::to_string(quarters) + ">(" + frame + ");\n";
+  }
+  count.multiplications += 12;
+  count.additions += 6;
+  return "  support::rotate<" + axis + ">(" + frame + ", " + scalar_literal(cs.cosine) + ", " + scalar_literal(cs.sine) +
+         ");\n";
+}
+
 bool is_identity(const Factor& f, double value) {
   if (f.motion.motion == Motion::Translation) return value == 0.0;
   return quarter_turns(symbolic::numeric_cos_sin(value)) == -1;
@@ -129,42 +157,19 @@ EmittedCode FrameChainCode::prepare() const {
   text += "  // The frame before the first joint: " + labels + ".\n";
   text += "  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();\n";
   for (const Step& s : base_) {
-    const Factor& f = *s.factor;
-    const std::string axis = axis_text(f);
+    const std::string axis = axis_text(*s.factor);
     if (s.base_motion >= 0)  // its axis and origin, for the identification Jacobian
       text += "  support::store_motion(base.axis[" + axis + "], base.origin, prep.base_motions + " +
               std::to_string(6 * s.base_motion) + ");\n";
-    if (!is_rotation(s)) {
-      text += "  support::translate<" + axis + ">(base, " +
-              (s.value.numeric ? scalar_literal(s.value.number) : param(s.value)) + ");\n";
-      out.count.multiplications += 3;
-      out.count.additions += 3;
-      continue;
+    std::string cosine = s.prepared_cosine, sine = s.prepared_sine;
+    if (!s.value.numeric && is_rotation(s) && cosine.empty()) {
+      cosine = "c_" + name_of(s), sine = "s_" + name_of(s);
+      text += "  T " + cosine + "{}, " + sine + "{};\n";
+      text += "  sincos(" + param(s.value) + ", " + sine + ", " + cosine + ");\n";
+      out.count.trig_calls += 2;
     }
-    if (!s.value.numeric) {
-      if (!s.prepared_cosine.empty()) {
-        text += "  support::rotate<" + axis + ">(base, " + s.prepared_cosine + ", " + s.prepared_sine + ");\n";
-      } else {
-        const std::string c = "c_" + name_of(s), sn = "s_" + name_of(s);
-        text += "  T " + c + "{}, " + sn + "{};\n";
-        text += "  sincos(" + param(s.value) + ", " + sn + ", " + c + ");\n";
-        text += "  support::rotate<" + axis + ">(base, " + c + ", " + sn + ");\n";
-        out.count.trig_calls += 2;
-      }
-      out.count.multiplications += 12;
-      out.count.additions += 6;
-      continue;
-    }
-    const symbolic::NumericCosSin cs = symbolic::numeric_cos_sin(s.value.number);
-    if (const int quarters = quarter_turns(cs); quarters > 0) {
-      text += "  support::rotate_quarters<" + axis + ", " + std::to_string(quarters) + ">(base);\n";
-      out.count.additions += quarters == 2 ? 6 : 3;
-      continue;
-    }
-    text += "  support::rotate<" + axis + ">(base, " + scalar_literal(cs.cosine) + ", " + scalar_literal(cs.sine) +
-            ");\n";
-    out.count.multiplications += 12;
-    out.count.additions += 6;
+    text += factor_statement(*s.factor, "base", s.value.numeric, s.value.number, s.value.numeric ? "" : param(s.value),
+                             cosine, sine, out.count);
   }
   text += "  support::store_frame(base, prep.base_frame);\n";
   out.text = text;
@@ -282,27 +287,8 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
     }
     if (!started) start("support::identity_frame<T>()");
     if (!s.value.numeric) record_motion(s, "f.axis[" + axis + "]", "f.origin");
-    if (!is_rotation(s)) {
-      text += "  support::translate<" + axis + ">(f, " +
-              (s.value.numeric ? scalar_literal(s.value.number) : s.prepared_value) + ");\n";
-      count.multiplications += 3;
-      count.additions += 3;
-      continue;
-    }
-    if (s.value.numeric) {
-      const symbolic::NumericCosSin cs = symbolic::numeric_cos_sin(s.value.number);
-      if (const int quarters = quarter_turns(cs); quarters > 0) {
-        text += "  support::rotate_quarters<" + axis + ", " + std::to_string(quarters) + ">(f);\n";
-        count.additions += quarters == 2 ? 6 : 3;
-        continue;
-      }
-      text += "  support::rotate<" + axis + ">(f, " + scalar_literal(cs.cosine) + ", " + scalar_literal(cs.sine) +
-              ");\n";
-    } else {
-      text += "  support::rotate<" + axis + ">(f, " + s.prepared_cosine + ", " + s.prepared_sine + ");\n";
-    }
-    count.multiplications += 12;
-    count.additions += 6;
+    text += factor_statement(f, "f", s.value.numeric, s.value.number, s.prepared_value, s.prepared_cosine,
+                             s.prepared_sine, count);
   }
   if (!started) start("support::identity_frame<T>()");
 
