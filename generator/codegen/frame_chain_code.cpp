@@ -48,8 +48,8 @@ std::string factor_statement(const Factor& f, const std::string& frame, bool num
   }
   count.multiplications += 12;
   count.additions += 6;
-  return "  support::rotate<" + axis + ">(" + frame + ", " + scalar_literal(cs.cosine) + ", " + scalar_literal(cs.sine) +
-         ");\n";
+  return "  support::rotate<" + axis + ">(" + frame + ", " + scalar_literal(cs.cosine) + ", " +
+         scalar_literal(cs.sine) + ");\n";
 }
 
 bool is_identity(const Factor& f, double value) {
@@ -231,17 +231,13 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
     const std::string name = name_of(s);
     text += "  const support::Column<T> axis_" + name + " = " + axis + ";\n";
     if (is_rotation(s)) text += "  const support::Column<T> origin_" + name + " = " + origin + ";\n";
-    if (is_rotation(s)) {
-      columns.emplace_back(s.value.column, "support::store_rotation_column<measurement_size, parameter_count>(J_g_params, " +
-                                               std::to_string(s.value.column) + ", axis_" + name + ", origin_" + name +
-                                               ", tool);");
-      if (identification) {
-        count.multiplications += 6;
-        count.additions += 6;
-      }
-    } else {
-      columns.emplace_back(s.value.column, "support::store_translation_column<measurement_size, parameter_count>(J_g_params, " +
-                                               std::to_string(s.value.column) + ", axis_" + name + ");");
+    const std::string store = "support::store_" + std::string(is_rotation(s) ? "rotation" : "translation") +
+                              "_column<measurement_size, parameter_count>(J_g_params, " +
+                              std::to_string(s.value.column) + ", axis_" + name;
+    columns.emplace_back(s.value.column, store + (is_rotation(s) ? ", origin_" + name + ", tool)" : ")"));
+    if (is_rotation(s) && identification) {
+      count.multiplications += 6;
+      count.additions += 6;
     }
   };
   for (const Step& s : base_)
@@ -327,7 +323,8 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
       "      support::store_joint_jacobian(joints, tool, J_pose_q);\n";
   for (const Joint& j : model_.joints)
     if (j.type == JointType::Prismatic)
-      text += "      support::set_prismatic_column(joints, " + std::to_string(&j - model_.joints.data()) + ", J_pose_q);\n";
+      text += "      support::set_prismatic_column(joints, " + std::to_string(&j - model_.joints.data()) +
+              ", J_pose_q);\n";
   text +=
       "    }\n"
       "  }\n"
@@ -345,7 +342,7 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
   std::sort(columns.begin(), columns.end());
   if (!columns.empty()) {
     text += "  if constexpr ((Outputs & support::identification) != 0u) {\n    if (J_g_params != nullptr) {\n";
-    for (const auto& [column, line] : columns) text += statement("      ", "", line.substr(0, line.size() - 1));
+    for (const auto& [column, call] : columns) text += statement("      ", "", call);
     text += "    }\n  }\n";
   } else {
     text += "  (void)J_g_params;\n";

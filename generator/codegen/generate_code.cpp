@@ -110,7 +110,8 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   const std::vector<OperationCount>& single_pose_costs = by_frame ? frame_costs : element_costs;
 
   values["prepared_members"] = code.prepared_members() + (by_frame ? frames.prepared_members() : "");
-  if (values["prepared_members"].empty()) values["prepared_members"] = "  // Nothing: the evaluations read no parameter.\n";
+  if (values["prepared_members"].empty())
+    values["prepared_members"] = "  // Nothing: the evaluations read no parameter.\n";
   EmittedCode prepare = code.prepare();
   if (by_frame) {
     const EmittedCode frames_prepare = frames.prepare();
