@@ -100,7 +100,8 @@ if(KINSYNTH_CLANG_FORMAT)
   file(GLOB checked_in_headers ${PROJECT_SOURCE_DIR}/generated/*.hpp)
   add_test(NAME test_codegen_format
     COMMAND ${KINSYNTH_CLANG_FORMAT} --dry-run -Werror --style=file:${PROJECT_SOURCE_DIR}/templates/generated.clang-format
-            ${formatted_headers} ${checked_in_headers} ${PROJECT_SOURCE_DIR}/runtime/include/kinsynth/generated_support.hpp)
+            ${formatted_headers} ${checked_in_headers} ${PROJECT_SOURCE_DIR}/runtime/include/kinsynth/generated_support.hpp
+            ${PROJECT_SOURCE_DIR}/runtime/include/kinsynth/support_frame.hpp)
 endif()
 
 # Everything above in one target: make kinsynth_codegen_tests.

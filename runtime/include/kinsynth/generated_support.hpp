@@ -8,7 +8,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "kinsynth/support_frame.hpp"
+#include "support_frame.hpp"  // beside this header
 
 namespace kinsynth::support {
 

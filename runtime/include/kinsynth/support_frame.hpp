@@ -81,9 +81,7 @@ struct FourLanes {
 
   T operator[](int r) const noexcept { return v[r]; }
   static FourLanes make(T x, T y, T z) noexcept { return {V{x, y, z, T(0)}}; }
-  friend FourLanes scaled_sum(T a, const FourLanes& x, T b, const FourLanes& y) noexcept {
-    return {a * x.v + b * y.v};
-  }
+  friend FourLanes scaled_sum(T a, const FourLanes& x, T b, const FourLanes& y) noexcept { return {a * x.v + b * y.v}; }
   friend FourLanes scaled_difference(T a, const FourLanes& x, T b, const FourLanes& y) noexcept {
     return {a * x.v - b * y.v};
   }
