@@ -15,10 +15,11 @@ enum class SinglePoseForm { ElementByElement, FrameByFrame };
 
 // Per counted operation the frame recurrence takes about 0.8-0.9 of the
 // time of element-by-element code: measured by default (SSE2: two rows in
-// one vector, the third scalar), in one run, for the PUMA-560's
-// FK + joint Jacobian and measure: 0.80 per operation for the DH chain
-// with free twists, 0.88 for the nominal geometry. So it is the faster
-// where it performs at most this many times the operations of the other.
+// one vector, the third scalar), in one run, for the PUMA-560's prepared
+// FK + joint Jacobian: 0.80 for the DH chain with free twists (349
+// operations in 72 ns against 315 in 81 ns), 0.88 for the nominal geometry
+// (205 in 63 ns against 163 in 57 ns). So it is the faster where it
+// performs at most about this many times the operations of the other.
 inline constexpr double frame_recurrence_operation_allowance = 1.2;
 
 // The form for one header, from the operations (multiplications and

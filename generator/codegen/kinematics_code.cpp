@@ -125,8 +125,8 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
     pose_text[chain_.joints[i]] = "q[" + std::to_string(i) + "]";
     block_text[chain_.joints[i]] = "joint_values_" + std::to_string(i) + "[k]";
   }
-  pose_printer_ = CppPrinter(pose_text);
   prepare_printer_ = CppPrinter(prepare_text);
+  pose_printer_ = CppPrinter(pose_text);
   block_printer_ = CppPrinter(block_text);
 }
 
@@ -343,7 +343,8 @@ std::string KinematicsCode::evaluate() const {
     body += emit_blocks(blocks_with_mask(blocks, block_mask), pose_printer_, "    ", count);
     body += "  }\n";
   }
-  std::string prologue = mentions(body, "cos(") || mentions(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
+  std::string prologue =
+      mentions(body, "cos(") || mentions(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
   if (!mentions(body, "q[")) prologue += "  (void)q;\n";
   if (!mentions(body, "prep.")) prologue += "  (void)prep;\n";
   return prologue + body;

@@ -3,9 +3,9 @@
 // vector), a single-pose evaluation written out element by element (one of
 // the two a header may have; the other is frame_chain_code.hpp's) and the
 // batch evaluation, each with its outputs selected at compile time by a
-// mask (support::Output in the emitted code). Jacobian columns come from differential transforms (as in
-// kinematics/jacobian.cpp), written on the frame temporaries, so they share
-// all the work of the pose.
+// mask (support::Output in the emitted code). Jacobian columns come from
+// differential transforms (as in kinematics/jacobian.cpp), written on the
+// frame temporaries, so they share all the work of the pose.
 #pragma once
 
 #include <string>
