@@ -99,7 +99,6 @@ FrameChainCode::FrameChainCode(const Model& model, Measurement measurement, cons
         }
       }
       base_.push_back(step);
-      base_is_identity_ = false;
       continue;
     }
     if (!step.value.numeric) {
@@ -126,7 +125,7 @@ std::string FrameChainCode::name_of(const Step& s) const {
 std::string FrameChainCode::prepared_members() const {
   std::string text;
   if (constant_count_ > 0) text += "  T frame_constants[" + std::to_string(constant_count_) + "];\n";
-  if (!base_is_identity_) text += "  T base_frame[12];\n";
+  if (!base_.empty()) text += "  T base_frame[12];\n";
   if (base_motion_count_ > 0) text += "  T base_motions[" + std::to_string(6 * base_motion_count_) + "];\n";
   if (text.empty()) return text;
   return "  // For evaluate(): parameter values it reads, the frame before the first joint\n"
@@ -148,7 +147,7 @@ EmittedCode FrameChainCode::prepare() const {
       text += "  " + s.prepared_value + " = " + param(s.value) + ";\n";
     }
   }
-  if (base_is_identity_) {
+  if (base_.empty()) {
     out.text = text;
     return out;
   }
@@ -251,7 +250,7 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
     text += "  support::Frame<T> f = " + initial + ";\n";
     started = true;
   };
-  if (!base_is_identity_) start("support::load_frame(prep.base_frame)");
+  if (!base_.empty()) start("support::load_frame(prep.base_frame)");
   for (const Step& s : chain_) {
     const Factor& f = *s.factor;
     const std::string axis = axis_text(f);
@@ -347,8 +346,8 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
   } else {
     text += "  (void)J_g_params;\n";
   }
-  if (angles.empty() && chain_.empty()) text = "  (void)q;\n" + text;
-  if (constant_count_ == 0 && base_is_identity_) text = "  (void)prep;\n" + text;
+  if (!mentions(text, "q[")) text = "  (void)q;\n" + text;
+  if (!mentions(text, "prep.")) text = "  (void)prep;\n" + text;
   return text;
 }
 

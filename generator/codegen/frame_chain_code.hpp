@@ -68,7 +68,6 @@ class FrameChainCode {
   std::vector<Step> chain_;  // the first joint and the factors after it
   int constant_count_ = 0;   // of Prepared::frame_constants
   int base_motion_count_ = 0;
-  bool base_is_identity_ = true;
 };
 
 }  // namespace kinsynth

@@ -50,10 +50,11 @@ namespace {
 using counting::Counted;
 using counting::tally;
 
+// The form of the header's single-pose evaluation (the comment above its
+// detail::evaluate says which).
 enum class Form { frame_by_frame, element_by_element };
-Form form = Form::frame_by_frame;  // of the header under test
 
-void check_tally(const kinsynth::support::OperationCount& stated) {
+void check_tally(Form form, const kinsynth::support::OperationCount& stated) {
   if (form == Form::frame_by_frame) {
     CHECK(tally.multiplications == stated.multiplications);
     CHECK(tally.additions == stated.additions);
@@ -67,7 +68,7 @@ void check_tally(const kinsynth::support::OperationCount& stated) {
 }
 
 template <class K>
-void check_costs(const kinsynth::support::OperationCount& forward_kinematics,
+void check_costs(Form form, const kinsynth::support::OperationCount& forward_kinematics,
                  const kinsynth::support::OperationCount& flange_pose,
                  const kinsynth::support::OperationCount& pose_and_joint_jacobian,
                  const kinsynth::support::OperationCount& measure) {
@@ -79,38 +80,35 @@ void check_costs(const kinsynth::support::OperationCount& forward_kinematics,
   Counted rotation[9], position[3], J[6 * K::dof];
   tally = {};
   K::forward_kinematics(q, prep, rotation, position);
-  check_tally(forward_kinematics);
+  check_tally(form, forward_kinematics);
   K::flange_pose(q, prep, rotation, position);
-  check_tally(flange_pose);
+  check_tally(form, flange_pose);
   K::pose_and_joint_jacobian(q, prep, rotation, position, J);
-  check_tally(pose_and_joint_jacobian);
+  check_tally(form, pose_and_joint_jacobian);
   // measure for position measurements (a pose measurement's rotation
   // vector, with its square root and arctangent, is not in the count).
   if constexpr (K::measurement_size == 3) {
     Counted g[3], J_g[3 * K::parameter_count];
     K::measure(q, prep, g, J_g);
-    check_tally(measure);
+    check_tally(form, measure);
   }
 }
 
 TEST_CASE("the stated operation counts of the single-pose functions are the operations performed") {
   SUBCASE("PUMA-560, pose measurement (the DH chain as written), frame by frame") {
-    form = Form::frame_by_frame;
     namespace k = kinsynth::generated::puma560_pose;
-    check_costs<k::Kinematics>(k::forward_kinematics_cost, k::flange_pose_cost, k::pose_and_joint_jacobian_cost,
-                               k::measure_cost);
+    check_costs<k::Kinematics>(Form::frame_by_frame, k::forward_kinematics_cost, k::flange_pose_cost,
+                               k::pose_and_joint_jacobian_cost, k::measure_cost);
   }
   SUBCASE("7-joint arm, frame by frame") {
-    form = Form::frame_by_frame;
     namespace k = kinsynth::generated::arm7_position;
-    check_costs<k::Kinematics>(k::forward_kinematics_cost, k::flange_pose_cost, k::pose_and_joint_jacobian_cost,
-                               k::measure_cost);
+    check_costs<k::Kinematics>(Form::frame_by_frame, k::forward_kinematics_cost, k::flange_pose_cost,
+                               k::pose_and_joint_jacobian_cost, k::measure_cost);
   }
   SUBCASE("SCARA, with a prismatic joint, element by element") {
-    form = Form::element_by_element;
     namespace k = kinsynth::generated::scara_position;
-    check_costs<k::Kinematics>(k::forward_kinematics_cost, k::flange_pose_cost, k::pose_and_joint_jacobian_cost,
-                               k::measure_cost);
+    check_costs<k::Kinematics>(Form::element_by_element, k::forward_kinematics_cost, k::flange_pose_cost,
+                               k::pose_and_joint_jacobian_cost, k::measure_cost);
   }
 }
 
