@@ -16,6 +16,7 @@
 #include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
+#include "parse/utf8.hpp"
 
 namespace kinsynth {
 namespace {
@@ -31,6 +32,12 @@ class CollectingHandler : public console_bridge::OutputHandler {
 };
 
 urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const std::string& source) {
+  // Checked before urdfdom sees it: TinyXML reads past the end of a text
+  // that stops inside a multi-byte character, and a NUL would end the
+  // document early without a word.
+  if (const auto problem = utf8_problem(xml))
+    throw UrdfError(source + ":" + std::to_string(problem->line) + ":" + std::to_string(problem->column) +
+                    ": not a valid URDF: " + problem->message);
   static std::mutex console_mutex;  // console_bridge's handler is process-wide
   std::lock_guard<std::mutex> lock(console_mutex);
   CollectingHandler handler;

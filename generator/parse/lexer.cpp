@@ -1,5 +1,7 @@
 #include "parse/lexer.hpp"
 
+#include "parse/utf8.hpp"
+
 #include <cctype>
 #include <charconv>
 
@@ -9,41 +11,7 @@ namespace {
 bool word_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
-bool continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
-
-// The length of the well-formed UTF-8 sequence starting at `s` (1 for
-// ASCII), or 0 when the bytes there are no UTF-8: a lone continuation byte,
-// a lead byte without its continuations, an overlong or surrogate form.
-std::size_t utf8_length(std::string_view s) {
-  const auto b = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
-  const unsigned char lead = b(0);
-  if (lead < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    n = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    n = 3;
-    if (lead == 0xE0) lo = 0xA0;
-    if (lead == 0xED) hi = 0x9F;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    n = 4;
-    if (lead == 0xF0) lo = 0x90;
-    if (lead == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (s.size() < n || b(1) < lo || b(1) > hi) return 0;
-  for (std::size_t i = 2; i < n; ++i)
-    if (!continuation_byte(s[i])) return 0;
-  return n;
-}
-
-std::string hex_byte(char c) {
-  static constexpr char digits[] = "0123456789ABCDEF";
-  const auto u = static_cast<unsigned char>(c);
-  return std::string("0x") + digits[u >> 4] + digits[u & 0xF];
-}
+bool continuation_byte(char c) { return utf8_continuation_byte(c); }
 
 class LineScanner {
  public:

@@ -103,6 +103,27 @@ TEST_CASE("bad URDFs and chains are refused, naming the joint or link") {
   CHECK(contains(error_of("no_such_file.urdf"), "cannot open"));
 }
 
+TEST_CASE("a URDF that is not UTF-8 is refused at its line and column, before the XML parser reads it") {
+  const auto refusal = [](const std::string& xml) {
+    try {
+      parse_urdf_chain(xml, "t.urdf");
+    } catch (const UrdfError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // Text that stops inside a two-byte character (what made TinyXML read
+  // past the end of its buffer), a stray continuation byte, a NUL.
+  const std::string head = "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"";
+  CHECK(refusal(head + "\xD2") == "t.urdf:3:15: not a valid URDF: invalid UTF-8: byte 0xD2");
+  CHECK(refusal(head + "\x80\"/>\n</robot>\n") ==
+        "t.urdf:3:15: not a valid URDF: invalid UTF-8: byte 0x80 (a continuation byte without a lead byte)");
+  CHECK(refusal(head + std::string(1, '\0') + "\"/>\n</robot>\n") ==
+        "t.urdf:3:15: not a valid URDF: a NUL byte in the text");
+  // Well-formed multi-byte text reaches urdfdom, which judges the rest.
+  CHECK(contains(refusal(head + "\xC3\xA9\"/>\n</robot>\n"), "t.urdf: not a valid URDF"));
+}
+
 TEST_CASE("oblique and negative axes: A R(q) A^-1 reproduces the URDF's motion") {
   const std::string xml = R"(<?xml version="1.0"?>
 <robot name="oblique">
