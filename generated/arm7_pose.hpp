@@ -95,7 +95,7 @@ struct Prepared {
   // For evaluate(): parameter values it reads, the frame before the first joint
   // and the axes and origins of the free factors before it.
   T base_frame[12];
-  T base_motions[30];
+  T base_motions[21];
 };
 
 namespace detail {
@@ -153,15 +153,17 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[33], prep.s_Ry7, prep.c_Ry7);
   // The frame before the first joint: Tx0 Ty0 Tz0 Rx0 Ry0.
   support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
-  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::store(base.axis[0], prep.base_motions + 0);
   support::translate<0>(base, params[0]);
-  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::store(base.axis[1], prep.base_motions + 3);
   support::translate<1>(base, params[1]);
-  support::store_motion(base.axis[2], base.origin, prep.base_motions + 12);
+  support::store(base.axis[2], prep.base_motions + 6);
   support::translate<2>(base, params[2]);
-  support::store_motion(base.axis[0], base.origin, prep.base_motions + 18);
+  support::store(base.axis[0], prep.base_motions + 9);
+  support::store(base.origin, prep.base_motions + 9 + 3);
   support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
-  support::store_motion(base.axis[1], base.origin, prep.base_motions + 24);
+  support::store(base.axis[1], prep.base_motions + 15);
+  support::store(base.origin, prep.base_motions + 15 + 3);
   support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
   support::store_frame(base, prep.base_frame);
   return prep;
@@ -183,12 +185,12 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   support::JointAxes<T, dof> joints;  // for the joint Jacobian
   (void)joints;
   const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
-  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
-  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 12);
-  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 18);
-  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 18 + 3);
-  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 24);
-  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 24 + 3);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 3);
+  const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 9);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 9 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 15);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 15 + 3);
   support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
   support::rotate<2>(f, joint_cosine[0], joint_sine[0]);

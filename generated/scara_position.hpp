@@ -57,7 +57,7 @@ struct Prepared {
   // For evaluate(): parameter values it reads, the frame before the first joint
   // and the axes and origins of the free factors before it.
   T base_frame[12];
-  T base_motions[24];
+  T base_motions[18];
 };
 
 namespace detail {
@@ -92,14 +92,16 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   sincos(params[11], prep.s_Ry2, prep.c_Ry2);
   // The frame before the first joint: Tx0 Ty0 Tz0(fixed) Rx0 Ry0.
   support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();
-  support::store_motion(base.axis[0], base.origin, prep.base_motions + 0);
+  support::store(base.axis[0], prep.base_motions + 0);
   support::translate<0>(base, params[0]);
-  support::store_motion(base.axis[1], base.origin, prep.base_motions + 6);
+  support::store(base.axis[1], prep.base_motions + 3);
   support::translate<1>(base, params[1]);
   support::translate<2>(base, T(0.4));
-  support::store_motion(base.axis[0], base.origin, prep.base_motions + 12);
+  support::store(base.axis[0], prep.base_motions + 6);
+  support::store(base.origin, prep.base_motions + 6 + 3);
   support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
-  support::store_motion(base.axis[1], base.origin, prep.base_motions + 18);
+  support::store(base.axis[1], prep.base_motions + 12);
+  support::store(base.origin, prep.base_motions + 12 + 3);
   support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
   support::store_frame(base, prep.base_frame);
   return prep;
@@ -118,11 +120,11 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   support::JointAxes<T, dof> joints;  // for the joint Jacobian
   (void)joints;
   const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
-  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 6);
-  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 12);
-  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 12 + 3);
-  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 18);
-  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 18 + 3);
+  const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 3);
+  const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 6);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 6 + 3);
+  const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 12);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 12 + 3);
   support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
   support::rotate<2>(f, joint_cosine[0], joint_sine[0]);

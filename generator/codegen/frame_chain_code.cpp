@@ -90,7 +90,9 @@ FrameChainCode::FrameChainCode(const Model& model, Measurement measurement, cons
     if (identity) continue;
     if (!joint_seen) {
       if (!step.value.numeric) {
-        step.base_motion = base_motion_count_++;
+        // A translation's column is its axis; a rotation's also needs its origin.
+        step.base_motion = base_motion_size_;
+        base_motion_size_ += is_rotation(step) ? 6 : 3;
         // The sine and cosine Prepared already has, if it has them.
         const std::string name = name_of(step);
         if (is_rotation(step) && has("c_" + name) && has("s_" + name)) {
@@ -126,7 +128,7 @@ std::string FrameChainCode::prepared_members() const {
   std::string text;
   if (constant_count_ > 0) text += "  T frame_constants[" + std::to_string(constant_count_) + "];\n";
   if (!base_.empty()) text += "  T base_frame[12];\n";
-  if (base_motion_count_ > 0) text += "  T base_motions[" + std::to_string(6 * base_motion_count_) + "];\n";
+  if (base_motion_size_ > 0) text += "  T base_motions[" + std::to_string(base_motion_size_) + "];\n";
   if (text.empty()) return text;
   return "  // For evaluate(): parameter values it reads, the frame before the first joint\n"
          "  // and the axes and origins of the free factors before it.\n" +
@@ -157,9 +159,11 @@ EmittedCode FrameChainCode::prepare() const {
   text += "  support::Frame<T, support::Components<T>> base = support::identity_frame<T, support::Components<T>>();\n";
   for (const Step& s : base_) {
     const std::string axis = axis_text(*s.factor);
-    if (s.base_motion >= 0)  // its axis and origin, for the identification Jacobian
-      text += "  support::store_motion(base.axis[" + axis + "], base.origin, prep.base_motions + " +
-              std::to_string(6 * s.base_motion) + ");\n";
+    if (s.base_motion >= 0) {  // its axis (and a rotation's origin), for the identification Jacobian
+      const std::string at = "prep.base_motions + " + std::to_string(s.base_motion);
+      text += "  support::store(base.axis[" + axis + "], " + at + ");\n";
+      if (is_rotation(s)) text += "  support::store(base.origin, " + at + " + 3);\n";
+    }
     std::string cosine = s.prepared_cosine, sine = s.prepared_sine;
     if (!s.value.numeric && is_rotation(s) && cosine.empty()) {
       cosine = "c_" + name_of(s), sine = "s_" + name_of(s);
@@ -241,7 +245,7 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
   };
   for (const Step& s : base_)
     if (s.base_motion >= 0) {
-      const std::string at = "prep.base_motions + " + std::to_string(6 * s.base_motion);
+      const std::string at = "prep.base_motions + " + std::to_string(s.base_motion);
       record_motion(s, "support::load_column(" + at + ")", "support::load_column(" + at + " + 3)");
     }
 

@@ -54,7 +54,7 @@ class FrameChainCode {
     std::string prepared_cosine;  // the same for a free rotation's cosine and sine
     std::string prepared_sine;
     bool own_constants = false;   // in Prepared::frame_constants, which prepare() fills
-    int base_motion = -1;         // before the first joint, free: its axis and origin in Prepared::base_motions
+    int base_motion = -1;         // before the first joint, free: where Prepared::base_motions holds its axis (and origin)
   };
 
   bool is_rotation(const Step& s) const { return s.factor->motion.motion == Motion::Rotation; }
@@ -67,7 +67,7 @@ class FrameChainCode {
   std::vector<Step> base_;   // factors before the first joint, composed by prepare()
   std::vector<Step> chain_;  // the first joint and the factors after it
   int constant_count_ = 0;   // of Prepared::frame_constants
-  int base_motion_count_ = 0;
+  int base_motion_size_ = 0;
 };
 
 }  // namespace kinsynth

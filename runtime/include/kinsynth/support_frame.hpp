@@ -241,8 +241,11 @@ void store_rotation(const Frame<T>& f, T* rotation) noexcept {
     for (int c = 0; c < 3; ++c) rotation[3 * r + c] = f.axis[c][r];
 }
 
-template <class T>
-void store(const Column<T>& x, T* out) noexcept {
+// A column's three values, in any of its representations (prepare() stores
+// the axes and origins of the free factors before the first joint, kept as
+// Components, which load_column reads back).
+template <class T, class C>
+constexpr void store(const C& x, T* out) noexcept {
   for (int r = 0; r < 3; ++r) out[r] = x[r];
 }
 
@@ -339,16 +342,6 @@ void store_translation_column(T* J, int k, const Column<T>& w) noexcept {
   for (int r = 0; r < 3; ++r) J[r * Columns + k] = w[r];
   if constexpr (Rows == 6)
     for (int r = 0; r < 3; ++r) J[(3 + r) * Columns + k] = T(0);
-}
-
-// An axis and an origin as 6 values, as Prepared keeps those of the free
-// factors before the first joint (load_column reads them back).
-template <class T, class C>
-constexpr void store_motion(const C& axis, const C& origin, T* values) noexcept {
-  for (int r = 0; r < 3; ++r) {
-    values[r] = axis[r];
-    values[3 + r] = origin[r];
-  }
 }
 
 }  // namespace kinsynth::support
