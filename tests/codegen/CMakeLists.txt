@@ -16,24 +16,32 @@ function(kinsynth_test_header model_file measure name)
     VERBATIM)
 endfunction()
 
-# test_codegen_<name>: the generated header for one model and measurement
-# against the numeric kinematics, compiled with -Werror.
-function(kinsynth_codegen_accuracy_test model_file measure name)
-  kinsynth_test_header(${model_file} ${measure} ${name})
+# An executable checking one generated header against the numeric
+# kinematics, compiled with -Werror.
+# The numeric kinematics come from `reference` (the kinsynth libraries by
+# default).
+function(kinsynth_codegen_accuracy_target target model_file measure name reference)
   if(measure STREQUAL "pose")
     set(is_pose 1)
   else()
     set(is_pose 0)
   endif()
-  kinsynth_test(test_codegen_${name} main.cpp generated_matches_kinematics_test.cpp ${generated_dir}/${name}.hpp)
-  target_include_directories(test_codegen_${name} PRIVATE ${generated_dir})
-  target_compile_definitions(test_codegen_${name} PRIVATE
+  kinsynth_test(${target} main.cpp generated_matches_kinematics_test.cpp ${generated_dir}/${name}.hpp)
+  target_include_directories(${target} PRIVATE ${generated_dir})
+  target_compile_definitions(${target} PRIVATE
     KINSYNTH_GENERATED_HEADER="${name}.hpp"
     KINSYNTH_GENERATED_NAMESPACE=${name}
     KINSYNTH_MODEL_PATH="${model_file}"
     KINSYNTH_MEASURE_POSE=${is_pose})
-  target_compile_options(test_codegen_${name} PRIVATE -Werror)
-  target_link_libraries(test_codegen_${name} PRIVATE kinsynth_kinematics kinsynth_parse kinsynth::generated_support)
+  target_compile_options(${target} PRIVATE -Werror)
+  target_link_libraries(${target} PRIVATE ${reference} kinsynth::generated_support)
+endfunction()
+
+# test_codegen_<name>: the generated header for one model and measurement
+# against the numeric kinematics.
+function(kinsynth_codegen_accuracy_test model_file measure name)
+  kinsynth_test_header(${model_file} ${measure} ${name})
+  kinsynth_codegen_accuracy_target(test_codegen_${name} ${model_file} ${measure} ${name} "kinsynth_kinematics;kinsynth_parse")
 endfunction()
 
 set(codegen_test_targets test_codegen_properties test_codegen_generator)
@@ -52,6 +60,66 @@ foreach(model puma560_reduced mixed_chain all_fixed single_slide)
     list(APPEND codegen_test_targets test_codegen_${model}_${measure})
   endforeach()
 endforeach()
+
+# With AVX the support header holds a frame's columns as four-double
+# vectors and builds the joint Jacobian with one vector cross product per
+# joint, where the default x86-64 target (SSE2) uses two lanes and a scalar.
+# Unless the whole build already targets an -march, the accuracy tests of
+# headers of both forms (frame by frame: PUMA-560, 7-joint arm, Stanford
+# arm's prismatic joint, a lone slide; element by element: SCARA) are built
+# a second time for x86-64-v3 (AVX2, FMA), where this machine runs it.
+include(CheckCXXCompilerFlag)
+include(CheckCXXSourceRuns)
+check_cxx_compiler_flag(-march=x86-64-v3 KINSYNTH_COMPILER_TAKES_X86_64_V3)
+if(NOT KINSYNTH_ARCH AND KINSYNTH_COMPILER_TAKES_X86_64_V3)
+  check_cxx_source_runs(
+    "int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+    KINSYNTH_HOST_RUNS_X86_64_V3)
+endif()
+if(NOT KINSYNTH_ARCH AND KINSYNTH_HOST_RUNS_X86_64_V3)
+  # The numeric kinematics and the model reader they are checked against,
+  # built for x86-64-v3 too: Eigen allocates with its own alignment where
+  # AVX is on, so its objects must not cross between code built for the
+  # two targets.
+  set(reference_sources "")
+  foreach(library kinsynth_error kinsynth_model kinsynth_parse kinsynth_kinematics)
+    get_target_property(sources ${library} SOURCES)
+    get_target_property(source_dir ${library} SOURCE_DIR)
+    foreach(source IN LISTS sources)
+      list(APPEND reference_sources ${source_dir}/${source})
+    endforeach()
+  endforeach()
+  add_library(kinsynth_reference_x86_64_v3 STATIC ${reference_sources})
+  target_include_directories(kinsynth_reference_x86_64_v3 PUBLIC ${PROJECT_SOURCE_DIR}/generator)
+  target_link_libraries(kinsynth_reference_x86_64_v3 PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+  target_compile_options(kinsynth_reference_x86_64_v3 PUBLIC -march=x86-64-v3)
+  kinsynth_warnings(kinsynth_reference_x86_64_v3)
+  foreach(name puma560_position puma560_pose arm7_pose stanford_position scara_pose single_slide_position)
+    if(name MATCHES "_pose$")
+      set(measure pose)
+    else()
+      set(measure position)
+    endif()
+    if(name MATCHES "^single_slide")
+      set(model_file ${CMAKE_CURRENT_SOURCE_DIR}/models/single_slide.kin)
+    else()
+      string(REGEX REPLACE "_(position|pose)$" "" robot ${name})
+      set(model_file ${robots_dir}/${robot}.kin)
+    endif()
+    set(target test_codegen_${name}_x86_64_v3)
+    kinsynth_codegen_accuracy_target(${target} ${model_file} ${measure} ${name} kinsynth_reference_x86_64_v3)
+    # With AVX, GCC 12 takes Eigen's packet loop over a 3-vector assigned to
+    # a dynamic matrix for a read past it (the loop runs no packet there);
+    # the generated code's own warnings are test_codegen_x86_64_v3_warnings'.
+    target_compile_options(${target} PRIVATE -Wno-array-bounds)
+    # The header is written by the default target's command.
+    add_dependencies(${target} test_codegen_${name})
+    list(APPEND codegen_test_targets ${target})
+  endforeach()
+else()
+  message(STATUS "Generated code for x86-64-v3: accuracy not tested (built for -march=${KINSYNTH_ARCH}, "
+                 "or compiler or machine without it)")
+endif()
 
 # No allocation, an automatic-differentiation scalar, the stated operation
 # counts, and the polynomial
@@ -78,12 +146,23 @@ target_compile_definitions(test_codegen_generator PRIVATE
   KINSYNTH_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_dependencies(test_codegen_generator kinsynth)
 
-# The generated code compiles warning-free with Clang as well.
+# The generated code compiles warning-free with Clang as well, and, for
+# x86-64-v3 (AVX2, FMA: columns of four doubles), with both compilers.
+set(warning_flags -std=c++20 -Wall -Wextra -Wpedantic -Werror -I${generated_dir} -I${PROJECT_SOURCE_DIR}/runtime/include)
+set(warning_source ${CMAKE_CURRENT_SOURCE_DIR}/warning_instantiation.cpp)
 find_program(KINSYNTH_CLANGXX clang++)
 if(KINSYNTH_CLANGXX)
-  add_test(NAME test_codegen_clang_warnings
-    COMMAND ${KINSYNTH_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
-            -I${generated_dir} -I${PROJECT_SOURCE_DIR}/runtime/include -x c++ ${CMAKE_CURRENT_SOURCE_DIR}/clang_instantiation.cpp)
+  add_test(NAME test_codegen_clang_warnings COMMAND ${KINSYNTH_CLANGXX} ${warning_flags} -fsyntax-only -x c++ ${warning_source})
+endif()
+if(KINSYNTH_COMPILER_TAKES_X86_64_V3)
+  # -O2 and code generation: GCC's array-bounds and uninitialised-value
+  # checks run in the optimiser.
+  add_test(NAME test_codegen_x86_64_v3_warnings
+    COMMAND ${CMAKE_CXX_COMPILER} ${warning_flags} -O2 -march=x86-64-v3 -c ${warning_source} -o /dev/null)
+  if(KINSYNTH_CLANGXX)
+    add_test(NAME test_codegen_clang_x86_64_v3_warnings
+      COMMAND ${KINSYNTH_CLANGXX} ${warning_flags} -march=x86-64-v3 -fsyntax-only -x c++ ${warning_source})
+  endif()
 endif()
 
 # The generator lays its output out as clang-format does with

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -34,6 +35,16 @@ constexpr double step = 1e-6;
 constexpr double difference_tolerance = 1e-8;
 // float: ~100 roundings of 6e-8 on values of order 1.
 constexpr double float_tolerance = 1e-4;
+// Entry points that share the chain compute the same values in the same
+// order, so they agree in every bit; with fused multiply-adds (FMA, which
+// GCC contracts a*b+c into by default) the compiler may fuse differently in
+// each instantiation, each fusion one rounding fewer, so then they agree to
+// a few units in the last place of values up to pi.
+#if defined(__FMA__)
+constexpr double same_chain_tolerance = 16 * std::numeric_limits<double>::epsilon();
+#else
+constexpr double same_chain_tolerance = 0.0;
+#endif
 
 struct Point {
   Eigen::VectorXd q;
@@ -138,7 +149,7 @@ TEST_CASE("generated pose equals the numeric forward kinematics") {
     // The rotation may be skipped.
     Eigen::Vector3d position_only;
     gen::forward_kinematics(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), position_only.data());
-    CHECK(max_abs(position_only - actual.position) == 0.0);
+    CHECK(max_abs(position_only - actual.position) <= same_chain_tolerance);
   }
 }
 
@@ -160,7 +171,7 @@ TEST_CASE("flange pose: the numeric kinematics without a tool point; the tool po
     const Pose tool_pose = generated_pose(p.q.data(), p.free_params.data());
     const Eigen::Vector3d tool_in_flange(gen::tool_point[0], gen::tool_point[1], gen::tool_point[2]);
     CHECK(max_abs(tool_pose.position - (position + R * tool_in_flange)) < exact_tolerance);
-    CHECK(max_abs(tool_pose.rotation - R) == 0.0);
+    CHECK(max_abs(tool_pose.rotation - R) <= same_chain_tolerance);
     // Prepared parameters, the rotation skipped, and the generic-code type.
     const gen::Prepared<double> prep = gen::prepare(p.free_params.data());
     Eigen::Vector3d prepared_position, kinematics_position;
@@ -168,7 +179,7 @@ TEST_CASE("flange pose: the numeric kinematics without a tool point; the tool po
     gen::Kinematics::flange_pose(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr),
                                  kinematics_position.data());
     CHECK(max_abs(prepared_position - position) < 1e-15);
-    CHECK(max_abs(kinematics_position - position) == 0.0);
+    CHECK(max_abs(kinematics_position - position) <= same_chain_tolerance);
   }
 }
 
@@ -179,15 +190,15 @@ TEST_CASE("generated joint Jacobian equals the analytic one and central differen
     CHECK(max_abs(J - joint_jacobian(robot(), p.q, p.all_params, Measurement::Pose)) < exact_tolerance);
     for (Eigen::Index j = 0; j < gen::dof; ++j)
       CHECK(max_abs(J.col(j) - difference_column(p.q, p.free_params, true, j)) < difference_tolerance);
-    // The combined entry point gives the same bytes as the two separate ones.
+    // The combined entry point gives the values of the two separate ones.
     Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> J_both(6, gen::dof);
     Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_both;
     Eigen::Vector3d position_both;
     gen::pose_and_joint_jacobian(p.q.data(), p.free_params.data(), R_both.data(), position_both.data(), J_both.data());
     const Pose pose = generated_pose(p.q.data(), p.free_params.data());
-    CHECK(max_abs(J_both - J) == 0.0);
-    CHECK(max_abs(R_both - pose.rotation) == 0.0);
-    CHECK(max_abs(position_both - pose.position) == 0.0);
+    CHECK(max_abs(J_both - J) <= same_chain_tolerance);
+    CHECK(max_abs(R_both - pose.rotation) <= same_chain_tolerance);
+    CHECK(max_abs(position_both - pose.position) <= same_chain_tolerance);
   }
 }
 
@@ -213,11 +224,11 @@ TEST_CASE("generated measurement and identification Jacobian equal the numeric o
     // Either output may be skipped, without changing the other.
     Eigen::VectorXd g_only(gen::measurement_size);
     gen::measure(p.q.data(), p.free_params.data(), g_only.data(), static_cast<double*>(nullptr));
-    CHECK(max_abs(g_only - g) == 0.0);
+    CHECK(max_abs(g_only - g) <= same_chain_tolerance);
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_only(gen::measurement_size,
                                                                                    gen::parameter_count);
     gen::Kinematics::measure(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), J_only.data());
-    CHECK(max_abs(J_only - J) == 0.0);
+    CHECK(max_abs(J_only - J) <= same_chain_tolerance);
   }
 }
 

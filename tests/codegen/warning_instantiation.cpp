@@ -1,5 +1,6 @@
 // Instantiates every generated function of a few headers in float and
-// double, for the Clang warning check (compiled with -fsyntax-only).
+// double, for the warning checks: Clang's (-fsyntax-only), and GCC's and
+// Clang's for x86-64-v3, whose AVX columns are other code.
 // Among them prismatic joints (Stanford, mixed_chain), whose batch code
 // reads q directly.
 #include "arm7_pose.hpp"
