@@ -86,7 +86,7 @@ double best_analysis_milliseconds() {
 
 int main(int argc, char** argv) {
   using namespace kinsynth::bench;
-  benchmark::Initialize(&argc, argv);
+  kinsynth::bench::initialize_interleaved(argc, argv);
   RatioReporter reporter({{"rank decision: QR then SVD of R vs Jacobi SVD of J_a", "BM_JacobiSvd", "BM_DecideRank", 1.0}});
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double ms = best_analysis_milliseconds();

@@ -95,7 +95,7 @@ std::vector<kinsynth::bench::SpeedupTarget> floor_rows() {
 
 int main(int argc, char** argv) {
   using kinsynth::bench::SpeedupTarget;
-  benchmark::Initialize(&argc, argv);
+  kinsynth::bench::initialize_interleaved(argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (!kinsynth::bench::all_implementations_agree()) return 1;
 

@@ -113,4 +113,17 @@ void RatioReporter::Finalize() {
   std::fflush(out);
 }
 
+void initialize_interleaved(int& argc, char**& argv) {
+  // Ahead of the user's arguments, so that theirs win (the last of a flag
+  // counts). Static: benchmark keeps pointers into argv.
+  static std::string interleave = "--benchmark_enable_random_interleaving=true";
+  static std::vector<char*> arguments;
+  arguments.assign(argv, argv + argc);
+  arguments.insert(arguments.begin() + (argc > 0 ? 1 : 0), interleave.data());
+  arguments.push_back(nullptr);
+  argc = static_cast<int>(arguments.size()) - 1;
+  argv = arguments.data();
+  benchmark::Initialize(&argc, argv);
+}
+
 }  // namespace kinsynth::bench

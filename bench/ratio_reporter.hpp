@@ -59,4 +59,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
   bool all_met_ = true;
 };
 
+// benchmark::Initialize with random interleaving on unless the command line
+// says otherwise: each repetition of every benchmark runs at a random place
+// in the run, so that the machine's speed drifting during the run (by up to
+// a third on a shared one) moves baseline and candidate alike, and their
+// ratio does not depend on which ran first.
+void initialize_interleaved(int& argc, char**& argv);
+
 }  // namespace kinsynth::bench

@@ -183,7 +183,7 @@ bool estimates_agree() {
 
 int main(int argc, char** argv) {
   using namespace kinsynth::bench;
-  benchmark::Initialize(&argc, argv);
+  kinsynth::bench::initialize_interleaved(argc, argv);
   if (!estimates_agree() || !ceres_estimates_agree()) return 1;
   RatioReporter reporter({
       // 3.6x to 4.1x measured on a loaded 2-core machine; 2x leaves room for

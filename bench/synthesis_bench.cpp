@@ -74,7 +74,7 @@ double best_arm7_milliseconds() {
 
 int main(int argc, char** argv) {
   using namespace kinsynth::bench;
-  benchmark::Initialize(&argc, argv);
+  kinsynth::bench::initialize_interleaved(argc, argv);
   // A synthesis builds three aggregated Jacobians (selection or guard, and
   // the two of the proof) and decides three ranks by SVD, which dominate:
   // measured at about 11 complete-model Jacobians; the bound is 40.
