@@ -5,12 +5,43 @@
 // operation counts the headers state. Standard library only (no Eigen), C++17.
 #pragma once
 
-#include <cmath>
 #include <type_traits>
+#if !defined(__GNUC__)
+#include <cmath>
+#endif
 
 #include "support_frame.hpp"  // beside this header
 
 namespace kinsynth::support {
+
+// The library's sine, cosine, square root and arctangent for float, double
+// and long double, the ones the headers call where they do not use the
+// polynomial below; a call `sin(x)` after `using math::sin` finds them, and
+// an automatic-differentiation scalar's own by argument-dependent lookup.
+// With GCC and Clang, as the compiler's built-ins: the same library
+// functions, without <cmath>, whose parse took an eighth of the compile time
+// of a TU using every function of a header (GCC 12, -O2).
+namespace math {
+#if defined(__GNUC__)
+inline float sin(float x) noexcept { return __builtin_sinf(x); }
+inline double sin(double x) noexcept { return __builtin_sin(x); }
+inline long double sin(long double x) noexcept { return __builtin_sinl(x); }
+inline float cos(float x) noexcept { return __builtin_cosf(x); }
+inline double cos(double x) noexcept { return __builtin_cos(x); }
+inline long double cos(long double x) noexcept { return __builtin_cosl(x); }
+inline float sqrt(float x) noexcept { return __builtin_sqrtf(x); }
+inline double sqrt(double x) noexcept { return __builtin_sqrt(x); }
+inline long double sqrt(long double x) noexcept { return __builtin_sqrtl(x); }
+inline float atan2(float y, float x) noexcept { return __builtin_atan2f(y, x); }
+inline double atan2(double y, double x) noexcept { return __builtin_atan2(y, x); }
+inline long double atan2(long double y, long double x) noexcept { return __builtin_atan2l(y, x); }
+#else
+using std::atan2;
+using std::cos;
+using std::sin;
+using std::sqrt;
+#endif
+}  // namespace math
 
 // The outputs one evaluation computes, as a compile-time mask: each
 // generated header has one single-pose and one batch evaluation function
@@ -108,8 +139,8 @@ constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
       c[j] = cosine[j];
     }
   } else {
-    using std::cos;
-    using std::sin;
+    using math::cos;
+    using math::sin;
     for (int j = 0; j < N; ++j) {
       s[j] = sin(x[j]);
       c[j] = cos(x[j]);
@@ -146,8 +177,8 @@ void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Bl
 struct LibrarySinCos {
   template <class T>
   void operator()(const T& x, T& s, T& c) const noexcept {
-    using std::cos;
-    using std::sin;
+    using math::cos;
+    using math::sin;
     s = sin(x);
     c = cos(x);
   }
@@ -304,8 +335,8 @@ void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N]
 // the antisymmetric part vanishes.
 template <class T>
 void rotation_vector(const T* R, T* w) noexcept {
-  using std::atan2;
-  using std::sqrt;
+  using math::atan2;
+  using math::sqrt;
   const T half = T(0.5);
   const T cos_angle = (R[0] + R[4] + R[8] - T(1)) * half;
   const T v[3] = {(R[7] - R[5]) * half, (R[2] - R[6]) * half, (R[3] - R[1]) * half};
