@@ -98,10 +98,10 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   support::translate<1>(base, params[1]);
   support::translate<2>(base, T(0.4));
   support::store(base.axis[0], prep.base_motions + 6);
-  support::store(base.origin, prep.base_motions + 6 + 3);
+  support::store(base.origin, prep.base_motions + 9);
   support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
   support::store(base.axis[1], prep.base_motions + 12);
-  support::store(base.origin, prep.base_motions + 12 + 3);
+  support::store(base.origin, prep.base_motions + 15);
   support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
   support::store_frame(base, prep.base_frame);
   return prep;
@@ -122,9 +122,9 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const support::Column<T> axis_Tx0 = support::load_column(prep.base_motions + 0);
   const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 3);
   const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 6);
-  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 6 + 3);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 9);
   const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 12);
-  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 12 + 3);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 15);
   support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
   support::rotate<2>(f, joint_cosine[0], joint_sine[0]);

@@ -131,10 +131,10 @@ constexpr Prepared<T> prepare(const T* params, SinCos sincos) noexcept {
   support::store(base.axis[2], prep.base_motions + 6);
   support::translate<2>(base, params[2]);
   support::store(base.axis[0], prep.base_motions + 9);
-  support::store(base.origin, prep.base_motions + 9 + 3);
+  support::store(base.origin, prep.base_motions + 12);
   support::rotate<0>(base, prep.c_Rx0, prep.s_Rx0);
   support::store(base.axis[1], prep.base_motions + 15);
-  support::store(base.origin, prep.base_motions + 15 + 3);
+  support::store(base.origin, prep.base_motions + 18);
   support::rotate<1>(base, prep.c_Ry0, prep.s_Ry0);
   support::store_frame(base, prep.base_frame);
   return prep;
@@ -156,9 +156,9 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   const support::Column<T> axis_Ty0 = support::load_column(prep.base_motions + 3);
   const support::Column<T> axis_Tz0 = support::load_column(prep.base_motions + 6);
   const support::Column<T> axis_Rx0 = support::load_column(prep.base_motions + 9);
-  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 9 + 3);
+  const support::Column<T> origin_Rx0 = support::load_column(prep.base_motions + 12);
   const support::Column<T> axis_Ry0 = support::load_column(prep.base_motions + 15);
-  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 15 + 3);
+  const support::Column<T> origin_Ry0 = support::load_column(prep.base_motions + 18);
   support::Frame<T> f = support::load_frame(prep.base_frame);
   // Rz(q1)
   support::rotate<2>(f, joint_cosine[0], joint_sine[0]);

@@ -124,6 +124,10 @@ std::string FrameChainCode::name_of(const Step& s) const {
   return model_.parameters[free_[static_cast<std::size_t>(s.value.column)]].name;
 }
 
+std::string FrameChainCode::base_motion_slot(const Step& s, int offset) {
+  return "prep.base_motions + " + std::to_string(s.base_motion + offset);
+}
+
 std::string FrameChainCode::prepared_members() const {
   std::string text;
   if (constant_count_ > 0) text += "  T frame_constants[" + std::to_string(constant_count_) + "];\n";
@@ -160,9 +164,8 @@ EmittedCode FrameChainCode::prepare() const {
   for (const Step& s : base_) {
     const std::string axis = axis_text(*s.factor);
     if (s.base_motion >= 0) {  // its axis (and a rotation's origin), for the identification Jacobian
-      const std::string at = "prep.base_motions + " + std::to_string(s.base_motion);
-      text += "  support::store(base.axis[" + axis + "], " + at + ");\n";
-      if (is_rotation(s)) text += "  support::store(base.origin, " + at + " + 3);\n";
+      text += "  support::store(base.axis[" + axis + "], " + base_motion_slot(s, 0) + ");\n";
+      if (is_rotation(s)) text += "  support::store(base.origin, " + base_motion_slot(s, 3) + ");\n";
     }
     std::string cosine = s.prepared_cosine, sine = s.prepared_sine;
     if (!s.value.numeric && is_rotation(s) && cosine.empty()) {
@@ -245,8 +248,8 @@ std::string FrameChainCode::body(unsigned mask, OperationCount& count) const {
   };
   for (const Step& s : base_)
     if (s.base_motion >= 0) {
-      const std::string at = "prep.base_motions + " + std::to_string(s.base_motion);
-      record_motion(s, "support::load_column(" + at + ")", "support::load_column(" + at + " + 3)");
+      record_motion(s, "support::load_column(" + base_motion_slot(s, 0) + ")",
+                    "support::load_column(" + base_motion_slot(s, 3) + ")");
     }
 
   bool started = false;

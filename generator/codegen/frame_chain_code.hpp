@@ -58,6 +58,8 @@ class FrameChainCode {
   };
 
   bool is_rotation(const Step& s) const { return s.factor->motion.motion == Motion::Rotation; }
+  // Where Prepared::base_motions holds a base factor's axis (offset 0) or origin (3).
+  static std::string base_motion_slot(const Step& s, int offset);
   std::string name_of(const Step& s) const;  // the free parameter's name
   std::string body(unsigned mask, OperationCount& count) const;
 

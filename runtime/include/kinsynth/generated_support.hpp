@@ -2,7 +2,8 @@
 // outputs of its evaluation functions, the frame recurrence of its
 // single-pose kinematics (support_frame.hpp), the polynomial sine and cosine
 // of the batch functions, the rotation vector of a pose measurement and the
-// operation counts the headers state. Standard library only (no Eigen), C++17.
+// operation counts the headers state. Standard library only (no Eigen), C++17;
+// with GCC and Clang not even <cmath> (support::math).
 #pragma once
 
 #include <type_traits>
