@@ -54,7 +54,9 @@ class FrameChainCode {
     std::string prepared_cosine;  // the same for a free rotation's cosine and sine
     std::string prepared_sine;
     bool own_constants = false;   // in Prepared::frame_constants, which prepare() fills
-    int base_motion = -1;         // before the first joint, free: where Prepared::base_motions holds its axis (and origin)
+    // Before the first joint and free: where Prepared::base_motions holds its
+    // axis (and a rotation's origin).
+    int base_motion = -1;
   };
 
   bool is_rotation(const Step& s) const { return s.factor->motion.motion == Motion::Rotation; }
