@@ -11,7 +11,6 @@ namespace {
 bool word_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
-bool continuation_byte(char c) { return utf8_continuation_byte(c); }
 
 class LineScanner {
  public:
@@ -41,7 +40,7 @@ class LineScanner {
   // continuation bytes after a lead byte belong to its character.
   void advance() {
     ++pos_;
-    while (pos_ < line_.size() && continuation_byte(line_[pos_])) ++pos_;
+    while (pos_ < line_.size() && utf8_continuation_byte(line_[pos_])) ++pos_;
     ++column_;
   }
 
@@ -53,7 +52,7 @@ class LineScanner {
       const std::size_t n = utf8_length(line_.substr(i));
       if (n == 0)
         fail(column, "invalid UTF-8: byte " + hex_byte(line_[i]) +
-                         (continuation_byte(line_[i]) ? " (a continuation byte without a lead byte)" : ""));
+                         (utf8_continuation_byte(line_[i]) ? " (a continuation byte without a lead byte)" : ""));
       if (n == 1 && (static_cast<unsigned char>(line_[i]) < 0x20 || line_[i] == 0x7F) && line_[i] != '\t' &&
           line_[i] != '\r')
         fail(column, "control character " + hex_byte(line_[i]) + " in the text");
