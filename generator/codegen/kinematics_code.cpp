@@ -344,7 +344,9 @@ std::string KinematicsCode::evaluate() const {
     body += "  }\n";
   }
   std::string prologue =
-      mentions(body, "cos(") || mentions(body, "sin(") ? "  using std::cos;\n  using std::sin;\n" : "";
+      mentions(body, "cos(") || mentions(body, "sin(")
+          ? "  using support::math::cos;\n  using support::math::sin;\n"  // the support header's, not <cmath>
+          : "";
   if (!mentions(body, "q[")) prologue += "  (void)q;\n";
   if (!mentions(body, "prep.")) prologue += "  (void)prep;\n";
   return prologue + body;
