@@ -91,9 +91,14 @@ UrdfJoint convert_joint(const urdf::Joint& j, const std::string& source) {
       throw UrdfError(fmt::format("{}: joint '{}' has an unknown type", source, j.name));
   }
   const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-  if (!(axis.norm() > 1e-9))
-    throw UrdfError(fmt::format("{}: joint '{}' has a zero axis", source, j.name));
-  out.axis = axis.normalized();
+  if (!axis.allFinite())
+    throw UrdfError(fmt::format("{}: joint '{}' has an axis that is not finite: {} {} {}", source, j.name, axis.x(),
+                                axis.y(), axis.z()));
+  // stableNorm: the plain norm squares the components, so an axis such as
+  // "1e308 0 1" would get an infinite length and normalise to zero.
+  const double length = axis.stableNorm();
+  if (!(length > 1e-9)) throw UrdfError(fmt::format("{}: joint '{}' has a zero axis", source, j.name));
+  out.axis = axis / length;
   if (out.type == UrdfJoint::Type::Continuous) {
     out.lower = -default_revolute_limit;
     out.upper = default_revolute_limit;

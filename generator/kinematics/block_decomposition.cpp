@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -27,19 +28,19 @@ Eigen::Isometry3d compose_block(const BlockValues& v) {
 }
 
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
-  // R = Rx(a) Ry(b) Rz(c) has R(0,2) = sin b, R(1,2) = -sin a cos b,
-  // R(2,2) = cos a cos b, R(0,1) = -cos b sin c, R(0,0) = cos b cos c.
+  // R = Rx(a) Ry(b) Rz(c) has R(0,2) = sin b, R(0,1) = -cos b sin c,
+  // R(0,0) = cos b cos c.
   const double sin_b = std::clamp(r(0, 2), -1.0, 1.0);
   const double cos_b = std::hypot(r(0, 0), r(0, 1));
   const double b = std::atan2(sin_b, cos_b);
-  double a = 0.0, c = 0.0;
-  if (cos_b > 1e-9) {
-    a = std::atan2(-r(1, 2), r(2, 2));
-    c = std::atan2(-r(0, 1), r(0, 0));
-  } else {
-    // Gimbal lock: with c = 0, column 1 of R is (0, cos a, sin a).
-    a = std::atan2(r(2, 1), r(1, 1));
-  }
+  // Near b = +-pi/2 the row gives c poorly, but R then depends on c only
+  // through a + c or a - c: c's error times cos b is what R sees. So c comes
+  // from the row, and a from R Rz(-c) = Rx(a) Ry(b), whose column 1 is
+  // (0, cos a, sin a) with entries of unit size. At exact gimbal lock
+  // (cos b within a few ulps of 0) c is 0.
+  const double c = cos_b > 4 * std::numeric_limits<double>::epsilon() ? std::atan2(-r(0, 1), r(0, 0)) : 0.0;
+  const Eigen::Vector3d column1 = r * Eigen::AngleAxisd(-c, Eigen::Vector3d::UnitZ()).toRotationMatrix().col(1);
+  const double a = std::atan2(column1.z(), column1.y());
   return {snap_to_zero(a), snap_to_zero(b), snap_to_zero(c)};
 }
 

@@ -26,9 +26,9 @@ BlockValues decompose_block(const Eigen::Isometry3d& t);
 // Tx Ty Tz Rx Ry Rz applied in that order.
 Eigen::Isometry3d compose_block(const BlockValues& v);
 
-// Rx(a) Ry(b) Rz(c) = r for any rotation, including b = +-pi/2 (where only
-// a + c or a - c is determined; c is then 0). Values within 1e-15 of zero
-// are exactly zero.
+// Rx(a) Ry(b) Rz(c) = r to rounding for any rotation, also at and near
+// b = +-pi/2 (where only a + c or a - c is determined; at exact gimbal lock
+// c is 0). Values within 1e-15 of zero are exactly zero.
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r);
 
 // How a block carries its nominal transform. Where the Euler angles are far

@@ -2,7 +2,9 @@
 // kinematics and has the paper's structure.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <numbers>
+#include <utility>
 #include <random>
 
 #include "kinematics/block_decomposition.hpp"
@@ -79,6 +81,33 @@ TEST_CASE("a complete model is its own complete model") {
     CHECK(twice.parameters[i].name == once.parameters[i].name);
     CHECK(twice.parameters[i].nominal == doctest::Approx(once.parameters[i].nominal).epsilon(1e-12));
   }
+}
+
+TEST_CASE("xyz angles reproduce rotations at and near Ry = +-90 deg") {
+  // Close to gimbal lock only a + c (or a - c) is well determined; the
+  // rotation still has to come back to rounding (a few ulps of unit
+  // entries: two products of three rotations, each a few ulps, so 4e-15),
+  // whichever split of a and c is returned.
+  constexpr double pi = std::numbers::pi;
+  const auto rotation = [](double a, double b, double c) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
+  };
+  for (const double side : {1.0, -1.0})
+    for (const double offset : {0.0, 1e-16, 1e-12, 1e-10, 5e-10, 1e-9, 2e-9, 1e-7, 1e-5})
+      for (const auto& [a, c] : {std::pair{0.4, 2.1}, std::pair{-3.0, 0.0}, std::pair{0.0, -1.2}}) {
+        const Eigen::Matrix3d r = rotation(a, side * (pi / 2 - offset), c);
+        const std::array<double, 3> angles = xyz_angles(r);
+        CAPTURE(side);
+        CAPTURE(offset);
+        CHECK((rotation(angles[0], angles[1], angles[2]) - r).cwiseAbs().maxCoeff() < 4e-15);
+      }
+  // Away from the lock the angles themselves come back.
+  const std::array<double, 3> angles = xyz_angles(rotation(0.4, -1.1, 2.1));
+  CHECK(angles[0] == doctest::Approx(0.4).epsilon(1e-14));
+  CHECK(angles[1] == doctest::Approx(-1.1).epsilon(1e-14));
+  CHECK(angles[2] == doctest::Approx(2.1).epsilon(1e-14));
 }
 
 TEST_CASE("block decomposition: closed-form cases, round trips; Ry = 90 deg refused by the Euler form, carried as a constant by the complete model") {

@@ -151,3 +151,35 @@ TEST_CASE("oblique and negative axes: A R(q) A^-1 reproduces the URDF's motion")
     CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-12);
   }
 }
+
+TEST_CASE("an axis with a huge component is normalised without overflow, and a non-finite axis is refused") {
+  const auto one_joint = [](const std::string& axis) {
+    return "<?xml version=\"1.0\"?><robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+           "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+           "<origin xyz=\"0.3 0 0\"/><axis xyz=\"" +
+           axis + "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+  };
+  // (1e308, 0, 1) has length 1e308 (its square overflows): the unit axis is
+  // (1, 0, 1e-308), i.e. x to every printed digit.
+  const UrdfChain chain = parse_urdf_chain(one_joint("1e308 0 1"), "huge.urdf");
+  REQUIRE(chain.joints.size() == 1);
+  CHECK((chain.joints[0].axis - Eigen::Vector3d::UnitX()).norm() < 1e-15);
+  const Model model = model_from_urdf_chain(chain);
+  const double q = 0.7;
+  Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
+  expected.translation() = Eigen::Vector3d(0.3, 0, 0);
+  expected.linear() = Eigen::AngleAxisd(q, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Isometry3d got = forward_kinematics(model, Eigen::VectorXd::Constant(1, q), model.nominal_parameters());
+  CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+
+  const auto refusal = [&](const std::string& axis) {
+    try {
+      parse_urdf_chain(one_joint(axis), "axis.urdf");
+    } catch (const UrdfError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(contains(refusal("0 0 0"), "axis.urdf: joint 'j1' has a zero axis"));
+  CHECK(contains(refusal("1e-12 0 0"), "axis.urdf: joint 'j1' has a zero axis"));
+}
