@@ -27,6 +27,9 @@ kinsynth_add_model(bench_puma560_nominal_model
 kinsynth_add_model(bench_puma560_reduced_model
   MODEL "${puma560_reduced_model}" MEASURE position AS_WRITTEN NAME puma560_reduced_position)
 
+# The -march every bench program reports it was compiled for.
+set_property(SOURCE ratio_reporter.cpp APPEND PROPERTY COMPILE_DEFINITIONS KINSYNTH_BENCH_MARCH="${KINSYNTH_ARCH}")
+
 find_package(orocos_kdl QUIET)
 set(bench_puma560_sources
   puma560_bench_main.cpp puma560_inputs.cpp ratio_reporter.cpp generic_benchmarks.cpp generated_benchmarks.cpp

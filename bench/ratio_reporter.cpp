@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include <unistd.h>
@@ -33,6 +34,31 @@ double to_nanoseconds(double value, benchmark::TimeUnit unit) {
 benchmark::ConsoleReporter::OutputOptions console_options() {
   return ::isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_ColorTabular
                                     : benchmark::ConsoleReporter::OO_Tabular;
+}
+
+// What the code under test was compiled for: the ratios of a batch and of
+// the 4-lane single-pose columns depend on the vector width, so a report
+// without it cannot be compared with another.
+std::string instruction_set() {
+  std::string vectors =
+#if defined(__AVX512F__)
+      "AVX-512F";
+#elif defined(__AVX2__)
+      "AVX2";
+#elif defined(__AVX__)
+      "AVX";
+#elif defined(__SSE2__)
+      "SSE2";
+#elif defined(__ARM_NEON)
+      "NEON";
+#else
+      "no vector extension known to this report";
+#endif
+#if defined(__FMA__)
+  vectors += ", FMA";
+#endif
+  const std::string march = KINSYNTH_BENCH_MARCH;
+  return vectors + (march.empty() ? " (the compiler's default target)" : " (-march=" + march + ")");
 }
 
 }  // namespace
@@ -124,6 +150,7 @@ void initialize_interleaved(int& argc, char**& argv) {
   argc = static_cast<int>(arguments.size()) - 1;
   argv = arguments.data();
   benchmark::Initialize(&argc, argv);
+  benchmark::AddCustomContext("Compiled for", instruction_set());
 }
 
 }  // namespace kinsynth::bench

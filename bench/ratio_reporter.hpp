@@ -63,7 +63,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
 // says otherwise: each repetition of every benchmark runs at a random place
 // in the run, so that the machine's speed drifting during the run (by up to
 // a third on a shared one) moves baseline and candidate alike, and their
-// ratio does not depend on which ran first.
+// ratio does not depend on which ran first. The report's context then names
+// the instruction set the program was compiled for.
 void initialize_interleaved(int& argc, char**& argv);
 
 }  // namespace kinsynth::bench

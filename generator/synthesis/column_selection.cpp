@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-
 namespace kinsynth {
 
 ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::vector<int>& order,
@@ -20,24 +19,35 @@ ColumnSelection select_independent_columns(const Eigen::MatrixXd& J, const std::
   // a column is nearly dependent, two passes are enough in practice).
   Eigen::MatrixXd basis(J.rows(), J.cols());
   Eigen::Index size = 0;
+  std::vector<double> levels;
+  for (const double level : selection_levels)
+    if (level > tolerance) levels.push_back(level);
+  levels.push_back(tolerance);
+  for (const double level : levels) {
+    for (int c : order) {
+      const auto index = static_cast<std::size_t>(c);
+      if (s.kept[index]) continue;
+      const Eigen::Index col = c;
+      const double norm = J.col(col).norm();
+      if (!(norm > zero_column * largest)) continue;  // residual stays 0: no effect at all
+      Eigen::VectorXd v = J.col(col) / norm;
+      for (int pass = 0; pass < 2; ++pass)
+        for (Eigen::Index b = 0; b < size; ++b) v -= basis.col(b).dot(v) * basis.col(b);
+      const double r = v.norm();
+      s.residual[index] = r;
+      if (r > level) {
+        basis.col(size++) = v / r;
+        s.kept[index] = true;
+      }
+    }
+  }
   double smallest_kept = std::numeric_limits<double>::infinity();
   double largest_rejected = 0.0;
-  for (int c : order) {
-    const Eigen::Index col = c;
-    const double norm = J.col(col).norm();
-    if (!(norm > zero_column * largest)) continue;  // residual stays 0: no effect at all
-    Eigen::VectorXd v = J.col(col) / norm;
-    for (int pass = 0; pass < 2; ++pass)
-      for (Eigen::Index b = 0; b < size; ++b) v -= basis.col(b).dot(v) * basis.col(b);
-    const double r = v.norm();
-    s.residual[static_cast<std::size_t>(c)] = r;
-    if (r > tolerance) {
-      basis.col(size++) = v / r;
-      s.kept[static_cast<std::size_t>(c)] = true;
-      smallest_kept = std::min(smallest_kept, r);
-    } else {
-      largest_rejected = std::max(largest_rejected, r);
-    }
+  for (std::size_t c = 0; c < columns; ++c) {
+    if (s.kept[c])
+      smallest_kept = std::min(smallest_kept, s.residual[c]);
+    else
+      largest_rejected = std::max(largest_rejected, s.residual[c]);
   }
   s.rank = static_cast<int>(size);
   s.separation = largest_rejected > 0.0 ? smallest_kept / largest_rejected

@@ -45,3 +45,27 @@ TEST_CASE("the decision does not depend on column scale") {
   // order-one ones: the separation spans many orders of magnitude.
   CHECK(s.separation > 1e8);
 }
+
+TEST_CASE("a column adding only a sliver of a new direction waits for one that adds it clearly") {
+  // Columns a, a + 3e-8 b (a rotation about an axis 3e-8 rad off a joint's),
+  // b, c: {a, b, c} and {a, sliver, c} span the same space, but with the
+  // sliver the parameter of b's direction is 1 / 3e-8 times less certain.
+  const Eigen::MatrixXd abc = Eigen::MatrixXd::Random(12, 3);
+  Eigen::MatrixXd J(12, 4);
+  J.col(0) = abc.col(0);
+  J.col(1) = abc.col(0) + 3e-8 * abc.col(1).norm() / abc.col(0).norm() * abc.col(1);
+  J.col(2) = abc.col(1);
+  J.col(3) = abc.col(2);
+  const ColumnSelection s = select_independent_columns(J, {0, 1, 2, 3});
+  CHECK(s.kept == std::vector<bool>{true, false, true, true});
+  CHECK(s.rank == 3);
+  // The sliver, measured against everything kept, is a rounding residue.
+  CHECK(s.residual[1] < 1e-12);
+  CHECK(s.separation > 1e8);
+  // A sliver that is the only carrier of its direction is still kept, at the
+  // last threshold: the rank does not drop.
+  const Eigen::MatrixXd without_b = J(Eigen::all, std::vector<int>{0, 1, 3});
+  const ColumnSelection only = select_independent_columns(without_b, {0, 1, 2});
+  CHECK(only.kept == std::vector<bool>{true, true, true});
+  CHECK(only.residual[1] == doctest::Approx(3e-8).epsilon(0.2));
+}
