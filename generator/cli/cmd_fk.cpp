@@ -19,6 +19,7 @@ struct FkOptions {
   ModelArgument model;
   std::string q;
   std::vector<std::string> set;
+  std::string tool_point;
   bool json = false;
 };
 
@@ -40,12 +41,13 @@ void apply_overrides(const Model& model, const std::vector<std::string>& overrid
 }
 
 void bind_options(CommandBuilder& cmd, FkOptions& o) {
-  cmd.bind({{"--q", &o.q}, {"--set", &o.set}, {"--json", &o.json}});
+  cmd.bind({{"--q", &o.q}, {"--set", &o.set}, {"--tool-point", &o.tool_point}, {"--json", &o.json}});
   bind_model_argument(cmd, o.model);
 }
 
 void run(const FkOptions& o) {
-  const Model model = load_model_argument(o.model);
+  Model model = load_model_argument(o.model);
+  if (!o.tool_point.empty()) model.tool_point = parse_point(o.tool_point, "--tool-point");
   const Eigen::VectorXd q = parse_joint_values(model, o.q);
   Eigen::VectorXd params = model.nominal_parameters();
   apply_overrides(model, o.set, params);

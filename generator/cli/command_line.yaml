@@ -115,6 +115,10 @@ commands:
           -45deg, 0, 10deg, 0")
       - name: --set
         help: override a parameter value, NAME=VALUE (repeatable)
+      - name: --tool-point
+        help: >-
+          also the position of this point x,y,z of the end frame, metres unless a unit is given (default: the
+          model's tool point; a URDF has none)
       - use: json
 
   - name: complete

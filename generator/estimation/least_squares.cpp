@@ -144,10 +144,17 @@ class ModelProblem {
     return weighted_squares;
   }
 
+  // An angle is kept within half a turn of its nominal value, not in
+  // (-pi, pi]: a nominal Rz = -180 deg that moves by -0.03 deg stays at
+  // -180.03 deg instead of jumping to +179.97 deg, so that the change from
+  // nominal reads -0.03 deg.
   void normalize(Vector& x) const {
-    for (std::size_t c = 0; c < free_.size(); ++c)
-      if (model_.parameters[free_[c]].motion.motion == Motion::Rotation)
-        x[static_cast<Eigen::Index>(c)] = wrapped_angle(x[static_cast<Eigen::Index>(c)]);
+    for (std::size_t c = 0; c < free_.size(); ++c) {
+      const Parameter& p = model_.parameters[free_[c]];
+      if (p.motion.motion != Motion::Rotation) continue;
+      double& angle = x[static_cast<Eigen::Index>(c)];
+      angle = p.nominal + wrapped_angle(angle - p.nominal);
+    }
   }
 
   const Eigen::VectorXd& full_parameters() const { return full_; }

@@ -85,5 +85,23 @@ TEST_CASE("fk reads units in --q and overrides a parameter with --set") {
   CHECK(std::abs(printed.transform(1, 0) - std::sin(t12)) < 1e-6);
 }
 
+TEST_CASE("fk --tool-point gives a point of the end frame, as a URDF without a tool point needs") {
+  // planar2r at q = (30 deg, 0.5 rad): the end frame's x axis points along
+  // t12, y along t12 + 90 deg; the point (0.1, 0.05, 0.02) of that frame,
+  // by hand.
+  const auto result = testing::run_kinsynth({"fk", "planar2r", "--q", "30deg 0.5rad", "--tool-point", "100,50,20mm"});
+  REQUIRE(result.exit_status == 0);
+  const double t1 = std::numbers::pi / 6, t12 = t1 + 0.5;
+  const double x = 0.25 * std::cos(t1) + 0.16 * std::cos(t12), y = 0.25 * std::sin(t1) + 0.16 * std::sin(t12);
+  const PrintedPose printed = read_fk_output(result.output);
+  REQUIRE(printed.tool_point);
+  CHECK(std::abs(printed.tool_point->x() - (x + 0.1 * std::cos(t12) - 0.05 * std::sin(t12))) < 1e-5);
+  CHECK(std::abs(printed.tool_point->y() - (y + 0.1 * std::sin(t12) + 0.05 * std::cos(t12))) < 1e-5);
+  CHECK(std::abs(printed.tool_point->z() - 0.02) < 1e-5);
+  const auto bad = testing::run_kinsynth({"fk", "planar2r", "--q", "0 0", "--tool-point", "1,2"});
+  CHECK(bad.exit_status != 0);
+  CHECK(bad.output.find("--tool-point: three coordinates x,y,z expected, got 2") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace kinsynth

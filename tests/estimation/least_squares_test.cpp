@@ -90,3 +90,25 @@ TEST_CASE("the covariance predicts the spread of noisy estimates") {
     CHECK(ratio[i] < 1.25);
   }
 }
+
+TEST_CASE("an angle whose nominal value is -180 deg stays beside it as it moves past -180 deg") {
+  // Rz1 = -180 deg (as a URDF's -y axis or a flipped frame gives it), truly
+  // 1 mrad further: the estimate is -pi - 1e-3, within half a turn of the
+  // nominal, not the same rotation written as +pi - 1e-3 (a change of
+  // 2 pi - 1e-3 from nominal).
+  const Model m = parse_model("chain [Tx Ty]_0 Rz(q1) [Tx Rz]_1 Rz(q2) [Tx]_2\nTx1 = 250 mm\nRz1 = -180deg\nTx2 = 160 mm\n");
+  Eigen::VectorXd truth = m.nominal_parameters();
+  std::size_t rz1 = 0;
+  for (std::size_t k = 0; k < m.parameters.size(); ++k)
+    if (m.parameters[k].name == "Rz1") rz1 = k;
+  REQUIRE(m.parameters[rz1].nominal == doctest::Approx(-std::numbers::pi));
+  truth[static_cast<Eigen::Index>(rz1)] -= 1e-3;
+  // dq2 would duplicate Rz1 (both turn about the same axis): fixed.
+  Model fitted = m;
+  for (Parameter& p : fitted.parameters) p.fixed = p.name == "dq2";
+  const Eigen::MatrixXd plan = product_plan({{-1.5, 0.0, 1.5}, {-1.0, 0.5, 2.0}});
+  const EstimationSummary s =
+      estimate_parameters(fitted, Measurement::Position, noise_free(fitted, Measurement::Position, plan, truth));
+  REQUIRE(s.converged);
+  CHECK(s.parameters[static_cast<Eigen::Index>(rz1)] == doctest::Approx(-std::numbers::pi - 1e-3).epsilon(1e-12));
+}
