@@ -14,6 +14,7 @@
 #include "cli/option_values.hpp"
 #include "cli/output_file.hpp"
 #include "cli/placement_text.hpp"
+#include "cli/quantity_list.hpp"
 #include "estimation/axis_experiment.hpp"
 #include "estimation/calibration.hpp"
 #include "estimation/experiment_design.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 struct SimulateOptions {
   ModelArgument model;
-  std::string out, truth_out, plan, measure = "position", noise = "0.05mm", placement;
+  std::string out, truth_out, plan, measure = "position", noise = "0.05mm", placement, tool_point;
   std::string length_error = "1mm", angle_error = "0.05deg";
   std::string units, orientation = "rotation-vector";
   bool point_ids = false;
@@ -39,7 +40,8 @@ struct SimulateOptions {
 
 void run(const SimulateOptions& o) {
   require_distinct_outputs({{"--out", o.out}, {"--truth-out", o.truth_out}});
-  const Model model = load_model_argument(o.model);
+  Model model = load_model_argument(o.model);
+  if (!o.tool_point.empty()) model.tool_point = parse_point(o.tool_point, "--tool-point");
   const auto rig = parse_measurement_name(o.measure);
   if (!rig)
     throw CommandError("--measure: unknown measurement '" + o.measure +
@@ -116,7 +118,8 @@ void run(const SimulateOptions& o) {
 }
 
 void bind_options(CommandBuilder& cmd, SimulateOptions& o) {
-  cmd.bind({{"--out", &o.out}, {"--truth-out", &o.truth_out}, {"--measure", &o.measure},
+  cmd.bind({{"--out", &o.out}, {"--truth-out", &o.truth_out}, {"--tool-point", &o.tool_point},
+             {"--measure", &o.measure},
              {"--placement", &o.placement}, {"--configurations", &o.configurations}, {"--per-axis", &o.per_axis},
              {"--axes", &o.axes}, {"--plan", &o.plan}, {"--max-configurations", &o.max_configurations},
              {"--noise", &o.noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},

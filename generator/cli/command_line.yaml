@@ -255,6 +255,10 @@ commands:
         help: measurement file to write
       - name: --truth-out
         help: also write the simulated arm's true parameters as a model file
+      - name: --tool-point
+        help: >-
+          the measured point x,y,z in the end frame, metres unless a unit is given (default: the model's; a
+          URDF has none)
       - name: --measure
         help: >-
           position (default), pose, or relative-position / relative-pose: measured in a frame at

@@ -130,6 +130,33 @@ TEST_CASE("simulate writes millimetres, degrees, point ids and quaternions that 
   check_same_estimates(from_si.output, from_mm.output);
 }
 
+TEST_CASE("simulate --tool-point measures that point of the end frame, as a URDF without a tool point needs") {
+  const std::string out = testing::write_scratch_file("tool_point_sim.keep", "").parent_path().string() + "/tool.csv";
+  // Noise and geometry errors zero: the file holds the nominal arm's point.
+  const auto sim = testing::run_kinsynth({"simulate", "planar2r", "--configurations", "5", "--tool-point", "0.1,0.05,0.02",
+                                          "--noise", "0mm", "--length-error", "0mm", "--angle-error", "0deg",
+                                          "--out", out, "--force"});
+  REQUIRE(sim.exit_status == 0);
+  std::istringstream rows(read_file(out));
+  std::string line;
+  int checked = 0;
+  while (std::getline(rows, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream values(line);
+    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0;
+    values >> q1 >> q2 >> x >> y >> z;
+    // planar2r (a1 = 0.25 m, a2 = 0.16 m) and the point (0.1, 0.05, 0.02)
+    // of its end frame, by hand; 1e-9 covers the file's 12 significant digits.
+    const double t12 = q1 + q2;
+    CHECK(std::abs(x - (0.25 * std::cos(q1) + 0.26 * std::cos(t12) - 0.05 * std::sin(t12))) < 1e-9);
+    CHECK(std::abs(y - (0.25 * std::sin(q1) + 0.26 * std::sin(t12) + 0.05 * std::cos(t12))) < 1e-9);
+    CHECK(std::abs(z - 0.02) < 1e-9);
+    ++checked;
+  }
+  CHECK(checked == 5);
+}
+
 TEST_CASE("identify: the file's units and --units must agree; both say the same as a unit on every value") {
   const std::string dir = testing::write_scratch_file("units.keep", "").parent_path().string();
   const std::string reduced = reduced_model("planar2r", "position"), data = dir + "/planar_mm.csv";
