@@ -36,8 +36,12 @@ void write_identify_report(const std::string& dir, const std::string& title, con
   r.table(t);
   r.figure({"estimates", "Change of every parameter from nominal (mm or mrad) with error bars of two standard deviations.",
             bars,
-            "set grid\nset xtics rotate by -60\nset ylabel 'estimate - nominal (mm or mrad)'\nset key off\n"
-            "set xrange [-1:*]\nplot 'estimates.dat' using 1:3:4:xtic(2) with yerrorbars pt 7\n"});
+            // A free column on either side and 5 % above and below, so that no
+            // point or error bar sits on the frame.
+            fmt::format("set grid\nset xtics rotate by -60\nset ylabel 'estimate - nominal (mm or mrad)'\nset key off\n"
+                        "set xrange [-1:{}]\nset offsets 0, 0, graph 0.05, graph 0.05\n"
+                        "plot 'estimates.dat' using 1:3:4:xtic(2) with yerrorbars pt 7\n",
+                        s.estimated.size())});
 
   // Position residual of every pose with the nominal and the calibrated values.
   const Eigen::VectorXd nominal = model.nominal_parameters();
