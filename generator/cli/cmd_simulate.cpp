@@ -119,9 +119,9 @@ void run(const SimulateOptions& o) {
 
 void bind_options(CommandBuilder& cmd, SimulateOptions& o) {
   cmd.bind({{"--out", &o.out}, {"--truth-out", &o.truth_out}, {"--tool-point", &o.tool_point},
-             {"--measure", &o.measure},
-             {"--placement", &o.placement}, {"--configurations", &o.configurations}, {"--per-axis", &o.per_axis},
-             {"--axes", &o.axes}, {"--plan", &o.plan}, {"--max-configurations", &o.max_configurations},
+             {"--measure", &o.measure}, {"--placement", &o.placement}, {"--configurations", &o.configurations},
+             {"--per-axis", &o.per_axis}, {"--axes", &o.axes}, {"--plan", &o.plan},
+             {"--max-configurations", &o.max_configurations},
              {"--noise", &o.noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},
              {"--seed", &o.seed}, {"--units", &o.units}, {"--orientation", &o.orientation},
              {"--point-ids", &o.point_ids}, {"--force", &o.force}});
