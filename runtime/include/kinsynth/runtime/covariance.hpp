@@ -61,7 +61,9 @@ RankVerdict covariance_from_scaled_factor(Eigen::Index n, int zero_columns, doub
   RankVerdict v;
   v.parameters = static_cast<int>(n);
   v.zero_columns = zero_columns;
-  if (cov.rows() != n || cov.cols() != n) cov.resize(n, n);  // Dynamic only
+  if constexpr (N == Eigen::Dynamic) {
+    if (cov.rows() != n || cov.cols() != n) cov.resize(n, n);
+  }
   if (n == 0 || !ws.svd.compute(ws.scaled)) return v;
   const auto& s = ws.svd.singular_values();
   v.rank = RankRule::rank(s, n - v.zero_columns);
@@ -84,7 +86,9 @@ template <int N>
 RankVerdict covariance_from_factor(const Eigen::Matrix<double, N, N>& R, double sigma, CovarianceWorkspace<N>& ws,
                                    Eigen::Matrix<double, N, N>& cov) {
   const Eigen::Index n = R.cols();
-  if (ws.column_scale.size() != n) ws.resize(n);  // Dynamic only; sizes once
+  if constexpr (N == Eigen::Dynamic) {
+    if (ws.column_scale.size() != n) ws.resize(n);  // sizes once
+  }
   int zero_columns = 0;
   // Column norms of R equal those of J_a: Q is orthogonal.
   double largest = 0.0;
@@ -138,7 +142,9 @@ bool covariance_from_information(const Eigen::Matrix<double, N, N>& A, double ro
                                  CovarianceWorkspace<N>& ws, Eigen::Matrix<double, N, N>& cov, RankVerdict& verdict) {
   const Eigen::Index n = A.cols();
   if (n == 0) return false;
-  if (ws.column_scale.size() != n) ws.resize(n);  // Dynamic only; sizes once
+  if constexpr (N == Eigen::Dynamic) {
+    if (ws.column_scale.size() != n) ws.resize(n);  // sizes once
+  }
   double largest = 0.0;
   for (Eigen::Index c = 0; c < n; ++c) largest = std::max(largest, A(c, c));
   for (Eigen::Index c = 0; c < n; ++c) {
@@ -150,7 +156,7 @@ bool covariance_from_information(const Eigen::Matrix<double, N, N>& A, double ro
   const auto& L = ws.cholesky.factor();
   for (Eigen::Index c = 0; c < n; ++c)
     for (Eigen::Index r = 0; r < n; ++r) ws.scaled(r, c) = r <= c ? L(c, r) : 0.0;
-  ws.column_scale = ws.cholesky.scale();
+  kernels::copy(ws.cholesky.scale(), ws.column_scale);
   const RankVerdict v = detail::covariance_from_scaled_factor<N>(n, 0, sigma, ws, cov);
   const double u = std::numeric_limits<double>::epsilon() / 2;
   const double k = rows + static_cast<double>(n) + 1.0;

@@ -30,6 +30,17 @@ namespace kinsynth::runtime::kernels {
 using Index = Eigen::Index;
 
 // Whether all n values are finite.
+// to := from for two matrices or vectors of the same type and size, entry
+// by entry. A plain loop rather than Eigen's assignment (or std::swap's
+// moves), whose machinery costs each user of the runtime compile time for
+// every type it is instantiated with.
+template <class Dense>
+void copy(const Dense& from, Dense& to) noexcept {
+  const double* source = from.data();
+  double* target = to.data();
+  for (Index k = 0; k < from.size(); ++k) target[k] = source[k];
+}
+
 inline bool all_finite(const double* v, Index n) {
   for (Index k = 0; k < n; ++k)
     if (!std::isfinite(v[k])) return false;
@@ -163,7 +174,15 @@ inline bool jacobi_singular_values(double* G, Index n, double* squared_norms, do
     for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
     values[j] = std::sqrt(s);
   }
-  std::sort(values, values + n, [](double a, double b) { return a > b; });
+  // Largest first, by insertion: n is a parameter count (tens), and
+  // std::sort's instantiation would cost each user of the runtime more
+  // compile time than this sort takes to run.
+  for (Index j = 1; j < n; ++j) {
+    const double value = values[j];
+    Index i = j;
+    for (; i > 0 && values[i - 1] < value; --i) values[i] = values[i - 1];
+    values[i] = value;
+  }
   return true;
 }
 

@@ -12,6 +12,22 @@
 
 namespace kinsynth::runtime {
 
+// A fixed-size column-major table of doubles (entry (r, c) at data()[c Rows
+// + r], as in an Eigen matrix), for the workspace's batch storage, which
+// only plain loops and the kernels read. Not an Eigen matrix: every distinct
+// Eigen matrix type costs each user of the runtime its instantiation, and
+// these sizes appear nowhere else.
+template <int Rows, int Cols>
+struct BatchTable {
+  double values[Rows * Cols];
+
+  double& operator()(int r, int c) { return values[c * Rows + r]; }
+  double operator()(int r, int c) const { return values[c * Rows + r]; }
+  double* data() { return values; }
+  const double* data() const { return values; }
+  static constexpr int size() { return Rows * Cols; }
+};
+
 template <GeneratedKinematics K>
 struct IdentificationWorkspace {
   static constexpr int parameter_count = K::parameter_count;
@@ -31,11 +47,11 @@ struct IdentificationWorkspace {
   // e (residual row r; Jacobian entry (r, i) at column r parameter_count +
   // i), so that each element's values for the batch are contiguous
   // (gram_lanes.hpp).
-  Eigen::Matrix<double, K::dof, batch> q_batch;
-  Eigen::Matrix<double, batch, measurement_size> predicted_batch, residual_batch;
-  Eigen::Matrix<double, batch, measurement_size * parameter_count> J_batch;
+  BatchTable<K::dof, batch> q_batch;
+  BatchTable<batch, measurement_size> predicted_batch, residual_batch;
+  BatchTable<batch, measurement_size * parameter_count> J_batch;
   // J^T J summed lane by lane over the batches of one evaluation.
-  Eigen::Matrix<double, kernels::gram_lane_count<parameter_count>, 1> gram_lanes;
+  BatchTable<kernels::gram_lane_count<parameter_count>, 1> gram_lanes;
 
   // The solver's own storage (normal equations, steps, covariance).
   SolverWorkspace<parameter_count> solver;

@@ -41,7 +41,8 @@ class GeneratedModelProblem {
       return true;
     };
     for (Eigen::Index i = 0; i < q_.cols(); ++i) {
-      if (!finite(q_.col(i).data(), K::dof) || !finite(g_.col(i).data(), K::measurement_size)) {
+      if (!finite(q_.data() + i * q_.outerStride(), K::dof) ||
+          !finite(g_.data() + i * g_.outerStride(), K::measurement_size)) {
         *measurement = static_cast<long>(i);
         return "a joint value or a measured coordinate is not finite";
       }
@@ -94,9 +95,10 @@ IdentificationSummary identify_parameters(const Eigen::Ref<const JointSamples<K>
     s.input_problem = "the joint samples and the measurements differ in number";
     return s;
   }
-  ParameterVector<K> x = params;
+  ParameterVector<K> x;
+  kernels::copy(params, x);
   const IdentificationSummary s = solve_least_squares(problem, x, ws.solver, options);
-  if (s.reason != StopReason::InvalidInput && s.reason != StopReason::InvalidStart) params = x;
+  if (s.reason != StopReason::InvalidInput && s.reason != StopReason::InvalidStart) kernels::copy(x, params);
   return s;
 }
 

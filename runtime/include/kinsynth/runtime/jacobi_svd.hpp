@@ -27,8 +27,10 @@ class JacobiSvd {
 
   // False when the input is not finite (nothing then is meaningful).
   bool compute(const SquareMatrix<N>& A) {
-    if (descending_.size() != A.cols()) resize(A.cols());  // Dynamic only; sizes once
-    G_ = A;
+    if constexpr (N == Eigen::Dynamic) {
+      if (descending_.size() != A.cols()) resize(A.cols());  // sizes once
+    }
+    kernels::copy(A, G_);
     return kernels::jacobi_singular_values(G_.data(), A.cols(), squared_norms_.data(), descending_.data());
   }
 

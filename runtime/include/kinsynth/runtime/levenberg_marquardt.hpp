@@ -92,7 +92,7 @@ template <int N>
 double gauss_newton_step_over_sigma(SolverWorkspace<N>& ws, const Eigen::Matrix<double, N, 1>& x, double cost,
                                     double redundancy, double step_tolerance) {
   if (!ws.solver.compute(ws.JtJ) || is_singular(ws.solver)) return std::numeric_limits<double>::infinity();
-  ws.gauss_newton_step = ws.Jtr;
+  kernels::copy(ws.Jtr, ws.gauss_newton_step);
   ws.solver.solve_in_place(ws.gauss_newton_step);
   const double s2 = redundancy > 0 ? cost / redundancy : 0.0;
   double worst = 0.0;
@@ -208,7 +208,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       double largest = 1e-300;
       for (Eigen::Index i = 0; i < p; ++i) largest = std::max(largest, ws.JtJ(i, i));
       const double floor = 1e-12 * largest;
-      ws.damped = ws.JtJ;
+      kernels::copy(ws.JtJ, ws.damped);
       for (Eigen::Index i = 0; i < p; ++i) {
         ws.damping_scale[i] = std::max(ws.JtJ(i, i), floor);
         ws.damped(i, i) += mu * ws.damping_scale[i];
@@ -218,7 +218,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
       // rejected step, which raises mu.
       solved = ws.solver.compute(ws.damped);
       if (solved) {
-        ws.step = ws.Jtr;
+        kernels::copy(ws.Jtr, ws.step);
         ws.solver.solve_in_place(ws.step);
       }
     } else {
@@ -226,7 +226,7 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
         s.reason = StopReason::SingularNormalEquations;
         break;
       }
-      ws.step = ws.gauss_newton_step;
+      kernels::copy(ws.gauss_newton_step, ws.step);
     }
     if (solved && !kernels::all_finite(ws.step.data(), p)) {
       s.reason = damped ? StopReason::NoDescent : StopReason::SingularNormalEquations;
@@ -249,9 +249,11 @@ IdentificationSummary solve_least_squares(Problem& problem, Eigen::Matrix<double
         predicted += ws.step[i] * ((damped ? mu * ws.damping_scale[i] * ws.step[i] : 0.0) + ws.Jtr[i]);
       const double rho = predicted > 0 ? (cost - trial_cost) / predicted : 1.0;
       stalled = cost - trial_cost <= options.cost_tolerance * cost;
-      x = ws.trial;
-      std::swap(ws.JtJ, ws.trial_JtJ);
-      std::swap(ws.Jtr, ws.trial_Jtr);
+      // The trial's evaluation becomes the linearisation point (the trial
+      // storage is rewritten by the next trial before it is read).
+      kernels::copy(ws.trial, x);
+      kernels::copy(ws.trial_JtJ, ws.JtJ);
+      kernels::copy(ws.trial_Jtr, ws.Jtr);
       cost = trial_cost;
       weighted_squares = trial_weighted_squares;
       mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));

@@ -17,7 +17,7 @@ template <GeneratedKinematics K>
 void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index start, int count,
                       const typename PreparedParameters<K>::type& prepared, IdentificationWorkspace<K>& ws,
                       bool with_prediction) {
-  const double* joints = q.col(start).data();
+  const double* joints = q.data() + start * q.outerStride();
   if (q.outerStride() != K::dof) {
     for (int k = 0; k < count; ++k)
       for (int j = 0; j < K::dof; ++j) ws.q_batch(j, k) = q(j, start + k);

@@ -27,7 +27,9 @@ class ScaledCholesky {
   // is not positive definite to working precision: a diagonal entry that is
   // not positive and finite, or a pivot that is not.
   bool compute(const SquareMatrix<N>& A) {
-    if (scale_.size() != A.rows()) resize(A.rows());  // Dynamic only; sizes once
+    if constexpr (N == Eigen::Dynamic) {
+      if (scale_.size() != A.rows()) resize(A.rows());  // sizes once
+    }
     positive_ = kernels::scaled_cholesky(A.data(), A.rows(), L_.data(), scale_.data(), smallest_pivot_, largest_pivot_);
     return positive_;
   }

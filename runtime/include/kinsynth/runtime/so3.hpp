@@ -24,9 +24,15 @@ inline constexpr double small_angle = 1e-5;
 
 inline Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
-  m << 0.0, -w.z(), w.y(),  //
-      w.z(), 0.0, -w.x(),   //
-      -w.y(), w.x(), 0.0;
+  m(0, 0) = 0.0;
+  m(0, 1) = -w[2];
+  m(0, 2) = w[1];
+  m(1, 0) = w[2];
+  m(1, 1) = 0.0;
+  m(1, 2) = -w[0];
+  m(2, 0) = -w[1];
+  m(2, 1) = w[0];
+  m(2, 2) = 0.0;
   return m;
 }
 
@@ -49,13 +55,35 @@ inline Coefficients coefficients(double t2) {
   return {sin_t / t, 0.5 * s * s, (t - sin_t) / (t2 * t)};
 }
 
+// I + a hat(w) + b hat(w)^2, entry by entry (hat(w)^2 = w w^T - |w|^2 I,
+// its diagonal summed from the two other squares as the product would).
+// Written out rather than as Eigen products: these functions are not
+// templates, so every user of the runtime would compile the 3 x 3 product
+// machinery three times over (7 % of what the compiler executes for a
+// TU that runs identify_parameters, GCC 12 -O2).
+inline Eigen::Matrix3d identity_plus(double a, double b, const Eigen::Vector3d& w) {
+  const double x = w[0], y = w[1], z = w[2];
+  Eigen::Matrix3d m;
+  m(0, 0) = 1.0 - b * (y * y + z * z);
+  m(1, 1) = 1.0 - b * (x * x + z * z);
+  m(2, 2) = 1.0 - b * (x * x + y * y);
+  m(0, 1) = b * x * y - a * z;
+  m(1, 0) = b * x * y + a * z;
+  m(0, 2) = b * x * z + a * y;
+  m(2, 0) = b * x * z - a * y;
+  m(1, 2) = b * y * z - a * x;
+  m(2, 1) = b * y * z + a * x;
+  return m;
+}
+
+inline double squared_norm(const Eigen::Vector3d& w) { return w[0] * w[0] + w[1] * w[1] + w[2] * w[2]; }
+
 }  // namespace detail
 
 // Rodrigues: exp(hat(w)) = I + a hat(w) + b hat(w)^2.
 inline Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
-  const detail::Coefficients k = detail::coefficients(w.squaredNorm());
-  const Eigen::Matrix3d W = hat(w);
-  return Eigen::Matrix3d::Identity() + k.a * W + k.b * W * W;
+  const detail::Coefficients k = detail::coefficients(detail::squared_norm(w));
+  return detail::identity_plus(k.a, k.b, w);
 }
 
 // The rotation vector with angle in [0, pi]: generated code's algorithm
@@ -64,23 +92,24 @@ inline Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
 // logs of R; the one returned has a positive component along the axis of
 // R's largest diagonal entry.
 inline Eigen::Vector3d log(const Eigen::Matrix3d& R) {
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = R;
+  double row_major[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) row_major[3 * i + j] = R(i, j);
   Eigen::Vector3d w;
-  support::rotation_vector(row_major.data(), w.data());
+  support::rotation_vector(row_major, w.data());
   return w;
 }
 
 // J_l(w) = I + b hat(w) + c hat(w)^2.
 inline Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& w) {
-  const detail::Coefficients k = detail::coefficients(w.squaredNorm());
-  const Eigen::Matrix3d W = hat(w);
-  return Eigen::Matrix3d::Identity() + k.b * W + k.c * W * W;
+  const detail::Coefficients k = detail::coefficients(detail::squared_norm(w));
+  return detail::identity_plus(k.b, k.c, w);
 }
 
 // J_l(w)^-1 = I - hat(w)/2 + e hat(w)^2, e = (1 - (t/2) cot(t/2))/t^2;
 // defined for t < 2 pi, which every log (t <= pi) satisfies.
 inline Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& w) {
-  const double t2 = w.squaredNorm();
+  const double t2 = detail::squared_norm(w);
   const double t = std::sqrt(t2);
   double e;
   if (t < small_angle) {
@@ -89,12 +118,13 @@ inline Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& w) {
     const double h = 0.5 * t;
     e = (1.0 - h * std::cos(h) / std::sin(h)) / t2;
   }
-  const Eigen::Matrix3d W = hat(w);
-  return Eigen::Matrix3d::Identity() - 0.5 * W + e * W * W;
+  return detail::identity_plus(-0.5, e, w);
 }
 
 // The body-frame Jacobians: J_r(w) = J_l(-w) = J_l(w)^T.
-inline Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& w) { return left_jacobian(-w); }
-inline Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& w) { return left_jacobian_inverse(-w); }
+inline Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& w) { return left_jacobian(Eigen::Vector3d(-w[0], -w[1], -w[2])); }
+inline Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& w) {
+  return left_jacobian_inverse(Eigen::Vector3d(-w[0], -w[1], -w[2]));
+}
 
 }  // namespace kinsynth::runtime::so3
