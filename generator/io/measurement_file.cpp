@@ -23,6 +23,10 @@ struct Column {
 };
 
 constexpr std::string_view quaternion_names[4] = {"qw", "qx", "qy", "qz"};
+// How far a quaternion's norm may be from 1: 1 %, far beyond the rounding of
+// the fewest digits a tracker writes (3 decimals: 2e-3 at most), far below
+// any other data read as one.
+constexpr double unit_quaternion_tolerance = 1e-2;
 
 // "# units: mm deg" -> the text after "units:" and its column, or nullopt
 // for any other line.
@@ -351,7 +355,11 @@ class TableReader {
   }
 
   // A quaternion has a direction only when it is not zero (nor so small
-  // that normalising it would amplify rounding).
+  // that normalising it would amplify rounding). A tracker's quaternions are
+  // unit ones up to the rounding of their digits; one whose norm is off by
+  // more than unit_quaternion_tolerance is not a rotation written with
+  // fewer digits but other data (a column mapped to the wrong role, a
+  // scaled export), and is refused rather than normalised into a rotation.
   void check_quaternion(const Eigen::VectorXd& values, int line) const {
     if (!quaternions_) return;
     double norm2 = 0;
@@ -361,9 +369,14 @@ class TableReader {
         norm2 += values[static_cast<Eigen::Index>(c)] * values[static_cast<Eigen::Index>(c)];
         if (columns_[c].index == 0) column = value_column_[c];
       }
-    if (!(std::sqrt(norm2) > 1e-6))
-      throw ParseError({file_, line, column}, "the quaternion qw, qx, qy, qz is zero (norm " +
-                                                  format_number(std::sqrt(norm2)) + "): it gives no orientation");
+    const double norm = std::sqrt(norm2);
+    if (!(norm > 1e-6))
+      throw ParseError({file_, line, column},
+                       "the quaternion qw, qx, qy, qz is zero (norm " + format_number(norm) + "): it gives no orientation");
+    if (!(std::abs(norm - 1.0) <= unit_quaternion_tolerance))
+      throw ParseError({file_, line, column}, "the quaternion qw, qx, qy, qz has norm " + format_number(norm) +
+                                                  ", not 1 (a unit quaternion within 1 %): is a column mapped to the "
+                                                  "wrong role?");
   }
 
   static bool is_sigma(const Column& c) {

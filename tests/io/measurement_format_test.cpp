@@ -107,12 +107,12 @@ TEST_CASE("--columns maps the file's names, and ignored columns may hold anythin
   CHECK_THROWS_WITH_AS(parse_column_map("X=x, X=y", "--columns"), doctest::Contains("mapped twice"), ParseError);
 }
 
-TEST_CASE("a pose's orientation may be a quaternion: normalised, either sign") {
+TEST_CASE("a pose's orientation may be a quaternion: unit to 1 %, normalised, either sign") {
   // 90 deg about z: q = (cos 45, 0, 0, sin 45), rotation vector (0, 0, pi/2).
   const double c = std::sqrt(0.5);
   const std::string header = "q1, q2, x, y, z, qw, qx, qy, qz\n";
   for (const double sign : {1.0, -1.0})
-    for (const double length : {1.0, 3.0}) {
+    for (const double length : {1.0, 0.992, 1.009}) {
       const double w = sign * length * c, z = sign * length * c;
       const MeasurementTable t = parse_measurements(
           planar(), header + "0, 0, 1, 2, 3, " + std::to_string(w) + ", 0, 0, " + std::to_string(z) + "\n", "d.csv");
@@ -122,6 +122,9 @@ TEST_CASE("a pose's orientation may be a quaternion: normalised, either sign") {
       CHECK(t.observations.measured(5, 0) == doctest::Approx(std::numbers::pi / 2).epsilon(1e-6));
     }
   check_error(header + "0, 0, 1, 2, 3, 0, 0, 0, 0\n", 2, 16, "the quaternion qw, qx, qy, qz is zero");
+  // Three times a unit quaternion, and a position read as qw: not rotations.
+  check_error(header + "0, 0, 1, 2, 3, 3, 0, 0, 0\n", 2, 16, "has norm 3, not 1");
+  check_error(header + "0, 0, 1, 2, 3, 0.9, 0.2, 0.1, 0\n", 2, 16, "has norm 0.92736");
   check_error(header + "0, 0, 1, 2, 3, 1deg, 0, 0, 0\n", 2, 17, "a quaternion component has no unit");
   check_error("q1, q2, x, y, z, qw, qx, qy\n", 1, 1, "all of qw, qx, qy and qz");
   check_error("q1, q2, x, y, z, rx, ry, rz, qw, qx, qy, qz\n", 1, 1, "give the orientation once");
