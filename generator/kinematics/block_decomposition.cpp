@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "kinematics/forward.hpp"
+#include "kinsynth/runtime/so3.hpp"
 #include "model/model_builder.hpp"
 
 namespace kinsynth {
@@ -28,20 +29,8 @@ Eigen::Isometry3d compose_block(const BlockValues& v) {
 }
 
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
-  // R = Rx(a) Ry(b) Rz(c) has R(0,2) = sin b, R(0,1) = -cos b sin c,
-  // R(0,0) = cos b cos c.
-  const double sin_b = std::clamp(r(0, 2), -1.0, 1.0);
-  const double cos_b = std::hypot(r(0, 0), r(0, 1));
-  const double b = std::atan2(sin_b, cos_b);
-  // Near b = +-pi/2 the row gives c poorly, but R then depends on c only
-  // through a + c or a - c: c's error times cos b is what R sees. So c comes
-  // from the row, and a from R Rz(-c) = Rx(a) Ry(b), whose column 1 is
-  // (0, cos a, sin a) with entries of unit size. At exact gimbal lock
-  // (cos b within a few ulps of 0) c is 0.
-  const double c = cos_b > 4 * std::numeric_limits<double>::epsilon() ? std::atan2(-r(0, 1), r(0, 0)) : 0.0;
-  const Eigen::Vector3d column1 = r * Eigen::AngleAxisd(-c, Eigen::Vector3d::UnitZ()).toRotationMatrix().col(1);
-  const double a = std::atan2(column1.z(), column1.y());
-  return {snap_to_zero(a), snap_to_zero(b), snap_to_zero(c)};
+  const Eigen::Vector3d angles = runtime::so3::xyz_angles(r);
+  return {snap_to_zero(angles[0]), snap_to_zero(angles[1]), snap_to_zero(angles[2])};
 }
 
 BlockValues decompose_block(const Eigen::Isometry3d& t) {

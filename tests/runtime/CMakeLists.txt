@@ -26,12 +26,14 @@ if(COMMAND kinsynth_add_model)
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/planar2r.kin MEASURE position AS_WRITTEN NAME planar2r_position)
   kinsynth_add_model(runtime_puma560_model
     MODEL ${PROJECT_SOURCE_DIR}/examples/robots/puma560.kin MEASURE position NAME puma560_position)
+  kinsynth_add_model(runtime_ur5_relative_model
+    MODEL ${PROJECT_SOURCE_DIR}/examples/robots/ur5.kin MEASURE relative-pose NAME ur5_relative_pose)
   kinsynth_test(test_runtime_generated main.cpp generated_model_identification_test.cpp three_way_agreement_test.cpp
-    batch_normal_equations_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
+    batch_normal_equations_test.cpp measuring_frame_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/shell_command.cpp)
   # tests/ for the support code, the top level for the checked-in generated/ headers.
   target_include_directories(test_runtime_generated PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_runtime_generated PRIVATE
-    kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model runtime_puma560_model
+    kinsynth::runtime runtime_paper_reduced_model runtime_planar2r_model runtime_puma560_model runtime_ur5_relative_model
     kinsynth_estimation kinsynth_synthesis kinsynth_analysis kinsynth_io kinsynth_parse)
   target_compile_definitions(test_runtime_generated PRIVATE
     KINSYNTH_TOOL="$<TARGET_FILE:kinsynth>"

@@ -10,8 +10,11 @@
 // the body frame, and their inverses are the Jacobians of log.
 #pragma once
 
-#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
 
 #include "kinsynth/generated_support.hpp"
 
@@ -119,6 +122,26 @@ inline Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& w) {
     e = (1.0 - h * std::cos(h) / std::sin(h)) / t2;
   }
   return detail::identity_plus(-0.5, e, w);
+}
+
+// The angles (a, b, c) with Rx(a) Ry(b) Rz(c) = R, b in [-pi/2, pi/2]: the
+// rotation of a block [Tx Ty Tz Rx Ry Rz]. Exact to rounding for any
+// rotation, also at and near b = +-pi/2, where only a + c or a - c is
+// determined: c then comes from row 0 (its error times cos b is all that R
+// sees), and a from R Rz(-c) = Rx(a) Ry(b), whose column 1 is (0, cos a,
+// sin a) with entries of unit size. At exact gimbal lock (cos b within a
+// few ulps of 0) c is 0.
+inline Eigen::Vector3d xyz_angles(const Eigen::Matrix3d& R) {
+  // R(0,2) = sin b, R(0,1) = -cos b sin c, R(0,0) = cos b cos c.
+  const double sin_b = std::clamp(R(0, 2), -1.0, 1.0);
+  const double cos_b = std::hypot(R(0, 0), R(0, 1));
+  const double b = std::atan2(sin_b, cos_b);
+  const double c = cos_b > 4 * std::numeric_limits<double>::epsilon() ? std::atan2(-R(0, 1), R(0, 0)) : 0.0;
+  // Column 1 of R Rz(-c): R (sin c, cos c, 0)^T.
+  const double sin_c = std::sin(c), cos_c = std::cos(c);
+  const double column1_y = R(1, 0) * sin_c + R(1, 1) * cos_c;
+  const double column1_z = R(2, 0) * sin_c + R(2, 1) * cos_c;
+  return Eigen::Vector3d(std::atan2(column1_z, column1_y), b, c);
 }
 
 // The body-frame Jacobians: J_r(w) = J_l(-w) = J_l(w)^T.
