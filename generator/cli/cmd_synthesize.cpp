@@ -1,13 +1,14 @@
 // kinsynth synthesize MODEL --measure ... --method rules|columns: a complete,
 // irreducible calibration model for a measuring rig (paper section 4).
-#include <iostream>
 #include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/command_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_argument.hpp"
+#include "cli/output_file.hpp"
 #include "cli/rig_options.hpp"
 #include "report/synthesis_report.hpp"
 
@@ -18,11 +19,12 @@ struct SynthesizeArguments {
   ModelArgument model;
   RigArguments rig;
   SynthesisArguments synthesis;
-  bool json = false;
+  std::string out;
+  bool json = false, force = false;
 };
 
 void bind_options(CommandBuilder& cmd, SynthesizeArguments& o) {
-  cmd.bind({{"--json", &o.json}});
+  cmd.bind({{"--json", &o.json}, {"--out", &o.out}, {"--force", &o.force}});
   bind_model_argument(cmd, o.model);
   bind_rig_options(cmd, o.rig);
   bind_synthesis_options(cmd, o.synthesis);
@@ -33,8 +35,10 @@ void run(const SynthesizeArguments& o) {
   const MeasurementSpec spec = measurement_spec(o.rig);
   const SynthesisOptions options = synthesis_options(o.synthesis, o.rig);
   const SynthesisResult result = synthesize(nominal, spec, options);
-  std::cout << (o.json ? synthesis_json_report(result, spec, options)
-                           : synthesis_text_report(result, spec, options));
+  write_output_or_print(o.out,
+                        o.json ? synthesis_json_report(result, spec, options)
+                               : synthesis_text_report(result, spec, options),
+                        o.force, o.json ? "the synthesis as JSON" : "the reduced model");
 }
 
 }  // namespace

@@ -103,6 +103,9 @@ commands:
       file
     options:
       - use: model
+      - name: --out
+        help: write the model file to this file instead of standard output
+      - use: force
 
   - name: fk
     about: "Forward kinematics: the end pose at given joint values"
@@ -127,6 +130,9 @@ commands:
       every joint plus a joint offset per joint, carrying the nominal geometry; the output is a model file
     options:
       - use: model
+      - name: --out
+        help: write the model file to this file instead of standard output
+      - use: force
 
   - name: analyze
     about: >-
@@ -155,6 +161,9 @@ commands:
       - use: rig
       - use: synthesis
       - use: json
+      - name: --out
+        help: write the model file (or with --json the JSON) to this file instead of standard output
+      - use: force
 
   - name: plan
     about: >-

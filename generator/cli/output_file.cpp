@@ -100,6 +100,15 @@ void write_output_file(const std::filesystem::path& path, const std::string& tex
   write_atomically(path, text);
 }
 
+void write_output_or_print(const std::string& path, const std::string& text, bool force, std::string_view what) {
+  if (path.empty()) {
+    std::cout << text;
+    return;
+  }
+  write_output_file(path, text, force);
+  std::cerr << "wrote " << what << " to " << path << "\n";
+}
+
 void write_generated_file(const std::filesystem::path& path, const std::string& text, bool force,
                           std::string_view marker) {
   if (std::filesystem::exists(path) && !force && !first_line_starts_with(path, marker))

@@ -28,6 +28,12 @@ void write_report_directory(const HtmlReport& report, const std::filesystem::pat
 // or directory is refused with the operating system's reason.
 void write_output_file(const std::filesystem::path& path, const std::string& text, bool force);
 
+// A command whose output is a file of its own (a model, a report): `text`
+// to standard output when `path` is empty, else written as
+// write_output_file does, saying so on standard error (standard output may
+// be piped on).
+void write_output_or_print(const std::string& path, const std::string& text, bool force, std::string_view what);
+
 // The same for generated code: an existing file is also replaced when its
 // first line begins with `marker`, i.e. when kinsynth wrote it.
 void write_generated_file(const std::filesystem::path& path, const std::string& text, bool force,

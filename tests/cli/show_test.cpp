@@ -2,6 +2,10 @@
 // model the library reads from the reference file.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "parse/parser.hpp"
 #include "tool_runner.hpp"
 
@@ -44,6 +48,41 @@ TEST_CASE("show keeps the fixed marks of a model file") {
   REQUIRE(result.exit_status == 0);
   CHECK(result.output.find("[Tx Ty\xC2\xB0]_0 Rz(q1)\xC2\xB0 [Tx]_1") != std::string::npos);
   CHECK(parse_model(result.output) == load_model(path));
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_CASE("show, complete and synthesize write their model file with --out, and keep an existing one") {
+  const std::filesystem::path dir = testing::write_scratch_file("out_option.txt", "").parent_path();
+  const std::vector<std::vector<std::string>> commands = {
+      {"show", "scara"}, {"complete", "scara"}, {"synthesize", "scara", "--measure", "position"}};
+  for (const auto& command : commands) {
+    INFO("kinsynth " << command[0]);
+    const auto printed = testing::run_kinsynth(command);
+    REQUIRE(printed.exit_status == 0);
+    const std::filesystem::path out = dir / (command[0] + ".kin");
+    std::filesystem::remove(out);
+    auto with_out = command;
+    with_out.insert(with_out.end(), {"--out", out.string()});
+    const auto written = testing::run_kinsynth(with_out);
+    REQUIRE(written.exit_status == 0);
+    CHECK(written.output.find("wrote ") != std::string::npos);
+    CHECK(parse_model(file_text(out), "<file>") == parse_model(printed.output, "<stdout>"));
+    // A second run leaves the file alone unless --force says otherwise.
+    std::ofstream(out) << "# mine\n";
+    const auto refused = testing::run_kinsynth(with_out);
+    CHECK(refused.exit_status != 0);
+    CHECK(refused.output.find("exists; pass --force to replace it") != std::string::npos);
+    CHECK(file_text(out) == "# mine\n");
+    with_out.push_back("--force");
+    CHECK(testing::run_kinsynth(with_out).exit_status == 0);
+    CHECK(file_text(out) != "# mine\n");
+  }
 }
 
 }  // namespace
