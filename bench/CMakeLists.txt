@@ -120,8 +120,7 @@ if(Ceres_FOUND)
   target_link_libraries(bench_runtime PRIVATE Ceres::ceres)
 endif()
 target_compile_definitions(bench_runtime PRIVATE
-  KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}"
-  KINSYNTH_UR5_REDUCED_MODEL="${ur5_reduced_model}")
+  KINSYNTH_PUMA560_REDUCED_MODEL="${puma560_reduced_model}")
 kinsynth_warnings(bench_runtime)
 if(KINSYNTH_BUILD_TESTS)
   add_test(NAME bench_runtime_smoke COMMAND bench_runtime --benchmark_min_time=0.001)

@@ -2,9 +2,9 @@
 
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
-#include "estimation/calibration.hpp"
-#include "parse/parser.hpp"
+#include "kinsynth/runtime/measuring_frame.hpp"
 
 namespace kinsynth::bench {
 namespace {
@@ -67,14 +67,11 @@ const IdentificationExperiment<Ur5RelativeKinematics>& ur5_relative_experiment()
     const double placement[6] = {1.9, -1.3, 0.45, 4 * deg, -7 * deg, 145 * deg};
     for (int k = 0; k < 6; ++k) x.truth[robot_parameters + k] = placement[k];
     simulate(x, rng);
-    // The start: the nominal robot, the placement registered onto the data.
-    const Model robot = load_model(KINSYNTH_UR5_REDUCED_MODEL);
-    Observations observations;
-    observations.configurations = x.q;
-    observations.measured = x.g;
-    const BlockValues registered = register_measuring_frame(robot, observations);
+    // The start: the nominal robot, the placement registered onto the data
+    // in closed form by the runtime (the start `kinsynth identify` takes).
     x.start = Eigen::Map<const Eigen::Matrix<double, K::parameter_count, 1>>(K::model_parameters.data());
-    for (int k = 0; k < 6; ++k) x.start[robot_parameters + k] = registered[static_cast<std::size_t>(k)];
+    const runtime::MeasuringFrameRegistration registration = runtime::register_measuring_frame<K>(x.q, x.g, x.start);
+    if (registration.problem) throw std::runtime_error(registration.problem);
     return x;
   }();
   return e;

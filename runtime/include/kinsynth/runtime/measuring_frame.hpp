@@ -2,7 +2,10 @@
 // an unknown place): the placement of the measuring frame in closed form,
 // as `kinsynth identify` starts it. Least squares from a placement metres
 // and many degrees off (the model's nominal placement is the identity)
-// need not converge; from this one it starts within the robot's own errors.
+// need not converge, or may reach other angles that fit as well: a UR5
+// seen from 2.3 m, turned 143 deg, ended 9 iterations later with an angle
+// pi from the truth. From this start, within the robot's own errors, it
+// reached the truth in 4.
 //
 // Code generated with `--measure relative-pose` or `relative-position`
 // carries the placement as its last six parameters, mTx mTy mTz mRx mRy mRz
