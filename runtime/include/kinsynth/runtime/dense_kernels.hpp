@@ -29,18 +29,21 @@ namespace kinsynth::runtime::kernels {
 
 using Index = Eigen::Index;
 
-// Whether all n values are finite.
 // to := from for two matrices or vectors of the same type and size, entry
 // by entry. A plain loop rather than Eigen's assignment (or std::swap's
 // moves), whose machinery costs each user of the runtime compile time for
-// every type it is instantiated with.
+// every type it is instantiated with. For Eigen::Dynamic sizes both are
+// sized beforehand (the workspaces' resize), as Eigen's assertions check
+// in builds that keep them.
 template <class Dense>
 void copy(const Dense& from, Dense& to) noexcept {
+  eigen_assert(from.size() == to.size());
   const double* source = from.data();
   double* target = to.data();
   for (Index k = 0; k < from.size(); ++k) target[k] = source[k];
 }
 
+// Whether all n values are finite.
 inline bool all_finite(const double* v, Index n) {
   for (Index k = 0; k < n; ++k)
     if (!std::isfinite(v[k])) return false;
