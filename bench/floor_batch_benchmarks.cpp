@@ -34,17 +34,21 @@ void BM_Floor_SinCos(benchmark::State& state) {
 }
 BENCHMARK(BM_Floor_SinCos);
 
+// The batch code's call: support::sincos_rows over tables of 8 poses, here
+// one joint's angles of the 256 configurations as 32 rows.
 void BM_Floor_BatchSinCos(benchmark::State& state) {
-  std::vector<double> angles;
-  for (const Eigen::VectorXd& q : puma560_dh_inputs().configurations) angles.push_back(q[1]);
-  std::vector<double> s(angles.size()), c(angles.size());
+  constexpr int rows = 32, block = 8;
+  const std::vector<Eigen::VectorXd>& configurations = puma560_dh_inputs().configurations;
+  double angles[rows][block], s[rows][block], c[rows][block];
+  for (int i = 0; i < rows * block; ++i)
+    angles[i / block][i % block] = configurations[static_cast<std::size_t>(i) % configurations.size()][1];
   for (auto _ : state) {
-    for (std::size_t i = 0; i < angles.size(); ++i) support::sincos(angles[i], s[i], c[i]);
-    benchmark::DoNotOptimize(s.data());
-    benchmark::DoNotOptimize(c.data());
+    support::sincos_rows(angles, s, c);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
     benchmark::ClobberMemory();
   }
-  state.counters["operations"] = static_cast<double>(angles.size());
+  state.counters["operations"] = rows * block;
 }
 BENCHMARK(BM_Floor_BatchSinCos);
 

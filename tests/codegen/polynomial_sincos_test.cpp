@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "kinsynth/generated_support.hpp"
 
@@ -48,6 +49,41 @@ TEST_CASE("polynomial sincos at the quadrant boundaries and exact values") {
   sincos(0.0, s, c);
   CHECK(s == 0.0);
   CHECK(c == 1.0);
+}
+
+// The single-pose and batch loops (sincos_all, sincos_rows) take doubles
+// by native vectors with GCC and Clang, another reduction of the same
+// polynomials: the same values bit for bit as the scalar sincos, signs of
+// zero included, at random angles, at the quadrant boundaries and at +-pi.
+TEST_CASE("the vector loops give the scalar polynomial's values bit for bit") {
+  const double pi = 3.14159265358979323846;
+  std::vector<double> angles = {0.0, -0.0, pi, -pi, pi / 2, -pi / 2, 1e-300, -1e-300, 1e5, -1e5};
+  for (int k = -16; k <= 16; ++k)
+    for (double offset : {-1e-12, 0.0, 1e-12}) angles.push_back(k * pi / 4 + offset);
+  std::mt19937 rng(11);
+  for (double range : {1e-6, 1.0, 4.0, 100.0, 1e5}) {
+    std::uniform_real_distribution<double> uniform(-range, range);
+    for (int i = 0; i < 20000; ++i) angles.push_back(uniform(rng));
+  }
+  while (angles.size() % 8 != 0) angles.push_back(0.5);
+  const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+  int differing = 0;
+  for (std::size_t i = 0; i < angles.size(); i += 8) {
+    // Six angles, as a PUMA-560 pose (padded inside), and a table of 8.
+    double x6[6], s6[6], c6[6];
+    std::copy(angles.begin() + static_cast<std::ptrdiff_t>(i), angles.begin() + static_cast<std::ptrdiff_t>(i) + 6, x6);
+    kinsynth::support::sincos_all(x6, s6, c6);
+    double table[1][8], s8[1][8], c8[1][8];
+    std::copy(angles.begin() + static_cast<std::ptrdiff_t>(i), angles.begin() + static_cast<std::ptrdiff_t>(i) + 8, table[0]);
+    kinsynth::support::sincos_rows(table, s8, c8);
+    for (int j = 0; j < 8; ++j) {
+      double s = 0, c = 0;
+      sincos(table[0][j], s, c);
+      if (!same(s8[0][j], s) || !same(c8[0][j], c)) ++differing;
+      if (j < 6 && (!same(s6[j], s) || !same(c6[j], c))) ++differing;
+    }
+  }
+  CHECK(differing == 0);
 }
 
 // The generated headers' prepared_model_parameters evaluates it at compile time.

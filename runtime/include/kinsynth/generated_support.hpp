@@ -72,34 +72,58 @@ struct OperationCount {
   int additions;
 };
 
-// sin(x) and cos(x) without a library call, so that a loop over poses
-// vectorises and a constant expression can use it: x = n pi/2 + r with
-// |r| <= pi/4 (Cody-Waite reduction with a two-part pi/2), then the minimax
-// polynomials of fdlibm's kernels on r. Within 2 units in the last place of
-// std::sin/std::cos for |x| < 1e5, which the generator's tests check.
-constexpr void sincos(double x, double& s, double& c) noexcept {
+namespace detail {
+// The parts of sincos below, for a double or a vector of doubles (V): the
+// reduction x = n pi/2 + r with |r| <= pi/4, n the nearest integer to
+// x 2/pi with ties to even (adding 1.5 * 2^52 rounds the fraction away,
+// and leaves n in the sum's low mantissa bits: `shifted`), Cody-Waite with
+// a two-part pi/2; then the minimax polynomials of fdlibm's kernels on r.
+template <class V>
+constexpr void reduce_quarter_turns(const V& x, V& shifted, V& r) noexcept {
   constexpr double two_over_pi = 0.63661977236758134308;
   constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
   constexpr double pi_over_2_low = 6.07710050650619224932e-11;
-  const int n = static_cast<int>(x * two_over_pi + (x >= 0 ? 0.5 : -0.5));
-  const double nd = static_cast<double>(n);
-  const double r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
-  const double z = r * r;
-  const double sin_r = r + r * z *
-                               (-1.66666666666666324348e-01 +
-                                z * (8.33333333332248946124e-03 +
-                                     z * (-1.98412698298579493134e-04 +
-                                          z * (2.75573137070700676789e-06 +
-                                               z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double cos_r = w + (((1.0 - w) - half_z) +
-                            z * z *
-                                (4.16666666666666019037e-02 +
-                                 z * (-1.38888888888741095749e-03 +
-                                      z * (2.48015872894767294178e-05 +
-                                           z * (-2.75573143513906633035e-07 +
-                                                z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+  constexpr double shifter = 6755399441055744.0;  // 1.5 * 2^52
+  shifted = x * two_over_pi + shifter;
+  const V nd = shifted - shifter;
+  r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
+}
+template <class V>
+constexpr V sin_kernel(const V& r) noexcept {
+  const V z = r * r;
+  return r + r * z *
+                 (-1.66666666666666324348e-01 +
+                  z * (8.33333333332248946124e-03 +
+                       z * (-1.98412698298579493134e-04 +
+                            z * (2.75573137070700676789e-06 +
+                                 z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+}
+template <class V>
+constexpr V cos_kernel(const V& r) noexcept {
+  const V z = r * r;
+  const V half_z = 0.5 * z;
+  const V w = 1.0 - half_z;
+  return w + (((1.0 - w) - half_z) +
+              z * z *
+                  (4.16666666666666019037e-02 +
+                   z * (-1.38888888888741095749e-03 +
+                        z * (2.48015872894767294178e-05 +
+                             z * (-2.75573143513906633035e-07 +
+                                  z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+}
+}  // namespace detail
+
+// sin(x) and cos(x) without a library call, so that a loop over poses
+// vectorises and a constant expression can use it: the reduction and
+// polynomials above. Within 2 units in the last place of std::sin/std::cos
+// for |x| < 1e5, which the generator's tests check.
+constexpr void sincos(double x, double& s, double& c) noexcept {
+  constexpr double shifter = 6755399441055744.0;
+  double shifted = 0.0, r = 0.0;
+  detail::reduce_quarter_turns(x, shifted, r);
+  const int n = static_cast<int>(shifted - shifter);
+  const double sin_r = detail::sin_kernel(r);
+  const double cos_r = detail::cos_kernel(r);
   // The quadrant n mod 4 swaps and negates the two.
   const bool swap = (n & 1) != 0;
   const double s_abs = swap ? cos_r : sin_r;
@@ -107,6 +131,44 @@ constexpr void sincos(double x, double& s, double& c) noexcept {
   s = (n & 2) != 0 ? -s_abs : s_abs;
   c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
 }
+
+namespace detail {
+#if defined(__GNUC__) && defined(__SSE2__)
+#define KINSYNTH_SUPPORT_LANE_SINCOS 1
+// sincos on a native vector of doubles, for the loops of sincos_all and
+// sincos_rows: the same values bit for bit (a test checks it), without the
+// conversions to and from int. n's bits come from `shifted`, and the
+// quadrant swaps and negates by bit masks. The compiler's vectorisation of
+// the scalar loop converted n lane by lane and widened its masks; this
+// took 0.83-0.97 of the time of each PUMA-560 function with SSE2 and
+// 0.91-0.98 with AVX2 (one program, both versions interleaved).
+#if defined(__AVX__)
+inline constexpr int sincos_lanes = 4;
+#else
+inline constexpr int sincos_lanes = 2;
+#endif
+typedef double sincos_values __attribute__((vector_size(sincos_lanes * sizeof(double))));
+typedef unsigned long long sincos_bits __attribute__((vector_size(sincos_lanes * sizeof(double))));
+
+inline void sincos_lanes_of(const double* x_in, double* s_out, double* c_out) noexcept {
+  sincos_values x, shifted, r;
+  __builtin_memcpy(&x, x_in, sizeof x);
+  reduce_quarter_turns(x, shifted, r);
+  const sincos_values sin_r = sin_kernel(r), cos_r = cos_kernel(r);
+  sincos_bits n, sin_bits, cos_bits;
+  __builtin_memcpy(&n, &shifted, sizeof n);
+  __builtin_memcpy(&sin_bits, &sin_r, sizeof sin_bits);
+  __builtin_memcpy(&cos_bits, &cos_r, sizeof cos_bits);
+  const sincos_bits swap = -(n & 1u);  // all ones where n is odd
+  sincos_bits s_bits = (cos_bits & swap) | (sin_bits & ~swap);
+  sincos_bits c_bits = (sin_bits & swap) | (cos_bits & ~swap);
+  s_bits ^= (n & 2u) << 62;         // the sign bit where n mod 4 is 2 or 3
+  c_bits ^= ((n + 1u) & 2u) << 62;  // ... where it is 1 or 2
+  __builtin_memcpy(s_out, &s_bits, sizeof s_bits);
+  __builtin_memcpy(c_out, &c_bits, sizeof c_bits);
+}
+#endif
+}  // namespace detail
 
 template <class T>
 constexpr void sincos(T x, T& s, T& c) noexcept {
@@ -117,19 +179,38 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
 }
 
 // The sines and cosines of one pose's joint angles: for float and double
-// one loop of the polynomial above over all of them, which the compiler
-// vectorises (the library would make two calls per angle, each with its
-// own range reduction); for an automatic-differentiation scalar the
-// library's, found by argument-dependent lookup. Local copies, as in
-// sincos_rows, so that no run-time overlap check is needed.
+// one loop of the polynomial above over all of them, vectorised (the
+// library would make two calls per angle, each with its own range
+// reduction); for an automatic-differentiation scalar the library's, found
+// by argument-dependent lookup. Doubles go by native vectors with GCC and
+// Clang (detail::sincos_lanes_of); otherwise the compiler vectorises the
+// scalar loop, on local copies, as in sincos_rows, so that no run-time
+// overlap check is needed.
 //
-// The loop runs over a multiple of four angles (zeros past the last): GCC
+// That loop runs over a multiple of four angles (zeros past the last): GCC
 // vectorises it four angles at a time, and a remainder would run scalar,
 // with branches on the quadrant that cost more than the padding lanes. For
 // the PUMA-560's 6 joints, prepared FK + joint Jacobian: 90 ns unpadded,
 // 78 ns padded with SSE2; 78-84 and 72-74 ns with AVX2 (same run).
 template <class T, int N>
 constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
+#if defined(KINSYNTH_SUPPORT_LANE_SINCOS)
+  if constexpr (std::is_same_v<T, double>) {
+    if (!__builtin_is_constant_evaluated()) {
+      // Zeros past the last angle, up to a whole number of vectors. (Here,
+      // not in a function of its own, which GCC did not inline.)
+      constexpr int lanes = detail::sincos_lanes, padded = (N + lanes - 1) / lanes * lanes;
+      double angle[padded] = {}, sine[padded] = {}, cosine[padded] = {};
+      for (int j = 0; j < N; ++j) angle[j] = x[j];
+      for (int j = 0; j < padded; j += lanes) detail::sincos_lanes_of(angle + j, sine + j, cosine + j);
+      for (int j = 0; j < N; ++j) {
+        s[j] = sine[j];
+        c[j] = cosine[j];
+      }
+      return;
+    }
+  }
+#endif
   if constexpr (std::is_floating_point_v<T>) {
     constexpr int padded = (N + 3) / 4 * 4;
     T angle[padded] = {}, sine[padded] = {}, cosine[padded] = {};
@@ -160,8 +241,19 @@ void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Bl
   T angle[Rows][Block], sine[Rows][Block], cosine[Rows][Block];
   for (int j = 0; j < Rows; ++j)
     for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
+#if defined(KINSYNTH_SUPPORT_LANE_SINCOS)
+  if constexpr (std::is_same_v<T, double> && Block % detail::sincos_lanes == 0) {
+    for (int j = 0; j < Rows; ++j)
+      for (int k = 0; k < Block; k += detail::sincos_lanes)
+        detail::sincos_lanes_of(angle[j] + k, sine[j] + k, cosine[j] + k);
+  } else {
+    for (int j = 0; j < Rows; ++j)
+      for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
+  }
+#else
   for (int j = 0; j < Rows; ++j)
     for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
+#endif
   // Two loops, each with one stream of stores, which the compiler copies
   // with vector moves (one loop storing to both tables went element by
   // element: the tables might overlap).

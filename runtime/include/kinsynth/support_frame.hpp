@@ -284,9 +284,11 @@ void record_joint(JointAxes<T, Dof, AsColumns>& joints, int j, const Frame<T>& f
 // set_prismatic_column.) With four lanes, one cross product per joint on
 // the vectors; otherwise each row is a loop over the joints, which the
 // compiler vectorises (with two lanes and a scalar, 7-10 % faster than a
-// cross product per joint).
+// cross product per joint). Declared inline: as a template alone GCC kept
+// it a call (at -O2 and -O3), which made the PUMA-560's prepared FK + joint
+// Jacobian 7-10 % slower; each header calls it from one place.
 template <class T, int Dof, bool AsColumns>
-void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, const Column<T>& tool, T* J) noexcept {
+inline void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, const Column<T>& tool, T* J) noexcept {
   if constexpr (AsColumns) {
     for (int j = 0; j < Dof; ++j) {
       const Column<T>& w = joints.axis[j];
