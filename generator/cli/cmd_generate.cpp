@@ -81,6 +81,7 @@ void run(const GenerateOptions& o) {
   CodegenOptions options;
   options.name = name;
   options.command = command_line(o, options.name);
+  options.measuring_frame = is_relative(spec.kind);
   const std::vector<GeneratedFile> files = generate_code(model, observed_quantity(spec.kind), options);
   const std::filesystem::path dir(o.out);
   std::error_code error;

@@ -28,9 +28,29 @@ std::string chain_text(const Model& model) {
   return text.empty() ? "identity" : cpp_comment_text(text);
 }
 
+// "pose", "position", "relative-pose" or "relative-position", as the
+// command line names the rig.
+std::string measurement_name(Measurement measurement, const CodegenOptions& options) {
+  return std::string(options.measuring_frame ? "relative-" : "") + (measurement == Measurement::Pose ? "pose" : "position");
+}
+
+// What T and the outputs are: in the robot's base frame, or in the
+// measuring instrument's when the chain starts with its frame.
+std::string frame_note(const CodegenOptions& options) {
+  if (!options.measuring_frame)
+    return "// T is the flange (end frame, flange_pose); the tool point (tool_point in\n"
+           "// that frame) is what forward_kinematics and the measurements give.";
+  return "// mTx .. mRz, the last six parameters, place the robot's base in the\n"
+         "// measuring instrument's frame (nominally the identity: start them from\n"
+         "// runtime::register_measuring_frame). T is the flange (end frame,\n"
+         "// flange_pose) in the instrument's frame, and so are the tool point\n"
+         "// (tool_point in the end frame) that forward_kinematics and the\n"
+         "// measurements give, and the Jacobians' rows (\"base frame\" below).";
+}
+
 std::string preamble(const Model& model, Measurement measurement, const CodegenOptions& options) {
   std::string text = std::string(generated_marker) + " " + KINSYNTH_VERSION + " from the model '" + cpp_comment_text(model.name) +
-                     "' (" + (measurement == Measurement::Pose ? "pose" : "position") + " measurements).\n";
+                     "' (" + measurement_name(measurement, options) + " measurements).\n";
   if (!options.command.empty()) text += "// Command: " + cpp_comment_text(options.command) + "\n";
   text += "// DO NOT EDIT: regenerate it from the model instead.";
   return text;
@@ -84,7 +104,8 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["preamble"] = preamble(model, measurement, options);
   values["name"] = options.name;
   values["model_name"] = cpp_comment_text(model.name.empty() ? options.name : model.name);
-  values["measurement_name"] = measurement == Measurement::Pose ? "pose" : "position";
+  values["measurement_name"] = measurement_name(measurement, options);
+  values["frame_note"] = frame_note(options);
   values["measurement_layout"] =
       measurement == Measurement::Pose ? "tool point, then rotation vector of the end frame" : "tool point";
   // The template's comment line is "//   T = {{chain}}".

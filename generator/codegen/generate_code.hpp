@@ -22,6 +22,10 @@ struct CodegenOptions {
   // The command that made the files, quoted in their preamble (without
   // machine-specific paths, so the output does not depend on where it ran).
   std::string command;
+  // Whether the model's chain starts with a relative rig's measuring frame
+  // (cli: with_measuring_frame, parameters mTx .. mRz last): the header
+  // then says its values are in the instrument's frame.
+  bool measuring_frame = false;
 };
 
 // The line every generated file starts with; the CLI refuses to overwrite a

@@ -68,6 +68,29 @@ TEST_CASE("generate_code is a pure function with a preamble and no timestamp") {
   CHECK(a[0].contents.find("namespace kinsynth::generated::puma560") != std::string::npos);
 }
 
+// A relative rig's header carries the measuring frame (mTx .. mRz last),
+// and says that its values are in the instrument's frame, not the base's.
+TEST_CASE("a relative rig's header names the rig and the instrument's frame") {
+  const fs::path out = scratch("relative");
+  const std::string model = std::string(KINSYNTH_ROBOTS_DIR) + "/scara.kin";
+  for (const char* measure : {"relative-pose", "relative-position"}) {
+    CAPTURE(measure);
+    REQUIRE(generate(model, measure, "scara_relative", out, " --force").exit_status == 0);
+    const std::string header = read_file(out / "scara_relative.hpp");
+    CHECK(header.find("(" + std::string(measure) + " measurements)") != std::string::npos);
+    CHECK(header.find("for " + std::string(measure) + " measurements:") != std::string::npos);
+    CHECK(header.find("in the instrument's frame") != std::string::npos);
+    CHECK(header.find("register_measuring_frame") != std::string::npos);
+    const auto first = header.find("\"mTx\"");
+    CHECK(first != std::string::npos);
+    CHECK(header.find("\"mRz\"", first) != std::string::npos);
+  }
+  REQUIRE(generate(model, "pose", "scara_absolute", out).exit_status == 0);
+  const std::string absolute = read_file(out / "scara_absolute.hpp");
+  CHECK(absolute.find("(pose measurements)") != std::string::npos);
+  CHECK(absolute.find("instrument") == std::string::npos);
+}
+
 TEST_CASE("a file kinsynth did not write is not overwritten without --force") {
   const fs::path dir = scratch("overwrite");
   const fs::path target = dir / "puma560.hpp";
