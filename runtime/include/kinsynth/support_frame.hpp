@@ -286,7 +286,7 @@ void record_joint(JointAxes<T, Dof, AsColumns>& joints, int j, const Frame<T>& f
 // compiler vectorises (with two lanes and a scalar, 7-10 % faster than a
 // cross product per joint). Declared inline: as a template alone GCC kept
 // it a call (at -O2 and -O3), which made the PUMA-560's prepared FK + joint
-// Jacobian 7-10 % slower; each header calls it from one place.
+// Jacobian 6-9 % slower; each header calls it from one place.
 template <class T, int Dof, bool AsColumns>
 inline void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, const Column<T>& tool, T* J) noexcept {
   if constexpr (AsColumns) {
