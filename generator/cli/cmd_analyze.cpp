@@ -26,17 +26,6 @@ struct AnalyzeOptions {
   std::string report;
 };
 
-MeasurementSpec measurement_from(const AnalyzeOptions& opt, const Model& model) {
-  const MeasurementSpec spec = measurement_spec(opt.rig);
-  // Without a tool point the origin of the end frame would be measured
-  // silently; for a position-only rig that choice decides the result (it sets
-  // s), so it has to be made explicitly.
-  if (observed_quantity(spec.kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
-    throw CommandError("--measure " + opt.rig.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
-                       " has no tool point; give the measured point with --tool-point x,y,z");
-  return spec;
-}
-
 void bind_options(CommandBuilder& cmd, AnalyzeOptions& o) {
   cmd.bind({{"--json", &o.json}, {"--as-written", &o.as_written}, {"--report", &o.report}});
   bind_model_argument(cmd, o.model);
@@ -45,7 +34,7 @@ void bind_options(CommandBuilder& cmd, AnalyzeOptions& o) {
 
 void run(const AnalyzeOptions& o) {
   const Model model = load_model_argument(o.model);
-  const MeasurementSpec spec = measurement_from(o, model);
+  const MeasurementSpec spec = measurement_spec(o.rig, model);
   AnalysisOptions options;
   options.sampling = sampling_options(o.rig);
   options.as_written = o.as_written;

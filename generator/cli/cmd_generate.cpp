@@ -60,7 +60,7 @@ void run(const GenerateOptions& o) {
                                                "' cannot name the generated code (" + *problem + "); give --name"
                                          : "--name '" + cpp_comment_text(name) + "' is not usable as a C++ identifier: " +
                                                *problem);
-  MeasurementSpec spec = measurement_spec(o.rig);
+  MeasurementSpec spec = measurement_spec(o.rig, nominal);
   Model model = nominal;
   if (spec.tool_point) model.tool_point = spec.tool_point;
   if (!o.as_written) {

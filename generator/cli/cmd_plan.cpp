@@ -144,7 +144,7 @@ void run(const PlanOptions& o) {
   if (o.max_configurations < 1)
     throw CommandError("--max-configurations: must be positive, got " + std::to_string(o.max_configurations));
   PlanSetting setting;
-  setting.spec = measurement_spec(o.rig);
+  setting.spec = measurement_spec(o.rig, nominal);
   setting.sigma = parse_single_quantity(o.sigma, Motion::Translation, "--sigma");
   if (!(setting.sigma > 0)) throw CommandError("--sigma: must be positive, e.g. 0.2mm");
   setting.model = nominal;

@@ -32,7 +32,7 @@ void bind_options(CommandBuilder& cmd, SynthesizeArguments& o) {
 
 void run(const SynthesizeArguments& o) {
   const Model nominal = load_model_argument(o.model);
-  const MeasurementSpec spec = measurement_spec(o.rig);
+  const MeasurementSpec spec = measurement_spec(o.rig, nominal);
   const SynthesisOptions options = synthesis_options(o.synthesis, o.rig);
   const SynthesisResult result = synthesize(nominal, spec, options);
   write_output_or_print(o.out,

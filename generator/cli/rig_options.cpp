@@ -20,6 +20,14 @@ MeasurementSpec measurement_spec(const RigArguments& args) {
   return spec;
 }
 
+MeasurementSpec measurement_spec(const RigArguments& args, const Model& model) {
+  const MeasurementSpec spec = measurement_spec(args);
+  if (observed_quantity(spec.kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
+    throw CommandError("--measure " + args.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
+                       " has no tool point; give the measured point with --tool-point x,y,z");
+  return spec;
+}
+
 SamplingOptions sampling_options(const RigArguments& args) { return {args.samples, args.seed}; }
 
 void bind_synthesis_options(CommandBuilder& command, SynthesisArguments& args) {

@@ -1,6 +1,6 @@
 // Command-line options that describe the measuring rig and the synthesis
-// method, shared by analyze, synthesize and generate so that they read and
-// check them alike.
+// method, shared by analyze, synthesize, plan and generate so that they
+// read and check them alike.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,11 @@ struct RigArguments {
 void bind_rig_options(CommandBuilder& command, RigArguments& args);
 // Throws CommandError for an unknown measurement or a bad tool point.
 MeasurementSpec measurement_spec(const RigArguments& args);
+// The same for a rig measuring `model`. Also refuses a position-only rig
+// that names no measured point when the model has no tool point: the end
+// frame's origin would be measured silently, and that choice decides what
+// is identifiable (it sets s), so it has to be made explicitly.
+MeasurementSpec measurement_spec(const RigArguments& args, const Model& model);
 SamplingOptions sampling_options(const RigArguments& args);
 
 struct SynthesisArguments {

@@ -77,9 +77,24 @@ TEST_CASE("bad input: a clear message naming the offending value and exit status
   CHECK(r.exit_status == 1);
   CHECK(has(r.output, "unknown measurement 'orientation'"));
 
-  r = run_tool("analyze planar2r --measure position");
-  CHECK(r.exit_status == 1);
-  CHECK(has(r.output, "has no tool point"));
+  // A position rig on a model without a tool point would measure the end
+  // frame's origin silently; every command that takes a rig refuses it
+  // alike, and --tool-point settles it.
+  const std::string no_tool =
+      shell_quote(scratch_file("no_tool.kin", "robot no_tool\nchain Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 1\nTx2 = 0.5\n").string());
+  for (const std::string command : {"analyze", "synthesize", "plan", "generate"}) {
+    CAPTURE(command);
+    const std::string out =
+        command == "generate" ? " --force --out " + shell_quote(KINSYNTH_ANALYSIS_SCRATCH_DIR) : "";
+    r = run_tool(command + " " + no_tool + " --measure position" + out);
+    CHECK(r.exit_status == 1);
+    CHECK(has(r.output, "--measure position: no_tool has no tool point; give the measured point with --tool-point"));
+    r = run_tool(command + " " + no_tool + " --measure relative-position" + out);
+    CHECK(r.exit_status == 1);
+    CHECK(has(r.output, "has no tool point"));
+    r = run_tool(command + " " + no_tool + " --measure position --tool-point 0,0,0" + out);
+    CHECK(r.exit_status == 0);
+  }
 
   r = run_tool("analyze puma560 --samples 10");
   CHECK(r.exit_status == 1);

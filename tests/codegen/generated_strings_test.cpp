@@ -60,7 +60,7 @@ TEST_CASE("a model file whose name holds a newline gets an escaped, one-line com
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path model = dir / "evil\n#error injected\n.kin";
-  std::ofstream(model) << "robot evil\nchain Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 1\nTx2 = 0.5\n";
+  std::ofstream(model) << "robot evil\nchain Rz(q1) [Tx]_1 Rz(q2) [Tx]_2\nTx1 = 1\nTx2 = 0.5\ntool 0 0 0\n";
   using testing::shell_quote;
   const auto r = testing::run_command(shell_quote(KINSYNTH_EXECUTABLE) + " generate " + shell_quote(model.string()) +
                                       " --measure position --as-written --out " + shell_quote(dir.string()));
