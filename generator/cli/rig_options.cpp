@@ -10,18 +10,13 @@ void bind_rig_options(CommandBuilder& command, RigArguments& args) {
                 {"--seed", &args.seed}});
 }
 
-MeasurementSpec measurement_spec(const RigArguments& args) {
+MeasurementSpec measurement_spec(const RigArguments& args, const Model& model) {
   const auto kind = parse_measurement_name(args.measure);
   if (!kind)
     throw CommandError("--measure: unknown measurement '" + args.measure +
                        "' (expected pose, position, relative-pose or relative-position)");
   MeasurementSpec spec{*kind, std::nullopt};
   if (!args.tool_point.empty()) spec.tool_point = parse_point(args.tool_point, "--tool-point");
-  return spec;
-}
-
-MeasurementSpec measurement_spec(const RigArguments& args, const Model& model) {
-  const MeasurementSpec spec = measurement_spec(args);
   if (observed_quantity(spec.kind) == Measurement::Position && !spec.tool_point && !model.tool_point)
     throw CommandError("--measure " + args.measure + ": " + (model.name.empty() ? std::string("the model") : model.name) +
                        " has no tool point; give the measured point with --tool-point x,y,z");

@@ -22,12 +22,11 @@ struct RigArguments {
 
 // Binds --measure, --tool-point, --samples, --seed.
 void bind_rig_options(CommandBuilder& command, RigArguments& args);
-// Throws CommandError for an unknown measurement or a bad tool point.
-MeasurementSpec measurement_spec(const RigArguments& args);
-// The same for a rig measuring `model`. Also refuses a position-only rig
-// that names no measured point when the model has no tool point: the end
-// frame's origin would be measured silently, and that choice decides what
-// is identifiable (it sets s), so it has to be made explicitly.
+// The rig measuring `model`. Throws CommandError for an unknown
+// measurement or a bad tool point, and for a position-only rig that names
+// no measured point when the model has no tool point: the end frame's
+// origin would be measured silently, and that choice decides what is
+// identifiable (it sets s), so it has to be made explicitly.
 MeasurementSpec measurement_spec(const RigArguments& args, const Model& model);
 SamplingOptions sampling_options(const RigArguments& args);
 
