@@ -246,14 +246,12 @@ void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Bl
     for (int j = 0; j < Rows; ++j)
       for (int k = 0; k < Block; k += detail::sincos_lanes)
         detail::sincos_lanes_of(angle[j] + k, sine[j] + k, cosine[j] + k);
-  } else {
+  } else
+#endif
+  {
     for (int j = 0; j < Rows; ++j)
       for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
   }
-#else
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
-#endif
   // Two loops, each with one stream of stores, which the compiler copies
   // with vector moves (one loop storing to both tables went element by
   // element: the tables might overlap).
