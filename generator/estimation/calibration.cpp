@@ -9,6 +9,7 @@
 #include "error/error.hpp"
 #include "estimation/point_registration.hpp"
 #include "estimation/robust_scale.hpp"
+#include "estimation/weight_balance.hpp"
 #include "kinematics/forward.hpp"
 #include "model/model_error.hpp"
 
@@ -89,6 +90,32 @@ void add_warnings(CalibrationResult& r, const CalibrationOptions& o) {
       r.warnings.push_back(fmt::format("{} = {:.6g} {} has a standard deviation of {:.4g} {}, large against its value",
                                        p.name, p.estimate * scale, unit, p.sigma * scale, unit));
   }
+}
+
+// Pose data whose weighted position and orientation residuals spread
+// unlike each other: the sigmas (or their absence) misweigh the two kinds
+// (weight_balance.hpp). Read at the estimate, from the residuals the fit
+// saw.
+void warn_on_unbalanced_weights(CalibrationResult& r, Measurement observed, const Observations& obs,
+                                const CalibrationOptions& o) {
+  const EstimationSummary& s = r.estimation;
+  if (!s.parameters.allFinite() || r.rounding_level) return;
+  const std::optional<WeightBalance> b =
+      weight_balance(measurement_residuals(r.fitted, observed, obs, s.parameters),
+                     weighted_residuals(r.fitted, observed, obs, s.parameters),
+                     static_cast<Eigen::Index>(s.estimated.size()));
+  if (!b || (b->ratio <= weight_balance_limit && b->ratio >= 1.0 / weight_balance_limit)) return;
+  const bool given = obs.coordinate_scale.size() == 6;
+  r.warnings.push_back(fmt::format(
+      "after weighting, the orientation residuals spread {:.3g} times as much as the position residuals (per "
+      "coordinate, 1.4826 MAD: position {:.3g} mm, orientation {:.3g} deg): the weights ({}) do not match the "
+      "data's noise, so the fit over-trusts the {} coordinates{}; these spreads suggest --position-sigma {:.3g}mm "
+      "--orientation-sigma {:.3g}deg",
+      b->ratio, b->position_sigma * 1e3, b->orientation_sigma * 180.0 / std::numbers::pi,
+      given ? "from --position-sigma and --orientation-sigma" : "1 m against 1 rad, as no sigmas were given",
+      b->ratio > 1.0 ? "orientation" : "position",
+      o.solver.loss.is_squared() ? "" : ", and the robust loss's one scale fits neither kind",
+      b->position_sigma * 1e3, b->orientation_sigma * 180.0 / std::numbers::pi));
 }
 
 }  // namespace
@@ -197,6 +224,7 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
     r.parameters.push_back(e);
   }
   add_warnings(r, options);
+  warn_on_unbalanced_weights(r, observed, obs, options);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include "estimation/calibration.hpp"
 #include "estimation/simulation.hpp"
 #include "estimation/validation.hpp"
+#include "estimation/weight_balance.hpp"
 #include "kinematics/forward.hpp"
 #include "kinsynth/runtime/measurement_residual.hpp"
 #include "parse/parser.hpp"
@@ -275,4 +276,48 @@ TEST_CASE("joint values in degrees read as radians are warned about") {
   bool warned = false;
   for (const std::string& w : wrong.warnings) warned = warned || w.find("were degrees read as radians?") != std::string::npos;
   CHECK(warned);
+}
+
+TEST_CASE("pose data weighed unlike its noise is reported, with the noise each kind shows") {
+  // The simulation puts the same noise on every coordinate, metres and
+  // radians alike, so 1 m against 1 rad weighs it right; an orientation
+  // sigma declared four times the position sigma weighs the orientation
+  // residuals by 1/4, which their spread must then show.
+  const Model robot = reduced_for("ur5.kin", MeasurementKind::Pose);
+  std::mt19937_64 rng(13);
+  const Eigen::VectorXd truth = perturbed_parameters(robot, 1e-3, 1e-3, rng);
+  constexpr double sigma = 1e-4;
+  Observations obs =
+      simulate_observations(robot, Measurement::Pose, random_configurations(robot, 200, rng), truth, sigma, rng);
+  const auto mentions_weights = [](const CalibrationResult& r) {
+    for (const std::string& w : r.warnings)
+      if (w.find("after weighting") != std::string::npos) return true;
+    return false;
+  };
+  const CalibrationResult balanced = calibrate(robot, MeasurementKind::Pose, obs);
+  REQUIRE(balanced.estimation.converged);
+  CHECK_FALSE(mentions_weights(balanced));
+
+  obs.coordinate_scale = (Eigen::VectorXd(6) << 1, 1, 1, 0.25, 0.25, 0.25).finished();
+  const CalibrationResult skewed = calibrate(robot, MeasurementKind::Pose, obs);
+  REQUIRE(skewed.estimation.converged);
+  CHECK(mentions_weights(skewed));
+  const Eigen::VectorXd& x = skewed.estimation.parameters;
+  const std::optional<WeightBalance> b =
+      weight_balance(measurement_residuals(skewed.fitted, Measurement::Pose, obs, x),
+                     weighted_residuals(skewed.fitted, Measurement::Pose, obs, x),
+                     static_cast<Eigen::Index>(skewed.estimation.estimated.size()));
+  REQUIRE(b);
+  // 600 coordinates of each kind, so each spread's sampling error is about
+  // 4 %; the fit, leaning on the over-weighted positions, absorbs part of
+  // their noise (over seeds 13 to 89 the position spread read 0.87-1.00 of
+  // the noise, the orientation spread 0.98-1.03, the ratio 0.25-0.28).
+  CHECK(b->ratio == doctest::Approx(0.25).epsilon(0.2));
+  CHECK(b->position_sigma == doctest::Approx(sigma).epsilon(0.2));
+  CHECK(b->orientation_sigma == doctest::Approx(sigma).epsilon(0.1));
+
+  // Too few measurements to read the spreads from: 6 m - p < 3 m.
+  const Eigen::MatrixXd few = Eigen::MatrixXd::Random(6, 4);
+  CHECK_FALSE(weight_balance(few, few, 20));
+  CHECK(weight_balance(few, few, 12));
 }
