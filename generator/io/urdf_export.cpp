@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <tinyxml.h>
 
+#include "kinematics/block_decomposition.hpp"
 #include "kinematics/forward.hpp"
 #include "model/notation.hpp"
 #include "io/joint_table.hpp"
@@ -13,8 +14,12 @@
 namespace kinsynth {
 namespace {
 
+// Origins, axes and angles computed from the model's transforms, without
+// their last ulps of rounding (tidy_computed): "0.333", not
+// "0.33299999999999996".
 std::string format_xyz(const Eigen::Vector3d& v) {
-  return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
+  return format_number(tidy_computed(v.x())) + " " + format_number(tidy_computed(v.y())) + " " +
+         format_number(tidy_computed(v.z()));
 }
 
 void set_origin(TiXmlElement& joint, const Eigen::Isometry3d& t) {

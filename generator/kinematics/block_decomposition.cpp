@@ -1,6 +1,7 @@
 #include "kinematics/block_decomposition.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -14,13 +15,23 @@
 namespace kinsynth {
 namespace {
 
-double snap_to_zero(double v) { return std::abs(v) < 1e-15 ? 0.0 : v; }
-
 double max_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
 
 }  // namespace
+
+double tidy_computed(double v) {
+  if (std::abs(v) < 1e-15) return 0.0;
+  const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::abs(v);
+  // 15 digits: every decimal of at most 15 significant digits comes back
+  // from its double unchanged (DBL_DIG), so a tidied value is its own tidy.
+  char text[32];
+  const std::to_chars_result end = std::to_chars(text, text + sizeof text, v, std::chars_format::general, 15);
+  double decimal = 0;
+  std::from_chars(text, end.ptr, decimal);
+  return std::abs(decimal - v) <= tolerance ? decimal : v;
+}
 
 Eigen::Isometry3d compose_block(const BlockValues& v) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -30,7 +41,7 @@ Eigen::Isometry3d compose_block(const BlockValues& v) {
 
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
   const Eigen::Vector3d angles = runtime::so3::xyz_angles(r);
-  return {snap_to_zero(angles[0]), snap_to_zero(angles[1]), snap_to_zero(angles[2])};
+  return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
 }
 
 BlockValues decompose_block(const Eigen::Isometry3d& t) {
@@ -43,7 +54,7 @@ BlockValues decompose_block(const Eigen::Isometry3d& t) {
                                  std::atan2(sin_b, cos_b) * 180.0 / std::numbers::pi));
   const std::array<double, 3> angles = xyz_angles(r);
   const Eigen::Vector3d p = t.translation();
-  BlockValues v{snap_to_zero(p.x()), snap_to_zero(p.y()), snap_to_zero(p.z()), angles[0], angles[1], angles[2]};
+  BlockValues v{tidy_computed(p.x()), tidy_computed(p.y()), tidy_computed(p.z()), angles[0], angles[1], angles[2]};
   const double error = max_difference(compose_block(v), t);
   if (error > 1e-12)
     throw ModelError(fmt::format("block decomposition does not reproduce the nominal transform (error {:.3g})", error));
@@ -54,7 +65,7 @@ BlockForm block_form(const Eigen::Isometry3d& t) {
   BlockForm form;
   const Eigen::Vector3d p = t.translation();
   const std::array<double, 3> angles = xyz_angles(t.linear());
-  form.values = {snap_to_zero(p.x()), snap_to_zero(p.y()), snap_to_zero(p.z()), 0.0, 0.0, 0.0};
+  form.values = {tidy_computed(p.x()), tidy_computed(p.y()), tidy_computed(p.z()), 0.0, 0.0, 0.0};
   if (std::abs(angles[1]) <= euler_form_limit) {
     form.values[3] = angles[0];
     form.values[4] = angles[1];
@@ -87,7 +98,7 @@ void append_block(ModelBuilder& builder, const Eigen::Isometry3d& t, int block) 
 
 void append_constant_transform(ModelBuilder& builder, const Eigen::Isometry3d& t) {
   for (int k = 0; k < 3; ++k)
-    if (const double v = snap_to_zero(t.translation()[k]); v != 0.0)
+    if (const double v = tidy_computed(t.translation()[k]); v != 0.0)
       builder.add_constant({Motion::Translation, static_cast<Axis>(k)}, v);
   const std::array<double, 3> angles = xyz_angles(t.linear());
   for (int k = 0; k < 3; ++k)

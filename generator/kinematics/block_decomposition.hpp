@@ -54,6 +54,17 @@ BlockForm block_form(const Eigen::Isometry3d& t);
 // with their nominal values; `t` is reproduced to 1e-12 or ModelError is thrown.
 void append_block(ModelBuilder& builder, const Eigen::Isometry3d& t, int block);
 
+// A value computed from a composition of transforms (a URDF's origins, a
+// block's angles) carries a few ulps of rounding: an origin's z of 1.133 -
+// 0.8 is 0.33299999999999996, and an rpy yaw of 1.5708 comes back from the
+// matrix as 1.5708000000000002. Within 4 ulps of a decimal of at most 15
+// significant digits, it is that decimal, so that they read 0.333 and
+// 1.5708; the change is below the composition's own rounding. A value
+// that is not within 4 ulps of such a decimal stays as computed (pi / 2 is
+// 16 ulps from 1.5707963267949, so it keeps its 17 digits), and one below
+// 1e-15 is zero.
+double tidy_computed(double v);
+
 // Appends `t` as constant factors Tx Ty Tz Rx Ry Rz, leaving out zero values.
 void append_constant_transform(ModelBuilder& builder, const Eigen::Isometry3d& t);
 

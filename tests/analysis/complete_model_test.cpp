@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 #include <random>
@@ -148,5 +150,27 @@ TEST_CASE("block decomposition: closed-form cases, round trips; Ry = 90 deg refu
     const Eigen::Vector2d qs(q, 1.0 - q);
     CHECK(transform_difference(forward_kinematics(complete, qs, complete.nominal_parameters()),
                                forward_kinematics(bent, qs, bent.nominal_parameters())) < 1e-12);
+  }
+}
+
+TEST_CASE("tidy_computed drops only the last ulps of rounding, towards a short decimal") {
+  CHECK(tidy_computed(1.133 - 0.8) == 0.333);
+  CHECK(tidy_computed(1.5708000000000002) == 1.5708);
+  CHECK(tidy_computed(-0.10699999999999998) == -0.107);
+  CHECK(tidy_computed(1.1102230246251565e-16) == 0.0);
+  // Values whose short decimals are further than 4 ulps away keep every digit.
+  CHECK(tidy_computed(std::numbers::pi) == std::numbers::pi);
+  CHECK(tidy_computed(std::numbers::pi / 2) == std::numbers::pi / 2);
+  CHECK(tidy_computed(0.12345678901234568) == 0.12345678901234568);
+  // Never more than 4 ulps from the value, and a fixed point.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-12, 3);
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double v = std::ldexp(mantissa(rng), exponent(rng) * 3);
+    const double t = tidy_computed(v);
+    CAPTURE(v);
+    CHECK(std::abs(t - v) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(v));
+    CHECK(tidy_computed(t) == t);
   }
 }

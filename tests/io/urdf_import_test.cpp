@@ -4,8 +4,14 @@
 // naming the joint or link.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/identifiability.hpp"
 #include "kinematics/forward.hpp"
@@ -182,4 +188,34 @@ TEST_CASE("an axis with a huge component is normalised without overflow, and a n
   };
   CHECK(contains(refusal("0 0 0"), "axis.urdf: joint 'j1' has a zero axis"));
   CHECK(contains(refusal("1e-12 0 0"), "axis.urdf: joint 'j1' has a zero axis"));
+}
+
+TEST_CASE("a URDF's decimals read back as written, not with the ulps of the matrices they passed through") {
+  // A fixed mount with a yaw of 1.5708, folded into the first joint's
+  // origin: the model's chain is composed and decomposed again, which left
+  // Rz(1.5708000000000002). The factors must hold the doubles that the
+  // decimals in the file parse to. An angle written with all 17 digits
+  // (pi / 2) has no shorter decimal to return to: atan2 of its sine and
+  // cosine gives it back to an ulp or two.
+  const std::string xml = R"(<?xml version="1.0"?>
+<robot name="mounted">
+  <link name="world"/><link name="base"/><link name="l1"/><link name="l2"/>
+  <joint name="mount" type="fixed"><parent link="world"/><child link="base"/>
+    <origin xyz="0.5 0.2 0.8" rpy="0 0 1.5708"/></joint>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.333" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.0825 0 0.316" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+</robot>)";
+  const Model model = model_from_urdf_chain(parse_urdf_chain(xml, "mounted.urdf"));
+  std::vector<double> constants;
+  for (const Factor& f : model.factors)
+    if (f.kind == Factor::Kind::Constant) constants.push_back(f.value);
+  const std::vector<double> written = {0.5, 0.2, 0.8 + 0.333, 1.5708, 0.0825, 0.316};
+  INFO(fmt::format("{}", fmt::join(constants, " ")));
+  REQUIRE(constants.size() == written.size() + 1);
+  CHECK(std::vector<double>(constants.begin(), constants.end() - 1) == written);
+  CHECK(std::abs(constants.back() - 1.5707963267948966) <= 2 * std::numeric_limits<double>::epsilon());
 }
