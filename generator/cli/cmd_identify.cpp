@@ -169,8 +169,8 @@ void run(const IdentifyOptions& o) {
     for (const ValidationRecord& v : validations) std::cout << validation_text(v);
   }
   if (!o.report.empty() && s.covariance.size() > 0)
-    write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r.fitted,
-                          observed, fit_data, s, s.covariance, note);
+    write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r, fit_data,
+                          loss_text(r), note);
   if (!s.converged) {
     std::string hint;
     if (!is_relative(kind) && s.solver.fault() == runtime::Fault::StartingModel)

@@ -14,12 +14,20 @@
 
 namespace kinsynth::cli {
 
-void write_identify_report(const std::string& dir, const std::string& title, const Model& model, Measurement kind,
-                           const Observations& obs, const EstimationSummary& s, const Eigen::MatrixXd& cov,
-                           std::ostream& note) {
+void write_identify_report(const std::string& dir, const std::string& title, const CalibrationResult& result,
+                           const Observations& obs, const std::string& summary, std::ostream& note) {
+  const Model& model = result.fitted;
+  const EstimationSummary& s = result.estimation;
+  const Eigen::MatrixXd& cov = s.covariance;
   HtmlReport r(title);
   r.paragraph(fmt::format("{} {} measurements, {} estimated parameters. {}", obs.configurations.cols(),
-                          kind == Measurement::Pose ? "pose" : "position", s.estimated.size(), s.message));
+                          measurement_name(result.kind), s.estimated.size(), s.message));
+  if (!summary.empty()) r.paragraph(summary);
+  // Warnings first: they say whether the numbers below can be trusted.
+  if (!result.warnings.empty()) {
+    r.heading("Warnings");
+    for (const std::string& w : result.warnings) r.paragraph(w);
+  }
   ReportTable t{{"parameter", "nominal", "estimate", "change", "std dev", "unit"}, {}};
   std::string bars;
   for (std::size_t c = 0; c < s.estimated.size(); ++c) {

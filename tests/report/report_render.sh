@@ -22,13 +22,25 @@ grep -q "within \[-60, 60\] deg (--range)" fig1_report/index.html
 "$kinsynth" simulate reduced.kin --configurations 60 --out data.csv > /dev/null
 "$kinsynth" identify reduced.kin --data data.csv --out calibrated.kin --report identify_report > identify.txt
 "$kinsynth" simulate reduced.kin --configurations 30 --seed 2 --out check.csv > /dev/null
+# Pose data with an orientation sigma far above the simulated noise (0.05 deg
+# against 0.003 deg): the report states the fit's warning about the weights,
+# before the estimates, and names the rig.
+"$kinsynth" synthesize scara --measure pose > reduced_pose.kin
+"$kinsynth" simulate reduced_pose.kin --measure pose --configurations 80 --out pose.csv > /dev/null
+"$kinsynth" identify reduced_pose.kin --data pose.csv --position-sigma 0.05mm --orientation-sigma 0.05deg \
+  --report pose_identify_report > pose_identify.txt
+grep -q "after weighting" pose_identify.txt
+grep -q "<h2>Warnings</h2>" pose_identify_report/index.html
+grep -q "after weighting" pose_identify_report/index.html
+grep -q "80 pose measurements" pose_identify_report/index.html
 "$kinsynth" validate calibrated.kin --nominal reduced.kin --data check.csv --report validate_report > validate.txt
 "$kinsynth" analyze planar2r --report analyze_report > analyze.txt
 # The analyze report's JSON twin is the analysis JSON: the same rank as the text.
 grep -q "^rank: 14 of 20 parameters identifiable" analyze.txt
 python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["rank"] == 14 and len(d["singular_values"]) > 14, d' \
   analyze_report/report.json
-reports="plan_report axis_plan_report study_report fig1_report identify_report validate_report analyze_report"
+reports="plan_report axis_plan_report study_report fig1_report identify_report pose_identify_report validate_report
+  analyze_report"
 for dir in $reports; do
   test -s "$dir/index.html"
   python3 -m json.tool "$dir/report.json" > /dev/null
