@@ -106,6 +106,14 @@ void run(const SimulateOptions& o) {
   layout.point_ids = o.point_ids;
   write_output_file(o.out, format_measurements(model, table, comment, layout), o.force);
   std::cout << fmt::format("wrote {} {} measurements to {}\n", plan.cols(), o.measure, o.out);
+  if (o.axes > 0) {
+    // Joints whose limits exclude zero rest elsewhere while another moves.
+    const Eigen::VectorXd rest = axis_experiment_rest(model);
+    for (std::size_t j = 0; j < model.dof(); ++j)
+      if (rest[static_cast<Eigen::Index>(j)] != 0.0)
+        std::cout << fmt::format("{} rests at {} (the middle of its limits, which exclude 0) while the others move\n",
+                                 model.joints[j].variable, format_number(rest[static_cast<Eigen::Index>(j)]));
+  }
   if (!o.truth_out.empty()) {
     Model true_model = model;
     for (std::size_t i = 0; i < true_model.parameters.size(); ++i)

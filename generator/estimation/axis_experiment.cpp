@@ -1,26 +1,74 @@
 #include "estimation/axis_experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "error/error.hpp"
 #include "estimation/experiment_design.hpp"
+#include "kinematics/block_decomposition.hpp"
+#include "model/notation.hpp"
 
 namespace kinsynth {
 
+Eigen::VectorXd axis_experiment_rest(const Model& model) {
+  Eigen::VectorXd rest(static_cast<Eigen::Index>(model.dof()));
+  for (std::size_t j = 0; j < model.dof(); ++j) {
+    const Joint& joint = model.joints[j];
+    // The midpoint as the decimal it is (-1.57 for [-3.07, -0.07], not
+    // -1.5699999999999998).
+    rest[static_cast<Eigen::Index>(j)] =
+        joint.lower <= 0 && joint.upper >= 0 ? 0.0 : tidy_computed(0.5 * (joint.lower + joint.upper));
+  }
+  return rest;
+}
+
 Eigen::MatrixXd axis_experiment_plan(const Model& model, int readings) {
   const auto n = static_cast<Eigen::Index>(model.dof());
-  Eigen::MatrixXd plan = Eigen::MatrixXd::Zero(n, n * readings);
+  const Eigen::VectorXd rest = axis_experiment_rest(model);
+  Eigen::MatrixXd plan = rest.replicate(1, n * readings);
   for (Eigen::Index j = 0; j < n; ++j) {
     const Joint& joint = model.joints[static_cast<std::size_t>(j)];
-    if (joint.lower > 0 || joint.upper < 0)
-      throw InputError("axis experiment: zero is outside the limits of " + joint.variable +
-                       ", but the other joints rest at zero while one moves");
     const std::vector<double> q = optimal_axis_readings(joint.type, readings, joint.lower, joint.upper);
     for (int i = 0; i < readings; ++i) plan(j, j * readings + i) = q[static_cast<std::size_t>(i)];
   }
   return plan;
 }
+
+namespace {
+
+constexpr double same_reading = 1e-12;
+
+// The value most columns of `row` hold (within same_reading), ties to the
+// one nearest zero.
+double most_frequent(const Eigen::RowVectorXd& row) {
+  std::vector<double> v(row.data(), row.data() + row.size());
+  std::sort(v.begin(), v.end());
+  double best = 0;
+  std::size_t best_count = 0;
+  for (std::size_t start = 0; start < v.size();) {
+    std::size_t end = start + 1;
+    while (end < v.size() && v[end] - v[start] <= same_reading) ++end;
+    const std::size_t count = end - start;
+    if (count > best_count || (count == best_count && std::abs(v[start]) < std::abs(best))) {
+      best = v[start];
+      best_count = count;
+    }
+    start = end;
+  }
+  return best;
+}
+
+std::string format_rest(const Model& model, const Eigen::VectorXd& rest) {
+  std::string text;
+  for (std::size_t j = 0; j < model.dof(); ++j)
+    text += (j ? ", " : "") + model.joints[j].variable + " = " + format_number(rest[static_cast<Eigen::Index>(j)]);
+  return text;
+}
+
+}  // namespace
 
 AxisExperiment identify_axes(const Model& model, const Observations& obs) {
   const std::size_t n = model.dof();
@@ -32,25 +80,31 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
     per_joint[joint].q.push_back(obs.configurations(static_cast<Eigen::Index>(joint), i));
     points[joint].push_back(obs.measured.col(i).head<3>());
   };
+  if (obs.configurations.rows() != static_cast<Eigen::Index>(n))
+    throw InputError("the measurements hold " + std::to_string(obs.configurations.rows()) + " joint values, the model " +
+                     std::to_string(n) + " joints");
+  AxisExperiment out;
+  out.rest = Eigen::VectorXd::Zero(obs.configurations.rows());
+  for (Eigen::Index j = 0; j < obs.configurations.rows(); ++j) out.rest[j] = most_frequent(obs.configurations.row(j));
   for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
     int moving = -1;
     for (Eigen::Index j = 0; j < obs.configurations.rows(); ++j) {
-      if (std::abs(obs.configurations(j, i)) <= 1e-12) continue;
+      if (std::abs(obs.configurations(j, i) - out.rest[j]) <= same_reading) continue;
       if (moving >= 0)
         throw InputError("measurement " + std::to_string(i + 1) + " moves both " +
                          model.joints[static_cast<std::size_t>(moving)].variable + " and " +
                          model.joints[static_cast<std::size_t>(j)].variable +
-                         ": an axis experiment moves one joint at a time, the others at zero");
+                         ": an axis experiment moves one joint at a time, the others at rest (read from the data: " +
+                         format_rest(model, out.rest) + ")");
       moving = static_cast<int>(j);
     }
     if (moving >= 0) {
       add(static_cast<std::size_t>(moving), i);
     } else {
-      // The zero configuration is a reading of every axis at once.
+      // The rest configuration is a reading of every axis at once.
       for (std::size_t j = 0; j < n; ++j) add(j, i);
     }
   }
-  AxisExperiment out;
   for (std::size_t j = 0; j < n; ++j) {
     AxisObservations& a = per_joint[j];
     if (a.q.size() < 3)
@@ -81,11 +135,12 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
           " mm): the measurements do not determine its axis; does the tool point lie on it?");
     out.axes.push_back(axis);
   }
-  // The tool point at zero, from the first axis's fit at q = 0.
+  // The tool point at rest, from the first axis's fit at its rest reading.
   const IdentifiedAxis& first = out.axes.front();
   const Eigen::Vector3d home =
-      first.frame * (first.scale * axis_image(per_joint.front().type, 0.0, per_joint.front().radius_guess));
-  out.model = model_from_axes(out.axes, model, home, model.name.empty() ? "identified" : model.name + "_identified");
+      first.frame * (first.scale * axis_image(per_joint.front().type, out.rest[0], per_joint.front().radius_guess));
+  out.model = model_from_axes(out.axes, model, home, out.rest,
+                              model.name.empty() ? "identified" : model.name + "_identified");
   return out;
 }
 

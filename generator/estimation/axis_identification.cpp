@@ -6,6 +6,7 @@
 #include "error/error.hpp"
 #include "estimation/point_registration.hpp"
 #include "kinematics/block_decomposition.hpp"
+#include "kinematics/forward.hpp"
 #include "model/model_builder.hpp"
 
 namespace kinsynth {
@@ -62,9 +63,12 @@ Eigen::Vector3d axis_image(JointType type, double q, double radius) {
 }
 
 Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& joints,
-                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name) {
+                      const Eigen::Vector3d& tool_point_at_rest, const Eigen::VectorXd& rest,
+                      const std::string& name) {
   if (axes.empty() || axes.size() != joints.dof())
     throw InputError("model_from_axes: one identified axis per joint is needed");
+  if (rest.size() != 0 && rest.size() != static_cast<Eigen::Index>(axes.size()))
+    throw InputError("model_from_axes: one rest reading per joint is needed");
   ModelBuilder b(name);
   Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -73,9 +77,12 @@ Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& join
     const Joint& joint = joints.joints[i];
     const Elementary e{joint.type == JointType::Revolute ? Motion::Rotation : Motion::Translation, Axis::Z};
     b.set_limits(b.add_joint(e, joint.variable), joint.lower, joint.upper);
-    previous = axes[i].frame;
+    // R(q - r) = R(q) R(-r): the next block starts from the frame turned
+    // back by the rest reading.
+    const double r = rest.size() ? rest[static_cast<Eigen::Index>(i)] : 0.0;
+    previous = axes[i].frame * elementary_transform(e, r);
   }
-  b.set_tool_point(previous.inverse() * tool_point_at_zero);
+  b.set_tool_point(previous.inverse() * tool_point_at_rest);
   return std::move(b).build();
 }
 

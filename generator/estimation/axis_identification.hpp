@@ -42,11 +42,17 @@ IdentifiedAxis identify_axis(const AxisObservations& obs);
 Eigen::Vector3d axis_image(JointType type, double q, double radius);
 
 // The model of eq. (16)-(17) from axis frames identified with the other
-// joints at zero: the base block holds frame 1, block i the transform from
-// axis i to axis i+1, and the tool point the measured point in the last
-// axis frame. Blocks are [Tx Ty Tz Rx Ry Rz] with R = Rx Ry Rz. Joint
-// variables, types and limits are those of `joints` (one axis per joint).
+// joints at `rest` (one reading per joint; the paper's zero where empty):
+// the base block holds frame 1, block i the transform from axis i, turned
+// to its rest reading, to axis i+1, and the tool point, measured at rest,
+// in the last axis frame turned likewise. The model is then
+// F_1 R(q_1 - r_1) F_1^-1 ... F_n R(q_n - r_n) F_n^-1 applied to the tool
+// point: at the rest readings the arm at rest, and each joint's motion
+// about its axis from there. Blocks are [Tx Ty Tz Rx Ry Rz] with
+// R = Rx Ry Rz. Joint variables, types and limits are those of `joints`
+// (one axis per joint).
 Model model_from_axes(const std::vector<IdentifiedAxis>& axes, const Model& joints,
-                      const Eigen::Vector3d& tool_point_at_zero, const std::string& name);
+                      const Eigen::Vector3d& tool_point_at_rest, const Eigen::VectorXd& rest,
+                      const std::string& name);
 
 }  // namespace kinsynth

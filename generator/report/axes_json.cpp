@@ -22,6 +22,7 @@ std::string axes_json(const std::string& data_file, const Model& model, const Ax
   JsonWriter j;
   j.begin_object();
   j.key("data").value(data_file);
+  j.key("rest").value(std::span<const double>(e.rest.data(), static_cast<std::size_t>(e.rest.size())));
   j.key("axes").begin_array();
   for (std::size_t k = 0; k < e.axes.size(); ++k) {
     const IdentifiedAxis& a = e.axes[k];

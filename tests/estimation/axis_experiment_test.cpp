@@ -158,3 +158,60 @@ TEST_CASE("an axis through the tool point is not fitted from the noise") {
   const AxisExperiment e = identify_axes(offset, good);
   CHECK(std::abs(e.axes[1].frame.linear().col(2).normalized().y()) > 0.999);
 }
+
+namespace {
+
+// The worst tool-point distance between the identified model and the true
+// arm over random configurations within the limits.
+double worst_against_truth(const Model& nominal, const Eigen::VectorXd& truth, const AxisExperiment& e,
+                           std::mt19937_64& rng) {
+  const Eigen::MatrixXd check = random_configurations(nominal, 20, rng);
+  double worst = 0;
+  for (Eigen::Index i = 0; i < check.cols(); ++i) {
+    const Eigen::Vector3d expected = forward_kinematics(nominal, check.col(i), truth) * nominal.tool_point_or_origin();
+    const Eigen::Vector3d got =
+        forward_kinematics(e.model, check.col(i), e.model.nominal_parameters()) * e.model.tool_point_or_origin();
+    worst = std::max(worst, (got - expected).norm());
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("a joint whose limits exclude zero rests elsewhere, and the model still reads the joints' own values") {
+  // The PUMA-560's elbow limited to [0.5, 2.3] rad: the plan rests it at
+  // 1.4 while the others move; the rest is read back from the data, and the
+  // model from the axes reproduces the true arm (noise-free data, so to
+  // rounding) at configurations within the limits.
+  Model nominal = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
+  nominal.joints[2].lower = 0.5;
+  nominal.joints[2].upper = 2.3;
+  const Eigen::VectorXd rest = axis_experiment_rest(nominal);
+  CHECK(rest[2] == doctest::Approx(1.4).epsilon(1e-15));
+  CHECK(rest.norm() == doctest::Approx(1.4).epsilon(1e-15));
+  std::mt19937_64 rng(23);
+  const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
+  const Eigen::MatrixXd plan = axis_experiment_plan(nominal, 5);
+  for (Eigen::Index i = 0; i < plan.cols(); ++i)
+    if (i / 5 != 2) CHECK(plan(2, i) == rest[2]);
+  const AxisExperiment e = identify_axes(nominal, simulate_observations(nominal, Measurement::Position, plan, truth, 0.0, rng));
+  CHECK((e.rest - rest).norm() == 0.0);
+  CHECK(worst_against_truth(nominal, truth, e, rng) < 1e-10);
+
+  // A rest the data choose, where zero was allowed: joint 2 at 0.3 rad.
+  Eigen::MatrixXd moved = axis_experiment_plan(load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin"), 5);
+  for (Eigen::Index i = 0; i < moved.cols(); ++i)
+    if (i / 5 != 1) moved(1, i) = 0.3;
+  const Model puma = load_model(std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin");
+  const AxisExperiment f = identify_axes(puma, simulate_observations(puma, Measurement::Position, moved, truth, 0.0, rng));
+  CHECK(f.rest[1] == 0.3);
+  CHECK(worst_against_truth(puma, truth, f, rng) < 1e-10);
+  // The same data read as if the joints rested at zero would be wrong: the
+  // rest matters, and it is the one the data show.
+  CHECK_THROWS_WITH_AS(identify_axes(puma, [&] {
+                         Observations o = simulate_observations(puma, Measurement::Position, moved, truth, 0.0, rng);
+                         o.configurations(1, 0) = 0.31;  // joint 1 moves and joint 2 is off its rest
+                         return o;
+                       }()),
+                       doctest::Contains("measurement 1 moves both q1 and q2"), kinsynth::InputError);
+}

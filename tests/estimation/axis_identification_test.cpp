@@ -88,7 +88,7 @@ TEST_CASE("axes identified joint by joint give a model that reproduces the true 
       }
       axes.push_back(identify_axis(obs));
     }
-    const Model identified = model_from_axes(axes, nominal, tool(nominal, Eigen::VectorXd::Zero(n), truth), "identified");
+    const Model identified = model_from_axes(axes, nominal, tool(nominal, Eigen::VectorXd::Zero(n), truth), {}, "identified");
     std::uniform_real_distribution<double> u(-1.5, 1.5);
     for (int trial = 0; trial < 20; ++trial) {
       Eigen::VectorXd q(n);
