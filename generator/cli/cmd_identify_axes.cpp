@@ -54,14 +54,10 @@ void run(const AxesOptions& o) {
     write_model(o, e);
     return;
   }
-  if (!e.rest.isZero(0.0)) {
-    std::string rest;
-    for (std::size_t j = 0; j < model.dof(); ++j)
-      rest += fmt::format("{}{} = {}", j ? ", " : "", model.joints[j].variable,
-                          format_number(e.rest[static_cast<Eigen::Index>(j)]));
-    std::cout << "rest configuration (each joint's value in the measurements that do not move it): " << rest
+  if (!e.rest.isZero(0.0))
+    std::cout << "rest configuration (each joint's value in the measurements that do not move it): "
+              << format_joint_values(model, e.rest)
               << "\nthe model's joint values are the readings: its zero is the joints' zero, not the rest\n";
-  }
   std::cout << "axes in the measuring frame (point on the axis, direction), fit residual:\n";
   for (std::size_t j = 0; j < e.axes.size(); ++j) {
     const IdentifiedAxis& a = e.axes[j];

@@ -12,8 +12,9 @@
 
 namespace kinsynth::cli {
 
-// `summary` is the fit's description as the text output gives it (the
-// loss, the measuring frame's start); `observations` the data fitted.
+// `summary` is a paragraph the text output also prints (the robust loss and
+// how its scale was found; empty for plain least squares); `observations`
+// the data fitted.
 void write_identify_report(const std::string& dir, const std::string& title, const CalibrationResult& result,
                            const Observations& observations, const std::string& summary, std::ostream& note);
 

@@ -61,13 +61,6 @@ double most_frequent(const Eigen::RowVectorXd& row) {
   return best;
 }
 
-std::string format_rest(const Model& model, const Eigen::VectorXd& rest) {
-  std::string text;
-  for (std::size_t j = 0; j < model.dof(); ++j)
-    text += (j ? ", " : "") + model.joints[j].variable + " = " + format_number(rest[static_cast<Eigen::Index>(j)]);
-  return text;
-}
-
 }  // namespace
 
 AxisExperiment identify_axes(const Model& model, const Observations& obs) {
@@ -95,7 +88,7 @@ AxisExperiment identify_axes(const Model& model, const Observations& obs) {
                          model.joints[static_cast<std::size_t>(moving)].variable + " and " +
                          model.joints[static_cast<std::size_t>(j)].variable +
                          ": an axis experiment moves one joint at a time, the others at rest (read from the data: " +
-                         format_rest(model, out.rest) + ")");
+                         format_joint_values(model, out.rest) + ")");
       moving = static_cast<int>(j);
     }
     if (moving >= 0) {

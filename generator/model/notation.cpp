@@ -23,6 +23,13 @@ std::string format_number(double v) {
   return std::string(buffer, result.ptr);
 }
 
+std::string format_joint_values(const Model& model, const Eigen::VectorXd& q) {
+  std::string text;
+  for (std::size_t j = 0; j < model.dof() && static_cast<Eigen::Index>(j) < q.size(); ++j)
+    text += (j ? ", " : "") + model.joints[j].variable + " = " + format_number(q[static_cast<Eigen::Index>(j)]);
+  return text;
+}
+
 std::string factor_label(const Model& model, const Factor& f) {
   switch (f.kind) {
     case Factor::Kind::Joint:
