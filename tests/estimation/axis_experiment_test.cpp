@@ -35,14 +35,10 @@ TEST_CASE("the axis experiment identifies a model that matches the true arm") {
 
 namespace {
 
-// The worst tool-point error over 20 random configurations of the model the
-// axis experiment identifies from measurements with this noise, the true
-// arm `nominal` with its geometry off by up to 2 mm / 2 mrad.
-double worst_axis_model_error(const Model& nominal, double noise, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
-  const Observations obs = simulate_observations(nominal, Measurement::Position, axis_experiment_plan(nominal, 12), truth, noise, rng);
-  const AxisExperiment e = identify_axes(nominal, obs);
+// The worst tool-point distance between the identified model and the true
+// arm over random configurations within the limits.
+double worst_against_truth(const Model& nominal, const Eigen::VectorXd& truth, const AxisExperiment& e,
+                           std::mt19937_64& rng) {
   const Eigen::MatrixXd check = random_configurations(nominal, 20, rng);
   double worst = 0;
   for (Eigen::Index i = 0; i < check.cols(); ++i) {
@@ -52,6 +48,16 @@ double worst_axis_model_error(const Model& nominal, double noise, std::uint64_t 
     worst = std::max(worst, (got - expected).norm());
   }
   return worst;
+}
+
+// The worst tool-point error over 20 random configurations of the model the
+// axis experiment identifies from measurements with this noise, the true
+// arm `nominal` with its geometry off by up to 2 mm / 2 mrad.
+double worst_axis_model_error(const Model& nominal, double noise, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const Eigen::VectorXd truth = perturbed_parameters(nominal, 2e-3, 2e-3, rng);
+  const Observations obs = simulate_observations(nominal, Measurement::Position, axis_experiment_plan(nominal, 12), truth, noise, rng);
+  return worst_against_truth(nominal, truth, identify_axes(nominal, obs), rng);
 }
 
 double median(std::vector<double> v) {
@@ -159,24 +165,6 @@ TEST_CASE("an axis through the tool point is not fitted from the noise") {
   CHECK(std::abs(e.axes[1].frame.linear().col(2).normalized().y()) > 0.999);
 }
 
-namespace {
-
-// The worst tool-point distance between the identified model and the true
-// arm over random configurations within the limits.
-double worst_against_truth(const Model& nominal, const Eigen::VectorXd& truth, const AxisExperiment& e,
-                           std::mt19937_64& rng) {
-  const Eigen::MatrixXd check = random_configurations(nominal, 20, rng);
-  double worst = 0;
-  for (Eigen::Index i = 0; i < check.cols(); ++i) {
-    const Eigen::Vector3d expected = forward_kinematics(nominal, check.col(i), truth) * nominal.tool_point_or_origin();
-    const Eigen::Vector3d got =
-        forward_kinematics(e.model, check.col(i), e.model.nominal_parameters()) * e.model.tool_point_or_origin();
-    worst = std::max(worst, (got - expected).norm());
-  }
-  return worst;
-}
-
-}  // namespace
 
 TEST_CASE("a joint whose limits exclude zero rests elsewhere, and the model still reads the joints' own values") {
   // The PUMA-560's elbow limited to [0.5, 2.3] rad: the plan rests it at
@@ -206,12 +194,14 @@ TEST_CASE("a joint whose limits exclude zero rests elsewhere, and the model stil
   const AxisExperiment f = identify_axes(puma, simulate_observations(puma, Measurement::Position, moved, truth, 0.0, rng));
   CHECK(f.rest[1] == 0.3);
   CHECK(worst_against_truth(puma, truth, f, rng) < 1e-10);
-  // The same data read as if the joints rested at zero would be wrong: the
-  // rest matters, and it is the one the data show.
+  // A measurement that moves a joint while another is off its rest is
+  // refused by number, with the rest read from the data.
   CHECK_THROWS_WITH_AS(identify_axes(puma, [&] {
                          Observations o = simulate_observations(puma, Measurement::Position, moved, truth, 0.0, rng);
                          o.configurations(1, 0) = 0.31;  // joint 1 moves and joint 2 is off its rest
                          return o;
                        }()),
-                       doctest::Contains("measurement 1 moves both q1 and q2"), kinsynth::InputError);
+                       doctest::Contains("measurement 1 moves both q1 and q2: an axis experiment moves one joint at a time, "
+                                         "the others at rest (read from the data: q1 = 0, q2 = 0.3, q3 = 0"),
+                       kinsynth::InputError);
 }
