@@ -283,7 +283,7 @@ commands:
         help: product of n D-optimal readings per joint
       - name: --axes
         integers: [0, max_configurations]
-        help: "axis experiment: each joint alone through n D-optimal readings"
+        help: "axis experiment: each joint alone through n D-optimal readings, the others at rest (0, or the middle of limits that exclude 0)"
       - name: --plan
         help: the configurations of a plan file (kinsynth plan --poses N --out FILE)
       - name: --max-configurations
@@ -320,7 +320,7 @@ commands:
         help: model file (.kin, .urdf or .yaml) or built-in robot name; its joints and their types
       - name: --data
         required: true
-        help: measurement file; each row moves one joint, the others at zero
+        help: measurement file; each row moves one joint, the others at rest (zero, or where their limits put them; read from the file)
       - name: --out
         help: write the identified model to this file
       - use: data-format
