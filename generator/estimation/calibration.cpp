@@ -100,10 +100,9 @@ void warn_on_unbalanced_weights(CalibrationResult& r, Measurement observed, cons
                                 const CalibrationOptions& o) {
   const EstimationSummary& s = r.estimation;
   if (!s.parameters.allFinite() || r.rounding_level) return;
-  const std::optional<WeightBalance> b =
-      weight_balance(measurement_residuals(r.fitted, observed, obs, s.parameters),
-                     weighted_residuals(r.fitted, observed, obs, s.parameters),
-                     static_cast<Eigen::Index>(s.estimated.size()));
+  const Eigen::MatrixXd residuals = measurement_residuals(r.fitted, observed, obs, s.parameters);
+  const std::optional<WeightBalance> b = weight_balance(residuals, weighted_residuals(obs, residuals),
+                                                        static_cast<Eigen::Index>(s.estimated.size()));
   if (!b || (b->ratio <= weight_balance_limit && b->ratio >= 1.0 / weight_balance_limit)) return;
   const bool given = obs.coordinate_scale.size() == 6;
   r.warnings.push_back(fmt::format(

@@ -225,11 +225,14 @@ Eigen::MatrixXd measurement_residuals(const Model& model, Measurement m, const O
   return r;
 }
 
+Eigen::MatrixXd weighted_residuals(const Observations& obs, Eigen::MatrixXd residuals) {
+  for (Eigen::Index i = 0; i < residuals.cols(); ++i) apply_weights(obs, i, residuals.col(i));
+  return residuals;
+}
+
 Eigen::MatrixXd weighted_residuals(const Model& model, Measurement m, const Observations& obs,
                                    const Eigen::VectorXd& params) {
-  Eigen::MatrixXd r = measurement_residuals(model, m, obs, params);
-  for (Eigen::Index i = 0; i < r.cols(); ++i) apply_weights(obs, i, r.col(i));
-  return r;
+  return weighted_residuals(obs, measurement_residuals(model, m, obs, params));
 }
 
 Eigen::MatrixXd stacked_jacobian(const Model& model, Measurement m, const Eigen::MatrixXd& configurations,

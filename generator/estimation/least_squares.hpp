@@ -43,6 +43,8 @@ Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eige
 // coordinate_scale applied to measurement_residuals), one per column.
 Eigen::MatrixXd weighted_residuals(const Model& model, Measurement m, const Observations& obs,
                                    const Eigen::VectorXd& params);
+// The same weights applied to residuals already computed (one per column).
+Eigen::MatrixXd weighted_residuals(const Observations& obs, Eigen::MatrixXd residuals);
 
 struct EstimationSummary {
   Eigen::VectorXd parameters;          // all model parameters, estimated ones updated
