@@ -88,28 +88,31 @@ constexpr void reduce_quarter_turns(const V& x, V& shifted, V& r) noexcept {
   const V nd = shifted - shifter;
   r = (x - nd * pi_over_2_high) - nd * pi_over_2_low;
 }
+// Both polynomials by Estrin's scheme (pairs of coefficients, then pairs
+// of pairs by z^2 and z^4): its chain of dependent operations is half as
+// long as Horner's, so that more of a loop's polynomials run at once. The
+// PUMA-560's batch FK + joint Jacobian took 0.96 of the time it took with
+// Horner's (SSE2), its batch FK 0.92-0.96 (SSE2, AVX2), with the same
+// accuracy (1 ulp from std::sin and std::cos over |x| < 100).
 template <class V>
 constexpr V sin_kernel(const V& r) noexcept {
   const V z = r * r;
-  return r + r * z *
-                 (-1.66666666666666324348e-01 +
-                  z * (8.33333333332248946124e-03 +
-                       z * (-1.98412698298579493134e-04 +
-                            z * (2.75573137070700676789e-06 +
-                                 z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const V z2 = z * z;
+  const V s12 = -1.66666666666666324348e-01 + z * 8.33333333332248946124e-03;
+  const V s34 = -1.98412698298579493134e-04 + z * 2.75573137070700676789e-06;
+  const V s56 = -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10;
+  return r + (r * z) * (s12 + z2 * s34 + (z2 * z2) * s56);
 }
 template <class V>
 constexpr V cos_kernel(const V& r) noexcept {
   const V z = r * r;
+  const V z2 = z * z;
+  const V c12 = 4.16666666666666019037e-02 + z * -1.38888888888741095749e-03;
+  const V c34 = 2.48015872894767294178e-05 + z * -2.75573143513906633035e-07;
+  const V c56 = 2.08757232129817482790e-09 + z * -1.13596475577881948265e-11;
   const V half_z = 0.5 * z;
   const V w = 1.0 - half_z;
-  return w + (((1.0 - w) - half_z) +
-              z * z *
-                  (4.16666666666666019037e-02 +
-                   z * (-1.38888888888741095749e-03 +
-                        z * (2.48015872894767294178e-05 +
-                             z * (-2.75573143513906633035e-07 +
-                                  z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))));
+  return w + (((1.0 - w) - half_z) + z2 * (c12 + z2 * c34 + (z2 * z2) * c56));
 }
 }  // namespace detail
 
@@ -231,27 +234,28 @@ constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
 }
 
 // The sines and cosines of a table of angles (the joint angles of a block of
-// poses, one row per joint): one loop over all of them, which the compiler
-// vectorises, and one copy of the polynomial for every batch function of a
-// header. It works on local copies, so that the compiler knows the tables
-// apart and vectorises without run-time overlap checks (GCC's -O2 does not
-// vectorise a loop that needs them).
+// poses, one row per joint), with one copy of the polynomial for every batch
+// function of a header. Doubles go by native vectors (detail::sincos_lanes_of)
+// straight from and to the tables: that needs no vectorisation, so no copies
+// (the PUMA-560's batch functions 0.96-0.99 of the time with them).
+// Otherwise one loop over all angles, which the compiler vectorises, on
+// local copies, so that it knows the tables apart and vectorises without
+// run-time overlap checks (GCC's -O2 does not vectorise a loop that needs
+// them).
 template <class T, int Rows, int Block>
 void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Block]) noexcept {
-  T angle[Rows][Block], sine[Rows][Block], cosine[Rows][Block];
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
 #if defined(KINSYNTH_SUPPORT_LANE_SINCOS)
   if constexpr (std::is_same_v<T, double> && Block % detail::sincos_lanes == 0) {
     for (int j = 0; j < Rows; ++j)
-      for (int k = 0; k < Block; k += detail::sincos_lanes)
-        detail::sincos_lanes_of(angle[j] + k, sine[j] + k, cosine[j] + k);
-  } else
-#endif
-  {
-    for (int j = 0; j < Rows; ++j)
-      for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
+      for (int k = 0; k < Block; k += detail::sincos_lanes) detail::sincos_lanes_of(x[j] + k, s[j] + k, c[j] + k);
+    return;
   }
+#endif
+  T angle[Rows][Block], sine[Rows][Block], cosine[Rows][Block];
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
+  for (int j = 0; j < Rows; ++j)
+    for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
   // Two loops, each with one stream of stores, which the compiler copies
   // with vector moves (one loop storing to both tables went element by
   // element: the tables might overlap).
@@ -304,13 +308,16 @@ namespace detail {
 // time: 4 vector loads, the 8 shuffles of a 4 x 4 transpose and 4 vector
 // stores, where element by element it takes 16 scalar loads and stores
 // (with AVX, the PUMA-560's joint Jacobian and rotation copied 2.4 times as
-// fast). With 2 doubles per vector the 2 x 2 transpose was no faster than
-// scalar moves at -O3 and slower at -O2, so doubles without AVX are copied
-// element by element.
+// fast). Where a native vector holds 2 doubles (SSE2), it goes 2 rows by 2
+// poses: 2 loads, 2 shuffles and 2 stores where element by element it takes
+// 4 of each (the PUMA-560's batch FK + joint Jacobian and measure_batch
+// 0.93-0.96 of the time element by element at -O2 and -O3; one program,
+// both versions interleaved).
 #if defined(__GNUC__) && defined(__has_builtin)
 #if __has_builtin(__builtin_shufflevector)
 #define KINSYNTH_SUPPORT_VECTOR_TRANSPOSE 1
 typedef double double_lanes __attribute__((vector_size(32)));
+typedef double double_pair __attribute__((vector_size(16)));
 typedef float float_lanes __attribute__((vector_size(16)));
 template <class T>
 struct Lanes;
@@ -363,6 +370,30 @@ int copy_full_block_transposed(const T (*out)[Block], const int (&rows)[N], T* f
   }
   return e;
 }
+
+// The same 2 rows by 2 poses, for doubles where a native vector holds 2.
+template <int Block, int N>
+int copy_full_block_transposed_pairs(const double (*out)[Block], const int (&rows)[N], double* first,
+                                     int elements) noexcept {
+  using V = double_pair;
+  static_assert(Block % 2 == 0, "a block is a whole number of pairs");
+  int e = 0;
+  for (; e + 2 <= N; e += 2) {
+    const double* row0 = out[rows[e]];
+    const double* row1 = out[rows[e + 1]];
+    for (int k = 0; k < Block; k += 2) {
+      double* pose = first + k * elements + e;  // pose k of the block, element e
+      V a, b;
+      __builtin_memcpy(&a, row0 + k, sizeof(V));
+      __builtin_memcpy(&b, row1 + k, sizeof(V));
+      const V even = __builtin_shufflevector(a, b, 0, 2);  // a0 b0
+      const V odd = __builtin_shufflevector(a, b, 1, 3);   // a1 b1
+      __builtin_memcpy(pose, &even, sizeof(V));
+      __builtin_memcpy(pose + elements, &odd, sizeof(V));
+    }
+  }
+  return e;
+}
 #endif
 #endif
 
@@ -399,7 +430,10 @@ void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N]
   int e = 0;
   if (poses == Block) {
 #if defined(KINSYNTH_SUPPORT_VECTOR_TRANSPOSE)
-    if constexpr (detail::Lanes<T>::native) e = detail::copy_full_block_transposed(out, rows, first, elements);
+    if constexpr (detail::Lanes<T>::native)
+      e = detail::copy_full_block_transposed(out, rows, first, elements);
+    else if constexpr (std::is_same_v<T, double>)
+      e = detail::copy_full_block_transposed_pairs(out, rows, first, elements);
 #endif
     for (; e + 4 <= N; e += 4) {
       const T* row0 = out[rows[e]];
