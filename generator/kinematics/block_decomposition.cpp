@@ -39,8 +39,40 @@ Eigen::Isometry3d compose_block(const BlockValues& v) {
   return t;
 }
 
+namespace {
+
+Eigen::Matrix3d xyz_rotation(double a, double b, double c) {
+  return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
+}
+
+// Rx(a) for the a that, with Ry(b) Rz(c) for the given c, gives r: the angle of
+// column 1 of r Rz(-c), as runtime::so3::xyz_angles takes it.
+double x_angle_given(const Eigen::Matrix3d& r, double c) {
+  const double sin_c = std::sin(c), cos_c = std::cos(c);
+  return std::atan2(r(2, 0) * sin_c + r(2, 1) * cos_c, r(1, 0) * sin_c + r(1, 1) * cos_c);
+}
+
+}  // namespace
+
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
-  const Eigen::Vector3d angles = runtime::so3::xyz_angles(r);
+  Eigen::Vector3d angles = runtime::so3::xyz_angles(r);
+  // Near Ry = +-90 deg, c comes from entries of size cos b, so their rounding
+  // (an ulp of 1) moves c by about eps / cos b, and a moves to compensate:
+  // a URDF's rpy="0 1.5708 0" behind a joint about -x came back as
+  // Rx(3.141592653556453) ... Rz(-3.33e-11). Where c is that close to a
+  // right angle (16 eps / cos b), it is the right angle, and a follows from
+  // it, if they give r as closely as the computed pair (+ 4 eps).
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double cos_b = std::hypot(r(0, 0), r(0, 1));
+  const double quarter_turn = std::numbers::pi / 2;
+  const double right_angle = std::round(angles[2] / quarter_turn) * quarter_turn;
+  if (right_angle != angles[2] && std::abs(angles[2] - right_angle) <= 16 * eps / std::max(cos_b, eps)) {
+    const double a = x_angle_given(r, right_angle);
+    const double error = (xyz_rotation(a, angles[1], right_angle) - r).cwiseAbs().maxCoeff();
+    const double computed_error = (xyz_rotation(angles[0], angles[1], angles[2]) - r).cwiseAbs().maxCoeff();
+    if (error <= computed_error + 4 * eps) angles = Eigen::Vector3d(a, angles[1], right_angle);
+  }
   return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
 }
 

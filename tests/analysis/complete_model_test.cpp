@@ -112,6 +112,41 @@ TEST_CASE("xyz angles reproduce rotations at and near Ry = +-90 deg") {
   CHECK(angles[2] == doctest::Approx(2.1).epsilon(1e-14));
 }
 
+TEST_CASE("xyz angles near Ry = +-90 deg: a right-angle c comes back as the right angle") {
+  // Rx(pi) Ry(-(pi - 1.5708)) is Rz(pi) Ry(1.5708) (Rz(pi) = Rx(pi) Ry(pi)),
+  // what a URDF's rpy="0 1.5708 0" becomes behind a joint about -x: cos b
+  // is 3.7e-6, so the entries that give c carry their rounding amplified
+  // 2.7e5 times. c is 0 and a is pi, to the ulp, not c = -3e-11.
+  constexpr double pi = std::numbers::pi;
+  const auto rotation = [](double a, double b, double c) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
+  };
+  const Eigen::Matrix3d flange =
+      Eigen::Matrix3d(Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(1.5708, Eigen::Vector3d::UnitY()));
+  const std::array<double, 3> angles = xyz_angles(flange);
+  CHECK(std::abs(angles[0]) == doctest::Approx(pi).epsilon(4e-16));
+  CHECK(angles[1] == doctest::Approx(-(pi - 1.5708)).epsilon(1e-15));
+  CHECK(angles[2] == 0.0);
+  CHECK((rotation(angles[0], angles[1], angles[2]) - flange).cwiseAbs().maxCoeff() < 4e-15);
+  // The same for c = +-pi/2 and pi, at several distances from the lock; a c
+  // that is no right angle keeps its value (to its conditioning there).
+  for (const double offset : {1e-3, 3.7e-6, 1e-7})
+    for (const double c : {pi / 2, -pi / 2, pi, 0.3}) {
+      CAPTURE(offset);
+      CAPTURE(c);
+      const Eigen::Matrix3d r = rotation(0.7, pi / 2 - offset, c);
+      const std::array<double, 3> back = xyz_angles(r);
+      CHECK((rotation(back[0], back[1], back[2]) - r).cwiseAbs().maxCoeff() < 4e-15);
+      if (c == 0.3)
+        CHECK(back[2] == doctest::Approx(0.3).epsilon(1e-14 / offset));
+      else
+        CHECK(std::abs(back[2]) == std::abs(c));
+      CHECK(back[0] == doctest::Approx(0.7).epsilon(1e-14 / offset));
+    }
+}
+
 TEST_CASE("block decomposition: closed-form cases, round trips; Ry = 90 deg refused by the Euler form, carried as a constant by the complete model") {
   constexpr double pi = std::numbers::pi;
   // Rx(90 deg) then Rz(-90 deg): the Stanford arm's second block, by hand.

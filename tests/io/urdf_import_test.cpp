@@ -219,3 +219,36 @@ TEST_CASE("a URDF's decimals read back as written, not with the ulps of the matr
   CHECK(std::vector<double>(constants.begin(), constants.end() - 1) == written);
   CHECK(std::abs(constants.back() - 1.5707963267948966) <= 2 * std::numeric_limits<double>::epsilon());
 }
+
+TEST_CASE("a right-angle flange behind a joint about -x reads back without the rounding of Euler angles near 90 deg") {
+  // The wrist of an industrial arm: a joint about -x (modelled as Rz(pi)
+  // Rx(q) Rz(-pi)), then a flange with rpy="0 1.5708 0". Folded, the
+  // flange's rotation is Rz(pi) Ry(1.5708) = Rx(pi) Ry(-(pi - 1.5708)),
+  // whose pitch is 3.7e-6 rad from 90 deg; its roll and yaw came back as
+  // 3.141592653556453 and -3.3e-11. Every constant rotation is now a right
+  // angle or that pitch, and the forward kinematics are the URDF's.
+  const std::string xml = R"(<?xml version="1.0"?>
+<robot name="wrist">
+  <link name="l5"/><link name="l6"/><link name="tool0"/>
+  <joint name="a6" type="revolute"><parent link="l5"/><child link="l6"/>
+    <origin xyz="0.215 0 0" rpy="0 0 0"/><axis xyz="-1 0 0"/>
+    <limit lower="-6" upper="6" effort="1" velocity="1"/></joint>
+  <joint name="flange" type="fixed"><parent link="l6"/><child link="tool0"/>
+    <origin xyz="0.12 0.03 0.05" rpy="0 1.5708 0"/></joint>
+</robot>)";
+  const UrdfChain chain = parse_urdf_chain(xml, "wrist.urdf");
+  const Model model = model_from_urdf_chain(chain);
+  constexpr double pi = 3.141592653589793;
+  for (const Factor& f : model.factors) {
+    if (f.kind != Factor::Kind::Constant || f.motion.motion != Motion::Rotation) continue;
+    CAPTURE(f.value);
+    const bool right_angle = std::abs(f.value) == pi;
+    const bool pitch = std::abs(f.value + (pi - 1.5708)) <= 4 * std::numeric_limits<double>::epsilon();
+    CHECK((right_angle || pitch));
+  }
+  for (const double q : {-2.5, 0.0, 0.4, 3.0}) {
+    const Eigen::Isometry3d expected = joint_transform(chain.joints[0], q) * joint_transform(chain.joints[1], 0.0);
+    const Eigen::Isometry3d got = forward_kinematics(model, Eigen::VectorXd::Constant(1, q), model.nominal_parameters());
+    CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-15);
+  }
+}
