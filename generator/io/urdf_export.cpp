@@ -1,7 +1,11 @@
 #include "io/urdf_export.hpp"
 
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <tinyxml.h>
@@ -22,14 +26,43 @@ std::string format_xyz(const Eigen::Vector3d& v) {
          format_number(tidy_computed(v.z()));
 }
 
-void set_origin(TiXmlElement& joint, const Eigen::Isometry3d& t) {
+// The whitespace-separated numbers of an attribute, as written.
+std::vector<std::string> attribute_words(const TiXmlElement* element, const char* name) {
+  std::vector<std::string> words;
+  const char* text = element ? element->Attribute(name) : nullptr;
+  if (!text) return words;
+  std::istringstream in(text);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
+// What the calibration leaves in place is written as the original wrote it.
+// A position-only rig does not see the flange's orientation, and many origins
+// keep their x or y; recomposed, those carry rounding (0.1200000000000001),
+// and an orientation with a pitch beyond 90 deg (rpy="0 1.5708 0") comes back
+// from the matrix by another triple of angles. A coordinate of the origin,
+// or the whole rotation, that the new transform gives to 1e-12 (m, or
+// matrix entry; the composition's rounding is about 1e-16, an estimate's
+// standard deviation 1e-9 or more) keeps the original's text.
+void set_origin(TiXmlElement& joint, const Eigen::Isometry3d& t, const Eigen::Isometry3d& original) {
+  constexpr double unchanged = 1e-12;
   TiXmlElement* origin = joint.FirstChildElement("origin");
   if (!origin) {
     TiXmlElement fresh("origin");
     origin = joint.InsertEndChild(fresh)->ToElement();
   }
-  origin->SetAttribute("xyz", format_xyz(t.translation()));
-  origin->SetAttribute("rpy", format_xyz(urdf_rpy(t.linear())));
+  std::vector<std::string> xyz_words = attribute_words(origin, "xyz");
+  if (!origin->Attribute("xyz")) xyz_words = {"0", "0", "0"};  // URDF's default
+  std::string xyz;
+  for (int k = 0; k < 3; ++k) {
+    const bool kept = xyz_words.size() == 3 && std::abs(t.translation()[k] - original.translation()[k]) <= unchanged;
+    xyz += (k == 0 ? "" : " ") +
+           (kept ? xyz_words[static_cast<std::size_t>(k)] : format_number(tidy_computed(t.translation()[k])));
+  }
+  origin->SetAttribute("xyz", xyz);
+  // An rpy left as it is, or absent (the identity), when the rotation is kept.
+  if ((t.linear() - original.linear()).cwiseAbs().maxCoeff() > unchanged)
+    origin->SetAttribute("rpy", format_xyz(urdf_rpy(t.linear())));
 }
 
 double difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -41,13 +74,31 @@ double difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 Eigen::Vector3d urdf_rpy(const Eigen::Matrix3d& r) {
   const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
   const double pitch = std::atan2(-r(2, 0), cos_pitch);
-  double roll = 0.0, yaw = 0.0;
-  if (cos_pitch > 1e-9) {
-    roll = std::atan2(r(2, 1), r(2, 2));
-    yaw = std::atan2(r(1, 0), r(0, 0));
-  } else {
-    // Gimbal lock: with roll = 0, column 1 of R is (-sin yaw, cos yaw, 0).
-    yaw = std::atan2(-r(0, 1), r(1, 1));
+  // The roll that, with this yaw, gives r: Rz(-yaw) r = Ry(pitch) Rx(roll),
+  // whose row 1 is (0, cos roll, -sin roll). Near pitch +-90 deg the yaw
+  // comes from entries of size cos(pitch) and carries their rounding
+  // amplified; a roll taken from the yaw makes up for it, where a roll from
+  // r's own small entries would not (1e-9 off at cos(pitch) = 1e-7).
+  const auto roll_given = [&](double yaw) {
+    const double s = std::sin(yaw), c = std::cos(yaw);
+    return std::atan2(s * r(0, 2) - c * r(1, 2), c * r(1, 1) - s * r(0, 1));
+  };
+  const auto rotation = [](double roll, double pitch_, double yaw) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  };
+  // At the lock itself only roll - yaw (or + yaw) is determined: yaw 0.
+  double yaw = cos_pitch > 4 * std::numeric_limits<double>::epsilon() ? std::atan2(r(1, 0), r(0, 0)) : 0.0;
+  double roll = roll_given(yaw);
+  // A yaw within that rounding of a right angle is the right angle, if it
+  // gives r as closely.
+  if (const std::optional<double> right_angle = nearby_right_angle(yaw, cos_pitch)) {
+    const double snapped_roll = roll_given(*right_angle);
+    if ((rotation(snapped_roll, pitch, *right_angle) - r).cwiseAbs().maxCoeff() <=
+        (rotation(roll, pitch, yaw) - r).cwiseAbs().maxCoeff() + 4 * std::numeric_limits<double>::epsilon()) {
+      roll = snapped_roll;
+      yaw = *right_angle;
+    }
   }
   const auto snap = [](double v) { return std::abs(v) < 1e-15 ? 0.0 : v; };
   return {snap(roll), snap(pitch), snap(yaw)};
@@ -111,7 +162,7 @@ std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& ch
     const char* name = e->Attribute("name");
     if (!name) continue;
     for (std::size_t k = 0; k < chain.joints.size(); ++k)
-      if (origins[k] && chain.joints[k].name == name) set_origin(*e, *origins[k]);
+      if (origins[k] && chain.joints[k].name == name) set_origin(*e, *origins[k], chain.joints[k].origin);
   }
   TiXmlPrinter printer;
   printer.SetIndent("  ");

@@ -55,23 +55,26 @@ double x_angle_given(const Eigen::Matrix3d& r, double c) {
 
 }  // namespace
 
+std::optional<double> nearby_right_angle(double angle, double cos_middle) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double quarter_turn = std::numbers::pi / 2;
+  const double right_angle = std::round(angle / quarter_turn) * quarter_turn;
+  if (right_angle == angle || std::abs(angle - right_angle) > 16 * eps / std::max(cos_middle, eps)) return std::nullopt;
+  return right_angle;
+}
+
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
   Eigen::Vector3d angles = runtime::so3::xyz_angles(r);
-  // Near Ry = +-90 deg, c comes from entries of size cos b, so their rounding
-  // (an ulp of 1) moves c by about eps / cos b, and a moves to compensate:
-  // a URDF's rpy="0 1.5708 0" behind a joint about -x came back as
-  // Rx(3.141592653556453) ... Rz(-3.33e-11). Where c is that close to a
-  // right angle (16 eps / cos b), it is the right angle, and a follows from
-  // it, if they give r as closely as the computed pair (+ 4 eps).
-  const double eps = std::numeric_limits<double>::epsilon();
-  const double cos_b = std::hypot(r(0, 0), r(0, 1));
-  const double quarter_turn = std::numbers::pi / 2;
-  const double right_angle = std::round(angles[2] / quarter_turn) * quarter_turn;
-  if (right_angle != angles[2] && std::abs(angles[2] - right_angle) <= 16 * eps / std::max(cos_b, eps)) {
-    const double a = x_angle_given(r, right_angle);
-    const double error = (xyz_rotation(a, angles[1], right_angle) - r).cwiseAbs().maxCoeff();
+  // A URDF's rpy="0 1.5708 0" behind a joint about -x came back as
+  // Rx(3.141592653556453) ... Rz(-3.33e-11): c is the right angle it is
+  // within rounding of, and a follows from it, if the pair gives r as
+  // closely as the computed one (+ 4 eps).
+  if (const std::optional<double> c = nearby_right_angle(angles[2], std::hypot(r(0, 0), r(0, 1)))) {
+    const double a = x_angle_given(r, *c);
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double error = (xyz_rotation(a, angles[1], *c) - r).cwiseAbs().maxCoeff();
     const double computed_error = (xyz_rotation(angles[0], angles[1], angles[2]) - r).cwiseAbs().maxCoeff();
-    if (error <= computed_error + 4 * eps) angles = Eigen::Vector3d(a, angles[1], right_angle);
+    if (error <= computed_error + 4 * eps) angles = Eigen::Vector3d(a, angles[1], *c);
   }
   return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -30,6 +31,13 @@ Eigen::Isometry3d compose_block(const BlockValues& v);
 // b = +-pi/2 (where only a + c or a - c is determined; at exact gimbal lock
 // c is 0). Values within 1e-15 of zero are exactly zero.
 std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r);
+
+// Near a middle angle of +-90 deg, the outer angles of an Euler decomposition
+// come from matrix entries of size cos(middle), so the entries' rounding (an
+// ulp of 1) moves them by about eps / cos(middle). The right angle (a
+// multiple of pi/2) within 16 eps / cos(middle) of `angle`, if there is one
+// and it is not `angle` itself: what the angle was before that rounding.
+std::optional<double> nearby_right_angle(double angle, double cos_middle);
 
 // How a block carries its nominal transform. Where the Euler angles are far
 // from their singularity (|Ry| <= 45 deg) the rotation parameters carry the

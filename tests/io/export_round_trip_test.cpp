@@ -143,3 +143,60 @@ TEST_CASE("a calibrated tool block needs a fixed joint after the last moving one
   CHECK_THROWS_WITH_AS((void)calibrated_urdf(original, whole, calibrated_from(model_from_urdf_chain(part), rng)),
                        doctest::Contains("but the model has (elbow_joint, wrist_1_joint, wrist_2_joint)"), UrdfError);
 }
+
+TEST_CASE("a calibrated URDF writes what the calibration left in place as the original wrote it") {
+  // A wrist joint about -x and a flange with rpy="0 1.5708 0": a pitch
+  // beyond 90 deg, which a decomposition of the matrix writes as (pi,
+  // pi - 1.5708, pi), near the lock where roll and yaw carry amplified
+  // rounding. The calibration moves the flange 1 mm along its z only
+  // (Tz1 of the complete model, in the frame after the joint, whose z is
+  // link_6's): x, y and the rpy keep their text, z is the new value.
+  const std::string original = R"(<?xml version="1.0"?>
+<robot name="wrist">
+  <link name="l5"/><link name="l6"/><link name="tool0"/>
+  <joint name="a6" type="revolute"><parent link="l5"/><child link="l6"/>
+    <origin xyz="0.215 0 0" rpy="0 0 0"/><axis xyz="-1 0 0"/>
+    <limit lower="-6" upper="6" effort="1" velocity="1"/></joint>
+  <joint name="flange" type="fixed"><parent link="l6"/><child link="tool0"/>
+    <origin xyz="0.12 0.03 0.05" rpy="0 1.5708 0"/></joint>
+</robot>)";
+  const UrdfChain chain = parse_urdf_chain(original, "wrist.urdf");
+  Model calibrated = complete_model(model_from_urdf_chain(chain));
+  calibrated.parameters[*calibrated.find_parameter("Tz1")].nominal += 1e-3;
+  const std::string urdf = calibrated_urdf(original, chain, calibrated);
+  INFO(urdf);
+  CHECK(urdf.find("xyz=\"0.12 0.03 0.051\" rpy=\"0 1.5708 0\"") != std::string::npos);
+  CHECK(urdf.find("xyz=\"0.215 0 0\" rpy=\"0 0 0\"") != std::string::npos);
+  std::mt19937 rng(31);
+  CHECK(largest_difference(calibrated, model_from_urdf_chain(parse_urdf_chain(urdf, "calibrated.urdf")), rng) < 1e-12);
+}
+
+TEST_CASE("URDF rpy near pitch 90 deg: a yaw within its rounding of a right angle is the right angle") {
+  constexpr double pi = 3.141592653589793;
+  const auto rpy_rotation = [](const Eigen::Vector3d& rpy) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+  };
+  // Ry(1.5708) has the principal angles (pi, pi - 1.5708, pi) (Rz(pi) Rx(pi)
+  // = Ry(pi)); cos(pitch) = 3.7e-6, so roll and yaw came back 3e-11 off pi.
+  const Eigen::Matrix3d flange(Eigen::AngleAxisd(1.5708, Eigen::Vector3d::UnitY()));
+  const Eigen::Vector3d rpy = urdf_rpy(flange);
+  CHECK(std::abs(rpy[0]) == pi);
+  CHECK(std::abs(rpy[2]) == pi);
+  CHECK(rpy[1] == doctest::Approx(pi - 1.5708).epsilon(1e-15));
+  CHECK((rpy_rotation(rpy) - flange).cwiseAbs().maxCoeff() < 4e-15);
+  for (const double offset : {1e-3, 3.7e-6, 1e-7})
+    for (const double yaw : {pi / 2, -pi / 2, 0.0, 0.3}) {
+      CAPTURE(offset);
+      CAPTURE(yaw);
+      const Eigen::Matrix3d r = rpy_rotation(Eigen::Vector3d(0.7, pi / 2 - offset, yaw));
+      const Eigen::Vector3d back = urdf_rpy(r);
+      CHECK((rpy_rotation(back) - r).cwiseAbs().maxCoeff() < 4e-15);
+      if (yaw == 0.3)
+        CHECK(back[2] == doctest::Approx(0.3).epsilon(1e-14 / offset));
+      else
+        CHECK(back[2] == yaw);
+      CHECK(back[0] == doctest::Approx(0.7).epsilon(1e-14 / offset));
+    }
+}
