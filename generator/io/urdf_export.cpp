@@ -1,5 +1,7 @@
 #include "io/urdf_export.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -44,25 +46,101 @@ std::vector<std::string> attribute_words(const TiXmlElement* element, const char
 // or the whole rotation, that the new transform gives to 1e-12 (m, or
 // matrix entry; the composition's rounding is about 1e-16, an estimate's
 // standard deviation 1e-9 or more) keeps the original's text.
-void set_origin(TiXmlElement& joint, const Eigen::Isometry3d& t, const Eigen::Isometry3d& original) {
-  constexpr double unchanged = 1e-12;
-  TiXmlElement* origin = joint.FirstChildElement("origin");
-  if (!origin) {
-    TiXmlElement fresh("origin");
-    origin = joint.InsertEndChild(fresh)->ToElement();
-  }
-  std::vector<std::string> xyz_words = attribute_words(origin, "xyz");
-  if (!origin->Attribute("xyz")) xyz_words = {"0", "0", "0"};  // URDF's default
+struct OriginText {
   std::string xyz;
+  std::optional<std::string> rpy;  // none: the original's rpy (or its absence) stands
+};
+
+OriginText origin_text(const TiXmlElement* origin, const Eigen::Isometry3d& t, const Eigen::Isometry3d& original) {
+  constexpr double unchanged = 1e-12;
+  std::vector<std::string> xyz_words = attribute_words(origin, "xyz");
+  if (!origin || !origin->Attribute("xyz")) xyz_words = {"0", "0", "0"};  // URDF's default
+  OriginText text;
   for (int k = 0; k < 3; ++k) {
     const bool kept = xyz_words.size() == 3 && std::abs(t.translation()[k] - original.translation()[k]) <= unchanged;
-    xyz += (k == 0 ? "" : " ") +
-           (kept ? xyz_words[static_cast<std::size_t>(k)] : format_number(tidy_computed(t.translation()[k])));
+    text.xyz += (k == 0 ? "" : " ") +
+                (kept ? xyz_words[static_cast<std::size_t>(k)] : format_number(tidy_computed(t.translation()[k])));
   }
-  origin->SetAttribute("xyz", xyz);
-  // An rpy left as it is, or absent (the identity), when the rotation is kept.
-  if ((t.linear() - original.linear()).cwiseAbs().maxCoeff() > unchanged)
-    origin->SetAttribute("rpy", format_xyz(urdf_rpy(t.linear())));
+  if ((t.linear() - original.linear()).cwiseAbs().maxCoeff() > unchanged) text.rpy = format_xyz(urdf_rpy(t.linear()));
+  return text;
+}
+
+// The original's text changes only where an origin does, so that a diff of
+// the two files shows the calibration and nothing else (an XML printer would
+// re-indent and re-quote the whole file). TinyXML gives each element's line
+// and column; parsed byte by byte (legacy encoding, tabs one column) the
+// column is the byte within the line.
+std::size_t byte_offset(const std::string& text, int row, int column) {
+  std::size_t i = 0;
+  for (int line = 1; line < row && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+    } else if (text[i] == '\r') {
+      ++line;
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    }
+  }
+  return i + static_cast<std::size_t>(column - 1);
+}
+
+struct Edit {
+  std::size_t at = 0, erase = 0;
+  std::string insert;
+};
+
+struct TagAttribute {
+  std::string name;
+  std::size_t value_begin = 0, value_end = 0;
+};
+
+// The attributes of the start tag at `at` (its '<'), and where the tag's
+// closing "/>" or ">" begins.
+std::vector<TagAttribute> tag_attributes(const std::string& text, std::size_t at, std::size_t& close) {
+  std::vector<TagAttribute> attributes;
+  std::size_t i = at + 1;
+  while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/' && text[i] != '>') ++i;
+  for (;;) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i >= text.size() || text[i] == '/' || text[i] == '>') break;
+    TagAttribute attribute;
+    while (i < text.size() && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i]))) attribute.name += text[i++];
+    while (i < text.size() && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '=')) ++i;
+    if (i >= text.size()) break;
+    const char quote = text[i];
+    attribute.value_begin = ++i;
+    while (i < text.size() && text[i] != quote) ++i;
+    attribute.value_end = i++;
+    attributes.push_back(attribute);
+  }
+  close = i;
+  return attributes;
+}
+
+// Edits that give the <origin> of `joint` (at `joint_at` in the text) the new text.
+void origin_edits(const std::string& text, const TiXmlElement& joint, std::size_t joint_at, const OriginText& origin,
+                  std::vector<Edit>& edits) {
+  const TiXmlElement* element = joint.FirstChildElement("origin");
+  if (!element) {
+    std::size_t close = 0;
+    (void)tag_attributes(text, joint_at, close);
+    std::string fresh = "<origin xyz=\"" + origin.xyz + "\"";
+    if (origin.rpy) fresh += " rpy=\"" + *origin.rpy + "\"";
+    edits.push_back({close + 1, 0, fresh + "/>"});
+    return;
+  }
+  const std::size_t at = byte_offset(text, element->Row(), element->Column());
+  std::size_t close = 0;
+  const std::vector<TagAttribute> attributes = tag_attributes(text, at, close);
+  const auto set = [&](const char* name, const std::string& value) {
+    for (const TagAttribute& a : attributes)
+      if (a.name == name) {
+        edits.push_back({a.value_begin, a.value_end - a.value_begin, value});
+        return;
+      }
+    edits.push_back({close, 0, fmt::format(" {}=\"{}\"", name, value)});
+  };
+  set("xyz", origin.xyz);
+  if (origin.rpy) set("rpy", *origin.rpy);
 }
 
 double difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -154,20 +232,36 @@ std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& ch
                                 chain.source, chain.tip, end_error, moving.back()->name));
 
   TiXmlDocument doc;
-  doc.Parse(original_xml.c_str());
+  doc.SetTabSize(1);
+  doc.Parse(original_xml.c_str(), nullptr, TIXML_ENCODING_LEGACY);
   if (doc.Error()) throw UrdfError(fmt::format("{}: XML error: {}", chain.source, doc.ErrorDesc()));
-  TiXmlElement* robot = doc.FirstChildElement("robot");
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw UrdfError(chain.source + ": no <robot> element");
-  for (TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+  std::vector<Edit> edits;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
     if (!name) continue;
-    for (std::size_t k = 0; k < chain.joints.size(); ++k)
-      if (origins[k] && chain.joints[k].name == name) set_origin(*e, *origins[k], chain.joints[k].origin);
+    for (std::size_t k = 0; k < chain.joints.size(); ++k) {
+      if (!origins[k] || chain.joints[k].name != name) continue;
+      const std::size_t joint_at = byte_offset(original_xml, e->Row(), e->Column());
+      if (original_xml.compare(joint_at, 6, "<joint") != 0)
+        throw UrdfError(fmt::format("{}: cannot find joint '{}' at line {}, column {} of the text", chain.source, name,
+                                    e->Row(), e->Column()));
+      origin_edits(original_xml, *e, joint_at, origin_text(e->FirstChildElement("origin"), *origins[k], chain.joints[k].origin),
+                   edits);
+    }
   }
-  TiXmlPrinter printer;
-  printer.SetIndent("  ");
-  doc.Accept(&printer);
-  return printer.Str();
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.at > b.at; });
+  std::string text = original_xml;
+  for (const Edit& edit : edits) text.replace(edit.at, edit.erase, edit.insert);
+
+  // The edited text must give the chain the new origins.
+  const UrdfChain written = parse_urdf_chain(text, chain.source, {chain.base, chain.tip});
+  for (std::size_t k = 0; k < chain.joints.size(); ++k)
+    if (origins[k] && difference(written.joints[k].origin, *origins[k]) > 1e-12)
+      throw UrdfError(fmt::format("{}: the written origin of joint '{}' does not read back ({:.3g} off)", chain.source,
+                                  chain.joints[k].name, difference(written.joints[k].origin, *origins[k])));
+  return text;
 }
 
 std::string model_urdf(const Model& model) {

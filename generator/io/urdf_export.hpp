@@ -13,7 +13,8 @@ namespace kinsynth {
 // The text of `original_xml` with the origins of the chain's joints replaced
 // so that the chain reproduces `calibrated` (whose joint variables are the
 // URDF joint names, as an import gives them). Everything else of the file
-// (links, geometry, inertia, other joints, transmissions, comments) is kept.
+// (links, geometry, inertia, other joints, transmissions, comments, and the
+// text's layout) is kept byte for byte.
 // Throws UrdfError when the model's joints do not match the chain's, or when
 // the model's end frame differs from the tip link and no fixed joint after the
 // last moving joint can carry the difference.

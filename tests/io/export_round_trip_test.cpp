@@ -200,3 +200,46 @@ TEST_CASE("URDF rpy near pitch 90 deg: a yaw within its rounding of a right angl
       CHECK(back[0] == doctest::Approx(0.7).epsilon(1e-14 / offset));
     }
 }
+
+TEST_CASE("a calibrated URDF changes the original's text only in the chain's origins") {
+  // Tabs, CRLF line ends, single quotes, a comment in UTF-8, elements on one
+  // line, a joint without <origin> and an <origin> without rpy: every line
+  // but those holding a changed origin stays byte for byte.
+  const std::string original =
+      "<?xml version='1.0' encoding='UTF-8'?>\r\n"
+      "<robot name='odd'>  <!-- Gelenk für die Prüfung -->\r\n"
+      "\t<link name='a'/><link name='b'/><link name='c'/><link name='d'/>\r\n"
+      "\t<joint name='j1' type='revolute'><parent link='a'/><child link='b'/>\r\n"
+      "\t\t<axis xyz='0 0 1'/><limit lower='-2' upper='2' effort='1' velocity='1'/></joint>\r\n"
+      "\t<joint name='j2' type='revolute'><parent link='b'/><child link='c'/><origin  xyz = '0.3 0 0'/><axis xyz='0 1 0'/>\r\n"
+      "\t\t<limit lower='-2' upper='2' effort='1' velocity='1'/></joint>\r\n"
+      "\t<joint name='tip' type='fixed'><parent link='c'/><child link='d'/>\r\n"
+      "\t\t<origin xyz='0.1 0 0.05' rpy='0 0 0'/></joint>\r\n"
+      "</robot>\r\n";
+  const UrdfChain chain = parse_urdf_chain(original, "odd.urdf");
+  std::mt19937 rng(37);
+  const Model calibrated = calibrated_from(model_from_urdf_chain(chain), rng);
+  const std::string urdf = calibrated_urdf(original, chain, calibrated);
+  CHECK(largest_difference(calibrated, model_from_urdf_chain(parse_urdf_chain(urdf, "calibrated.urdf")), rng) < 1e-12);
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> before = lines(original), after = lines(urdf);
+  REQUIRE(before.size() == after.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    CAPTURE(after[i]);
+    const bool origin_line = i == 3 || i == 5 || i == 8;  // j1 (no origin: one is added), j2, tip
+    if (origin_line)
+      CHECK(after[i] != before[i]);
+    else
+      CHECK(after[i] == before[i]);
+  }
+  // Around the new values the line is the original's: j1 gains an origin
+  // right after its start tag, j2 keeps its spacing and quotes and gains rpy.
+  CHECK(after[3].rfind("\t<joint name='j1' type='revolute'><origin xyz=\"", 0) == 0);
+  CHECK(after[5].find("<origin  xyz = '") != std::string::npos);
+  CHECK(after[5].find("' rpy=\"") != std::string::npos);
+}
