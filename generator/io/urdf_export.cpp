@@ -106,10 +106,16 @@ std::vector<TagAttribute> tag_attributes(const std::string& text, std::size_t at
     while (i < text.size() && text[i] != '=' && !std::isspace(static_cast<unsigned char>(text[i]))) attribute.name += text[i++];
     while (i < text.size() && (std::isspace(static_cast<unsigned char>(text[i])) || text[i] == '=')) ++i;
     if (i >= text.size()) break;
-    const char quote = text[i];
-    attribute.value_begin = ++i;
-    while (i < text.size() && text[i] != quote) ++i;
-    attribute.value_end = i++;
+    if (text[i] == '"' || text[i] == '\'') {
+      const char quote = text[i];
+      attribute.value_begin = ++i;
+      while (i < text.size() && text[i] != quote) ++i;
+      attribute.value_end = i++;
+    } else {  // TinyXML also reads an unquoted value, up to a space or the tag's end
+      attribute.value_begin = i;
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '/' && text[i] != '>') ++i;
+      attribute.value_end = i;
+    }
     attributes.push_back(attribute);
   }
   close = i;
