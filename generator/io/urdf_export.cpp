@@ -261,12 +261,16 @@ std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& ch
   std::string text = original_xml;
   for (const Edit& edit : edits) text.replace(edit.at, edit.erase, edit.insert);
 
-  // The edited text must give the chain the new origins.
+  // The edited text must give the chain the new origins (to 1e-12 of the
+  // origin's size: the decimals written carry 15 digits or more).
   const UrdfChain written = parse_urdf_chain(text, chain.source, {chain.base, chain.tip});
-  for (std::size_t k = 0; k < chain.joints.size(); ++k)
-    if (origins[k] && difference(written.joints[k].origin, *origins[k]) > 1e-12)
+  for (std::size_t k = 0; k < chain.joints.size(); ++k) {
+    if (!origins[k]) continue;
+    const double off = difference(written.joints[k].origin, *origins[k]);
+    if (!(off <= 1e-12 * (1.0 + origins[k]->translation().norm())))
       throw UrdfError(fmt::format("{}: the written origin of joint '{}' does not read back ({:.3g} off)", chain.source,
-                                  chain.joints[k].name, difference(written.joints[k].origin, *origins[k])));
+                                  chain.joints[k].name, off));
+  }
   return text;
 }
 

@@ -3,7 +3,10 @@
 // file, or it becomes a chain and a model; any model it makes has the URDF's
 // own kinematics: at joint values within the limits, the model's forward
 // kinematics equals the product of the joints' origins and motions, each
-// computed from the URDF's definition (a second method).
+// computed from the URDF's definition (a second method). The calibrated-URDF
+// export then writes the chain with every joint offset moved: it succeeds
+// and reads back (it checks that itself), or refuses with a UrdfError
+// naming the file.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "io/urdf_chain.hpp"
+#include "io/urdf_export.hpp"
 #include "kinematics/forward.hpp"
 
 namespace {
@@ -77,6 +81,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // rotations loses a few ulps each; a wrong axis or origin is off by O(1).
     if (!(difference <= 1e-9 * scale)) {
       std::fprintf(stderr, "model and URDF disagree by %g at trial %d\n", difference, trial);
+      std::abort();
+    }
+  }
+  kinsynth::Model calibrated = model;
+  for (kinsynth::Parameter& p : calibrated.parameters) p.nominal += 1e-3;
+  try {
+    (void)kinsynth::calibrated_urdf(xml, chain, calibrated);
+  } catch (const kinsynth::UrdfError& e) {
+    if (std::string(e.what()).find("fuzz.urdf") == std::string::npos) {
+      std::fprintf(stderr, "an export refusal that does not name the file: %s\n", e.what());
       std::abort();
     }
   }
