@@ -151,15 +151,7 @@ TEST_CASE("a calibrated URDF writes what the calibration left in place as the or
   // rounding. The calibration moves the flange 1 mm along its z only
   // (Tz1 of the complete model, in the frame after the joint, whose z is
   // link_6's): x, y and the rpy keep their text, z is the new value.
-  const std::string original = R"(<?xml version="1.0"?>
-<robot name="wrist">
-  <link name="l5"/><link name="l6"/><link name="tool0"/>
-  <joint name="a6" type="revolute"><parent link="l5"/><child link="l6"/>
-    <origin xyz="0.215 0 0" rpy="0 0 0"/><axis xyz="-1 0 0"/>
-    <limit lower="-6" upper="6" effort="1" velocity="1"/></joint>
-  <joint name="flange" type="fixed"><parent link="l6"/><child link="tool0"/>
-    <origin xyz="0.12 0.03 0.05" rpy="0 1.5708 0"/></joint>
-</robot>)";
+  const std::string original = read_text(kData + "wrist_flange.urdf");
   const UrdfChain chain = parse_urdf_chain(original, "wrist.urdf");
   Model calibrated = complete_model(model_from_urdf_chain(chain));
   calibrated.parameters[*calibrated.find_parameter("Tz1")].nominal += 1e-3;

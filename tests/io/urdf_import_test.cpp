@@ -227,16 +227,7 @@ TEST_CASE("a right-angle flange behind a joint about -x reads back without the r
   // whose pitch is 3.7e-6 rad from 90 deg; its roll and yaw came back as
   // 3.141592653556453 and -3.3e-11. Every constant rotation is now a right
   // angle or that pitch, and the forward kinematics are the URDF's.
-  const std::string xml = R"(<?xml version="1.0"?>
-<robot name="wrist">
-  <link name="l5"/><link name="l6"/><link name="tool0"/>
-  <joint name="a6" type="revolute"><parent link="l5"/><child link="l6"/>
-    <origin xyz="0.215 0 0" rpy="0 0 0"/><axis xyz="-1 0 0"/>
-    <limit lower="-6" upper="6" effort="1" velocity="1"/></joint>
-  <joint name="flange" type="fixed"><parent link="l6"/><child link="tool0"/>
-    <origin xyz="0.12 0.03 0.05" rpy="0 1.5708 0"/></joint>
-</robot>)";
-  const UrdfChain chain = parse_urdf_chain(xml, "wrist.urdf");
+  const UrdfChain chain = read_urdf_chain(kData + "wrist_flange.urdf");
   const Model model = model_from_urdf_chain(chain);
   constexpr double pi = 3.141592653589793;
   for (const Factor& f : model.factors) {
