@@ -26,6 +26,12 @@ double transform_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d&
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
 
+// Rx(a) Ry(b) Rz(c), the order of xyz_angles.
+Eigen::Matrix3d rotation(double a, double b, double c) {
+  return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
+}
+
 }  // namespace
 
 TEST_CASE("planar 2R: the paper's model (5) with 20 parameters and Tx1 = 0.25, Tx2 = 0.16") {
@@ -91,11 +97,6 @@ TEST_CASE("xyz angles reproduce rotations at and near Ry = +-90 deg") {
   // entries: two products of three rotations, each a few ulps, so 4e-15),
   // whichever split of a and c is returned.
   constexpr double pi = std::numbers::pi;
-  const auto rotation = [](double a, double b, double c) {
-    return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) *
-                           Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
-  };
   for (const double side : {1.0, -1.0})
     for (const double offset : {0.0, 1e-16, 1e-12, 1e-10, 5e-10, 1e-9, 2e-9, 1e-7, 1e-5})
       for (const auto& [a, c] : {std::pair{0.4, 2.1}, std::pair{-3.0, 0.0}, std::pair{0.0, -1.2}}) {
@@ -118,11 +119,6 @@ TEST_CASE("xyz angles near Ry = +-90 deg: a right-angle c comes back as the righ
   // is 3.7e-6, so the entries that give c carry their rounding amplified
   // 2.7e5 times. c is 0 and a is pi, to the ulp, not c = -3e-11.
   constexpr double pi = std::numbers::pi;
-  const auto rotation = [](double a, double b, double c) {
-    return Eigen::Matrix3d(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()) *
-                           Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitZ()));
-  };
   const Eigen::Matrix3d flange =
       Eigen::Matrix3d(Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(1.5708, Eigen::Vector3d::UnitY()));
   const std::array<double, 3> angles = xyz_angles(flange);
