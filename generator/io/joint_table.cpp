@@ -16,13 +16,25 @@ JointFrames joint_frames(const Model& model) {
   const Eigen::VectorXd params = model.nominal_parameters();
   out.before.resize(model.dof());
   out.after.resize(model.dof());
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  out.between.resize(model.dof());
+  out.through.resize(model.dof());
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity(), local = Eigen::Isometry3d::Identity();
   for (const Factor& f : model.factors) {
-    if (f.kind == Factor::Kind::Joint) out.before[f.index] = t;
-    t = t * elementary_transform(f.motion, factor_value(model, f, q, params));
-    if (f.kind == Factor::Kind::Joint) out.after[f.index] = t;
+    if (f.kind == Factor::Kind::Joint) {
+      out.before[f.index] = t;
+      out.between[f.index] = local;
+    }
+    const Eigen::Isometry3d factor = elementary_transform(f.motion, factor_value(model, f, q, params));
+    t = t * factor;
+    local = local * factor;
+    if (f.kind == Factor::Kind::Joint) {
+      out.after[f.index] = t;
+      out.through[f.index] = local;
+      local = Eigen::Isometry3d::Identity();
+    }
   }
   out.end = t;
+  out.tool = local;
   return out;
 }
 
@@ -30,21 +42,19 @@ JointTable joint_table(const Model& model) {
   const JointFrames frames = joint_frames(model);
   JointTable table;
   table.robot = model.name;
-  Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
     JointTableRow row;
     row.name = j.variable;
     row.type = j.type;
     row.axis = j.axis;
-    row.origin = previous.inverse() * frames.before[i];
+    row.origin = frames.between[i];
     row.offset = model.parameters[j.offset].nominal;
     row.lower = j.lower;
     row.upper = j.upper;
     table.joints.push_back(row);
-    previous = frames.after[i];
   }
-  table.tool = previous.inverse() * frames.end;
+  table.tool = frames.tool;
   table.tool_point = model.tool_point;
   return table;
 }
@@ -73,8 +83,12 @@ std::string yaml_string(const std::string& s) {
   return out + "\"";
 }
 
+// Origins and axes are computed from the model's transforms: written
+// without their last ulps of rounding (tidy_computed), "0.775" and 0, not
+// "0.7749999999999999" and "-1.1102230246251565e-16", as the URDF export.
 std::string yaml_vector(const Eigen::Vector3d& v) {
-  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+  return "[" + format_number(tidy_computed(v.x())) + ", " + format_number(tidy_computed(v.y())) + ", " +
+         format_number(tidy_computed(v.z())) + "]";
 }
 
 std::string yaml_origin(const Eigen::Isometry3d& t) {

@@ -202,16 +202,21 @@ std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& ch
                                 chain.source, chain.base, chain.tip, chain_names, model_names));
 
   const JointFrames frames = joint_frames(calibrated);
-  // New origins, per chain joint (nullptr-free: identity for untouched ones).
+  // New origins, per chain joint (none for the joints they leave as they are).
+  // Each is taken from the model's own factors since the previous moving
+  // joint (JointFrames::through and ::tool), not from frames in the base's
+  // coordinates, whose rounding grows with the distance from the base.
   std::vector<std::optional<Eigen::Isometry3d>> origins(chain.joints.size());
-  Eigen::Isometry3d link = Eigen::Isometry3d::Identity();  // calibrated frame of the current parent link
+  // The current parent link's frame in the model's frame after the previous
+  // moving joint (at the base: in the base frame).
+  Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
   std::size_t next = 0;
   for (std::size_t k = 0; k < chain.joints.size(); ++k) {
     const UrdfJoint& j = chain.joints[k];
     if (!j.moves()) {
       if (k + 1 == chain.joints.size() && next == moving.size()) {
-        origins[k] = link.inverse() * frames.end;  // the last fixed joint carries the tool block
-        link = frames.end;
+        origins[k] = link.inverse() * frames.tool;  // the last fixed joint carries the tool block
+        link = frames.tool;
       } else {
         link = link * j.origin;
       }
@@ -225,12 +230,11 @@ std::string calibrated_urdf(const std::string& original_xml, const UrdfChain& ch
                                   "imported from this URDF",
                                   chain.source, j.name, calibrated.joints[next].type == JointType::Prismatic ? "along" : "about",
                                   axis_letter(calibrated.joints[next].axis), format_xyz(j.axis)));
-    const Eigen::Isometry3d child = frames.after[next] * alignment;
-    origins[k] = link.inverse() * child;
-    link = child;
+    origins[k] = link.inverse() * frames.through[next] * alignment;
+    link = alignment;
     ++next;
   }
-  const double end_error = difference(link, frames.end);
+  const double end_error = difference(link, frames.tool);
   if (end_error > 1e-12)
     throw UrdfError(fmt::format("{}: the calibrated model's end frame differs from link '{}' by {:.3g} (its tool "
                                 "block), and no fixed joint after '{}' can carry it; give the URDF a fixed tool frame "
@@ -278,11 +282,10 @@ std::string model_urdf(const Model& model) {
   const JointFrames frames = joint_frames(model);
   std::string out = "<?xml version=\"1.0\"?>\n";
   out += fmt::format("<robot name=\"{}\">\n  <link name=\"base_link\"/>\n", model.name.empty() ? "robot" : model.name);
-  Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
   std::string parent = "base_link";
   for (std::size_t i = 0; i < model.dof(); ++i) {
     const Joint& j = model.joints[i];
-    const Eigen::Isometry3d origin = link.inverse() * frames.after[i];
+    const Eigen::Isometry3d& origin = frames.through[i];  // link i is the model's frame after joint i
     const std::string child = "link" + std::to_string(i + 1);
     const Eigen::Vector3d axis = Eigen::Vector3d::Unit(static_cast<int>(j.axis));
     out += fmt::format("  <link name=\"{}\"/>\n", child);
@@ -294,10 +297,9 @@ std::string model_urdf(const Model& model) {
     out += fmt::format("    <axis xyz=\"{}\"/>\n", format_xyz(axis));
     out += fmt::format("    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>\n  </joint>\n",
                        format_number(j.lower), format_number(j.upper));
-    link = frames.after[i];
     parent = child;
   }
-  const Eigen::Isometry3d tool = link.inverse() * frames.end;
+  const Eigen::Isometry3d& tool = frames.tool;
   out += "  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\">\n";
   out += fmt::format("    <parent link=\"{}\"/>\n    <child link=\"tip\"/>\n", parent);
   out += fmt::format("    <origin xyz=\"{}\" rpy=\"{}\"/>\n  </joint>\n</robot>\n", format_xyz(tool.translation()),

@@ -235,3 +235,23 @@ TEST_CASE("a calibrated URDF changes the original's text only in the chain's ori
   CHECK(after[5].find("<origin  xyz = '") != std::string::npos);
   CHECK(after[5].find("' rpy=\"") != std::string::npos);
 }
+
+TEST_CASE("per-joint origins far from the base come out as the model's own factors, without the reach's rounding") {
+  // A wrist 3 m from the base with a flange of plain translations: composed
+  // factor by factor, -0.12 + 0 and -0.03 + 0 are exact, where taking the
+  // flange as (frame after the last joint)^-1 (end frame) gave
+  // -0.1200000000000001 (about 1e-16 per metre of reach).
+  const Model model = parse_model(
+      "robot reach\n"
+      "chain Tx(2.5) Ty(1.7) Rz(0.3) Rz(q1) Tx(1.15) Rx(0.2) Rz(3.141592653589793) Rx(q2) Tx(-0.12) Ty(-0.03) Tz(0.05)\n",
+      "reach.kin");
+  const JointTable table = joint_table(model);
+  REQUIRE(table.joints.size() == 2);
+  CHECK(table.tool.translation() == Eigen::Vector3d(-0.12, -0.03, 0.05));
+  CHECK(table.tool.linear() == Eigen::Matrix3d::Identity());
+  CHECK(table.joints[1].origin.translation() == Eigen::Vector3d(1.15, 0, 0));
+  CHECK(joint_table_yaml(model).find("tool: {xyz: [-0.12, -0.03, 0.05], rpy: [0, 0, 0]}") != std::string::npos);
+  CHECK(model_urdf(model).find("<origin xyz=\"-0.12 -0.03 0.05\" rpy=\"0 0 0\"/>") != std::string::npos);
+  std::mt19937 rng(41);
+  CHECK(largest_difference(model, model_from_joint_table(table), rng) < 1e-12);
+}
