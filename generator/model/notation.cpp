@@ -17,6 +17,9 @@ std::string constant_label(const Factor& f) { return elementary_name(f.motion) +
 }  // namespace
 
 std::string format_number(double v) {
+  // A negative zero (a product such as -1 * 0) is written as 0: its sign
+  // means nothing for a length or an angle, and "-0" reads as a deviation.
+  if (v == 0.0) v = 0.0;
   // 32 characters hold the longest shortest form, -2.2250738585072014e-308.
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);

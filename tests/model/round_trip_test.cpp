@@ -76,6 +76,9 @@ TEST_CASE("format_number writes the shortest text that reads back exactly") {
     CHECK(tokens[0].number == v);
   }
   CHECK(format_number(0.4318) == "0.4318");
+  // A negative zero, as -1 * 0 gives it (an exported DH table's Rx0 = -0).
+  CHECK(format_number(-0.0) == "0");
+  CHECK(format_number(-1.0 * 0.0) == "0");
 }
 
 }  // namespace
