@@ -76,6 +76,15 @@ std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
     const double computed_error = (xyz_rotation(angles[0], angles[1], angles[2]) - r).cwiseAbs().maxCoeff();
     if (error <= computed_error + 4 * eps) angles = Eigen::Vector3d(a, angles[1], *c);
   }
+  // Pi written with 14 or 15 digits, as URDF writers and xacro write it
+  // (3.14159265358979 is pi - 3.2e-15), means pi: an angle within 1e-14 of a
+  // multiple of pi/2 is that multiple. Otherwise a mount written with rpy="3.14159265358979 0 0" above a
+  // joint about -z leaves Rx(-3.4e-15) in the model.
+  for (double& angle : angles) {
+    const double quarter_turn = std::numbers::pi / 2;
+    const double right_angle = std::round(angle / quarter_turn) * quarter_turn;
+    if (std::abs(angle - right_angle) <= 1e-14) angle = right_angle;
+  }
   return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
 }
 

@@ -243,3 +243,35 @@ TEST_CASE("a right-angle flange behind a joint about -x reads back without the r
     CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-15);
   }
 }
+
+TEST_CASE("pi written with 15 digits is pi: no rotation of 3e-15 rad is left in the model") {
+  // xacro and URDF writers print pi as 3.14159265358979 (pi - 3.2e-15). A
+  // mount turned by it above a joint about -z (modelled by a flip Rx(pi))
+  // left Rx(-3.35e-15) in the chain, and Rx(-1.5707963267948928) for a
+  // 15-digit pi/2.
+  const std::string xml = R"(<?xml version="1.0"?>
+<robot name="mount">
+  <link name="base"/><link name="l1"/><link name="l2"/>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.1535" rpy="3.14159265358979 0 0"/><axis xyz="0 0 -1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0 0 -0.1185" rpy="-1.5707963267949 0 3.14159265358979"/><axis xyz="0 0 1"/>
+    <limit lower="0.82" upper="5.46" effort="1" velocity="1"/></joint>
+</robot>)";
+  const UrdfChain chain = parse_urdf_chain(xml, "mount.urdf");
+  const Model model = model_from_urdf_chain(chain);
+  constexpr double quarter_turn = 1.5707963267948966;
+  for (const Factor& f : model.factors) {
+    if (f.kind != Factor::Kind::Constant || f.motion.motion != Motion::Rotation) continue;
+    CAPTURE(f.value);
+    CHECK(f.value / quarter_turn == std::round(f.value / quarter_turn));  // an exact multiple of pi/2
+  }
+  // The model moves as the URDF does, to the 3e-15 rad by which the file's
+  // pi differs from pi (times lengths below 1 m).
+  for (const double q1 : {-2.0, 0.5})
+    for (const double q2 : {1.0, 4.0}) {
+      const Eigen::Isometry3d expected = joint_transform(chain.joints[0], q1) * joint_transform(chain.joints[1], q2);
+      const Eigen::Isometry3d got = forward_kinematics(model, Eigen::Vector2d(q1, q2), model.nominal_parameters());
+      CHECK((got.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 2e-14);
+    }
+}
