@@ -53,12 +53,17 @@ double x_angle_given(const Eigen::Matrix3d& r, double c) {
   return std::atan2(r(2, 0) * sin_c + r(2, 1) * cos_c, r(1, 0) * sin_c + r(1, 1) * cos_c);
 }
 
+// The multiple of pi/2 nearest to `angle`.
+double nearest_right_angle(double angle) {
+  constexpr double quarter_turn = std::numbers::pi / 2;
+  return std::round(angle / quarter_turn) * quarter_turn;
+}
+
 }  // namespace
 
 std::optional<double> nearby_right_angle(double angle, double cos_middle) {
   const double eps = std::numeric_limits<double>::epsilon();
-  const double quarter_turn = std::numbers::pi / 2;
-  const double right_angle = std::round(angle / quarter_turn) * quarter_turn;
+  const double right_angle = nearest_right_angle(angle);
   if (right_angle == angle || std::abs(angle - right_angle) > 16 * eps / std::max(cos_middle, eps)) return std::nullopt;
   return right_angle;
 }
@@ -76,15 +81,12 @@ std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
     const double computed_error = (xyz_rotation(angles[0], angles[1], angles[2]) - r).cwiseAbs().maxCoeff();
     if (error <= computed_error + 4 * eps) angles = Eigen::Vector3d(a, angles[1], *c);
   }
-  // Pi written with 14 or 15 digits, as URDF writers and xacro write it
-  // (3.14159265358979 is pi - 3.2e-15), means pi: an angle within 1e-14 of a
-  // multiple of pi/2 is that multiple. Otherwise a mount written with rpy="3.14159265358979 0 0" above a
-  // joint about -z leaves Rx(-3.4e-15) in the model.
-  for (double& angle : angles) {
-    const double quarter_turn = std::numbers::pi / 2;
-    const double right_angle = std::round(angle / quarter_turn) * quarter_turn;
-    if (std::abs(angle - right_angle) <= 1e-14) angle = right_angle;
-  }
+  // Pi written with 14 or 15 digits, as xacro and URDF writers print it
+  // (3.14159265358979 is pi - 3.2e-15), means pi: an angle within 1e-14 of
+  // a multiple of pi/2 is that multiple. Otherwise a mount with
+  // rpy="3.14159265358979 0 0" above a joint about -z leaves Rx(-3.35e-15).
+  for (double& angle : angles)
+    if (std::abs(angle - nearest_right_angle(angle)) <= 1e-14) angle = nearest_right_angle(angle);
   return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
 }
 
