@@ -28,17 +28,27 @@ void write_identify_report(const std::string& dir, const std::string& title, con
     r.heading("Warnings");
     for (const std::string& w : result.warnings) r.paragraph(w);
   }
-  ReportTable t{{"parameter", "nominal", "estimate", "change", "std dev", "unit"}, {}};
+  // Values in mm or deg, as the text output gives them (a nominal angle of pi
+  // reads -180 deg, not -3141.59 mrad); changes and standard deviations in mm
+  // or mrad, as the figure plots them (lengths and angles of one size for an
+  // arm of a metre).
+  ReportTable t{{"parameter", "nominal", "estimate", "change", "std dev"}, {}};
   std::string bars;
   for (std::size_t c = 0; c < s.estimated.size(); ++c) {
     const Parameter& p = model.parameters[s.estimated[c]];
     const bool length = p.motion.motion == Motion::Translation;
-    const double scale = length ? 1e3 : 1e3;  // mm or mrad
+    const double value_scale = length ? 1e3 : 180.0 / std::numbers::pi;
+    const char* value_unit = length ? " mm" : " deg";
+    const double change_scale = 1e3;
+    const char* change_unit = length ? " mm" : " mrad";
     const double est = s.parameters[static_cast<Eigen::Index>(s.estimated[c])];
     const double sd = std::sqrt(cov(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(c)));
-    t.rows.push_back({p.name, report_number(p.nominal * scale), report_number(est * scale),
-                      report_number((est - p.nominal) * scale), report_number(sd * scale), length ? "mm" : "mrad"});
-    bars += fmt::format("{} {} {} {}\n", c, p.name, report_number((est - p.nominal) * scale), report_number(2 * sd * scale));
+    t.rows.push_back({p.name, report_number(p.nominal * value_scale) + value_unit,
+                      report_number(est * value_scale) + value_unit,
+                      report_number((est - p.nominal) * change_scale) + change_unit,
+                      report_number(sd * change_scale) + change_unit});
+    bars += fmt::format("{} {} {} {}\n", c, p.name, report_number((est - p.nominal) * change_scale),
+                        report_number(2 * sd * change_scale));
   }
   r.heading("Estimates");
   r.table(t);
