@@ -21,6 +21,10 @@ grep -q "within \[-60, 60\] deg (--range)" fig1_report/index.html
 "$kinsynth" synthesize scara --measure position > reduced.kin
 "$kinsynth" simulate reduced.kin --configurations 60 --out data.csv > /dev/null
 "$kinsynth" identify reduced.kin --data data.csv --out calibrated.kin --report identify_report > identify.txt
+# Estimates of angles in deg as the text gives them, their changes in mrad
+# as the figure plots them; lengths in mm throughout.
+grep -q "<td>[^<]* deg</td><td>[^<]* deg</td><td>[^<]* mrad</td><td>[^<]* mrad</td>" identify_report/index.html
+grep -q "<td>[^<]* mm</td><td>[^<]* mm</td><td>[^<]* mm</td><td>[^<]* mm</td>" identify_report/index.html
 "$kinsynth" simulate reduced.kin --configurations 30 --seed 2 --out check.csv > /dev/null
 # Pose data with an orientation sigma far above the simulated noise (0.05 deg
 # against 0.003 deg): the report states the fit's warning about the weights,
