@@ -96,6 +96,33 @@ std::string validation_text(const ValidationRecord& v) {
   return v.data + ": " + validation_report({{"nominal", v.nominal}, {"calibrated", v.calibrated}}, false);
 }
 
+// Held-out positions that the calibrated model misses by far more than the
+// fit's noise: bad measurements are held out as well as fitted, and a few of
+// them make the held-out mean and RMS theirs. Standardised as the fit's t
+// (the RMS over the 3 coordinates of the error, over sigma), named by their
+// number in the file, with the RMS of the others.
+std::string held_out_outliers_text(const ModelValidation& calibrated, double sigma, double k) {
+  std::vector<std::size_t> beyond;
+  std::vector<double> others;
+  for (std::size_t i = 0; i < calibrated.position_error.size(); ++i) {
+    if (calibrated.position_error[i] / std::sqrt(3.0) > k * sigma)
+      beyond.push_back(i);
+    else
+      others.push_back(calibrated.position_error[i]);
+  }
+  if (beyond.empty() || !(sigma > 0)) return {};
+  std::sort(beyond.begin(), beyond.end(),
+            [&](std::size_t a, std::size_t b) { return calibrated.position_error[a] > calibrated.position_error[b]; });
+  std::string text = fmt::format("  held-out poses beyond {:g} sigma of the fit (sigma {:.4g} mm per coordinate), "
+                                 "likely bad measurements:",
+                                 k, sigma * 1e3);
+  for (const std::size_t i : beyond)
+    text += fmt::format(" pose {} ({:.4g} mm)", calibrated.pose_numbers[i], calibrated.position_error[i] * 1e3);
+  if (!others.empty())
+    text += fmt::format("; the other {}: RMS {:.4g} mm", others.size(), error_statistics(others).rms * 1e3);
+  return text + "\n";
+}
+
 void run(const IdentifyOptions& o) {
   if (o.max_iterations < 0) throw CommandError("--max-iterations: must not be negative");
   const Model model = load_model_argument(o.model);
@@ -166,7 +193,10 @@ void run(const IdentifyOptions& o) {
     }
     std::cout << diagnostics_text(r) << residuals_text(residuals, observed);
     for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
-    for (const ValidationRecord& v : validations) std::cout << validation_text(v);
+    for (const ValidationRecord& v : validations) {
+      std::cout << validation_text(v);
+      if (observed == Measurement::Position) std::cout << held_out_outliers_text(v.calibrated, residuals.sigma, o.outlier_k);
+    }
   }
   if (!o.report.empty() && s.covariance.size() > 0)
     write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r, fit_data,

@@ -351,7 +351,8 @@ commands:
       - name: --holdout
         help: >-
           fit to all but this fraction of the poses (spread evenly over the file) and report the errors on the
-          held-out ones
+          held-out ones (poses keep their numbers in the file; held-out positions beyond --outlier-k sigma of the
+          fit are named)
       - name: --max-iterations
         integers: [1, 10000]
         help: Levenberg-Marquardt iteration limit, 1 to 10000 (default 100)
@@ -380,7 +381,8 @@ commands:
       - name: --measure
         help: >-
           position, pose (default: what the file holds), or relative-position / relative-pose (the measuring
-          frame's placement is fitted to the data first, the robot held fixed)
+          frame's placement is fitted to the data first, the robot held fixed, with a Huber loss so that a few
+          bad measurements do not pull it)
       - use: data-format
       - name: --nominal
         help: also report this model (e.g. the nominal one) for comparison

@@ -15,6 +15,10 @@
 
 namespace kinsynth {
 
+long pose_number(const Observations& obs, Eigen::Index i) {
+  return obs.pose_numbers.empty() ? static_cast<long>(i) + 1 : obs.pose_numbers[static_cast<std::size_t>(i)];
+}
+
 Eigen::VectorXd coordinate_weights(const Observations& obs, Eigen::Index i, Eigen::Index rows) {
   Eigen::VectorXd s = Eigen::VectorXd::Ones(rows);
   if (obs.coordinate_scale.size() == rows) s = obs.coordinate_scale;

@@ -32,7 +32,14 @@ struct Observations {
   // m, positive, or empty: sigma_ref / sigma_ik from a file's per-row
   // sigma columns.
   Eigen::MatrixXd measurement_scale;
+  // Per measurement, its number in the file it came from (1-based), so that
+  // a subset (identify --holdout) names its poses as the file does; empty
+  // means 1 .. m.
+  std::vector<long> pose_numbers;
 };
+
+// The file's number of measurement i of `obs` (1-based).
+long pose_number(const Observations& obs, Eigen::Index i);
 
 // sqrt(weights[i]) * coordinate_scale * measurement_scale.col(i): what the
 // solver multiplies coordinate k of measurement i's residual (and Jacobian

@@ -55,6 +55,7 @@ ResidualReport residual_report(const Model& model, Measurement m, const Observat
   r.outlier_k = outlier_k;
   r.before = standardized_residuals(model, m, obs, start, runtime::RobustLoss{}, r.sigma);
   r.after = standardized_residuals(model, m, obs, fit.parameters, fit.loss, r.sigma);
+  for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) r.pose_numbers.push_back(pose_number(obs, i));
   std::vector<long> order(r.after.size());
   std::iota(order.begin(), order.end(), 0L);
   // NaN (no leverage at a rank-deficient estimate) sorts last.

@@ -41,6 +41,7 @@ struct ResidualReport {
   double sigma = 0;  // the noise level both are standardised by (the fit's residual sigma)
   double outlier_k = 3;
   std::vector<MeasurementResidual> before, after;  // at the starting and at the estimated parameters
+  std::vector<long> pose_numbers;                  // per measurement, its number in the file (Observations::pose_numbers)
   std::vector<long> outliers;                      // 0-based, after calibration t_i > outlier_k, largest first
   std::vector<long> largest;                       // 0-based, the (up to) five largest t_i after calibration
   // The fit's residuals are rounding (at_rounding_level): t then compares

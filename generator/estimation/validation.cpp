@@ -40,6 +40,7 @@ Observations select_observations(const Observations& obs, const std::vector<Eige
     for (std::size_t k = 0; k < columns.size(); ++k) out.weights[static_cast<Eigen::Index>(k)] = obs.weights[columns[k]];
   }
   out.coordinate_scale = obs.coordinate_scale;
+  for (const Eigen::Index c : columns) out.pose_numbers.push_back(pose_number(obs, c));
   if (obs.measurement_scale.size() != 0) {
     out.measurement_scale.resize(obs.measurement_scale.rows(), static_cast<Eigen::Index>(columns.size()));
     for (std::size_t k = 0; k < columns.size(); ++k)
@@ -59,16 +60,24 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
   Eigen::VectorXd params = robot.nominal_parameters();
   if (is_relative(kind)) {
     // Only the placement is fitted: the robot is what is being validated.
+    // With a Huber loss, as `identify --loss huber` fits (its scale from the
+    // residuals' MAD): a few bad measurements among the validation data would
+    // otherwise pull the placement and spread their error over every good
+    // pose (3 bad points of 12 made the good ones 0.6-0.9 mm off, not 0.05).
     Model fixed = robot;
     for (Parameter& p : fixed.parameters) p.fixed = true;
-    predicting = with_measuring_frame(fixed, register_measuring_frame(robot, obs));
-    const EstimationSummary fit = estimate_parameters(predicting, observed_quantity(kind), obs);
-    if (!fit.converged) throw InputError("the measuring frame's placement could not be fitted: " + fit.message);
-    params = fit.parameters;
+    CalibrationOptions options;
+    options.solver.loss.kind = runtime::LossKind::Huber;
+    const CalibrationResult fit = calibrate(fixed, kind, obs, options);
+    if (!fit.estimation.converged)
+      throw InputError("the measuring frame's placement could not be fitted: " + fit.estimation.message);
+    predicting = fit.fitted;
+    params = fit.estimation.parameters;
     v.placement = placement_of(predicting, params);
   }
   for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
     const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
+    v.pose_numbers.push_back(pose_number(obs, i));
     v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
     if (v.has_orientation) {
       const Eigen::Matrix3d measured = runtime::so3::exp(obs.measured.col(i).tail<3>());

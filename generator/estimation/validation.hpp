@@ -30,6 +30,7 @@ struct ModelValidation {
   ErrorStatistics position, orientation;
   bool has_orientation = false;
   std::optional<BlockValues> placement;   // relative rigs: the fitted placement
+  std::vector<long> pose_numbers;         // per pose, its number in the file (Observations::pose_numbers)
 };
 
 ErrorStatistics error_statistics(const std::vector<double>& errors);

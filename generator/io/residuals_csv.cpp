@@ -35,7 +35,7 @@ std::string format_residuals_csv(const Model& robot, Measurement m, const Observ
   out += ", outlier\n";
   for (std::size_t i = 0; i < report.after.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    out += std::to_string(i + 1);
+    out += std::to_string(pose_number(obs, c));
     for (Eigen::Index j = 0; j < obs.configurations.rows(); ++j) out += ", " + format_number(obs.configurations(j, c));
     out += ", " + format_number(report.after[i].weight);
     append_phase(out, report.before[i]);

@@ -63,12 +63,12 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
   j.key("outlier_k").value(residuals.outlier_k);
   j.key("rounding_level").value(residuals.rounding_level);
   j.key("outliers").begin_array();
-  for (long i : residuals.outliers) j.value(i + 1);
+  for (long i : residuals.outliers) j.value(residuals.pose_numbers[static_cast<std::size_t>(i)]);
   j.end_array();
   j.key("poses").begin_array();
   for (std::size_t i = 0; i < residuals.after.size(); ++i) {
     j.begin_object();
-    j.key("pose").value(static_cast<long>(i + 1));
+    j.key("pose").value(residuals.pose_numbers[i]);
     j.key("norm_before").value(residuals.before[i].norm);
     j.key("t_before").value(residuals.before[i].standardized_rms);
     j.key("norm_after").value(residuals.after[i].norm);

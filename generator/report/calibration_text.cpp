@@ -58,7 +58,8 @@ std::string residuals_text(const ResidualReport& report, Measurement m) {
       magnitude(report.sigma, m));
   for (long i : report.largest) {
     const MeasurementResidual& a = report.after[static_cast<std::size_t>(i)];
-    text += fmt::format(" pose {} t = {:.3g} (|r| {})", i + 1, a.standardized_rms, magnitude(a.norm, m));
+    text += fmt::format(" pose {} t = {:.3g} (|r| {})", report.pose_numbers[static_cast<std::size_t>(i)],
+                        a.standardized_rms, magnitude(a.norm, m));
     if (i != report.largest.back()) text += ",";
   }
   text += "\n";
@@ -69,7 +70,7 @@ std::string residuals_text(const ResidualReport& report, Measurement m) {
   } else {
     text += fmt::format("  outliers beyond {:g} sigma ({} of {}):", report.outlier_k, report.outliers.size(),
                         report.after.size());
-    for (long i : report.outliers) text += fmt::format(" pose {}", i + 1);
+    for (long i : report.outliers) text += fmt::format(" pose {}", report.pose_numbers[static_cast<std::size_t>(i)]);
     text += "\n";
   }
   return text;

@@ -3,6 +3,7 @@
 // noise, and for the robust cases one measurement off by 5 mm.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -207,4 +208,37 @@ TEST_CASE("noise-free data: a robust loss is not fitted to rounding, and no pose
   const Observations noisy =
       simulate_observations(ur5(), Measurement::Position, random_configurations(ur5(), 80, rng), truth, noise, rng);
   CHECK_FALSE(fit(noisy, LossKind::Huber).rounding_level);
+}
+
+TEST_CASE("a relative validation fits the placement robustly: bad points do not move the good poses' errors") {
+  // The true UR5 measured by a tracker at an unknown place: 30 positions,
+  // 3 of them off by 5 mm. The good poses' errors are the noise (their RMS
+  // over 3 coordinates below 4 sigma); a least-squares placement would shift
+  // by about 5 mm x 3/30 and spread that over all of them.
+  std::mt19937_64 rng(61);
+  Model truth = ur5();
+  const Eigen::VectorXd true_parameters = perturbed_parameters(ur5(), 1e-3, 1e-3, rng);
+  for (std::size_t i = 0; i < truth.parameters.size(); ++i)
+    truth.parameters[i].nominal = true_parameters[static_cast<Eigen::Index>(i)];
+  Observations obs = simulate_observations(truth, Measurement::Position, random_configurations(truth, 30, rng),
+                                           truth.nominal_parameters(), noise, rng);
+  const Eigen::Matrix3d turn(Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.1, -0.2, 1.0).normalized()));
+  const Eigen::Vector3d shift(2.4, -0.7, 0.3);
+  for (Eigen::Index i = 0; i < obs.measured.cols(); ++i) obs.measured.col(i) = turn * obs.measured.col(i) + shift;
+  const std::vector<Eigen::Index> bad = {4, 13, 22};
+  for (const Eigen::Index i : bad) obs.measured(0, i) += 5e-3;
+  const ModelValidation v = validate_model(truth, MeasurementKind::RelativePosition, obs);
+  for (Eigen::Index i = 0; i < obs.measured.cols(); ++i) {
+    CAPTURE(i);
+    const double error = v.position_error[static_cast<std::size_t>(i)];
+    if (std::find(bad.begin(), bad.end(), i) != bad.end())
+      CHECK(error > 4.5e-3);
+    else
+      CHECK(error / std::sqrt(3.0) < 4 * noise);
+  }
+  // A subset keeps the file's numbers of its poses.
+  const Observations every_third = select_observations(obs, {0, 3, 6, 9, 12});
+  const ModelValidation part = validate_model(truth, MeasurementKind::RelativePosition, every_third);
+  CHECK(part.pose_numbers == std::vector<long>{1, 4, 7, 10, 13});
+  CHECK(select_observations(every_third, {1, 4}).pose_numbers == std::vector<long>{4, 13});
 }

@@ -53,6 +53,17 @@ grep -q -- "--loss: 'tukey' is not a loss" err.txt
 ! "$kinsynth" identify reduced.kin --data spoiled.csv --loss huber --loss-scale -1mm 2> err.txt
 grep -q -- "--loss-scale" err.txt
 
+# --holdout: poses are named by their number in the file, in the fit's
+# residuals and in the held-out errors. Every fifth pose is held out, so the
+# spoiled pose 17 is fitted; spoiled again at pose 20, it is held out, named
+# as the worst held-out pose and as a likely bad measurement.
+"$kinsynth" identify reduced.kin --data spoiled.csv --loss huber --holdout 0.2 > holdout.txt
+grep -q "^  outliers beyond 3 sigma (1 of 96): pose 17$" holdout.txt
+awk -F', ' 'BEGIN { OFS = ", " } /^[-0-9]/ { if (++n == 20) $7 = $7 + 0.005 } { print }' spoiled.csv > spoiled2.csv
+"$kinsynth" identify reduced.kin --data spoiled2.csv --loss huber --holdout 0.2 > holdout2.txt
+grep -q "^calibrated .* 20$" holdout2.txt
+grep -q "^  held-out poses beyond 3 sigma of the fit (sigma .* mm per coordinate), likely bad measurements: pose 20 (5.* mm); the other 23: RMS " holdout2.txt
+
 # --json: one object on stdout, the notes on stderr.
 "$kinsynth" identify reduced.kin --data spoiled.csv --loss cauchy --json --validate clean.csv --out j.kin > out.json 2> notes.txt
 grep -q '"outliers":\[17\]' out.json

@@ -68,7 +68,7 @@ TEST_CASE("identify, the runtime on generated code and the analysis's rank agree
   runtime::IdentificationWorkspace<K> ws;
   auto fast = testing::nominal<K>();
   const auto summary = runtime::identify_parameters<K>(q, g, fast, ws);
-  const Observations obs{q, g, {}, {}, {}};
+  const Observations obs{q, g, {}, {}, {}, {}};
   const EstimationSummary tool = estimate_parameters(model, Measurement::Position, obs);
   INFO(summary.message());
   INFO(tool.message);

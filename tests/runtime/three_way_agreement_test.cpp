@@ -77,7 +77,7 @@ TEST_CASE("identify, the runtime on generated code and the analysis's rank: the 
   runtime::IdentificationWorkspace<K> ws;
   auto fast = testing::nominal<K>();
   const auto summary = runtime::identify_parameters<K>(q, g, fast, ws);
-  const Observations obs{q, g, {}, {}, {}};
+  const Observations obs{q, g, {}, {}, {}, {}};
   const testing::CommandResult cli = identify_from_cli(obs, "three_way");
   INFO(summary.message());
   INFO(cli.output);
@@ -111,7 +111,7 @@ TEST_CASE("configurations that cannot separate the parameters: the same refusal 
   auto fast = testing::nominal<K>();
   const auto summary = runtime::identify_parameters<K>(q, g, fast, ws);
   const RankDecision analysis = decide_rank(stacked_jacobian(reduced(), Measurement::Position, q, reduced().nominal_parameters()));
-  const Observations obs{q, g, {}, {}, {}};
+  const Observations obs{q, g, {}, {}, {}, {}};
   const testing::CommandResult cli = identify_from_cli(obs, "three_way_deficient");
   INFO(summary.message());
   INFO(cli.output);
