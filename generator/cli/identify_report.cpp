@@ -71,7 +71,7 @@ void write_identify_report(const std::string& dir, const std::string& title, con
     const double a = (measured_pose(model, obs.configurations.col(i), s.parameters).position - g).norm();
     before = std::max(before, b);
     after = std::max(after, a);
-    residuals += fmt::format("{} {} {}\n", i + 1, report_number(b * 1e3), report_number(a * 1e3));
+    residuals += fmt::format("{} {} {}\n", pose_number(obs, i), report_number(b * 1e3), report_number(a * 1e3));
   }
   r.heading("Residuals");
   r.paragraph(fmt::format("Largest tool-point residual: {:.4g} mm before, {:.4g} mm after calibration.", before * 1e3,
