@@ -96,9 +96,10 @@ std::string validation_text(const ValidationRecord& v) {
   return v.data + ": " + validation_report({{"nominal", v.nominal}, {"calibrated", v.calibrated}}, false);
 }
 
-// Held-out positions that the calibrated model misses by far more than the
-// fit's noise: bad measurements are held out as well as fitted, and a few of
-// them make the held-out mean and RMS theirs. Standardised as the fit's t
+// Validation positions (held out, or of --validate) that the calibrated
+// model misses by far more than the fit's noise: bad measurements are held
+// out as well as fitted, and a few of them make the validation's mean and
+// RMS theirs. Standardised as the fit's t
 // (the RMS over the 3 coordinates of the error, over sigma), named by their
 // number in the file, with the RMS of the others.
 std::string held_out_outliers_text(const ModelValidation& calibrated, double sigma, double k) {
@@ -113,8 +114,8 @@ std::string held_out_outliers_text(const ModelValidation& calibrated, double sig
   if (beyond.empty() || !(sigma > 0)) return {};
   std::sort(beyond.begin(), beyond.end(),
             [&](std::size_t a, std::size_t b) { return calibrated.position_error[a] > calibrated.position_error[b]; });
-  std::string text = fmt::format("  held-out poses beyond {:g} sigma of the fit (sigma {:.4g} mm per coordinate), "
-                                 "likely bad measurements:",
+  std::string text = fmt::format("  poses beyond {:g} sigma of the fit (sigma {:.4g} mm per coordinate), likely bad "
+                                 "measurements:",
                                  k, sigma * 1e3);
   for (const std::size_t i : beyond)
     text += fmt::format(" pose {} ({:.4g} mm)", calibrated.pose_numbers[i], calibrated.position_error[i] * 1e3);

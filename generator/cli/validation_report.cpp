@@ -17,8 +17,7 @@ std::string validation_report(const std::vector<NamedValidation>& models, bool p
   for (const NamedValidation& m : models) {
     const ModelValidation& v = m.validation;
     out += fmt::format("{:<12} {:>12.5f} {:>12.5f} {:>12.5f} {:>8}", m.name, v.position.mean * 1e3,
-                       v.position.rms * 1e3, v.position.max * 1e3,
-                       v.pose_numbers.empty() ? v.position.worst + 1 : v.pose_numbers[static_cast<std::size_t>(v.position.worst)]);
+                       v.position.rms * 1e3, v.position.max * 1e3, v.pose_numbers[static_cast<std::size_t>(v.position.worst)]);
     if (v.has_orientation)
       out += fmt::format(" {:>12.5f} {:>12.5f} {:>12.5f}", v.orientation.mean * deg, v.orientation.rms * deg,
                          v.orientation.max * deg);
@@ -32,7 +31,7 @@ std::string validation_report(const std::vector<NamedValidation>& models, bool p
   }
   out += "\n";
   for (long i = 0; i < first.poses; ++i) {
-    out += fmt::format("{:>6}", first.pose_numbers.empty() ? i + 1 : first.pose_numbers[static_cast<std::size_t>(i)]);
+    out += fmt::format("{:>6}", first.pose_numbers[static_cast<std::size_t>(i)]);
     for (const NamedValidation& m : models) {
       const auto k = static_cast<std::size_t>(i);
       out += fmt::format(" {:>16.5f}", m.validation.position_error[k] * 1e3);

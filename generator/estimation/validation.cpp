@@ -63,7 +63,7 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     // With a Huber loss, as `identify --loss huber` fits (its scale from the
     // residuals' MAD): a few bad measurements among the validation data would
     // otherwise pull the placement and spread their error over every good
-    // pose (3 bad points of 12 made the good ones 0.6-0.9 mm off, not 0.05).
+    // pose (3 bad points of 12 made the good ones 0.6-0.9 mm off, not 0.07).
     Model fixed = robot;
     for (Parameter& p : fixed.parameters) p.fixed = true;
     CalibrationOptions options;

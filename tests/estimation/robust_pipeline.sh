@@ -62,7 +62,7 @@ grep -q "^  outliers beyond 3 sigma (1 of 96): pose 17$" holdout.txt
 awk -F', ' 'BEGIN { OFS = ", " } /^[-0-9]/ { if (++n == 20) $7 = $7 + 0.005 } { print }' spoiled.csv > spoiled2.csv
 "$kinsynth" identify reduced.kin --data spoiled2.csv --loss huber --holdout 0.2 > holdout2.txt
 grep -q "^calibrated .* 20$" holdout2.txt
-grep -q "^  held-out poses beyond 3 sigma of the fit (sigma .* mm per coordinate), likely bad measurements: pose 20 (5.* mm); the other 23: RMS " holdout2.txt
+grep -q "^  poses beyond 3 sigma of the fit (sigma .* mm per coordinate), likely bad measurements: pose 20 (5.* mm); the other 23: RMS " holdout2.txt
 
 # --json: one object on stdout, the notes on stderr.
 "$kinsynth" identify reduced.kin --data spoiled.csv --loss cauchy --json --validate clean.csv --out j.kin > out.json 2> notes.txt
