@@ -15,7 +15,6 @@ JointFrames joint_frames(const Model& model) {
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.dof()));
   const Eigen::VectorXd params = model.nominal_parameters();
   out.before.resize(model.dof());
-  out.after.resize(model.dof());
   out.between.resize(model.dof());
   out.through.resize(model.dof());
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity(), local = Eigen::Isometry3d::Identity();
@@ -28,7 +27,6 @@ JointFrames joint_frames(const Model& model) {
     t = t * factor;
     local = local * factor;
     if (f.kind == Factor::Kind::Joint) {
-      out.after[f.index] = t;
       out.through[f.index] = local;
       local = Eigen::Isometry3d::Identity();
     }

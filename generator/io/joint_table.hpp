@@ -34,17 +34,15 @@ struct JointTable {
 // Frames of a model at q = 0 (its joint offsets at their nominal values).
 struct JointFrames {
   std::vector<Eigen::Isometry3d> before;  // per joint: the product of the factors before its factor
-  std::vector<Eigen::Isometry3d> after;   // per joint: including the joint factor
   Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
-  // The same products taken locally, from the factor after the previous
-  // joint's (or the first factor): up to joint i's factor, including it, and
-  // after the last joint. They are composed from the factors themselves, not
-  // as after[i-1]^-1 before[i], whose rounding grows with the distance from
-  // the base (about 1e-16 per metre), so that an origin of plain
-  // translations comes out exact.
-  std::vector<Eigen::Isometry3d> between;  // after[i-1]^-1 before[i]
-  std::vector<Eigen::Isometry3d> through;  // after[i-1]^-1 after[i]
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // after[n-1]^-1 end
+  // Products taken locally, from the factor after the previous joint's (or
+  // the first factor). They are composed from the factors themselves, not
+  // from the frames above (one frame's inverse times the next), whose
+  // rounding grows with the distance from the base (about 1e-16 per metre),
+  // so that an origin of plain translations comes out exact.
+  std::vector<Eigen::Isometry3d> between;  // per joint: up to its factor
+  std::vector<Eigen::Isometry3d> through;  // per joint: including its factor
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // after the last joint's factor
 };
 JointFrames joint_frames(const Model& model);
 
