@@ -96,31 +96,33 @@ std::string validation_text(const ValidationRecord& v) {
   return v.data + ": " + validation_report({{"nominal", v.nominal}, {"calibrated", v.calibrated}}, false);
 }
 
-// Validation positions (held out, or of --validate) that the calibrated
-// model misses by far more than the fit's noise: bad measurements are held
-// out as well as fitted, and a few of them make the validation's mean and
-// RMS theirs. Standardised as the fit's t
-// (the RMS over the 3 coordinates of the error, over sigma), named by their
-// number in the file, with the RMS of the others.
+// The validation's likely bad measurements (validation_outliers), named by
+// their number in the file with their errors, and the RMS of the others.
 std::string held_out_outliers_text(const ModelValidation& calibrated, double sigma, double k) {
-  std::vector<std::size_t> beyond;
-  std::vector<double> others;
-  for (std::size_t i = 0; i < calibrated.position_error.size(); ++i) {
-    if (calibrated.position_error[i] / std::sqrt(3.0) > k * sigma)
-      beyond.push_back(i);
-    else
-      others.push_back(calibrated.position_error[i]);
+  const std::vector<std::size_t> beyond = validation_outliers(calibrated, sigma, k);
+  if (beyond.empty()) return {};
+  const std::string sigma_text = calibrated.has_orientation
+                                     ? fmt::format("{:.4g} per coordinate, m and rad as the fit weighs them", sigma)
+                                     : fmt::format("{:.4g} mm per coordinate", sigma * 1e3);
+  std::string text =
+      fmt::format("  poses beyond {:g} sigma of the fit (sigma {}), likely bad measurements:", k, sigma_text);
+  for (const std::size_t i : beyond) {
+    text += fmt::format(" pose {} ({:.4g} mm", calibrated.pose_numbers[i], calibrated.position_error[i] * 1e3);
+    if (calibrated.has_orientation)
+      text += fmt::format(", {:.4g} deg", calibrated.orientation_error[i] * 180 / std::numbers::pi);
+    text += ")";
   }
-  if (beyond.empty() || !(sigma > 0)) return {};
-  std::sort(beyond.begin(), beyond.end(),
-            [&](std::size_t a, std::size_t b) { return calibrated.position_error[a] > calibrated.position_error[b]; });
-  std::string text = fmt::format("  poses beyond {:g} sigma of the fit (sigma {:.4g} mm per coordinate), likely bad "
-                                 "measurements:",
-                                 k, sigma * 1e3);
-  for (const std::size_t i : beyond)
-    text += fmt::format(" pose {} ({:.4g} mm)", calibrated.pose_numbers[i], calibrated.position_error[i] * 1e3);
-  if (!others.empty())
-    text += fmt::format("; the other {}: RMS {:.4g} mm", others.size(), error_statistics(others).rms * 1e3);
+  std::vector<double> position, orientation;
+  for (std::size_t i = 0; i < calibrated.position_error.size(); ++i) {
+    if (std::find(beyond.begin(), beyond.end(), i) != beyond.end()) continue;
+    position.push_back(calibrated.position_error[i]);
+    if (calibrated.has_orientation) orientation.push_back(calibrated.orientation_error[i]);
+  }
+  if (!position.empty()) {
+    text += fmt::format("; the other {}: RMS {:.4g} mm", position.size(), error_statistics(position).rms * 1e3);
+    if (!orientation.empty())
+      text += fmt::format(", {:.4g} deg", error_statistics(orientation).rms * 180 / std::numbers::pi);
+  }
   return text + "\n";
 }
 
@@ -196,7 +198,7 @@ void run(const IdentifyOptions& o) {
     for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
     for (const ValidationRecord& v : validations) {
       std::cout << validation_text(v);
-      if (observed == Measurement::Position) std::cout << held_out_outliers_text(v.calibrated, residuals.sigma, o.outlier_k);
+      std::cout << held_out_outliers_text(v.calibrated, outlier_sigma(residuals), o.outlier_k);
     }
   }
   if (!o.report.empty() && s.covariance.size() > 0)

@@ -71,4 +71,6 @@ ResidualReport residual_report(const Model& model, Measurement m, const Observat
   return r;
 }
 
+double outlier_sigma(const ResidualReport& report) { return report.rounding_level ? 0.0 : report.sigma; }
+
 }  // namespace kinsynth

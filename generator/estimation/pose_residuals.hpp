@@ -49,6 +49,11 @@ struct ResidualReport {
   bool rounding_level = false;
 };
 
+// The sigma that measurements beyond outlier_k of it are named against:
+// the fit's residual sigma, or 0 (none named) when the fit's residuals are
+// rounding.
+double outlier_sigma(const ResidualReport& report);
+
 // Before: the start with plain weights (the loss is fitted to the
 // estimate); after: the estimate with the fit's weights; both for the fit's
 // residual sigma.

@@ -1,5 +1,6 @@
 #include "estimation/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,7 +76,9 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     params = fit.estimation.parameters;
     v.placement = placement_of(predicting, params);
   }
+  const Eigen::MatrixXd weighted = weighted_residuals(predicting, observed_quantity(kind), obs, params);
   for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
+    v.weighted_error.push_back(weighted.col(i).norm() / std::sqrt(static_cast<double>(weighted.rows())));
     const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
     v.pose_numbers.push_back(pose_number(obs, i));
     v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
@@ -87,6 +90,16 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
   v.position = error_statistics(v.position_error);
   v.orientation = error_statistics(v.orientation_error);
   return v;
+}
+
+std::vector<std::size_t> validation_outliers(const ModelValidation& v, double sigma, double k) {
+  std::vector<std::size_t> beyond;
+  if (!(sigma > 0)) return beyond;
+  for (std::size_t i = 0; i < v.weighted_error.size(); ++i)
+    if (v.weighted_error[i] > k * sigma) beyond.push_back(i);
+  std::sort(beyond.begin(), beyond.end(),
+            [&](std::size_t a, std::size_t b) { return v.weighted_error[a] > v.weighted_error[b]; });
+  return beyond;
 }
 
 }  // namespace kinsynth

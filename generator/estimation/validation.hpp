@@ -31,6 +31,12 @@ struct ModelValidation {
   bool has_orientation = false;
   std::optional<BlockValues> placement;   // relative rigs: the fitted placement
   std::vector<long> pose_numbers;         // per pose, its number in the file (Observations::pose_numbers)
+  // Per pose, the RMS over its coordinates of the residual as the fit
+  // weighs it (Observations::coordinate_scale and weights; a position's
+  // metres, a pose's orientation scaled to them by --orientation-sigma),
+  // so that it compares with the fit's residual sigma as the fit's
+  // standardised residuals do.
+  std::vector<double> weighted_error;
 };
 
 ErrorStatistics error_statistics(const std::vector<double>& errors);
@@ -38,6 +44,14 @@ ErrorStatistics error_statistics(const std::vector<double>& errors);
 // Throws InputError when the data are empty or not finite, or a
 // relative rig's placement cannot be fitted.
 ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs);
+
+// The validation's poses (0-based) whose weighted_error exceeds k sigma,
+// largest first: with sigma the fit's residual sigma, poses the model
+// misses by far more than the noise it was fitted to, likely bad
+// measurements. Bad measurements are held out as well as fitted, and a few
+// of them make a validation's mean and RMS theirs. None when sigma is not
+// positive.
+std::vector<std::size_t> validation_outliers(const ModelValidation& v, double sigma, double k);
 
 // The measurements at the given columns.
 Observations select_observations(const Observations& obs, const std::vector<Eigen::Index>& columns);

@@ -90,6 +90,17 @@ std::string calibration_json(const CalibrationResult& r, const std::string& data
     j.key("poses").value(v.calibrated.poses);
     write_validation(j, "nominal", v.nominal);
     write_validation(j, "calibrated", v.calibrated);
+    const double sigma = outlier_sigma(residuals);
+    j.key("likely_bad_measurements").begin_array();
+    for (const std::size_t i : validation_outliers(v.calibrated, sigma, residuals.outlier_k)) {
+      j.begin_object();
+      j.key("pose").value(v.calibrated.pose_numbers[i]);
+      j.key("standardized").value(v.calibrated.weighted_error[i] / sigma);
+      j.key("position_error").value(v.calibrated.position_error[i]);
+      if (v.calibrated.has_orientation) j.key("orientation_error").value(v.calibrated.orientation_error[i]);
+      j.end_object();
+    }
+    j.end_array();
     j.end_object();
   }
   j.end_array();

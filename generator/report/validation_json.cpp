@@ -3,12 +3,15 @@
 namespace kinsynth {
 namespace {
 
-void statistics(JsonWriter& j, const char* name, const ErrorStatistics& e) {
+// worst_pose: the worst pose's number in the file (a held-out subset keeps
+// the file's numbers).
+void statistics(JsonWriter& j, const char* name, const ErrorStatistics& e, const std::vector<long>& pose_numbers) {
   j.key(name).begin_object();
   j.key("mean").value(e.mean);
   j.key("rms").value(e.rms);
   j.key("max").value(e.max);
-  j.key("worst_pose").value(e.worst + 1);
+  const auto worst = static_cast<std::size_t>(e.worst);
+  j.key("worst_pose").value(e.worst >= 0 && worst < pose_numbers.size() ? pose_numbers[worst] : e.worst + 1);
   j.end_object();
 }
 
@@ -19,8 +22,8 @@ void errors(JsonWriter& j, const char* name, const std::vector<double>& e) {
 }
 
 void members(JsonWriter& j, const ModelValidation& v, bool per_pose) {
-  statistics(j, "position", v.position);
-  if (v.has_orientation) statistics(j, "orientation", v.orientation);
+  statistics(j, "position", v.position, v.pose_numbers);
+  if (v.has_orientation) statistics(j, "orientation", v.orientation, v.pose_numbers);
   if (per_pose) {
     errors(j, "position_errors", v.position_error);
     if (v.has_orientation) errors(j, "orientation_errors", v.orientation_error);

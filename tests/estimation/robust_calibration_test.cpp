@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <Eigen/SVD>
@@ -16,6 +17,7 @@
 #include "estimation/robust_scale.hpp"
 #include "estimation/simulation.hpp"
 #include "estimation/validation.hpp"
+#include "kinsynth/runtime/so3.hpp"
 #include "parse/parser.hpp"
 #include "synthesis/synthesize.hpp"
 
@@ -241,4 +243,40 @@ TEST_CASE("a relative validation fits the placement robustly: bad points do not 
   const ModelValidation part = validate_model(truth, MeasurementKind::RelativePosition, every_third);
   CHECK(part.pose_numbers == std::vector<long>{1, 4, 7, 10, 13});
   CHECK(select_observations(every_third, {1, 4}).pose_numbers == std::vector<long>{4, 13});
+}
+
+TEST_CASE("a validation's likely bad poses: weighed as the fit weighs them, orientation included") {
+  // The true UR5 measured as full poses, orientation weighed half as much
+  // as position (coordinate_scale 0.5, as --orientation-sigma twice the
+  // position's gives). Pose 3's orientation is 0.5 deg off, pose 8's
+  // position 1 mm; the others carry the noise alone.
+  std::mt19937_64 rng(67);
+  Observations obs = simulate_observations(ur5(), Measurement::Pose, random_configurations(ur5(), 12, rng),
+                                           ur5().nominal_parameters(), noise, rng);
+  obs.coordinate_scale = (Eigen::VectorXd(6) << 1, 1, 1, 0.5, 0.5, 0.5).finished();
+  const double turn = 0.5 * std::numbers::pi / 180;
+  obs.measured.col(2).tail<3>() =
+      runtime::so3::log(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                        runtime::so3::exp(obs.measured.col(2).tail<3>()));
+  obs.measured(1, 7) += 1e-3;
+  const ModelValidation v = validate_model(ur5(), MeasurementKind::Pose, obs);
+  REQUIRE(v.weighted_error.size() == 12);
+  // Pose 3: its orientation error, halved, spread over 6 coordinates; pose 8:
+  // its position error over 6 (the noise's share is below 1e-4 of either).
+  CHECK(v.weighted_error[2] == doctest::Approx(0.5 * turn / std::sqrt(6.0)).epsilon(0.02));
+  CHECK(v.weighted_error[7] == doctest::Approx(1e-3 / std::sqrt(6.0)).epsilon(0.05));
+  CHECK(validation_outliers(v, noise, 3) == std::vector<std::size_t>{2, 7});
+  // Unweighted, pose 3's orientation error counts in full.
+  obs.coordinate_scale.resize(0);
+  const ModelValidation plain = validate_model(ur5(), MeasurementKind::Pose, obs);
+  CHECK(plain.weighted_error[2] == doctest::Approx(turn / std::sqrt(6.0)).epsilon(0.02));
+  CHECK(validation_outliers(plain, 0.0, 3).empty());
+}
+
+TEST_CASE("a position validation's weighted error is the error over sqrt 3 without weights") {
+  std::mt19937_64 rng(71);
+  const Observations obs = simulate_observations(ur5(), Measurement::Position, random_configurations(ur5(), 8, rng),
+                                                 ur5().nominal_parameters(), noise, rng);
+  const ModelValidation v = validate_model(ur5(), MeasurementKind::Position, obs);
+  for (std::size_t i = 0; i < 8; ++i) CHECK(v.weighted_error[i] == doctest::Approx(v.position_error[i] / std::sqrt(3.0)).epsilon(1e-12));
 }

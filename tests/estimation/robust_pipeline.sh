@@ -63,6 +63,11 @@ awk -F', ' 'BEGIN { OFS = ", " } /^[-0-9]/ { if (++n == 20) $7 = $7 + 0.005 } { 
 "$kinsynth" identify reduced.kin --data spoiled2.csv --loss huber --holdout 0.2 > holdout2.txt
 grep -q "^calibrated .* 20$" holdout2.txt
 grep -q "^  poses beyond 3 sigma of the fit (sigma .* mm per coordinate), likely bad measurements: pose 20 (5.* mm); the other 23: RMS " holdout2.txt
+# The JSON names the held-out poses as the file does: the worst is pose 20
+# (the 4th held out), and the likely bad measurements are pose 20 alone.
+"$kinsynth" identify reduced.kin --data spoiled2.csv --loss huber --holdout 0.2 --json > holdout2.json 2> /dev/null
+grep -q '"calibrated":{"position":{"mean":[^}]*"worst_pose":20}' holdout2.json
+grep -q '"likely_bad_measurements":\[{"pose":20,"standardized":[0-9.e+]*,"position_error":0.00[45][0-9]*}\]' holdout2.json
 
 # --json: one object on stdout, the notes on stderr.
 "$kinsynth" identify reduced.kin --data spoiled.csv --loss cauchy --json --validate clean.csv --out j.kin > out.json 2> notes.txt
