@@ -28,7 +28,7 @@ namespace {
 
 struct SimulateOptions {
   ModelArgument model;
-  std::string out, truth_out, plan, measure = "position", noise = "0.05mm", placement, tool_point;
+  std::string out, truth_out, plan, measure = "position", noise = "0.05mm", orientation_noise, placement, tool_point;
   std::string length_error = "1mm", angle_error = "0.05deg";
   std::string units, orientation = "rotation-vector";
   bool point_ids = false;
@@ -55,7 +55,17 @@ void run(const SimulateOptions& o) {
     throw CommandError("--placement: only for --measure relative-position or relative-pose");
   const std::optional<BlockValues> placement =
       o.placement.empty() ? std::nullopt : std::optional<BlockValues>(parse_placement(o.placement, "--placement"));
-  const double noise = parse_single_quantity(o.noise, Motion::Translation, "--noise");
+  MeasurementNoise noise;
+  noise.position = parse_single_quantity(o.noise, Motion::Translation, "--noise");
+  noise.orientation = noise.position;  // radians, as many as the position's metres
+  if (!o.orientation_noise.empty()) {
+    if (kind != Measurement::Pose)
+      throw CommandError("--orientation-noise: the rig measures positions only (--measure pose or relative-pose)",
+                         {.option = "--orientation-noise", .value = o.orientation_noise});
+    noise.orientation = parse_single_quantity(o.orientation_noise, Motion::Rotation, "--orientation-noise");
+  }
+  if (!(noise.position >= 0) || !(noise.orientation >= 0))
+    throw CommandError("--noise, --orientation-noise: must not be negative");
   const double length_error = parse_single_quantity(o.length_error, Motion::Translation, "--length-error");
   const double angle_error = parse_single_quantity(o.angle_error, Motion::Rotation, "--angle-error");
   if ((o.configurations > 0) + (o.per_axis > 0) + (o.axes > 0) + !o.plan.empty() != 1)
@@ -94,8 +104,12 @@ void run(const SimulateOptions& o) {
   } else {
     table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
   }
-  const std::string comment = fmt::format("simulated {} measurements of {}: noise {} m, seed {}", plan.cols(),
-                                          model.name.empty() ? "the model" : model.name, format_number(noise), o.seed);
+  const std::string noise_text =
+      kind == Measurement::Pose
+          ? fmt::format("{} m, {} rad", format_number(noise.position), format_number(noise.orientation))
+          : fmt::format("{} m", format_number(noise.position));
+  const std::string comment = fmt::format("simulated {} measurements of {}: noise {}, seed {}", plan.cols(),
+                                          model.name.empty() ? "the model" : model.name, noise_text, o.seed);
   MeasurementLayout layout;
   layout.units = measurement_format({.units = o.units, .columns = ""}).units;
   if (o.orientation != "rotation-vector" && o.orientation != "quaternion")
@@ -130,7 +144,7 @@ void bind_options(CommandBuilder& cmd, SimulateOptions& o) {
              {"--measure", &o.measure}, {"--placement", &o.placement}, {"--configurations", &o.configurations},
              {"--per-axis", &o.per_axis}, {"--axes", &o.axes}, {"--plan", &o.plan},
              {"--max-configurations", &o.max_configurations},
-             {"--noise", &o.noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},
+             {"--noise", &o.noise}, {"--orientation-noise", &o.orientation_noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},
              {"--seed", &o.seed}, {"--units", &o.units}, {"--orientation", &o.orientation},
              {"--point-ids", &o.point_ids}, {"--force", &o.force}});
   bind_model_argument(cmd, o.model);

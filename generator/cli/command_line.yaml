@@ -290,7 +290,11 @@ commands:
         integers: [1, max_configurations]
         help: largest plan to simulate (default 100000)
       - name: --noise
-        help: measurement noise per coordinate (default 0.05mm)
+        help: measurement noise per position coordinate (default 0.05mm)
+      - name: --orientation-noise
+        help: >-
+          pose rigs: the orientation noise per axis, an angle such as 0.01deg (default: as many radians as --noise
+          has metres, 5e-5 rad for 0.05mm)
       - name: --length-error
         help: spread of the true length errors (default 1mm)
       - name: --angle-error
@@ -351,7 +355,7 @@ commands:
       - name: --holdout
         help: >-
           fit to all but this fraction of the poses (spread evenly over the file) and report the errors on the
-          held-out ones (poses keep their numbers in the file; held-out positions beyond --outlier-k sigma of the
+          held-out ones (poses keep their numbers in the file; held-out poses beyond --outlier-k sigma of the
           fit are named)
       - name: --max-iterations
         integers: [1, 10000]

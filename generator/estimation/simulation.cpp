@@ -6,19 +6,24 @@
 namespace kinsynth {
 
 Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
-                                   const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng) {
+                                   const Eigen::VectorXd& params, const MeasurementNoise& noise, std::mt19937_64& rng) {
   Observations obs;
   obs.configurations = plan;
   obs.measured.resize(measurement_rows(m), plan.cols());
   for (Eigen::Index i = 0; i < plan.cols(); ++i) {
     const MeasuredPose pose = measured_pose(model, plan.col(i), params);
-    obs.measured.col(i).head<3>() = pose.position + sigma * draw_normal_vector(rng);
+    obs.measured.col(i).head<3>() = pose.position + noise.position * draw_normal_vector(rng);
     if (m == Measurement::Pose) {
-      const Eigen::Vector3d dw = sigma * draw_normal_vector(rng);
+      const Eigen::Vector3d dw = noise.orientation * draw_normal_vector(rng);
       obs.measured.col(i).tail<3>() = runtime::so3::log(runtime::so3::exp(dw) * pose.rotation);
     }
   }
   return obs;
+}
+
+Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                   const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng) {
+  return simulate_observations(model, m, plan, params, MeasurementNoise{sigma, sigma}, rng);
 }
 
 Eigen::VectorXd perturbed_parameters(const Model& model, double length_error, double angle_error, std::mt19937_64& rng) {

@@ -12,10 +12,19 @@
 
 namespace kinsynth {
 
+// The standard deviations of a simulated rig's noise: per position
+// coordinate (metres) and, for Pose, per axis of a small rotation applied
+// on the left (radians).
+struct MeasurementNoise {
+  double position = 0, orientation = 0;
+};
+
 // Measurements of the model with parameter values `params` at the plan's
-// configurations, with Gaussian noise of standard deviation `sigma` on every
-// coordinate (metres; for Pose also radians of a small rotation applied on
-// the left).
+// configurations, with Gaussian noise on every coordinate.
+Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                   const Eigen::VectorXd& params, const MeasurementNoise& noise, std::mt19937_64& rng);
+
+// The same with `sigma` for both, metres and radians.
 Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
                                    const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng);
 

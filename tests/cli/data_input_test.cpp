@@ -7,7 +7,10 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "model/notation.hpp"
 #include "tool_runner.hpp"
@@ -155,6 +158,47 @@ TEST_CASE("simulate --tool-point measures that point of the end frame, as a URDF
     ++checked;
   }
   CHECK(checked == 5);
+}
+
+TEST_CASE("simulate --orientation-noise: a camera's orientation noise apart from its position noise") {
+  const std::string out = testing::write_scratch_file("orientation_noise.keep", "").parent_path().string() + "/cam.csv";
+  // No position noise and no geometry errors: the positions are the
+  // nominal arm's, and the orientations are off by the noise alone.
+  const auto sim = testing::run_kinsynth({"simulate", "planar2r", "--measure", "pose", "--configurations", "300",
+                                          "--noise", "0mm", "--orientation-noise", "0.02deg", "--length-error", "0mm",
+                                          "--angle-error", "0deg", "--seed", "5", "--out", out, "--force"});
+  REQUIRE(sim.exit_status == 0);
+  const std::string text = read_file(out);
+  CHECK(has(text, "noise 0 m, 0.00034906585039886"));
+  std::istringstream rows(text);
+  std::string line;
+  int checked = 0;
+  double squares = 0;
+  while (std::getline(rows, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream values(line);
+    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0, rx = 0, ry = 0, rz = 0;
+    values >> q1 >> q2 >> x >> y >> z >> rx >> ry >> rz;
+    // planar2r (a1 = 0.25 m, a2 = 0.16 m), by hand.
+    const double t12 = q1 + q2;
+    CHECK(std::abs(x - (0.25 * std::cos(q1) + 0.16 * std::cos(t12))) < 1e-12);
+    CHECK(std::abs(y - (0.25 * std::sin(q1) + 0.16 * std::sin(t12))) < 1e-12);
+    const Eigen::Vector3d r(rx, ry, rz);
+    const Eigen::Matrix3d measured = Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    squares += std::pow(Eigen::AngleAxisd(measured * Eigen::AngleAxisd(-t12, Eigen::Vector3d::UnitZ())).angle(), 2);
+    ++checked;
+  }
+  REQUIRE(checked == 300);
+  // A rotation of sigma per axis: its angle's mean square is 3 sigma^2; over
+  // 300 poses the RMS has a sampling error of about 1/sqrt(1800) = 2.4 %.
+  const double sigma = 0.02 * std::numbers::pi / 180;
+  CHECK(std::sqrt(squares / checked) == doctest::Approx(std::sqrt(3.0) * sigma).epsilon(0.1));
+  // A position rig has no orientation to add noise to.
+  const auto refused = testing::run_kinsynth({"simulate", "planar2r", "--configurations", "3", "--orientation-noise",
+                                              "0.02deg", "--out", out, "--force"});
+  CHECK(refused.exit_status == 1);
+  CHECK(has(refused.output, "--orientation-noise: the rig measures positions only"));
 }
 
 TEST_CASE("identify: the file's units and --units must agree; both say the same as a unit on every value") {
