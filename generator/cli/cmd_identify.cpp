@@ -96,36 +96,6 @@ std::string validation_text(const ValidationRecord& v) {
   return v.data + ": " + validation_report({{"nominal", v.nominal}, {"calibrated", v.calibrated}}, false);
 }
 
-// The validation's likely bad measurements (validation_outliers), named by
-// their number in the file with their errors, and the RMS of the others.
-std::string held_out_outliers_text(const ModelValidation& calibrated, double sigma, double k) {
-  const std::vector<std::size_t> beyond = validation_outliers(calibrated, sigma, k);
-  if (beyond.empty()) return {};
-  const std::string sigma_text = calibrated.has_orientation
-                                     ? fmt::format("{:.4g} per coordinate, m and rad as the fit weighs them", sigma)
-                                     : fmt::format("{:.4g} mm per coordinate", sigma * 1e3);
-  std::string text =
-      fmt::format("  poses beyond {:g} sigma of the fit (sigma {}), likely bad measurements:", k, sigma_text);
-  for (const std::size_t i : beyond) {
-    text += fmt::format(" pose {} ({:.4g} mm", calibrated.pose_numbers[i], calibrated.position_error[i] * 1e3);
-    if (calibrated.has_orientation)
-      text += fmt::format(", {:.4g} deg", calibrated.orientation_error[i] * 180 / std::numbers::pi);
-    text += ")";
-  }
-  std::vector<double> position, orientation;
-  for (std::size_t i = 0; i < calibrated.position_error.size(); ++i) {
-    if (std::find(beyond.begin(), beyond.end(), i) != beyond.end()) continue;
-    position.push_back(calibrated.position_error[i]);
-    if (calibrated.has_orientation) orientation.push_back(calibrated.orientation_error[i]);
-  }
-  if (!position.empty()) {
-    text += fmt::format("; the other {}: RMS {:.4g} mm", position.size(), error_statistics(position).rms * 1e3);
-    if (!orientation.empty())
-      text += fmt::format(", {:.4g} deg", error_statistics(orientation).rms * 180 / std::numbers::pi);
-  }
-  return text + "\n";
-}
-
 void run(const IdentifyOptions& o) {
   if (o.max_iterations < 0) throw CommandError("--max-iterations: must not be negative");
   const Model model = load_model_argument(o.model);
@@ -198,12 +168,13 @@ void run(const IdentifyOptions& o) {
     for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
     for (const ValidationRecord& v : validations) {
       std::cout << validation_text(v);
-      std::cout << held_out_outliers_text(v.calibrated, outlier_sigma(residuals), o.outlier_k);
+      const std::string bad = likely_bad_text(v.calibrated, outlier_sigma(residuals), o.outlier_k);
+      if (!bad.empty()) std::cout << "  " << bad << "\n";
     }
   }
   if (!o.report.empty() && s.covariance.size() > 0)
     write_identify_report(o.report, "kinsynth identify " + o.model.path + " --data " + o.data, r, fit_data,
-                          loss_text(r), note);
+                          residuals, validations, loss_text(r), note);
   if (!s.converged) {
     std::string hint;
     if (!is_relative(kind) && s.solver.fault() == runtime::Fault::StartingModel)

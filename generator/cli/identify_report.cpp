@@ -1,5 +1,6 @@
 #include "cli/identify_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,13 +10,18 @@
 #include <fmt/format.h>
 
 #include "cli/output_file.hpp"
+#include "cli/validation_html.hpp"
+#include "kinsynth/runtime/so3.hpp"
+#include "report/calibration_text.hpp"
 #include "kinematics/jacobian.hpp"
 #include "report/html_report.hpp"
 
 namespace kinsynth::cli {
 
 void write_identify_report(const std::string& dir, const std::string& title, const CalibrationResult& result,
-                           const Observations& obs, const std::string& summary, std::ostream& note) {
+                           const Observations& obs, const ResidualReport& residual_report,
+                           const std::vector<ValidationRecord>& validations, const std::string& summary,
+                           std::ostream& note) {
   const Model& model = result.fitted;
   const EstimationSummary& s = result.estimation;
   const Eigen::MatrixXd& cov = s.covariance;
@@ -61,26 +67,73 @@ void write_identify_report(const std::string& dir, const std::string& title, con
                         "plot 'estimates.dat' using 1:3:4:xtic(2) with yerrorbars pt 7\n",
                         s.estimated.size())});
 
-  // Position residual of every pose with the nominal and the calibrated values.
+  // The residual of every pose with the nominal and the calibrated values:
+  // the tool point's distance and, for pose data, the angle between the
+  // measured and the modelled end frames.
+  const bool pose_data = observed_quantity(result.kind) == Measurement::Pose;
   const Eigen::VectorXd nominal = model.nominal_parameters();
-  std::string residuals;
-  double before = 0, after = 0;
+  std::string positions, angles;
+  double before = 0, after = 0, angle_before = 0, angle_after = 0;
+  const double deg = 180.0 / std::numbers::pi;
   for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
+    const MeasuredPose b = measured_pose(model, obs.configurations.col(i), nominal);
+    const MeasuredPose a = measured_pose(model, obs.configurations.col(i), s.parameters);
     const Eigen::Vector3d g = obs.measured.col(i).head<3>();
-    const double b = (measured_pose(model, obs.configurations.col(i), nominal).position - g).norm();
-    const double a = (measured_pose(model, obs.configurations.col(i), s.parameters).position - g).norm();
-    before = std::max(before, b);
-    after = std::max(after, a);
-    residuals += fmt::format("{} {} {}\n", pose_number(obs, i), report_number(b * 1e3), report_number(a * 1e3));
+    before = std::max(before, (b.position - g).norm());
+    after = std::max(after, (a.position - g).norm());
+    positions += fmt::format("{} {} {}\n", pose_number(obs, i), report_number((b.position - g).norm() * 1e3),
+                             report_number((a.position - g).norm() * 1e3));
+    if (pose_data) {
+      const Eigen::Matrix3d measured = runtime::so3::exp(obs.measured.col(i).tail<3>());
+      const double angle_b = runtime::so3::log(measured * b.rotation.transpose()).norm();
+      const double angle_a = runtime::so3::log(measured * a.rotation.transpose()).norm();
+      angle_before = std::max(angle_before, angle_b);
+      angle_after = std::max(angle_after, angle_a);
+      angles += fmt::format("{} {} {}\n", pose_number(obs, i), report_number(angle_b * deg),
+                            report_number(angle_a * deg));
+    }
   }
   r.heading("Residuals");
-  r.paragraph(fmt::format("Largest tool-point residual: {:.4g} mm before, {:.4g} mm after calibration.", before * 1e3,
-                          after * 1e3));
+  std::string largest = fmt::format("Largest tool-point residual: {:.4g} mm before, {:.4g} mm after calibration.",
+                                    before * 1e3, after * 1e3);
+  if (pose_data)
+    largest += fmt::format(" Largest orientation residual: {:.4g} deg before, {:.4g} deg after.", angle_before * deg,
+                           angle_after * deg);
+  r.paragraph(largest);
+  if (residual_report.rounding_level) {
+    r.paragraph("The residuals are at rounding level (noise-free data): no outlier test.");
+  } else if (residual_report.outliers.empty()) {
+    r.paragraph(fmt::format("No measurement beyond {:g} sigma of the fit.", residual_report.outlier_k));
+  } else {
+    std::string named;
+    for (const long i : residual_report.outliers)
+      named += fmt::format("{}pose {}", named.empty() ? "" : ", ",
+                           residual_report.pose_numbers[static_cast<std::size_t>(i)]);
+    r.paragraph(fmt::format("Outliers beyond {:g} sigma of the fit ({} of {}), largest first: {}.",
+                            residual_report.outlier_k, residual_report.outliers.size(), residual_report.after.size(),
+                            named));
+  }
+  const char* plot_script =
+      "set grid\nset logscale y\nset offsets 1, 1, 0, 0\nset xlabel 'pose'\nset ylabel '{}'\n"
+      "plot '{}.dat' using 1:2 with impulses lw 2 title 'before', '' using 1:3 with points pt 7 ps 0.5 "
+      "title 'after'\n";
   r.figure({"residuals", "Tool-point position residual of every pose before (nominal) and after calibration, mm, log scale.",
-            residuals,
-            "set grid\nset logscale y\nset xlabel 'pose'\nset ylabel 'residual (mm)'\n"
-            "plot 'residuals.dat' using 1:2 with impulses lw 2 title 'before', '' using 1:3 with points pt 7 ps 0.5 "
-            "title 'after'\n"});
+            positions, fmt::format(fmt::runtime(plot_script), "residual (mm)", "residuals")});
+  if (pose_data)
+    r.figure({"orientation_residuals",
+              "Orientation residual (angle between measured and modelled end frames) of every pose before (nominal) "
+              "and after calibration, deg, log scale.",
+              angles, fmt::format(fmt::runtime(plot_script), "residual (deg)", "orientation_residuals")});
+
+  // The validations on data the fit did not see.
+  for (std::size_t k = 0; k < validations.size(); ++k) {
+    const ValidationRecord& v = validations[k];
+    r.heading("Validation: " + v.data);
+    add_validation_sections(r, {{"nominal", v.nominal}, {"calibrated", v.calibrated}}, fmt::format("validation{}_", k + 1));
+    const std::string bad = likely_bad_text(v.calibrated, outlier_sigma(residual_report), residual_report.outlier_k);
+    r.paragraph(bad.empty() ? fmt::format("No validation pose beyond {:g} sigma of the fit.", residual_report.outlier_k)
+                            : "Validation " + bad + ".");
+  }
   write_report_directory(r, dir, note);
 }
 

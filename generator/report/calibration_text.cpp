@@ -1,6 +1,8 @@
 #include "report/calibration_text.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -72,6 +74,35 @@ std::string residuals_text(const ResidualReport& report, Measurement m) {
                         report.after.size());
     for (long i : report.outliers) text += fmt::format(" pose {}", report.pose_numbers[static_cast<std::size_t>(i)]);
     text += "\n";
+  }
+  return text;
+}
+
+std::string likely_bad_text(const ModelValidation& calibrated, double sigma, double k) {
+  const std::vector<std::size_t> beyond = validation_outliers(calibrated, sigma, k);
+  if (beyond.empty()) return {};
+  const std::string sigma_text = calibrated.has_orientation
+                                     ? fmt::format("{:.4g} per coordinate, m and rad as the fit weighs them", sigma)
+                                     : fmt::format("{:.4g} mm per coordinate", sigma * 1e3);
+  std::string text =
+      fmt::format("poses beyond {:g} sigma of the fit (sigma {}), likely bad measurements:", k, sigma_text);
+  for (const std::size_t i : beyond) {
+    text += fmt::format("{} pose {} ({:.4g} mm", i == beyond.front() ? "" : ",", calibrated.pose_numbers[i],
+                        calibrated.position_error[i] * 1e3);
+    if (calibrated.has_orientation)
+      text += fmt::format(", {:.4g} deg", calibrated.orientation_error[i] * 180 / std::numbers::pi);
+    text += ")";
+  }
+  std::vector<double> position, orientation;
+  for (std::size_t i = 0; i < calibrated.position_error.size(); ++i) {
+    if (std::find(beyond.begin(), beyond.end(), i) != beyond.end()) continue;
+    position.push_back(calibrated.position_error[i]);
+    if (calibrated.has_orientation) orientation.push_back(calibrated.orientation_error[i]);
+  }
+  if (!position.empty()) {
+    text += fmt::format("; the other {}: RMS {:.4g} mm", position.size(), error_statistics(position).rms * 1e3);
+    if (!orientation.empty())
+      text += fmt::format(", {:.4g} deg", error_statistics(orientation).rms * 180 / std::numbers::pi);
   }
   return text;
 }

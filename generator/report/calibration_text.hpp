@@ -7,6 +7,7 @@
 
 #include "estimation/calibration.hpp"
 #include "estimation/pose_residuals.hpp"
+#include "estimation/validation.hpp"
 
 namespace kinsynth {
 
@@ -20,5 +21,11 @@ std::string diagnostics_text(const CalibrationResult& r);
 // The largest standardised residuals after calibration and the
 // measurements beyond k sigma, named by their 1-based line in the data.
 std::string residuals_text(const ResidualReport& report, Measurement m);
+
+// A validation's likely bad measurements (validation_outliers of the
+// calibrated model against the fit's sigma), named by their number in the
+// file with their errors, and the RMS of the others: one sentence, empty
+// when there are none.
+std::string likely_bad_text(const ModelValidation& calibrated, double sigma, double k);
 
 }  // namespace kinsynth

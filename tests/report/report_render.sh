@@ -37,6 +37,17 @@ grep -q "after weighting" pose_identify.txt
 grep -q "<h2>Warnings</h2>" pose_identify_report/index.html
 grep -q "after weighting" pose_identify_report/index.html
 grep -q "80 pose measurements" pose_identify_report/index.html
+# Held out, pose 20 (the 4th of every fifth) turned by 0.01 rad: the report
+# plots the orientation residuals as well as the positions, and its
+# validation section names pose 20 as a likely bad measurement.
+awk -F', ' 'BEGIN { OFS = ", " } /^[-0-9]/ { if (++n == 20) $NF = $NF + 0.01 } { print }' pose.csv > pose_bad.csv
+"$kinsynth" identify reduced_pose.kin --data pose_bad.csv --position-sigma 0.05mm --orientation-sigma 0.003deg \
+  --holdout 0.2 --report pose_holdout_report > pose_holdout.txt
+grep -q '<img src="orientation_residuals.svg"' pose_holdout_report/index.html
+grep -q "<h2>Validation: held out (16 poses)</h2>" pose_holdout_report/index.html
+grep -q "Validation poses beyond 3 sigma of the fit ([^)]*), likely bad measurements: pose 20 ([0-9.e-]* mm, 0.5[0-9]* deg); the other 15" \
+  pose_holdout_report/index.html
+grep -q "likely bad measurements: pose 20 " pose_holdout.txt
 "$kinsynth" validate calibrated.kin --nominal reduced.kin --data check.csv --report validate_report > validate.txt
 "$kinsynth" analyze planar2r --report analyze_report > analyze.txt
 # The analyze report's JSON twin is the analysis JSON: the same rank as the text.
@@ -44,7 +55,7 @@ grep -q "^rank: 14 of 20 parameters identifiable" analyze.txt
 python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["rank"] == 14 and len(d["singular_values"]) > 14, d' \
   analyze_report/report.json
 reports="plan_report axis_plan_report study_report fig1_report identify_report pose_identify_report validate_report
-  analyze_report"
+  analyze_report pose_holdout_report"
 for dir in $reports; do
   test -s "$dir/index.html"
   python3 -m json.tool "$dir/report.json" > /dev/null
