@@ -48,28 +48,36 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& z, const Eigen::Vector3d& h
   return x.normalized();
 }
 
+// x or -x, whichever is nearer `preferred` (x when they are perpendicular).
+// A DH frame's x is fixed up to its sign where the axes it joins intersect
+// or are parallel, and either sign gives a valid table (the other's a is
+// negated, or its theta moved by pi); the model's own frame of the joint
+// decides, so that a URDF written from a DH table (the Panda's, with
+// alpha = -pi/2 and a = -0.0825) gives that table back, not one with
+// theta = pi and the base turned by pi.
+Eigen::Vector3d toward(const Eigen::Vector3d& x, const Eigen::Vector3d& preferred) {
+  return x.dot(preferred) < 0 ? Eigen::Vector3d(-x) : x;
+}
+
 // The common normal of two lines: its unit direction x (exactly
-// perpendicular to both, pointing from a to b), its feet and its length. For
-// nearly parallel lines the feet are ill-conditioned (that is the point of
-// Hayati's form), but on_b = on_a + length x keeps the frames consistent.
+// perpendicular to both, toward `preferred_x`), its feet and its signed
+// length along x. For nearly parallel lines the feet are ill-conditioned
+// (that is the point of Hayati's form), but on_b = on_a + length x keeps
+// the frames consistent.
 struct Normal {
   bool parallel = false;
   Eigen::Vector3d x, on_a, on_b;
 };
 
-Normal common_normal(const Line& a, const Line& b) {
+Normal common_normal(const Line& a, const Line& b, const Eigen::Vector3d& preferred_x) {
   Normal n;
   const Eigen::Vector3d c = a.direction.cross(b.direction);
   if (c.norm() < kParallel) {
     n.parallel = true;
     return n;
   }
-  n.x = c.normalized();
-  double length = n.x.dot(b.point - a.point);
-  if (length < 0) {
-    n.x = -n.x;
-    length = -length;
-  }
+  n.x = toward(c.normalized(), preferred_x);
+  const double length = n.x.dot(b.point - a.point);
   const Eigen::Vector3d w = b.point - a.point - length * n.x;
   const double cos_ab = a.direction.dot(b.direction);
   const double s = (a.direction.dot(w) - cos_ab * b.direction.dot(w)) / (1.0 - cos_ab * cos_ab);
@@ -80,6 +88,9 @@ Normal common_normal(const Line& a, const Line& b) {
 
 struct Axes {
   std::vector<Line> lines;
+  // Per axis, the x of the model's own frame of that joint (the axis after
+  // its own in the cyclic order x, y, z): the sign a DH frame's x takes.
+  std::vector<Eigen::Vector3d> preferred_x;
   std::vector<std::string> names;
   std::vector<JointType> types;
   JointFrames frames;
@@ -91,7 +102,9 @@ Axes joint_axes(const Model& model) {
   a.frames = joint_frames(model);
   for (std::size_t i = 0; i < model.dof(); ++i) {
     const Eigen::Isometry3d& f = a.frames.before[i];
-    a.lines.push_back({f.translation(), f.linear().col(static_cast<int>(model.joints[i].axis))});
+    const int axis = static_cast<int>(model.joints[i].axis);
+    a.lines.push_back({f.translation(), f.linear().col(axis)});
+    a.preferred_x.push_back(f.linear().col((axis + 1) % 3));
     a.names.push_back(model.joints[i].variable);
     a.types.push_back(model.joints[i].type);
   }
@@ -116,6 +129,14 @@ std::string limits_and_tool(const Model& model) {
   return out;
 }
 
+// Table entries without the rounding of the frames they come from (products
+// in the base's coordinates): within 4 ulp of a decimal of 15 digits a value
+// is that decimal, below 1e-15 it is 0 (tidy_computed), and an angle within
+// 1e-14 of a multiple of pi/2 is that multiple (snap_right_angle). The
+// Panda's d5 reads 0.384, not 0.3839999999999999, and its d2 0, not -1.9e-17.
+double table_length(double v) { return tidy_computed(v); }
+double table_angle(double v) { return tidy_computed(snap_right_angle(v)); }
+
 double max_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
@@ -134,17 +155,17 @@ std::string standard_dh_text(const Model& model) {
   std::vector<Eigen::Isometry3d> F(n + 1);
   {
     const Line& l = ax.lines[0];
-    F[0] = frame(foot(l, Eigen::Vector3d::Zero()), perpendicular(l.direction, Eigen::Vector3d::UnitX()), l.direction);
+    F[0] = frame(foot(l, Eigen::Vector3d::Zero()), perpendicular(l.direction, ax.preferred_x[0]), l.direction);
   }
   for (std::size_t i = 1; i < n; ++i) {
     const Line prev{F[i - 1].translation(), F[i - 1].linear().col(2)};
     const Line& next = ax.lines[i];
-    const Normal cn = common_normal(prev, next);
+    const Normal cn = common_normal(prev, next, ax.preferred_x[i]);
     Eigen::Vector3d origin, x;
     if (cn.parallel) {
       origin = foot(next, prev.point);
-      x = (origin - prev.point).norm() > 1e-12 * ax.size ? (origin - prev.point).normalized()
-                                                          : perpendicular(next.direction, F[i - 1].linear().col(0));
+      x = (origin - prev.point).norm() > 1e-12 * ax.size ? toward((origin - prev.point).normalized(), ax.preferred_x[i])
+                                                          : perpendicular(next.direction, ax.preferred_x[i]);
     } else {
       origin = cn.on_b;
       const double far = (cn.on_a - prev.point).norm();
@@ -163,10 +184,10 @@ std::string standard_dh_text(const Model& model) {
   std::string table;
   for (std::size_t i = 1; i <= n; ++i) {
     const Eigen::Isometry3d M = F[i - 1].inverse() * F[i];
-    const double theta = std::atan2(M(1, 0), M(0, 0));
-    const double alpha = std::atan2(M(2, 1), M(2, 2));
-    const double d = M(2, 3);
-    const double a = M(0, 3) * std::cos(theta) + M(1, 3) * std::sin(theta);
+    const double theta = table_angle(std::atan2(M(1, 0), M(0, 0)));
+    const double alpha = table_angle(std::atan2(M(2, 1), M(2, 2)));
+    const double d = table_length(M(2, 3));
+    const double a = table_length(M(0, 3) * std::cos(theta) + M(1, 3) * std::sin(theta));
     const Eigen::Isometry3d check = elementary_transform({Motion::Rotation, Axis::Z}, theta) *
                                     elementary_transform({Motion::Translation, Axis::Z}, d) *
                                     elementary_transform({Motion::Translation, Axis::X}, a) *
@@ -199,24 +220,24 @@ std::string modified_dh_text(const Model& model) {
   std::vector<Eigen::Isometry3d> F(n + 1);
   std::vector<bool> hayati(n + 1, false);  // hayati[i]: the step from frame i to i+1
   Eigen::Vector3d start = foot(ax.lines[0], Eigen::Vector3d::Zero());
-  Eigen::Vector3d previous_x = Eigen::Vector3d::UnitX();
   for (std::size_t i = 0; i < n; ++i) {
     const Line& l = ax.lines[i];
+    const Eigen::Vector3d& preferred = ax.preferred_x[i];
     Eigen::Vector3d origin = start, x;
     if (i + 1 < n) {
       const Line& next = ax.lines[i + 1];
-      const Normal cn = common_normal(l, next);
+      const Normal cn = common_normal(l, next, preferred);
       if (!cn.parallel && (cn.on_a - start).norm() > kFarNormal * ax.size) {
         hayati[i + 1] = true;
-        x = perpendicular(l.direction, previous_x);
+        x = perpendicular(l.direction, preferred);
         // The next start: axis i+1 meets the plane through `origin` perpendicular to axis i.
         const double t = l.direction.dot(origin - next.point) / l.direction.dot(next.direction);
         start = next.point + t * next.direction;
         const Eigen::Vector3d step = start - origin;
-        if (step.norm() > 1e-12 * ax.size) x = step.normalized();
+        if (step.norm() > 1e-12 * ax.size) x = toward(step.normalized(), preferred);
       } else if (cn.parallel) {
         const Eigen::Vector3d to_next = foot(next, origin) - origin;
-        x = to_next.norm() > 1e-12 * ax.size ? to_next.normalized() : perpendicular(l.direction, previous_x);
+        x = to_next.norm() > 1e-12 * ax.size ? toward(to_next.normalized(), preferred) : perpendicular(l.direction, preferred);
         start = foot(next, origin);
       } else {
         origin = cn.on_a;
@@ -224,10 +245,9 @@ std::string modified_dh_text(const Model& model) {
         start = cn.on_b;
       }
     } else {
-      x = perpendicular(l.direction, previous_x);
+      x = perpendicular(l.direction, preferred);
     }
     F[i + 1] = frame(origin, x, l.direction);
-    previous_x = x;
   }
   F[0] = F[1];
   std::string chain, table, notes;
@@ -246,9 +266,11 @@ std::string modified_dh_text(const Model& model) {
       const Eigen::Vector3d z = R.col(2), p = M.translation();
       d = (p.y() * z.y() + p.z() * z.z()) / (z.y() * z.y() + z.z() * z.z());
       a = p.x() - d * z.x();
-      beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
-      alpha = std::atan2(-R(1, 2), R(2, 2));
-      theta = std::atan2(-R(0, 1), R(0, 0));
+      beta = table_angle(std::asin(std::clamp(R(0, 2), -1.0, 1.0)));
+      alpha = table_angle(std::atan2(-R(1, 2), R(2, 2)));
+      theta = table_angle(std::atan2(-R(0, 1), R(0, 0)));
+      d = table_length(d);
+      a = table_length(a);
       check = elementary_transform({Motion::Rotation, Axis::X}, alpha) *
               elementary_transform({Motion::Translation, Axis::X}, a) *
               elementary_transform({Motion::Rotation, Axis::Y}, beta) *
@@ -259,10 +281,10 @@ std::string modified_dh_text(const Model& model) {
                            ax.names[i - 2], q, b, format_number(beta));
     } else {
       // R = Rx(alpha) Rz(theta): R(1,2) = -sin alpha, R(2,2) = cos alpha.
-      alpha = std::atan2(-M(1, 2), M(2, 2));
-      theta = std::atan2(-M(0, 1), M(0, 0));
-      a = M(0, 3);
-      d = -std::sin(alpha) * M(1, 3) + std::cos(alpha) * M(2, 3);
+      alpha = table_angle(std::atan2(-M(1, 2), M(2, 2)));
+      theta = table_angle(std::atan2(-M(0, 1), M(0, 0)));
+      a = table_length(M(0, 3));
+      d = table_length(-std::sin(alpha) * M(1, 3) + std::cos(alpha) * M(2, 3));
       check = elementary_transform({Motion::Rotation, Axis::X}, alpha) *
               elementary_transform({Motion::Translation, Axis::X}, a) *
               elementary_transform({Motion::Rotation, Axis::Z}, theta) *

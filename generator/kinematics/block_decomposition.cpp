@@ -85,9 +85,13 @@ std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r) {
   // (3.14159265358979 is pi - 3.2e-15), means pi: an angle within 1e-14 of
   // a multiple of pi/2 is that multiple. Otherwise a mount with
   // rpy="3.14159265358979 0 0" above a joint about -z leaves Rx(-3.35e-15).
-  for (double& angle : angles)
-    if (std::abs(angle - nearest_right_angle(angle)) <= 1e-14) angle = nearest_right_angle(angle);
+  for (double& angle : angles) angle = snap_right_angle(angle);
   return {tidy_computed(angles[0]), tidy_computed(angles[1]), tidy_computed(angles[2])};
+}
+
+double snap_right_angle(double angle) {
+  const double right_angle = nearest_right_angle(angle);
+  return std::abs(angle - right_angle) <= 1e-14 ? right_angle : angle;
 }
 
 BlockValues decompose_block(const Eigen::Isometry3d& t) {

@@ -39,6 +39,12 @@ std::array<double, 3> xyz_angles(const Eigen::Matrix3d& r);
 // and it is not `angle` itself: what the angle was before that rounding.
 std::optional<double> nearby_right_angle(double angle, double cos_middle);
 
+// An angle within 1e-14 of a multiple of pi/2 as that multiple, others as
+// they are: pi written with 14 or 15 digits, as xacro and URDF writers print
+// it (3.14159265358979 is pi - 3.2e-15), means pi. The change is at most
+// 1e-14 rad.
+double snap_right_angle(double angle);
+
 // How a block carries its nominal transform. Where the Euler angles are far
 // from their singularity (|Ry| <= 45 deg) the rotation parameters carry the
 // nominal angles, as the paper writes them. Elsewhere (a right-angle tool

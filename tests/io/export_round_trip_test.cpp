@@ -3,6 +3,7 @@
 // keeps everything of the original but the chain's joint origins.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -254,4 +255,71 @@ TEST_CASE("per-joint origins far from the base come out as the model's own facto
   CHECK(model_urdf(model).find("<origin xyz=\"-0.12 -0.03 0.05\" rpy=\"0 0 0\"/>") != std::string::npos);
   std::mt19937 rng(41);
   CHECK(largest_difference(model, model_from_joint_table(table), rng) < 1e-12);
+}
+
+namespace {
+
+// The rows of an exported DH table: a, alpha, d, theta per joint.
+std::vector<std::array<double, 4>> dh_rows(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::array<double, 4>> rows;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("dh ", 0) == 0) inside = true;
+    if (line == "end") inside = false;
+    if (!inside || line.empty() || line[0] != ' ') continue;
+    std::istringstream values(line);
+    std::string name, type;
+    std::array<double, 4> row{};
+    values >> name >> type >> row[0] >> row[1] >> row[2] >> row[3];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void check_rows(const std::vector<std::array<double, 4>>& rows, const std::vector<std::array<double, 4>>& expected) {
+  REQUIRE(rows.size() == expected.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t k = 0; k < 4; ++k) {
+      CAPTURE(i);
+      CAPTURE(k);
+      // Exact: the table's values carry no rounding of the frames (0.384,
+      // not 0.3839999999999999; 0, not -1.9e-17).
+      CHECK(rows[i][k] == expected[i][k]);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("DH tables take the frames' signs from the model's own frames: the manufacturers' tables come back") {
+  constexpr double h = 1.5707963267948966;  // pi / 2
+  // Universal Robots' published UR5 table (a, alpha, d, theta), with
+  // d6 = 0.0823 after the table as the tool.
+  const Model ur5 = parse_model(read_text(std::string(KINSYNTH_SOURCE_DIR) + "/examples/robots/ur5.kin"), "ur5.kin");
+  const std::string ur5_dh = standard_dh_text(ur5);
+  check_rows(dh_rows(ur5_dh), {{{0, h, 0.089159, 0}},
+                               {{-0.425, 0, 0, 0}},
+                               {{-0.39225, 0, 0, 0}},
+                               {{0, h, 0.10915, 0}},
+                               {{0, -h, 0.09465, 0}},
+                               {{0, 0, 0, 0}}});
+  CHECK(ur5_dh.find("dh standard") < ur5_dh.find("chain Tz(0.0823)\n"));
+  std::mt19937 rng(5);
+  CHECK(largest_difference(ur5, parse_model(ur5_dh, "ur5_dh.kin"), rng) < 1e-12);
+  // Franka Emika's modified DH table of the Panda, with d1 = 0.333 as the
+  // base and the flange (d = 0.107) and hand after it. The old choice of
+  // signs (a >= 0 along every common normal) gave alpha2 = +pi/2 with
+  // theta2 = -pi, a5 = +0.0825 and the base turned by pi.
+  const Model panda = model_from_urdf_chain(read_urdf_chain(kData + "panda_mdh.urdf"));
+  const std::string panda_mdh = modified_dh_text(panda);
+  check_rows(dh_rows(panda_mdh), {{{0, 0, 0, 0}},
+                                  {{0, -h, 0, 0}},
+                                  {{0, h, 0.316, 0}},
+                                  {{0.0825, h, 0, 0}},
+                                  {{-0.0825, -h, 0.384, 0}},
+                                  {{0, h, 0, 0}},
+                                  {{0.088, h, 0, 0}}});
+  CHECK(panda_mdh.find("chain Tz(0.333)\ndh modified") != std::string::npos);
+  CHECK(largest_difference(panda, parse_model(panda_mdh, "panda_mdh.kin"), rng) < 1e-12);
 }
