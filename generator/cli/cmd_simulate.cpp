@@ -19,6 +19,7 @@
 #include "estimation/calibration.hpp"
 #include "estimation/experiment_design.hpp"
 #include "io/measurement_file.hpp"
+#include "estimation/pose_inversion.hpp"
 #include "estimation/simulation.hpp"
 #include "io/printer.hpp"
 #include "model/notation.hpp"
@@ -31,7 +32,7 @@ struct SimulateOptions {
   std::string out, truth_out, plan, measure = "position", noise = "0.05mm", orientation_noise, placement, tool_point;
   std::string length_error = "1mm", angle_error = "0.05deg";
   std::string units, orientation = "rotation-vector";
-  bool point_ids = false;
+  bool point_ids = false, inverse_poses = false;
   int configurations = 0, per_axis = 0, axes = 0;
   int max_configurations = 100000;
   std::uint64_t seed = 1;
@@ -92,24 +93,31 @@ void run(const SimulateOptions& o) {
     plan = product_plan(per_joint, o.max_configurations);
   }
   if (!o.plan.empty()) plan = load_configurations(model, o.plan);
+  if (o.inverse_poses && kind != Measurement::Pose)
+    throw CommandError("--inverse-poses: the rig measures positions only (--measure pose or relative-pose)");
   MeasurementTable table;
   table.kind = kind;
-  if (placement) {
-    // The rig measures M p: the truth is the robot with the measuring
-    // frame's block in front, at the given placement.
-    const Model rigged = with_measuring_frame(model, *placement);
-    Eigen::VectorXd rigged_truth = rigged.nominal_parameters();
-    rigged_truth.head(truth.size()) = truth;
-    table.observations = simulate_observations(rigged, kind, plan, rigged_truth, noise, rng);
+  // The rig measures M p: the truth is the robot with the measuring frame's
+  // block in front, at the given placement.
+  const Model rigged = placement ? with_measuring_frame(model, *placement) : model;
+  Eigen::VectorXd rigged_truth = rigged.nominal_parameters();
+  rigged_truth.head(truth.size()) = truth;
+  if (o.inverse_poses) {
+    // A camera on the flange: its noise is that of the target's pose in the
+    // camera's frame, the inverse of the rig's.
+    table.observations = noise_free_observations(rigged, kind, plan, rigged_truth);
+    invert_poses(table.observations);
+    add_measurement_noise(table.observations, kind, noise, rng);
   } else {
-    table.observations = simulate_observations(model, kind, plan, truth, noise, rng);
+    table.observations = simulate_observations(rigged, kind, plan, rigged_truth, noise, rng);
   }
   const std::string noise_text =
       kind == Measurement::Pose
           ? fmt::format("{} m, {} rad", format_number(noise.position), format_number(noise.orientation))
           : fmt::format("{} m", format_number(noise.position));
-  const std::string comment = fmt::format("simulated {} measurements of {}: noise {}, seed {}", plan.cols(),
-                                          model.name.empty() ? "the model" : model.name, noise_text, o.seed);
+  const std::string comment = fmt::format("simulated {} measurements of {}: noise {}, seed {}{}", plan.cols(),
+                                          model.name.empty() ? "the model" : model.name, noise_text, o.seed,
+                                          o.inverse_poses ? "; inverse poses (the measuring frame in the end frame)" : "");
   MeasurementLayout layout;
   layout.units = measurement_format({.units = o.units, .columns = ""}).units;
   if (o.orientation != "rotation-vector" && o.orientation != "quaternion")
@@ -146,7 +154,7 @@ void bind_options(CommandBuilder& cmd, SimulateOptions& o) {
              {"--max-configurations", &o.max_configurations},
              {"--noise", &o.noise}, {"--orientation-noise", &o.orientation_noise}, {"--length-error", &o.length_error}, {"--angle-error", &o.angle_error},
              {"--seed", &o.seed}, {"--units", &o.units}, {"--orientation", &o.orientation},
-             {"--point-ids", &o.point_ids}, {"--force", &o.force}});
+             {"--point-ids", &o.point_ids}, {"--inverse-poses", &o.inverse_poses}, {"--force", &o.force}});
   bind_model_argument(cmd, o.model);
 }
 

@@ -60,6 +60,11 @@ groups:
       help: >-
         the file's column names mapped to what they hold, NAME=ROLE,...: a joint variable, x, y, z, rx, ry,
         rz, qw, qx, qy, qz, weight, sigma_p, sigma_r, or ignore (e.g. 'X=x,Y=y,Z=z,point=ignore')
+    - name: --inverse-poses
+      help: >-
+        pose data: every row is the measuring frame's pose in the end frame, as a camera on the flange
+        reports the fixed target it sees; read inverted (use --measure relative-pose: the target is the
+        measuring frame, the camera the tool)
 
   sigma:
     - name: --position-sigma
@@ -314,6 +319,10 @@ commands:
         help: >-
           a first column 'point' numbering the measurements, as trackers write (read it with --columns
           point=ignore)
+      - name: --inverse-poses
+        help: >-
+          pose rigs: write every pose inverted, the measuring frame in the end frame, as a camera on the flange
+          reports the fixed target it sees, with the noise in the camera's frame (read it with --inverse-poses)
       - use: force
 
   - name: identify-axes

@@ -9,7 +9,7 @@
 namespace kinsynth::cli {
 
 void bind_data_format_options(CommandBuilder& command, DataFormatArguments& args) {
-  command.bind({{"--units", &args.units}, {"--columns", &args.columns}});
+  command.bind({{"--units", &args.units}, {"--columns", &args.columns}, {"--inverse-poses", &args.inverse_poses}});
 }
 
 MeasurementFormat measurement_format(const DataFormatArguments& args) {
@@ -20,6 +20,7 @@ MeasurementFormat measurement_format(const DataFormatArguments& args) {
       if (f.units.empty()) throw CommandError("--units: no unit given (e.g. --units 'mm deg')");
     }
     if (!args.columns.empty()) f.columns = parse_column_map(args.columns, "--columns");
+    f.inverse_poses = args.inverse_poses;
   } catch (const ParseError& e) {
     const std::string& option = e.where().file;
     const std::string& value = option == "--units" ? args.units : args.columns;

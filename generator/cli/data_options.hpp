@@ -12,9 +12,10 @@ namespace kinsynth::cli {
 
 struct DataFormatArguments {
   std::string units, columns;
+  bool inverse_poses = false;
 };
 
-// Binds --units, --columns.
+// Binds --units, --columns, --inverse-poses.
 void bind_data_format_options(CommandBuilder& command, DataFormatArguments& args);
 // Throws CommandError naming the option and the place in its value.
 MeasurementFormat measurement_format(const DataFormatArguments& args);

@@ -8,6 +8,7 @@
 
 #include "error/error.hpp"
 #include "estimation/point_registration.hpp"
+#include "estimation/pose_inversion.hpp"
 #include "estimation/robust_scale.hpp"
 #include "estimation/weight_balance.hpp"
 #include "kinematics/forward.hpp"
@@ -117,20 +118,10 @@ void warn_on_unbalanced_weights(CalibrationResult& r, Measurement observed, cons
       b->position_sigma * 1e3, b->orientation_sigma * 180.0 / std::numbers::pi));
 }
 
-}  // namespace
-
-CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Observations& obs,
-                            const CalibrationOptions& options) {
-  CalibrationResult r;
-  r.kind = kind;
-  const Measurement observed = observed_quantity(kind);
-  r.fitted = robot;
-  if (is_relative(kind)) {
-    r.placement_start = register_measuring_frame(robot, obs, &r.registration_rms);
-    r.fitted = with_measuring_frame(robot, *r.placement_start);
-  }
-  // A file in other units than the model shows as a scale between the
-  // measured and the nominal tool points: mm read as metres gives 1000.
+// A file in other units than the model shows as a scale between the
+// measured and the nominal tool points: mm read as metres gives 1000 (not
+// for inverted poses, whose points are the measuring frame's).
+void warn_on_unit_scale(CalibrationResult& r, const Model& robot, const Observations& obs) {
   try {
     Eigen::Matrix3Xd nominal(3, obs.configurations.cols());
     const Eigen::VectorXd params = robot.nominal_parameters();
@@ -146,6 +137,48 @@ CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Obse
   } catch (const InputError&) {
     // Too few or non-finite points: the estimation below says what is wrong.
   }
+}
+
+// Poses of the measuring frame in the end frame (a camera on the flange
+// reporting the target it sees) read as the rig's convention register far
+// worse than their inverses: 916 mm against 5 mm for the PUMA-560 with a
+// camera 0.7 m from its target. Ten times better inverted, and worse than
+// 1 mm as read, is no accident of a few bad poses.
+// True when it warned.
+bool warn_on_inverted_poses(CalibrationResult& r, MeasurementKind kind, const Model& robot, const Observations& obs) {
+  if (kind != MeasurementKind::RelativePose || !(r.registration_rms > 1e-3)) return false;
+  try {
+    Observations inverted = obs;
+    invert_poses(inverted);
+    double inverted_rms = 0;
+    register_measuring_frame(robot, inverted, &inverted_rms);
+    if (!(10 * inverted_rms < r.registration_rms)) return false;
+    r.warnings.push_back(fmt::format(
+          "the poses register with the model far better inverted (RMS {:.4g} mm against {:.4g} mm as read): if the "
+          "rig reports the measuring frame in the end frame (a camera on the flange seeing a fixed target), read the "
+          "file with --inverse-poses",
+          inverted_rms * 1e3, r.registration_rms * 1e3));
+    return true;
+  } catch (const InputError&) {
+    return false;  // the inverses do not register either; the fit below reports
+  }
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const Model& robot, MeasurementKind kind, const Observations& obs,
+                            const CalibrationOptions& options) {
+  CalibrationResult r;
+  r.kind = kind;
+  const Measurement observed = observed_quantity(kind);
+  r.fitted = robot;
+  bool inverted = false;
+  if (is_relative(kind)) {
+    r.placement_start = register_measuring_frame(robot, obs, &r.registration_rms);
+    r.fitted = with_measuring_frame(robot, *r.placement_start);
+    inverted = warn_on_inverted_poses(r, kind, robot, obs);
+  }
+  if (!inverted) warn_on_unit_scale(r, robot, obs);
   // Degrees read as radians show as revolute joints beyond a turn.
   for (std::size_t j = 0; j < robot.dof() && static_cast<Eigen::Index>(j) < obs.configurations.rows(); ++j) {
     if (robot.joints[j].type != JointType::Revolute || obs.configurations.cols() == 0) continue;

@@ -5,19 +5,34 @@
 
 namespace kinsynth {
 
-Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
-                                   const Eigen::VectorXd& params, const MeasurementNoise& noise, std::mt19937_64& rng) {
+Observations noise_free_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                     const Eigen::VectorXd& params) {
   Observations obs;
   obs.configurations = plan;
   obs.measured.resize(measurement_rows(m), plan.cols());
   for (Eigen::Index i = 0; i < plan.cols(); ++i) {
     const MeasuredPose pose = measured_pose(model, plan.col(i), params);
-    obs.measured.col(i).head<3>() = pose.position + noise.position * draw_normal_vector(rng);
+    obs.measured.col(i).head<3>() = pose.position;
+    if (m == Measurement::Pose) obs.measured.col(i).tail<3>() = runtime::so3::log(pose.rotation);
+  }
+  return obs;
+}
+
+void add_measurement_noise(Observations& obs, Measurement m, const MeasurementNoise& noise, std::mt19937_64& rng) {
+  for (Eigen::Index i = 0; i < obs.measured.cols(); ++i) {
+    obs.measured.col(i).head<3>() += noise.position * draw_normal_vector(rng);
     if (m == Measurement::Pose) {
       const Eigen::Vector3d dw = noise.orientation * draw_normal_vector(rng);
-      obs.measured.col(i).tail<3>() = runtime::so3::log(runtime::so3::exp(dw) * pose.rotation);
+      obs.measured.col(i).tail<3>() =
+          runtime::so3::log(runtime::so3::exp(dw) * runtime::so3::exp(obs.measured.col(i).tail<3>()));
     }
   }
+}
+
+Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                   const Eigen::VectorXd& params, const MeasurementNoise& noise, std::mt19937_64& rng) {
+  Observations obs = noise_free_observations(model, m, plan, params);
+  add_measurement_noise(obs, m, noise, rng);
   return obs;
 }
 

@@ -24,6 +24,14 @@ struct MeasurementNoise {
 Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
                                    const Eigen::VectorXd& params, const MeasurementNoise& noise, std::mt19937_64& rng);
 
+// The measurements without noise, and the noise added to given ones (as
+// simulate_observations draws it: per measurement its position, then its
+// orientation), so that noise can be added to a transformed rig's
+// measurements (a camera on the flange: the inverted poses, invert_poses).
+Observations noise_free_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
+                                     const Eigen::VectorXd& params);
+void add_measurement_noise(Observations& obs, Measurement m, const MeasurementNoise& noise, std::mt19937_64& rng);
+
 // The same with `sigma` for both, metres and radians.
 Observations simulate_observations(const Model& model, Measurement m, const Eigen::MatrixXd& plan,
                                    const Eigen::VectorXd& params, double sigma, std::mt19937_64& rng);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "estimation/pose_inversion.hpp"
 #include "kinsynth/runtime/so3.hpp"
 #include "model/notation.hpp"
 #include "parse/lexer.hpp"
@@ -148,6 +149,7 @@ class TableReader {
       scale.topRows<3>() = (reference * position_sigma.cwiseInverse()).transpose().replicate<3, 1>();
       if (rotation_sigma_seen_) scale.bottomRows<3>() = (reference * rotation_sigma.cwiseInverse()).transpose().replicate<3, 1>();
     }
+    if (format_.inverse_poses) invert_poses(t.observations);
     return t;
   }
 
@@ -223,7 +225,7 @@ class TableReader {
         const bool position = role == "sigma_p";
         once(position ? position_sigma_seen_ : rotation_sigma_seen_);
         c = {position ? Column::Kind::PositionSigma : Column::Kind::RotationSigma, 0};
-        if (!position) rotation_sigma_column_ = t.column;
+        (position ? position_sigma_column_ : rotation_sigma_column_) = t.column;
       } else {
         throw ParseError({file_, line, t.column},
                          "unknown column " + shown +
@@ -258,6 +260,16 @@ class TableReader {
       throw ParseError({file_, line, rotation_sigma_column_}, "column sigma_r needs sigma_p too; the two are weighed against each other");
     if (position_sigma_seen_ && orientation_ && !rotation_sigma_seen_)
       throw ParseError({file_, line, 1}, "column sigma_p: pose data need sigma_r too, to weigh orientation against position");
+    if (format_.inverse_poses && !orientation_)
+      throw ParseError({file_, line, 1}, "--inverse-poses: the file measures positions only; an inverse needs poses "
+                                         "(x, y, z and rx, ry, rz or qw, qx, qy, qz)");
+    // Sigmas of the target in the camera do not carry over to the inverse:
+    // its position noise takes the orientation's times the distance.
+    if (format_.inverse_poses && position_sigma_seen_)
+      throw ParseError({file_, line, position_sigma_column_},
+                       "column sigma_p with --inverse-poses: the sigmas of the inverted poses differ from the "
+                       "file's (their position takes the orientation noise times the target's distance); weigh "
+                       "them with --position-sigma and --orientation-sigma instead");
   }
 
   // A row of a file with ignored columns: split at commas first, so that an
@@ -405,7 +417,7 @@ class TableReader {
   bool quaternions_ = false;
   bool weight_seen_ = false;
   bool position_sigma_seen_ = false, rotation_sigma_seen_ = false;
-  int rotation_sigma_column_ = 1;
+  int rotation_sigma_column_ = 1, position_sigma_column_ = 1;
   bool position_seen_ = false;
 };
 

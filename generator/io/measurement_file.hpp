@@ -63,6 +63,11 @@ struct MeasurementFormat {
   // The file's column name -> what it holds: a joint variable, x y z, rx ry
   // rz, qw qx qy qz, weight, sigma_p, sigma_r, or ignore.
   std::vector<std::pair<std::string, std::string>> columns;
+  // Every pose is the inverse of the rig's convention, the measuring frame
+  // in the end frame (a camera on the flange reporting the fixed target it
+  // sees): read inverted (invert_poses). Position files and per-row sigma
+  // columns are refused.
+  bool inverse_poses = false;
 };
 
 // "X=x, Y=y, point=ignore" as a column map. Throws ParseError naming

@@ -201,6 +201,97 @@ TEST_CASE("simulate --orientation-noise: a camera's orientation noise apart from
   CHECK(has(refused.output, "--orientation-noise: the rig measures positions only"));
 }
 
+// The value of parameter `name` in a model file ("NAME = value" lines).
+double model_value(const std::string& model_text, const std::string& name) {
+  const auto at = model_text.find("\n" + name + " = ");
+  REQUIRE(at != std::string::npos);
+  return std::stod(model_text.substr(at + name.size() + 4));
+}
+
+TEST_CASE("--inverse-poses: a camera on the flange reports the target in its frame; simulate writes, identify reads it") {
+  const std::string dir = testing::write_scratch_file("inverse_poses.keep", "").parent_path().string();
+  // The planar arm without noise or errors, by hand: the end frame is
+  // Rz(t) at (x, y, 0), so the base seen from it is Rz(-t) at
+  // -Rz(-t) (x, y, 0).
+  const std::string planar = dir + "/planar_inverse.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", "planar2r", "--measure", "pose", "--configurations", "20", "--noise", "0mm",
+                                 "--orientation-noise", "0deg", "--length-error", "0mm", "--angle-error", "0deg",
+                                 "--inverse-poses", "--out", planar, "--force"})
+              .exit_status == 0);
+  std::istringstream rows(read_file(planar));
+  std::string line;
+  int checked = 0;
+  while (std::getline(rows, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream values(line);
+    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0, rx = 0, ry = 0, rz = 0;
+    values >> q1 >> q2 >> x >> y >> z >> rx >> ry >> rz;
+    const double t = q1 + q2, ex = 0.25 * std::cos(q1) + 0.16 * std::cos(t), ey = 0.25 * std::sin(q1) + 0.16 * std::sin(t);
+    CHECK(std::abs(x + (std::cos(t) * ex + std::sin(t) * ey)) < 1e-12);
+    CHECK(std::abs(y + (-std::sin(t) * ex + std::cos(t) * ey)) < 1e-12);
+    CHECK(std::abs(z) < 1e-12);
+    CHECK(std::abs(rx) + std::abs(ry) < 1e-12);
+    CHECK(std::abs(std::remainder(rz + t, 2 * std::numbers::pi)) < 1e-12);
+    ++checked;
+  }
+  CHECK(checked == 20);
+
+  // The PUMA-560 with a camera on the flange and the target at an unknown
+  // place: its noise (0.05 mm, 0.01 deg) is in the camera's frame. Read
+  // inverted, the estimates are the simulated truth to within 5 sigma.
+  const std::string reduced = reduced_model("puma560", "relative-pose"), data = dir + "/camera.csv";
+  const std::string truth = dir + "/camera_truth.kin";
+  REQUIRE(testing::run_kinsynth({"simulate", reduced, "--measure", "relative-pose", "--placement",
+                                 "-0.7m,0.2m,0.1m,5deg,-3deg,40deg", "--configurations", "60", "--noise", "0.05mm",
+                                 "--orientation-noise", "0.01deg", "--inverse-poses", "--seed", "9", "--out", data,
+                                 "--truth-out", truth, "--force"})
+              .exit_status == 0);
+  CHECK(has(read_file(data), "; inverse poses (the measuring frame in the end frame)"));
+  const auto fit = testing::run_kinsynth(
+      {"identify", reduced, "--data", data, "--measure", "relative-pose", "--inverse-poses", "--json"});
+  REQUIRE(fit.exit_status == 0);
+  const std::string truth_text = read_file(truth);
+  int compared = 0;
+  for (auto at = fit.output.find("{\"name\":\""); at != std::string::npos; at = fit.output.find("{\"name\":\"", at + 1)) {
+    const std::string name = fit.output.substr(at + 9, fit.output.find('"', at + 9) - at - 9);
+    const std::string entry = fit.output.substr(at, fit.output.find('}', at) - at);
+    if (has(entry, "\"placement\":true")) continue;
+    const double estimate = std::stod(entry.substr(entry.find("\"estimate\":") + 11));
+    const double sigma = std::stod(entry.substr(entry.find("\"sigma\":") + 8));
+    CAPTURE(name);
+    CHECK(std::abs(estimate - model_value(truth_text, name)) < 5 * sigma);
+    ++compared;
+  }
+  CHECK(compared > 20);
+  // Read as written, the same file is no relative-pose rig, and the warning
+  // says which option reads it (the units warning, meaningless here, is not
+  // given).
+  const auto as_written = testing::run_kinsynth({"identify", reduced, "--data", data, "--measure", "relative-pose", "--json"});
+  const auto rms_after = [](const std::string& json) { return std::stod(json.substr(json.find("\"rms_after\":") + 12)); };
+  if (as_written.exit_status == 0) CHECK(rms_after(as_written.output) > 100 * rms_after(fit.output));
+  CHECK(has(as_written.output, "the poses register with the model far better inverted"));
+  CHECK(has(as_written.output, "read the file with --inverse-poses"));
+  CHECK_FALSE(has(as_written.output, "units may be wrong"));
+  CHECK_FALSE(has(fit.output, "far better inverted"));
+
+  // Positions cannot be inverted, and per-row sigmas do not carry over.
+  const std::string positions = dir + "/planar_positions.csv";
+  REQUIRE(testing::run_kinsynth({"simulate", "planar2r", "--configurations", "5", "--out", positions, "--force"}).exit_status == 0);
+  const auto refused = testing::run_kinsynth({"identify", "planar2r", "--data", positions, "--inverse-poses"});
+  CHECK(refused.exit_status == 1);
+  CHECK(has(refused.output, "planar_positions.csv:2:1: error: --inverse-poses: the file measures positions only"));
+  const std::string with_sigmas = testing::write_scratch_file(
+      "inverse_sigmas.csv", "q1, q2, x, y, z, rx, ry, rz, sigma_p, sigma_r\n0, 0, 0.41, 0, 0, 0, 0, 0, 1e-4, 1e-4\n").string();
+  const auto sigmas = testing::run_kinsynth({"validate", "planar2r", "--data", with_sigmas, "--inverse-poses"});
+  CHECK(sigmas.exit_status == 1);
+  CHECK(has(sigmas.output, "inverse_sigmas.csv:1:30: error: column sigma_p with --inverse-poses"));
+  const auto simulated = testing::run_kinsynth({"simulate", "planar2r", "--configurations", "3", "--inverse-poses",
+                                                "--out", positions, "--force"});
+  CHECK(simulated.exit_status == 1);
+  CHECK(has(simulated.output, "--inverse-poses: the rig measures positions only"));
+}
+
 TEST_CASE("identify: the file's units and --units must agree; both say the same as a unit on every value") {
   const std::string dir = testing::write_scratch_file("units.keep", "").parent_path().string();
   const std::string reduced = reduced_model("planar2r", "position"), data = dir + "/planar_mm.csv";
