@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -35,6 +36,22 @@ std::vector<double> json_numbers(const std::string& json, const std::string& key
   std::istringstream in(json.substr(at + key.size() + 4, json.find(']', at) - at - key.size() - 4));
   std::string item;
   while (std::getline(in, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
+// The numbers of every data line of a comma-separated measurement file
+// written in SI units (comments and the header skipped).
+std::vector<std::vector<double>> data_rows(const std::string& text) {
+  std::istringstream rows(text);
+  std::string line;
+  std::vector<std::vector<double>> out;
+  while (std::getline(rows, line)) {
+    if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream values(line);
+    out.emplace_back();
+    for (double v = 0; values >> v;) out.back().push_back(v);
+  }
   return out;
 }
 
@@ -140,15 +157,10 @@ TEST_CASE("simulate --tool-point measures that point of the end frame, as a URDF
                                           "--noise", "0mm", "--length-error", "0mm", "--angle-error", "0deg",
                                           "--out", out, "--force"});
   REQUIRE(sim.exit_status == 0);
-  std::istringstream rows(read_file(out));
-  std::string line;
   int checked = 0;
-  while (std::getline(rows, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream values(line);
-    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0;
-    values >> q1 >> q2 >> x >> y >> z;
+  for (const std::vector<double>& row : data_rows(read_file(out))) {
+    REQUIRE(row.size() == 5);
+    const double q1 = row[0], q2 = row[1], x = row[2], y = row[3], z = row[4];
     // planar2r (a1 = 0.25 m, a2 = 0.16 m) and the point (0.1, 0.05, 0.02)
     // of its end frame, by hand; 1e-9 covers the file's 12 significant digits.
     const double t12 = q1 + q2;
@@ -170,16 +182,11 @@ TEST_CASE("simulate --orientation-noise: a camera's orientation noise apart from
   REQUIRE(sim.exit_status == 0);
   const std::string text = read_file(out);
   CHECK(has(text, "noise 0 m, 0.00034906585039886"));
-  std::istringstream rows(text);
-  std::string line;
   int checked = 0;
   double squares = 0;
-  while (std::getline(rows, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream values(line);
-    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0, rx = 0, ry = 0, rz = 0;
-    values >> q1 >> q2 >> x >> y >> z >> rx >> ry >> rz;
+  for (const std::vector<double>& row : data_rows(text)) {
+    REQUIRE(row.size() == 8);
+    const double q1 = row[0], q2 = row[1], x = row[2], y = row[3], rx = row[5], ry = row[6], rz = row[7];
     // planar2r (a1 = 0.25 m, a2 = 0.16 m), by hand.
     const double t12 = q1 + q2;
     CHECK(std::abs(x - (0.25 * std::cos(q1) + 0.16 * std::cos(t12))) < 1e-12);
@@ -218,15 +225,10 @@ TEST_CASE("--inverse-poses: a camera on the flange reports the target in its fra
                                  "--orientation-noise", "0deg", "--length-error", "0mm", "--angle-error", "0deg",
                                  "--inverse-poses", "--out", planar, "--force"})
               .exit_status == 0);
-  std::istringstream rows(read_file(planar));
-  std::string line;
   int checked = 0;
-  while (std::getline(rows, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'q') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream values(line);
-    double q1 = 0, q2 = 0, x = 0, y = 0, z = 0, rx = 0, ry = 0, rz = 0;
-    values >> q1 >> q2 >> x >> y >> z >> rx >> ry >> rz;
+  for (const std::vector<double>& row : data_rows(read_file(planar))) {
+    REQUIRE(row.size() == 8);
+    const double q1 = row[0], q2 = row[1], x = row[2], y = row[3], z = row[4], rx = row[5], ry = row[6], rz = row[7];
     const double t = q1 + q2, ex = 0.25 * std::cos(q1) + 0.16 * std::cos(t), ey = 0.25 * std::sin(q1) + 0.16 * std::sin(t);
     CHECK(std::abs(x + (std::cos(t) * ex + std::sin(t) * ey)) < 1e-12);
     CHECK(std::abs(y + (-std::sin(t) * ex + std::cos(t) * ey)) < 1e-12);
