@@ -11,9 +11,8 @@
 namespace kinsynth {
 
 // Every measured pose (p, r) replaced by its inverse (-R^T p, -r), with R
-// the rotation of the rotation vector r. Exact to rounding: inverting twice
-// gives the poses back to 1e-16 of their size. The data must be poses
-// (six rows).
+// the rotation of the rotation vector r (runtime::inverse_pose, which code
+// on a controller calls too). The data must be poses (six rows).
 void invert_poses(Observations& obs);
 
 }  // namespace kinsynth

@@ -8,6 +8,7 @@ kinsynth_test(test_runtime
   covariance_test.cpp
   robust_loss_test.cpp
   so3_test.cpp
+  pose_inverse_test.cpp
   dense_factorisations_test.cpp)
 target_link_libraries(test_runtime PRIVATE kinsynth::runtime)
 
