@@ -143,8 +143,7 @@ void warn_on_unit_scale(CalibrationResult& r, const Model& robot, const Observat
 // reporting the target it sees) read as the rig's convention register far
 // worse than their inverses: 916 mm against 5 mm for the PUMA-560 with a
 // camera 0.7 m from its target. Ten times better inverted, and worse than
-// 1 mm as read, is no accident of a few bad poses.
-// True when it warned.
+// 1 mm as read, is no accident of a few bad poses. True when it warned.
 bool warn_on_inverted_poses(CalibrationResult& r, MeasurementKind kind, const Model& robot, const Observations& obs) {
   if (kind != MeasurementKind::RelativePose || !(r.registration_rms > 1e-3)) return false;
   try {
@@ -154,10 +153,10 @@ bool warn_on_inverted_poses(CalibrationResult& r, MeasurementKind kind, const Mo
     register_measuring_frame(robot, inverted, &inverted_rms);
     if (!(10 * inverted_rms < r.registration_rms)) return false;
     r.warnings.push_back(fmt::format(
-          "the poses register with the model far better inverted (RMS {:.4g} mm against {:.4g} mm as read): if the "
-          "rig reports the measuring frame in the end frame (a camera on the flange seeing a fixed target), read the "
-          "file with --inverse-poses",
-          inverted_rms * 1e3, r.registration_rms * 1e3));
+        "the poses register with the model far better inverted (RMS {:.4g} mm against {:.4g} mm as read): if the "
+        "rig reports the measuring frame in the end frame (a camera on the flange seeing a fixed target), read the "
+        "file with --inverse-poses",
+        inverted_rms * 1e3, r.registration_rms * 1e3));
     return true;
   } catch (const InputError&) {
     return false;  // the inverses do not register either; the fit below reports
