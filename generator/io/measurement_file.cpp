@@ -79,6 +79,7 @@ class TableReader {
     std::istringstream in{std::string(text)};
     std::string line;
     std::vector<Eigen::VectorXd> rows;
+    std::vector<int> row_lines;  // each row's line, for errors found after reading
     int line_number = 0;
     while (std::getline(in, line)) {
       ++line_number;
@@ -89,6 +90,7 @@ class TableReader {
       if (has_ignored_ && line.substr(0, line.find('#')).find(',') != std::string::npos) {
         // Not tokenized whole: an ignored field may hold what is no token.
         rows.push_back(row_by_fields(line, line_number));
+        row_lines.push_back(line_number);
         continue;
       }
       const std::vector<Token> tokens = tokenize_line(line, file_, line_number);
@@ -99,15 +101,16 @@ class TableReader {
       } else {
         reject_empty_fields(tokens, file_, line_number);
         rows.push_back(row(tokens, line_number));
+        row_lines.push_back(line_number);
       }
     }
     if (columns_.empty()) throw ParseError({file_, std::max(line_number, 1), 1}, "no header line (e.g. q1, q2, x, y, z)");
     if (rows.empty()) throw ParseError({file_, line_number, 1}, "no measurements after the header");
-    return table(rows);
+    return table(rows, row_lines);
   }
 
  private:
-  MeasurementTable table(const std::vector<Eigen::VectorXd>& rows) const {
+  MeasurementTable table(const std::vector<Eigen::VectorXd>& rows, const std::vector<int>& row_lines) const {
     MeasurementTable t;
     t.kind = orientation_ ? Measurement::Pose : Measurement::Position;
     t.quaternions = quaternions_;
@@ -149,7 +152,15 @@ class TableReader {
       scale.topRows<3>() = (reference * position_sigma.cwiseInverse()).transpose().replicate<3, 1>();
       if (rotation_sigma_seen_) scale.bottomRows<3>() = (reference * rotation_sigma.cwiseInverse()).transpose().replicate<3, 1>();
     }
-    if (format_.inverse_poses) invert_poses(t.observations);
+    if (format_.inverse_poses) {
+      invert_poses(t.observations);
+      // Rotating a position of the size of the largest double can overflow.
+      for (Eigen::Index i = 0; i < m; ++i)
+        if (!t.observations.measured.col(i).allFinite())
+          throw ParseError({file_, row_lines[static_cast<std::size_t>(i)], 1},
+                           "--inverse-poses: the inverse of this pose is not finite (its position is near the "
+                           "largest number a double holds)");
+    }
     return t;
   }
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "estimation/pose_inversion.hpp"
 #include "io/measurement_file.hpp"
 #include "parse/parse_error.hpp"
 #include "parse/parser.hpp"
@@ -44,6 +45,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       back.observations.measured != o.measured) {
     std::fprintf(stderr, "measurements changed on the way through a file:\n%s\n", written.c_str());
     std::abort();
+  }
+  // Poses read as a camera on the flange reports them: finite or refused
+  // with a place, and inverted again they are the poses as written, to
+  // rounding of their size.
+  if (table.kind == kinsynth::Measurement::Pose) {
+    kinsynth::MeasurementFormat inverse;
+    inverse.inverse_poses = true;
+    kinsynth::MeasurementTable inverted;
+    try {
+      inverted = kinsynth::parse_measurements(arm(), text, "fuzz.csv", inverse);
+    } catch (const kinsynth::ParseError& e) {
+      if (e.where().line < 1 || e.where().column < 1) std::abort();
+      return 0;
+    }
+    if (!all_finite(inverted.observations.measured)) std::abort();
+    kinsynth::invert_poses(inverted.observations);
+    const Eigen::MatrixXd difference = inverted.observations.measured - o.measured;
+    for (Eigen::Index i = 0; i < o.measured.cols(); ++i) {
+      const double size = o.measured.col(i).head<3>().cwiseAbs().maxCoeff();
+      // Near the largest double the second rotation's partial sums may
+      // overflow where the first did not.
+      if (size > 1e300) continue;
+      // Two rotations of the position by R^T and R: a few ulps of its size
+      // (in all 1e-15 relative), and the rotation vector negated twice.
+      if (!(difference.col(i).head<3>().cwiseAbs().maxCoeff() <= 1e-14 * size) ||
+          difference.col(i).tail<3>() != Eigen::Vector3d::Zero()) {
+        std::fprintf(stderr, "a pose inverted twice is not the pose:\n%.*s\n", static_cast<int>(text.size()), text.data());
+        std::abort();
+      }
+    }
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 // Measurement files: exact round trip and errors with their place.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "io/measurement_file.hpp"
@@ -64,6 +65,30 @@ TEST_CASE("malformed measurement files name the place") {
   check_error("q1, q2, x, y, z\n0, 0, 1.2.3, 2, 3\n", 2, 7, "bad number");
   check_error("q1, q2, x, y, z, rx\n", 1, 1, "rx, ry and rz");
   check_error("q1, q2, x, y, z\n", 1, 1, "no measurements");
+}
+
+TEST_CASE("--inverse-poses: each pose read as its inverse; one that overflows is refused at its line") {
+  MeasurementFormat inverse;
+  inverse.inverse_poses = true;
+  // Rz(pi/2) at (1, 2, 3): its inverse is Rz(-pi/2) at -Rz(-pi/2) (1, 2, 3) = (-2, 1, -3).
+  const MeasurementTable t = parse_measurements(
+      planar(), "q1, q2, x, y, z, rx, ry, rz\n0, 0, 1, 2, 3, 0, 0, 1.5707963267948966\n", "cam.csv", inverse);
+  CHECK(std::abs(t.observations.measured(0, 0) + 2) < 1e-15);
+  CHECK(std::abs(t.observations.measured(1, 0) - 1) < 1e-15);
+  CHECK(t.observations.measured(2, 0) == -3);
+  CHECK(t.observations.measured(5, 0) == -std::numbers::pi / 2);
+  // Turned 45 deg, a position of 1.7e308 along x and y has an x of 2.4e308
+  // in the end frame: no double holds it.
+  try {
+    parse_measurements(planar(),
+                       "q1, q2, x, y, z, rx, ry, rz\n0, 0, 0, 0, 0, 0, 0, 0\n"
+                       "0, 0, 1.7e308, 1.7e308, 0, 0, 0, 0.7853981633974483\n",
+                       "far.csv", inverse);
+    FAIL("no error");
+  } catch (const ParseError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.message().find("the inverse of this pose is not finite") != std::string::npos);
+  }
 }
 
 TEST_CASE("a coordinate named twice in the header is refused where it repeats") {
