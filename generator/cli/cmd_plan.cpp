@@ -163,6 +163,9 @@ void run(const PlanOptions& o) {
     return;
   }
   if (!o.out.empty()) throw CommandError("--out writes a plan of --poses N; give --poses");
+  if (!o.placement.empty() || !o.field_of_view.empty() || !o.max_tilt.empty() || !o.distance.empty() || o.inverse_poses)
+    throw CommandError("--placement, --field-of-view, --max-tilt, --distance and --inverse-poses choose among the "
+                       "candidates of --poses N; give --poses");
   if (o.json)
     throw CommandError("--json: for plans of --poses N; the per-axis plans' figures are in --report DIR (report.json)");
   run_axis_plans(o, setting);
@@ -172,7 +175,9 @@ void bind_options(CommandBuilder& cmd, PlanOptions& o) {
   cmd.bind({{"--as-written", &o.as_written}, {"--per-axis", &o.per_axis}, {"--sigma", &o.sigma},
              {"--max-configurations", &o.max_configurations}, {"--poses", &o.poses}, {"--candidates", &o.candidates},
              {"--criterion", &o.criterion}, {"--max-sweeps", &o.max_sweeps}, {"--out", &o.out}, {"--report", &o.report},
-             {"--json", &o.json}, {"--force", &o.force}});
+             {"--json", &o.json}, {"--force", &o.force}, {"--placement", &o.placement},
+             {"--field-of-view", &o.field_of_view}, {"--max-tilt", &o.max_tilt}, {"--distance", &o.distance},
+             {"--inverse-poses", &o.inverse_poses}});
   bind_rig_options(cmd, o.rig);
   bind_model_argument(cmd, o.model);
   bind_synthesis_options(cmd, o.synthesis);

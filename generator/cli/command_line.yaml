@@ -206,6 +206,24 @@ commands:
         help: "with --poses: exchange sweeps at most (default 50)"
       - name: --out
         help: "with --poses: write the plan's joint columns in the measurement-file format"
+      - name: --placement
+        help: >-
+          with --poses and a relative rig: its nominal place, the robot base in the measuring frame,
+          x,y,z,rx,ry,rz (as simulate takes it), from which the candidates are seen
+      - name: --field-of-view
+        help: >-
+          with --placement: the camera's full cone angle about its z axis (e.g. 60deg); only candidates whose
+          marker (or, with --inverse-poses, target) lies within it
+      - name: --max-tilt
+        help: >-
+          with --placement: the largest angle between the seen frame's z axis and the line of sight, either
+          way (e.g. 30deg for a reflector's acceptance angle)
+      - name: --distance
+        help: "with --placement: the nearest and farthest distance of the seen frame, e.g. 0.3m,1.2m"
+      - name: --inverse-poses
+        help: >-
+          with --placement: the camera is on the flange and sees the measuring frame (a fixed target), as
+          identify --inverse-poses reads its poses
       - use: report
       - name: --report
         help: >-

@@ -27,6 +27,11 @@ struct PlanOptions {
   std::string out;
   std::string report;  // --report DIR
   bool force = false;
+  // With --poses and a relative rig: keep only candidates the rig can
+  // measure (estimation/camera_view.hpp), the measuring frame at
+  // --placement.
+  std::string placement, field_of_view, max_tilt, distance;
+  bool inverse_poses = false;
 };
 
 // What both modes work on: the model as planned for (synthesised unless

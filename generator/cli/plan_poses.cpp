@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <cmath>
 #include <iostream>
+#include <numbers>
+#include <optional>
 #include <numeric>
 #include <random>
 
@@ -14,10 +16,15 @@
 #include "analysis/joint_sampling.hpp"
 #include "analysis/seeded_random.hpp"
 #include "cli/command_error.hpp"
+#include "cli/option_values.hpp"
+#include "cli/placement_text.hpp"
+#include "cli/quantity_list.hpp"
 #include "cli/output_file.hpp"
 #include "cli/plan_options.hpp"
 #include "cli/plan_report.hpp"
 #include "error/error.hpp"
+#include "estimation/calibration.hpp"
+#include "estimation/camera_view.hpp"
 #include "estimation/experiment_design.hpp"
 #include "io/measurement_file.hpp"
 #include "estimation/plan_quality.hpp"
@@ -29,8 +36,57 @@
 namespace kinsynth::cli {
 namespace {
 
-// --candidates: a positive count, or else a file.
-Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model) {
+// --placement, --field-of-view, --max-tilt, --distance, --inverse-poses: the
+// view, when any is given. Throws CommandError for a view without a
+// relative rig or without the placement it is seen from.
+std::optional<CameraView> camera_view(const PlanOptions& o, MeasurementKind kind) {
+  if (o.field_of_view.empty() && o.max_tilt.empty() && o.distance.empty() && !o.inverse_poses) {
+    if (!o.placement.empty())
+      throw CommandError("--placement: give what the rig sees too (--field-of-view, --max-tilt or --distance)");
+    return std::nullopt;
+  }
+  if (!is_relative(kind))
+    throw CommandError("--field-of-view, --max-tilt, --distance, --inverse-poses: for a rig at an unknown place "
+                       "(--measure relative-position or relative-pose)");
+  if (o.placement.empty())
+    throw CommandError("--field-of-view, --max-tilt, --distance: give the rig's nominal --placement x,y,z,rx,ry,rz (the "
+                       "robot base in the measuring frame, as simulate takes it) to see the candidates from");
+  if (o.inverse_poses && observed_quantity(kind) != Measurement::Pose)
+    throw CommandError("--inverse-poses: a camera on the flange measures poses (--measure relative-pose)");
+  CameraView view;
+  view.camera_on_end = o.inverse_poses;
+  const auto angle = [](const std::string& text, const char* option, double largest) {
+    const double a = parse_single_quantity(text, Motion::Rotation, option);
+    if (!(a > 0 && a <= largest))
+      throw CommandError(fmt::format("{}: an angle in (0, {:g} deg], got '{}'", option, largest * 180 / std::numbers::pi, text),
+                         {.option = option, .value = text});
+    return a;
+  };
+  if (!o.field_of_view.empty()) view.field_of_view = angle(o.field_of_view, "--field-of-view", 2 * std::numbers::pi);
+  if (!o.max_tilt.empty()) view.max_tilt = angle(o.max_tilt, "--max-tilt", std::numbers::pi / 2);
+  if (!o.distance.empty()) {
+    const std::vector<QuantityText> d = parse_quantity_list(o.distance, "--distance");
+    const auto metres = [&](const QuantityText& v) {
+      if (v.dimension && *v.dimension != Motion::Translation)
+        throw CommandError("--distance: lengths expected, got '" + o.distance + "'",
+                           {.option = "--distance", .value = o.distance});
+      return v.value * v.to_si;
+    };
+    if (d.size() != 2 || !(metres(d[0]) >= 0) || !(metres(d[1]) > metres(d[0])))
+      throw CommandError("--distance: the nearest and the farthest distance, e.g. 0.3m,1.2m; got '" + o.distance + "'",
+                         {.option = "--distance", .value = o.distance});
+    view.min_distance = metres(d[0]);
+    view.max_distance = metres(d[1]);
+  }
+  return view;
+}
+
+// --candidates: a positive count, or else a file; with a view, those in view
+// (random ones drawn until there are as many in view, or refused).
+Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model, MeasurementKind kind) {
+  const std::optional<CameraView> view = camera_view(o, kind);
+  std::optional<Model> rigged;
+  if (view) rigged = with_measuring_frame(model, parse_placement(o.placement, "--placement"));
   const std::string& c = o.candidates;
   const bool count = !c.empty() && std::all_of(c.begin(), c.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
   if (c.empty() || count) {
@@ -38,9 +94,34 @@ Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model) {
     if (c.size() > 7 || m > 1'000'000)
       throw CommandError("--candidates " + c + ": at most 1000000 random candidates");
     if (m < o.poses) throw CommandError(fmt::format("--candidates {}: fewer candidates than --poses {}", m, o.poses));
-    return sample_configurations(model, static_cast<int>(m), o.rig.seed);
+    if (!view) return sample_configurations(model, static_cast<int>(m), o.rig.seed);
+    // Draws of m configurations, each from its own seed, until m are in view:
+    // at most 100 draws, so that a view nothing reaches is refused, not
+    // searched for ever.
+    Eigen::MatrixXd seen(static_cast<Eigen::Index>(model.dof()), 0);
+    long drawn = 0;
+    for (int round = 0; round < 100 && seen.cols() < m; ++round) {
+      const Eigen::MatrixXd in_view =
+          configurations_in_view(*rigged, sample_configurations(model, static_cast<int>(m), o.rig.seed + 7919u * round), *view);
+      drawn += m;
+      const Eigen::Index take = std::min<Eigen::Index>(in_view.cols(), m - seen.cols());
+      seen.conservativeResize(Eigen::NoChange, seen.cols() + take);
+      seen.rightCols(take) = in_view.leftCols(take);
+    }
+    if (seen.cols() < o.poses)
+      throw CommandError(fmt::format("only {} of {} random configurations are in view, fewer than --poses {}: widen "
+                                     "--field-of-view, --max-tilt or --distance, or check --placement",
+                                     seen.cols(), drawn, o.poses));
+    return seen;
   }
-  const Eigen::MatrixXd q = load_configurations(model, c);
+  Eigen::MatrixXd q = load_configurations(model, c);
+  if (view) {
+    const Eigen::Index given = q.cols();
+    q = configurations_in_view(*rigged, q, *view);
+    if (q.cols() < o.poses)
+      throw CommandError(fmt::format("--candidates {}: {} of its {} poses are in view, fewer than --poses {}", c,
+                                     q.cols(), given, o.poses));
+  }
   if (q.cols() < o.poses)
     throw CommandError(fmt::format("--candidates {}: {} poses, fewer than --poses {}", c, q.cols(), o.poses));
   return q;
@@ -120,7 +201,7 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   const Model& model = s.model;
   // With --json stdout carries the JSON alone; the text goes to stderr.
   std::ostream& out = o.json ? std::cerr : std::cout;
-  const Eigen::MatrixXd candidates = candidate_poses(o, model);
+  const Eigen::MatrixXd candidates = candidate_poses(o, model, s.spec.kind);
   const AggregatedJacobian cj = aggregated_jacobian_at(model, s.spec, candidates);
   const Eigen::Index rows = measurement_rows(observed_quantity(s.spec.kind));
   const RankDecision candidate_rank = decide_rank(cj.J);

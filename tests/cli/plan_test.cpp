@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "io/measurement_file.hpp"
 #include "parse/parser.hpp"
@@ -154,6 +157,62 @@ TEST_CASE("plan --poses on a UR5-type arm: the plan file is read back by simulat
   INFO(id.output);
   CHECK(id.exit_status == 0);
   CHECK(contains(id.output, "\nconverged"));
+}
+
+TEST_CASE("plan --poses for a camera: every chosen pose is in view, as simulate then measures it") {
+  // A camera 1.8 m in front of the PUMA-560 (its base along the optical
+  // axis, base z up in the image): a 50 deg field of view, the marker or
+  // the target turned at most 40 deg from the line of sight, 1.0-2.6 m away.
+  const std::vector<std::string> rig = {"--measure", "relative-pose", "--placement", "0.1m,0.2m,1.8m,-90deg,0deg,0deg"};
+  for (const bool on_flange : {false, true}) {
+    CAPTURE(on_flange);
+    const std::string plan = scratch(on_flange ? "camera_on_flange_plan.csv" : "camera_plan.csv");
+    const std::string data = scratch(on_flange ? "camera_on_flange_data.csv" : "camera_data.csv");
+    std::vector<std::string> args = {"plan", "puma560", "--poses", "30", "--field-of-view", "50deg", "--max-tilt",
+                                     "40deg", "--distance", "1.0m,2.6m", "--out", plan};
+    args.insert(args.end(), rig.begin(), rig.end());
+    if (on_flange) args.push_back("--inverse-poses");
+    const auto planned = testing::run_kinsynth(args);
+    INFO(planned.output);
+    REQUIRE(planned.exit_status == 0);
+    // The plan measured without noise or errors: each row is the marker in
+    // the camera's frame, or with --inverse-poses the target in it.
+    std::vector<std::string> sim = {"simulate", "puma560", "--plan", plan, "--noise", "0mm", "--orientation-noise", "0deg",
+                                    "--length-error", "0mm", "--angle-error", "0deg", "--out", data};
+    sim.insert(sim.end(), rig.begin(), rig.end());
+    if (on_flange) sim.push_back("--inverse-poses");
+    REQUIRE(testing::run_kinsynth(sim).exit_status == 0);
+    const Model puma = parse_model(testing::run_kinsynth({"show", "puma560"}).output, "puma560.kin");
+    const MeasurementTable table = load_measurements(puma, data);
+    REQUIRE(table.observations.measured.cols() == 30);
+    for (Eigen::Index i = 0; i < 30; ++i) {
+      const Eigen::Vector3d p = table.observations.measured.col(i).head<3>();
+      const Eigen::Vector3d r = table.observations.measured.col(i).tail<3>();
+      const Eigen::Vector3d z = Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix().col(2);
+      CAPTURE(i);
+      // 1e-9: the file's rounding.
+      CHECK(p.norm() >= 1.0 - 1e-9);
+      CHECK(p.norm() <= 2.6 + 1e-9);
+      CHECK(std::acos(p.normalized().z()) <= 25 * std::numbers::pi / 180 + 1e-9);
+      CHECK(std::acos(std::abs(z.dot(p.normalized()))) <= 40 * std::numbers::pi / 180 + 1e-9);
+    }
+  }
+  // What a view needs, and where it does not apply.
+  const auto no_place = testing::run_kinsynth({"plan", "puma560", "--measure", "relative-pose", "--poses", "10",
+                                               "--field-of-view", "50deg"});
+  CHECK(no_place.exit_status == 1);
+  CHECK(contains(no_place.output, "give the rig's nominal --placement"));
+  const auto absolute = testing::run_kinsynth({"plan", "puma560", "--measure", "pose", "--poses", "10", "--max-tilt",
+                                               "30deg", "--placement", "0,0,1,0,0,0"});
+  CHECK(absolute.exit_status == 1);
+  CHECK(contains(absolute.output, "for a rig at an unknown place"));
+  const auto no_poses = testing::run_kinsynth({"plan", "puma560", "--max-tilt", "30deg"});
+  CHECK(no_poses.exit_status == 1);
+  CHECK(contains(no_poses.output, "choose among the candidates of --poses N"));
+  const auto blind = testing::run_kinsynth({"plan", "puma560", "--measure", "relative-pose", "--poses", "10",
+                                            "--placement", "0m,0m,-3m,0deg,0deg,0deg", "--field-of-view", "20deg"});
+  CHECK(blind.exit_status == 1);
+  CHECK(contains(blind.output, "random configurations are in view, fewer than --poses 10"));
 }
 
 TEST_CASE("plan --poses with a candidate file and every criterion, also for a relative rig") {
