@@ -81,9 +81,15 @@ std::optional<CameraView> camera_view(const PlanOptions& o, MeasurementKind kind
   return view;
 }
 
+// The candidates, and with a view how many poses were looked at for them.
+struct Candidates {
+  Eigen::MatrixXd q;
+  long looked_at = 0;  // 0 without a view
+};
+
 // --candidates: a positive count, or else a file; with a view, those in view
 // (random ones drawn until there are as many in view, or refused).
-Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model, MeasurementKind kind) {
+Candidates candidate_poses(const PlanOptions& o, const Model& model, MeasurementKind kind) {
   const std::optional<CameraView> view = camera_view(o, kind);
   std::optional<Model> rigged;
   if (view) rigged = with_measuring_frame(model, parse_placement(o.placement, "--placement"));
@@ -94,7 +100,7 @@ Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model, Measur
     if (c.size() > 7 || m > 1'000'000)
       throw CommandError("--candidates " + c + ": at most 1000000 random candidates");
     if (m < o.poses) throw CommandError(fmt::format("--candidates {}: fewer candidates than --poses {}", m, o.poses));
-    if (!view) return sample_configurations(model, static_cast<int>(m), o.rig.seed);
+    if (!view) return {sample_configurations(model, static_cast<int>(m), o.rig.seed)};
     // Draws of m configurations, each from its own seed, until m are in view:
     // at most 100 draws, so that a view nothing reaches is refused, not
     // searched for ever.
@@ -112,11 +118,11 @@ Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model, Measur
       throw CommandError(fmt::format("only {} of {} random configurations are in view, fewer than --poses {}: widen "
                                      "--field-of-view, --max-tilt or --distance, or check --placement",
                                      seen.cols(), drawn, o.poses));
-    return seen;
+    return {seen, drawn};
   }
   Eigen::MatrixXd q = load_configurations(model, c);
+  const Eigen::Index given = q.cols();
   if (view) {
-    const Eigen::Index given = q.cols();
     q = configurations_in_view(*rigged, q, *view);
     if (q.cols() < o.poses)
       throw CommandError(fmt::format("--candidates {}: {} of its {} poses are in view, fewer than --poses {}", c,
@@ -124,7 +130,7 @@ Eigen::MatrixXd candidate_poses(const PlanOptions& o, const Model& model, Measur
   }
   if (q.cols() < o.poses)
     throw CommandError(fmt::format("--candidates {}: {} poses, fewer than --poses {}", c, q.cols(), o.poses));
-  return q;
+  return {q, view ? static_cast<long>(given) : 0L};
 }
 
 Eigen::MatrixXd columns_of(const Eigen::MatrixXd& q, const std::vector<Eigen::Index>& which) {
@@ -201,7 +207,8 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
   const Model& model = s.model;
   // With --json stdout carries the JSON alone; the text goes to stderr.
   std::ostream& out = o.json ? std::cerr : std::cout;
-  const Eigen::MatrixXd candidates = candidate_poses(o, model, s.spec.kind);
+  const Candidates found = candidate_poses(o, model, s.spec.kind);
+  const Eigen::MatrixXd& candidates = found.q;
   const AggregatedJacobian cj = aggregated_jacobian_at(model, s.spec, candidates);
   const Eigen::Index rows = measurement_rows(observed_quantity(s.spec.kind));
   const RankDecision candidate_rank = decide_rank(cj.J);
@@ -213,8 +220,10 @@ void run_pose_plan(const PlanOptions& o, const PlanSetting& s) {
         candidate_rank.singular_values[candidate_rank.singular_values.size() - 1]));
   const Eigen::VectorXd scale = reference_column_scale(cj.J, rows);
 
-  out << fmt::format("== {} poses from {} candidates, {} measured, criterion {}\n   {}\n", o.poses,
-                           candidates.cols(), measurement_name(s.spec.kind), design_criterion_name(*criterion),
+  out << fmt::format("== {} poses from {} candidates{}, {} measured, criterion {}\n   {}\n", o.poses,
+                           candidates.cols(),
+                           found.looked_at > 0 ? fmt::format(" in view (of {} looked at)", found.looked_at) : "",
+                           measurement_name(s.spec.kind), design_criterion_name(*criterion),
                            design_criterion_meaning(*criterion));
   PoseSelectionOptions options;
   options.poses = o.poses;

@@ -175,6 +175,7 @@ TEST_CASE("plan --poses for a camera: every chosen pose is in view, as simulate 
     const auto planned = testing::run_kinsynth(args);
     INFO(planned.output);
     REQUIRE(planned.exit_status == 0);
+    CHECK(contains(planned.output, " candidates in view (of "));
     // The plan measured without noise or errors: each row is the marker in
     // the camera's frame, or with --inverse-poses the target in it.
     std::vector<std::string> sim = {"simulate", "puma560", "--plan", plan, "--noise", "0mm", "--orientation-noise", "0deg",
