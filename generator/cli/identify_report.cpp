@@ -11,7 +11,7 @@
 
 #include "cli/output_file.hpp"
 #include "cli/validation_html.hpp"
-#include "kinsynth/runtime/so3.hpp"
+#include "estimation/validation.hpp"
 #include "report/calibration_text.hpp"
 #include "kinematics/jacobian.hpp"
 #include "report/html_report.hpp"
@@ -84,9 +84,8 @@ void write_identify_report(const std::string& dir, const std::string& title, con
     positions += fmt::format("{} {} {}\n", pose_number(obs, i), report_number((b.position - g).norm() * 1e3),
                              report_number((a.position - g).norm() * 1e3));
     if (pose_data) {
-      const Eigen::Matrix3d measured = runtime::so3::exp(obs.measured.col(i).tail<3>());
-      const double angle_b = runtime::so3::log(measured * b.rotation.transpose()).norm();
-      const double angle_a = runtime::so3::log(measured * a.rotation.transpose()).norm();
+      const double angle_b = orientation_error(obs.measured.col(i).tail<3>(), b.rotation);
+      const double angle_a = orientation_error(obs.measured.col(i).tail<3>(), a.rotation);
       angle_before = std::max(angle_before, angle_b);
       angle_after = std::max(angle_after, angle_a);
       angles += fmt::format("{} {} {}\n", pose_number(obs, i), report_number(angle_b * deg),

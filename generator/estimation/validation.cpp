@@ -28,6 +28,10 @@ ErrorStatistics error_statistics(const std::vector<double>& errors) {
   return s;
 }
 
+double orientation_error(const Eigen::Vector3d& measured_rotation_vector, const Eigen::Matrix3d& model_rotation) {
+  return runtime::so3::log(runtime::so3::exp(measured_rotation_vector) * model_rotation.transpose()).norm();
+}
+
 Observations select_observations(const Observations& obs, const std::vector<Eigen::Index>& columns) {
   Observations out;
   out.configurations.resize(obs.configurations.rows(), static_cast<Eigen::Index>(columns.size()));
@@ -82,10 +86,7 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
     v.pose_numbers.push_back(pose_number(obs, i));
     v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
-    if (v.has_orientation) {
-      const Eigen::Matrix3d measured = runtime::so3::exp(obs.measured.col(i).tail<3>());
-      v.orientation_error.push_back(runtime::so3::log(measured * pose.rotation.transpose()).norm());
-    }
+    if (v.has_orientation) v.orientation_error.push_back(orientation_error(obs.measured.col(i).tail<3>(), pose.rotation));
   }
   v.position = error_statistics(v.position_error);
   v.orientation = error_statistics(v.orientation_error);

@@ -41,6 +41,10 @@ struct ModelValidation {
 
 ErrorStatistics error_statistics(const std::vector<double>& errors);
 
+// The angle (radians) between a measured orientation, as its rotation
+// vector, and a model's rotation: |log(R_measured R_model^T)|.
+double orientation_error(const Eigen::Vector3d& measured_rotation_vector, const Eigen::Matrix3d& model_rotation);
+
 // Throws InputError when the data are empty or not finite, or a
 // relative rig's placement cannot be fitted.
 ModelValidation validate_model(const Model& robot, MeasurementKind kind, const Observations& obs);
