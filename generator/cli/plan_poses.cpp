@@ -36,6 +36,12 @@
 namespace kinsynth::cli {
 namespace {
 
+Eigen::MatrixXd columns_of(const Eigen::MatrixXd& q, const std::vector<Eigen::Index>& which) {
+  Eigen::MatrixXd out(q.rows(), static_cast<Eigen::Index>(which.size()));
+  for (std::size_t k = 0; k < which.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = q.col(which[k]);
+  return out;
+}
+
 // --placement, --field-of-view, --max-tilt, --distance, --inverse-poses: the
 // view, when any is given. Throws CommandError for a view without a
 // relative rig or without the placement it is seen from.
@@ -107,8 +113,8 @@ Candidates candidate_poses(const PlanOptions& o, const Model& model, Measurement
     Eigen::MatrixXd seen(static_cast<Eigen::Index>(model.dof()), 0);
     long drawn = 0;
     for (int round = 0; round < 100 && seen.cols() < m; ++round) {
-      const Eigen::MatrixXd in_view =
-          configurations_in_view(*rigged, sample_configurations(model, static_cast<int>(m), o.rig.seed + 7919u * round), *view);
+      const Eigen::MatrixXd drawn_now = sample_configurations(model, static_cast<int>(m), o.rig.seed + 7919u * round);
+      const Eigen::MatrixXd in_view = columns_of(drawn_now, configurations_in_view(*rigged, drawn_now, *view));
       drawn += m;
       const Eigen::Index take = std::min<Eigen::Index>(in_view.cols(), m - seen.cols());
       seen.conservativeResize(Eigen::NoChange, seen.cols() + take);
@@ -123,7 +129,7 @@ Candidates candidate_poses(const PlanOptions& o, const Model& model, Measurement
   Eigen::MatrixXd q = load_configurations(model, c);
   const Eigen::Index given = q.cols();
   if (view) {
-    q = configurations_in_view(*rigged, q, *view);
+    q = columns_of(q, configurations_in_view(*rigged, q, *view));
     if (q.cols() < o.poses)
       throw CommandError(fmt::format("--candidates {}: {} of its {} poses are in view, fewer than --poses {}", c,
                                      q.cols(), given, o.poses));
@@ -133,11 +139,6 @@ Candidates candidate_poses(const PlanOptions& o, const Model& model, Measurement
   return {q, view ? static_cast<long>(given) : 0L};
 }
 
-Eigen::MatrixXd columns_of(const Eigen::MatrixXd& q, const std::vector<Eigen::Index>& which) {
-  Eigen::MatrixXd out(q.rows(), static_cast<Eigen::Index>(which.size()));
-  for (std::size_t k = 0; k < which.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = q.col(which[k]);
-  return out;
-}
 
 // Prints the criterion as it improves: the greedy start, each sweep's end,
 // and exchanges at most once a second so that long runs show progress.

@@ -23,14 +23,13 @@ bool in_view(const CameraView& view, const MeasuredPose& measured) {
   return true;
 }
 
-Eigen::MatrixXd configurations_in_view(const Model& rigged, const Eigen::MatrixXd& candidates, const CameraView& view) {
+std::vector<Eigen::Index> configurations_in_view(const Model& rigged, const Eigen::MatrixXd& candidates,
+                                                 const CameraView& view) {
   const Eigen::VectorXd params = rigged.nominal_parameters();
   std::vector<Eigen::Index> kept;
   for (Eigen::Index i = 0; i < candidates.cols(); ++i)
     if (in_view(view, measured_pose(rigged, candidates.col(i), params))) kept.push_back(i);
-  Eigen::MatrixXd out(candidates.rows(), static_cast<Eigen::Index>(kept.size()));
-  for (std::size_t k = 0; k < kept.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = candidates.col(kept[k]);
-  return out;
+  return kept;
 }
 
 }  // namespace kinsynth

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -33,9 +34,10 @@ struct CameraView {
 // measures (the end frame, with the tool point, in the measuring frame).
 bool in_view(const CameraView& view, const MeasuredPose& measured);
 
-// The configurations (columns) of `candidates` in view for `rigged`, the
+// The columns of `candidates` (configurations) in view for `rigged`, the
 // robot with its measuring frame in front (with_measuring_frame) at its
 // nominal values.
-Eigen::MatrixXd configurations_in_view(const Model& rigged, const Eigen::MatrixXd& candidates, const CameraView& view);
+std::vector<Eigen::Index> configurations_in_view(const Model& rigged, const Eigen::MatrixXd& candidates,
+                                                 const CameraView& view);
 
 }  // namespace kinsynth

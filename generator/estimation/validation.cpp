@@ -80,13 +80,16 @@ ModelValidation validate_model(const Model& robot, MeasurementKind kind, const O
     params = fit.estimation.parameters;
     v.placement = placement_of(predicting, params);
   }
-  const Eigen::MatrixXd weighted = weighted_residuals(predicting, observed_quantity(kind), obs, params);
+  // The residuals are the errors: the tool point's difference and, for
+  // poses, the rotation vector of R_measured R_model^T, whose norm is
+  // orientation_error.
+  const Eigen::MatrixXd residuals = measurement_residuals(predicting, observed_quantity(kind), obs, params);
+  const Eigen::MatrixXd weighted = weighted_residuals(obs, residuals);
   for (Eigen::Index i = 0; i < obs.configurations.cols(); ++i) {
     v.weighted_error.push_back(weighted.col(i).norm() / std::sqrt(static_cast<double>(weighted.rows())));
-    const MeasuredPose pose = measured_pose(predicting, obs.configurations.col(i), params);
     v.pose_numbers.push_back(pose_number(obs, i));
-    v.position_error.push_back((obs.measured.col(i).head<3>() - pose.position).norm());
-    if (v.has_orientation) v.orientation_error.push_back(orientation_error(obs.measured.col(i).tail<3>(), pose.rotation));
+    v.position_error.push_back(residuals.col(i).head<3>().norm());
+    if (v.has_orientation) v.orientation_error.push_back(residuals.col(i).tail<3>().norm());
   }
   v.position = error_statistics(v.position_error);
   v.orientation = error_statistics(v.orientation_error);
