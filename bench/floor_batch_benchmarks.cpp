@@ -34,21 +34,24 @@ void BM_Floor_SinCos(benchmark::State& state) {
 }
 BENCHMARK(BM_Floor_SinCos);
 
-// The batch code's call: support::sincos_rows over tables of 8 poses, here
-// one joint's angles of the 256 configurations as 32 rows.
+// The batch code's call: support::sincos_lanes over one lane vector per
+// joint, here one joint's angles of the 256 configurations as 256 / lanes
+// vectors.
 void BM_Floor_BatchSinCos(benchmark::State& state) {
-  constexpr int rows = 32, block = 8;
+  using V = support::Lanes<double>::type;
+  constexpr int lanes = support::Lanes<double>::count, angles = 256, vectors = angles / lanes;
   const std::vector<Eigen::VectorXd>& configurations = puma560_dh_inputs().configurations;
-  double angles[rows][block], s[rows][block], c[rows][block];
-  for (int i = 0; i < rows * block; ++i)
-    angles[i / block][i % block] = configurations[static_cast<std::size_t>(i) % configurations.size()][1];
+  double values[angles];
+  for (int i = 0; i < angles; ++i) values[i] = configurations[static_cast<std::size_t>(i) % configurations.size()][1];
+  V x[vectors], s[vectors], c[vectors];
+  for (int v = 0; v < vectors; ++v) x[v] = support::gather<V>(values + v * lanes, 1, lanes);
   for (auto _ : state) {
-    support::sincos_rows(angles, s, c);
+    support::sincos_lanes(x, s, c);
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(c);
     benchmark::ClobberMemory();
   }
-  state.counters["operations"] = rows * block;
+  state.counters["operations"] = angles;
 }
 BENCHMARK(BM_Floor_BatchSinCos);
 

@@ -375,509 +375,540 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35,
-      36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int J_g_params_rows[] = {
-      57,  58, 58,  58,  59,  15,  60,  61,  62,  16,  63,  64,  65, 17,  66,  67,  68,  18,  69,  70,  71,  19,  72,
-      73,  74, 20,  75,  76,  77,  21,  78,  79,  80,  81,  58,  57, 58,  82,  83,  22,  84,  85,  86,  23,  87,  88,
-      89,  24, 90,  91,  92,  25,  93,  94,  95,  26,  96,  97,  98, 27,  99,  100, 101, 28,  102, 103, 104, 105, 58,
-      58,  57, 106, 107, 29,  108, 109, 110, 30,  111, 112, 113, 31, 114, 115, 116, 32,  117, 118, 119, 33,  120, 121,
-      122, 34, 123, 124, 125, 35,  126, 127, 128, 129, 58,  58,  58, 57,  58,  36,  58,  58,  60,  37,  58,  58,  63,
-      38,  58, 58,  66,  39,  58,  58,  69,  40,  58,  58,  72,  41, 58,  58,  75,  42,  58,  58,  78,  1,   58,  58,
-      58,  58, 130, 43,  58,  58,  84,  44,  58,  58,  87,  45,  58, 58,  90,  46,  58,  58,  93,  47,  58,  58,  96,
-      48,  58, 58,  99,  49,  58,  58,  102, 4,   58,  58,  58,  58, 131, 50,  58,  58,  108, 51,  58,  58,  111, 52,
-      58,  58, 114, 53,  58,  58,  117, 54,  58,  58,  120, 55,  58, 58,  123, 56,  58,  58,  126, 7,
-  };
-  T out[132][block];
-  for (int k = 0; k < block; ++k) {
-    out[57][k] = T(1.0);
-    out[58][k] = T(0.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    T joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-      joint_values_6[k] = q[(start + k) * dof + 6];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
+    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
+    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
+    const V joint_value_6 = support::gather<V>(q + start * dof + 6, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[7][block], joint_sine[7][block], joint_cosine[7][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_2[k] + prep.dq3;
-      joint_angle[3][k] = joint_values_3[k] + prep.dq4;
-      joint_angle[4][k] = joint_values_4[k] + prep.dq5;
-      joint_angle[5][k] = joint_values_5[k] + prep.dq6;
-      joint_angle[6][k] = joint_values_6[k] + prep.dq7;
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q3 = joint_cosine[2][k];
-      const T s_q3 = joint_sine[2][k];
-      const T c_q4 = joint_cosine[3][k];
-      const T s_q4 = joint_sine[3][k];
-      const T c_q5 = joint_cosine[4][k];
-      const T s_q5 = joint_sine[4][k];
-      const T c_q6 = joint_cosine[5][k];
-      const T s_q6 = joint_sine[5][k];
-      const T c_q7 = joint_cosine[6][k];
-      const T s_q7 = joint_sine[6][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
-      // Ty1
-      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Tz1(fixed)
-      const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
-      const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * prep.Tx2 + p9_0;
-      const T p12_1 = R11_10 * prep.Tx2 + p9_1;
-      const T p12_2 = R11_20 * prep.Tx2 + p9_2;
-      // Ty2
-      const T p13_0 = R11_01 * prep.Ty2 + p12_0;
-      const T p13_1 = R11_11 * prep.Ty2 + p12_1;
-      const T p13_2 = R11_21 * prep.Ty2 + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
-      const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
-      const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
-      const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
-      const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
-      const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
-      // Rz(q3)
-      const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-      const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-      const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-      const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-      const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-      const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-      // Tx3
-      const T p16_0 = R15_00 * prep.Tx3 + p13_0;
-      const T p16_1 = R15_10 * prep.Tx3 + p13_1;
-      const T p16_2 = R15_20 * prep.Tx3 + p13_2;
-      // Ty3
-      const T p17_0 = R15_01 * prep.Ty3 + p16_0;
-      const T p17_1 = R15_11 * prep.Ty3 + p16_1;
-      const T p17_2 = R15_21 * prep.Ty3 + p16_2;
-      // Tz3(fixed)
-      const T p18_0 = T(0.4) * R14_02 + p17_0;
-      const T p18_1 = T(0.4) * R14_12 + p17_1;
-      const T p18_2 = T(0.4) * R14_22 + p17_2;
-      // Rx3
-      const T R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
-      const T R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
-      const T R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
-      const T R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
-      const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
-      const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
-      // Rz(q4)
-      const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-      const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-      const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-      const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-      const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-      const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-      // Tx4
-      const T p21_0 = R20_00 * prep.Tx4 + p18_0;
-      const T p21_1 = R20_10 * prep.Tx4 + p18_1;
-      const T p21_2 = R20_20 * prep.Tx4 + p18_2;
-      // Ty4
-      const T p22_0 = R20_01 * prep.Ty4 + p21_0;
-      const T p22_1 = R20_11 * prep.Ty4 + p21_1;
-      const T p22_2 = R20_21 * prep.Ty4 + p21_2;
-      // Rx4
-      const T R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
-      const T R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
-      const T R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
-      const T R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
-      const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
-      const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-      const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-      const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * prep.Tx5 + p22_0;
-      const T p25_1 = R24_10 * prep.Tx5 + p22_1;
-      const T p25_2 = R24_20 * prep.Tx5 + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * prep.Ty5 + p25_0;
-      const T p26_1 = R24_11 * prep.Ty5 + p25_1;
-      const T p26_2 = R24_21 * prep.Ty5 + p25_2;
-      // Tz5(fixed)
-      const T p27_0 = T(0.4) * R23_02 + p26_0;
-      const T p27_1 = T(0.4) * R23_12 + p26_1;
-      const T p27_2 = T(0.4) * R23_22 + p26_2;
-      // Rx5
-      const T R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
-      const T R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
-      const T R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
-      const T R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
-      const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
-      const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
-      // Rz(q6)
-      const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-      const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-      const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-      const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-      const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-      const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p30_0 = R29_00 * prep.Tx6 + p27_0;
-      const T p30_1 = R29_10 * prep.Tx6 + p27_1;
-      const T p30_2 = R29_20 * prep.Tx6 + p27_2;
-      // Ty6
-      const T p31_0 = R29_01 * prep.Ty6 + p30_0;
-      const T p31_1 = R29_11 * prep.Ty6 + p30_1;
-      const T p31_2 = R29_21 * prep.Ty6 + p30_2;
-      // Rx6
-      const T R32_01 = R28_02 * prep.s_Rx6 + R29_01 * prep.c_Rx6;
-      const T R32_02 = R28_02 * prep.c_Rx6 - R29_01 * prep.s_Rx6;
-      const T R32_11 = R28_12 * prep.s_Rx6 + R29_11 * prep.c_Rx6;
-      const T R32_12 = R28_12 * prep.c_Rx6 - R29_11 * prep.s_Rx6;
-      const T R32_21 = R28_22 * prep.s_Rx6 + R29_21 * prep.c_Rx6;
-      const T R32_22 = R28_22 * prep.c_Rx6 - R29_21 * prep.s_Rx6;
-      // Rz(q7)
-      const T R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
-      const T R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
-      const T R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
-      const T R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
-      const T R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
-      const T R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
-      // Tx7
-      const T p34_0 = R33_00 * prep.Tx7 + p31_0;
-      const T p34_1 = R33_10 * prep.Tx7 + p31_1;
-      const T p34_2 = R33_20 * prep.Tx7 + p31_2;
-      // Ty7
-      const T p35_0 = R33_01 * prep.Ty7 + p34_0;
-      const T p35_1 = R33_11 * prep.Ty7 + p34_1;
-      const T p35_2 = R33_21 * prep.Ty7 + p34_2;
-      // Tz7(fixed)
-      const T p36_0 = T(0.126) * R32_02 + p35_0;
-      const T p36_1 = T(0.126) * R32_12 + p35_1;
-      const T p36_2 = T(0.126) * R32_22 + p35_2;
-      // Rx7
-      const T R37_01 = R32_02 * prep.s_Rx7 + R33_01 * prep.c_Rx7;
-      const T R37_02 = R32_02 * prep.c_Rx7 - R33_01 * prep.s_Rx7;
-      const T R37_11 = R32_12 * prep.s_Rx7 + R33_11 * prep.c_Rx7;
-      const T R37_12 = R32_12 * prep.c_Rx7 - R33_11 * prep.s_Rx7;
-      const T R37_21 = R32_22 * prep.s_Rx7 + R33_21 * prep.c_Rx7;
-      const T R37_22 = R32_22 * prep.c_Rx7 - R33_21 * prep.s_Rx7;
-      // Ry7
-      const T R38_00 = R33_00 * prep.c_Ry7 - R37_02 * prep.s_Ry7;
-      const T R38_02 = R33_00 * prep.s_Ry7 + R37_02 * prep.c_Ry7;
-      const T R38_10 = R33_10 * prep.c_Ry7 - R37_12 * prep.s_Ry7;
-      const T R38_12 = R33_10 * prep.s_Ry7 + R37_12 * prep.c_Ry7;
-      const T R38_20 = R33_20 * prep.c_Ry7 - R37_22 * prep.s_Ry7;
-      const T R38_22 = R33_20 * prep.s_Ry7 + R37_22 * prep.c_Ry7;
-      // tool point
-      const T tool_0 = T(0.06) * R38_02 + p36_0;
-      const T tool_1 = T(0.06) * R38_12 + p36_1;
-      const T tool_2 = T(0.06) * R38_22 + p36_2;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rx1
-      const T lever10_0 = tool_0 - p9_0;
-      const T lever10_1 = tool_1 - p9_1;
-      const T lever10_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever11_0 = tool_0 - p9_0;
-      const T lever11_1 = tool_1 - p9_1;
-      const T lever11_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rx2
-      const T lever14_0 = tool_0 - p13_0;
-      const T lever14_1 = tool_1 - p13_1;
-      const T lever14_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever15_0 = tool_0 - p13_0;
-      const T lever15_1 = tool_1 - p13_1;
-      const T lever15_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rx3
-      const T lever19_0 = tool_0 - p18_0;
-      const T lever19_1 = tool_1 - p18_1;
-      const T lever19_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever20_0 = tool_0 - p18_0;
-      const T lever20_1 = tool_1 - p18_1;
-      const T lever20_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rx4
-      const T lever23_0 = tool_0 - p22_0;
-      const T lever23_1 = tool_1 - p22_1;
-      const T lever23_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rx5
-      const T lever28_0 = tool_0 - p27_0;
-      const T lever28_1 = tool_1 - p27_1;
-      const T lever28_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever29_0 = tool_0 - p27_0;
-      const T lever29_1 = tool_1 - p27_1;
-      const T lever29_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rx6
-      const T lever32_0 = tool_0 - p31_0;
-      const T lever32_1 = tool_1 - p31_1;
-      const T lever32_2 = tool_2 - p31_2;
-      // tool point relative to the frame after Rz(q7)
-      const T lever33_0 = tool_0 - p31_0;
-      const T lever33_1 = tool_1 - p31_1;
-      const T lever33_2 = tool_2 - p31_2;
-      // tool point relative to the frame after Rx7
-      const T lever37_0 = tool_0 - p36_0;
-      const T lever37_1 = tool_1 - p36_1;
-      const T lever37_2 = tool_2 - p36_2;
-      // tool point relative to the frame after Ry7
-      const T lever38_0 = tool_0 - p36_0;
-      const T lever38_1 = tool_1 - p36_1;
-      const T lever38_2 = tool_2 - p36_2;
-      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
-        out[0][k] = R38_00;
-        out[2][k] = R38_02;
-        out[3][k] = R38_10;
-        out[5][k] = R38_12;
-        out[6][k] = R38_20;
-        out[8][k] = R38_22;
-      }
-      if constexpr ((Outputs & ~support::joint_jacobian) != 0u) {
-        out[1][k] = R37_01;
-        out[4][k] = R37_11;
-        out[7][k] = R37_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p36_0;
-        out[13][k] = p36_1;
-        out[14][k] = p36_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[17][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-        out[18][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[20][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-        out[21][k] = R32_12 * lever33_2 - R32_22 * lever33_1;
-        out[22][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[23][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[24][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-        out[25][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-        out[26][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[27][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-        out[28][k] = R32_22 * lever33_0 - R32_02 * lever33_2;
-        out[29][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[30][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[31][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-        out[32][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-        out[33][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[34][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-        out[35][k] = R32_02 * lever33_1 - R32_12 * lever33_0;
-        out[36][k] = prep.s_Ry0;
-        out[37][k] = R10_02;
-        out[38][k] = R14_02;
-        out[39][k] = R19_02;
-        out[40][k] = R23_02;
-        out[41][k] = R28_02;
-        out[42][k] = R32_02;
-        out[43][k] = prep.R5_12;
-        out[44][k] = R10_12;
-        out[45][k] = R14_12;
-        out[46][k] = R19_12;
-        out[47][k] = R23_12;
-        out[48][k] = R28_12;
-        out[49][k] = R32_12;
-        out[50][k] = prep.R5_22;
-        out[51][k] = R10_22;
-        out[52][k] = R14_22;
-        out[53][k] = R19_22;
-        out[54][k] = R23_22;
-        out[55][k] = R28_22;
-        out[56][k] = R32_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[59][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[60][k] = R6_00;
-        out[61][k] = R6_01;
-        out[62][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[63][k] = R11_00;
-        out[64][k] = R11_01;
-        out[65][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[66][k] = R15_00;
-        out[67][k] = R15_01;
-        out[68][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-        out[69][k] = R20_00;
-        out[70][k] = R20_01;
-        out[71][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-        out[72][k] = R24_00;
-        out[73][k] = R24_01;
-        out[74][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-        out[75][k] = R29_00;
-        out[76][k] = R29_01;
-        out[77][k] = R29_10 * lever32_2 - R29_20 * lever32_1;
-        out[78][k] = R33_00;
-        out[79][k] = R33_01;
-        out[80][k] = R33_10 * lever37_2 - R33_20 * lever37_1;
-        out[81][k] = R37_11 * lever38_2 - R37_21 * lever38_1;
-        out[82][k] = -lever4_2;
-        out[83][k] = lever5_0 * prep.s_Rx0;
-        out[84][k] = R6_10;
-        out[85][k] = R6_11;
-        out[86][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[87][k] = R11_10;
-        out[88][k] = R11_11;
-        out[89][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[90][k] = R15_10;
-        out[91][k] = R15_11;
-        out[92][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-        out[93][k] = R20_10;
-        out[94][k] = R20_11;
-        out[95][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-        out[96][k] = R24_10;
-        out[97][k] = R24_11;
-        out[98][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-        out[99][k] = R29_10;
-        out[100][k] = R29_11;
-        out[101][k] = R29_20 * lever32_0 - R29_00 * lever32_2;
-        out[102][k] = R33_10;
-        out[103][k] = R33_11;
-        out[104][k] = R33_20 * lever37_0 - R33_00 * lever37_2;
-        out[105][k] = R37_21 * lever38_0 - R37_01 * lever38_2;
-        out[106][k] = lever4_1;
-        out[107][k] = -lever5_0 * prep.c_Rx0;
-        out[108][k] = R6_20;
-        out[109][k] = R6_21;
-        out[110][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[111][k] = R11_20;
-        out[112][k] = R11_21;
-        out[113][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[114][k] = R15_20;
-        out[115][k] = R15_21;
-        out[116][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-        out[117][k] = R20_20;
-        out[118][k] = R20_21;
-        out[119][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-        out[120][k] = R24_20;
-        out[121][k] = R24_21;
-        out[122][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-        out[123][k] = R29_20;
-        out[124][k] = R29_21;
-        out[125][k] = R29_00 * lever32_1 - R29_10 * lever32_0;
-        out[126][k] = R33_20;
-        out[127][k] = R33_21;
-        out[128][k] = R33_00 * lever37_1 - R33_10 * lever37_0;
-        out[129][k] = R37_01 * lever38_1 - R37_11 * lever38_0;
-        out[130][k] = prep.c_Rx0;
-        out[131][k] = prep.s_Rx0;
-      }
-    }
+    const V joint_angle[7] = {
+        joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_2 + prep.dq3, joint_value_3 + prep.dq4,
+        joint_value_4 + prep.dq5, joint_value_5 + prep.dq6, joint_value_6 + prep.dq7,
+    };
+    V joint_sine[7], joint_cosine[7];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q3 = joint_cosine[2];
+    const V s_q3 = joint_sine[2];
+    const V c_q4 = joint_cosine[3];
+    const V s_q4 = joint_sine[3];
+    const V c_q5 = joint_cosine[4];
+    const V s_q5 = joint_sine[4];
+    const V c_q6 = joint_cosine[5];
+    const V s_q6 = joint_sine[5];
+    const V c_q7 = joint_cosine[6];
+    const V s_q7 = joint_sine[6];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+    // Ty1
+    const V p8_0 = R6_01 * prep.Ty1 + p7_0;
+    const V p8_1 = R6_11 * prep.Ty1 + p7_1;
+    const V p8_2 = R6_21 * prep.Ty1 + p7_2;
+    // Tz1(fixed)
+    const V p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
+    const V p9_1 = T(0.34) * prep.R5_12 + p8_1;
+    const V p9_2 = T(0.34) * prep.R5_22 + p8_2;
+    // Rx1
+    const V R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Rz(q2)
+    const V R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
+    const V R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
+    const V R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
+    const V R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
+    const V R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
+    const V R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
+    // Tx2
+    const V p12_0 = R11_00 * prep.Tx2 + p9_0;
+    const V p12_1 = R11_10 * prep.Tx2 + p9_1;
+    const V p12_2 = R11_20 * prep.Tx2 + p9_2;
+    // Ty2
+    const V p13_0 = R11_01 * prep.Ty2 + p12_0;
+    const V p13_1 = R11_11 * prep.Ty2 + p12_1;
+    const V p13_2 = R11_21 * prep.Ty2 + p12_2;
+    // Rx2
+    const V R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
+    const V R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
+    const V R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
+    const V R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
+    const V R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
+    const V R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
+    // Rz(q3)
+    const V R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
+    const V R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
+    const V R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
+    const V R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
+    const V R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
+    const V R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
+    // Tx3
+    const V p16_0 = R15_00 * prep.Tx3 + p13_0;
+    const V p16_1 = R15_10 * prep.Tx3 + p13_1;
+    const V p16_2 = R15_20 * prep.Tx3 + p13_2;
+    // Ty3
+    const V p17_0 = R15_01 * prep.Ty3 + p16_0;
+    const V p17_1 = R15_11 * prep.Ty3 + p16_1;
+    const V p17_2 = R15_21 * prep.Ty3 + p16_2;
+    // Tz3(fixed)
+    const V p18_0 = T(0.4) * R14_02 + p17_0;
+    const V p18_1 = T(0.4) * R14_12 + p17_1;
+    const V p18_2 = T(0.4) * R14_22 + p17_2;
+    // Rx3
+    const V R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
+    const V R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
+    const V R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
+    const V R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
+    const V R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
+    const V R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
+    // Rz(q4)
+    const V R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
+    const V R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
+    const V R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
+    const V R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
+    const V R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
+    const V R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
+    // Tx4
+    const V p21_0 = R20_00 * prep.Tx4 + p18_0;
+    const V p21_1 = R20_10 * prep.Tx4 + p18_1;
+    const V p21_2 = R20_20 * prep.Tx4 + p18_2;
+    // Ty4
+    const V p22_0 = R20_01 * prep.Ty4 + p21_0;
+    const V p22_1 = R20_11 * prep.Ty4 + p21_1;
+    const V p22_2 = R20_21 * prep.Ty4 + p21_2;
+    // Rx4
+    const V R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
+    const V R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
+    const V R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
+    const V R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
+    const V R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
+    const V R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
+    // Rz(q5)
+    const V R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
+    const V R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
+    const V R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
+    const V R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
+    const V R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
+    const V R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
+    // Tx5
+    const V p25_0 = R24_00 * prep.Tx5 + p22_0;
+    const V p25_1 = R24_10 * prep.Tx5 + p22_1;
+    const V p25_2 = R24_20 * prep.Tx5 + p22_2;
+    // Ty5
+    const V p26_0 = R24_01 * prep.Ty5 + p25_0;
+    const V p26_1 = R24_11 * prep.Ty5 + p25_1;
+    const V p26_2 = R24_21 * prep.Ty5 + p25_2;
+    // Tz5(fixed)
+    const V p27_0 = T(0.4) * R23_02 + p26_0;
+    const V p27_1 = T(0.4) * R23_12 + p26_1;
+    const V p27_2 = T(0.4) * R23_22 + p26_2;
+    // Rx5
+    const V R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+    const V R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+    const V R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+    const V R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+    const V R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+    const V R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
+    // Rz(q6)
+    const V R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
+    const V R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
+    const V R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
+    const V R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
+    const V R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
+    const V R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
+    // Tx6
+    const V p30_0 = R29_00 * prep.Tx6 + p27_0;
+    const V p30_1 = R29_10 * prep.Tx6 + p27_1;
+    const V p30_2 = R29_20 * prep.Tx6 + p27_2;
+    // Ty6
+    const V p31_0 = R29_01 * prep.Ty6 + p30_0;
+    const V p31_1 = R29_11 * prep.Ty6 + p30_1;
+    const V p31_2 = R29_21 * prep.Ty6 + p30_2;
+    // Rx6
+    const V R32_01 = R28_02 * prep.s_Rx6 + R29_01 * prep.c_Rx6;
+    const V R32_02 = R28_02 * prep.c_Rx6 - R29_01 * prep.s_Rx6;
+    const V R32_11 = R28_12 * prep.s_Rx6 + R29_11 * prep.c_Rx6;
+    const V R32_12 = R28_12 * prep.c_Rx6 - R29_11 * prep.s_Rx6;
+    const V R32_21 = R28_22 * prep.s_Rx6 + R29_21 * prep.c_Rx6;
+    const V R32_22 = R28_22 * prep.c_Rx6 - R29_21 * prep.s_Rx6;
+    // Rz(q7)
+    const V R33_00 = R29_00 * c_q7 + R32_01 * s_q7;
+    const V R33_01 = R32_01 * c_q7 - R29_00 * s_q7;
+    const V R33_10 = R29_10 * c_q7 + R32_11 * s_q7;
+    const V R33_11 = R32_11 * c_q7 - R29_10 * s_q7;
+    const V R33_20 = R29_20 * c_q7 + R32_21 * s_q7;
+    const V R33_21 = R32_21 * c_q7 - R29_20 * s_q7;
+    // Tx7
+    const V p34_0 = R33_00 * prep.Tx7 + p31_0;
+    const V p34_1 = R33_10 * prep.Tx7 + p31_1;
+    const V p34_2 = R33_20 * prep.Tx7 + p31_2;
+    // Ty7
+    const V p35_0 = R33_01 * prep.Ty7 + p34_0;
+    const V p35_1 = R33_11 * prep.Ty7 + p34_1;
+    const V p35_2 = R33_21 * prep.Ty7 + p34_2;
+    // Tz7(fixed)
+    const V p36_0 = T(0.126) * R32_02 + p35_0;
+    const V p36_1 = T(0.126) * R32_12 + p35_1;
+    const V p36_2 = T(0.126) * R32_22 + p35_2;
+    // Rx7
+    const V R37_01 = R32_02 * prep.s_Rx7 + R33_01 * prep.c_Rx7;
+    const V R37_02 = R32_02 * prep.c_Rx7 - R33_01 * prep.s_Rx7;
+    const V R37_11 = R32_12 * prep.s_Rx7 + R33_11 * prep.c_Rx7;
+    const V R37_12 = R32_12 * prep.c_Rx7 - R33_11 * prep.s_Rx7;
+    const V R37_21 = R32_22 * prep.s_Rx7 + R33_21 * prep.c_Rx7;
+    const V R37_22 = R32_22 * prep.c_Rx7 - R33_21 * prep.s_Rx7;
+    // Ry7
+    const V R38_00 = R33_00 * prep.c_Ry7 - R37_02 * prep.s_Ry7;
+    const V R38_02 = R33_00 * prep.s_Ry7 + R37_02 * prep.c_Ry7;
+    const V R38_10 = R33_10 * prep.c_Ry7 - R37_12 * prep.s_Ry7;
+    const V R38_12 = R33_10 * prep.s_Ry7 + R37_12 * prep.c_Ry7;
+    const V R38_20 = R33_20 * prep.c_Ry7 - R37_22 * prep.s_Ry7;
+    const V R38_22 = R33_20 * prep.s_Ry7 + R37_22 * prep.c_Ry7;
+    // tool point
+    const V tool_0 = T(0.06) * R38_02 + p36_0;
+    const V tool_1 = T(0.06) * R38_12 + p36_1;
+    const V tool_2 = T(0.06) * R38_22 + p36_2;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rx1
+    const V lever10_0 = tool_0 - p9_0;
+    const V lever10_1 = tool_1 - p9_1;
+    const V lever10_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever11_0 = tool_0 - p9_0;
+    const V lever11_1 = tool_1 - p9_1;
+    const V lever11_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rx2
+    const V lever14_0 = tool_0 - p13_0;
+    const V lever14_1 = tool_1 - p13_1;
+    const V lever14_2 = tool_2 - p13_2;
+    // tool point relative to the frame after Rz(q3)
+    const V lever15_0 = tool_0 - p13_0;
+    const V lever15_1 = tool_1 - p13_1;
+    const V lever15_2 = tool_2 - p13_2;
+    // tool point relative to the frame after Rx3
+    const V lever19_0 = tool_0 - p18_0;
+    const V lever19_1 = tool_1 - p18_1;
+    const V lever19_2 = tool_2 - p18_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever20_0 = tool_0 - p18_0;
+    const V lever20_1 = tool_1 - p18_1;
+    const V lever20_2 = tool_2 - p18_2;
+    // tool point relative to the frame after Rx4
+    const V lever23_0 = tool_0 - p22_0;
+    const V lever23_1 = tool_1 - p22_1;
+    const V lever23_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rz(q5)
+    const V lever24_0 = tool_0 - p22_0;
+    const V lever24_1 = tool_1 - p22_1;
+    const V lever24_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rx5
+    const V lever28_0 = tool_0 - p27_0;
+    const V lever28_1 = tool_1 - p27_1;
+    const V lever28_2 = tool_2 - p27_2;
+    // tool point relative to the frame after Rz(q6)
+    const V lever29_0 = tool_0 - p27_0;
+    const V lever29_1 = tool_1 - p27_1;
+    const V lever29_2 = tool_2 - p27_2;
+    // tool point relative to the frame after Rx6
+    const V lever32_0 = tool_0 - p31_0;
+    const V lever32_1 = tool_1 - p31_1;
+    const V lever32_2 = tool_2 - p31_2;
+    // tool point relative to the frame after Rz(q7)
+    const V lever33_0 = tool_0 - p31_0;
+    const V lever33_1 = tool_1 - p31_1;
+    const V lever33_2 = tool_2 - p31_2;
+    // tool point relative to the frame after Rx7
+    const V lever37_0 = tool_0 - p36_0;
+    const V lever37_1 = tool_1 - p36_1;
+    const V lever37_2 = tool_2 - p36_2;
+    // tool point relative to the frame after Ry7
+    const V lever38_0 = tool_0 - p36_0;
+    const V lever38_1 = tool_1 - p36_1;
+    const V lever38_2 = tool_2 - p36_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R38_00, R37_01, R38_02, R38_10);
+        to.put(4, R37_11, R38_12, R38_20, R37_21);
+        to.put(8, R38_22);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p36_0, p36_1);
+        to.put(2, p36_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_pose_q_2 = R14_12 * lever15_2 - R14_22 * lever15_1;
+        const V J_pose_q_3 = R19_12 * lever20_2 - R19_22 * lever20_1;
+        const V J_pose_q_4 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_pose_q_5 = R28_12 * lever29_2 - R28_22 * lever29_1;
+        const V J_pose_q_6 = R32_12 * lever33_2 - R32_22 * lever33_1;
+        const V J_pose_q_7 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_8 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_pose_q_9 = R14_22 * lever15_0 - R14_02 * lever15_2;
+        const V J_pose_q_10 = R19_22 * lever20_0 - R19_02 * lever20_2;
+        const V J_pose_q_11 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_pose_q_12 = R28_22 * lever29_0 - R28_02 * lever29_2;
+        const V J_pose_q_13 = R32_22 * lever33_0 - R32_02 * lever33_2;
+        const V J_pose_q_14 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_15 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_pose_q_16 = R14_02 * lever15_1 - R14_12 * lever15_0;
+        const V J_pose_q_17 = R19_02 * lever20_1 - R19_12 * lever20_0;
+        const V J_pose_q_18 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_pose_q_19 = R28_02 * lever29_1 - R28_12 * lever29_0;
+        const V J_pose_q_20 = R32_02 * lever33_1 - R32_12 * lever33_0;
+        const V J_pose_q_21 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_28 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_35 = support::broadcast<V>(prep.R5_22);
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
+        to.put(8, J_pose_q_8, J_pose_q_9, J_pose_q_10, J_pose_q_11);
+        to.put(12, J_pose_q_12, J_pose_q_13, J_pose_q_14, J_pose_q_15);
+        to.put(16, J_pose_q_16, J_pose_q_17, J_pose_q_18, J_pose_q_19);
+        to.put(20, J_pose_q_20, J_pose_q_21, R10_02, R14_02);
+        to.put(24, R19_02, R23_02, R28_02, R32_02);
+        to.put(28, J_pose_q_28, R10_12, R14_12, R19_12);
+        to.put(32, R23_12, R28_12, R32_12, J_pose_q_35);
+        to.put(36, R10_22, R14_22, R19_22, R23_22);
+        to.put(40, R28_22, R32_22);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
-        for (int k = 0; k < poses; ++k) {
-          T end_rotation[9];
-          for (int e = 0; e < 9; ++e) end_rotation[e] = out[end_rotation_rows[e]][k];
-          T w[3];
-          support::rotation_vector(end_rotation, w);
-          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];
-        }
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
+        const V end_rotation[9] = {R38_00, R37_01, R38_02, R38_10, R37_11, R38_12, R38_20, R37_21, R38_22};
+        to.put_rotation_vector(3, end_rotation);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_8 = R6_10 * lever10_2 - R6_20 * lever10_1;
+        const V J_g_params_9 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_g_params_12 = R11_10 * lever14_2 - R11_20 * lever14_1;
+        const V J_g_params_13 = R14_12 * lever15_2 - R14_22 * lever15_1;
+        const V J_g_params_16 = R15_10 * lever19_2 - R15_20 * lever19_1;
+        const V J_g_params_17 = R19_12 * lever20_2 - R19_22 * lever20_1;
+        const V J_g_params_20 = R20_10 * lever23_2 - R20_20 * lever23_1;
+        const V J_g_params_21 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_g_params_24 = R24_10 * lever28_2 - R24_20 * lever28_1;
+        const V J_g_params_25 = R28_12 * lever29_2 - R28_22 * lever29_1;
+        const V J_g_params_28 = R29_10 * lever32_2 - R29_20 * lever32_1;
+        const V J_g_params_29 = R32_12 * lever33_2 - R32_22 * lever33_1;
+        const V J_g_params_32 = R33_10 * lever37_2 - R33_20 * lever37_1;
+        const V J_g_params_33 = R37_11 * lever38_2 - R37_21 * lever38_1;
+        const V J_g_params_34 = support::broadcast<V>(T(0.0));
+        const V J_g_params_35 = support::broadcast<V>(T(1.0));
+        const V J_g_params_36 = support::broadcast<V>(T(0.0));
+        const V J_g_params_37 = -lever4_2;
+        const V J_g_params_38 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_39 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_42 = R6_20 * lever10_0 - R6_00 * lever10_2;
+        const V J_g_params_43 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_g_params_46 = R11_20 * lever14_0 - R11_00 * lever14_2;
+        const V J_g_params_47 = R14_22 * lever15_0 - R14_02 * lever15_2;
+        const V J_g_params_50 = R15_20 * lever19_0 - R15_00 * lever19_2;
+        const V J_g_params_51 = R19_22 * lever20_0 - R19_02 * lever20_2;
+        const V J_g_params_54 = R20_20 * lever23_0 - R20_00 * lever23_2;
+        const V J_g_params_55 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_g_params_58 = R24_20 * lever28_0 - R24_00 * lever28_2;
+        const V J_g_params_59 = R28_22 * lever29_0 - R28_02 * lever29_2;
+        const V J_g_params_62 = R29_20 * lever32_0 - R29_00 * lever32_2;
+        const V J_g_params_63 = R32_22 * lever33_0 - R32_02 * lever33_2;
+        const V J_g_params_66 = R33_20 * lever37_0 - R33_00 * lever37_2;
+        const V J_g_params_67 = R37_21 * lever38_0 - R37_01 * lever38_2;
+        const V J_g_params_68 = support::broadcast<V>(T(0.0));
+        const V J_g_params_69 = support::broadcast<V>(T(0.0));
+        const V J_g_params_70 = support::broadcast<V>(T(1.0));
+        const V J_g_params_72 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_73 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_76 = R6_00 * lever10_1 - R6_10 * lever10_0;
+        const V J_g_params_77 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_g_params_80 = R11_00 * lever14_1 - R11_10 * lever14_0;
+        const V J_g_params_81 = R14_02 * lever15_1 - R14_12 * lever15_0;
+        const V J_g_params_84 = R15_00 * lever19_1 - R15_10 * lever19_0;
+        const V J_g_params_85 = R19_02 * lever20_1 - R19_12 * lever20_0;
+        const V J_g_params_88 = R20_00 * lever23_1 - R20_10 * lever23_0;
+        const V J_g_params_89 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_g_params_92 = R24_00 * lever28_1 - R24_10 * lever28_0;
+        const V J_g_params_93 = R28_02 * lever29_1 - R28_12 * lever29_0;
+        const V J_g_params_96 = R29_00 * lever32_1 - R29_10 * lever32_0;
+        const V J_g_params_97 = R32_02 * lever33_1 - R32_12 * lever33_0;
+        const V J_g_params_100 = R33_00 * lever37_1 - R33_10 * lever37_0;
+        const V J_g_params_101 = R37_01 * lever38_1 - R37_11 * lever38_0;
+        const V J_g_params_102 = support::broadcast<V>(T(0.0));
+        const V J_g_params_103 = support::broadcast<V>(T(0.0));
+        const V J_g_params_104 = support::broadcast<V>(T(0.0));
+        const V J_g_params_105 = support::broadcast<V>(T(1.0));
+        const V J_g_params_106 = support::broadcast<V>(T(0.0));
+        const V J_g_params_107 = support::broadcast<V>(prep.s_Ry0);
+        const V J_g_params_108 = support::broadcast<V>(T(0.0));
+        const V J_g_params_109 = support::broadcast<V>(T(0.0));
+        const V J_g_params_112 = support::broadcast<V>(T(0.0));
+        const V J_g_params_113 = support::broadcast<V>(T(0.0));
+        const V J_g_params_116 = support::broadcast<V>(T(0.0));
+        const V J_g_params_117 = support::broadcast<V>(T(0.0));
+        const V J_g_params_120 = support::broadcast<V>(T(0.0));
+        const V J_g_params_121 = support::broadcast<V>(T(0.0));
+        const V J_g_params_124 = support::broadcast<V>(T(0.0));
+        const V J_g_params_125 = support::broadcast<V>(T(0.0));
+        const V J_g_params_128 = support::broadcast<V>(T(0.0));
+        const V J_g_params_129 = support::broadcast<V>(T(0.0));
+        const V J_g_params_132 = support::broadcast<V>(T(0.0));
+        const V J_g_params_133 = support::broadcast<V>(T(0.0));
+        const V J_g_params_136 = support::broadcast<V>(T(0.0));
+        const V J_g_params_137 = support::broadcast<V>(T(0.0));
+        const V J_g_params_138 = support::broadcast<V>(T(0.0));
+        const V J_g_params_139 = support::broadcast<V>(T(0.0));
+        const V J_g_params_140 = support::broadcast<V>(prep.c_Rx0);
+        const V J_g_params_141 = support::broadcast<V>(prep.R5_12);
+        const V J_g_params_142 = support::broadcast<V>(T(0.0));
+        const V J_g_params_143 = support::broadcast<V>(T(0.0));
+        const V J_g_params_146 = support::broadcast<V>(T(0.0));
+        const V J_g_params_147 = support::broadcast<V>(T(0.0));
+        const V J_g_params_150 = support::broadcast<V>(T(0.0));
+        const V J_g_params_151 = support::broadcast<V>(T(0.0));
+        const V J_g_params_154 = support::broadcast<V>(T(0.0));
+        const V J_g_params_155 = support::broadcast<V>(T(0.0));
+        const V J_g_params_158 = support::broadcast<V>(T(0.0));
+        const V J_g_params_159 = support::broadcast<V>(T(0.0));
+        const V J_g_params_162 = support::broadcast<V>(T(0.0));
+        const V J_g_params_163 = support::broadcast<V>(T(0.0));
+        const V J_g_params_166 = support::broadcast<V>(T(0.0));
+        const V J_g_params_167 = support::broadcast<V>(T(0.0));
+        const V J_g_params_170 = support::broadcast<V>(T(0.0));
+        const V J_g_params_171 = support::broadcast<V>(T(0.0));
+        const V J_g_params_172 = support::broadcast<V>(T(0.0));
+        const V J_g_params_173 = support::broadcast<V>(T(0.0));
+        const V J_g_params_174 = support::broadcast<V>(prep.s_Rx0);
+        const V J_g_params_175 = support::broadcast<V>(prep.R5_22);
+        const V J_g_params_176 = support::broadcast<V>(T(0.0));
+        const V J_g_params_177 = support::broadcast<V>(T(0.0));
+        const V J_g_params_180 = support::broadcast<V>(T(0.0));
+        const V J_g_params_181 = support::broadcast<V>(T(0.0));
+        const V J_g_params_184 = support::broadcast<V>(T(0.0));
+        const V J_g_params_185 = support::broadcast<V>(T(0.0));
+        const V J_g_params_188 = support::broadcast<V>(T(0.0));
+        const V J_g_params_189 = support::broadcast<V>(T(0.0));
+        const V J_g_params_192 = support::broadcast<V>(T(0.0));
+        const V J_g_params_193 = support::broadcast<V>(T(0.0));
+        const V J_g_params_196 = support::broadcast<V>(T(0.0));
+        const V J_g_params_197 = support::broadcast<V>(T(0.0));
+        const V J_g_params_200 = support::broadcast<V>(T(0.0));
+        const V J_g_params_201 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
+        to.put(8, J_g_params_8, J_g_params_9, R11_00, R11_01);
+        to.put(12, J_g_params_12, J_g_params_13, R15_00, R15_01);
+        to.put(16, J_g_params_16, J_g_params_17, R20_00, R20_01);
+        to.put(20, J_g_params_20, J_g_params_21, R24_00, R24_01);
+        to.put(24, J_g_params_24, J_g_params_25, R29_00, R29_01);
+        to.put(28, J_g_params_28, J_g_params_29, R33_00, R33_01);
+        to.put(32, J_g_params_32, J_g_params_33, J_g_params_34, J_g_params_35);
+        to.put(36, J_g_params_36, J_g_params_37, J_g_params_38, J_g_params_39);
+        to.put(40, R6_10, R6_11, J_g_params_42, J_g_params_43);
+        to.put(44, R11_10, R11_11, J_g_params_46, J_g_params_47);
+        to.put(48, R15_10, R15_11, J_g_params_50, J_g_params_51);
+        to.put(52, R20_10, R20_11, J_g_params_54, J_g_params_55);
+        to.put(56, R24_10, R24_11, J_g_params_58, J_g_params_59);
+        to.put(60, R29_10, R29_11, J_g_params_62, J_g_params_63);
+        to.put(64, R33_10, R33_11, J_g_params_66, J_g_params_67);
+        to.put(68, J_g_params_68, J_g_params_69, J_g_params_70, lever4_1);
+        to.put(72, J_g_params_72, J_g_params_73, R6_20, R6_21);
+        to.put(76, J_g_params_76, J_g_params_77, R11_20, R11_21);
+        to.put(80, J_g_params_80, J_g_params_81, R15_20, R15_21);
+        to.put(84, J_g_params_84, J_g_params_85, R20_20, R20_21);
+        to.put(88, J_g_params_88, J_g_params_89, R24_20, R24_21);
+        to.put(92, J_g_params_92, J_g_params_93, R29_20, R29_21);
+        to.put(96, J_g_params_96, J_g_params_97, R33_20, R33_21);
+        to.put(100, J_g_params_100, J_g_params_101, J_g_params_102, J_g_params_103);
+        to.put(104, J_g_params_104, J_g_params_105, J_g_params_106, J_g_params_107);
+        to.put(108, J_g_params_108, J_g_params_109, R6_00, R10_02);
+        to.put(112, J_g_params_112, J_g_params_113, R11_00, R14_02);
+        to.put(116, J_g_params_116, J_g_params_117, R15_00, R19_02);
+        to.put(120, J_g_params_120, J_g_params_121, R20_00, R23_02);
+        to.put(124, J_g_params_124, J_g_params_125, R24_00, R28_02);
+        to.put(128, J_g_params_128, J_g_params_129, R29_00, R32_02);
+        to.put(132, J_g_params_132, J_g_params_133, R33_00, R37_01);
+        to.put(136, J_g_params_136, J_g_params_137, J_g_params_138, J_g_params_139);
+        to.put(140, J_g_params_140, J_g_params_141, J_g_params_142, J_g_params_143);
+        to.put(144, R6_10, R10_12, J_g_params_146, J_g_params_147);
+        to.put(148, R11_10, R14_12, J_g_params_150, J_g_params_151);
+        to.put(152, R15_10, R19_12, J_g_params_154, J_g_params_155);
+        to.put(156, R20_10, R23_12, J_g_params_158, J_g_params_159);
+        to.put(160, R24_10, R28_12, J_g_params_162, J_g_params_163);
+        to.put(164, R29_10, R32_12, J_g_params_166, J_g_params_167);
+        to.put(168, R33_10, R37_11, J_g_params_170, J_g_params_171);
+        to.put(172, J_g_params_172, J_g_params_173, J_g_params_174, J_g_params_175);
+        to.put(176, J_g_params_176, J_g_params_177, R6_20, R10_22);
+        to.put(180, J_g_params_180, J_g_params_181, R11_20, R14_22);
+        to.put(184, J_g_params_184, J_g_params_185, R15_20, R19_22);
+        to.put(188, J_g_params_188, J_g_params_189, R20_20, R23_22);
+        to.put(192, J_g_params_192, J_g_params_193, R24_20, R28_22);
+        to.put(196, J_g_params_196, J_g_params_197, R29_20, R32_22);
+        to.put(200, J_g_params_200, J_g_params_201, R33_20, R37_21);
       }
     }
   }

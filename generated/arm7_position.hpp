@@ -337,438 +337,412 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35,
-      36, 37, 38, 39, 40, 41, 2,  42, 43, 44, 45, 46, 47, 5,  48, 49, 50, 51, 52, 53, 8,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int J_g_params_rows[] = {
-      54, 55, 55, 55, 56, 15, 57, 58,  59,  16, 60,  61,  62,  17, 63,  64,  65,  18, 66,  67, 68, 19,
-      69, 70, 71, 20, 72, 0,  1,  55,  54,  55, 73,  74,  22,  75, 76,  77,  23,  78, 79,  80, 24, 81,
-      82, 83, 25, 84, 85, 86, 26, 87,  88,  89, 27,  90,  3,   4,  55,  55,  54,  91, 92,  29, 93, 94,
-      95, 30, 96, 97, 98, 31, 99, 100, 101, 32, 102, 103, 104, 33, 105, 106, 107, 34, 108, 6,  7,
-  };
-  T out[109][block];
-  for (int k = 0; k < block; ++k) {
-    out[54][k] = T(1.0);
-    out[55][k] = T(0.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    T joint_values_4[block] = {}, joint_values_5[block] = {}, joint_values_6[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-      joint_values_6[k] = q[(start + k) * dof + 6];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
+    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
+    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
+    const V joint_value_6 = support::gather<V>(q + start * dof + 6, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[7][block], joint_sine[7][block], joint_cosine[7][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_2[k] + prep.dq3;
-      joint_angle[3][k] = joint_values_3[k] + prep.dq4;
-      joint_angle[4][k] = joint_values_4[k] + prep.dq5;
-      joint_angle[5][k] = joint_values_5[k] + prep.dq6;
-      joint_angle[6][k] = joint_values_6[k];
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q3 = joint_cosine[2][k];
-      const T s_q3 = joint_sine[2][k];
-      const T c_q4 = joint_cosine[3][k];
-      const T s_q4 = joint_sine[3][k];
-      const T c_q5 = joint_cosine[4][k];
-      const T s_q5 = joint_sine[4][k];
-      const T c_q6 = joint_cosine[5][k];
-      const T s_q6 = joint_sine[5][k];
-      const T c_q7 = joint_cosine[6][k];
-      const T s_q7 = joint_sine[6][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
-      // Ty1
-      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Tz1(fixed)
-      const T p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
-      const T p9_1 = T(0.34) * prep.R5_12 + p8_1;
-      const T p9_2 = T(0.34) * prep.R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * prep.Tx2 + p9_0;
-      const T p12_1 = R11_10 * prep.Tx2 + p9_1;
-      const T p12_2 = R11_20 * prep.Tx2 + p9_2;
-      // Ty2
-      const T p13_0 = R11_01 * prep.Ty2 + p12_0;
-      const T p13_1 = R11_11 * prep.Ty2 + p12_1;
-      const T p13_2 = R11_21 * prep.Ty2 + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
-      const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
-      const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
-      const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
-      const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
-      const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
-      // Rz(q3)
-      const T R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
-      const T R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
-      const T R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
-      const T R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
-      const T R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
-      const T R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
-      // Tx3
-      const T p16_0 = R15_00 * prep.Tx3 + p13_0;
-      const T p16_1 = R15_10 * prep.Tx3 + p13_1;
-      const T p16_2 = R15_20 * prep.Tx3 + p13_2;
-      // Ty3
-      const T p17_0 = R15_01 * prep.Ty3 + p16_0;
-      const T p17_1 = R15_11 * prep.Ty3 + p16_1;
-      const T p17_2 = R15_21 * prep.Ty3 + p16_2;
-      // Tz3(fixed)
-      const T p18_0 = T(0.4) * R14_02 + p17_0;
-      const T p18_1 = T(0.4) * R14_12 + p17_1;
-      const T p18_2 = T(0.4) * R14_22 + p17_2;
-      // Rx3
-      const T R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
-      const T R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
-      const T R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
-      const T R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
-      const T R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
-      const T R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
-      // Rz(q4)
-      const T R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
-      const T R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
-      const T R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
-      const T R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
-      const T R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
-      const T R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
-      // Tx4
-      const T p21_0 = R20_00 * prep.Tx4 + p18_0;
-      const T p21_1 = R20_10 * prep.Tx4 + p18_1;
-      const T p21_2 = R20_20 * prep.Tx4 + p18_2;
-      // Ty4
-      const T p22_0 = R20_01 * prep.Ty4 + p21_0;
-      const T p22_1 = R20_11 * prep.Ty4 + p21_1;
-      const T p22_2 = R20_21 * prep.Ty4 + p21_2;
-      // Rx4
-      const T R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
-      const T R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
-      const T R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
-      const T R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
-      const T R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
-      const T R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
-      const T R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
-      const T R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * prep.Tx5 + p22_0;
-      const T p25_1 = R24_10 * prep.Tx5 + p22_1;
-      const T p25_2 = R24_20 * prep.Tx5 + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * prep.Ty5 + p25_0;
-      const T p26_1 = R24_11 * prep.Ty5 + p25_1;
-      const T p26_2 = R24_21 * prep.Ty5 + p25_2;
-      // Tz5(fixed)
-      const T p27_0 = T(0.4) * R23_02 + p26_0;
-      const T p27_1 = T(0.4) * R23_12 + p26_1;
-      const T p27_2 = T(0.4) * R23_22 + p26_2;
-      // Rx5
-      const T R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
-      const T R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
-      const T R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
-      const T R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
-      const T R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
-      const T R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
-      // Rz(q6)
-      const T R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
-      const T R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
-      const T R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
-      const T R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
-      const T R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
-      const T R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
-      // Ty6
-      const T p30_0 = R29_01 * prep.Ty6 + p27_0;
-      const T p30_1 = R29_11 * prep.Ty6 + p27_1;
-      const T p30_2 = R29_21 * prep.Ty6 + p27_2;
-      // Rz(q7)
-      const T R32_00 = R28_02 * s_q7 + R29_00 * c_q7;
-      const T R32_01 = R28_02 * c_q7 - R29_00 * s_q7;
-      const T R32_10 = R28_12 * s_q7 + R29_10 * c_q7;
-      const T R32_11 = R28_12 * c_q7 - R29_10 * s_q7;
-      const T R32_20 = R28_22 * s_q7 + R29_20 * c_q7;
-      const T R32_21 = R28_22 * c_q7 - R29_20 * s_q7;
-      // Tx7
-      const T p33_0 = R32_00 * prep.Tx7 + p30_0;
-      const T p33_1 = R32_10 * prep.Tx7 + p30_1;
-      const T p33_2 = R32_20 * prep.Tx7 + p30_2;
-      // Ty7
-      const T p34_0 = R32_01 * prep.Ty7 + p33_0;
-      const T p34_1 = R32_11 * prep.Ty7 + p33_1;
-      const T p34_2 = R32_21 * prep.Ty7 + p33_2;
-      // Tz7(fixed)
-      const T p35_0 = p34_0 - T(0.126) * R29_01;
-      const T p35_1 = p34_1 - T(0.126) * R29_11;
-      const T p35_2 = p34_2 - T(0.126) * R29_21;
-      // tool point
-      const T tool_0 = p35_0 - T(0.06) * R29_01;
-      const T tool_1 = p35_1 - T(0.06) * R29_11;
-      const T tool_2 = p35_2 - T(0.06) * R29_21;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rx1
-      const T lever10_0 = tool_0 - p9_0;
-      const T lever10_1 = tool_1 - p9_1;
-      const T lever10_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever11_0 = tool_0 - p9_0;
-      const T lever11_1 = tool_1 - p9_1;
-      const T lever11_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rx2
-      const T lever14_0 = tool_0 - p13_0;
-      const T lever14_1 = tool_1 - p13_1;
-      const T lever14_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever15_0 = tool_0 - p13_0;
-      const T lever15_1 = tool_1 - p13_1;
-      const T lever15_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rx3
-      const T lever19_0 = tool_0 - p18_0;
-      const T lever19_1 = tool_1 - p18_1;
-      const T lever19_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever20_0 = tool_0 - p18_0;
-      const T lever20_1 = tool_1 - p18_1;
-      const T lever20_2 = tool_2 - p18_2;
-      // tool point relative to the frame after Rx4
-      const T lever23_0 = tool_0 - p22_0;
-      const T lever23_1 = tool_1 - p22_1;
-      const T lever23_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rx5
-      const T lever28_0 = tool_0 - p27_0;
-      const T lever28_1 = tool_1 - p27_1;
-      const T lever28_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever29_0 = tool_0 - p27_0;
-      const T lever29_1 = tool_1 - p27_1;
-      const T lever29_2 = tool_2 - p27_2;
-      // tool point relative to the frame after Rz(q7)
-      const T lever32_0 = tool_0 - p30_0;
-      const T lever32_1 = tool_1 - p30_1;
-      const T lever32_2 = tool_2 - p30_2;
-      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
-        out[0][k] = R32_00;
-        out[1][k] = R32_01;
-        out[3][k] = R32_10;
-        out[4][k] = R32_11;
-        out[6][k] = R32_20;
-        out[7][k] = R32_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::flange)) != 0u) {
-        out[2][k] = -R29_01;
-        out[5][k] = -R29_11;
-        out[8][k] = -R29_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p35_0;
-        out[13][k] = p35_1;
-        out[14][k] = p35_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[17][k] = R14_12 * lever15_2 - R14_22 * lever15_1;
-        out[18][k] = R19_12 * lever20_2 - R19_22 * lever20_1;
-        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[20][k] = R28_12 * lever29_2 - R28_22 * lever29_1;
-        out[22][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[23][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[24][k] = R14_22 * lever15_0 - R14_02 * lever15_2;
-        out[25][k] = R19_22 * lever20_0 - R19_02 * lever20_2;
-        out[26][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[27][k] = R28_22 * lever29_0 - R28_02 * lever29_2;
-        out[29][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[30][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[31][k] = R14_02 * lever15_1 - R14_12 * lever15_0;
-        out[32][k] = R19_02 * lever20_1 - R19_12 * lever20_0;
-        out[33][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[34][k] = R28_02 * lever29_1 - R28_12 * lever29_0;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[21][k] = R29_21 * lever32_1 - R29_11 * lever32_2;
-        out[28][k] = R29_01 * lever32_2 - R29_21 * lever32_0;
-        out[35][k] = R29_11 * lever32_0 - R29_01 * lever32_1;
-        out[36][k] = prep.s_Ry0;
-        out[37][k] = R10_02;
-        out[38][k] = R14_02;
-        out[39][k] = R19_02;
-        out[40][k] = R23_02;
-        out[41][k] = R28_02;
-        out[42][k] = prep.R5_12;
-        out[43][k] = R10_12;
-        out[44][k] = R14_12;
-        out[45][k] = R19_12;
-        out[46][k] = R23_12;
-        out[47][k] = R28_12;
-        out[48][k] = prep.R5_22;
-        out[49][k] = R10_22;
-        out[50][k] = R14_22;
-        out[51][k] = R19_22;
-        out[52][k] = R23_22;
-        out[53][k] = R28_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[56][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[57][k] = R6_00;
-        out[58][k] = R6_01;
-        out[59][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[60][k] = R11_00;
-        out[61][k] = R11_01;
-        out[62][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[63][k] = R15_00;
-        out[64][k] = R15_01;
-        out[65][k] = R15_10 * lever19_2 - R15_20 * lever19_1;
-        out[66][k] = R20_00;
-        out[67][k] = R20_01;
-        out[68][k] = R20_10 * lever23_2 - R20_20 * lever23_1;
-        out[69][k] = R24_00;
-        out[70][k] = R24_01;
-        out[71][k] = R24_10 * lever28_2 - R24_20 * lever28_1;
-        out[72][k] = R29_01;
-        out[73][k] = -lever4_2;
-        out[74][k] = lever5_0 * prep.s_Rx0;
-        out[75][k] = R6_10;
-        out[76][k] = R6_11;
-        out[77][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[78][k] = R11_10;
-        out[79][k] = R11_11;
-        out[80][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[81][k] = R15_10;
-        out[82][k] = R15_11;
-        out[83][k] = R15_20 * lever19_0 - R15_00 * lever19_2;
-        out[84][k] = R20_10;
-        out[85][k] = R20_11;
-        out[86][k] = R20_20 * lever23_0 - R20_00 * lever23_2;
-        out[87][k] = R24_10;
-        out[88][k] = R24_11;
-        out[89][k] = R24_20 * lever28_0 - R24_00 * lever28_2;
-        out[90][k] = R29_11;
-        out[91][k] = lever4_1;
-        out[92][k] = -lever5_0 * prep.c_Rx0;
-        out[93][k] = R6_20;
-        out[94][k] = R6_21;
-        out[95][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[96][k] = R11_20;
-        out[97][k] = R11_21;
-        out[98][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[99][k] = R15_20;
-        out[100][k] = R15_21;
-        out[101][k] = R15_00 * lever19_1 - R15_10 * lever19_0;
-        out[102][k] = R20_20;
-        out[103][k] = R20_21;
-        out[104][k] = R20_00 * lever23_1 - R20_10 * lever23_0;
-        out[105][k] = R24_20;
-        out[106][k] = R24_21;
-        out[107][k] = R24_00 * lever28_1 - R24_10 * lever28_0;
-        out[108][k] = R29_21;
-      }
-    }
+    const V joint_angle[7] = {
+        joint_value_0 + prep.dq1,
+        joint_value_1 + prep.dq2,
+        joint_value_2 + prep.dq3,
+        joint_value_3 + prep.dq4,
+        joint_value_4 + prep.dq5,
+        joint_value_5 + prep.dq6,
+        joint_value_6,
+    };
+    V joint_sine[7], joint_cosine[7];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q3 = joint_cosine[2];
+    const V s_q3 = joint_sine[2];
+    const V c_q4 = joint_cosine[3];
+    const V s_q4 = joint_sine[3];
+    const V c_q5 = joint_cosine[4];
+    const V s_q5 = joint_sine[4];
+    const V c_q6 = joint_cosine[5];
+    const V s_q6 = joint_sine[5];
+    const V c_q7 = joint_cosine[6];
+    const V s_q7 = joint_sine[6];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+    // Ty1
+    const V p8_0 = R6_01 * prep.Ty1 + p7_0;
+    const V p8_1 = R6_11 * prep.Ty1 + p7_1;
+    const V p8_2 = R6_21 * prep.Ty1 + p7_2;
+    // Tz1(fixed)
+    const V p9_0 = T(0.34) * prep.s_Ry0 + p8_0;
+    const V p9_1 = T(0.34) * prep.R5_12 + p8_1;
+    const V p9_2 = T(0.34) * prep.R5_22 + p8_2;
+    // Rx1
+    const V R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Rz(q2)
+    const V R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
+    const V R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
+    const V R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
+    const V R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
+    const V R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
+    const V R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
+    // Tx2
+    const V p12_0 = R11_00 * prep.Tx2 + p9_0;
+    const V p12_1 = R11_10 * prep.Tx2 + p9_1;
+    const V p12_2 = R11_20 * prep.Tx2 + p9_2;
+    // Ty2
+    const V p13_0 = R11_01 * prep.Ty2 + p12_0;
+    const V p13_1 = R11_11 * prep.Ty2 + p12_1;
+    const V p13_2 = R11_21 * prep.Ty2 + p12_2;
+    // Rx2
+    const V R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
+    const V R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
+    const V R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
+    const V R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
+    const V R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
+    const V R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
+    // Rz(q3)
+    const V R15_00 = R11_00 * c_q3 + R14_01 * s_q3;
+    const V R15_01 = R14_01 * c_q3 - R11_00 * s_q3;
+    const V R15_10 = R11_10 * c_q3 + R14_11 * s_q3;
+    const V R15_11 = R14_11 * c_q3 - R11_10 * s_q3;
+    const V R15_20 = R11_20 * c_q3 + R14_21 * s_q3;
+    const V R15_21 = R14_21 * c_q3 - R11_20 * s_q3;
+    // Tx3
+    const V p16_0 = R15_00 * prep.Tx3 + p13_0;
+    const V p16_1 = R15_10 * prep.Tx3 + p13_1;
+    const V p16_2 = R15_20 * prep.Tx3 + p13_2;
+    // Ty3
+    const V p17_0 = R15_01 * prep.Ty3 + p16_0;
+    const V p17_1 = R15_11 * prep.Ty3 + p16_1;
+    const V p17_2 = R15_21 * prep.Ty3 + p16_2;
+    // Tz3(fixed)
+    const V p18_0 = T(0.4) * R14_02 + p17_0;
+    const V p18_1 = T(0.4) * R14_12 + p17_1;
+    const V p18_2 = T(0.4) * R14_22 + p17_2;
+    // Rx3
+    const V R19_01 = R14_02 * prep.s_Rx3 + R15_01 * prep.c_Rx3;
+    const V R19_02 = R14_02 * prep.c_Rx3 - R15_01 * prep.s_Rx3;
+    const V R19_11 = R14_12 * prep.s_Rx3 + R15_11 * prep.c_Rx3;
+    const V R19_12 = R14_12 * prep.c_Rx3 - R15_11 * prep.s_Rx3;
+    const V R19_21 = R14_22 * prep.s_Rx3 + R15_21 * prep.c_Rx3;
+    const V R19_22 = R14_22 * prep.c_Rx3 - R15_21 * prep.s_Rx3;
+    // Rz(q4)
+    const V R20_00 = R15_00 * c_q4 + R19_01 * s_q4;
+    const V R20_01 = R19_01 * c_q4 - R15_00 * s_q4;
+    const V R20_10 = R15_10 * c_q4 + R19_11 * s_q4;
+    const V R20_11 = R19_11 * c_q4 - R15_10 * s_q4;
+    const V R20_20 = R15_20 * c_q4 + R19_21 * s_q4;
+    const V R20_21 = R19_21 * c_q4 - R15_20 * s_q4;
+    // Tx4
+    const V p21_0 = R20_00 * prep.Tx4 + p18_0;
+    const V p21_1 = R20_10 * prep.Tx4 + p18_1;
+    const V p21_2 = R20_20 * prep.Tx4 + p18_2;
+    // Ty4
+    const V p22_0 = R20_01 * prep.Ty4 + p21_0;
+    const V p22_1 = R20_11 * prep.Ty4 + p21_1;
+    const V p22_2 = R20_21 * prep.Ty4 + p21_2;
+    // Rx4
+    const V R23_01 = R19_02 * prep.s_Rx4 + R20_01 * prep.c_Rx4;
+    const V R23_02 = R19_02 * prep.c_Rx4 - R20_01 * prep.s_Rx4;
+    const V R23_11 = R19_12 * prep.s_Rx4 + R20_11 * prep.c_Rx4;
+    const V R23_12 = R19_12 * prep.c_Rx4 - R20_11 * prep.s_Rx4;
+    const V R23_21 = R19_22 * prep.s_Rx4 + R20_21 * prep.c_Rx4;
+    const V R23_22 = R19_22 * prep.c_Rx4 - R20_21 * prep.s_Rx4;
+    // Rz(q5)
+    const V R24_00 = R20_00 * c_q5 + R23_01 * s_q5;
+    const V R24_01 = R23_01 * c_q5 - R20_00 * s_q5;
+    const V R24_10 = R20_10 * c_q5 + R23_11 * s_q5;
+    const V R24_11 = R23_11 * c_q5 - R20_10 * s_q5;
+    const V R24_20 = R20_20 * c_q5 + R23_21 * s_q5;
+    const V R24_21 = R23_21 * c_q5 - R20_20 * s_q5;
+    // Tx5
+    const V p25_0 = R24_00 * prep.Tx5 + p22_0;
+    const V p25_1 = R24_10 * prep.Tx5 + p22_1;
+    const V p25_2 = R24_20 * prep.Tx5 + p22_2;
+    // Ty5
+    const V p26_0 = R24_01 * prep.Ty5 + p25_0;
+    const V p26_1 = R24_11 * prep.Ty5 + p25_1;
+    const V p26_2 = R24_21 * prep.Ty5 + p25_2;
+    // Tz5(fixed)
+    const V p27_0 = T(0.4) * R23_02 + p26_0;
+    const V p27_1 = T(0.4) * R23_12 + p26_1;
+    const V p27_2 = T(0.4) * R23_22 + p26_2;
+    // Rx5
+    const V R28_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+    const V R28_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+    const V R28_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+    const V R28_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+    const V R28_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+    const V R28_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
+    // Rz(q6)
+    const V R29_00 = R24_00 * c_q6 + R28_01 * s_q6;
+    const V R29_01 = R28_01 * c_q6 - R24_00 * s_q6;
+    const V R29_10 = R24_10 * c_q6 + R28_11 * s_q6;
+    const V R29_11 = R28_11 * c_q6 - R24_10 * s_q6;
+    const V R29_20 = R24_20 * c_q6 + R28_21 * s_q6;
+    const V R29_21 = R28_21 * c_q6 - R24_20 * s_q6;
+    // Ty6
+    const V p30_0 = R29_01 * prep.Ty6 + p27_0;
+    const V p30_1 = R29_11 * prep.Ty6 + p27_1;
+    const V p30_2 = R29_21 * prep.Ty6 + p27_2;
+    // Rz(q7)
+    const V R32_00 = R28_02 * s_q7 + R29_00 * c_q7;
+    const V R32_01 = R28_02 * c_q7 - R29_00 * s_q7;
+    const V R32_10 = R28_12 * s_q7 + R29_10 * c_q7;
+    const V R32_11 = R28_12 * c_q7 - R29_10 * s_q7;
+    const V R32_20 = R28_22 * s_q7 + R29_20 * c_q7;
+    const V R32_21 = R28_22 * c_q7 - R29_20 * s_q7;
+    // Tx7
+    const V p33_0 = R32_00 * prep.Tx7 + p30_0;
+    const V p33_1 = R32_10 * prep.Tx7 + p30_1;
+    const V p33_2 = R32_20 * prep.Tx7 + p30_2;
+    // Ty7
+    const V p34_0 = R32_01 * prep.Ty7 + p33_0;
+    const V p34_1 = R32_11 * prep.Ty7 + p33_1;
+    const V p34_2 = R32_21 * prep.Ty7 + p33_2;
+    // Tz7(fixed)
+    const V p35_0 = p34_0 - T(0.126) * R29_01;
+    const V p35_1 = p34_1 - T(0.126) * R29_11;
+    const V p35_2 = p34_2 - T(0.126) * R29_21;
+    // tool point
+    const V tool_0 = p35_0 - T(0.06) * R29_01;
+    const V tool_1 = p35_1 - T(0.06) * R29_11;
+    const V tool_2 = p35_2 - T(0.06) * R29_21;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rx1
+    const V lever10_0 = tool_0 - p9_0;
+    const V lever10_1 = tool_1 - p9_1;
+    const V lever10_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever11_0 = tool_0 - p9_0;
+    const V lever11_1 = tool_1 - p9_1;
+    const V lever11_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rx2
+    const V lever14_0 = tool_0 - p13_0;
+    const V lever14_1 = tool_1 - p13_1;
+    const V lever14_2 = tool_2 - p13_2;
+    // tool point relative to the frame after Rz(q3)
+    const V lever15_0 = tool_0 - p13_0;
+    const V lever15_1 = tool_1 - p13_1;
+    const V lever15_2 = tool_2 - p13_2;
+    // tool point relative to the frame after Rx3
+    const V lever19_0 = tool_0 - p18_0;
+    const V lever19_1 = tool_1 - p18_1;
+    const V lever19_2 = tool_2 - p18_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever20_0 = tool_0 - p18_0;
+    const V lever20_1 = tool_1 - p18_1;
+    const V lever20_2 = tool_2 - p18_2;
+    // tool point relative to the frame after Rx4
+    const V lever23_0 = tool_0 - p22_0;
+    const V lever23_1 = tool_1 - p22_1;
+    const V lever23_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rz(q5)
+    const V lever24_0 = tool_0 - p22_0;
+    const V lever24_1 = tool_1 - p22_1;
+    const V lever24_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rx5
+    const V lever28_0 = tool_0 - p27_0;
+    const V lever28_1 = tool_1 - p27_1;
+    const V lever28_2 = tool_2 - p27_2;
+    // tool point relative to the frame after Rz(q6)
+    const V lever29_0 = tool_0 - p27_0;
+    const V lever29_1 = tool_1 - p27_1;
+    const V lever29_2 = tool_2 - p27_2;
+    // tool point relative to the frame after Rz(q7)
+    const V lever32_0 = tool_0 - p30_0;
+    const V lever32_1 = tool_1 - p30_1;
+    const V lever32_2 = tool_2 - p30_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        const V rotation_2 = -R29_01;
+        const V rotation_5 = -R29_11;
+        const V rotation_8 = -R29_21;
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R32_00, R32_01, rotation_2, R32_10);
+        to.put(4, R32_11, rotation_5, R32_20, R32_21);
+        to.put(8, rotation_8);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p35_0, p35_1);
+        to.put(2, p35_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_pose_q_2 = R14_12 * lever15_2 - R14_22 * lever15_1;
+        const V J_pose_q_3 = R19_12 * lever20_2 - R19_22 * lever20_1;
+        const V J_pose_q_4 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_pose_q_5 = R28_12 * lever29_2 - R28_22 * lever29_1;
+        const V J_pose_q_6 = R29_21 * lever32_1 - R29_11 * lever32_2;
+        const V J_pose_q_7 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_8 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_pose_q_9 = R14_22 * lever15_0 - R14_02 * lever15_2;
+        const V J_pose_q_10 = R19_22 * lever20_0 - R19_02 * lever20_2;
+        const V J_pose_q_11 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_pose_q_12 = R28_22 * lever29_0 - R28_02 * lever29_2;
+        const V J_pose_q_13 = R29_01 * lever32_2 - R29_21 * lever32_0;
+        const V J_pose_q_14 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_15 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_pose_q_16 = R14_02 * lever15_1 - R14_12 * lever15_0;
+        const V J_pose_q_17 = R19_02 * lever20_1 - R19_12 * lever20_0;
+        const V J_pose_q_18 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_pose_q_19 = R28_02 * lever29_1 - R28_12 * lever29_0;
+        const V J_pose_q_20 = R29_11 * lever32_0 - R29_01 * lever32_1;
+        const V J_pose_q_21 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_27 = -R29_01;
+        const V J_pose_q_28 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_34 = -R29_11;
+        const V J_pose_q_35 = support::broadcast<V>(prep.R5_22);
+        const V J_pose_q_41 = -R29_21;
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
+        to.put(8, J_pose_q_8, J_pose_q_9, J_pose_q_10, J_pose_q_11);
+        to.put(12, J_pose_q_12, J_pose_q_13, J_pose_q_14, J_pose_q_15);
+        to.put(16, J_pose_q_16, J_pose_q_17, J_pose_q_18, J_pose_q_19);
+        to.put(20, J_pose_q_20, J_pose_q_21, R10_02, R14_02);
+        to.put(24, R19_02, R23_02, R28_02, J_pose_q_27);
+        to.put(28, J_pose_q_28, R10_12, R14_12, R19_12);
+        to.put(32, R23_12, R28_12, J_pose_q_34, J_pose_q_35);
+        to.put(36, R10_22, R14_22, R19_22, R23_22);
+        to.put(40, R28_22, J_pose_q_41);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_8 = R6_10 * lever10_2 - R6_20 * lever10_1;
+        const V J_g_params_9 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_g_params_12 = R11_10 * lever14_2 - R11_20 * lever14_1;
+        const V J_g_params_13 = R14_12 * lever15_2 - R14_22 * lever15_1;
+        const V J_g_params_16 = R15_10 * lever19_2 - R15_20 * lever19_1;
+        const V J_g_params_17 = R19_12 * lever20_2 - R19_22 * lever20_1;
+        const V J_g_params_20 = R20_10 * lever23_2 - R20_20 * lever23_1;
+        const V J_g_params_21 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_g_params_24 = R24_10 * lever28_2 - R24_20 * lever28_1;
+        const V J_g_params_25 = R28_12 * lever29_2 - R28_22 * lever29_1;
+        const V J_g_params_29 = support::broadcast<V>(T(0.0));
+        const V J_g_params_30 = support::broadcast<V>(T(1.0));
+        const V J_g_params_31 = support::broadcast<V>(T(0.0));
+        const V J_g_params_32 = -lever4_2;
+        const V J_g_params_33 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_34 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_37 = R6_20 * lever10_0 - R6_00 * lever10_2;
+        const V J_g_params_38 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_g_params_41 = R11_20 * lever14_0 - R11_00 * lever14_2;
+        const V J_g_params_42 = R14_22 * lever15_0 - R14_02 * lever15_2;
+        const V J_g_params_45 = R15_20 * lever19_0 - R15_00 * lever19_2;
+        const V J_g_params_46 = R19_22 * lever20_0 - R19_02 * lever20_2;
+        const V J_g_params_49 = R20_20 * lever23_0 - R20_00 * lever23_2;
+        const V J_g_params_50 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_g_params_53 = R24_20 * lever28_0 - R24_00 * lever28_2;
+        const V J_g_params_54 = R28_22 * lever29_0 - R28_02 * lever29_2;
+        const V J_g_params_58 = support::broadcast<V>(T(0.0));
+        const V J_g_params_59 = support::broadcast<V>(T(0.0));
+        const V J_g_params_60 = support::broadcast<V>(T(1.0));
+        const V J_g_params_62 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_63 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_66 = R6_00 * lever10_1 - R6_10 * lever10_0;
+        const V J_g_params_67 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_g_params_70 = R11_00 * lever14_1 - R11_10 * lever14_0;
+        const V J_g_params_71 = R14_02 * lever15_1 - R14_12 * lever15_0;
+        const V J_g_params_74 = R15_00 * lever19_1 - R15_10 * lever19_0;
+        const V J_g_params_75 = R19_02 * lever20_1 - R19_12 * lever20_0;
+        const V J_g_params_78 = R20_00 * lever23_1 - R20_10 * lever23_0;
+        const V J_g_params_79 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_g_params_82 = R24_00 * lever28_1 - R24_10 * lever28_0;
+        const V J_g_params_83 = R28_02 * lever29_1 - R28_12 * lever29_0;
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
+        to.put(8, J_g_params_8, J_g_params_9, R11_00, R11_01);
+        to.put(12, J_g_params_12, J_g_params_13, R15_00, R15_01);
+        to.put(16, J_g_params_16, J_g_params_17, R20_00, R20_01);
+        to.put(20, J_g_params_20, J_g_params_21, R24_00, R24_01);
+        to.put(24, J_g_params_24, J_g_params_25, R29_01, R32_00);
+        to.put(28, R32_01, J_g_params_29, J_g_params_30, J_g_params_31);
+        to.put(32, J_g_params_32, J_g_params_33, J_g_params_34, R6_10);
+        to.put(36, R6_11, J_g_params_37, J_g_params_38, R11_10);
+        to.put(40, R11_11, J_g_params_41, J_g_params_42, R15_10);
+        to.put(44, R15_11, J_g_params_45, J_g_params_46, R20_10);
+        to.put(48, R20_11, J_g_params_49, J_g_params_50, R24_10);
+        to.put(52, R24_11, J_g_params_53, J_g_params_54, R29_11);
+        to.put(56, R32_10, R32_11, J_g_params_58, J_g_params_59);
+        to.put(60, J_g_params_60, lever4_1, J_g_params_62, J_g_params_63);
+        to.put(64, R6_20, R6_21, J_g_params_66, J_g_params_67);
+        to.put(68, R11_20, R11_21, J_g_params_70, J_g_params_71);
+        to.put(72, R15_20, R15_21, J_g_params_74, J_g_params_75);
+        to.put(76, R20_20, R20_21, J_g_params_78, J_g_params_79);
+        to.put(80, R24_20, R24_21, J_g_params_82, J_g_params_83);
+        to.put(84, R29_21, R32_20);
+        to.put(86, R32_21);
       }
     }
   }

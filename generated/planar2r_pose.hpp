@@ -200,223 +200,238 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {9, 10, 11};
-  static constexpr int J_pose_q_rows[] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23};
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int J_g_params_rows[] = {
-      24, 25, 25, 25, 26, 12, 27, 28, 29, 13, 30, 31, 25, 25, 25, 24, 25, 32, 33, 14, 34, 35, 36, 15, 37, 38, 25, 25,
-      25, 25, 24, 39, 40, 16, 41, 42, 43, 17, 44, 45, 25, 25, 25, 25, 25, 24, 25, 18, 25, 27, 46, 19, 25, 25, 30, 1,
-      25, 25, 25, 25, 47, 20, 25, 34, 48, 21, 25, 25, 37, 4,  25, 25, 25, 25, 49, 22, 25, 41, 50, 23, 25, 25, 44, 7,
-  };
-  T out[51][block];
-  for (int k = 0; k < block; ++k) {
-    out[24][k] = T(1.0);
-    out[25][k] = T(0.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[2][block], joint_sine[2][block], joint_cosine[2][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
-      // Rx1
-      const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
-      const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
-      const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
-      const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
-      const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
-      const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * prep.Tx2 + p7_0;
-      const T p11_1 = R10_10 * prep.Tx2 + p7_1;
-      const T p11_2 = R10_20 * prep.Tx2 + p7_2;
-      // Ty2
-      const T p12_0 = R10_01 * prep.Ty2 + p11_0;
-      const T p12_1 = R10_11 * prep.Ty2 + p11_1;
-      const T p12_2 = R10_21 * prep.Ty2 + p11_2;
-      // Rx2
-      const T R13_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-      const T R13_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-      const T R13_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-      const T R13_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-      const T R13_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-      const T R13_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
-      // Ry2
-      const T R14_00 = R10_00 * prep.c_Ry2 - R13_02 * prep.s_Ry2;
-      const T R14_02 = R10_00 * prep.s_Ry2 + R13_02 * prep.c_Ry2;
-      const T R14_10 = R10_10 * prep.c_Ry2 - R13_12 * prep.s_Ry2;
-      const T R14_12 = R10_10 * prep.s_Ry2 + R13_12 * prep.c_Ry2;
-      const T R14_20 = R10_20 * prep.c_Ry2 - R13_22 * prep.s_Ry2;
-      const T R14_22 = R10_20 * prep.s_Ry2 + R13_22 * prep.c_Ry2;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = p12_1 - prep.Ty0;
-      const T lever4_2 = p12_2 - prep.Tz0;
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = p12_0 - prep.Tx0;
-      const T lever5_1 = p12_1 - prep.Ty0;
-      const T lever5_2 = p12_2 - prep.Tz0;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = p12_0 - prep.Tx0;
-      const T lever6_1 = p12_1 - prep.Ty0;
-      const T lever6_2 = p12_2 - prep.Tz0;
-      // tool point relative to the frame after Rx1
-      const T lever8_0 = p12_0 - p7_0;
-      const T lever8_1 = p12_1 - p7_1;
-      const T lever8_2 = p12_2 - p7_2;
-      // tool point relative to the frame after Ry1
-      const T lever9_0 = p12_0 - p7_0;
-      const T lever9_1 = p12_1 - p7_1;
-      const T lever9_2 = p12_2 - p7_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = p12_0 - p7_0;
-      const T lever10_1 = p12_1 - p7_1;
-      const T lever10_2 = p12_2 - p7_2;
-      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
-        out[0][k] = R14_00;
-        out[2][k] = R14_02;
-        out[3][k] = R14_10;
-        out[5][k] = R14_12;
-        out[6][k] = R14_20;
-        out[8][k] = R14_22;
-        out[9][k] = p12_0;
-        out[10][k] = p12_1;
-        out[11][k] = p12_2;
-      }
-      if constexpr ((Outputs & ~support::joint_jacobian) != 0u) {
-        out[1][k] = R13_01;
-        out[4][k] = R13_11;
-        out[7][k] = R13_21;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[12][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[13][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[14][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[15][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[16][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[17][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[18][k] = prep.s_Ry0;
-        out[19][k] = R9_02;
-        out[20][k] = prep.R5_12;
-        out[21][k] = R9_12;
-        out[22][k] = prep.R5_22;
-        out[23][k] = R9_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[26][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[27][k] = R6_00;
-        out[28][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out[29][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out[30][k] = R10_00;
-        out[31][k] = R10_01;
-        out[32][k] = -lever4_2;
-        out[33][k] = lever5_0 * prep.s_Rx0;
-        out[34][k] = R6_10;
-        out[35][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out[36][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out[37][k] = R10_10;
-        out[38][k] = R10_11;
-        out[39][k] = lever4_1;
-        out[40][k] = -lever5_0 * prep.c_Rx0;
-        out[41][k] = R6_20;
-        out[42][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out[43][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out[44][k] = R10_20;
-        out[45][k] = R10_21;
-        out[46][k] = R8_01;
-        out[47][k] = prep.c_Rx0;
-        out[48][k] = R8_11;
-        out[49][k] = prep.s_Rx0;
-        out[50][k] = R8_21;
-      }
-    }
+    const V joint_angle[2] = {joint_value_0 + prep.dq1, joint_value_1 + prep.dq2};
+    V joint_sine[2], joint_cosine[2];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+    // Rx1
+    const V R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Ry1
+    const V R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+    const V R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+    const V R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+    const V R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+    const V R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+    const V R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
+    // Rz(q2)
+    const V R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const V R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const V R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const V R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const V R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const V R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
+    // Tx2
+    const V p11_0 = R10_00 * prep.Tx2 + p7_0;
+    const V p11_1 = R10_10 * prep.Tx2 + p7_1;
+    const V p11_2 = R10_20 * prep.Tx2 + p7_2;
+    // Ty2
+    const V p12_0 = R10_01 * prep.Ty2 + p11_0;
+    const V p12_1 = R10_11 * prep.Ty2 + p11_1;
+    const V p12_2 = R10_21 * prep.Ty2 + p11_2;
+    // Rx2
+    const V R13_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+    const V R13_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+    const V R13_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+    const V R13_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+    const V R13_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+    const V R13_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+    // Ry2
+    const V R14_00 = R10_00 * prep.c_Ry2 - R13_02 * prep.s_Ry2;
+    const V R14_02 = R10_00 * prep.s_Ry2 + R13_02 * prep.c_Ry2;
+    const V R14_10 = R10_10 * prep.c_Ry2 - R13_12 * prep.s_Ry2;
+    const V R14_12 = R10_10 * prep.s_Ry2 + R13_12 * prep.c_Ry2;
+    const V R14_20 = R10_20 * prep.c_Ry2 - R13_22 * prep.s_Ry2;
+    const V R14_22 = R10_20 * prep.s_Ry2 + R13_22 * prep.c_Ry2;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = p12_1 - prep.Ty0;
+    const V lever4_2 = p12_2 - prep.Tz0;
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = p12_0 - prep.Tx0;
+    const V lever5_1 = p12_1 - prep.Ty0;
+    const V lever5_2 = p12_2 - prep.Tz0;
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = p12_0 - prep.Tx0;
+    const V lever6_1 = p12_1 - prep.Ty0;
+    const V lever6_2 = p12_2 - prep.Tz0;
+    // tool point relative to the frame after Rx1
+    const V lever8_0 = p12_0 - p7_0;
+    const V lever8_1 = p12_1 - p7_1;
+    const V lever8_2 = p12_2 - p7_2;
+    // tool point relative to the frame after Ry1
+    const V lever9_0 = p12_0 - p7_0;
+    const V lever9_1 = p12_1 - p7_1;
+    const V lever9_2 = p12_2 - p7_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever10_0 = p12_0 - p7_0;
+    const V lever10_1 = p12_1 - p7_1;
+    const V lever10_2 = p12_2 - p7_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R14_00, R13_01, R14_02, R14_10);
+        to.put(4, R13_11, R14_12, R14_20, R13_21);
+        to.put(8, R14_22);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, p12_0, p12_1);
+        to.put(2, p12_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p12_0, p12_1);
+        to.put(2, p12_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_pose_q_2 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_3 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_pose_q_4 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_5 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_pose_q_6 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_8 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_10 = support::broadcast<V>(prep.R5_22);
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, R9_02);
+        to.put(8, J_pose_q_8, R9_12, J_pose_q_10, R9_22);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
-        for (int k = 0; k < poses; ++k) {
-          T end_rotation[9];
-          for (int e = 0; e < 9; ++e) end_rotation[e] = out[end_rotation_rows[e]][k];
-          T w[3];
-          support::rotation_vector(end_rotation, w);
-          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];
-        }
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, p12_0, p12_1);
+        to.put(2, p12_2);
+        const V end_rotation[9] = {R14_00, R13_01, R14_02, R14_10, R13_11, R14_12, R14_20, R13_21, R14_22};
+        to.put_rotation_vector(3, end_rotation);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_7 = R6_10 * lever8_2 - R6_20 * lever8_1;
+        const V J_g_params_8 = R8_11 * lever9_2 - R8_21 * lever9_1;
+        const V J_g_params_9 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_g_params_12 = support::broadcast<V>(T(0.0));
+        const V J_g_params_13 = support::broadcast<V>(T(0.0));
+        const V J_g_params_14 = support::broadcast<V>(T(0.0));
+        const V J_g_params_15 = support::broadcast<V>(T(1.0));
+        const V J_g_params_16 = support::broadcast<V>(T(0.0));
+        const V J_g_params_17 = -lever4_2;
+        const V J_g_params_18 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_19 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_21 = R6_20 * lever8_0 - R6_00 * lever8_2;
+        const V J_g_params_22 = R8_21 * lever9_0 - R8_01 * lever9_2;
+        const V J_g_params_23 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_g_params_26 = support::broadcast<V>(T(0.0));
+        const V J_g_params_27 = support::broadcast<V>(T(0.0));
+        const V J_g_params_28 = support::broadcast<V>(T(0.0));
+        const V J_g_params_29 = support::broadcast<V>(T(0.0));
+        const V J_g_params_30 = support::broadcast<V>(T(1.0));
+        const V J_g_params_32 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_33 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_35 = R6_00 * lever8_1 - R6_10 * lever8_0;
+        const V J_g_params_36 = R8_01 * lever9_1 - R8_11 * lever9_0;
+        const V J_g_params_37 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_g_params_40 = support::broadcast<V>(T(0.0));
+        const V J_g_params_41 = support::broadcast<V>(T(0.0));
+        const V J_g_params_42 = support::broadcast<V>(T(0.0));
+        const V J_g_params_43 = support::broadcast<V>(T(0.0));
+        const V J_g_params_44 = support::broadcast<V>(T(0.0));
+        const V J_g_params_45 = support::broadcast<V>(T(1.0));
+        const V J_g_params_46 = support::broadcast<V>(T(0.0));
+        const V J_g_params_47 = support::broadcast<V>(prep.s_Ry0);
+        const V J_g_params_48 = support::broadcast<V>(T(0.0));
+        const V J_g_params_52 = support::broadcast<V>(T(0.0));
+        const V J_g_params_53 = support::broadcast<V>(T(0.0));
+        const V J_g_params_56 = support::broadcast<V>(T(0.0));
+        const V J_g_params_57 = support::broadcast<V>(T(0.0));
+        const V J_g_params_58 = support::broadcast<V>(T(0.0));
+        const V J_g_params_59 = support::broadcast<V>(T(0.0));
+        const V J_g_params_60 = support::broadcast<V>(prep.c_Rx0);
+        const V J_g_params_61 = support::broadcast<V>(prep.R5_12);
+        const V J_g_params_62 = support::broadcast<V>(T(0.0));
+        const V J_g_params_66 = support::broadcast<V>(T(0.0));
+        const V J_g_params_67 = support::broadcast<V>(T(0.0));
+        const V J_g_params_70 = support::broadcast<V>(T(0.0));
+        const V J_g_params_71 = support::broadcast<V>(T(0.0));
+        const V J_g_params_72 = support::broadcast<V>(T(0.0));
+        const V J_g_params_73 = support::broadcast<V>(T(0.0));
+        const V J_g_params_74 = support::broadcast<V>(prep.s_Rx0);
+        const V J_g_params_75 = support::broadcast<V>(prep.R5_22);
+        const V J_g_params_76 = support::broadcast<V>(T(0.0));
+        const V J_g_params_80 = support::broadcast<V>(T(0.0));
+        const V J_g_params_81 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, J_g_params_5, R6_00, J_g_params_7);
+        to.put(8, J_g_params_8, J_g_params_9, R10_00, R10_01);
+        to.put(12, J_g_params_12, J_g_params_13, J_g_params_14, J_g_params_15);
+        to.put(16, J_g_params_16, J_g_params_17, J_g_params_18, J_g_params_19);
+        to.put(20, R6_10, J_g_params_21, J_g_params_22, J_g_params_23);
+        to.put(24, R10_10, R10_11, J_g_params_26, J_g_params_27);
+        to.put(28, J_g_params_28, J_g_params_29, J_g_params_30, lever4_1);
+        to.put(32, J_g_params_32, J_g_params_33, R6_20, J_g_params_35);
+        to.put(36, J_g_params_36, J_g_params_37, R10_20, R10_21);
+        to.put(40, J_g_params_40, J_g_params_41, J_g_params_42, J_g_params_43);
+        to.put(44, J_g_params_44, J_g_params_45, J_g_params_46, J_g_params_47);
+        to.put(48, J_g_params_48, R6_00, R8_01, R9_02);
+        to.put(52, J_g_params_52, J_g_params_53, R10_00, R13_01);
+        to.put(56, J_g_params_56, J_g_params_57, J_g_params_58, J_g_params_59);
+        to.put(60, J_g_params_60, J_g_params_61, J_g_params_62, R6_10);
+        to.put(64, R8_11, R9_12, J_g_params_66, J_g_params_67);
+        to.put(68, R10_10, R13_11, J_g_params_70, J_g_params_71);
+        to.put(72, J_g_params_72, J_g_params_73, J_g_params_74, J_g_params_75);
+        to.put(76, J_g_params_76, R6_20, R8_21, R9_22);
+        to.put(80, J_g_params_80, J_g_params_81, R10_20, R13_21);
       }
     }
   }

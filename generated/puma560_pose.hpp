@@ -343,461 +343,483 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
-      33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int J_g_params_rows[] = {
-      51, 52,  52,  52,  53, 15,  54,  55,  56, 16,  57,  58,  59, 17,  60,  61,  62,  18,  63,  64,  65,  19, 66,
-      67, 68,  20,  69,  70, 71,  72,  52,  51, 52,  73,  74,  21, 75,  76,  77,  22,  78,  79,  80,  23,  81, 82,
-      83, 24,  84,  85,  86, 25,  87,  88,  89, 26,  90,  91,  92, 93,  52,  52,  51,  94,  95,  27,  96,  97, 98,
-      28, 99,  100, 101, 29, 102, 103, 104, 30, 105, 106, 107, 31, 108, 109, 110, 32,  111, 112, 113, 114, 52, 52,
-      52, 51,  52,  33,  52, 52,  54,  34,  52, 57,  115, 35,  52, 52,  60,  36,  52,  52,  63,  37,  52,  52, 66,
-      38, 52,  52,  69,  1,  52,  52,  52,  52, 116, 39,  52,  52, 75,  40,  52,  78,  117, 41,  52,  52,  81, 42,
-      52, 52,  84,  43,  52, 52,  87,  44,  52, 52,  90,  4,   52, 52,  52,  52,  118, 45,  52,  52,  96,  46, 52,
-      99, 119, 47,  52,  52, 102, 48,  52,  52, 105, 49,  52,  52, 108, 50,  52,  52,  111, 7,
-  };
-  T out[120][block];
-  for (int k = 0; k < block; ++k) {
-    out[51][k] = T(1.0);
-    out[52][k] = T(0.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    T joint_values_4[block] = {}, joint_values_5[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
+    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
+    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[6][block], joint_sine[6][block], joint_cosine[6][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_2[k] + prep.dq3;
-      joint_angle[3][k] = joint_values_3[k] + prep.dq4;
-      joint_angle[4][k] = joint_values_4[k] + prep.dq5;
-      joint_angle[5][k] = joint_values_5[k] + prep.dq6;
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q3 = joint_cosine[2][k];
-      const T s_q3 = joint_sine[2][k];
-      const T c_q4 = joint_cosine[3][k];
-      const T s_q4 = joint_sine[3][k];
-      const T c_q5 = joint_cosine[4][k];
-      const T s_q5 = joint_sine[4][k];
-      const T c_q6 = joint_cosine[5][k];
-      const T s_q6 = joint_sine[5][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
-      // Ty1
-      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Rx1
-      const T R9_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R9_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R9_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R9_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Rz(q2)
-      const T R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
-      const T R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
-      const T R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
-      const T R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
-      const T R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
-      const T R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * prep.Tx2 + p8_0;
-      const T p11_1 = R10_10 * prep.Tx2 + p8_1;
-      const T p11_2 = R10_20 * prep.Tx2 + p8_2;
-      // Rx2
-      const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-      const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-      const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-      const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-      const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-      const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
-      const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
-      const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
-      const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
-      const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
-      const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
-      // Rz(q3)
-      const T R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
-      const T R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
-      const T R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
-      const T R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
-      const T R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
-      const T R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
-      // Tx3
-      const T p15_0 = R14_00 * prep.Tx3 + p11_0;
-      const T p15_1 = R14_10 * prep.Tx3 + p11_1;
-      const T p15_2 = R14_20 * prep.Tx3 + p11_2;
-      // Ty3
-      const T p16_0 = R14_01 * prep.Ty3 + p15_0;
-      const T p16_1 = R14_11 * prep.Ty3 + p15_1;
-      const T p16_2 = R14_21 * prep.Ty3 + p15_2;
-      // Tz3(fixed)
-      const T p17_0 = T(0.15005) * R13_02 + p16_0;
-      const T p17_1 = T(0.15005) * R13_12 + p16_1;
-      const T p17_2 = T(0.15005) * R13_22 + p16_2;
-      // Rx3
-      const T R18_01 = R13_02 * prep.s_Rx3 + R14_01 * prep.c_Rx3;
-      const T R18_02 = R13_02 * prep.c_Rx3 - R14_01 * prep.s_Rx3;
-      const T R18_11 = R13_12 * prep.s_Rx3 + R14_11 * prep.c_Rx3;
-      const T R18_12 = R13_12 * prep.c_Rx3 - R14_11 * prep.s_Rx3;
-      const T R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
-      const T R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
-      // Rz(q4)
-      const T R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
-      const T R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
-      const T R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
-      const T R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
-      const T R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
-      const T R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
-      // Tx4
-      const T p20_0 = R19_00 * prep.Tx4 + p17_0;
-      const T p20_1 = R19_10 * prep.Tx4 + p17_1;
-      const T p20_2 = R19_20 * prep.Tx4 + p17_2;
-      // Ty4
-      const T p21_0 = R19_01 * prep.Ty4 + p20_0;
-      const T p21_1 = R19_11 * prep.Ty4 + p20_1;
-      const T p21_2 = R19_21 * prep.Ty4 + p20_2;
-      // Tz4(fixed)
-      const T p22_0 = T(0.4318) * R18_02 + p21_0;
-      const T p22_1 = T(0.4318) * R18_12 + p21_1;
-      const T p22_2 = T(0.4318) * R18_22 + p21_2;
-      // Rx4
-      const T R23_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
-      const T R23_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
-      const T R23_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
-      const T R23_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
-      const T R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
-      const T R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
-      // Rz(q5)
-      const T R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
-      const T R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
-      const T R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
-      const T R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
-      const T R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
-      const T R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
-      // Tx5
-      const T p25_0 = R24_00 * prep.Tx5 + p22_0;
-      const T p25_1 = R24_10 * prep.Tx5 + p22_1;
-      const T p25_2 = R24_20 * prep.Tx5 + p22_2;
-      // Ty5
-      const T p26_0 = R24_01 * prep.Ty5 + p25_0;
-      const T p26_1 = R24_11 * prep.Ty5 + p25_1;
-      const T p26_2 = R24_21 * prep.Ty5 + p25_2;
-      // Rx5
-      const T R27_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
-      const T R27_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
-      const T R27_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
-      const T R27_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
-      const T R27_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
-      const T R27_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
-      // Rz(q6)
-      const T R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
-      const T R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
-      const T R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
-      const T R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
-      const T R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
-      const T R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
-      // Tx6
-      const T p29_0 = R28_00 * prep.Tx6 + p26_0;
-      const T p29_1 = R28_10 * prep.Tx6 + p26_1;
-      const T p29_2 = R28_20 * prep.Tx6 + p26_2;
-      // Ty6
-      const T p30_0 = R28_01 * prep.Ty6 + p29_0;
-      const T p30_1 = R28_11 * prep.Ty6 + p29_1;
-      const T p30_2 = R28_21 * prep.Ty6 + p29_2;
-      // Rx6
-      const T R31_01 = R27_02 * prep.s_Rx6 + R28_01 * prep.c_Rx6;
-      const T R31_02 = R27_02 * prep.c_Rx6 - R28_01 * prep.s_Rx6;
-      const T R31_11 = R27_12 * prep.s_Rx6 + R28_11 * prep.c_Rx6;
-      const T R31_12 = R27_12 * prep.c_Rx6 - R28_11 * prep.s_Rx6;
-      const T R31_21 = R27_22 * prep.s_Rx6 + R28_21 * prep.c_Rx6;
-      const T R31_22 = R27_22 * prep.c_Rx6 - R28_21 * prep.s_Rx6;
-      // Ry6
-      const T R32_00 = R28_00 * prep.c_Ry6 - R31_02 * prep.s_Ry6;
-      const T R32_02 = R28_00 * prep.s_Ry6 + R31_02 * prep.c_Ry6;
-      const T R32_10 = R28_10 * prep.c_Ry6 - R31_12 * prep.s_Ry6;
-      const T R32_12 = R28_10 * prep.s_Ry6 + R31_12 * prep.c_Ry6;
-      const T R32_20 = R28_20 * prep.c_Ry6 - R31_22 * prep.s_Ry6;
-      const T R32_22 = R28_20 * prep.s_Ry6 + R31_22 * prep.c_Ry6;
-      // tool point
-      const T tool_0 = T(0.1) * R32_02 + p30_0;
-      const T tool_1 = T(0.1) * R32_12 + p30_1;
-      const T tool_2 = T(0.1) * R32_22 + p30_2;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rx1
-      const T lever9_0 = tool_0 - p8_0;
-      const T lever9_1 = tool_1 - p8_1;
-      const T lever9_2 = tool_2 - p8_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p8_0;
-      const T lever10_1 = tool_1 - p8_1;
-      const T lever10_2 = tool_2 - p8_2;
-      // tool point relative to the frame after Rx2
-      const T lever12_0 = tool_0 - p11_0;
-      const T lever12_1 = tool_1 - p11_1;
-      const T lever12_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Ry2
-      const T lever13_0 = tool_0 - p11_0;
-      const T lever13_1 = tool_1 - p11_1;
-      const T lever13_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rz(q3)
-      const T lever14_0 = tool_0 - p11_0;
-      const T lever14_1 = tool_1 - p11_1;
-      const T lever14_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rx3
-      const T lever18_0 = tool_0 - p17_0;
-      const T lever18_1 = tool_1 - p17_1;
-      const T lever18_2 = tool_2 - p17_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever19_0 = tool_0 - p17_0;
-      const T lever19_1 = tool_1 - p17_1;
-      const T lever19_2 = tool_2 - p17_2;
-      // tool point relative to the frame after Rx4
-      const T lever23_0 = tool_0 - p22_0;
-      const T lever23_1 = tool_1 - p22_1;
-      const T lever23_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever24_0 = tool_0 - p22_0;
-      const T lever24_1 = tool_1 - p22_1;
-      const T lever24_2 = tool_2 - p22_2;
-      // tool point relative to the frame after Rx5
-      const T lever27_0 = tool_0 - p26_0;
-      const T lever27_1 = tool_1 - p26_1;
-      const T lever27_2 = tool_2 - p26_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever28_0 = tool_0 - p26_0;
-      const T lever28_1 = tool_1 - p26_1;
-      const T lever28_2 = tool_2 - p26_2;
-      // tool point relative to the frame after Rx6
-      const T lever31_0 = tool_0 - p30_0;
-      const T lever31_1 = tool_1 - p30_1;
-      const T lever31_2 = tool_2 - p30_2;
-      // tool point relative to the frame after Ry6
-      const T lever32_0 = tool_0 - p30_0;
-      const T lever32_1 = tool_1 - p30_1;
-      const T lever32_2 = tool_2 - p30_2;
-      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
-        out[0][k] = R32_00;
-        out[2][k] = R32_02;
-        out[3][k] = R32_10;
-        out[5][k] = R32_12;
-        out[6][k] = R32_20;
-        out[8][k] = R32_22;
-      }
-      if constexpr ((Outputs & ~support::joint_jacobian) != 0u) {
-        out[1][k] = R31_01;
-        out[4][k] = R31_11;
-        out[7][k] = R31_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p30_0;
-        out[13][k] = p30_1;
-        out[14][k] = p30_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[17][k] = R13_12 * lever14_2 - R13_22 * lever14_1;
-        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[19][k] = R23_12 * lever24_2 - R23_22 * lever24_1;
-        out[20][k] = R27_12 * lever28_2 - R27_22 * lever28_1;
-        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[22][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[23][k] = R13_22 * lever14_0 - R13_02 * lever14_2;
-        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[25][k] = R23_22 * lever24_0 - R23_02 * lever24_2;
-        out[26][k] = R27_22 * lever28_0 - R27_02 * lever28_2;
-        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[28][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[29][k] = R13_02 * lever14_1 - R13_12 * lever14_0;
-        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[31][k] = R23_02 * lever24_1 - R23_12 * lever24_0;
-        out[32][k] = R27_02 * lever28_1 - R27_12 * lever28_0;
-        out[33][k] = prep.s_Ry0;
-        out[34][k] = R9_02;
-        out[35][k] = R13_02;
-        out[36][k] = R18_02;
-        out[37][k] = R23_02;
-        out[38][k] = R27_02;
-        out[39][k] = prep.R5_12;
-        out[40][k] = R9_12;
-        out[41][k] = R13_12;
-        out[42][k] = R18_12;
-        out[43][k] = R23_12;
-        out[44][k] = R27_12;
-        out[45][k] = prep.R5_22;
-        out[46][k] = R9_22;
-        out[47][k] = R13_22;
-        out[48][k] = R18_22;
-        out[49][k] = R23_22;
-        out[50][k] = R27_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[53][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[54][k] = R6_00;
-        out[55][k] = R6_01;
-        out[56][k] = R6_10 * lever9_2 - R6_20 * lever9_1;
-        out[57][k] = R10_00;
-        out[58][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[59][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[60][k] = R14_00;
-        out[61][k] = R14_01;
-        out[62][k] = R14_10 * lever18_2 - R14_20 * lever18_1;
-        out[63][k] = R19_00;
-        out[64][k] = R19_01;
-        out[65][k] = R19_10 * lever23_2 - R19_20 * lever23_1;
-        out[66][k] = R24_00;
-        out[67][k] = R24_01;
-        out[68][k] = R24_10 * lever27_2 - R24_20 * lever27_1;
-        out[69][k] = R28_00;
-        out[70][k] = R28_01;
-        out[71][k] = R28_10 * lever31_2 - R28_20 * lever31_1;
-        out[72][k] = R31_11 * lever32_2 - R31_21 * lever32_1;
-        out[73][k] = -lever4_2;
-        out[74][k] = lever5_0 * prep.s_Rx0;
-        out[75][k] = R6_10;
-        out[76][k] = R6_11;
-        out[77][k] = R6_20 * lever9_0 - R6_00 * lever9_2;
-        out[78][k] = R10_10;
-        out[79][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[80][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[81][k] = R14_10;
-        out[82][k] = R14_11;
-        out[83][k] = R14_20 * lever18_0 - R14_00 * lever18_2;
-        out[84][k] = R19_10;
-        out[85][k] = R19_11;
-        out[86][k] = R19_20 * lever23_0 - R19_00 * lever23_2;
-        out[87][k] = R24_10;
-        out[88][k] = R24_11;
-        out[89][k] = R24_20 * lever27_0 - R24_00 * lever27_2;
-        out[90][k] = R28_10;
-        out[91][k] = R28_11;
-        out[92][k] = R28_20 * lever31_0 - R28_00 * lever31_2;
-        out[93][k] = R31_21 * lever32_0 - R31_01 * lever32_2;
-        out[94][k] = lever4_1;
-        out[95][k] = -lever5_0 * prep.c_Rx0;
-        out[96][k] = R6_20;
-        out[97][k] = R6_21;
-        out[98][k] = R6_00 * lever9_1 - R6_10 * lever9_0;
-        out[99][k] = R10_20;
-        out[100][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[101][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-        out[102][k] = R14_20;
-        out[103][k] = R14_21;
-        out[104][k] = R14_00 * lever18_1 - R14_10 * lever18_0;
-        out[105][k] = R19_20;
-        out[106][k] = R19_21;
-        out[107][k] = R19_00 * lever23_1 - R19_10 * lever23_0;
-        out[108][k] = R24_20;
-        out[109][k] = R24_21;
-        out[110][k] = R24_00 * lever27_1 - R24_10 * lever27_0;
-        out[111][k] = R28_20;
-        out[112][k] = R28_21;
-        out[113][k] = R28_00 * lever31_1 - R28_10 * lever31_0;
-        out[114][k] = R31_01 * lever32_1 - R31_11 * lever32_0;
-        out[115][k] = R12_01;
-        out[116][k] = prep.c_Rx0;
-        out[117][k] = R12_11;
-        out[118][k] = prep.s_Rx0;
-        out[119][k] = R12_21;
-      }
-    }
+    const V joint_angle[6] = {
+        joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_2 + prep.dq3,
+        joint_value_3 + prep.dq4, joint_value_4 + prep.dq5, joint_value_5 + prep.dq6,
+    };
+    V joint_sine[6], joint_cosine[6];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q3 = joint_cosine[2];
+    const V s_q3 = joint_sine[2];
+    const V c_q4 = joint_cosine[3];
+    const V s_q4 = joint_sine[3];
+    const V c_q5 = joint_cosine[4];
+    const V s_q5 = joint_sine[4];
+    const V c_q6 = joint_cosine[5];
+    const V s_q6 = joint_sine[5];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+    // Ty1
+    const V p8_0 = R6_01 * prep.Ty1 + p7_0;
+    const V p8_1 = R6_11 * prep.Ty1 + p7_1;
+    const V p8_2 = R6_21 * prep.Ty1 + p7_2;
+    // Rx1
+    const V R9_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R9_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R9_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R9_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R9_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R9_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Rz(q2)
+    const V R10_00 = R6_00 * c_q2 + R9_01 * s_q2;
+    const V R10_01 = R9_01 * c_q2 - R6_00 * s_q2;
+    const V R10_10 = R6_10 * c_q2 + R9_11 * s_q2;
+    const V R10_11 = R9_11 * c_q2 - R6_10 * s_q2;
+    const V R10_20 = R6_20 * c_q2 + R9_21 * s_q2;
+    const V R10_21 = R9_21 * c_q2 - R6_20 * s_q2;
+    // Tx2
+    const V p11_0 = R10_00 * prep.Tx2 + p8_0;
+    const V p11_1 = R10_10 * prep.Tx2 + p8_1;
+    const V p11_2 = R10_20 * prep.Tx2 + p8_2;
+    // Rx2
+    const V R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+    const V R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+    const V R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+    const V R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+    const V R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+    const V R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+    // Ry2
+    const V R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+    const V R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+    const V R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+    const V R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+    const V R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+    const V R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
+    // Rz(q3)
+    const V R14_00 = R12_01 * s_q3 + R13_00 * c_q3;
+    const V R14_01 = R12_01 * c_q3 - R13_00 * s_q3;
+    const V R14_10 = R12_11 * s_q3 + R13_10 * c_q3;
+    const V R14_11 = R12_11 * c_q3 - R13_10 * s_q3;
+    const V R14_20 = R12_21 * s_q3 + R13_20 * c_q3;
+    const V R14_21 = R12_21 * c_q3 - R13_20 * s_q3;
+    // Tx3
+    const V p15_0 = R14_00 * prep.Tx3 + p11_0;
+    const V p15_1 = R14_10 * prep.Tx3 + p11_1;
+    const V p15_2 = R14_20 * prep.Tx3 + p11_2;
+    // Ty3
+    const V p16_0 = R14_01 * prep.Ty3 + p15_0;
+    const V p16_1 = R14_11 * prep.Ty3 + p15_1;
+    const V p16_2 = R14_21 * prep.Ty3 + p15_2;
+    // Tz3(fixed)
+    const V p17_0 = T(0.15005) * R13_02 + p16_0;
+    const V p17_1 = T(0.15005) * R13_12 + p16_1;
+    const V p17_2 = T(0.15005) * R13_22 + p16_2;
+    // Rx3
+    const V R18_01 = R13_02 * prep.s_Rx3 + R14_01 * prep.c_Rx3;
+    const V R18_02 = R13_02 * prep.c_Rx3 - R14_01 * prep.s_Rx3;
+    const V R18_11 = R13_12 * prep.s_Rx3 + R14_11 * prep.c_Rx3;
+    const V R18_12 = R13_12 * prep.c_Rx3 - R14_11 * prep.s_Rx3;
+    const V R18_21 = R13_22 * prep.s_Rx3 + R14_21 * prep.c_Rx3;
+    const V R18_22 = R13_22 * prep.c_Rx3 - R14_21 * prep.s_Rx3;
+    // Rz(q4)
+    const V R19_00 = R14_00 * c_q4 + R18_01 * s_q4;
+    const V R19_01 = R18_01 * c_q4 - R14_00 * s_q4;
+    const V R19_10 = R14_10 * c_q4 + R18_11 * s_q4;
+    const V R19_11 = R18_11 * c_q4 - R14_10 * s_q4;
+    const V R19_20 = R14_20 * c_q4 + R18_21 * s_q4;
+    const V R19_21 = R18_21 * c_q4 - R14_20 * s_q4;
+    // Tx4
+    const V p20_0 = R19_00 * prep.Tx4 + p17_0;
+    const V p20_1 = R19_10 * prep.Tx4 + p17_1;
+    const V p20_2 = R19_20 * prep.Tx4 + p17_2;
+    // Ty4
+    const V p21_0 = R19_01 * prep.Ty4 + p20_0;
+    const V p21_1 = R19_11 * prep.Ty4 + p20_1;
+    const V p21_2 = R19_21 * prep.Ty4 + p20_2;
+    // Tz4(fixed)
+    const V p22_0 = T(0.4318) * R18_02 + p21_0;
+    const V p22_1 = T(0.4318) * R18_12 + p21_1;
+    const V p22_2 = T(0.4318) * R18_22 + p21_2;
+    // Rx4
+    const V R23_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
+    const V R23_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
+    const V R23_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
+    const V R23_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
+    const V R23_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
+    const V R23_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
+    // Rz(q5)
+    const V R24_00 = R19_00 * c_q5 + R23_01 * s_q5;
+    const V R24_01 = R23_01 * c_q5 - R19_00 * s_q5;
+    const V R24_10 = R19_10 * c_q5 + R23_11 * s_q5;
+    const V R24_11 = R23_11 * c_q5 - R19_10 * s_q5;
+    const V R24_20 = R19_20 * c_q5 + R23_21 * s_q5;
+    const V R24_21 = R23_21 * c_q5 - R19_20 * s_q5;
+    // Tx5
+    const V p25_0 = R24_00 * prep.Tx5 + p22_0;
+    const V p25_1 = R24_10 * prep.Tx5 + p22_1;
+    const V p25_2 = R24_20 * prep.Tx5 + p22_2;
+    // Ty5
+    const V p26_0 = R24_01 * prep.Ty5 + p25_0;
+    const V p26_1 = R24_11 * prep.Ty5 + p25_1;
+    const V p26_2 = R24_21 * prep.Ty5 + p25_2;
+    // Rx5
+    const V R27_01 = R23_02 * prep.s_Rx5 + R24_01 * prep.c_Rx5;
+    const V R27_02 = R23_02 * prep.c_Rx5 - R24_01 * prep.s_Rx5;
+    const V R27_11 = R23_12 * prep.s_Rx5 + R24_11 * prep.c_Rx5;
+    const V R27_12 = R23_12 * prep.c_Rx5 - R24_11 * prep.s_Rx5;
+    const V R27_21 = R23_22 * prep.s_Rx5 + R24_21 * prep.c_Rx5;
+    const V R27_22 = R23_22 * prep.c_Rx5 - R24_21 * prep.s_Rx5;
+    // Rz(q6)
+    const V R28_00 = R24_00 * c_q6 + R27_01 * s_q6;
+    const V R28_01 = R27_01 * c_q6 - R24_00 * s_q6;
+    const V R28_10 = R24_10 * c_q6 + R27_11 * s_q6;
+    const V R28_11 = R27_11 * c_q6 - R24_10 * s_q6;
+    const V R28_20 = R24_20 * c_q6 + R27_21 * s_q6;
+    const V R28_21 = R27_21 * c_q6 - R24_20 * s_q6;
+    // Tx6
+    const V p29_0 = R28_00 * prep.Tx6 + p26_0;
+    const V p29_1 = R28_10 * prep.Tx6 + p26_1;
+    const V p29_2 = R28_20 * prep.Tx6 + p26_2;
+    // Ty6
+    const V p30_0 = R28_01 * prep.Ty6 + p29_0;
+    const V p30_1 = R28_11 * prep.Ty6 + p29_1;
+    const V p30_2 = R28_21 * prep.Ty6 + p29_2;
+    // Rx6
+    const V R31_01 = R27_02 * prep.s_Rx6 + R28_01 * prep.c_Rx6;
+    const V R31_02 = R27_02 * prep.c_Rx6 - R28_01 * prep.s_Rx6;
+    const V R31_11 = R27_12 * prep.s_Rx6 + R28_11 * prep.c_Rx6;
+    const V R31_12 = R27_12 * prep.c_Rx6 - R28_11 * prep.s_Rx6;
+    const V R31_21 = R27_22 * prep.s_Rx6 + R28_21 * prep.c_Rx6;
+    const V R31_22 = R27_22 * prep.c_Rx6 - R28_21 * prep.s_Rx6;
+    // Ry6
+    const V R32_00 = R28_00 * prep.c_Ry6 - R31_02 * prep.s_Ry6;
+    const V R32_02 = R28_00 * prep.s_Ry6 + R31_02 * prep.c_Ry6;
+    const V R32_10 = R28_10 * prep.c_Ry6 - R31_12 * prep.s_Ry6;
+    const V R32_12 = R28_10 * prep.s_Ry6 + R31_12 * prep.c_Ry6;
+    const V R32_20 = R28_20 * prep.c_Ry6 - R31_22 * prep.s_Ry6;
+    const V R32_22 = R28_20 * prep.s_Ry6 + R31_22 * prep.c_Ry6;
+    // tool point
+    const V tool_0 = T(0.1) * R32_02 + p30_0;
+    const V tool_1 = T(0.1) * R32_12 + p30_1;
+    const V tool_2 = T(0.1) * R32_22 + p30_2;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rx1
+    const V lever9_0 = tool_0 - p8_0;
+    const V lever9_1 = tool_1 - p8_1;
+    const V lever9_2 = tool_2 - p8_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever10_0 = tool_0 - p8_0;
+    const V lever10_1 = tool_1 - p8_1;
+    const V lever10_2 = tool_2 - p8_2;
+    // tool point relative to the frame after Rx2
+    const V lever12_0 = tool_0 - p11_0;
+    const V lever12_1 = tool_1 - p11_1;
+    const V lever12_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Ry2
+    const V lever13_0 = tool_0 - p11_0;
+    const V lever13_1 = tool_1 - p11_1;
+    const V lever13_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Rz(q3)
+    const V lever14_0 = tool_0 - p11_0;
+    const V lever14_1 = tool_1 - p11_1;
+    const V lever14_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Rx3
+    const V lever18_0 = tool_0 - p17_0;
+    const V lever18_1 = tool_1 - p17_1;
+    const V lever18_2 = tool_2 - p17_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever19_0 = tool_0 - p17_0;
+    const V lever19_1 = tool_1 - p17_1;
+    const V lever19_2 = tool_2 - p17_2;
+    // tool point relative to the frame after Rx4
+    const V lever23_0 = tool_0 - p22_0;
+    const V lever23_1 = tool_1 - p22_1;
+    const V lever23_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rz(q5)
+    const V lever24_0 = tool_0 - p22_0;
+    const V lever24_1 = tool_1 - p22_1;
+    const V lever24_2 = tool_2 - p22_2;
+    // tool point relative to the frame after Rx5
+    const V lever27_0 = tool_0 - p26_0;
+    const V lever27_1 = tool_1 - p26_1;
+    const V lever27_2 = tool_2 - p26_2;
+    // tool point relative to the frame after Rz(q6)
+    const V lever28_0 = tool_0 - p26_0;
+    const V lever28_1 = tool_1 - p26_1;
+    const V lever28_2 = tool_2 - p26_2;
+    // tool point relative to the frame after Rx6
+    const V lever31_0 = tool_0 - p30_0;
+    const V lever31_1 = tool_1 - p30_1;
+    const V lever31_2 = tool_2 - p30_2;
+    // tool point relative to the frame after Ry6
+    const V lever32_0 = tool_0 - p30_0;
+    const V lever32_1 = tool_1 - p30_1;
+    const V lever32_2 = tool_2 - p30_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R32_00, R31_01, R32_02, R32_10);
+        to.put(4, R31_11, R32_12, R32_20, R31_21);
+        to.put(8, R32_22);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p30_0, p30_1);
+        to.put(2, p30_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_pose_q_2 = R13_12 * lever14_2 - R13_22 * lever14_1;
+        const V J_pose_q_3 = R18_12 * lever19_2 - R18_22 * lever19_1;
+        const V J_pose_q_4 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_pose_q_5 = R27_12 * lever28_2 - R27_22 * lever28_1;
+        const V J_pose_q_6 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_7 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_pose_q_8 = R13_22 * lever14_0 - R13_02 * lever14_2;
+        const V J_pose_q_9 = R18_22 * lever19_0 - R18_02 * lever19_2;
+        const V J_pose_q_10 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_pose_q_11 = R27_22 * lever28_0 - R27_02 * lever28_2;
+        const V J_pose_q_12 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_13 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_pose_q_14 = R13_02 * lever14_1 - R13_12 * lever14_0;
+        const V J_pose_q_15 = R18_02 * lever19_1 - R18_12 * lever19_0;
+        const V J_pose_q_16 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_pose_q_17 = R27_02 * lever28_1 - R27_12 * lever28_0;
+        const V J_pose_q_18 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_24 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_30 = support::broadcast<V>(prep.R5_22);
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
+        to.put(8, J_pose_q_8, J_pose_q_9, J_pose_q_10, J_pose_q_11);
+        to.put(12, J_pose_q_12, J_pose_q_13, J_pose_q_14, J_pose_q_15);
+        to.put(16, J_pose_q_16, J_pose_q_17, J_pose_q_18, R9_02);
+        to.put(20, R13_02, R18_02, R23_02, R27_02);
+        to.put(24, J_pose_q_24, R9_12, R13_12, R18_12);
+        to.put(28, R23_12, R27_12, J_pose_q_30, R9_22);
+        to.put(32, R13_22, R18_22, R23_22, R27_22);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
-        for (int k = 0; k < poses; ++k) {
-          T end_rotation[9];
-          for (int e = 0; e < 9; ++e) end_rotation[e] = out[end_rotation_rows[e]][k];
-          T w[3];
-          support::rotation_vector(end_rotation, w);
-          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];
-        }
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
+        const V end_rotation[9] = {R32_00, R31_01, R32_02, R32_10, R31_11, R32_12, R32_20, R31_21, R32_22};
+        to.put_rotation_vector(3, end_rotation);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_8 = R6_10 * lever9_2 - R6_20 * lever9_1;
+        const V J_g_params_9 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_g_params_11 = R10_10 * lever12_2 - R10_20 * lever12_1;
+        const V J_g_params_12 = R12_11 * lever13_2 - R12_21 * lever13_1;
+        const V J_g_params_13 = R13_12 * lever14_2 - R13_22 * lever14_1;
+        const V J_g_params_16 = R14_10 * lever18_2 - R14_20 * lever18_1;
+        const V J_g_params_17 = R18_12 * lever19_2 - R18_22 * lever19_1;
+        const V J_g_params_20 = R19_10 * lever23_2 - R19_20 * lever23_1;
+        const V J_g_params_21 = R23_12 * lever24_2 - R23_22 * lever24_1;
+        const V J_g_params_24 = R24_10 * lever27_2 - R24_20 * lever27_1;
+        const V J_g_params_25 = R27_12 * lever28_2 - R27_22 * lever28_1;
+        const V J_g_params_28 = R28_10 * lever31_2 - R28_20 * lever31_1;
+        const V J_g_params_29 = R31_11 * lever32_2 - R31_21 * lever32_1;
+        const V J_g_params_30 = support::broadcast<V>(T(0.0));
+        const V J_g_params_31 = support::broadcast<V>(T(1.0));
+        const V J_g_params_32 = support::broadcast<V>(T(0.0));
+        const V J_g_params_33 = -lever4_2;
+        const V J_g_params_34 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_35 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_38 = R6_20 * lever9_0 - R6_00 * lever9_2;
+        const V J_g_params_39 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_g_params_41 = R10_20 * lever12_0 - R10_00 * lever12_2;
+        const V J_g_params_42 = R12_21 * lever13_0 - R12_01 * lever13_2;
+        const V J_g_params_43 = R13_22 * lever14_0 - R13_02 * lever14_2;
+        const V J_g_params_46 = R14_20 * lever18_0 - R14_00 * lever18_2;
+        const V J_g_params_47 = R18_22 * lever19_0 - R18_02 * lever19_2;
+        const V J_g_params_50 = R19_20 * lever23_0 - R19_00 * lever23_2;
+        const V J_g_params_51 = R23_22 * lever24_0 - R23_02 * lever24_2;
+        const V J_g_params_54 = R24_20 * lever27_0 - R24_00 * lever27_2;
+        const V J_g_params_55 = R27_22 * lever28_0 - R27_02 * lever28_2;
+        const V J_g_params_58 = R28_20 * lever31_0 - R28_00 * lever31_2;
+        const V J_g_params_59 = R31_21 * lever32_0 - R31_01 * lever32_2;
+        const V J_g_params_60 = support::broadcast<V>(T(0.0));
+        const V J_g_params_61 = support::broadcast<V>(T(0.0));
+        const V J_g_params_62 = support::broadcast<V>(T(1.0));
+        const V J_g_params_64 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_65 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_68 = R6_00 * lever9_1 - R6_10 * lever9_0;
+        const V J_g_params_69 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_g_params_71 = R10_00 * lever12_1 - R10_10 * lever12_0;
+        const V J_g_params_72 = R12_01 * lever13_1 - R12_11 * lever13_0;
+        const V J_g_params_73 = R13_02 * lever14_1 - R13_12 * lever14_0;
+        const V J_g_params_76 = R14_00 * lever18_1 - R14_10 * lever18_0;
+        const V J_g_params_77 = R18_02 * lever19_1 - R18_12 * lever19_0;
+        const V J_g_params_80 = R19_00 * lever23_1 - R19_10 * lever23_0;
+        const V J_g_params_81 = R23_02 * lever24_1 - R23_12 * lever24_0;
+        const V J_g_params_84 = R24_00 * lever27_1 - R24_10 * lever27_0;
+        const V J_g_params_85 = R27_02 * lever28_1 - R27_12 * lever28_0;
+        const V J_g_params_88 = R28_00 * lever31_1 - R28_10 * lever31_0;
+        const V J_g_params_89 = R31_01 * lever32_1 - R31_11 * lever32_0;
+        const V J_g_params_90 = support::broadcast<V>(T(0.0));
+        const V J_g_params_91 = support::broadcast<V>(T(0.0));
+        const V J_g_params_92 = support::broadcast<V>(T(0.0));
+        const V J_g_params_93 = support::broadcast<V>(T(1.0));
+        const V J_g_params_94 = support::broadcast<V>(T(0.0));
+        const V J_g_params_95 = support::broadcast<V>(prep.s_Ry0);
+        const V J_g_params_96 = support::broadcast<V>(T(0.0));
+        const V J_g_params_97 = support::broadcast<V>(T(0.0));
+        const V J_g_params_100 = support::broadcast<V>(T(0.0));
+        const V J_g_params_104 = support::broadcast<V>(T(0.0));
+        const V J_g_params_105 = support::broadcast<V>(T(0.0));
+        const V J_g_params_108 = support::broadcast<V>(T(0.0));
+        const V J_g_params_109 = support::broadcast<V>(T(0.0));
+        const V J_g_params_112 = support::broadcast<V>(T(0.0));
+        const V J_g_params_113 = support::broadcast<V>(T(0.0));
+        const V J_g_params_116 = support::broadcast<V>(T(0.0));
+        const V J_g_params_117 = support::broadcast<V>(T(0.0));
+        const V J_g_params_120 = support::broadcast<V>(T(0.0));
+        const V J_g_params_121 = support::broadcast<V>(T(0.0));
+        const V J_g_params_122 = support::broadcast<V>(T(0.0));
+        const V J_g_params_123 = support::broadcast<V>(T(0.0));
+        const V J_g_params_124 = support::broadcast<V>(prep.c_Rx0);
+        const V J_g_params_125 = support::broadcast<V>(prep.R5_12);
+        const V J_g_params_126 = support::broadcast<V>(T(0.0));
+        const V J_g_params_127 = support::broadcast<V>(T(0.0));
+        const V J_g_params_130 = support::broadcast<V>(T(0.0));
+        const V J_g_params_134 = support::broadcast<V>(T(0.0));
+        const V J_g_params_135 = support::broadcast<V>(T(0.0));
+        const V J_g_params_138 = support::broadcast<V>(T(0.0));
+        const V J_g_params_139 = support::broadcast<V>(T(0.0));
+        const V J_g_params_142 = support::broadcast<V>(T(0.0));
+        const V J_g_params_143 = support::broadcast<V>(T(0.0));
+        const V J_g_params_146 = support::broadcast<V>(T(0.0));
+        const V J_g_params_147 = support::broadcast<V>(T(0.0));
+        const V J_g_params_150 = support::broadcast<V>(T(0.0));
+        const V J_g_params_151 = support::broadcast<V>(T(0.0));
+        const V J_g_params_152 = support::broadcast<V>(T(0.0));
+        const V J_g_params_153 = support::broadcast<V>(T(0.0));
+        const V J_g_params_154 = support::broadcast<V>(prep.s_Rx0);
+        const V J_g_params_155 = support::broadcast<V>(prep.R5_22);
+        const V J_g_params_156 = support::broadcast<V>(T(0.0));
+        const V J_g_params_157 = support::broadcast<V>(T(0.0));
+        const V J_g_params_160 = support::broadcast<V>(T(0.0));
+        const V J_g_params_164 = support::broadcast<V>(T(0.0));
+        const V J_g_params_165 = support::broadcast<V>(T(0.0));
+        const V J_g_params_168 = support::broadcast<V>(T(0.0));
+        const V J_g_params_169 = support::broadcast<V>(T(0.0));
+        const V J_g_params_172 = support::broadcast<V>(T(0.0));
+        const V J_g_params_173 = support::broadcast<V>(T(0.0));
+        const V J_g_params_176 = support::broadcast<V>(T(0.0));
+        const V J_g_params_177 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
+        to.put(8, J_g_params_8, J_g_params_9, R10_00, J_g_params_11);
+        to.put(12, J_g_params_12, J_g_params_13, R14_00, R14_01);
+        to.put(16, J_g_params_16, J_g_params_17, R19_00, R19_01);
+        to.put(20, J_g_params_20, J_g_params_21, R24_00, R24_01);
+        to.put(24, J_g_params_24, J_g_params_25, R28_00, R28_01);
+        to.put(28, J_g_params_28, J_g_params_29, J_g_params_30, J_g_params_31);
+        to.put(32, J_g_params_32, J_g_params_33, J_g_params_34, J_g_params_35);
+        to.put(36, R6_10, R6_11, J_g_params_38, J_g_params_39);
+        to.put(40, R10_10, J_g_params_41, J_g_params_42, J_g_params_43);
+        to.put(44, R14_10, R14_11, J_g_params_46, J_g_params_47);
+        to.put(48, R19_10, R19_11, J_g_params_50, J_g_params_51);
+        to.put(52, R24_10, R24_11, J_g_params_54, J_g_params_55);
+        to.put(56, R28_10, R28_11, J_g_params_58, J_g_params_59);
+        to.put(60, J_g_params_60, J_g_params_61, J_g_params_62, lever4_1);
+        to.put(64, J_g_params_64, J_g_params_65, R6_20, R6_21);
+        to.put(68, J_g_params_68, J_g_params_69, R10_20, J_g_params_71);
+        to.put(72, J_g_params_72, J_g_params_73, R14_20, R14_21);
+        to.put(76, J_g_params_76, J_g_params_77, R19_20, R19_21);
+        to.put(80, J_g_params_80, J_g_params_81, R24_20, R24_21);
+        to.put(84, J_g_params_84, J_g_params_85, R28_20, R28_21);
+        to.put(88, J_g_params_88, J_g_params_89, J_g_params_90, J_g_params_91);
+        to.put(92, J_g_params_92, J_g_params_93, J_g_params_94, J_g_params_95);
+        to.put(96, J_g_params_96, J_g_params_97, R6_00, R9_02);
+        to.put(100, J_g_params_100, R10_00, R12_01, R13_02);
+        to.put(104, J_g_params_104, J_g_params_105, R14_00, R18_02);
+        to.put(108, J_g_params_108, J_g_params_109, R19_00, R23_02);
+        to.put(112, J_g_params_112, J_g_params_113, R24_00, R27_02);
+        to.put(116, J_g_params_116, J_g_params_117, R28_00, R31_01);
+        to.put(120, J_g_params_120, J_g_params_121, J_g_params_122, J_g_params_123);
+        to.put(124, J_g_params_124, J_g_params_125, J_g_params_126, J_g_params_127);
+        to.put(128, R6_10, R9_12, J_g_params_130, R10_10);
+        to.put(132, R12_11, R13_12, J_g_params_134, J_g_params_135);
+        to.put(136, R14_10, R18_12, J_g_params_138, J_g_params_139);
+        to.put(140, R19_10, R23_12, J_g_params_142, J_g_params_143);
+        to.put(144, R24_10, R27_12, J_g_params_146, J_g_params_147);
+        to.put(148, R28_10, R31_11, J_g_params_150, J_g_params_151);
+        to.put(152, J_g_params_152, J_g_params_153, J_g_params_154, J_g_params_155);
+        to.put(156, J_g_params_156, J_g_params_157, R6_20, R9_22);
+        to.put(160, J_g_params_160, R10_20, R12_21, R13_22);
+        to.put(164, J_g_params_164, J_g_params_165, R14_20, R18_22);
+        to.put(168, J_g_params_168, J_g_params_169, R19_20, R23_22);
+        to.put(172, J_g_params_172, J_g_params_173, R24_20, R27_22);
+        to.put(176, J_g_params_176, J_g_params_177, R28_20, R31_21);
       }
     }
   }

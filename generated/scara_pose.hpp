@@ -252,353 +252,350 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 29, 33, 34, 35, 29, 36,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int end_rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int J_g_params_rows[] = {
-      37, 29, 29, 38, 15, 39, 40, 41, 16, 42, 43, 44, 17, 45, 46, 18, 47, 48, 49, 50, 29, 37, 51, 52,
-      19, 53, 54, 55, 20, 56, 57, 58, 21, 59, 60, 22, 61, 62, 63, 64, 29, 29, 65, 66, 23, 67, 68, 69,
-      24, 70, 71, 72, 25, 73, 74, 26, 75, 76, 77, 78, 29, 29, 37, 29, 27, 29, 39, 79, 28, 29, 42, 80,
-      29, 81, 82, 30, 29, 29, 47, 1,  29, 29, 29, 83, 31, 29, 53, 84, 32, 29, 56, 85, 29, 86, 87, 33,
-      29, 29, 61, 4,  29, 29, 29, 88, 34, 29, 67, 89, 35, 29, 70, 90, 29, 91, 92, 36, 29, 29, 75, 7,
-  };
-  T out[93][block];
-  for (int k = 0; k < block; ++k) {
-    out[29][k] = T(0.0);
-    out[37][k] = T(1.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[3][block], joint_sine[3][block], joint_cosine[3][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_3[k] + prep.dq4;
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q4 = joint_cosine[2][k];
-      const T s_q4 = joint_sine[2][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + T(0.4);
-      // Rx1
-      const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
-      const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
-      const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
-      const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
-      const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
-      const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * prep.Tx2 + p7_0;
-      const T p11_1 = R10_10 * prep.Tx2 + p7_1;
-      const T p11_2 = R10_20 * prep.Tx2 + p7_2;
-      // Rx2
-      const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-      const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-      const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-      const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-      const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-      const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
-      const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
-      const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
-      const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
-      const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
-      const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
-      // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + prep.dq3) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + prep.dq3) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + prep.dq3) * R13_22 + p11_2;
-      // Rx3
-      const T R15_01 = R12_01 * prep.c_Rx3 + R13_02 * prep.s_Rx3;
-      const T R15_02 = R13_02 * prep.c_Rx3 - R12_01 * prep.s_Rx3;
-      const T R15_11 = R12_11 * prep.c_Rx3 + R13_12 * prep.s_Rx3;
-      const T R15_12 = R13_12 * prep.c_Rx3 - R12_11 * prep.s_Rx3;
-      const T R15_21 = R12_21 * prep.c_Rx3 + R13_22 * prep.s_Rx3;
-      const T R15_22 = R13_22 * prep.c_Rx3 - R12_21 * prep.s_Rx3;
-      // Ry3
-      const T R16_00 = R13_00 * prep.c_Ry3 - R15_02 * prep.s_Ry3;
-      const T R16_02 = R13_00 * prep.s_Ry3 + R15_02 * prep.c_Ry3;
-      const T R16_10 = R13_10 * prep.c_Ry3 - R15_12 * prep.s_Ry3;
-      const T R16_12 = R13_10 * prep.s_Ry3 + R15_12 * prep.c_Ry3;
-      const T R16_20 = R13_20 * prep.c_Ry3 - R15_22 * prep.s_Ry3;
-      const T R16_22 = R13_20 * prep.s_Ry3 + R15_22 * prep.c_Ry3;
-      // Rz(q4)
-      const T R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
-      const T R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
-      const T R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
-      const T R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
-      const T R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
-      const T R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
-      // Tx4
-      const T p18_0 = R17_00 * prep.Tx4 + p14_0;
-      const T p18_1 = R17_10 * prep.Tx4 + p14_1;
-      const T p18_2 = R17_20 * prep.Tx4 + p14_2;
-      // Ty4
-      const T p19_0 = R17_01 * prep.Ty4 + p18_0;
-      const T p19_1 = R17_11 * prep.Ty4 + p18_1;
-      const T p19_2 = R17_21 * prep.Ty4 + p18_2;
-      // Rx4
-      const T R20_01 = R16_02 * prep.s_Rx4 + R17_01 * prep.c_Rx4;
-      const T R20_02 = R16_02 * prep.c_Rx4 - R17_01 * prep.s_Rx4;
-      const T R20_11 = R16_12 * prep.s_Rx4 + R17_11 * prep.c_Rx4;
-      const T R20_12 = R16_12 * prep.c_Rx4 - R17_11 * prep.s_Rx4;
-      const T R20_21 = R16_22 * prep.s_Rx4 + R17_21 * prep.c_Rx4;
-      const T R20_22 = R16_22 * prep.c_Rx4 - R17_21 * prep.s_Rx4;
-      // Ry4
-      const T R21_00 = R17_00 * prep.c_Ry4 - R20_02 * prep.s_Ry4;
-      const T R21_02 = R17_00 * prep.s_Ry4 + R20_02 * prep.c_Ry4;
-      const T R21_10 = R17_10 * prep.c_Ry4 - R20_12 * prep.s_Ry4;
-      const T R21_12 = R17_10 * prep.s_Ry4 + R20_12 * prep.c_Ry4;
-      const T R21_20 = R17_20 * prep.c_Ry4 - R20_22 * prep.s_Ry4;
-      const T R21_22 = R17_20 * prep.s_Ry4 + R20_22 * prep.c_Ry4;
-      // tool point
-      const T tool_0 = p19_0 - T(0.05) * R21_02;
-      const T tool_1 = p19_1 - T(0.05) * R21_12;
-      const T tool_2 = p19_2 - T(0.05) * R21_22;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rx1
-      const T lever8_0 = tool_0 - p7_0;
-      const T lever8_1 = tool_1 - p7_1;
-      const T lever8_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Ry1
-      const T lever9_0 = tool_0 - p7_0;
-      const T lever9_1 = tool_1 - p7_1;
-      const T lever9_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p7_0;
-      const T lever10_1 = tool_1 - p7_1;
-      const T lever10_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rx2
-      const T lever12_0 = tool_0 - p11_0;
-      const T lever12_1 = tool_1 - p11_1;
-      const T lever12_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Ry2
-      const T lever13_0 = tool_0 - p11_0;
-      const T lever13_1 = tool_1 - p11_1;
-      const T lever13_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rx3
-      const T lever15_0 = tool_0 - p14_0;
-      const T lever15_1 = tool_1 - p14_1;
-      const T lever15_2 = tool_2 - p14_2;
-      // tool point relative to the frame after Ry3
-      const T lever16_0 = tool_0 - p14_0;
-      const T lever16_1 = tool_1 - p14_1;
-      const T lever16_2 = tool_2 - p14_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever17_0 = tool_0 - p14_0;
-      const T lever17_1 = tool_1 - p14_1;
-      const T lever17_2 = tool_2 - p14_2;
-      // tool point relative to the frame after Rx4
-      const T lever20_0 = tool_0 - p19_0;
-      const T lever20_1 = tool_1 - p19_1;
-      const T lever20_2 = tool_2 - p19_2;
-      // tool point relative to the frame after Ry4
-      const T lever21_0 = tool_0 - p19_0;
-      const T lever21_1 = tool_1 - p19_1;
-      const T lever21_2 = tool_2 - p19_2;
-      if constexpr ((Outputs & (support::pose | support::measurement | support::flange)) != 0u) {
-        out[0][k] = R21_00;
-        out[2][k] = R21_02;
-        out[3][k] = R21_10;
-        out[5][k] = R21_12;
-        out[6][k] = R21_20;
-        out[8][k] = R21_22;
-      }
-      if constexpr ((Outputs & ~support::joint_jacobian) != 0u) {
-        out[1][k] = R20_01;
-        out[4][k] = R20_11;
-        out[7][k] = R20_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p19_0;
-        out[13][k] = p19_1;
-        out[14][k] = p19_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[17][k] = R13_02;
-        out[18][k] = R16_12 * lever17_2 - R16_22 * lever17_1;
-        out[19][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[20][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[21][k] = R13_12;
-        out[22][k] = R16_22 * lever17_0 - R16_02 * lever17_2;
-        out[23][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[24][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-        out[25][k] = R13_22;
-        out[26][k] = R16_02 * lever17_1 - R16_12 * lever17_0;
-        out[27][k] = prep.s_Ry0;
-        out[28][k] = R9_02;
-        out[30][k] = R16_02;
-        out[31][k] = prep.R5_12;
-        out[32][k] = R9_12;
-        out[33][k] = R16_12;
-        out[34][k] = prep.R5_22;
-        out[35][k] = R9_22;
-        out[36][k] = R16_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[38][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[39][k] = R6_00;
-        out[40][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out[41][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out[42][k] = R10_00;
-        out[43][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[44][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[45][k] = R13_10 * lever15_2 - R13_20 * lever15_1;
-        out[46][k] = R15_11 * lever16_2 - R15_21 * lever16_1;
-        out[47][k] = R17_00;
-        out[48][k] = R17_01;
-        out[49][k] = R17_10 * lever20_2 - R17_20 * lever20_1;
-        out[50][k] = R20_11 * lever21_2 - R20_21 * lever21_1;
-        out[51][k] = -lever4_2;
-        out[52][k] = lever5_0 * prep.s_Rx0;
-        out[53][k] = R6_10;
-        out[54][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out[55][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out[56][k] = R10_10;
-        out[57][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[58][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[59][k] = R13_20 * lever15_0 - R13_00 * lever15_2;
-        out[60][k] = R15_21 * lever16_0 - R15_01 * lever16_2;
-        out[61][k] = R17_10;
-        out[62][k] = R17_11;
-        out[63][k] = R17_20 * lever20_0 - R17_00 * lever20_2;
-        out[64][k] = R20_21 * lever21_0 - R20_01 * lever21_2;
-        out[65][k] = lever4_1;
-        out[66][k] = -lever5_0 * prep.c_Rx0;
-        out[67][k] = R6_20;
-        out[68][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out[69][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out[70][k] = R10_20;
-        out[71][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[72][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-        out[73][k] = R13_00 * lever15_1 - R13_10 * lever15_0;
-        out[74][k] = R15_01 * lever16_1 - R15_11 * lever16_0;
-        out[75][k] = R17_20;
-        out[76][k] = R17_21;
-        out[77][k] = R17_00 * lever20_1 - R17_10 * lever20_0;
-        out[78][k] = R20_01 * lever21_1 - R20_11 * lever21_0;
-        out[79][k] = R8_01;
-        out[80][k] = R12_01;
-        out[81][k] = R13_00;
-        out[82][k] = R15_01;
-        out[83][k] = prep.c_Rx0;
-        out[84][k] = R8_11;
-        out[85][k] = R12_11;
-        out[86][k] = R13_10;
-        out[87][k] = R15_11;
-        out[88][k] = prep.s_Rx0;
-        out[89][k] = R8_21;
-        out[90][k] = R12_21;
-        out[91][k] = R13_20;
-        out[92][k] = R15_21;
-      }
-    }
+    const V joint_angle[3] = {joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_3 + prep.dq4};
+    V joint_sine[3], joint_cosine[3];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q4 = joint_cosine[2];
+    const V s_q4 = joint_sine[2];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + T(0.4);
+    // Rx1
+    const V R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Ry1
+    const V R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+    const V R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+    const V R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+    const V R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+    const V R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+    const V R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
+    // Rz(q2)
+    const V R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const V R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const V R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const V R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const V R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const V R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
+    // Tx2
+    const V p11_0 = R10_00 * prep.Tx2 + p7_0;
+    const V p11_1 = R10_10 * prep.Tx2 + p7_1;
+    const V p11_2 = R10_20 * prep.Tx2 + p7_2;
+    // Rx2
+    const V R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+    const V R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+    const V R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+    const V R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+    const V R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+    const V R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+    // Ry2
+    const V R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+    const V R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+    const V R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+    const V R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+    const V R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+    const V R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
+    // Tz(q3)
+    const V p14_0 = (joint_value_2 + prep.dq3) * R13_02 + p11_0;
+    const V p14_1 = (joint_value_2 + prep.dq3) * R13_12 + p11_1;
+    const V p14_2 = (joint_value_2 + prep.dq3) * R13_22 + p11_2;
+    // Rx3
+    const V R15_01 = R12_01 * prep.c_Rx3 + R13_02 * prep.s_Rx3;
+    const V R15_02 = R13_02 * prep.c_Rx3 - R12_01 * prep.s_Rx3;
+    const V R15_11 = R12_11 * prep.c_Rx3 + R13_12 * prep.s_Rx3;
+    const V R15_12 = R13_12 * prep.c_Rx3 - R12_11 * prep.s_Rx3;
+    const V R15_21 = R12_21 * prep.c_Rx3 + R13_22 * prep.s_Rx3;
+    const V R15_22 = R13_22 * prep.c_Rx3 - R12_21 * prep.s_Rx3;
+    // Ry3
+    const V R16_00 = R13_00 * prep.c_Ry3 - R15_02 * prep.s_Ry3;
+    const V R16_02 = R13_00 * prep.s_Ry3 + R15_02 * prep.c_Ry3;
+    const V R16_10 = R13_10 * prep.c_Ry3 - R15_12 * prep.s_Ry3;
+    const V R16_12 = R13_10 * prep.s_Ry3 + R15_12 * prep.c_Ry3;
+    const V R16_20 = R13_20 * prep.c_Ry3 - R15_22 * prep.s_Ry3;
+    const V R16_22 = R13_20 * prep.s_Ry3 + R15_22 * prep.c_Ry3;
+    // Rz(q4)
+    const V R17_00 = R15_01 * s_q4 + R16_00 * c_q4;
+    const V R17_01 = R15_01 * c_q4 - R16_00 * s_q4;
+    const V R17_10 = R15_11 * s_q4 + R16_10 * c_q4;
+    const V R17_11 = R15_11 * c_q4 - R16_10 * s_q4;
+    const V R17_20 = R15_21 * s_q4 + R16_20 * c_q4;
+    const V R17_21 = R15_21 * c_q4 - R16_20 * s_q4;
+    // Tx4
+    const V p18_0 = R17_00 * prep.Tx4 + p14_0;
+    const V p18_1 = R17_10 * prep.Tx4 + p14_1;
+    const V p18_2 = R17_20 * prep.Tx4 + p14_2;
+    // Ty4
+    const V p19_0 = R17_01 * prep.Ty4 + p18_0;
+    const V p19_1 = R17_11 * prep.Ty4 + p18_1;
+    const V p19_2 = R17_21 * prep.Ty4 + p18_2;
+    // Rx4
+    const V R20_01 = R16_02 * prep.s_Rx4 + R17_01 * prep.c_Rx4;
+    const V R20_02 = R16_02 * prep.c_Rx4 - R17_01 * prep.s_Rx4;
+    const V R20_11 = R16_12 * prep.s_Rx4 + R17_11 * prep.c_Rx4;
+    const V R20_12 = R16_12 * prep.c_Rx4 - R17_11 * prep.s_Rx4;
+    const V R20_21 = R16_22 * prep.s_Rx4 + R17_21 * prep.c_Rx4;
+    const V R20_22 = R16_22 * prep.c_Rx4 - R17_21 * prep.s_Rx4;
+    // Ry4
+    const V R21_00 = R17_00 * prep.c_Ry4 - R20_02 * prep.s_Ry4;
+    const V R21_02 = R17_00 * prep.s_Ry4 + R20_02 * prep.c_Ry4;
+    const V R21_10 = R17_10 * prep.c_Ry4 - R20_12 * prep.s_Ry4;
+    const V R21_12 = R17_10 * prep.s_Ry4 + R20_12 * prep.c_Ry4;
+    const V R21_20 = R17_20 * prep.c_Ry4 - R20_22 * prep.s_Ry4;
+    const V R21_22 = R17_20 * prep.s_Ry4 + R20_22 * prep.c_Ry4;
+    // tool point
+    const V tool_0 = p19_0 - T(0.05) * R21_02;
+    const V tool_1 = p19_1 - T(0.05) * R21_12;
+    const V tool_2 = p19_2 - T(0.05) * R21_22;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Rx1
+    const V lever8_0 = tool_0 - p7_0;
+    const V lever8_1 = tool_1 - p7_1;
+    const V lever8_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Ry1
+    const V lever9_0 = tool_0 - p7_0;
+    const V lever9_1 = tool_1 - p7_1;
+    const V lever9_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever10_0 = tool_0 - p7_0;
+    const V lever10_1 = tool_1 - p7_1;
+    const V lever10_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Rx2
+    const V lever12_0 = tool_0 - p11_0;
+    const V lever12_1 = tool_1 - p11_1;
+    const V lever12_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Ry2
+    const V lever13_0 = tool_0 - p11_0;
+    const V lever13_1 = tool_1 - p11_1;
+    const V lever13_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Rx3
+    const V lever15_0 = tool_0 - p14_0;
+    const V lever15_1 = tool_1 - p14_1;
+    const V lever15_2 = tool_2 - p14_2;
+    // tool point relative to the frame after Ry3
+    const V lever16_0 = tool_0 - p14_0;
+    const V lever16_1 = tool_1 - p14_1;
+    const V lever16_2 = tool_2 - p14_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever17_0 = tool_0 - p14_0;
+    const V lever17_1 = tool_1 - p14_1;
+    const V lever17_2 = tool_2 - p14_2;
+    // tool point relative to the frame after Rx4
+    const V lever20_0 = tool_0 - p19_0;
+    const V lever20_1 = tool_1 - p19_1;
+    const V lever20_2 = tool_2 - p19_2;
+    // tool point relative to the frame after Ry4
+    const V lever21_0 = tool_0 - p19_0;
+    const V lever21_1 = tool_1 - p19_1;
+    const V lever21_2 = tool_2 - p19_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R21_00, R20_01, R21_02, R21_10);
+        to.put(4, R20_11, R21_12, R21_20, R20_21);
+        to.put(8, R21_22);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p19_0, p19_1);
+        to.put(2, p19_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_pose_q_3 = R16_12 * lever17_2 - R16_22 * lever17_1;
+        const V J_pose_q_4 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_5 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_pose_q_7 = R16_22 * lever17_0 - R16_02 * lever17_2;
+        const V J_pose_q_8 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_9 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_pose_q_11 = R16_02 * lever17_1 - R16_12 * lever17_0;
+        const V J_pose_q_12 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_14 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_16 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_18 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_20 = support::broadcast<V>(prep.R5_22);
+        const V J_pose_q_22 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, R13_02, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, R13_12, J_pose_q_7);
+        to.put(8, J_pose_q_8, J_pose_q_9, R13_22, J_pose_q_11);
+        to.put(12, J_pose_q_12, R9_02, J_pose_q_14, R16_02);
+        to.put(16, J_pose_q_16, R9_12, J_pose_q_18, R16_12);
+        to.put(20, J_pose_q_20, R9_22, J_pose_q_22, R16_22);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
-        for (int k = 0; k < poses; ++k) {
-          T end_rotation[9];
-          for (int e = 0; e < 9; ++e) end_rotation[e] = out[end_rotation_rows[e]][k];
-          T w[3];
-          support::rotation_vector(end_rotation, w);
-          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];
-        }
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
+        const V end_rotation[9] = {R21_00, R20_01, R21_02, R21_10, R20_11, R21_12, R21_20, R20_21, R21_22};
+        to.put_rotation_vector(3, end_rotation);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_4 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_6 = R6_10 * lever8_2 - R6_20 * lever8_1;
+        const V J_g_params_7 = R8_11 * lever9_2 - R8_21 * lever9_1;
+        const V J_g_params_8 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_g_params_10 = R10_10 * lever12_2 - R10_20 * lever12_1;
+        const V J_g_params_11 = R12_11 * lever13_2 - R12_21 * lever13_1;
+        const V J_g_params_13 = R13_10 * lever15_2 - R13_20 * lever15_1;
+        const V J_g_params_14 = R15_11 * lever16_2 - R15_21 * lever16_1;
+        const V J_g_params_15 = R16_12 * lever17_2 - R16_22 * lever17_1;
+        const V J_g_params_18 = R17_10 * lever20_2 - R17_20 * lever20_1;
+        const V J_g_params_19 = R20_11 * lever21_2 - R20_21 * lever21_1;
+        const V J_g_params_20 = support::broadcast<V>(T(0.0));
+        const V J_g_params_21 = support::broadcast<V>(T(1.0));
+        const V J_g_params_22 = -lever4_2;
+        const V J_g_params_23 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_24 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_26 = R6_20 * lever8_0 - R6_00 * lever8_2;
+        const V J_g_params_27 = R8_21 * lever9_0 - R8_01 * lever9_2;
+        const V J_g_params_28 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_g_params_30 = R10_20 * lever12_0 - R10_00 * lever12_2;
+        const V J_g_params_31 = R12_21 * lever13_0 - R12_01 * lever13_2;
+        const V J_g_params_33 = R13_20 * lever15_0 - R13_00 * lever15_2;
+        const V J_g_params_34 = R15_21 * lever16_0 - R15_01 * lever16_2;
+        const V J_g_params_35 = R16_22 * lever17_0 - R16_02 * lever17_2;
+        const V J_g_params_38 = R17_20 * lever20_0 - R17_00 * lever20_2;
+        const V J_g_params_39 = R20_21 * lever21_0 - R20_01 * lever21_2;
+        const V J_g_params_40 = support::broadcast<V>(T(0.0));
+        const V J_g_params_41 = support::broadcast<V>(T(0.0));
+        const V J_g_params_43 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_44 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_46 = R6_00 * lever8_1 - R6_10 * lever8_0;
+        const V J_g_params_47 = R8_01 * lever9_1 - R8_11 * lever9_0;
+        const V J_g_params_48 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_g_params_50 = R10_00 * lever12_1 - R10_10 * lever12_0;
+        const V J_g_params_51 = R12_01 * lever13_1 - R12_11 * lever13_0;
+        const V J_g_params_53 = R13_00 * lever15_1 - R13_10 * lever15_0;
+        const V J_g_params_54 = R15_01 * lever16_1 - R15_11 * lever16_0;
+        const V J_g_params_55 = R16_02 * lever17_1 - R16_12 * lever17_0;
+        const V J_g_params_58 = R17_00 * lever20_1 - R17_10 * lever20_0;
+        const V J_g_params_59 = R20_01 * lever21_1 - R20_11 * lever21_0;
+        const V J_g_params_60 = support::broadcast<V>(T(0.0));
+        const V J_g_params_61 = support::broadcast<V>(T(0.0));
+        const V J_g_params_62 = support::broadcast<V>(T(1.0));
+        const V J_g_params_63 = support::broadcast<V>(T(0.0));
+        const V J_g_params_64 = support::broadcast<V>(prep.s_Ry0);
+        const V J_g_params_65 = support::broadcast<V>(T(0.0));
+        const V J_g_params_69 = support::broadcast<V>(T(0.0));
+        const V J_g_params_72 = support::broadcast<V>(T(0.0));
+        const V J_g_params_76 = support::broadcast<V>(T(0.0));
+        const V J_g_params_77 = support::broadcast<V>(T(0.0));
+        const V J_g_params_80 = support::broadcast<V>(T(0.0));
+        const V J_g_params_81 = support::broadcast<V>(T(0.0));
+        const V J_g_params_82 = support::broadcast<V>(T(0.0));
+        const V J_g_params_83 = support::broadcast<V>(prep.c_Rx0);
+        const V J_g_params_84 = support::broadcast<V>(prep.R5_12);
+        const V J_g_params_85 = support::broadcast<V>(T(0.0));
+        const V J_g_params_89 = support::broadcast<V>(T(0.0));
+        const V J_g_params_92 = support::broadcast<V>(T(0.0));
+        const V J_g_params_96 = support::broadcast<V>(T(0.0));
+        const V J_g_params_97 = support::broadcast<V>(T(0.0));
+        const V J_g_params_100 = support::broadcast<V>(T(0.0));
+        const V J_g_params_101 = support::broadcast<V>(T(0.0));
+        const V J_g_params_102 = support::broadcast<V>(T(0.0));
+        const V J_g_params_103 = support::broadcast<V>(prep.s_Rx0);
+        const V J_g_params_104 = support::broadcast<V>(prep.R5_22);
+        const V J_g_params_105 = support::broadcast<V>(T(0.0));
+        const V J_g_params_109 = support::broadcast<V>(T(0.0));
+        const V J_g_params_112 = support::broadcast<V>(T(0.0));
+        const V J_g_params_116 = support::broadcast<V>(T(0.0));
+        const V J_g_params_117 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, R6_00, J_g_params_6, J_g_params_7);
+        to.put(8, J_g_params_8, R10_00, J_g_params_10, J_g_params_11);
+        to.put(12, R13_02, J_g_params_13, J_g_params_14, J_g_params_15);
+        to.put(16, R17_00, R17_01, J_g_params_18, J_g_params_19);
+        to.put(20, J_g_params_20, J_g_params_21, J_g_params_22, J_g_params_23);
+        to.put(24, J_g_params_24, R6_10, J_g_params_26, J_g_params_27);
+        to.put(28, J_g_params_28, R10_10, J_g_params_30, J_g_params_31);
+        to.put(32, R13_12, J_g_params_33, J_g_params_34, J_g_params_35);
+        to.put(36, R17_10, R17_11, J_g_params_38, J_g_params_39);
+        to.put(40, J_g_params_40, J_g_params_41, lever4_1, J_g_params_43);
+        to.put(44, J_g_params_44, R6_20, J_g_params_46, J_g_params_47);
+        to.put(48, J_g_params_48, R10_20, J_g_params_50, J_g_params_51);
+        to.put(52, R13_22, J_g_params_53, J_g_params_54, J_g_params_55);
+        to.put(56, R17_20, R17_21, J_g_params_58, J_g_params_59);
+        to.put(60, J_g_params_60, J_g_params_61, J_g_params_62, J_g_params_63);
+        to.put(64, J_g_params_64, J_g_params_65, R6_00, R8_01);
+        to.put(68, R9_02, J_g_params_69, R10_00, R12_01);
+        to.put(72, J_g_params_72, R13_00, R15_01, R16_02);
+        to.put(76, J_g_params_76, J_g_params_77, R17_00, R20_01);
+        to.put(80, J_g_params_80, J_g_params_81, J_g_params_82, J_g_params_83);
+        to.put(84, J_g_params_84, J_g_params_85, R6_10, R8_11);
+        to.put(88, R9_12, J_g_params_89, R10_10, R12_11);
+        to.put(92, J_g_params_92, R13_10, R15_11, R16_12);
+        to.put(96, J_g_params_96, J_g_params_97, R17_10, R20_11);
+        to.put(100, J_g_params_100, J_g_params_101, J_g_params_102, J_g_params_103);
+        to.put(104, J_g_params_104, J_g_params_105, R6_20, R8_21);
+        to.put(108, R9_22, J_g_params_109, R10_20, R12_21);
+        to.put(112, J_g_params_112, R13_20, R15_21, R16_22);
+        to.put(116, J_g_params_116, J_g_params_117, R17_20, R20_21);
       }
     }
   }

@@ -216,262 +216,241 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 2, 17, 18, 19, 5, 20, 21, 22, 8, 23, 24, 25, 26, 2, 27, 28, 26, 5, 29, 30, 26, 8,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int J_g_params_rows[] = {
-      31, 26, 26, 32, 15, 33, 34, 35, 16, 36, 37, 38, 2,  0,  1,  26, 31, 39, 40, 18, 41, 42, 43,
-      19, 44, 45, 46, 5,  3,  4,  26, 26, 47, 48, 21, 49, 50, 51, 22, 52, 53, 54, 8,  6,  7,
-  };
-  T out[55][block];
-  for (int k = 0; k < block; ++k) {
-    out[26][k] = T(0.0);
-    out[31][k] = T(1.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[3][block], joint_sine[3][block], joint_cosine[3][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_3[k];
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q4 = joint_cosine[2][k];
-      const T s_q4 = joint_sine[2][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + T(0.4);
-      // Rx1
-      const T R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Ry1
-      const T R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
-      const T R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
-      const T R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
-      const T R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
-      const T R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
-      const T R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
-      // Rz(q2)
-      const T R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
-      const T R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
-      const T R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
-      const T R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
-      const T R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
-      const T R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
-      // Tx2
-      const T p11_0 = R10_00 * prep.Tx2 + p7_0;
-      const T p11_1 = R10_10 * prep.Tx2 + p7_1;
-      const T p11_2 = R10_20 * prep.Tx2 + p7_2;
-      // Rx2
-      const T R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
-      const T R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
-      const T R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
-      const T R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
-      const T R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
-      const T R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
-      // Ry2
-      const T R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
-      const T R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
-      const T R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
-      const T R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
-      const T R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
-      const T R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
-      // Tz(q3)
-      const T p14_0 = (joint_values_2[k] + prep.dq3) * R13_02 + p11_0;
-      const T p14_1 = (joint_values_2[k] + prep.dq3) * R13_12 + p11_1;
-      const T p14_2 = (joint_values_2[k] + prep.dq3) * R13_22 + p11_2;
-      // Rz(q4)
-      const T R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
-      const T R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
-      const T R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
-      const T R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
-      const T R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
-      const T R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
-      // Tx4
-      const T p16_0 = R15_00 * prep.Tx4 + p14_0;
-      const T p16_1 = R15_10 * prep.Tx4 + p14_1;
-      const T p16_2 = R15_20 * prep.Tx4 + p14_2;
-      // Ty4
-      const T p17_0 = R15_01 * prep.Ty4 + p16_0;
-      const T p17_1 = R15_11 * prep.Ty4 + p16_1;
-      const T p17_2 = R15_21 * prep.Ty4 + p16_2;
-      // tool point
-      const T tool_0 = p17_0 - T(0.05) * R13_02;
-      const T tool_1 = p17_1 - T(0.05) * R13_12;
-      const T tool_2 = p17_2 - T(0.05) * R13_22;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - T(0.4);
-      // tool point relative to the frame after Rx1
-      const T lever8_0 = tool_0 - p7_0;
-      const T lever8_1 = tool_1 - p7_1;
-      const T lever8_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Ry1
-      const T lever9_0 = tool_0 - p7_0;
-      const T lever9_1 = tool_1 - p7_1;
-      const T lever9_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever10_0 = tool_0 - p7_0;
-      const T lever10_1 = tool_1 - p7_1;
-      const T lever10_2 = tool_2 - p7_2;
-      // tool point relative to the frame after Rx2
-      const T lever12_0 = tool_0 - p11_0;
-      const T lever12_1 = tool_1 - p11_1;
-      const T lever12_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Ry2
-      const T lever13_0 = tool_0 - p11_0;
-      const T lever13_1 = tool_1 - p11_1;
-      const T lever13_2 = tool_2 - p11_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever15_0 = tool_0 - p14_0;
-      const T lever15_1 = tool_1 - p14_1;
-      const T lever15_2 = tool_2 - p14_2;
-      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
-        out[0][k] = R15_00;
-        out[1][k] = R15_01;
-        out[3][k] = R15_10;
-        out[4][k] = R15_11;
-        out[6][k] = R15_20;
-        out[7][k] = R15_21;
-      }
-      if constexpr ((Outputs & ~support::measurement) != 0u) {
-        out[2][k] = R13_02;
-        out[5][k] = R13_12;
-        out[8][k] = R13_22;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p17_0;
-        out[13][k] = p17_1;
-        out[14][k] = p17_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R9_12 * lever10_2 - R9_22 * lever10_1;
-        out[18][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[19][k] = R9_22 * lever10_0 - R9_02 * lever10_2;
-        out[21][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[22][k] = R9_02 * lever10_1 - R9_12 * lever10_0;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[17][k] = R13_12 * lever15_2 - R13_22 * lever15_1;
-        out[20][k] = R13_22 * lever15_0 - R13_02 * lever15_2;
-        out[23][k] = R13_02 * lever15_1 - R13_12 * lever15_0;
-        out[24][k] = prep.s_Ry0;
-        out[25][k] = R9_02;
-        out[27][k] = prep.R5_12;
-        out[28][k] = R9_12;
-        out[29][k] = prep.R5_22;
-        out[30][k] = R9_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[32][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[33][k] = R6_00;
-        out[34][k] = R6_10 * lever8_2 - R6_20 * lever8_1;
-        out[35][k] = R8_11 * lever9_2 - R8_21 * lever9_1;
-        out[36][k] = R10_00;
-        out[37][k] = R10_10 * lever12_2 - R10_20 * lever12_1;
-        out[38][k] = R12_11 * lever13_2 - R12_21 * lever13_1;
-        out[39][k] = -lever4_2;
-        out[40][k] = lever5_0 * prep.s_Rx0;
-        out[41][k] = R6_10;
-        out[42][k] = R6_20 * lever8_0 - R6_00 * lever8_2;
-        out[43][k] = R8_21 * lever9_0 - R8_01 * lever9_2;
-        out[44][k] = R10_10;
-        out[45][k] = R10_20 * lever12_0 - R10_00 * lever12_2;
-        out[46][k] = R12_21 * lever13_0 - R12_01 * lever13_2;
-        out[47][k] = lever4_1;
-        out[48][k] = -lever5_0 * prep.c_Rx0;
-        out[49][k] = R6_20;
-        out[50][k] = R6_00 * lever8_1 - R6_10 * lever8_0;
-        out[51][k] = R8_01 * lever9_1 - R8_11 * lever9_0;
-        out[52][k] = R10_20;
-        out[53][k] = R10_00 * lever12_1 - R10_10 * lever12_0;
-        out[54][k] = R12_01 * lever13_1 - R12_11 * lever13_0;
-      }
-    }
+    const V joint_angle[3] = {joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_3};
+    V joint_sine[3], joint_cosine[3];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q4 = joint_cosine[2];
+    const V s_q4 = joint_sine[2];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + T(0.4);
+    // Rx1
+    const V R8_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R8_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R8_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R8_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R8_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R8_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Ry1
+    const V R9_00 = R6_00 * prep.c_Ry1 - R8_02 * prep.s_Ry1;
+    const V R9_02 = R6_00 * prep.s_Ry1 + R8_02 * prep.c_Ry1;
+    const V R9_10 = R6_10 * prep.c_Ry1 - R8_12 * prep.s_Ry1;
+    const V R9_12 = R6_10 * prep.s_Ry1 + R8_12 * prep.c_Ry1;
+    const V R9_20 = R6_20 * prep.c_Ry1 - R8_22 * prep.s_Ry1;
+    const V R9_22 = R6_20 * prep.s_Ry1 + R8_22 * prep.c_Ry1;
+    // Rz(q2)
+    const V R10_00 = R8_01 * s_q2 + R9_00 * c_q2;
+    const V R10_01 = R8_01 * c_q2 - R9_00 * s_q2;
+    const V R10_10 = R8_11 * s_q2 + R9_10 * c_q2;
+    const V R10_11 = R8_11 * c_q2 - R9_10 * s_q2;
+    const V R10_20 = R8_21 * s_q2 + R9_20 * c_q2;
+    const V R10_21 = R8_21 * c_q2 - R9_20 * s_q2;
+    // Tx2
+    const V p11_0 = R10_00 * prep.Tx2 + p7_0;
+    const V p11_1 = R10_10 * prep.Tx2 + p7_1;
+    const V p11_2 = R10_20 * prep.Tx2 + p7_2;
+    // Rx2
+    const V R12_01 = R10_01 * prep.c_Rx2 + R9_02 * prep.s_Rx2;
+    const V R12_02 = R9_02 * prep.c_Rx2 - R10_01 * prep.s_Rx2;
+    const V R12_11 = R10_11 * prep.c_Rx2 + R9_12 * prep.s_Rx2;
+    const V R12_12 = R9_12 * prep.c_Rx2 - R10_11 * prep.s_Rx2;
+    const V R12_21 = R10_21 * prep.c_Rx2 + R9_22 * prep.s_Rx2;
+    const V R12_22 = R9_22 * prep.c_Rx2 - R10_21 * prep.s_Rx2;
+    // Ry2
+    const V R13_00 = R10_00 * prep.c_Ry2 - R12_02 * prep.s_Ry2;
+    const V R13_02 = R10_00 * prep.s_Ry2 + R12_02 * prep.c_Ry2;
+    const V R13_10 = R10_10 * prep.c_Ry2 - R12_12 * prep.s_Ry2;
+    const V R13_12 = R10_10 * prep.s_Ry2 + R12_12 * prep.c_Ry2;
+    const V R13_20 = R10_20 * prep.c_Ry2 - R12_22 * prep.s_Ry2;
+    const V R13_22 = R10_20 * prep.s_Ry2 + R12_22 * prep.c_Ry2;
+    // Tz(q3)
+    const V p14_0 = (joint_value_2 + prep.dq3) * R13_02 + p11_0;
+    const V p14_1 = (joint_value_2 + prep.dq3) * R13_12 + p11_1;
+    const V p14_2 = (joint_value_2 + prep.dq3) * R13_22 + p11_2;
+    // Rz(q4)
+    const V R15_00 = R12_01 * s_q4 + R13_00 * c_q4;
+    const V R15_01 = R12_01 * c_q4 - R13_00 * s_q4;
+    const V R15_10 = R12_11 * s_q4 + R13_10 * c_q4;
+    const V R15_11 = R12_11 * c_q4 - R13_10 * s_q4;
+    const V R15_20 = R12_21 * s_q4 + R13_20 * c_q4;
+    const V R15_21 = R12_21 * c_q4 - R13_20 * s_q4;
+    // Tx4
+    const V p16_0 = R15_00 * prep.Tx4 + p14_0;
+    const V p16_1 = R15_10 * prep.Tx4 + p14_1;
+    const V p16_2 = R15_20 * prep.Tx4 + p14_2;
+    // Ty4
+    const V p17_0 = R15_01 * prep.Ty4 + p16_0;
+    const V p17_1 = R15_11 * prep.Ty4 + p16_1;
+    const V p17_2 = R15_21 * prep.Ty4 + p16_2;
+    // tool point
+    const V tool_0 = p17_0 - T(0.05) * R13_02;
+    const V tool_1 = p17_1 - T(0.05) * R13_12;
+    const V tool_2 = p17_2 - T(0.05) * R13_22;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - T(0.4);
+    // tool point relative to the frame after Rx1
+    const V lever8_0 = tool_0 - p7_0;
+    const V lever8_1 = tool_1 - p7_1;
+    const V lever8_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Ry1
+    const V lever9_0 = tool_0 - p7_0;
+    const V lever9_1 = tool_1 - p7_1;
+    const V lever9_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever10_0 = tool_0 - p7_0;
+    const V lever10_1 = tool_1 - p7_1;
+    const V lever10_2 = tool_2 - p7_2;
+    // tool point relative to the frame after Rx2
+    const V lever12_0 = tool_0 - p11_0;
+    const V lever12_1 = tool_1 - p11_1;
+    const V lever12_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Ry2
+    const V lever13_0 = tool_0 - p11_0;
+    const V lever13_1 = tool_1 - p11_1;
+    const V lever13_2 = tool_2 - p11_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever15_0 = tool_0 - p14_0;
+    const V lever15_1 = tool_1 - p14_1;
+    const V lever15_2 = tool_2 - p14_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R15_00, R15_01, R13_02, R15_10);
+        to.put(4, R15_11, R13_12, R15_20, R15_21);
+        to.put(8, R13_22);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p17_0, p17_1);
+        to.put(2, p17_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_pose_q_3 = R13_12 * lever15_2 - R13_22 * lever15_1;
+        const V J_pose_q_4 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_5 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_pose_q_7 = R13_22 * lever15_0 - R13_02 * lever15_2;
+        const V J_pose_q_8 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_9 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_pose_q_11 = R13_02 * lever15_1 - R13_12 * lever15_0;
+        const V J_pose_q_12 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_14 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_16 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_18 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_20 = support::broadcast<V>(prep.R5_22);
+        const V J_pose_q_22 = support::broadcast<V>(T(0.0));
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, R13_02, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, R13_12, J_pose_q_7);
+        to.put(8, J_pose_q_8, J_pose_q_9, R13_22, J_pose_q_11);
+        to.put(12, J_pose_q_12, R9_02, J_pose_q_14, R13_02);
+        to.put(16, J_pose_q_16, R9_12, J_pose_q_18, R13_12);
+        to.put(20, J_pose_q_20, R9_22, J_pose_q_22, R13_22);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_4 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_6 = R6_10 * lever8_2 - R6_20 * lever8_1;
+        const V J_g_params_7 = R8_11 * lever9_2 - R8_21 * lever9_1;
+        const V J_g_params_8 = R9_12 * lever10_2 - R9_22 * lever10_1;
+        const V J_g_params_10 = R10_10 * lever12_2 - R10_20 * lever12_1;
+        const V J_g_params_11 = R12_11 * lever13_2 - R12_21 * lever13_1;
+        const V J_g_params_15 = support::broadcast<V>(T(0.0));
+        const V J_g_params_16 = support::broadcast<V>(T(1.0));
+        const V J_g_params_17 = -lever4_2;
+        const V J_g_params_18 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_19 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_21 = R6_20 * lever8_0 - R6_00 * lever8_2;
+        const V J_g_params_22 = R8_21 * lever9_0 - R8_01 * lever9_2;
+        const V J_g_params_23 = R9_22 * lever10_0 - R9_02 * lever10_2;
+        const V J_g_params_25 = R10_20 * lever12_0 - R10_00 * lever12_2;
+        const V J_g_params_26 = R12_21 * lever13_0 - R12_01 * lever13_2;
+        const V J_g_params_30 = support::broadcast<V>(T(0.0));
+        const V J_g_params_31 = support::broadcast<V>(T(0.0));
+        const V J_g_params_33 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_34 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_36 = R6_00 * lever8_1 - R6_10 * lever8_0;
+        const V J_g_params_37 = R8_01 * lever9_1 - R8_11 * lever9_0;
+        const V J_g_params_38 = R9_02 * lever10_1 - R9_12 * lever10_0;
+        const V J_g_params_40 = R10_00 * lever12_1 - R10_10 * lever12_0;
+        const V J_g_params_41 = R12_01 * lever13_1 - R12_11 * lever13_0;
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, R6_00, J_g_params_6, J_g_params_7);
+        to.put(8, J_g_params_8, R10_00, J_g_params_10, J_g_params_11);
+        to.put(12, R13_02, R15_00, R15_01, J_g_params_15);
+        to.put(16, J_g_params_16, J_g_params_17, J_g_params_18, J_g_params_19);
+        to.put(20, R6_10, J_g_params_21, J_g_params_22, J_g_params_23);
+        to.put(24, R10_10, J_g_params_25, J_g_params_26, R13_12);
+        to.put(28, R15_10, R15_11, J_g_params_30, J_g_params_31);
+        to.put(32, lever4_1, J_g_params_33, J_g_params_34, R6_20);
+        to.put(36, J_g_params_36, J_g_params_37, J_g_params_38, R10_20);
+        to.put(40, J_g_params_40, J_g_params_41, R13_22, R15_20);
+        to.put(44, R15_21);
       }
     }
   }

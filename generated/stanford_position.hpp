@@ -294,364 +294,347 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
   }
 }
 
-// The batch evaluation: the same outputs for `count` poses, in blocks of 8
-// poses whose joint sines and cosines (support::sincos) and outputs are
-// loops that the compiler vectorises across poses; the outputs laid out as
-// `layout` says.
+// The batch evaluation: the same outputs for `count` poses, as many at a
+// time as a native vector holds (support::Lanes<T>; one where the compiler
+// has no vector extensions), each value a vector of theirs; the outputs
+// laid out as `layout` says.
 template <unsigned Outputs, class T>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  constexpr int block = 8;
-  // The rows of out that each output copies.
-  static constexpr int rotation_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  static constexpr int position_rows[] = {9, 10, 11};
-  static constexpr int flange_rows[] = {12, 13, 14};
-  static constexpr int J_pose_q_rows[] = {
-      15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32,
-      33, 34, 35, 36, 37, 2,  38, 39, 35, 40, 41, 5,  42, 43, 35, 44, 45, 8,
-  };
-  static constexpr int g_rows[] = {9, 10, 11};
-  static constexpr int J_g_params_rows[] = {
-      46, 35, 35, 35, 47, 15, 48, 49, 50, 16, 51, 52, 17, 53, 54, 18, 55, 56, 57, 19, 58, 0, 1,
-      35, 46, 35, 59, 60, 21, 61, 62, 63, 22, 64, 65, 23, 66, 67, 24, 68, 69, 70, 25, 71, 3, 4,
-      35, 35, 46, 72, 73, 27, 74, 75, 76, 28, 77, 78, 29, 79, 80, 30, 81, 82, 83, 31, 84, 6, 7,
-  };
-  T out[85][block];
-  for (int k = 0; k < block; ++k) {
-    out[35][k] = T(0.0);
-    out[46][k] = T(1.0);
-  }
-  for (int start = 0; start < count; start += block) {
-    const int poses = count - start < block ? count - start : block;
-    // The block's joint values, zero past the last pose.
-    T joint_values_0[block] = {}, joint_values_1[block] = {}, joint_values_2[block] = {}, joint_values_3[block] = {};
-    T joint_values_4[block] = {}, joint_values_5[block] = {};
-    for (int k = 0; k < poses; ++k) {
-      joint_values_0[k] = q[(start + k) * dof + 0];
-      joint_values_1[k] = q[(start + k) * dof + 1];
-      joint_values_2[k] = q[(start + k) * dof + 2];
-      joint_values_3[k] = q[(start + k) * dof + 3];
-      joint_values_4[k] = q[(start + k) * dof + 4];
-      joint_values_5[k] = q[(start + k) * dof + 5];
-    }
+  using V = typename support::Lanes<T>::type;
+  constexpr int lanes = support::Lanes<T>::count;
+  for (int start = 0; start < count; start += lanes) {
+    // The vector's poses: all its lanes but at the end of the batch.
+    const int poses = count - start < lanes ? count - start : lanes;
+    // The joint values of the lanes' poses.
+    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
+    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
+    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
+    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
+    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
     // Sines and cosines of the joint angles.
-    T joint_angle[5][block], joint_sine[5][block], joint_cosine[5][block];
-    for (int k = 0; k < block; ++k) {
-      joint_angle[0][k] = joint_values_0[k] + prep.dq1;
-      joint_angle[1][k] = joint_values_1[k] + prep.dq2;
-      joint_angle[2][k] = joint_values_3[k] + prep.dq4;
-      joint_angle[3][k] = joint_values_4[k] + prep.dq5;
-      joint_angle[4][k] = joint_values_5[k];
-    }
-    support::sincos_rows(joint_angle, joint_sine, joint_cosine);
-    // The outputs of all 8 poses.
-    for (int k = 0; k < block; ++k) {
-      const T c_q1 = joint_cosine[0][k];
-      const T s_q1 = joint_sine[0][k];
-      const T c_q2 = joint_cosine[1][k];
-      const T s_q2 = joint_sine[1][k];
-      const T c_q4 = joint_cosine[2][k];
-      const T s_q4 = joint_sine[2][k];
-      const T c_q5 = joint_cosine[3][k];
-      const T s_q5 = joint_sine[3][k];
-      const T c_q6 = joint_cosine[4][k];
-      const T s_q6 = joint_sine[4][k];
-      // Rz(q1)
-      const T R6_00 = c_q1 * prep.c_Ry0;
-      const T R6_01 = -prep.c_Ry0 * s_q1;
-      const T R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
-      const T R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
-      const T R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
-      const T R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
-      // Tx1
-      const T p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
-      const T p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
-      const T p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
-      // Ty1
-      const T p8_0 = R6_01 * prep.Ty1 + p7_0;
-      const T p8_1 = R6_11 * prep.Ty1 + p7_1;
-      const T p8_2 = R6_21 * prep.Ty1 + p7_2;
-      // Tz1(fixed)
-      const T p9_0 = T(0.412) * prep.s_Ry0 + p8_0;
-      const T p9_1 = T(0.412) * prep.R5_12 + p8_1;
-      const T p9_2 = T(0.412) * prep.R5_22 + p8_2;
-      // Rx1
-      const T R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
-      const T R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
-      const T R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
-      const T R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
-      const T R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
-      const T R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
-      // Rz(q2)
-      const T R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
-      const T R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
-      const T R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
-      const T R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
-      const T R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
-      const T R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
-      // Tx2
-      const T p12_0 = R11_00 * prep.Tx2 + p9_0;
-      const T p12_1 = R11_10 * prep.Tx2 + p9_1;
-      const T p12_2 = R11_20 * prep.Tx2 + p9_2;
-      // Tz2(fixed)
-      const T p13_0 = T(0.154) * R10_02 + p12_0;
-      const T p13_1 = T(0.154) * R10_12 + p12_1;
-      const T p13_2 = T(0.154) * R10_22 + p12_2;
-      // Rx2
-      const T R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
-      const T R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
-      const T R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
-      const T R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
-      const T R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
-      const T R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
-      // Tz(q3)
-      const T p16_0 = (joint_values_2[k] + prep.dq3) * R14_02 + p13_0;
-      const T p16_1 = (joint_values_2[k] + prep.dq3) * R14_12 + p13_1;
-      const T p16_2 = (joint_values_2[k] + prep.dq3) * R14_22 + p13_2;
-      // Rx3
-      const T R17_01 = R11_00 * prep.c_Rx3 + R14_02 * prep.s_Rx3;
-      const T R17_02 = R14_02 * prep.c_Rx3 - R11_00 * prep.s_Rx3;
-      const T R17_11 = R11_10 * prep.c_Rx3 + R14_12 * prep.s_Rx3;
-      const T R17_12 = R14_12 * prep.c_Rx3 - R11_10 * prep.s_Rx3;
-      const T R17_21 = R11_20 * prep.c_Rx3 + R14_22 * prep.s_Rx3;
-      const T R17_22 = R14_22 * prep.c_Rx3 - R11_20 * prep.s_Rx3;
-      // Ry3
-      const T R18_00 = -R14_01 * prep.c_Ry3 - R17_02 * prep.s_Ry3;
-      const T R18_02 = R17_02 * prep.c_Ry3 - R14_01 * prep.s_Ry3;
-      const T R18_10 = -R14_11 * prep.c_Ry3 - R17_12 * prep.s_Ry3;
-      const T R18_12 = R17_12 * prep.c_Ry3 - R14_11 * prep.s_Ry3;
-      const T R18_20 = -R14_21 * prep.c_Ry3 - R17_22 * prep.s_Ry3;
-      const T R18_22 = R17_22 * prep.c_Ry3 - R14_21 * prep.s_Ry3;
-      // Rz(q4)
-      const T R19_00 = R17_01 * s_q4 + R18_00 * c_q4;
-      const T R19_01 = R17_01 * c_q4 - R18_00 * s_q4;
-      const T R19_10 = R17_11 * s_q4 + R18_10 * c_q4;
-      const T R19_11 = R17_11 * c_q4 - R18_10 * s_q4;
-      const T R19_20 = R17_21 * s_q4 + R18_20 * c_q4;
-      const T R19_21 = R17_21 * c_q4 - R18_20 * s_q4;
-      // Tx4
-      const T p20_0 = R19_00 * prep.Tx4 + p16_0;
-      const T p20_1 = R19_10 * prep.Tx4 + p16_1;
-      const T p20_2 = R19_20 * prep.Tx4 + p16_2;
-      // Ty4
-      const T p21_0 = R19_01 * prep.Ty4 + p20_0;
-      const T p21_1 = R19_11 * prep.Ty4 + p20_1;
-      const T p21_2 = R19_21 * prep.Ty4 + p20_2;
-      // Rx4
-      const T R22_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
-      const T R22_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
-      const T R22_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
-      const T R22_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
-      const T R22_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
-      const T R22_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
-      // Rz(q5)
-      const T R23_00 = R19_00 * c_q5 + R22_01 * s_q5;
-      const T R23_01 = R22_01 * c_q5 - R19_00 * s_q5;
-      const T R23_10 = R19_10 * c_q5 + R22_11 * s_q5;
-      const T R23_11 = R22_11 * c_q5 - R19_10 * s_q5;
-      const T R23_20 = R19_20 * c_q5 + R22_21 * s_q5;
-      const T R23_21 = R22_21 * c_q5 - R19_20 * s_q5;
-      // Ty5
-      const T p24_0 = R23_01 * prep.Ty5 + p21_0;
-      const T p24_1 = R23_11 * prep.Ty5 + p21_1;
-      const T p24_2 = R23_21 * prep.Ty5 + p21_2;
-      // Rz(q6)
-      const T R26_00 = R22_02 * s_q6 + R23_00 * c_q6;
-      const T R26_01 = R22_02 * c_q6 - R23_00 * s_q6;
-      const T R26_10 = R22_12 * s_q6 + R23_10 * c_q6;
-      const T R26_11 = R22_12 * c_q6 - R23_10 * s_q6;
-      const T R26_20 = R22_22 * s_q6 + R23_20 * c_q6;
-      const T R26_21 = R22_22 * c_q6 - R23_20 * s_q6;
-      // Tx6
-      const T p27_0 = R26_00 * prep.Tx6 + p24_0;
-      const T p27_1 = R26_10 * prep.Tx6 + p24_1;
-      const T p27_2 = R26_20 * prep.Tx6 + p24_2;
-      // Ty6
-      const T p28_0 = R26_01 * prep.Ty6 + p27_0;
-      const T p28_1 = R26_11 * prep.Ty6 + p27_1;
-      const T p28_2 = R26_21 * prep.Ty6 + p27_2;
-      // Tz6(fixed)
-      const T p29_0 = p28_0 - T(0.263) * R23_01;
-      const T p29_1 = p28_1 - T(0.263) * R23_11;
-      const T p29_2 = p28_2 - T(0.263) * R23_21;
-      // tool point
-      const T tool_0 = p29_0 - T(0.05) * R23_01;
-      const T tool_1 = p29_1 - T(0.05) * R23_11;
-      const T tool_2 = p29_2 - T(0.05) * R23_21;
-      // tool point relative to the frame after Rx0
-      const T lever4_1 = tool_1 - prep.Ty0;
-      const T lever4_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Ry0
-      const T lever5_0 = tool_0 - prep.Tx0;
-      const T lever5_1 = tool_1 - prep.Ty0;
-      const T lever5_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rz(q1)
-      const T lever6_0 = tool_0 - prep.Tx0;
-      const T lever6_1 = tool_1 - prep.Ty0;
-      const T lever6_2 = tool_2 - prep.Tz0;
-      // tool point relative to the frame after Rx1
-      const T lever10_0 = tool_0 - p9_0;
-      const T lever10_1 = tool_1 - p9_1;
-      const T lever10_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rz(q2)
-      const T lever11_0 = tool_0 - p9_0;
-      const T lever11_1 = tool_1 - p9_1;
-      const T lever11_2 = tool_2 - p9_2;
-      // tool point relative to the frame after Rx2
-      const T lever14_0 = tool_0 - p13_0;
-      const T lever14_1 = tool_1 - p13_1;
-      const T lever14_2 = tool_2 - p13_2;
-      // tool point relative to the frame after Rx3
-      const T lever17_0 = tool_0 - p16_0;
-      const T lever17_1 = tool_1 - p16_1;
-      const T lever17_2 = tool_2 - p16_2;
-      // tool point relative to the frame after Ry3
-      const T lever18_0 = tool_0 - p16_0;
-      const T lever18_1 = tool_1 - p16_1;
-      const T lever18_2 = tool_2 - p16_2;
-      // tool point relative to the frame after Rz(q4)
-      const T lever19_0 = tool_0 - p16_0;
-      const T lever19_1 = tool_1 - p16_1;
-      const T lever19_2 = tool_2 - p16_2;
-      // tool point relative to the frame after Rx4
-      const T lever22_0 = tool_0 - p21_0;
-      const T lever22_1 = tool_1 - p21_1;
-      const T lever22_2 = tool_2 - p21_2;
-      // tool point relative to the frame after Rz(q5)
-      const T lever23_0 = tool_0 - p21_0;
-      const T lever23_1 = tool_1 - p21_1;
-      const T lever23_2 = tool_2 - p21_2;
-      // tool point relative to the frame after Rz(q6)
-      const T lever26_0 = tool_0 - p24_0;
-      const T lever26_1 = tool_1 - p24_1;
-      const T lever26_2 = tool_2 - p24_2;
-      if constexpr ((Outputs & (support::pose | support::identification | support::flange)) != 0u) {
-        out[0][k] = R26_00;
-        out[1][k] = R26_01;
-        out[3][k] = R26_10;
-        out[4][k] = R26_11;
-        out[6][k] = R26_20;
-        out[7][k] = R26_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::joint_jacobian | support::flange)) != 0u) {
-        out[2][k] = -R23_01;
-        out[5][k] = -R23_11;
-        out[8][k] = -R23_21;
-      }
-      if constexpr ((Outputs & (support::pose | support::measurement)) != 0u) {
-        out[9][k] = tool_0;
-        out[10][k] = tool_1;
-        out[11][k] = tool_2;
-      }
-      if constexpr ((Outputs & support::flange) != 0u) {
-        out[12][k] = p29_0;
-        out[13][k] = p29_1;
-        out[14][k] = p29_2;
-      }
-      if constexpr ((Outputs & (support::joint_jacobian | support::identification)) != 0u) {
-        out[15][k] = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
-        out[16][k] = R10_12 * lever11_2 - R10_22 * lever11_1;
-        out[17][k] = R14_02;
-        out[18][k] = R18_12 * lever19_2 - R18_22 * lever19_1;
-        out[19][k] = R22_12 * lever23_2 - R22_22 * lever23_1;
-        out[21][k] = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
-        out[22][k] = R10_22 * lever11_0 - R10_02 * lever11_2;
-        out[23][k] = R14_12;
-        out[24][k] = R18_22 * lever19_0 - R18_02 * lever19_2;
-        out[25][k] = R22_22 * lever23_0 - R22_02 * lever23_2;
-        out[27][k] = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
-        out[28][k] = R10_02 * lever11_1 - R10_12 * lever11_0;
-        out[29][k] = R14_22;
-        out[30][k] = R18_02 * lever19_1 - R18_12 * lever19_0;
-        out[31][k] = R22_02 * lever23_1 - R22_12 * lever23_0;
-      }
-      if constexpr ((Outputs & support::joint_jacobian) != 0u) {
-        out[20][k] = R23_21 * lever26_1 - R23_11 * lever26_2;
-        out[26][k] = R23_01 * lever26_2 - R23_21 * lever26_0;
-        out[32][k] = R23_11 * lever26_0 - R23_01 * lever26_1;
-        out[33][k] = prep.s_Ry0;
-        out[34][k] = R10_02;
-        out[36][k] = R18_02;
-        out[37][k] = R22_02;
-        out[38][k] = prep.R5_12;
-        out[39][k] = R10_12;
-        out[40][k] = R18_12;
-        out[41][k] = R22_12;
-        out[42][k] = prep.R5_22;
-        out[43][k] = R10_22;
-        out[44][k] = R18_22;
-        out[45][k] = R22_22;
-      }
-      if constexpr ((Outputs & support::identification) != 0u) {
-        out[47][k] = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
-        out[48][k] = R6_00;
-        out[49][k] = R6_01;
-        out[50][k] = R6_10 * lever10_2 - R6_20 * lever10_1;
-        out[51][k] = R11_00;
-        out[52][k] = R11_10 * lever14_2 - R11_20 * lever14_1;
-        out[53][k] = R14_21 * lever17_1 - R14_11 * lever17_2;
-        out[54][k] = R17_11 * lever18_2 - R17_21 * lever18_1;
-        out[55][k] = R19_00;
-        out[56][k] = R19_01;
-        out[57][k] = R19_10 * lever22_2 - R19_20 * lever22_1;
-        out[58][k] = R23_01;
-        out[59][k] = -lever4_2;
-        out[60][k] = lever5_0 * prep.s_Rx0;
-        out[61][k] = R6_10;
-        out[62][k] = R6_11;
-        out[63][k] = R6_20 * lever10_0 - R6_00 * lever10_2;
-        out[64][k] = R11_10;
-        out[65][k] = R11_20 * lever14_0 - R11_00 * lever14_2;
-        out[66][k] = R14_01 * lever17_2 - R14_21 * lever17_0;
-        out[67][k] = R17_21 * lever18_0 - R17_01 * lever18_2;
-        out[68][k] = R19_10;
-        out[69][k] = R19_11;
-        out[70][k] = R19_20 * lever22_0 - R19_00 * lever22_2;
-        out[71][k] = R23_11;
-        out[72][k] = lever4_1;
-        out[73][k] = -lever5_0 * prep.c_Rx0;
-        out[74][k] = R6_20;
-        out[75][k] = R6_21;
-        out[76][k] = R6_00 * lever10_1 - R6_10 * lever10_0;
-        out[77][k] = R11_20;
-        out[78][k] = R11_00 * lever14_1 - R11_10 * lever14_0;
-        out[79][k] = R14_11 * lever17_0 - R14_01 * lever17_1;
-        out[80][k] = R17_01 * lever18_1 - R17_11 * lever18_0;
-        out[81][k] = R19_20;
-        out[82][k] = R19_21;
-        out[83][k] = R19_00 * lever22_1 - R19_10 * lever22_0;
-        out[84][k] = R23_21;
-      }
-    }
+    const V joint_angle[5] = {
+        joint_value_0 + prep.dq1,
+        joint_value_1 + prep.dq2,
+        joint_value_3 + prep.dq4,
+        joint_value_4 + prep.dq5,
+        joint_value_5,
+    };
+    V joint_sine[5], joint_cosine[5];
+    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);
+    const V c_q1 = joint_cosine[0];
+    const V s_q1 = joint_sine[0];
+    const V c_q2 = joint_cosine[1];
+    const V s_q2 = joint_sine[1];
+    const V c_q4 = joint_cosine[2];
+    const V s_q4 = joint_sine[2];
+    const V c_q5 = joint_cosine[3];
+    const V s_q5 = joint_sine[3];
+    const V c_q6 = joint_cosine[4];
+    const V s_q6 = joint_sine[4];
+    // Rz(q1)
+    const V R6_00 = c_q1 * prep.c_Ry0;
+    const V R6_01 = -prep.c_Ry0 * s_q1;
+    const V R6_10 = c_q1 * prep.R5_10 + prep.c_Rx0 * s_q1;
+    const V R6_11 = c_q1 * prep.c_Rx0 - prep.R5_10 * s_q1;
+    const V R6_20 = c_q1 * prep.R5_20 + prep.s_Rx0 * s_q1;
+    const V R6_21 = c_q1 * prep.s_Rx0 - prep.R5_20 * s_q1;
+    // Tx1
+    const V p7_0 = R6_00 * prep.Tx1 + prep.Tx0;
+    const V p7_1 = R6_10 * prep.Tx1 + prep.Ty0;
+    const V p7_2 = R6_20 * prep.Tx1 + prep.Tz0;
+    // Ty1
+    const V p8_0 = R6_01 * prep.Ty1 + p7_0;
+    const V p8_1 = R6_11 * prep.Ty1 + p7_1;
+    const V p8_2 = R6_21 * prep.Ty1 + p7_2;
+    // Tz1(fixed)
+    const V p9_0 = T(0.412) * prep.s_Ry0 + p8_0;
+    const V p9_1 = T(0.412) * prep.R5_12 + p8_1;
+    const V p9_2 = T(0.412) * prep.R5_22 + p8_2;
+    // Rx1
+    const V R10_01 = R6_01 * prep.c_Rx1 + prep.s_Rx1 * prep.s_Ry0;
+    const V R10_02 = prep.c_Rx1 * prep.s_Ry0 - R6_01 * prep.s_Rx1;
+    const V R10_11 = R6_11 * prep.c_Rx1 + prep.R5_12 * prep.s_Rx1;
+    const V R10_12 = prep.R5_12 * prep.c_Rx1 - R6_11 * prep.s_Rx1;
+    const V R10_21 = R6_21 * prep.c_Rx1 + prep.R5_22 * prep.s_Rx1;
+    const V R10_22 = prep.R5_22 * prep.c_Rx1 - R6_21 * prep.s_Rx1;
+    // Rz(q2)
+    const V R11_00 = R10_01 * s_q2 + R6_00 * c_q2;
+    const V R11_01 = R10_01 * c_q2 - R6_00 * s_q2;
+    const V R11_10 = R10_11 * s_q2 + R6_10 * c_q2;
+    const V R11_11 = R10_11 * c_q2 - R6_10 * s_q2;
+    const V R11_20 = R10_21 * s_q2 + R6_20 * c_q2;
+    const V R11_21 = R10_21 * c_q2 - R6_20 * s_q2;
+    // Tx2
+    const V p12_0 = R11_00 * prep.Tx2 + p9_0;
+    const V p12_1 = R11_10 * prep.Tx2 + p9_1;
+    const V p12_2 = R11_20 * prep.Tx2 + p9_2;
+    // Tz2(fixed)
+    const V p13_0 = T(0.154) * R10_02 + p12_0;
+    const V p13_1 = T(0.154) * R10_12 + p12_1;
+    const V p13_2 = T(0.154) * R10_22 + p12_2;
+    // Rx2
+    const V R14_01 = R10_02 * prep.s_Rx2 + R11_01 * prep.c_Rx2;
+    const V R14_02 = R10_02 * prep.c_Rx2 - R11_01 * prep.s_Rx2;
+    const V R14_11 = R10_12 * prep.s_Rx2 + R11_11 * prep.c_Rx2;
+    const V R14_12 = R10_12 * prep.c_Rx2 - R11_11 * prep.s_Rx2;
+    const V R14_21 = R10_22 * prep.s_Rx2 + R11_21 * prep.c_Rx2;
+    const V R14_22 = R10_22 * prep.c_Rx2 - R11_21 * prep.s_Rx2;
+    // Tz(q3)
+    const V p16_0 = (joint_value_2 + prep.dq3) * R14_02 + p13_0;
+    const V p16_1 = (joint_value_2 + prep.dq3) * R14_12 + p13_1;
+    const V p16_2 = (joint_value_2 + prep.dq3) * R14_22 + p13_2;
+    // Rx3
+    const V R17_01 = R11_00 * prep.c_Rx3 + R14_02 * prep.s_Rx3;
+    const V R17_02 = R14_02 * prep.c_Rx3 - R11_00 * prep.s_Rx3;
+    const V R17_11 = R11_10 * prep.c_Rx3 + R14_12 * prep.s_Rx3;
+    const V R17_12 = R14_12 * prep.c_Rx3 - R11_10 * prep.s_Rx3;
+    const V R17_21 = R11_20 * prep.c_Rx3 + R14_22 * prep.s_Rx3;
+    const V R17_22 = R14_22 * prep.c_Rx3 - R11_20 * prep.s_Rx3;
+    // Ry3
+    const V R18_00 = -R14_01 * prep.c_Ry3 - R17_02 * prep.s_Ry3;
+    const V R18_02 = R17_02 * prep.c_Ry3 - R14_01 * prep.s_Ry3;
+    const V R18_10 = -R14_11 * prep.c_Ry3 - R17_12 * prep.s_Ry3;
+    const V R18_12 = R17_12 * prep.c_Ry3 - R14_11 * prep.s_Ry3;
+    const V R18_20 = -R14_21 * prep.c_Ry3 - R17_22 * prep.s_Ry3;
+    const V R18_22 = R17_22 * prep.c_Ry3 - R14_21 * prep.s_Ry3;
+    // Rz(q4)
+    const V R19_00 = R17_01 * s_q4 + R18_00 * c_q4;
+    const V R19_01 = R17_01 * c_q4 - R18_00 * s_q4;
+    const V R19_10 = R17_11 * s_q4 + R18_10 * c_q4;
+    const V R19_11 = R17_11 * c_q4 - R18_10 * s_q4;
+    const V R19_20 = R17_21 * s_q4 + R18_20 * c_q4;
+    const V R19_21 = R17_21 * c_q4 - R18_20 * s_q4;
+    // Tx4
+    const V p20_0 = R19_00 * prep.Tx4 + p16_0;
+    const V p20_1 = R19_10 * prep.Tx4 + p16_1;
+    const V p20_2 = R19_20 * prep.Tx4 + p16_2;
+    // Ty4
+    const V p21_0 = R19_01 * prep.Ty4 + p20_0;
+    const V p21_1 = R19_11 * prep.Ty4 + p20_1;
+    const V p21_2 = R19_21 * prep.Ty4 + p20_2;
+    // Rx4
+    const V R22_01 = R18_02 * prep.s_Rx4 + R19_01 * prep.c_Rx4;
+    const V R22_02 = R18_02 * prep.c_Rx4 - R19_01 * prep.s_Rx4;
+    const V R22_11 = R18_12 * prep.s_Rx4 + R19_11 * prep.c_Rx4;
+    const V R22_12 = R18_12 * prep.c_Rx4 - R19_11 * prep.s_Rx4;
+    const V R22_21 = R18_22 * prep.s_Rx4 + R19_21 * prep.c_Rx4;
+    const V R22_22 = R18_22 * prep.c_Rx4 - R19_21 * prep.s_Rx4;
+    // Rz(q5)
+    const V R23_00 = R19_00 * c_q5 + R22_01 * s_q5;
+    const V R23_01 = R22_01 * c_q5 - R19_00 * s_q5;
+    const V R23_10 = R19_10 * c_q5 + R22_11 * s_q5;
+    const V R23_11 = R22_11 * c_q5 - R19_10 * s_q5;
+    const V R23_20 = R19_20 * c_q5 + R22_21 * s_q5;
+    const V R23_21 = R22_21 * c_q5 - R19_20 * s_q5;
+    // Ty5
+    const V p24_0 = R23_01 * prep.Ty5 + p21_0;
+    const V p24_1 = R23_11 * prep.Ty5 + p21_1;
+    const V p24_2 = R23_21 * prep.Ty5 + p21_2;
+    // Rz(q6)
+    const V R26_00 = R22_02 * s_q6 + R23_00 * c_q6;
+    const V R26_01 = R22_02 * c_q6 - R23_00 * s_q6;
+    const V R26_10 = R22_12 * s_q6 + R23_10 * c_q6;
+    const V R26_11 = R22_12 * c_q6 - R23_10 * s_q6;
+    const V R26_20 = R22_22 * s_q6 + R23_20 * c_q6;
+    const V R26_21 = R22_22 * c_q6 - R23_20 * s_q6;
+    // Tx6
+    const V p27_0 = R26_00 * prep.Tx6 + p24_0;
+    const V p27_1 = R26_10 * prep.Tx6 + p24_1;
+    const V p27_2 = R26_20 * prep.Tx6 + p24_2;
+    // Ty6
+    const V p28_0 = R26_01 * prep.Ty6 + p27_0;
+    const V p28_1 = R26_11 * prep.Ty6 + p27_1;
+    const V p28_2 = R26_21 * prep.Ty6 + p27_2;
+    // Tz6(fixed)
+    const V p29_0 = p28_0 - T(0.263) * R23_01;
+    const V p29_1 = p28_1 - T(0.263) * R23_11;
+    const V p29_2 = p28_2 - T(0.263) * R23_21;
+    // tool point
+    const V tool_0 = p29_0 - T(0.05) * R23_01;
+    const V tool_1 = p29_1 - T(0.05) * R23_11;
+    const V tool_2 = p29_2 - T(0.05) * R23_21;
+    // tool point relative to the frame after Rx0
+    const V lever4_1 = tool_1 - prep.Ty0;
+    const V lever4_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Ry0
+    const V lever5_0 = tool_0 - prep.Tx0;
+    const V lever5_1 = tool_1 - prep.Ty0;
+    const V lever5_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rz(q1)
+    const V lever6_0 = tool_0 - prep.Tx0;
+    const V lever6_1 = tool_1 - prep.Ty0;
+    const V lever6_2 = tool_2 - prep.Tz0;
+    // tool point relative to the frame after Rx1
+    const V lever10_0 = tool_0 - p9_0;
+    const V lever10_1 = tool_1 - p9_1;
+    const V lever10_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rz(q2)
+    const V lever11_0 = tool_0 - p9_0;
+    const V lever11_1 = tool_1 - p9_1;
+    const V lever11_2 = tool_2 - p9_2;
+    // tool point relative to the frame after Rx2
+    const V lever14_0 = tool_0 - p13_0;
+    const V lever14_1 = tool_1 - p13_1;
+    const V lever14_2 = tool_2 - p13_2;
+    // tool point relative to the frame after Rx3
+    const V lever17_0 = tool_0 - p16_0;
+    const V lever17_1 = tool_1 - p16_1;
+    const V lever17_2 = tool_2 - p16_2;
+    // tool point relative to the frame after Ry3
+    const V lever18_0 = tool_0 - p16_0;
+    const V lever18_1 = tool_1 - p16_1;
+    const V lever18_2 = tool_2 - p16_2;
+    // tool point relative to the frame after Rz(q4)
+    const V lever19_0 = tool_0 - p16_0;
+    const V lever19_1 = tool_1 - p16_1;
+    const V lever19_2 = tool_2 - p16_2;
+    // tool point relative to the frame after Rx4
+    const V lever22_0 = tool_0 - p21_0;
+    const V lever22_1 = tool_1 - p21_1;
+    const V lever22_2 = tool_2 - p21_2;
+    // tool point relative to the frame after Rz(q5)
+    const V lever23_0 = tool_0 - p21_0;
+    const V lever23_1 = tool_1 - p21_1;
+    const V lever23_2 = tool_2 - p21_2;
+    // tool point relative to the frame after Rz(q6)
+    const V lever26_0 = tool_0 - p24_0;
+    const V lever26_1 = tool_1 - p24_1;
+    const V lever26_2 = tool_2 - p24_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::copy_rows(out, start, poses, rotation_rows, rotation, 9, layout);
+        const V rotation_2 = -R23_01;
+        const V rotation_5 = -R23_11;
+        const V rotation_8 = -R23_21;
+        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        to.put(0, R26_00, R26_01, rotation_2, R26_10);
+        to.put(4, R26_11, rotation_5, R26_20, R26_21);
+        to.put(8, rotation_8);
       }
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::copy_rows(out, start, poses, position_rows, position, 3, layout);
+        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::copy_rows(out, start, poses, flange_rows, flange, 3, layout);
+        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        to.put(0, p29_0, p29_1);
+        to.put(2, p29_2);
       }
     }
     if constexpr ((Outputs & support::joint_jacobian) != 0u) {
       if (J_pose_q != nullptr) {
-        support::copy_rows(out, start, poses, J_pose_q_rows, J_pose_q, 6 * dof, layout);
+        const V J_pose_q_0 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_pose_q_1 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_pose_q_3 = R18_12 * lever19_2 - R18_22 * lever19_1;
+        const V J_pose_q_4 = R22_12 * lever23_2 - R22_22 * lever23_1;
+        const V J_pose_q_5 = R23_21 * lever26_1 - R23_11 * lever26_2;
+        const V J_pose_q_6 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_pose_q_7 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_pose_q_9 = R18_22 * lever19_0 - R18_02 * lever19_2;
+        const V J_pose_q_10 = R22_22 * lever23_0 - R22_02 * lever23_2;
+        const V J_pose_q_11 = R23_01 * lever26_2 - R23_21 * lever26_0;
+        const V J_pose_q_12 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_pose_q_13 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_pose_q_15 = R18_02 * lever19_1 - R18_12 * lever19_0;
+        const V J_pose_q_16 = R22_02 * lever23_1 - R22_12 * lever23_0;
+        const V J_pose_q_17 = R23_11 * lever26_0 - R23_01 * lever26_1;
+        const V J_pose_q_18 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_20 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_23 = -R23_01;
+        const V J_pose_q_24 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_26 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_29 = -R23_11;
+        const V J_pose_q_30 = support::broadcast<V>(prep.R5_22);
+        const V J_pose_q_32 = support::broadcast<V>(T(0.0));
+        const V J_pose_q_35 = -R23_21;
+        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        to.put(0, J_pose_q_0, J_pose_q_1, R14_02, J_pose_q_3);
+        to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
+        to.put(8, R14_12, J_pose_q_9, J_pose_q_10, J_pose_q_11);
+        to.put(12, J_pose_q_12, J_pose_q_13, R14_22, J_pose_q_15);
+        to.put(16, J_pose_q_16, J_pose_q_17, J_pose_q_18, R10_02);
+        to.put(20, J_pose_q_20, R18_02, R22_02, J_pose_q_23);
+        to.put(24, J_pose_q_24, R10_12, J_pose_q_26, R18_12);
+        to.put(28, R22_12, J_pose_q_29, J_pose_q_30, R10_22);
+        to.put(32, J_pose_q_32, R18_22, R22_22, J_pose_q_35);
       }
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::copy_rows(out, start, poses, g_rows, g, measurement_size, layout);
+        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        to.put(0, tool_0, tool_1);
+        to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        support::copy_rows(out, start, poses, J_g_params_rows, J_g_params, measurement_size * parameter_count, layout);
+        const V J_g_params_0 = support::broadcast<V>(T(1.0));
+        const V J_g_params_1 = support::broadcast<V>(T(0.0));
+        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
+        const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
+        const V J_g_params_8 = R6_10 * lever10_2 - R6_20 * lever10_1;
+        const V J_g_params_9 = R10_12 * lever11_2 - R10_22 * lever11_1;
+        const V J_g_params_11 = R11_10 * lever14_2 - R11_20 * lever14_1;
+        const V J_g_params_13 = R14_21 * lever17_1 - R14_11 * lever17_2;
+        const V J_g_params_14 = R17_11 * lever18_2 - R17_21 * lever18_1;
+        const V J_g_params_15 = R18_12 * lever19_2 - R18_22 * lever19_1;
+        const V J_g_params_18 = R19_10 * lever22_2 - R19_20 * lever22_1;
+        const V J_g_params_19 = R22_12 * lever23_2 - R22_22 * lever23_1;
+        const V J_g_params_23 = support::broadcast<V>(T(0.0));
+        const V J_g_params_24 = support::broadcast<V>(T(1.0));
+        const V J_g_params_25 = support::broadcast<V>(T(0.0));
+        const V J_g_params_26 = -lever4_2;
+        const V J_g_params_27 = lever5_0 * prep.s_Rx0;
+        const V J_g_params_28 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
+        const V J_g_params_31 = R6_20 * lever10_0 - R6_00 * lever10_2;
+        const V J_g_params_32 = R10_22 * lever11_0 - R10_02 * lever11_2;
+        const V J_g_params_34 = R11_20 * lever14_0 - R11_00 * lever14_2;
+        const V J_g_params_36 = R14_01 * lever17_2 - R14_21 * lever17_0;
+        const V J_g_params_37 = R17_21 * lever18_0 - R17_01 * lever18_2;
+        const V J_g_params_38 = R18_22 * lever19_0 - R18_02 * lever19_2;
+        const V J_g_params_41 = R19_20 * lever22_0 - R19_00 * lever22_2;
+        const V J_g_params_42 = R22_22 * lever23_0 - R22_02 * lever23_2;
+        const V J_g_params_46 = support::broadcast<V>(T(0.0));
+        const V J_g_params_47 = support::broadcast<V>(T(0.0));
+        const V J_g_params_48 = support::broadcast<V>(T(1.0));
+        const V J_g_params_50 = -lever5_0 * prep.c_Rx0;
+        const V J_g_params_51 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
+        const V J_g_params_54 = R6_00 * lever10_1 - R6_10 * lever10_0;
+        const V J_g_params_55 = R10_02 * lever11_1 - R10_12 * lever11_0;
+        const V J_g_params_57 = R11_00 * lever14_1 - R11_10 * lever14_0;
+        const V J_g_params_59 = R14_11 * lever17_0 - R14_01 * lever17_1;
+        const V J_g_params_60 = R17_01 * lever18_1 - R17_11 * lever18_0;
+        const V J_g_params_61 = R18_02 * lever19_1 - R18_12 * lever19_0;
+        const V J_g_params_64 = R19_00 * lever22_1 - R19_10 * lever22_0;
+        const V J_g_params_65 = R22_02 * lever23_1 - R22_12 * lever23_0;
+        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
+        to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
+        to.put(8, J_g_params_8, J_g_params_9, R11_00, J_g_params_11);
+        to.put(12, R14_02, J_g_params_13, J_g_params_14, J_g_params_15);
+        to.put(16, R19_00, R19_01, J_g_params_18, J_g_params_19);
+        to.put(20, R23_01, R26_00, R26_01, J_g_params_23);
+        to.put(24, J_g_params_24, J_g_params_25, J_g_params_26, J_g_params_27);
+        to.put(28, J_g_params_28, R6_10, R6_11, J_g_params_31);
+        to.put(32, J_g_params_32, R11_10, J_g_params_34, R14_12);
+        to.put(36, J_g_params_36, J_g_params_37, J_g_params_38, R19_10);
+        to.put(40, R19_11, J_g_params_41, J_g_params_42, R23_11);
+        to.put(44, R26_10, R26_11, J_g_params_46, J_g_params_47);
+        to.put(48, J_g_params_48, lever4_1, J_g_params_50, J_g_params_51);
+        to.put(52, R6_20, R6_21, J_g_params_54, J_g_params_55);
+        to.put(56, R11_20, J_g_params_57, R14_22, J_g_params_59);
+        to.put(60, J_g_params_60, J_g_params_61, R19_20, R19_21);
+        to.put(64, J_g_params_64, J_g_params_65, R23_21, R26_20);
+        to.put(68, R26_21);
       }
     }
   }

@@ -79,13 +79,11 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
 
   // Which definitions change from pose to pose: those that reach a joint.
   const std::vector<symbolic::Definition>& defs = definitions_.definitions();
-  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> varies;
-  for (const GiNaC::symbol& q : chain_.joints) varies[q] = true;
+  for (const GiNaC::symbol& q : chain_.joints) varying_.insert(q);
   per_pose_.assign(defs.size(), false);
   for (std::size_t i = 0; i < defs.size(); ++i) {
-    for (const GiNaC::symbol& s : symbolic::symbols_of(defs[i].value))
-      if (varies.count(s)) per_pose_[i] = true;
-    if (per_pose_[i]) varies[defs[i].symbol] = true;
+    per_pose_[i] = varies(defs[i].value);
+    if (per_pose_[i]) varying_.insert(defs[i].symbol);
   }
 
   // Prepared: the parameter-only definitions any output needs, with both
@@ -123,11 +121,17 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
   SymbolText block_text = pose_text;
   for (std::size_t i = 0; i < chain_.joints.size(); ++i) {
     pose_text[chain_.joints[i]] = "q[" + std::to_string(i) + "]";
-    block_text[chain_.joints[i]] = "joint_values_" + std::to_string(i) + "[k]";
+    block_text[chain_.joints[i]] = "joint_value_" + std::to_string(i);
   }
   prepare_printer_ = CppPrinter(prepare_text);
   pose_printer_ = CppPrinter(pose_text);
   block_printer_ = CppPrinter(block_text);
+}
+
+bool KinematicsCode::varies(const GiNaC::ex& value) const {
+  for (const GiNaC::symbol& s : symbolic::symbols_of(value))
+    if (varying_.count(s)) return true;
+  return false;
 }
 
 std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
@@ -373,7 +377,10 @@ OperationCount KinematicsCode::batch_cost(unsigned mask) const {
 std::string KinematicsCode::evaluate_batch() const { return batch_body(nullptr, all_outputs); }
 
 // The batch evaluation for the outputs of `mask`; with `count`, that of the
-// mask alone is counted (the text is the same for every mask).
+// mask alone is counted (the text is the same for every mask). It is the
+// body of a loop over the poses, Lanes<T>::count at a time: every value is
+// a lane vector V, and each output is written from its values' vectors by
+// a support::LaneWriter.
 std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) const {
   OperationCount ignored;
   OperationCount& ops = count != nullptr ? *count : ignored;
@@ -381,7 +388,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   const std::vector<bool> needed = per_pose_needed(all_outputs);
   const std::vector<bool> counted = per_pose_needed(mask);
   const std::vector<const symbolic::TrigDefinition*> pose_trig = joint_trig(needed);
-  SymbolText from_table;  // per-pose sin/cos -> its row of the block's tables
+  SymbolText from_table;  // per-pose sin/cos -> its element of the lanes' tables
   for (std::size_t j = 0; j < pose_trig.size(); ++j) {
     from_table[pose_trig[j]->cosine] = "joint_cosine[" + std::to_string(j) + "]";
     from_table[pose_trig[j]->sine] = "joint_sine[" + std::to_string(j) + "]";
@@ -392,98 +399,36 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
     each_pose_counted[i] = counted[i] && !from_table.count(defs[i].symbol);
   }
 
-  // Every distinct output value is a row of out[row][k]: those that are
-  // not numbers are computed by a loop over the whole block of 8 poses
-  // (fixed trip count, unit stride, no branches: the compiler vectorises it
-  // across poses), under the union of the masks of the outputs that use
-  // them; numbers are written once. A second loop copies the rows to the
-  // caller's arrays through tables of row numbers, skipping nullptr outputs.
-  const std::vector<MaskedBlock> blocks = output_blocks("_pose");
-  struct Row {
-    GiNaC::ex value;
-    unsigned mask;
-  };
-  std::vector<Row> rows;
-  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> row_of;
-  struct Copy {
-    std::string array;  // "J_pose_q_pose"
-    std::vector<std::size_t> rows;
-  };
-  std::vector<std::vector<Copy>> copies(blocks.size());
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-    for (const Assignment& a : blocks[b].block.assignments) {
-      const auto known = row_of.find(a.value);
-      std::size_t n = 0;
-      if (known != row_of.end()) {
-        n = known->second;
-        rows[n].mask |= blocks[b].mask;
-      } else {
-        n = rows.size();
-        row_of.emplace(a.value, n);
-        rows.push_back({a.value, blocks[b].mask});
+  // The angles go into one table whose sines and cosines one loop computes
+  // (support::sincos_lanes): a single copy of the polynomial per evaluation
+  // to compile, however many joints there are.
+  std::string trig_body;
+  if (!pose_trig.empty()) {
+    std::vector<std::string> angles;
+    for (const symbolic::TrigDefinition* t : pose_trig) {
+      OperationCount angle_count;
+      angles.push_back(block_printer_.print(t->angle, angle_count));
+      const bool used = counted[static_cast<std::size_t>(definitions_.index_of(t->cosine))] ||
+                        counted[static_cast<std::size_t>(definitions_.index_of(t->sine))];
+      if (used) {
+        ops.additions += angle_count.additions;
+        ops.trig_calls += 2;  // polynomial, not library, sin and cos
       }
-      const std::string array = a.target.substr(0, a.target.find('['));
-      if (copies[b].empty() || copies[b].back().array != array) copies[b].push_back({array, {}});
-      copies[b].back().rows.push_back(n);
     }
-  const auto table_name = [](std::string array) {
-    const std::string suffix = "_pose";
-    if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
-      array.erase(array.size() - suffix.size());
-    return array + "_rows";
-  };
-
+    const std::string n = std::to_string(pose_trig.size());
+    trig_body += "    // Sines and cosines of the joint angles.\n";
+    trig_body += braced_declaration("const V joint_angle[" + n + "] = ", angles, "    ");
+    trig_body += "    V joint_sine[" + n + "], joint_cosine[" + n + "];\n";
+    trig_body += "    support::sincos_lanes(joint_angle, joint_sine, joint_cosine);\n";
+  }
   std::string compute_body;
   for (const symbolic::TrigDefinition* t : pose_trig)
     for (const GiNaC::symbol& s : {t->cosine, t->sine})
       if (needed[static_cast<std::size_t>(definitions_.index_of(s))])
-        compute_body += "      const T " + s.get_name() + " = " + from_table[s] + "[k];\n";
-  compute_body += emit_definitions(defs, each_pose, block_printer_, "      ", ignored);
+        compute_body += "    const V " + s.get_name() + " = " + from_table[s] + ";\n";
+  compute_body += emit_definitions(defs, each_pose, block_printer_, "    ", ignored, "V");
   emit_definitions(defs, each_pose_counted, block_printer_, "", ops);
-  std::string constant_rows;
-  // Rows with the same mask share one `if constexpr`, in order of first use.
-  std::vector<unsigned> masks;
-  for (const Row& r : rows)
-    if (!GiNaC::is_a<GiNaC::numeric>(r.value) && std::find(masks.begin(), masks.end(), r.mask) == masks.end())
-      masks.push_back(r.mask);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (GiNaC::is_a<GiNaC::numeric>(rows[i].value))
-      constant_rows += "    out[" + std::to_string(i) + "][k] = " + block_printer_.print(rows[i].value, ignored) + ";\n";
-  for (unsigned row_mask : masks) {
-    // A value every output needs is computed whatever the mask.
-    const bool always = row_mask == all_outputs;
-    if (!always) compute_body += "      if constexpr (" + mask_condition(row_mask) + ") {\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].mask != row_mask || GiNaC::is_a<GiNaC::numeric>(rows[i].value)) continue;
-      OperationCount value_count;
-      compute_body += statement(always ? "      " : "        ", "out[" + std::to_string(i) + "][k] = ",
-                                block_printer_.print(rows[i].value, value_count));
-      if (row_mask & mask) ops += value_count;
-    }
-    if (!always) compute_body += "      }\n";
-  }
-  std::string tables;
-  for (const std::vector<Copy>& block_copies : copies)
-    for (const Copy& c : block_copies) {
-      std::vector<std::string> items;
-      for (std::size_t r : c.rows) items.push_back(std::to_string(r));
-      tables += braced_declaration("static constexpr int " + table_name(c.array) + "[] = ", items, "  ");
-    }
-  // The angles go into one table whose sines and cosines one loop computes
-  // (support::sincos_rows): a single copy of the polynomial per evaluation
-  // to compile and vectorise, however many joints there are.
-  std::string trig_body;
-  for (std::size_t j = 0; j < pose_trig.size(); ++j) {
-    const symbolic::TrigDefinition* t = pose_trig[j];
-    OperationCount angle_count;
-    trig_body += "      joint_angle[" + std::to_string(j) + "][k] = " + block_printer_.print(t->angle, angle_count) + ";\n";
-    const bool used = counted[static_cast<std::size_t>(definitions_.index_of(t->cosine))] ||
-                      counted[static_cast<std::size_t>(definitions_.index_of(t->sine))];
-    if (used) {
-      ops.additions += angle_count.additions;
-      ops.trig_calls += 2;  // polynomial, not library, sin and cos
-    }
-  }
+
   // The number of elements per pose of each output, from which
   // support::BatchLayout places pose i's elements.
   const std::map<std::string, std::string> elements_per_pose = {
@@ -494,85 +439,67 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
       {"J_g_params", "measurement_size * parameter_count"},
       {"flange", "3"},
   };
-  const auto unsuffixed = [](std::string array) {
-    const std::string suffix = "_pose";
-    if (array.size() > suffix.size() && array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0)
-      array.erase(array.size() - suffix.size());
-    return array;
-  };
-  // Each output is copied row by row for the whole block (a row of out is
-  // contiguous; copying pose by pose instead would read every row at each
-  // pose, just after the vector stores that wrote it). A pose measurement's
-  // rotation vector is then computed pose by pose from the end frame.
-  std::string copy_body;
+  // Each output's values as lane vectors: a per-pose definition by its
+  // name, anything else declared in the output's block (a value that does
+  // not vary from pose to pose broadcast to every lane), then written in
+  // groups of 4 consecutive elements, which the writer transposes.
+  const std::vector<MaskedBlock> blocks = output_blocks("");
+  std::set<GiNaC::ex, GiNaC::ex_is_less> values_counted;
+  std::string output_body;
   for (unsigned block_mask : block_masks(blocks)) {
-    copy_body += "    if constexpr (" + mask_condition(block_mask) + ") {\n";
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      if (blocks[b].mask != block_mask || copies[b].empty()) continue;
-      const OutputBlock& block = blocks[b].block;
-      const std::string output = unsuffixed(copies[b].front().array);
-      copy_body += "      if (" + output + " != nullptr) {\n";
-      std::string per_pose;
-      for (const Copy& c : copies[b]) {
-        const std::string array = unsuffixed(c.array);
-        if (elements_per_pose.count(array))
-          copy_body += "        support::copy_rows(out, start, poses, " + table_name(c.array) + ", " + array + ", " +
-                       elements_per_pose.at(array) + ", layout);\n";
-        else  // a local array of pose k
-          per_pose += "          for (int e = 0; e < " + std::to_string(c.rows.size()) + "; ++e) " + array + "[e] = out[" +
-                      table_name(c.array) + "[e]][k];\n";
+    output_body += "    if constexpr (" + mask_condition(block_mask) + ") {\n";
+    for (const MaskedBlock& masked : blocks) {
+      if (masked.mask != block_mask || masked.block.assignments.empty()) continue;
+      const std::vector<Assignment>& assignments = masked.block.assignments;
+      const std::string output = assignments.front().target.substr(0, assignments.front().target.find('['));
+      std::string declared;
+      std::vector<std::string> operands, rotation_operands;
+      for (const Assignment& a : assignments) {
+        const std::string array = a.target.substr(0, a.target.find('['));
+        const std::string element = a.target.substr(array.size() + 1, a.target.size() - array.size() - 2);
+        OperationCount value_count;
+        const std::string value = block_printer_.print(a.value, value_count);
+        if ((block_mask & mask) != 0u && values_counted.insert(a.value).second) ops += value_count;
+        std::string operand = value;
+        if (!(GiNaC::is_a<GiNaC::symbol>(a.value) && varies(a.value))) {
+          operand = array + "_" + element;
+          declared += statement("        ", "const V " + operand + " = ",
+                                varies(a.value) ? value : "support::broadcast<V>(" + value + ")");
+        }
+        (array == output ? operands : rotation_operands).push_back(operand);
       }
-      if (!block.lines_after.empty()) {  // the rotation vector of a pose measurement
-        copy_body += "        for (int k = 0; k < poses; ++k) {\n";
-        for (const std::string& line : block.lines_before) copy_body += "          " + line + "\n";
-        copy_body += per_pose;
-        copy_body += "          T w[3];\n";
-        copy_body += "          support::rotation_vector(end_rotation, w);\n";
-        copy_body += "          for (int e = 0; e < 3; ++e) g[layout.index(start + k, 3 + e, measurement_size)] = w[e];\n";
-        copy_body += "        }\n";
+      output_body += "      if (" + output + " != nullptr) {\n" + declared;
+      output_body += "        support::LaneWriter<T, " + elements_per_pose.at(output) + "> to{" + output +
+                     ", start, poses, layout};\n";
+      for (std::size_t e = 0; e < operands.size();) {
+        const std::size_t group = operands.size() - e >= 4 ? 4 : operands.size() - e >= 2 ? 2 : 1;
+        std::string call = "to.put(" + std::to_string(e);
+        for (std::size_t k = e; k < e + group; ++k) call += ", " + operands[k];
+        output_body += statement("        ", "", call + ")");
+        e += group;
       }
-      copy_body += "      }\n";
+      if (!rotation_operands.empty()) {  // a pose measurement's rotation vector, from the end frame
+        output_body += braced_declaration("const V end_rotation[9] = ", rotation_operands, "        ");
+        output_body += "        to.put_rotation_vector(" + std::to_string(operands.size()) + ", end_rotation);\n";
+      }
+      output_body += "      }\n";
     }
-    copy_body += "    }\n";
+    output_body += "    }\n";
   }
 
-  // Arrays of 8, declared only when used.
-  std::vector<std::string> joint_arrays;
   std::string gather;
   for (std::size_t j = 0; j < chain_.joints.size(); ++j) {
-    const std::string name = "joint_values_" + std::to_string(j);
-    if (!mentions(trig_body + compute_body, name + "[")) continue;
-    joint_arrays.push_back(name);
-    gather += "      " + name + "[k] = q[(start + k) * dof + " + std::to_string(j) + "];\n";
+    const std::string name = "joint_value_" + std::to_string(j);
+    if (!mentions(trig_body + compute_body + output_body, name)) continue;
+    gather += "    const V " + name + " = support::gather<V>(q + start * dof" +
+              (j == 0 ? std::string() : " + " + std::to_string(j)) + ", dof, poses);\n";
   }
-
-  std::string text =
-      "  static_assert(std::is_floating_point_v<T>, \"the batch entry points are for float and double\");\n";
-  text += "  constexpr int block = 8;\n";
-  text += "  // The rows of out that each output copies.\n" + tables;
-  text += "  T out[" + std::to_string(rows.size()) + "][block];\n";
-  if (!constant_rows.empty()) text += "  for (int k = 0; k < block; ++k) {\n" + constant_rows + "  }\n";
-  text += "  for (int start = 0; start < count; start += block) {\n";
-  text += "    const int poses = count - start < block ? count - start : block;\n";
-  if (!gather.empty()) {
-    text += "    // The block's joint values, zero past the last pose.\n";
-    text += declarations(joint_arrays, "    ", "[block] = {}");
-    text += "    for (int k = 0; k < poses; ++k) {\n" + gather + "    }\n";
-  }
-  if (!trig_body.empty()) {
-    text += "    // Sines and cosines of the joint angles.\n";
-    const std::string rows = std::to_string(pose_trig.size());
-    text += "    T joint_angle[" + rows + "][block], joint_sine[" + rows + "][block], joint_cosine[" + rows + "][block];\n";
-    text += "    for (int k = 0; k < block; ++k) {\n" + trig_body + "    }\n";
-    text += "    support::sincos_rows(joint_angle, joint_sine, joint_cosine);\n";
-  }
-  text += "    // The outputs of all 8 poses.\n";
-  text += "    for (int k = 0; k < block; ++k) {\n" + compute_body + "    }\n";
-  text += copy_body + "  }\n";
-  if (!mentions(text, "q[")) text += "  (void)q;\n";
-  if (!mentions(text, "prep.")) text += "  (void)prep;\n";
+  std::string text = (gather.empty() ? "" : "    // The joint values of the lanes' poses.\n" + gather) + trig_body +
+                     compute_body + output_body;
+  if (gather.empty()) text += "    (void)q;\n";
+  if (!mentions(text, "prep.")) text += "    (void)prep;\n";
   for (const char* output : {"rotation", "position", "J_pose_q", "g", "J_g_params", "flange"})
-    if (!mentions(text, std::string(output) + " != nullptr")) text += "  (void)" + std::string(output) + ";\n";
+    if (!mentions(text, std::string(output) + " != nullptr")) text += "    (void)" + std::string(output) + ";\n";
   return text;
 }
 

@@ -8,6 +8,7 @@
 // frame temporaries, so they share all the work of the pose.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,8 @@ class KinematicsCode {
   // mask: each mask's blocks are emitted under one `if constexpr`.
   static std::vector<unsigned> block_masks(const std::vector<MaskedBlock>& blocks);
   static std::vector<OutputBlock> blocks_with_mask(const std::vector<MaskedBlock>& blocks, unsigned mask);
+  // Whether `value` changes from pose to pose: it reaches a joint.
+  bool varies(const GiNaC::ex& value) const;
   // Column of factor k's motion (position rows, then orientation rows).
   std::vector<GiNaC::ex> factor_column(std::size_t k) const;
   // Per-pose definitions needed by the outputs of `mask`.
@@ -80,12 +83,13 @@ class KinematicsCode {
   symbolic::DefinitionList definitions_;       // the chain's, plus tool-minus-frame differences
   std::vector<std::vector<GiNaC::ex>> lever_;  // per factor: tool point minus the frame origin
   std::vector<std::size_t> free_;
-  std::vector<bool> per_pose_;  // per definition: whether it depends on a joint
+  std::set<GiNaC::ex, GiNaC::ex_is_less> varying_;  // the joints and the definitions that reach one
+  std::vector<bool> per_pose_;                      // per definition: whether it depends on a joint
   std::vector<bool> prepared_;  // per definition: a member of Prepared
   std::vector<GiNaC::symbol> prepared_parameters_;  // parameters the evaluations read directly
   CppPrinter prepare_printer_;  // params[i], prepared definitions as prep.name
   CppPrinter pose_printer_;     // q[i], parameters and prepared definitions as prep.name
-  CppPrinter block_printer_;    // the same, with joint j of pose k as joint_values_j[k]
+  CppPrinter block_printer_;    // the same, with joint j of the batch's lanes as joint_value_j
 };
 
 }  // namespace kinsynth

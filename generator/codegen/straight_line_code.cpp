@@ -70,7 +70,8 @@ std::string statement(const std::string& indent, const std::string& head, const 
 }
 
 std::string emit_definitions(const std::vector<symbolic::Definition>& definitions, const std::vector<bool>& selected,
-                             const CppPrinter& printer, const std::string& indent, OperationCount& count) {
+                             const CppPrinter& printer, const std::string& indent, OperationCount& count,
+                             const std::string& type) {
   std::string text;
   std::string origin;
   for (std::size_t i = 0; i < definitions.size(); ++i) {
@@ -80,7 +81,7 @@ std::string emit_definitions(const std::vector<symbolic::Definition>& definition
       text += indent + "// " + d.origin + "\n";
       origin = d.origin;
     }
-    text += statement(indent, "const T " + d.symbol.get_name() + " = ", printer.print(d.value, count));
+    text += statement(indent, "const " + type + " " + d.symbol.get_name() + " = ", printer.print(d.value, count));
   }
   return text;
 }

@@ -47,10 +47,12 @@ struct EmittedCode {
 // top-level sum, continuation lines aligned with the expression's start.
 std::string statement(const std::string& indent, const std::string& head, const std::string& expression);
 
-// The definitions selected by `selected`, as `const T name = value;` with
-// a comment line naming their origin whenever it changes.
+// The definitions selected by `selected`, as `const T name = value;` (of
+// `type`, T by default) with a comment line naming their origin whenever it
+// changes.
 std::string emit_definitions(const std::vector<symbolic::Definition>& definitions, const std::vector<bool>& selected,
-                             const CppPrinter& printer, const std::string& indent, OperationCount& count);
+                             const CppPrinter& printer, const std::string& indent, OperationCount& count,
+                             const std::string& type = "T");
 
 // The blocks' assignments and raw lines.
 std::string emit_blocks(const std::vector<OutputBlock>& blocks, const CppPrinter& printer, const std::string& indent,

@@ -61,6 +61,22 @@ foreach(model puma560_reduced mixed_chain all_fixed single_slide)
   endforeach()
 endforeach()
 
+# Where the compiler has no vector extensions, the batch functions go one
+# pose at a time (support::Lanes<T> of one pose). KINSYNTH_SUPPORT_NO_VECTORS
+# takes that path with GCC too: the PUMA-560's pose header and the Stanford
+# arm's prismatic joint, built a second time so.
+foreach(name puma560_pose stanford_position)
+  string(REGEX REPLACE "_(position|pose)$" "" robot ${name})
+  string(REGEX MATCH "(position|pose)$" measure ${name})
+  set(target test_codegen_${name}_no_vectors)
+  kinsynth_codegen_accuracy_target(${target} ${robots_dir}/${robot}.kin ${measure} ${name}
+    "kinsynth_kinematics;kinsynth_parse")
+  target_compile_definitions(${target} PRIVATE KINSYNTH_SUPPORT_NO_VECTORS)
+  # The header is written by the default test's command.
+  add_dependencies(${target} test_codegen_${name})
+  list(APPEND codegen_test_targets ${target})
+endforeach()
+
 # With AVX the support header holds a frame's columns as four-double
 # vectors and builds the joint Jacobian with one vector cross product per
 # joint, where the default x86-64 target (SSE2) uses two lanes and a scalar.

@@ -240,7 +240,7 @@ constexpr double batch_tolerance = 1e-13;
 template <class T>
 void check_batch_equals_single(double tolerance) {
   const std::vector<Point> points = random_points();
-  // 19 poses: two full blocks of 8 and a partial one.
+  // 19 poses: whole vectors of 2 or 4 poses and 1 or 3 left over.
   const int count = 19;
   std::vector<T> q, params;
   for (int i = 0; i < count; ++i)
@@ -294,11 +294,14 @@ TEST_CASE("batch entry points equal the single-pose functions") {
 
 // Element by element (support::element_major), each output holds the same
 // values as pose by pose, element e of pose i at [e * leading + i]: the same
-// code computes them, so they are equal exactly. With leading > count, the
-// entries past the last pose are left as they were.
+// code computes them, so they are equal exactly. (Only the same function's:
+// where the compiler contracts multiply-adds, as GCC does for C++ with FMA,
+// two functions with different outputs may round a shared value
+// differently.) With leading > count, the entries past the last pose are
+// left as they were.
 TEST_CASE("batch outputs element by element are the pose-by-pose ones, transposed") {
   const std::vector<Point> points = random_points();
-  const int count = 19, leading = 21;  // two full blocks and a partial one
+  const int count = 19, leading = 21;  // whole vectors of poses and some left over
   std::vector<double> q;
   for (int i = 0; i < count; ++i)
     for (int j = 0; j < gen::dof; ++j) q.push_back(points[static_cast<std::size_t>(i)].q[j]);
@@ -325,9 +328,10 @@ TEST_CASE("batch outputs element by element are the pose-by-pose ones, transpose
   gen::Kinematics::measure_batch(count, q.data(), params, g_e.data(), J_e.data(), layout);
   check_transposed(g, g_e, m);
   check_transposed(J, J_e, m * p);
-  std::vector<double> g_only_e = by_element(m);
+  std::vector<double> g_only(m * count), g_only_e = by_element(m);
+  gen::measure_batch(count, q.data(), params, g_only.data(), static_cast<double*>(nullptr));
   gen::measure_batch(count, q.data(), params, g_only_e.data(), static_cast<double*>(nullptr), layout);
-  check_transposed(g, g_only_e, m);
+  check_transposed(g_only, g_only_e, m);
 
   std::vector<double> R(9 * count), pos(3 * count), J_q(6 * n * count);
   std::vector<double> R_e = by_element(9), pos_e = by_element(3), J_q_e = by_element(6 * n);
@@ -339,9 +343,11 @@ TEST_CASE("batch outputs element by element are the pose-by-pose ones, transpose
   std::vector<double> J_q_only_e = by_element(6 * n), R_fk_e = by_element(9), pos_fk_e = by_element(3);
   gen::joint_jacobian_batch(count, q.data(), params, J_q_only_e.data(), layout);
   check_transposed(J_q, J_q_only_e, 6 * n);
+  std::vector<double> R_fk(9 * count), pos_fk(3 * count);
+  gen::forward_kinematics_batch(count, q.data(), params, R_fk.data(), pos_fk.data());
   gen::forward_kinematics_batch(count, q.data(), params, R_fk_e.data(), pos_fk_e.data(), layout);
-  check_transposed(R, R_fk_e, 9);
-  check_transposed(pos, pos_fk_e, 3);
+  check_transposed(R_fk, R_fk_e, 9);
+  check_transposed(pos_fk, pos_fk_e, 3);
 
   std::vector<double> R_f(9 * count), flange(3 * count), R_f_e = by_element(9), flange_e = by_element(3);
   gen::flange_pose_batch(count, q.data(), params, R_f.data(), flange.data());
@@ -389,7 +395,7 @@ TEST_CASE("prepared and unprepared calls agree to rounding") {
     gen::measure(q, prepared, g[1], static_cast<double*>(nullptr));
     CHECK(relative_difference(g[1], g[0], m) <= prepared_tolerance);
   }
-  // The batch functions, over two full blocks and a partial one.
+  // The batch functions, over whole vectors of poses and some left over.
   const std::vector<Point> points = random_points();
   const int count = 19;
   std::vector<double> q;

@@ -51,10 +51,30 @@ TEST_CASE("polynomial sincos at the quadrant boundaries and exact values") {
   CHECK(c == 1.0);
 }
 
-// The single-pose and batch loops (sincos_all, sincos_rows) take doubles
-// by native vectors with GCC and Clang, another reduction of the same
-// polynomials: the same values bit for bit as the scalar sincos, signs of
-// zero included, at random angles, at the quadrant boundaries and at +-pi.
+// The lanes of `angles` (a multiple of 8 of them) through support::sincos_lanes,
+// 8 at a time, in the batch functions' vectors of T.
+template <class T>
+void sincos_in_lanes(const std::vector<T>& angles, std::vector<T>& s, std::vector<T>& c) {
+  using V = typename kinsynth::support::Lanes<T>::type;
+  constexpr int lanes = kinsynth::support::Lanes<T>::count, vectors = 8 / lanes;
+  s.resize(angles.size());
+  c.resize(angles.size());
+  for (std::size_t i = 0; i < angles.size(); i += 8) {
+    V x[vectors], sines[vectors], cosines[vectors];
+    for (int v = 0; v < vectors; ++v) x[v] = kinsynth::support::gather<V>(angles.data() + i + v * lanes, 1, lanes);
+    kinsynth::support::sincos_lanes(x, sines, cosines);
+    for (int k = 0; k < 8; ++k) {
+      s[i + k] = kinsynth::support::lane(sines[k / lanes], k % lanes);
+      c[i + k] = kinsynth::support::lane(cosines[k / lanes], k % lanes);
+    }
+  }
+}
+
+// The single-pose and batch loops (sincos_all, sincos_lanes) take doubles
+// (and the batch floats) by native vectors with GCC and Clang, another
+// reduction of the same polynomials: the same values bit for bit as the
+// scalar sincos, signs of zero included, at random angles, at the quadrant
+// boundaries and at +-pi.
 TEST_CASE("the vector loops give the scalar polynomial's values bit for bit") {
   const double pi = 3.14159265358979323846;
   std::vector<double> angles = {0.0, -0.0, pi, -pi, pi / 2, -pi / 2, 1e-300, -1e-300, 1e5, -1e5};
@@ -66,24 +86,33 @@ TEST_CASE("the vector loops give the scalar polynomial's values bit for bit") {
     for (int i = 0; i < 20000; ++i) angles.push_back(uniform(rng));
   }
   while (angles.size() % 8 != 0) angles.push_back(0.5);
-  const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+  const auto same = [](auto a, auto b) { return a == b && std::signbit(a) == std::signbit(b); };
+  std::vector<double> s8, c8;
+  sincos_in_lanes(angles, s8, c8);
   int differing = 0;
   for (std::size_t i = 0; i < angles.size(); i += 8) {
-    // Six angles, as a PUMA-560 pose (padded inside), and a table of 8.
+    // Six angles, as a PUMA-560 pose (padded inside).
     double x6[6], s6[6], c6[6];
     std::copy(angles.begin() + static_cast<std::ptrdiff_t>(i), angles.begin() + static_cast<std::ptrdiff_t>(i) + 6, x6);
     kinsynth::support::sincos_all(x6, s6, c6);
-    double table[1][8], s8[1][8], c8[1][8];
-    std::copy(angles.begin() + static_cast<std::ptrdiff_t>(i), angles.begin() + static_cast<std::ptrdiff_t>(i) + 8, table[0]);
-    kinsynth::support::sincos_rows(table, s8, c8);
-    for (int j = 0; j < 8; ++j) {
+    for (std::size_t j = 0; j < 8; ++j) {
       double s = 0, c = 0;
-      sincos(table[0][j], s, c);
-      if (!same(s8[0][j], s) || !same(c8[0][j], c)) ++differing;
+      sincos(angles[i + j], s, c);
+      if (!same(s8[i + j], s) || !same(c8[i + j], c)) ++differing;
       if (j < 6 && (!same(s6[j], s) || !same(c6[j], c))) ++differing;
     }
   }
   CHECK(differing == 0);
+
+  std::vector<float> float_angles(angles.begin(), angles.end()), s_float, c_float;
+  sincos_in_lanes(float_angles, s_float, c_float);
+  int float_differing = 0;
+  for (std::size_t i = 0; i < float_angles.size(); ++i) {
+    float s = 0, c = 0;
+    kinsynth::support::sincos(float_angles[i], s, c);
+    if (!same(s_float[i], s) || !same(c_float[i], c)) ++float_differing;
+  }
+  CHECK(float_differing == 0);
 }
 
 // The generated headers' prepared_model_parameters evaluates it at compile time.

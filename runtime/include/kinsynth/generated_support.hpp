@@ -135,43 +135,93 @@ constexpr void sincos(double x, double& s, double& c) noexcept {
   c = ((n + 1) & 2) != 0 ? -c_abs : c_abs;
 }
 
-namespace detail {
-#if defined(__GNUC__) && defined(__SSE2__)
-#define KINSYNTH_SUPPORT_LANE_SINCOS 1
-// sincos on a native vector of doubles, for the loops of sincos_all and
-// sincos_rows: the same values bit for bit (a test checks it), without the
-// conversions to and from int. n's bits come from `shifted`, and the
-// quadrant swaps and negates by bit masks. The compiler's vectorisation of
-// the scalar loop converted n lane by lane and widened its masks; this
-// took 0.83-0.97 of the time of each PUMA-560 function with SSE2 and
-// 0.91-0.98 with AVX2 (one program, both versions interleaved).
-#if defined(__AVX__)
-inline constexpr int sincos_lanes = 4;
-#else
-inline constexpr int sincos_lanes = 2;
+// The native vector of the batch functions: Lanes<T>::count poses' values
+// of T in one (GCC's and Clang's vector extensions: 2 doubles with SSE2 or
+// NEON, 4 with AVX; 4 floats), or T itself, one pose at a time, where the
+// compiler has no vector extensions (or KINSYNTH_SUPPORT_NO_VECTORS is
+// defined, which the tests use to check that path).
+#if defined(__GNUC__) && defined(__has_builtin) && !defined(KINSYNTH_SUPPORT_NO_VECTORS)
+#if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_convertvector)
+#define KINSYNTH_SUPPORT_LANES 1
 #endif
-typedef double sincos_values __attribute__((vector_size(sincos_lanes * sizeof(double))));
-typedef unsigned long long sincos_bits __attribute__((vector_size(sincos_lanes * sizeof(double))));
+#endif
+template <class T>
+struct Lanes {
+  using type = T;
+  static constexpr int count = 1;
+};
+#if defined(KINSYNTH_SUPPORT_LANES)
+namespace detail {
+#if defined(__AVX__)
+inline constexpr int double_lanes = 4;
+#else
+inline constexpr int double_lanes = 2;
+#endif
+typedef double double_vector __attribute__((vector_size(double_lanes * sizeof(double))));
+typedef unsigned long long double_vector_bits __attribute__((vector_size(double_lanes * sizeof(double))));
+typedef float float_vector __attribute__((vector_size(4 * sizeof(float))));
+}  // namespace detail
+template <>
+struct Lanes<double> {
+  using type = detail::double_vector;
+  static constexpr int count = detail::double_lanes;
+};
+template <>
+struct Lanes<float> {
+  using type = detail::float_vector;
+  static constexpr int count = 4;
+};
 
-inline void sincos_lanes_of(const double* x_in, double* s_out, double* c_out) noexcept {
-  sincos_values x, shifted, r;
-  __builtin_memcpy(&x, x_in, sizeof x);
+namespace detail {
+// sincos lane by lane on a native vector of doubles: the same values bit
+// for bit (a test checks it), without the conversions to and from int. n's
+// bits come from `shifted`, and the quadrant swaps and negates by bit
+// masks. The compiler's vectorisation of the scalar loop converted n lane
+// by lane and widened its masks; this took 0.83-0.97 of the time of each
+// PUMA-560 function with SSE2 and 0.91-0.98 with AVX2 (one program, both
+// versions interleaved).
+KINSYNTH_SUPPORT_INLINE void sincos_vector(const double_vector& x, double_vector& s, double_vector& c) noexcept {
+  double_vector shifted, r;
   reduce_quarter_turns(x, shifted, r);
-  const sincos_values sin_r = sin_kernel(r), cos_r = cos_kernel(r);
-  sincos_bits n, sin_bits, cos_bits;
+  const double_vector sin_r = sin_kernel(r), cos_r = cos_kernel(r);
+  double_vector_bits n, sin_bits, cos_bits;
   __builtin_memcpy(&n, &shifted, sizeof n);
   __builtin_memcpy(&sin_bits, &sin_r, sizeof sin_bits);
   __builtin_memcpy(&cos_bits, &cos_r, sizeof cos_bits);
-  const sincos_bits swap = -(n & 1u);  // all ones where n is odd
-  sincos_bits s_bits = (cos_bits & swap) | (sin_bits & ~swap);
-  sincos_bits c_bits = (sin_bits & swap) | (cos_bits & ~swap);
+  const double_vector_bits swap = -(n & 1u);  // all ones where n is odd
+  double_vector_bits s_bits = (cos_bits & swap) | (sin_bits & ~swap);
+  double_vector_bits c_bits = (sin_bits & swap) | (cos_bits & ~swap);
   s_bits ^= (n & 2u) << 62;         // the sign bit where n mod 4 is 2 or 3
   c_bits ^= ((n + 1u) & 2u) << 62;  // ... where it is 1 or 2
-  __builtin_memcpy(s_out, &s_bits, sizeof s_bits);
-  __builtin_memcpy(c_out, &c_bits, sizeof c_bits);
+  __builtin_memcpy(&s, &s_bits, sizeof s);
+  __builtin_memcpy(&c, &c_bits, sizeof c);
 }
+// For floats, in doubles as the scalar sincos<float> computes them (the
+// same values bit for bit): as one vector of 4 doubles with AVX, else as
+// two of 2 (a vector of 4 doubles without AVX changes the ABI of the
+// polynomial's functions, which GCC warns of).
+KINSYNTH_SUPPORT_INLINE void sincos_vector(const float_vector& x, float_vector& s, float_vector& c) noexcept {
+#if defined(__AVX__)
+  double_vector s_wide, c_wide;
+  sincos_vector(__builtin_convertvector(x, double_vector), s_wide, c_wide);
+  s = __builtin_convertvector(s_wide, float_vector);
+  c = __builtin_convertvector(c_wide, float_vector);
+#else
+  typedef float float_pair __attribute__((vector_size(2 * sizeof(float))));
+  const float_pair low = __builtin_shufflevector(x, x, 0, 1), high = __builtin_shufflevector(x, x, 2, 3);
+  double_vector s_low, c_low, s_high, c_high;
+  sincos_vector(__builtin_convertvector(low, double_vector), s_low, c_low);
+  sincos_vector(__builtin_convertvector(high, double_vector), s_high, c_high);
+  const float_pair s_low_f = __builtin_convertvector(s_low, float_pair);
+  const float_pair s_high_f = __builtin_convertvector(s_high, float_pair);
+  const float_pair c_low_f = __builtin_convertvector(c_low, float_pair);
+  const float_pair c_high_f = __builtin_convertvector(c_high, float_pair);
+  s = __builtin_shufflevector(s_low_f, s_high_f, 0, 1, 2, 3);
+  c = __builtin_shufflevector(c_low_f, c_high_f, 0, 1, 2, 3);
 #endif
+}
 }  // namespace detail
+#endif
 
 template <class T>
 constexpr void sincos(T x, T& s, T& c) noexcept {
@@ -186,9 +236,9 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
 // library would make two calls per angle, each with its own range
 // reduction); for an automatic-differentiation scalar the library's, found
 // by argument-dependent lookup. Doubles go by native vectors with GCC and
-// Clang (detail::sincos_lanes_of); otherwise the compiler vectorises the
-// scalar loop, on local copies, as in sincos_rows, so that no run-time
-// overlap check is needed.
+// Clang (detail::sincos_vector); otherwise the compiler vectorises the
+// scalar loop, on local copies, so that no run-time overlap check is
+// needed.
 //
 // That loop runs over a multiple of four angles (zeros past the last): GCC
 // vectorises it four angles at a time, and a remainder would run scalar,
@@ -196,16 +246,23 @@ constexpr void sincos(T x, T& s, T& c) noexcept {
 // the PUMA-560's 6 joints, prepared FK + joint Jacobian: 90 ns unpadded,
 // 78 ns padded with SSE2; 78-84 and 72-74 ns with AVX2 (same run).
 template <class T, int N>
-constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
-#if defined(KINSYNTH_SUPPORT_LANE_SINCOS)
+KINSYNTH_SUPPORT_INLINE constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
+#if defined(KINSYNTH_SUPPORT_LANES)
   if constexpr (std::is_same_v<T, double>) {
     if (!__builtin_is_constant_evaluated()) {
       // Zeros past the last angle, up to a whole number of vectors. (Here,
       // not in a function of its own, which GCC did not inline.)
-      constexpr int lanes = detail::sincos_lanes, padded = (N + lanes - 1) / lanes * lanes;
+      using V = Lanes<double>::type;
+      constexpr int lanes = Lanes<double>::count, padded = (N + lanes - 1) / lanes * lanes;
       double angle[padded] = {}, sine[padded] = {}, cosine[padded] = {};
       for (int j = 0; j < N; ++j) angle[j] = x[j];
-      for (int j = 0; j < padded; j += lanes) detail::sincos_lanes_of(angle + j, sine + j, cosine + j);
+      for (int j = 0; j < padded; j += lanes) {
+        V angles, sines, cosines;
+        __builtin_memcpy(&angles, angle + j, sizeof angles);
+        detail::sincos_vector(angles, sines, cosines);
+        __builtin_memcpy(sine + j, &sines, sizeof sines);
+        __builtin_memcpy(cosine + j, &cosines, sizeof cosines);
+      }
       for (int j = 0; j < N; ++j) {
         s[j] = sine[j];
         c[j] = cosine[j];
@@ -233,36 +290,18 @@ constexpr void sincos_all(const T (&x)[N], T (&s)[N], T (&c)[N]) noexcept {
   }
 }
 
-// The sines and cosines of a table of angles (the joint angles of a block of
-// poses, one row per joint), with one copy of the polynomial for every batch
-// function of a header. Doubles go by native vectors (detail::sincos_lanes_of)
-// straight from and to the tables: that needs no vectorisation, so no copies
-// (the PUMA-560's batch functions 0.96-0.99 of the time with them).
-// Otherwise one loop over all angles, which the compiler vectorises, on
-// local copies, so that it knows the tables apart and vectorises without
-// run-time overlap checks (GCC's -O2 does not vectorise a loop that needs
-// them).
-template <class T, int Rows, int Block>
-void sincos_rows(const T (&x)[Rows][Block], T (&s)[Rows][Block], T (&c)[Rows][Block]) noexcept {
-#if defined(KINSYNTH_SUPPORT_LANE_SINCOS)
-  if constexpr (std::is_same_v<T, double> && Block % detail::sincos_lanes == 0) {
-    for (int j = 0; j < Rows; ++j)
-      for (int k = 0; k < Block; k += detail::sincos_lanes) detail::sincos_lanes_of(x[j] + k, s[j] + k, c[j] + k);
-    return;
-  }
+// The sines and cosines of the joint angles of Lanes<T>::count poses, one
+// lane vector per joint (V, a Lanes<T>::type): one copy of the polynomial
+// for every batch function of a header, in a loop over the joints.
+template <class V, int N>
+void sincos_lanes(const V (&x)[N], V (&s)[N], V (&c)[N]) noexcept {
+  for (int j = 0; j < N; ++j) {
+    if constexpr (std::is_floating_point_v<V>) sincos(x[j], s[j], c[j]);
+#if defined(KINSYNTH_SUPPORT_LANES)
+    else
+      detail::sincos_vector(x[j], s[j], c[j]);
 #endif
-  T angle[Rows][Block], sine[Rows][Block], cosine[Rows][Block];
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) angle[j][k] = x[j][k];
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) sincos(angle[j][k], sine[j][k], cosine[j][k]);
-  // Two loops, each with one stream of stores, which the compiler copies
-  // with vector moves (one loop storing to both tables went element by
-  // element: the tables might overlap).
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) s[j][k] = sine[j][k];
-  for (int j = 0; j < Rows; ++j)
-    for (int k = 0; k < Block; ++k) c[j][k] = cosine[j][k];
+  }
 }
 
 // How a generated `prepare` takes the sines and cosines of parameter
@@ -300,161 +339,6 @@ struct BatchLayout {
 inline constexpr BatchLayout pose_major{};
 constexpr BatchLayout element_major(int leading) noexcept { return BatchLayout{leading}; }
 
-namespace detail {
-
-// Pose by pose, a full block's copy is a transpose of out[row][k]. With
-// GCC's and Clang's vector extensions, where a native vector holds 4
-// values (floats, or doubles with AVX), it goes 4 rows by 4 poses at a
-// time: 4 vector loads, the 8 shuffles of a 4 x 4 transpose and 4 vector
-// stores, where element by element it takes 16 scalar loads and stores
-// (with AVX, the PUMA-560's joint Jacobian and rotation copied 2.4 times as
-// fast). Where a native vector holds 2 doubles (SSE2), it goes 2 rows by 2
-// poses: 2 loads, 2 shuffles and 2 stores where element by element it takes
-// 4 of each (the PUMA-560's batch FK + joint Jacobian and measure_batch
-// 0.93-0.96 of the time element by element at -O2 and -O3; one program,
-// both versions interleaved).
-#if defined(__GNUC__) && defined(__has_builtin)
-#if __has_builtin(__builtin_shufflevector)
-#define KINSYNTH_SUPPORT_VECTOR_TRANSPOSE 1
-typedef double double_lanes __attribute__((vector_size(32)));
-typedef double double_pair __attribute__((vector_size(16)));
-typedef float float_lanes __attribute__((vector_size(16)));
-template <class T>
-struct Lanes;
-template <>
-struct Lanes<double> {
-  using type = double_lanes;
-#if defined(__AVX__)
-  static constexpr bool native = true;
-#else
-  static constexpr bool native = false;
-#endif
-};
-template <>
-struct Lanes<float> {
-  using type = float_lanes;
-  static constexpr bool native = true;
-};
-
-// Copies rows rows[e] .. rows[e + 3] of a full block to elements e .. e + 3
-// of each pose (pose k at first + k * elements), for e = 0, 4, ... while 4
-// rows remain; returns the first element not copied.
-template <class T, int Block, int N>
-int copy_full_block_transposed(const T (*out)[Block], const int (&rows)[N], T* first, int elements) noexcept {
-  using V = typename Lanes<T>::type;
-  constexpr int W = 4;
-  static_assert(sizeof(V) == W * sizeof(T) && Block % W == 0, "a block is a whole number of vectors of 4");
-  int e = 0;
-  for (; e + W <= N; e += W) {
-    for (int k = 0; k < Block; k += W) {
-      T* pose = first + k * elements + e;  // pose k of the block, element e
-      // Named vectors, not arrays: GCC keeps an array of vectors in memory.
-      V a, b, c, d;
-      __builtin_memcpy(&a, out[rows[e]] + k, sizeof(V));
-      __builtin_memcpy(&b, out[rows[e + 1]] + k, sizeof(V));
-      __builtin_memcpy(&c, out[rows[e + 2]] + k, sizeof(V));
-      __builtin_memcpy(&d, out[rows[e + 3]] + k, sizeof(V));
-      const V t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
-      const V t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
-      const V t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
-      const V t3 = __builtin_shufflevector(c, d, 1, 5, 3, 7);
-      const V o0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);  // a0 b0 c0 d0
-      const V o1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-      const V o2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-      const V o3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
-      __builtin_memcpy(pose, &o0, sizeof(V));
-      __builtin_memcpy(pose + elements, &o1, sizeof(V));
-      __builtin_memcpy(pose + 2 * elements, &o2, sizeof(V));
-      __builtin_memcpy(pose + 3 * elements, &o3, sizeof(V));
-    }
-  }
-  return e;
-}
-
-// The same 2 rows by 2 poses, for doubles where a native vector holds 2.
-template <int Block, int N>
-int copy_full_block_transposed_pairs(const double (*out)[Block], const int (&rows)[N], double* first,
-                                     int elements) noexcept {
-  using V = double_pair;
-  static_assert(Block % 2 == 0, "a block is a whole number of pairs");
-  int e = 0;
-  for (; e + 2 <= N; e += 2) {
-    const double* row0 = out[rows[e]];
-    const double* row1 = out[rows[e + 1]];
-    for (int k = 0; k < Block; k += 2) {
-      double* pose = first + k * elements + e;  // pose k of the block, element e
-      V a, b;
-      __builtin_memcpy(&a, row0 + k, sizeof(V));
-      __builtin_memcpy(&b, row1 + k, sizeof(V));
-      const V even = __builtin_shufflevector(a, b, 0, 2);  // a0 b0
-      const V odd = __builtin_shufflevector(a, b, 1, 3);   // a1 b1
-      __builtin_memcpy(pose, &even, sizeof(V));
-      __builtin_memcpy(pose + elements, &odd, sizeof(V));
-    }
-  }
-  return e;
-}
-#endif
-#endif
-
-}  // namespace detail
-
-// Batch code keeps output value r of pose k of a block in out[r][k]; this
-// copies elements 0 .. N - 1 of an output of `elements` per pose (N <
-// elements where the rest is computed pose by pose) for the block's poses,
-// which are poses start .. start + poses - 1 of the call: element e of block
-// pose k, from row rows[e], to output[layout.index(start + k, e, elements)].
-// Each row is read contiguously, as the vector stores that wrote it. Pose by
-// pose, a full block goes four rows at a time: as a vector transpose where
-// that is faster (above), else so that the compiler can write a pose's four
-// consecutive elements with one store; element by element, a row is written
-// contiguously.
-template <class T, int Block, int N>
-void copy_rows(const T (*out)[Block], int start, int poses, const int (&rows)[N], T* output, int elements,
-               BatchLayout layout) noexcept {
-  if (layout.leading != 0) {
-    // A full block with the trip count known, which the compiler copies
-    // with vector moves (with a run-time count it calls a string move,
-    // whose start-up costs more than 8 elements).
-    for (int e = 0; e < N; ++e) {
-      const T* row = out[rows[e]];
-      T* element = output + e * layout.leading + start;
-      if (poses == Block)
-        for (int k = 0; k < Block; ++k) element[k] = row[k];
-      else
-        for (int k = 0; k < poses; ++k) element[k] = row[k];
-    }
-    return;
-  }
-  T* first = output + start * elements;
-  int e = 0;
-  if (poses == Block) {
-#if defined(KINSYNTH_SUPPORT_VECTOR_TRANSPOSE)
-    if constexpr (detail::Lanes<T>::native)
-      e = detail::copy_full_block_transposed(out, rows, first, elements);
-    else if constexpr (std::is_same_v<T, double>)
-      e = detail::copy_full_block_transposed_pairs(out, rows, first, elements);
-#endif
-    for (; e + 4 <= N; e += 4) {
-      const T* row0 = out[rows[e]];
-      const T* row1 = out[rows[e + 1]];
-      const T* row2 = out[rows[e + 2]];
-      const T* row3 = out[rows[e + 3]];
-      for (int k = 0; k < Block; ++k) {
-        T* pose = first + k * elements + e;
-        pose[0] = row0[k];
-        pose[1] = row1[k];
-        pose[2] = row2[k];
-        pose[3] = row3[k];
-      }
-    }
-  }
-  for (; e < N; ++e) {
-    const T* row = out[rows[e]];
-    for (int k = 0; k < poses; ++k) first[k * elements + e] = row[k];
-  }
-}
-
 // The rotation vector (axis times angle, angle in [0, pi]) of a row-major
 // rotation matrix. Near pi the axis comes from the symmetric part, where
 // the antisymmetric part vanishes.
@@ -487,5 +371,207 @@ void rotation_vector(const T* R, T* w) noexcept {
   const T sign = along < T(0) ? T(-1) : T(1);
   for (int i = 0; i < 3; ++i) w[i] = sign * angle * axis[i];
 }
+
+// Lane l of a lane vector (the value itself where a vector is one pose).
+template <class V>
+KINSYNTH_SUPPORT_INLINE auto lane(const V& v, int l) noexcept {
+  if constexpr (std::is_floating_point_v<V>) {
+    (void)l;
+    return v;
+  } else {
+    return v[l];
+  }
+}
+
+// first[0], first[stride], ... (one per lane) as a lane vector V of T: a
+// joint's values in consecutive poses of a batch, of which `poses` are
+// left (zeros in the lanes past the last).
+template <class V, class T>
+KINSYNTH_SUPPORT_INLINE V gather(const T* first, int stride, int poses) noexcept {
+  if constexpr (std::is_floating_point_v<V>) {
+    (void)stride;
+    (void)poses;
+    return *first;
+  } else {
+    V v = {};
+    if (poses >= Lanes<T>::count) {
+      for (int l = 0; l < Lanes<T>::count; ++l) v[l] = first[l * stride];
+    } else {
+      for (int l = 0; l < poses; ++l) v[l] = first[l * stride];
+    }
+    return v;
+  }
+}
+
+// x in every lane.
+template <class V, class T>
+KINSYNTH_SUPPORT_INLINE V broadcast(T x) noexcept {
+  if constexpr (std::is_floating_point_v<V>)
+    return x;
+  else
+    return V{} + x;
+}
+
+// Writes one output (Elements values per pose) of the poses start ..
+// start + poses - 1 of a batch from lane vectors, one per element: element
+// e of pose i at output[layout.index(i, e, Elements)]. Element by element,
+// each vector is one contiguous store. Pose by pose, the values of 2 or 4
+// consecutive elements are transposed in registers so that each pose's are
+// one store: 2 elements of 2 poses by 2 shuffles, 4 of 4 poses by the 8
+// shuffles of a 4 x 4 transpose. Computing outputs as vectors and writing
+// them so, where the compute loop had stored them to a table that a copy
+// then transposed, took the PUMA-560's batch FK + joint Jacobian from 55-72
+// to 47-55 ns per pose (SSE2, one program, both versions interleaved).
+//
+// The last poses of a batch, fewer than a vector (poses < Lanes<T>::count),
+// are written whole to a table of the writer's own and copied from it to
+// the output when the writer goes out of scope, so that the stores above
+// need no other case (with one, a TU that uses every PUMA-560 function took
+// 1.2 times as long to compile).
+template <class T, int Elements>
+class LaneWriter {
+  static constexpr int lanes = Lanes<T>::count;
+
+ public:
+  LaneWriter(T* output, int start, int poses, BatchLayout layout) noexcept
+      : output_(output), start_(start), poses_(poses), layout_(layout) {
+    if (poses < lanes) {
+      to_ = staged_;
+      first_ = 0;
+      leading_ = 0;
+    } else {
+      to_ = output;
+      first_ = start;
+      leading_ = layout.leading;
+    }
+  }
+  LaneWriter(const LaneWriter&) = delete;
+  LaneWriter& operator=(const LaneWriter&) = delete;
+  ~LaneWriter() {
+    if (poses_ < lanes) place_staged();
+  }
+
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE void put(int e, const V& a) noexcept {
+    if (leading_ != 0) return store(to_ + e * leading_ + first_, a);
+    T* pose = to_ + first_ * Elements + e;
+    for (int l = 0; l < lanes; ++l) pose[l * Elements] = lane(a, l);
+  }
+
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b) noexcept {
+    if (leading_ != 0) {
+      store(to_ + e * leading_ + first_, a);
+      store(to_ + (e + 1) * leading_ + first_, b);
+      return;
+    }
+    T* pose = to_ + first_ * Elements + e;
+    if constexpr (lanes == 2) {
+      store_pairs(pose, a, b);
+    } else if constexpr (lanes == 4) {
+      const V poses_01 = __builtin_shufflevector(a, b, 0, 4, 1, 5);  // a0 b0 a1 b1
+      const V poses_23 = __builtin_shufflevector(a, b, 2, 6, 3, 7);  // a2 b2 a3 b3
+      store_half(pose, poses_01, 0);
+      store_half(pose + Elements, poses_01, 2);
+      store_half(pose + 2 * Elements, poses_23, 0);
+      store_half(pose + 3 * Elements, poses_23, 2);
+    } else {
+      for (int l = 0; l < lanes; ++l) {
+        pose[l * Elements] = lane(a, l);
+        pose[l * Elements + 1] = lane(b, l);
+      }
+    }
+  }
+
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b, const V& c, const V& d) noexcept {
+    if (leading_ != 0) {
+      store(to_ + e * leading_ + first_, a);
+      store(to_ + (e + 1) * leading_ + first_, b);
+      store(to_ + (e + 2) * leading_ + first_, c);
+      store(to_ + (e + 3) * leading_ + first_, d);
+      return;
+    }
+    T* pose = to_ + first_ * Elements + e;
+    if constexpr (lanes == 2) {
+      store_pairs(pose, a, b);
+      store_pairs(pose + 2, c, d);
+    } else if constexpr (lanes == 4) {
+      const V t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
+      const V t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
+      const V t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+      const V t3 = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+      const V pose_0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);  // a0 b0 c0 d0
+      const V pose_1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      const V pose_2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+      const V pose_3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+      store(pose, pose_0);
+      store(pose + Elements, pose_1);
+      store(pose + 2 * Elements, pose_2);
+      store(pose + 3 * Elements, pose_3);
+    } else {
+      for (int l = 0; l < lanes; ++l) {
+        pose[l * Elements] = lane(a, l);
+        pose[l * Elements + 1] = lane(b, l);
+        pose[l * Elements + 2] = lane(c, l);
+        pose[l * Elements + 3] = lane(d, l);
+      }
+    }
+  }
+
+  // The rotation vectors of the lanes' rotations R (row-major) as elements
+  // e .. e + 2.
+  template <class V>
+  void put_rotation_vector(int e, const V (&R)[9]) noexcept {
+    for (int l = 0; l < lanes; ++l) {
+      T rotation[9], w[3];
+      for (int i = 0; i < 9; ++i) rotation[i] = lane(R[i], l);
+      rotation_vector(rotation, w);
+      for (int i = 0; i < 3; ++i) {
+        const int at = leading_ != 0 ? (e + i) * leading_ + first_ + l : (first_ + l) * Elements + e + i;
+        to_[at] = w[i];
+      }
+    }
+  }
+
+ private:
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void
+  place_staged() const noexcept {
+    for (int l = 0; l < poses_; ++l)
+      for (int e = 0; e < Elements; ++e) output_[layout_.index(start_ + l, e, Elements)] = staged_[l * Elements + e];
+  }
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE static void store(T* to, const V& v) noexcept {
+    if constexpr (std::is_floating_point_v<V>)
+      *to = v;
+    else
+      __builtin_memcpy(to, &v, sizeof v);
+  }
+  // Elements e and e + 1 of both poses of 2 lanes (a holds e, b e + 1).
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE static void store_pairs(T* pose, const V& a, const V& b) noexcept {
+    const V pose_0 = __builtin_shufflevector(a, b, 0, 2);  // a0 b0
+    const V pose_1 = __builtin_shufflevector(a, b, 1, 3);  // a1 b1
+    store(pose, pose_0);
+    store(pose + Elements, pose_1);
+  }
+  // Lanes first and first + 1 of v.
+  template <class V>
+  KINSYNTH_SUPPORT_INLINE static void store_half(T* to, const V& v, int first) noexcept {
+    __builtin_memcpy(to, reinterpret_cast<const T*>(&v) + first, 2 * sizeof(T));
+  }
+
+  T* output_;
+  int start_;
+  int poses_;
+  BatchLayout layout_;
+  T* to_;      // output_, or staged_ for the last poses
+  int first_;  // the first pose's place in to_
+  int leading_;
+  T staged_[lanes * Elements];
+};
 
 }  // namespace kinsynth::support

@@ -17,6 +17,17 @@
 
 #include <type_traits>
 
+// The small helpers that every generated function calls many times are
+// always inlined: left to GCC's heuristics, a TU that instantiates many
+// functions (the bench's, with three headers) reaches its inline-unit-growth
+// limit and calls them out of line, which took the PUMA-560's prepared
+// FK + joint Jacobian from 62 to 131 ns.
+#if defined(__GNUC__)
+#define KINSYNTH_SUPPORT_INLINE __attribute__((always_inline)) inline
+#else
+#define KINSYNTH_SUPPORT_INLINE inline
+#endif
+
 namespace kinsynth::support {
 
 // Three components with the arithmetic the recurrence needs: a * x + b * y
@@ -147,7 +158,7 @@ struct ColumnOf<double> {
 // x × y. On four lanes with shuffles (FourLanes' own cross); otherwise
 // component by component.
 template <class C>
-C cross(const C& x, const C& y) noexcept {
+KINSYNTH_SUPPORT_INLINE C cross(const C& x, const C& y) noexcept {
   return C::make(x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]);
 }
 
@@ -167,7 +178,7 @@ constexpr Frame<T, C> identity_frame() noexcept {
 // The frame of a rotation by an angle of cosine c and sine s about the
 // base frame's axis Axis: identity_frame() turned, without its arithmetic.
 template <int Axis, class T>
-Frame<T> rotation_frame(const T& c, const T& s) noexcept {
+KINSYNTH_SUPPORT_INLINE Frame<T> rotation_frame(const T& c, const T& s) noexcept {
   constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
   Frame<T> f = identity_frame<T>();
   T turned_i[3] = {T(0), T(0), T(0)}, turned_j[3] = {T(0), T(0), T(0)};
@@ -181,7 +192,7 @@ Frame<T> rotation_frame(const T& c, const T& s) noexcept {
 // F = F * Rot_Axis(angle), c and s its cosine and sine: the axes i = Axis+1
 // and j = Axis+2 (mod 3) turn, i' = c i + s j, j' = c j - s i.
 template <int Axis, class T, class C>
-constexpr void rotate(Frame<T, C>& f, const T& c, const T& s) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void rotate(Frame<T, C>& f, const T& c, const T& s) noexcept {
   constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
   const C turned_i = scaled_sum(c, f.axis[i], s, f.axis[j]);
   f.axis[j] = scaled_difference(c, f.axis[j], s, f.axis[i]);
@@ -191,7 +202,7 @@ constexpr void rotate(Frame<T, C>& f, const T& c, const T& s) noexcept {
 // F = F * Rot_Axis(quarters * 90 degrees), quarters 1, 2 or 3: the same
 // without multiplications (cosine and sine 0 or +-1).
 template <int Axis, int Quarters, class T, class C>
-constexpr void rotate_quarters(Frame<T, C>& f) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void rotate_quarters(Frame<T, C>& f) noexcept {
   static_assert(Quarters >= 1 && Quarters <= 3, "1, 2 or 3 quarter turns");
   constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
   const C old_i = f.axis[i];
@@ -206,13 +217,13 @@ constexpr void rotate_quarters(Frame<T, C>& f) noexcept {
 
 // The point moved by d along a unit axis.
 template <class T, class C>
-constexpr void move_along(C& point, const C& axis, const T& d) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void move_along(C& point, const C& axis, const T& d) noexcept {
   point = plus_scaled(point, d, axis);
 }
 
 // F = F * Trans_Axis(d): the origin moves along the frame's axis.
 template <int Axis, class T, class C>
-constexpr void translate(Frame<T, C>& f, const T& d) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void translate(Frame<T, C>& f, const T& d) noexcept {
   move_along(f.origin, f.axis[Axis], d);
 }
 
@@ -220,23 +231,23 @@ constexpr void translate(Frame<T, C>& f, const T& d) noexcept {
 // as Prepared keeps the frame before the first joint, and back; a column
 // from 3 values.
 template <class T, class C>
-constexpr void store_frame(const Frame<T, C>& f, T* values) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void store_frame(const Frame<T, C>& f, T* values) noexcept {
   for (int r = 0; r < 3; ++r) {
     for (int a = 0; a < 3; ++a) values[3 * a + r] = f.axis[a][r];
     values[9 + r] = f.origin[r];
   }
 }
 template <class T>
-Column<T> load_column(const T* values) noexcept {
+KINSYNTH_SUPPORT_INLINE Column<T> load_column(const T* values) noexcept {
   return Column<T>::make(values[0], values[1], values[2]);
 }
 template <class T>
-Frame<T> load_frame(const T* values) noexcept {
+KINSYNTH_SUPPORT_INLINE Frame<T> load_frame(const T* values) noexcept {
   return {{load_column(values), load_column(values + 3), load_column(values + 6)}, load_column(values + 9)};
 }
 
 template <class T>
-void store_rotation(const Frame<T>& f, T* rotation) noexcept {
+KINSYNTH_SUPPORT_INLINE void store_rotation(const Frame<T>& f, T* rotation) noexcept {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) rotation[3 * r + c] = f.axis[c][r];
 }
@@ -245,7 +256,7 @@ void store_rotation(const Frame<T>& f, T* rotation) noexcept {
 // the axes and origins of the free factors before the first joint, kept as
 // Components, which load_column reads back).
 template <class T, class C>
-constexpr void store(const C& x, T* out) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void store(const C& x, T* out) noexcept {
   for (int r = 0; r < 3; ++r) out[r] = x[r];
 }
 
@@ -266,7 +277,7 @@ struct JointAxes<T, Dof, false> {
 
 // Joint j moves along or about axis Axis of f.
 template <int Axis, class T, int Dof, bool AsColumns>
-void record_joint(JointAxes<T, Dof, AsColumns>& joints, int j, const Frame<T>& f) noexcept {
+KINSYNTH_SUPPORT_INLINE void record_joint(JointAxes<T, Dof, AsColumns>& joints, int j, const Frame<T>& f) noexcept {
   if constexpr (AsColumns) {
     joints.axis[j] = f.axis[Axis];
     joints.origin[j] = f.origin;
@@ -288,7 +299,8 @@ void record_joint(JointAxes<T, Dof, AsColumns>& joints, int j, const Frame<T>& f
 // it a call (at -O2 and -O3), which made the PUMA-560's prepared FK + joint
 // Jacobian 6-9 % slower; each header calls it from one place.
 template <class T, int Dof, bool AsColumns>
-inline void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, const Column<T>& tool, T* J) noexcept {
+KINSYNTH_SUPPORT_INLINE void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, const Column<T>& tool,
+                                                  T* J) noexcept {
   if constexpr (AsColumns) {
     for (int j = 0; j < Dof; ++j) {
       const Column<T>& w = joints.axis[j];
@@ -315,7 +327,7 @@ inline void store_joint_jacobian(const JointAxes<T, Dof, AsColumns>& joints, con
 // Column j of the joint Jacobian for a prismatic joint along the axis w:
 // w over 0.
 template <class T, int Dof, bool AsColumns>
-void set_prismatic_column(const JointAxes<T, Dof, AsColumns>& joints, int j, T* J) noexcept {
+KINSYNTH_SUPPORT_INLINE void set_prismatic_column(const JointAxes<T, Dof, AsColumns>& joints, int j, T* J) noexcept {
   for (int r = 0; r < 3; ++r) {
     if constexpr (AsColumns)
       J[r * Dof + j] = joints.axis[j][r];
@@ -331,7 +343,8 @@ void set_prismatic_column(const JointAxes<T, Dof, AsColumns>& joints, int j, T* 
 // w × (tool - o) and turns the frame by w; a translation along w moves it
 // by w.
 template <int Rows, int Columns, class T>
-void store_rotation_column(T* J, int k, const Column<T>& w, const Column<T>& o, const Column<T>& tool) noexcept {
+KINSYNTH_SUPPORT_INLINE void store_rotation_column(T* J, int k, const Column<T>& w, const Column<T>& o,
+                                                   const Column<T>& tool) noexcept {
   static_assert(Rows == 3 || Rows == 6, "position rows, then orientation rows");
   const Column<T> moved = cross(w, tool - o);
   for (int r = 0; r < 3; ++r) J[r * Columns + k] = moved[r];
@@ -339,7 +352,7 @@ void store_rotation_column(T* J, int k, const Column<T>& w, const Column<T>& o, 
     for (int r = 0; r < 3; ++r) J[(3 + r) * Columns + k] = w[r];
 }
 template <int Rows, int Columns, class T>
-void store_translation_column(T* J, int k, const Column<T>& w) noexcept {
+KINSYNTH_SUPPORT_INLINE void store_translation_column(T* J, int k, const Column<T>& w) noexcept {
   static_assert(Rows == 3 || Rows == 6, "position rows, then orientation rows");
   for (int r = 0; r < 3; ++r) J[r * Columns + k] = w[r];
   if constexpr (Rows == 6)
