@@ -88,7 +88,7 @@ KinematicsCode::KinematicsCode(const Model& model, Measurement measurement)
 
   // Prepared: the parameter-only definitions any output needs, with both
   // the sine and the cosine of an angle (they come from one sincos call).
-  const std::vector<MaskedBlock> blocks = output_blocks("");
+  const std::vector<MaskedBlock> blocks = output_blocks();
   const std::vector<bool> needed = needed_definitions(defs, blocks_of(blocks, all_outputs));
   prepared_.assign(defs.size(), false);
   for (std::size_t i = 0; i < defs.size(); ++i) prepared_[i] = needed[i] && !per_pose_[i];
@@ -152,10 +152,10 @@ std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
   return column;
 }
 
-std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks(const std::string& suffix) const {
+std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks() const {
   std::vector<MaskedBlock> out;
-  const std::string rotation = "rotation" + suffix, position = "position" + suffix, J_q = "J_pose_q" + suffix,
-                    g = "g" + suffix, J_g = "J_g_params" + suffix, flange = "flange" + suffix;
+  const std::string rotation = "rotation", position = "position", J_q = "J_pose_q", g = "g", J_g = "J_g_params",
+                    flange = "flange";
 
   OutputBlock rotation_block{rotation + " != nullptr", "end-frame rotation, row-major", {}, {}, {}};
   for (unsigned i = 0; i < 3; ++i)
@@ -246,7 +246,7 @@ std::vector<OutputBlock> KinematicsCode::blocks_of(const std::vector<MaskedBlock
 }
 
 std::vector<bool> KinematicsCode::per_pose_needed(unsigned mask) const {
-  std::vector<bool> needed = needed_definitions(definitions_.definitions(), blocks_of(output_blocks(""), mask));
+  std::vector<bool> needed = needed_definitions(definitions_.definitions(), blocks_of(output_blocks(), mask));
   for (std::size_t i = 0; i < needed.size(); ++i) needed[i] = needed[i] && per_pose_[i];
   return needed;
 }
@@ -341,7 +341,7 @@ std::string KinematicsCode::pose_definitions(unsigned mask, OperationCount& coun
 std::string KinematicsCode::evaluate() const {
   OperationCount count;
   std::string body = pose_definitions(all_outputs, count);
-  const std::vector<MaskedBlock> blocks = output_blocks("");
+  const std::vector<MaskedBlock> blocks = output_blocks();
   for (unsigned block_mask : block_masks(blocks)) {
     body += "  if constexpr (" + mask_condition(block_mask) + ") {\n";
     body += emit_blocks(blocks_with_mask(blocks, block_mask), pose_printer_, "    ", count);
@@ -363,7 +363,7 @@ std::string KinematicsCode::evaluate() const {
 OperationCount KinematicsCode::cost(unsigned mask) const {
   OperationCount count;
   pose_definitions(mask, count);
-  emit_blocks(blocks_of(output_blocks(""), mask), pose_printer_, "", count);
+  emit_blocks(blocks_of(output_blocks(), mask), pose_printer_, "", count);
   count.trig_calls = 2 * static_cast<int>(joint_trig(per_pose_needed(all_outputs)).size());
   return count;
 }
@@ -443,7 +443,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   // name, anything else declared in the output's block (a value that does
   // not vary from pose to pose broadcast to every lane), then written in
   // groups of 4 consecutive elements, which the writer transposes.
-  const std::vector<MaskedBlock> blocks = output_blocks("");
+  const std::vector<MaskedBlock> blocks = output_blocks();
   std::set<GiNaC::ex, GiNaC::ex_is_less> values_counted;
   std::string output_body;
   for (unsigned block_mask : block_masks(blocks)) {
@@ -461,10 +461,11 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
         const std::string value = block_printer_.print(a.value, value_count);
         if ((block_mask & mask) != 0u && values_counted.insert(a.value).second) ops += value_count;
         std::string operand = value;
-        if (!(GiNaC::is_a<GiNaC::symbol>(a.value) && varies(a.value))) {
+        const bool varying = varies(a.value);
+        if (!(GiNaC::is_a<GiNaC::symbol>(a.value) && varying)) {
           operand = array + "_" + element;
           declared += statement("        ", "const V " + operand + " = ",
-                                varies(a.value) ? value : "support::broadcast<V>(" + value + ")");
+                                varying ? value : "support::broadcast<V>(" + value + ")");
         }
         (array == output ? operands : rotation_operands).push_back(operand);
       }

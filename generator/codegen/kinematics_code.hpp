@@ -60,7 +60,7 @@ class KinematicsCode {
     OutputBlock block;
   };
   // Output blocks writing into the named arrays, each under `array != nullptr`.
-  std::vector<MaskedBlock> output_blocks(const std::string& suffix) const;
+  std::vector<MaskedBlock> output_blocks() const;
   std::vector<OutputBlock> blocks_of(const std::vector<MaskedBlock>& blocks, unsigned mask) const;
   // The blocks' distinct masks in order of first use, and the blocks of one
   // mask: each mask's blocks are emitted under one `if constexpr`.

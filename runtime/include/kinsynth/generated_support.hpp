@@ -152,14 +152,10 @@ struct Lanes {
 };
 #if defined(KINSYNTH_SUPPORT_LANES)
 namespace detail {
-#if defined(__AVX__)
-inline constexpr int double_lanes = 4;
-#else
-inline constexpr int double_lanes = 2;
-#endif
-typedef double double_vector __attribute__((vector_size(double_lanes * sizeof(double))));
-typedef unsigned long long double_vector_bits __attribute__((vector_size(double_lanes * sizeof(double))));
-typedef float float_vector __attribute__((vector_size(4 * sizeof(float))));
+using double_vector = native_double;  // support_frame.hpp
+using float_vector = native_float;
+inline constexpr int double_lanes = sizeof(double_vector) / sizeof(double);
+typedef unsigned long long double_vector_bits __attribute__((vector_size(sizeof(double_vector))));
 }  // namespace detail
 template <>
 struct Lanes<double> {
@@ -169,7 +165,7 @@ struct Lanes<double> {
 template <>
 struct Lanes<float> {
   using type = detail::float_vector;
-  static constexpr int count = 4;
+  static constexpr int count = sizeof(detail::float_vector) / sizeof(float);
 };
 
 namespace detail {
@@ -438,11 +434,11 @@ class LaneWriter {
     if (poses < lanes) {
       to_ = staged_;
       first_ = 0;
-      leading_ = 0;
+      to_layout_ = pose_major;
     } else {
       to_ = output;
       first_ = start;
-      leading_ = layout.leading;
+      to_layout_ = layout;
     }
   }
   LaneWriter(const LaneWriter&) = delete;
@@ -453,16 +449,16 @@ class LaneWriter {
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a) noexcept {
-    if (leading_ != 0) return store(to_ + e * leading_ + first_, a);
+    if (to_layout_.leading != 0) return store(to_ + e * to_layout_.leading + first_, a);
     T* pose = to_ + first_ * Elements + e;
     for (int l = 0; l < lanes; ++l) pose[l * Elements] = lane(a, l);
   }
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b) noexcept {
-    if (leading_ != 0) {
-      store(to_ + e * leading_ + first_, a);
-      store(to_ + (e + 1) * leading_ + first_, b);
+    if (to_layout_.leading != 0) {
+      store(to_ + e * to_layout_.leading + first_, a);
+      store(to_ + (e + 1) * to_layout_.leading + first_, b);
       return;
     }
     T* pose = to_ + first_ * Elements + e;
@@ -485,11 +481,11 @@ class LaneWriter {
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b, const V& c, const V& d) noexcept {
-    if (leading_ != 0) {
-      store(to_ + e * leading_ + first_, a);
-      store(to_ + (e + 1) * leading_ + first_, b);
-      store(to_ + (e + 2) * leading_ + first_, c);
-      store(to_ + (e + 3) * leading_ + first_, d);
+    if (to_layout_.leading != 0) {
+      store(to_ + e * to_layout_.leading + first_, a);
+      store(to_ + (e + 1) * to_layout_.leading + first_, b);
+      store(to_ + (e + 2) * to_layout_.leading + first_, c);
+      store(to_ + (e + 3) * to_layout_.leading + first_, d);
       return;
     }
     T* pose = to_ + first_ * Elements + e;
@@ -528,8 +524,7 @@ class LaneWriter {
       for (int i = 0; i < 9; ++i) rotation[i] = lane(R[i], l);
       rotation_vector(rotation, w);
       for (int i = 0; i < 3; ++i) {
-        const int at = leading_ != 0 ? (e + i) * leading_ + first_ + l : (first_ + l) * Elements + e + i;
-        to_[at] = w[i];
+        to_[to_layout_.index(first_ + l, e + i, Elements)] = w[i];
       }
     }
   }
@@ -568,9 +563,9 @@ class LaneWriter {
   int start_;
   int poses_;
   BatchLayout layout_;
-  T* to_;      // output_, or staged_ for the last poses
-  int first_;  // the first pose's place in to_
-  int leading_;
+  T* to_;                  // output_, or staged_ for the last poses
+  int first_;              // the first pose's place in to_
+  BatchLayout to_layout_;  // layout_, or pose by pose in staged_
   T staged_[lanes * Elements];
 };
 

@@ -70,14 +70,17 @@ using Column = typename ColumnOf<T>::type;
 
 #if defined(__GNUC__)
 namespace detail {
+// The native vectors of doubles and floats (GCC's and Clang's vector
+// extensions), which a frame's columns use here and the batch functions'
+// poses in generated_support.hpp.
 #if defined(__AVX__)
-typedef double column_double __attribute__((vector_size(32)));
+typedef double native_double __attribute__((vector_size(32)));
 #define KINSYNTH_SUPPORT_COLUMN_DOUBLE_LANES 4
 #else
-typedef double column_double __attribute__((vector_size(16)));
+typedef double native_double __attribute__((vector_size(16)));
 #define KINSYNTH_SUPPORT_COLUMN_DOUBLE_LANES 2
 #endif
-typedef float column_float __attribute__((vector_size(16)));
+typedef float native_float __attribute__((vector_size(16)));
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_shufflevector)
 #define KINSYNTH_SUPPORT_LANE_SHUFFLE 1
@@ -87,7 +90,7 @@ typedef float column_float __attribute__((vector_size(16)));
 // Four lanes hold the three components (and a zero).
 template <class T>
 struct FourLanes {
-  using V = std::conditional_t<std::is_same_v<T, float>, column_float, column_double>;
+  using V = std::conditional_t<std::is_same_v<T, float>, native_float, native_double>;
   V v;
 
   T operator[](int r) const noexcept { return v[r]; }
@@ -117,11 +120,11 @@ inline constexpr bool has_lane_cross<FourLanes<T>> = true;
 // of four doubles, which the compiler splits into two of two, measured 3
 // times as slow: its components went through memory.)
 struct TwoLanesAndOne {
-  column_double xy;
+  native_double xy;
   double z;
 
   double operator[](int r) const noexcept { return r == 2 ? z : xy[r]; }
-  static TwoLanesAndOne make(double x, double y, double z) noexcept { return {column_double{x, y}, z}; }
+  static TwoLanesAndOne make(double x, double y, double z) noexcept { return {native_double{x, y}, z}; }
   friend TwoLanesAndOne scaled_sum(double a, const TwoLanesAndOne& x, double b, const TwoLanesAndOne& y) noexcept {
     return {a * x.xy + b * y.xy, a * x.z + b * y.z};
   }
