@@ -41,6 +41,17 @@ inline constexpr std::array<double, parameter_count> model_parameters = {
 // The tool point in the end frame (the flange), metres: forward_kinematics'
 // position is flange_pose's position + rotation * tool_point.
 inline constexpr std::array<double, 3> tool_point = {0.0, 0.0, 0.0};
+// Per entry of J_g_params (row-major): false where it is zero at every pose
+// and parameter vector (a base translation has no component along the
+// other axes), so that a sum of J^T J can skip its products.
+inline constexpr std::array<bool, (measurement_size * parameter_count)> identification_jacobian_nonzero = {
+    true,  false, false, false, true,  true, true,  true, true, true, true,  true,  false, false,
+    false, true,  false, true,  true,  true, true,  true, true, true, true,  true,  false, false,
+    false, false, true,  true,  true,  true, true,  true, true, true, true,  true,  false, false,
+    false, false, false, true,  false, true, false, true, true, true, false, false, true,  true,
+    false, false, false, false, true,  true, false, true, true, true, false, false, true,  true,
+    false, false, false, false, true,  true, false, true, true, true, false, false, true,  true,
+};
 
 // What depends only on the parameters: their sines and cosines and the
 // frames' entries before the first joint. prepare() computes it once per
@@ -593,6 +604,7 @@ struct Kinematics {
   static constexpr const auto& parameter_names = this_model::parameter_names;
   static constexpr const auto& model_parameters = this_model::model_parameters;
   static constexpr const auto& tool_point = this_model::tool_point;
+  static constexpr const auto& identification_jacobian_nonzero = this_model::identification_jacobian_nonzero;
   static constexpr const auto& joint_is_revolute = this_model::joint_is_revolute;
   static constexpr const auto& joint_lower = this_model::joint_lower;
   static constexpr const auto& joint_upper = this_model::joint_upper;

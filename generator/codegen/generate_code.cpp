@@ -62,8 +62,9 @@ std::string cost_value(const OperationCount& c) {
 }
 
 // The header's constant tables.
-std::string constants(const Model& model, const std::vector<std::size_t>& free) {
-  std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, values, tool;
+std::string constants(const Model& model, const KinematicsCode& code) {
+  const std::vector<std::size_t>& free = code.free_parameters();
+  std::vector<std::string> joint_names, revolute, lower, upper, parameter_names, values, tool, nonzero;
   for (const Joint& j : model.joints) {
     joint_names.push_back(cpp_string_literal(j.variable));
     revolute.push_back(j.type == JointType::Revolute ? "true" : "false");
@@ -76,6 +77,7 @@ std::string constants(const Model& model, const std::vector<std::size_t>& free) 
   }
   const Eigen::Vector3d tool_point = model.tool_point_or_origin();
   for (int i = 0; i < 3; ++i) tool.push_back(shortest_decimal(tool_point[i]));
+  for (bool entry : code.identification_nonzero()) nonzero.push_back(entry ? "true" : "false");
   return braced_declaration("inline constexpr std::array<std::string_view, dof> joint_names = ", joint_names) +
          braced_declaration("inline constexpr std::array<bool, dof> joint_is_revolute = ", revolute) +
          braced_declaration("inline constexpr std::array<double, dof> joint_lower = ", lower) +
@@ -88,7 +90,13 @@ std::string constants(const Model& model, const std::vector<std::size_t>& free) 
          braced_declaration("inline constexpr std::array<double, parameter_count> model_parameters = ", values) +
          "// The tool point in the end frame (the flange), metres: forward_kinematics'\n"
          "// position is flange_pose's position + rotation * tool_point.\n" +
-         braced_declaration("inline constexpr std::array<double, 3> tool_point = ", tool);
+         braced_declaration("inline constexpr std::array<double, 3> tool_point = ", tool) +
+         "// Per entry of J_g_params (row-major): false where it is zero at every pose\n"
+         "// and parameter vector (a base translation has no component along the\n"
+         "// other axes), so that a sum of J^T J can skip its products.\n" +
+         braced_declaration(
+             "inline constexpr std::array<bool, (measurement_size * parameter_count)> identification_jacobian_nonzero = ",
+             nonzero);
 }
 
 }  // namespace
@@ -114,7 +122,7 @@ std::vector<GeneratedFile> generate_code(const Model& model, Measurement measure
   values["dof"] = std::to_string(model.dof());
   values["parameter_count"] = std::to_string(free.size());
   values["measurement_size"] = std::to_string(measurement_rows(measurement));
-  values["constants"] = constants(model, free);
+  values["constants"] = constants(model, code);
   values["constants"].pop_back();
   // The single-pose evaluation, in the form that is faster for this model;
   // forward_kinematics, flange_pose and measure without its Jacobian share

@@ -152,6 +152,30 @@ std::vector<GiNaC::ex> KinematicsCode::factor_column(std::size_t k) const {
   return column;
 }
 
+std::vector<std::vector<GiNaC::ex>> KinematicsCode::identification_jacobian() const {
+  const std::size_t rows = static_cast<std::size_t>(measurement_rows(measurement_));
+  std::vector<std::vector<GiNaC::ex>> J_params(rows, std::vector<GiNaC::ex>(free_.size(), 0));
+  std::vector<int> column_of(model_.parameter_count(), -1);
+  for (std::size_t c = 0; c < free_.size(); ++c) column_of[free_[c]] = static_cast<int>(c);
+  for (std::size_t k = 0; k < model_.factors.size(); ++k) {
+    const Factor& f = model_.factors[k];
+    if (f.kind == Factor::Kind::Constant) continue;
+    const std::size_t parameter = f.kind == Factor::Kind::Parameter ? f.index : model_.joints[f.index].offset;
+    const int c = column_of[parameter];
+    if (c < 0) continue;  // fixed: not identified
+    const std::vector<GiNaC::ex> column = factor_column(k);
+    for (std::size_t r = 0; r < rows; ++r) J_params[r][static_cast<std::size_t>(c)] += column[r];
+  }
+  return J_params;
+}
+
+std::vector<bool> KinematicsCode::identification_nonzero() const {
+  std::vector<bool> nonzero;
+  for (const std::vector<GiNaC::ex>& row : identification_jacobian())
+    for (const GiNaC::ex& entry : row) nonzero.push_back(!entry.is_zero());
+  return nonzero;
+}
+
 std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks() const {
   std::vector<MaskedBlock> out;
   const std::string rotation = "rotation", position = "position", J_q = "J_pose_q", g = "g", J_g = "J_g_params",
@@ -201,18 +225,7 @@ std::vector<KinematicsCode::MaskedBlock> KinematicsCode::output_blocks() const {
   out.push_back({measurement_output, g_block});
 
   const std::size_t rows = static_cast<std::size_t>(measurement_rows(measurement_));
-  std::vector<std::vector<GiNaC::ex>> J_params(rows, std::vector<GiNaC::ex>(free_.size(), 0));
-  std::vector<int> column_of(model_.parameter_count(), -1);
-  for (std::size_t c = 0; c < free_.size(); ++c) column_of[free_[c]] = static_cast<int>(c);
-  for (std::size_t k = 0; k < model_.factors.size(); ++k) {
-    const Factor& f = model_.factors[k];
-    if (f.kind == Factor::Kind::Constant) continue;
-    const std::size_t parameter = f.kind == Factor::Kind::Parameter ? f.index : model_.joints[f.index].offset;
-    const int c = column_of[parameter];
-    if (c < 0) continue;  // fixed: not identified
-    const std::vector<GiNaC::ex> column = factor_column(k);
-    for (std::size_t r = 0; r < rows; ++r) J_params[r][static_cast<std::size_t>(c)] += column[r];
-  }
+  const std::vector<std::vector<GiNaC::ex>> J_params = identification_jacobian();
   OutputBlock identification_block{
       J_g + " != nullptr",
       "identification Jacobian, " + std::to_string(rows) + " x " + std::to_string(free_.size()) + ", row-major",

@@ -50,6 +50,11 @@ class KinematicsCode {
   OperationCount cost(unsigned mask) const;
   OperationCount batch_cost(unsigned mask) const;
 
+  // Per entry of the identification Jacobian (row-major): whether it can be
+  // nonzero. False where the entry is zero whatever the pose and the
+  // parameters, as a base translation's column is along the other axes.
+  std::vector<bool> identification_nonzero() const;
+
   // The free parameters (those in the generated params array), in
   // Model::parameters order.
   const std::vector<std::size_t>& free_parameters() const { return free_; }
@@ -68,6 +73,8 @@ class KinematicsCode {
   static std::vector<OutputBlock> blocks_with_mask(const std::vector<MaskedBlock>& blocks, unsigned mask);
   // Whether `value` changes from pose to pose: it reaches a joint.
   bool varies(const GiNaC::ex& value) const;
+  // The identification Jacobian's entries, row by row.
+  std::vector<std::vector<GiNaC::ex>> identification_jacobian() const;
   // Column of factor k's motion (position rows, then orientation rows).
   std::vector<GiNaC::ex> factor_column(std::size_t k) const;
   // Per-pose definitions needed by the outputs of `mask`.

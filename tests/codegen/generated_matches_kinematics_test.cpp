@@ -221,6 +221,16 @@ TEST_CASE("generated measurement and identification Jacobian equal the numeric o
       const auto column = difference_column(p.q, p.free_params, false, c);
       CHECK(max_abs(J.col(c) - column.head(gen::measurement_size)) < difference_tolerance);
     }
+    // An entry the header calls zero at every pose is zero here, in the
+    // generated Jacobian and in the numeric one and its differences.
+    const Eigen::MatrixXd numeric = free_columns(identification_jacobian(robot(), p.q, p.all_params, measurement));
+    for (Eigen::Index r = 0; r < gen::measurement_size; ++r)
+      for (Eigen::Index c = 0; c < gen::parameter_count; ++c) {
+        if (gen::identification_jacobian_nonzero[static_cast<std::size_t>(r * gen::parameter_count + c)]) continue;
+        CHECK(J(r, c) == 0.0);
+        CHECK(std::abs(numeric(r, c)) < exact_tolerance);
+        CHECK(std::abs(difference_column(p.q, p.free_params, false, c)[r]) < difference_tolerance);
+      }
     // Either output may be skipped, without changing the other.
     Eigen::VectorXd g_only(gen::measurement_size);
     gen::measure(p.q.data(), p.free_params.data(), g_only.data(), static_cast<double*>(nullptr));
@@ -229,6 +239,24 @@ TEST_CASE("generated measurement and identification Jacobian equal the numeric o
                                                                                    gen::parameter_count);
     gen::Kinematics::measure(p.q.data(), p.free_params.data(), static_cast<double*>(nullptr), J_only.data());
     CHECK(max_abs(J_only - J) <= same_chain_tolerance);
+  }
+}
+
+TEST_CASE("the translations that open the chain have their zeros marked") {
+  // T = Tx(a) Ty(b) Tz(c) ...: a leading translation moves the tool point
+  // along its own base axis and no other, whatever follows, so its column
+  // has two zero position rows and one that is 1. The table must say so:
+  // these are the products the runtime's J^T J skips.
+  const Model& model = robot();
+  const std::vector<std::size_t> free = model.free_parameters();
+  for (const Factor& f : model.factors) {
+    if (f.kind != Factor::Kind::Parameter) break;
+    if (f.motion.motion != Motion::Translation) break;
+    const int axis = static_cast<int>(f.motion.axis);
+    const auto c = std::find(free.begin(), free.end(), f.index) - free.begin();
+    if (c == static_cast<std::ptrdiff_t>(free.size())) continue;  // fixed: no column
+    for (int r = 0; r < 3; ++r)
+      CHECK(gen::identification_jacobian_nonzero[static_cast<std::size_t>(r * gen::parameter_count + c)] == (r == axis));
   }
 }
 

@@ -5,7 +5,9 @@
 // and the fold of J^T J against Eigen's product.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/Cholesky>
@@ -130,9 +132,12 @@ TEST_CASE("the covariance from the normal equations is that of J_a's QR factor w
 // The lane-wise fold of J^T J and J^T r against Eigen's products, for
 // several sizes, over two batches (the lanes accumulate across them): the
 // lower triangle gains J^T J (to rounding of sums taken in another order),
-// the strict upper triangle is left alone, and g gains J^T r.
+// the strict upper triangle is left alone, and g gains J^T r. With
+// `sparse`, about a third of the entries (some columns entirely) are marked
+// as zero in every measurement: the fold must take none of their products
+// (it is given NaN there, and Eigen zeros) and every other one.
 template <int M, int P>
-void check_gram_lanes(std::mt19937& rng) {
+void check_gram_lanes(std::mt19937& rng, bool sparse) {
   constexpr int batch = 8;
   std::normal_distribution<double> normal;
   // Element by element: column r P + i holds entry (r, i) of the batch's
@@ -146,11 +151,28 @@ void check_gram_lanes(std::mt19937& rng) {
   Eigen::MatrixXd expected = start;
   Eigen::VectorXd g_expected = g_start;
   Eigen::VectorXd lanes = Eigen::VectorXd::Zero(runtime::kernels::gram_lane_count<P>);
+  Eigen::VectorXd gradient_lanes = Eigen::VectorXd::Zero(runtime::kernels::vector_lane_count<P>);
+  std::array<unsigned, P> column_rows;
+  column_rows.fill(runtime::kernels::all_rows<M>);
+  if (sparse) {
+    std::bernoulli_distribution zero(1.0 / 3.0);
+    for (int i = 0; i < P; ++i)
+      for (int row = 0; row < M; ++row)
+        if (zero(rng) || i % 7 == 3) column_rows[static_cast<std::size_t>(i)] &= ~(1u << row);
+  }
   for (int round = 0; round < 2; ++round) {
-    const Batch X = Batch::NullaryExpr([&] { return normal(rng); });
+    Batch X = Batch::NullaryExpr([&] { return normal(rng); });
+    Batch marked = X;
+    for (int i = 0; i < P; ++i)
+      for (int row = 0; row < M; ++row)
+        if ((column_rows[static_cast<std::size_t>(i)] >> row & 1u) == 0u) {
+          X.col(row * P + i).setZero();
+          marked.col(row * P + i).setConstant(std::numeric_limits<double>::quiet_NaN());
+        }
     const Residuals R = Residuals::NullaryExpr([&] { return normal(rng); });
-    runtime::kernels::add_gram_lanes<M, P, batch>(X.data(), lanes.data());
-    runtime::kernels::add_transposed_product_lanes<M, P, batch>(X.data(), R.data(), g.data());
+    runtime::kernels::add_gram_lanes<M, P, batch>(marked.data(), column_rows.data(), lanes.data());
+    runtime::kernels::add_transposed_product_lanes<M, P, batch>(marked.data(), R.data(), column_rows.data(),
+                                                                gradient_lanes.data());
     // The same measurements stacked: row k M + r is row r of measurement k.
     Eigen::MatrixXd J(batch * M, P);
     Eigen::VectorXd r(batch * M);
@@ -163,6 +185,7 @@ void check_gram_lanes(std::mt19937& rng) {
     g_expected += J.transpose() * r;
   }
   runtime::kernels::add_gram_lane_sums<P>(lanes.data(), A.data());
+  runtime::kernels::add_vector_lane_sums<P>(gradient_lanes.data(), g.data());
   for (int c = 0; c < P; ++c)
     for (int i = 0; i < P; ++i) {
       if (i >= c)
@@ -175,10 +198,12 @@ void check_gram_lanes(std::mt19937& rng) {
 
 TEST_CASE("the lane-wise fold adds the lower triangle of J^T J and J^T r, and nothing else") {
   std::mt19937 rng(11);
-  check_gram_lanes<3, 25>(rng);
-  check_gram_lanes<6, 12>(rng);
-  check_gram_lanes<3, 1>(rng);
-  check_gram_lanes<6, 7>(rng);
+  for (bool sparse : {false, true}) {
+    check_gram_lanes<3, 25>(rng, sparse);
+    check_gram_lanes<6, 12>(rng, sparse);
+    check_gram_lanes<3, 1>(rng, sparse);
+    check_gram_lanes<6, 7>(rng, sparse);
+  }
 }
 
 }  // namespace

@@ -29,6 +29,12 @@ namespace kinsynth::runtime::kernels {
 
 using Index = Eigen::Index;
 
+// The SIMD vector of doubles the build targets (Eigen's packet: 2 doubles
+// with SSE2 or NEON, 4 with AVX), for the kernels written with Eigen's
+// packet primitives.
+using Packet = Eigen::internal::packet_traits<double>::type;
+inline constexpr int packet_size = Eigen::internal::packet_traits<double>::size;
+
 // to := from for two matrices or vectors of the same type and size, entry
 // by entry. A plain loop rather than Eigen's assignment (or std::swap's
 // moves), whose machinery costs each user of the runtime compile time for
@@ -118,56 +124,128 @@ inline double inverse_column_squares(const double* L, Index n, Index i, double* 
   return squares;
 }
 
+// Scratch doubles jacobi_singular_values needs for n columns.
+inline constexpr Index jacobi_work_size(Index n) { return n + 3 * (n / 2 + 1); }
+
+namespace detail {
+
+// a . b over n values, in two vector sums.
+inline double dot(const double* a, const double* b, Index n) {
+  using namespace Eigen::internal;
+  Packet even = pset1<Packet>(0.0), odd = pset1<Packet>(0.0);
+  Index i = 0;
+  for (; i + 2 * packet_size <= n; i += 2 * packet_size) {
+    even = pmadd(ploadu<Packet>(a + i), ploadu<Packet>(b + i), even);
+    odd = pmadd(ploadu<Packet>(a + i + packet_size), ploadu<Packet>(b + i + packet_size), odd);
+  }
+  for (; i + packet_size <= n; i += packet_size) even = pmadd(ploadu<Packet>(a + i), ploadu<Packet>(b + i), even);
+  double sum = predux(padd(even, odd));
+  for (; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+// (a, b) := (c a - s b, s a + c b) over n values.
+inline void rotate(double* a, double* b, Index n, double c, double s) {
+  using namespace Eigen::internal;
+  const Packet vc = pset1<Packet>(c), vs = pset1<Packet>(s);
+  Index i = 0;
+  for (; i + packet_size <= n; i += packet_size) {
+    const Packet x = ploadu<Packet>(a + i), y = ploadu<Packet>(b + i);
+    pstoreu(a + i, psub(pmul(vc, x), pmul(vs, y)));
+    pstoreu(b + i, padd(pmul(vs, x), pmul(vc, y)));
+  }
+  for (; i < n; ++i) {
+    const double x = a[i], y = b[i];
+    a[i] = c * x - s * y;
+    b[i] = s * x + c * y;
+  }
+}
+
+// Pair k of round `round` of the round-robin ("circle") ordering of m
+// (even) columns: position 0 stays, the others move one place per round,
+// and each round pairs every column with another, every pair once in m - 1
+// rounds. Column m - 1 is a dummy when the count is odd.
+inline void round_robin_pair(Index round, Index k, Index m, Index& p, Index& q) {
+  const auto position = [&](Index place) {
+    if (place == 0) return Index{0};
+    Index moved = place - 1 + round;
+    if (moved >= m - 1) moved -= m - 1;
+    return 1 + moved;
+  };
+  p = position(k);
+  q = position(m - 1 - k);
+  if (p > q) std::swap(p, q);
+}
+
+}  // namespace detail
+
 // One-sided Jacobi on the columns of G (overwritten); the singular values,
-// largest first, into `values`; `squared_norms` is scratch. False when G is
-// not finite.
-inline bool jacobi_singular_values(double* G, Index n, double* squared_norms, double* values) {
+// largest first, into `values`; `work` holds jacobi_work_size(n) doubles of
+// scratch. False when G is not finite.
+//
+// The pairs are taken a round of disjoint pairs at a time (the round-robin
+// ordering), all of a round's dot products first, then all its rotations:
+// in the row-cyclic order each rotation waits for the one before (they
+// share a column), and the divisions and square roots between a dot product
+// and its rotation set the pace. Both orders converge alike (the same sweep
+// counts on the PUMA-560's factor) with the same accuracy, which is a
+// property of each rotation (Demmel and Veselic); this one took half the
+// time on a 25 x 25 factor.
+inline bool jacobi_singular_values(double* G, Index n, double* work, double* values) {
   for (Index j = 0; j < n; ++j) values[j] = 0.0;
   for (Index k = 0; k < n * n; ++k)
     if (!std::isfinite(G[k])) return false;
+  double* squared_norms = work;
+  double* gammas = work + n;
+  double* cosines = gammas + (n / 2 + 1);
+  double* sines = cosines + (n / 2 + 1);
+  const Index m = n + (n & 1);
   // A pair counts as orthogonal when |g_p . g_q| <= n u |g_p| |g_q|: the
-  // rounding level of the dot product itself.
+  // rounding level of the dot product itself. Compared squared, for
+  // columns of moderate norm (a column-scaled factor's are at most 1 and
+  // rotations keep the sum of their squares): no square root per pair.
   const double tolerance = static_cast<double>(n) * std::numeric_limits<double>::epsilon();
+  const double squared_tolerance = tolerance * tolerance;
   constexpr int max_sweeps = 60;  // convergence is quadratic; ~6-10 sweeps in practice
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
     bool rotated = false;
     // The squared column norms, fresh each sweep and updated by each
     // rotation in between: it keeps alpha + beta and moves t gamma from one
     // to the other.
-    for (Index j = 0; j < n; ++j) {
-      double s = 0.0;
-      for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
-      squared_norms[j] = s;
-    }
-    for (Index p = 0; p + 1 < n; ++p) {
-      double* gp = G + p * n;
-      for (Index q = p + 1; q < n; ++q) {
-        double* gq = G + q * n;
+    for (Index j = 0; j < n; ++j) squared_norms[j] = detail::dot(G + j * n, G + j * n, n);
+    for (Index round = 0; round + 1 < m; ++round) {
+      Index p = 0, q = 0;
+      for (Index k = 0; k < m / 2; ++k) {
+        detail::round_robin_pair(round, k, m, p, q);
+        gammas[k] = q < n ? detail::dot(G + p * n, G + q * n, n) : 0.0;
+      }
+      for (Index k = 0; k < m / 2; ++k) {
+        detail::round_robin_pair(round, k, m, p, q);
+        sines[k] = 0.0;
+        const double gamma = gammas[k];
+        // Zero columns, orthogonal pairs and the dummy need no rotation.
+        if (q >= n) continue;
         const double alpha = squared_norms[p], beta = squared_norms[q];
-        double gamma_even = 0.0, gamma_odd = 0.0;  // two sums: independent multiply-adds
-        Index i = 0;
-        for (; i + 1 < n; i += 2) {
-          gamma_even += gp[i] * gq[i];
-          gamma_odd += gp[i + 1] * gq[i + 1];
-        }
-        if (i < n) gamma_even += gp[i] * gq[i];
-        const double gamma = gamma_even + gamma_odd;
-        // Zero columns (and orthogonal pairs) need no rotation.
-        if (!(std::abs(gamma) > tolerance * std::sqrt(alpha) * std::sqrt(beta))) continue;
+        if (!(gamma * gamma > squared_tolerance * alpha * beta)) continue;
         rotated = true;
-        // The rotation that makes the pair orthogonal, the smaller root of
-        // t^2 + 2 zeta t - 1 = 0 (angle at most pi / 4).
-        const double zeta = (beta - alpha) / (2.0 * gamma);
-        const double t = std::abs(zeta) > 1e150 ? 0.5 / zeta
-                                                : std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
-        const double c = 1.0 / std::sqrt(1.0 + t * t), s = c * t;
+        // The rotation that makes the pair orthogonal: t = tan(theta) the
+        // smaller root of t^2 + 2 zeta t - 1 = 0, zeta = (beta - alpha) /
+        // (2 gamma) (angle at most pi / 4), written with d = beta - alpha
+        // as sign(d) 2 gamma / (|d| + sqrt(d^2 + 4 gamma^2)): one division
+        // and one square root fewer.
+        const double d = beta - alpha, twice_gamma = 2.0 * gamma;
+        const double magnitude = twice_gamma / (std::abs(d) + std::sqrt(d * d + twice_gamma * twice_gamma));
+        const double t = d < 0.0 ? -magnitude : magnitude;
+        const double c = 1.0 / std::sqrt(1.0 + t * t);
+        cosines[k] = c;
+        sines[k] = c * t;
         squared_norms[p] = alpha - t * gamma;
         squared_norms[q] = beta + t * gamma;
-        for (Index k = 0; k < n; ++k) {
-          const double a = gp[k], b = gq[k];
-          gp[k] = c * a - s * b;
-          gq[k] = s * a + c * b;
-        }
+      }
+      for (Index k = 0; k < m / 2; ++k) {
+        if (sines[k] == 0.0) continue;
+        detail::round_robin_pair(round, k, m, p, q);
+        detail::rotate(G + p * n, G + q * n, n, cosines[k], sines[k]);
       }
     }
     if (!rotated) break;

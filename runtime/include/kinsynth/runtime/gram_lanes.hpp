@@ -18,54 +18,89 @@
 // (KINSYNTH_ARCH, for the ABI of Debian's KDL and Ceres).
 #pragma once
 
-#include <Eigen/Core>
+#include "kinsynth/runtime/dense_kernels.hpp"
 
 namespace kinsynth::runtime::kernels {
-
-using Packet = Eigen::internal::packet_traits<double>::type;
-inline constexpr int packet_size = Eigen::internal::packet_traits<double>::size;
 
 // The lane accumulators of a P-parameter J^T J: one vector per entry (i, j)
 // of the lower triangle (j <= i), entry (i, j) at vector i (i + 1) / 2 + j.
 template <int P>
 inline constexpr int gram_lane_count = packet_size * (P * (P + 1) / 2);
 
+// The lane accumulators of a P-vector J^T r: one vector per entry.
+template <int P>
+inline constexpr int vector_lane_count = packet_size * P;
+
+// A row mask with every one of M rows.
+template <int M>
+inline constexpr unsigned all_rows = (1u << M) - 1u;
+
+namespace detail {
+
+// acc += the lane-wise products of column j with column i (held in a), over
+// the rows in `rows`.
+template <int M, int P, int Batch>
+inline Packet add_entry(const Packet (&a)[M][Batch / packet_size], const double* X, int j, unsigned rows,
+                        Packet acc) noexcept {
+  constexpr int vectors = Batch / packet_size;
+  for (int r = 0; r < M; ++r) {
+    if ((rows >> r & 1u) == 0u) continue;
+    const double* b = X + (r * P + j) * Batch;
+    for (int c = 0; c < vectors; ++c)
+      acc = Eigen::internal::pmadd(a[r][c], Eigen::internal::ploadu<Packet>(b + c * packet_size), acc);
+  }
+  return acc;
+}
+
+}  // namespace detail
+
 // lanes += lane-wise products of the batch's columns i and j, for each
 // entry (i, j) of the lower triangle, summed over the M rows.
+//
+// column_rows says which rows of each Jacobian column can be nonzero: bit
+// r of column_rows[i] is set where entry (r, i) can be. The products of an
+// entry that is zero at every pose are left out (a base translation's
+// column has one nonzero row of three: the PUMA-560's position model skips
+// 170 of its 975 products per measurement), every other product is taken.
 template <int M, int P, int Batch>
-void add_gram_lanes(const double* X, double* lanes) noexcept {
+void add_gram_lanes(const double* X, const unsigned* column_rows, double* lanes) noexcept {
   static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
+  static_assert(M <= 8, "a row mask has a bit per measured coordinate");
   constexpr int vectors = Batch / packet_size;
   using Eigen::internal::pmadd;
   using Eigen::internal::ploadu;
   using Eigen::internal::pstoreu;
   for (int i = 0; i < P; ++i) {
+    const unsigned rows_i = column_rows[i];
+    if (rows_i == 0u) continue;
     // Column i, held across the row of the triangle.
     Packet a[M][vectors];
     for (int r = 0; r < M; ++r)
       for (int c = 0; c < vectors; ++c) a[r][c] = ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size);
     double* row = lanes + (i * (i + 1) / 2) * packet_size;
     int j = 0;
-    for (; j + 1 <= i; j += 2) {  // two entries at a time, sharing column i's loads
-      Packet acc0 = ploadu<Packet>(row + j * packet_size);
-      Packet acc1 = ploadu<Packet>(row + (j + 1) * packet_size);
-      for (int r = 0; r < M; ++r) {
-        const double* b = X + (r * P + j) * Batch;
-        for (int c = 0; c < vectors; ++c) {
-          acc0 = pmadd(a[r][c], ploadu<Packet>(b + c * packet_size), acc0);
-          acc1 = pmadd(a[r][c], ploadu<Packet>(b + Batch + c * packet_size), acc1);
+    while (j <= i) {
+      const unsigned shared = rows_i & column_rows[j];
+      if (shared == all_rows<M> && j + 1 <= i && (rows_i & column_rows[j + 1]) == all_rows<M>) {
+        // Two entries with every row at a time, sharing column i's loads.
+        Packet acc0 = ploadu<Packet>(row + j * packet_size);
+        Packet acc1 = ploadu<Packet>(row + (j + 1) * packet_size);
+        for (int r = 0; r < M; ++r) {
+          const double* b = X + (r * P + j) * Batch;
+          for (int c = 0; c < vectors; ++c) {
+            acc0 = pmadd(a[r][c], ploadu<Packet>(b + c * packet_size), acc0);
+            acc1 = pmadd(a[r][c], ploadu<Packet>(b + Batch + c * packet_size), acc1);
+          }
         }
+        pstoreu(row + j * packet_size, acc0);
+        pstoreu(row + (j + 1) * packet_size, acc1);
+        j += 2;
+        continue;
       }
-      pstoreu(row + j * packet_size, acc0);
-      pstoreu(row + (j + 1) * packet_size, acc1);
-    }
-    for (; j <= i; ++j) {
-      Packet acc = ploadu<Packet>(row + j * packet_size);
-      for (int r = 0; r < M; ++r) {
-        const double* b = X + (r * P + j) * Batch;
-        for (int c = 0; c < vectors; ++c) acc = pmadd(a[r][c], ploadu<Packet>(b + c * packet_size), acc);
-      }
-      pstoreu(row + j * packet_size, acc);
+      if (shared != 0u)
+        pstoreu(row + j * packet_size,
+                detail::add_entry<M, P, Batch>(a, X, j, shared, ploadu<Packet>(row + j * packet_size)));
+      ++j;
     }
   }
 }
@@ -78,22 +113,31 @@ void add_gram_lane_sums(const double* lanes, double* A) noexcept {
       A[i + j * P] += Eigen::internal::predux(Eigen::internal::ploadu<Packet>(lanes + (i * (i + 1) / 2 + j) * packet_size));
 }
 
-// g += J^T r for the batch: r is held like X, the Batch values of residual
-// row r at R + r Batch.
+// lanes += the lane-wise J^T r of the batch (vector_lane_count<P> values):
+// r is held like X, the Batch values of residual row r at R + r Batch.
 template <int M, int P, int Batch>
-void add_transposed_product_lanes(const double* X, const double* R, double* g) noexcept {
+void add_transposed_product_lanes(const double* X, const double* R, const unsigned* column_rows,
+                                  double* lanes) noexcept {
   static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
   constexpr int vectors = Batch / packet_size;
   using Eigen::internal::pmadd;
   using Eigen::internal::ploadu;
   for (int i = 0; i < P; ++i) {
-    Packet acc = Eigen::internal::pset1<Packet>(0.0);
-    for (int r = 0; r < M; ++r)
+    Packet acc = ploadu<Packet>(lanes + i * packet_size);
+    for (int r = 0; r < M; ++r) {
+      if ((column_rows[i] >> r & 1u) == 0u) continue;
       for (int c = 0; c < vectors; ++c)
         acc = pmadd(ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size),
                     ploadu<Packet>(R + r * Batch + c * packet_size), acc);
-    g[i] += Eigen::internal::predux(acc);
+    }
+    Eigen::internal::pstoreu(lanes + i * packet_size, acc);
   }
+}
+
+// g += the lane sums of `lanes` (vector_lane_count<P> values).
+template <int P>
+void add_vector_lane_sums(const double* lanes, double* g) noexcept {
+  for (int i = 0; i < P; ++i) g[i] += Eigen::internal::predux(Eigen::internal::ploadu<Packet>(lanes + i * packet_size));
 }
 
 }  // namespace kinsynth::runtime::kernels

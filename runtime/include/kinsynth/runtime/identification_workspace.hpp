@@ -49,9 +49,12 @@ struct IdentificationWorkspace {
   // (gram_lanes.hpp).
   BatchTable<K::dof, batch> q_batch;
   BatchTable<batch, measurement_size> predicted_batch, residual_batch;
+  BatchTable<batch, 1> residual_squares;  // r^T r of each measurement's residual row
   BatchTable<batch, measurement_size * parameter_count> J_batch;
   // J^T J summed lane by lane over the batches of one evaluation.
   BatchTable<kernels::gram_lane_count<parameter_count>, 1> gram_lanes;
+  // J^T r, the same way.
+  BatchTable<kernels::vector_lane_count<parameter_count>, 1> gradient_lanes;
 
   // The solver's own storage (normal equations, steps, covariance).
   SolverWorkspace<parameter_count> solver;

@@ -59,8 +59,9 @@ class GeneratedModelProblem {
     for (Eigen::Index start = 0; start < q_.cols(); start += ws_.batch) {
       const int count = static_cast<int>(std::min<Eigen::Index>(ws_.batch, q_.cols() - start));
       detail::measure_batch_of<K>(q_, start, count, prepared, ws_, true);
+      detail::batch_residuals<K>(g_, start, count, ws_);
       for (int k = 0; k < count; ++k) {
-        if (!std::isfinite(detail::batch_residual<K>(g_, start + k, k, ws_))) return static_cast<long>(start + k);
+        if (!std::isfinite(ws_.residual_squares(k, 0))) return static_cast<long>(start + k);
       }
     }
     return -1;

@@ -34,20 +34,21 @@ void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int filled, Parameter
   }
 }
 
-// R of the Jacobian whose measurement i's rows are scaled by
-// root_weight(i, k), called once measurement i is evaluated as measurement
-// k of the batch.
+// R of the Jacobian whose measurement start + k's rows are scaled by
+// root_weight(start, k), called once the batch from `start` on is evaluated
+// (with its residuals, when `g_measured` is given).
 template <GeneratedKinematics K, class RootWeight>
 void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
-                             IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R, bool with_prediction,
-                             RootWeight&& root_weight) {
+                             IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R,
+                             const Eigen::Ref<const MeasurementSamples<K>>* g_measured, RootWeight&& root_weight) {
   std::fill(R.data(), R.data() + R.size(), 0.0);
   const auto prepared = PreparedParameters<K>::make(params.data());
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
-    measure_batch_of<K>(q, start, filled, prepared, ws, with_prediction);
+    measure_batch_of<K>(q, start, filled, prepared, ws, g_measured != nullptr);
+    if (g_measured) batch_residuals<K>(*g_measured, start, filled, ws);
     for (int k = 0; k < filled; ++k) {
-      const double root = root_weight(start + k, k);
+      const double root = root_weight(start, k);
       if (root == 1.0) continue;
       for (int e = 0; e < K::measurement_size * K::parameter_count; ++e) ws.J_batch(k, e) *= root;
     }
@@ -61,7 +62,7 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
 template <GeneratedKinematics K>
 void evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
-  detail::fold_information_factor<K>(q, params, ws, R, false, [](Eigen::Index, int) { return 1.0; });
+  detail::fold_information_factor<K>(q, params, ws, R, nullptr, [](Eigen::Index, int) { return 1.0; });
 }
 
 // R with R^T R = J_a^T W J_a at the weights of `loss` on the measurements;
@@ -72,8 +73,8 @@ double evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q,
                                    const ParameterVector<K>& params, const RobustLoss& loss,
                                    IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
   double weighted_squares = 0.0;
-  detail::fold_information_factor<K>(q, params, ws, R, true, [&](Eigen::Index i, int k) {
-    const double s = detail::batch_residual<K>(g_measured, i, k, ws);
+  detail::fold_information_factor<K>(q, params, ws, R, &g_measured, [&](Eigen::Index, int k) {
+    const double s = ws.residual_squares(k, 0);
     const double w = loss(s).weight;
     weighted_squares += w * s;
     return loss.is_squared() ? 1.0 : std::sqrt(w);

@@ -21,7 +21,7 @@ class JacobiSvd {
   // Sizes the storage for n x n; needed only when N is Dynamic.
   void resize(Eigen::Index n) {
     G_.setZero(n, n);
-    squared_norms_.setZero(n);
+    work_.setZero(kernels::jacobi_work_size(n));
     descending_.setZero(n);
   }
 
@@ -31,7 +31,7 @@ class JacobiSvd {
       if (descending_.size() != A.cols()) resize(A.cols());  // sizes once
     }
     kernels::copy(A, G_);
-    return kernels::jacobi_singular_values(G_.data(), A.cols(), squared_norms_.data(), descending_.data());
+    return kernels::jacobi_singular_values(G_.data(), A.cols(), work_.data(), descending_.data());
   }
 
   // The singular values, largest first.
@@ -39,7 +39,8 @@ class JacobiSvd {
 
  private:
   SquareMatrix<N> G_;
-  SizedVector<N> squared_norms_, descending_;
+  SizedVector<N> descending_;
+  SizedVector<N == Eigen::Dynamic ? Eigen::Dynamic : kernels::jacobi_work_size(N)> work_;
 };
 
 }  // namespace kinsynth::runtime

@@ -8,6 +8,7 @@
 #error "kinsynth runtime needs C++20 (compile with -std=c++20); the generated model headers alone need C++17"
 #endif
 
+#include <array>
 #include <concepts>
 
 #include <Eigen/Core>
@@ -76,6 +77,23 @@ void measure_poses(int count, const double* q, const typename PreparedParameters
     }
   }
 }
+
+// Per parameter i, the rows of the identification Jacobian's column i that
+// can be nonzero, bit r for row r: from the generated header's
+// identification_jacobian_nonzero (false where an entry is zero at every
+// pose and parameter vector), or every row for a model without that table.
+template <GeneratedKinematics K>
+inline constexpr std::array<unsigned, K::parameter_count> identification_column_rows = [] {
+  std::array<unsigned, K::parameter_count> rows{};
+  for (int i = 0; i < K::parameter_count; ++i)
+    for (int r = 0; r < K::measurement_size; ++r) {
+      bool nonzero = true;
+      if constexpr (requires { K::identification_jacobian_nonzero[0]; })
+        nonzero = K::identification_jacobian_nonzero[static_cast<std::size_t>(r * K::parameter_count + i)];
+      if (nonzero) rows[static_cast<std::size_t>(i)] |= 1u << r;
+    }
+  return rows;
+}();
 
 // One column per measurement: the joint values it was taken at, and what
 // was measured (tool position, then for pose measurements the rotation

@@ -27,20 +27,37 @@ void measure_batch_of(const Eigen::Ref<const JointSamples<K>>& q, Eigen::Index s
                    ws.batch);
 }
 
-// The residual of measurement i, evaluated as measurement k of the batch,
-// into ws.residual; returns its squared norm r^T r.
+// The residuals r = measured - predicted (measurement_residual.hpp) of the
+// batch's first `filled` measurements, measurement start + k as row k of
+// ws.residual_batch, and their squared norms r^T r as ws.residual_squares
+// entry k. Position rows are plain differences, taken a coordinate at a time
+// across the batch (its values are contiguous there); orientation rows
+// measurement by measurement.
 template <GeneratedKinematics K>
-double batch_residual(const Eigen::Ref<const MeasurementSamples<K>>& g_measured, Eigen::Index i, int k,
-                      IdentificationWorkspace<K>& ws) {
+void batch_residuals(const Eigen::Ref<const MeasurementSamples<K>>& g_measured, Eigen::Index start, int filled,
+                     IdentificationWorkspace<K>& ws) {
   constexpr int m = K::measurement_size;
-  for (int r = 0; r < m; ++r) {
-    ws.measured[r] = g_measured(r, i);
-    ws.predicted[r] = ws.predicted_batch(k, r);
+  if constexpr (m == 3) {
+    for (int r = 0; r < m; ++r) {
+      const double* measured = g_measured.data() + start * g_measured.outerStride() + r;
+      for (int k = 0; k < filled; ++k)
+        ws.residual_batch(k, r) = measured[k * g_measured.outerStride()] - ws.predicted_batch(k, r);
+    }
+  } else {
+    for (int k = 0; k < filled; ++k) {
+      for (int r = 0; r < m; ++r) {
+        ws.measured[r] = g_measured(r, start + k);
+        ws.predicted[r] = ws.predicted_batch(k, r);
+      }
+      measurement_residual(ws.measured, ws.predicted, ws.residual);
+      for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = ws.residual[r];
+    }
   }
-  measurement_residual(ws.measured, ws.predicted, ws.residual);
-  double squares = 0.0;
-  for (int r = 0; r < m; ++r) squares += ws.residual[r] * ws.residual[r];
-  return squares;
+  for (int k = 0; k < filled; ++k) {
+    double squares = 0.0;
+    for (int r = 0; r < m; ++r) squares += ws.residual_batch(k, r) * ws.residual_batch(k, r);
+    ws.residual_squares(k, 0) = squares;
+  }
 }
 
 }  // namespace kinsynth::runtime::detail

@@ -22,7 +22,8 @@ namespace kinsynth::runtime {
 namespace detail {
 
 // Adds the first `filled` measurements of the batch to the lane sums of
-// J^T J (ws.gram_lanes) and, when Jtr is given, to J^T r. The unused
+// J^T J (ws.gram_lanes) and, `with_gradient`, of J^T r (ws.gradient_lanes).
+// The unused
 // measurements are zeroed, so that the update keeps its fixed size.
 //
 // The batch is held element by element, so that the fold runs with vectors
@@ -30,7 +31,7 @@ namespace detail {
 // update also keep Eigen's matrix-product kernels, about two seconds of
 // compile time, out of every user of the runtime.
 template <GeneratedKinematics K>
-void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterVector<K>* Jtr) {
+void fold_batch(IdentificationWorkspace<K>& ws, int filled, bool with_gradient) {
   constexpr int p = K::parameter_count;
   constexpr int m = K::measurement_size;
   constexpr int batch = IdentificationWorkspace<K>::batch;
@@ -39,17 +40,26 @@ void fold_batch(IdentificationWorkspace<K>& ws, int filled, ParameterVector<K>* 
     for (int e = 0; e < m * p; ++e) ws.J_batch(k, e) = 0.0;
     for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = 0.0;
   }
-  kernels::add_gram_lanes<m, p, batch>(ws.J_batch.data(), ws.gram_lanes.data());
-  if (Jtr) kernels::add_transposed_product_lanes<m, p, batch>(ws.J_batch.data(), ws.residual_batch.data(), Jtr->data());
+  const unsigned* column_rows = identification_column_rows<K>.data();
+  kernels::add_gram_lanes<m, p, batch>(ws.J_batch.data(), column_rows, ws.gram_lanes.data());
+  if (with_gradient)
+    kernels::add_transposed_product_lanes<m, p, batch>(ws.J_batch.data(), ws.residual_batch.data(), column_rows,
+                                                       ws.gradient_lanes.data());
 }
 
-// J^T J (all of it) from the lane sums of an evaluation.
+// J^T J (all of it) and, when Jtr is given, J^T r from the lane sums of an
+// evaluation.
 template <GeneratedKinematics K>
-void gram_from_lanes(const IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ) {
+void normal_equations_from_lanes(const IdentificationWorkspace<K>& ws, ParameterMatrix<K>& JtJ,
+                                 ParameterVector<K>* Jtr) {
   constexpr int p = K::parameter_count;
   std::fill(JtJ.data(), JtJ.data() + p * p, 0.0);
   kernels::add_gram_lane_sums<p>(ws.gram_lanes.data(), JtJ.data());
   kernels::mirror_lower(JtJ.data(), p);
+  if (Jtr) {
+    std::fill(Jtr->data(), Jtr->data() + p, 0.0);
+    kernels::add_vector_lane_sums<p>(ws.gradient_lanes.data(), Jtr->data());
+  }
 }
 
 }  // namespace detail
@@ -67,28 +77,28 @@ double evaluate_normal_equations(const Eigen::Ref<const JointSamples<K>>& q,
   const bool with_jacobian = JtJ != nullptr && Jtr != nullptr;
   if (with_jacobian) {
     std::fill(ws.gram_lanes.data(), ws.gram_lanes.data() + ws.gram_lanes.size(), 0.0);
-    std::fill(Jtr->data(), Jtr->data() + Jtr->size(), 0.0);
+    std::fill(ws.gradient_lanes.data(), ws.gradient_lanes.data() + ws.gradient_lanes.size(), 0.0);
   }
   const auto prepared = PreparedParameters<K>::make(params.data());
   double cost = 0.0, weighted = 0.0;
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
     detail::measure_batch_of<K>(q, start, filled, prepared, ws, true);
+    detail::batch_residuals<K>(g_measured, start, filled, ws);
     for (int k = 0; k < filled; ++k) {
-      const double squared_norm = detail::batch_residual<K>(g_measured, start + k, k, ws);
+      const double squared_norm = ws.residual_squares(k, 0);
       const LossValue value = loss(squared_norm);
       cost += value.rho;
       weighted += value.weight * squared_norm;
-      if (!with_jacobian) continue;
+      if (!with_jacobian || loss.is_squared()) continue;
       // Measurement k of the batch: row k of the residuals and Jacobians.
-      const double root_weight = loss.is_squared() ? 1.0 : std::sqrt(value.weight);
-      for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = root_weight * ws.residual[r];
-      if (!loss.is_squared())
-        for (int e = 0; e < m * K::parameter_count; ++e) ws.J_batch(k, e) *= root_weight;
+      const double root_weight = std::sqrt(value.weight);
+      for (int r = 0; r < m; ++r) ws.residual_batch(k, r) *= root_weight;
+      for (int e = 0; e < m * K::parameter_count; ++e) ws.J_batch(k, e) *= root_weight;
     }
-    if (with_jacobian) detail::fold_batch(ws, filled, Jtr);
+    if (with_jacobian) detail::fold_batch(ws, filled, true);
   }
-  if (with_jacobian) detail::gram_from_lanes(ws, *JtJ);
+  if (with_jacobian) detail::normal_equations_from_lanes(ws, *JtJ, Jtr);
   if (weighted_squares) *weighted_squares = weighted;
   return cost;
 }
@@ -102,9 +112,9 @@ void evaluate_information_matrix(const Eigen::Ref<const JointSamples<K>>& q, con
   for (Eigen::Index start = 0; start < q.cols(); start += ws.batch) {
     const int filled = static_cast<int>(std::min<Eigen::Index>(ws.batch, q.cols() - start));
     detail::measure_batch_of<K>(q, start, filled, prepared, ws, false);
-    detail::fold_batch<K>(ws, filled, nullptr);
+    detail::fold_batch<K>(ws, filled, false);
   }
-  detail::gram_from_lanes(ws, JtJ);
+  detail::normal_equations_from_lanes<K>(ws, JtJ, nullptr);
 }
 
 }  // namespace kinsynth::runtime
