@@ -130,7 +130,8 @@ TEST_CASE("the covariance from the normal equations is that of J_a's QR factor w
 }
 
 // The lane-wise fold of J^T J and J^T r against Eigen's products, for
-// several sizes, over two batches (the lanes accumulate across them): the
+// several sizes, over three batches (the lanes accumulate across them; the
+// last has no residuals): the
 // lower triangle gains J^T J (to rounding of sums taken in another order),
 // the strict upper triangle is left alone, and g gains J^T r. With
 // `sparse`, about a third of the entries (some columns entirely) are marked
@@ -160,7 +161,7 @@ void check_gram_lanes(std::mt19937& rng, bool sparse) {
       for (int row = 0; row < M; ++row)
         if (zero(rng) || i % 7 == 3) column_rows[static_cast<std::size_t>(i)] &= ~(1u << row);
   }
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < 3; ++round) {
     Batch X = Batch::NullaryExpr([&] { return normal(rng); });
     Batch marked = X;
     for (int i = 0; i < P; ++i)
@@ -170,9 +171,10 @@ void check_gram_lanes(std::mt19937& rng, bool sparse) {
           marked.col(row * P + i).setConstant(std::numeric_limits<double>::quiet_NaN());
         }
     const Residuals R = Residuals::NullaryExpr([&] { return normal(rng); });
-    runtime::kernels::add_gram_lanes<M, P, batch>(marked.data(), column_rows.data(), lanes.data());
-    runtime::kernels::add_transposed_product_lanes<M, P, batch>(marked.data(), R.data(), column_rows.data(),
-                                                                gradient_lanes.data());
+    // The third batch without residuals: J^T J alone.
+    const bool with_residuals = round < 2;
+    runtime::kernels::add_normal_equation_lanes<M, P, batch>(marked.data(), with_residuals ? R.data() : nullptr,
+                                                             column_rows.data(), lanes.data(), gradient_lanes.data());
     // The same measurements stacked: row k M + r is row r of measurement k.
     Eigen::MatrixXd J(batch * M, P);
     Eigen::VectorXd r(batch * M);
@@ -182,7 +184,7 @@ void check_gram_lanes(std::mt19937& rng, bool sparse) {
         for (int i = 0; i < P; ++i) J(k * M + row, i) = X(k, row * P + i);
       }
     expected += J.transpose() * J;
-    g_expected += J.transpose() * r;
+    if (with_residuals) g_expected += J.transpose() * r;
   }
   runtime::kernels::add_gram_lane_sums<P>(lanes.data(), A.data());
   runtime::kernels::add_vector_lane_sums<P>(gradient_lanes.data(), g.data());

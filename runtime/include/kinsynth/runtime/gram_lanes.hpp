@@ -54,8 +54,11 @@ inline Packet add_entry(const Packet (&a)[M][Batch / packet_size], const double*
 
 }  // namespace detail
 
-// lanes += lane-wise products of the batch's columns i and j, for each
-// entry (i, j) of the lower triangle, summed over the M rows.
+// gram += lane-wise products of the batch's columns i and j, for each
+// entry (i, j) of the lower triangle, summed over the M rows; and, where R
+// is given, gradient += the lane-wise products of column i with the
+// residuals (J^T r: R is held like X, the Batch values of residual row r at
+// R + r Batch), taken while column i is loaded for J^T J anyway.
 //
 // column_rows says which rows of each Jacobian column can be nonzero: bit
 // r of column_rows[i] is set where entry (r, i) can be. The products of an
@@ -63,7 +66,8 @@ inline Packet add_entry(const Packet (&a)[M][Batch / packet_size], const double*
 // column has one nonzero row of three: the PUMA-560's position model skips
 // 170 of its 975 products per measurement), every other product is taken.
 template <int M, int P, int Batch>
-void add_gram_lanes(const double* X, const unsigned* column_rows, double* lanes) noexcept {
+void add_normal_equation_lanes(const double* X, const double* R, const unsigned* column_rows, double* gram,
+                               double* gradient) noexcept {
   static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
   static_assert(M <= 8, "a row mask has a bit per measured coordinate");
   constexpr int vectors = Batch / packet_size;
@@ -77,7 +81,15 @@ void add_gram_lanes(const double* X, const unsigned* column_rows, double* lanes)
     Packet a[M][vectors];
     for (int r = 0; r < M; ++r)
       for (int c = 0; c < vectors; ++c) a[r][c] = ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size);
-    double* row = lanes + (i * (i + 1) / 2) * packet_size;
+    if (R != nullptr) {
+      Packet acc = ploadu<Packet>(gradient + i * packet_size);
+      for (int r = 0; r < M; ++r) {
+        if ((rows_i >> r & 1u) == 0u) continue;
+        for (int c = 0; c < vectors; ++c) acc = pmadd(a[r][c], ploadu<Packet>(R + r * Batch + c * packet_size), acc);
+      }
+      pstoreu(gradient + i * packet_size, acc);
+    }
+    double* row = gram + (i * (i + 1) / 2) * packet_size;
     int j = 0;
     while (j <= i) {
       const unsigned shared = rows_i & column_rows[j];
@@ -111,27 +123,6 @@ void add_gram_lane_sums(const double* lanes, double* A) noexcept {
   for (int i = 0; i < P; ++i)
     for (int j = 0; j <= i; ++j)
       A[i + j * P] += Eigen::internal::predux(Eigen::internal::ploadu<Packet>(lanes + (i * (i + 1) / 2 + j) * packet_size));
-}
-
-// lanes += the lane-wise J^T r of the batch (vector_lane_count<P> values):
-// r is held like X, the Batch values of residual row r at R + r Batch.
-template <int M, int P, int Batch>
-void add_transposed_product_lanes(const double* X, const double* R, const unsigned* column_rows,
-                                  double* lanes) noexcept {
-  static_assert(Batch % packet_size == 0, "a batch is a whole number of vectors");
-  constexpr int vectors = Batch / packet_size;
-  using Eigen::internal::pmadd;
-  using Eigen::internal::ploadu;
-  for (int i = 0; i < P; ++i) {
-    Packet acc = ploadu<Packet>(lanes + i * packet_size);
-    for (int r = 0; r < M; ++r) {
-      if ((column_rows[i] >> r & 1u) == 0u) continue;
-      for (int c = 0; c < vectors; ++c)
-        acc = pmadd(ploadu<Packet>(X + (r * P + i) * Batch + c * packet_size),
-                    ploadu<Packet>(R + r * Batch + c * packet_size), acc);
-    }
-    Eigen::internal::pstoreu(lanes + i * packet_size, acc);
-  }
 }
 
 // g += the lane sums of `lanes` (vector_lane_count<P> values).

@@ -40,11 +40,9 @@ void fold_batch(IdentificationWorkspace<K>& ws, int filled, bool with_gradient) 
     for (int e = 0; e < m * p; ++e) ws.J_batch(k, e) = 0.0;
     for (int r = 0; r < m; ++r) ws.residual_batch(k, r) = 0.0;
   }
-  const unsigned* column_rows = identification_column_rows<K>.data();
-  kernels::add_gram_lanes<m, p, batch>(ws.J_batch.data(), column_rows, ws.gram_lanes.data());
-  if (with_gradient)
-    kernels::add_transposed_product_lanes<m, p, batch>(ws.J_batch.data(), ws.residual_batch.data(), column_rows,
-                                                       ws.gradient_lanes.data());
+  kernels::add_normal_equation_lanes<m, p, batch>(ws.J_batch.data(), with_gradient ? ws.residual_batch.data() : nullptr,
+                                                  identification_column_rows<K>.data(), ws.gram_lanes.data(),
+                                                  ws.gradient_lanes.data());
 }
 
 // J^T J (all of it) and, when Jtr is given, J^T r from the lane sums of an
