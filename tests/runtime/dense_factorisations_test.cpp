@@ -91,6 +91,18 @@ TEST_CASE("the one-sided Jacobi SVD gives Eigen's singular values, the small one
   Matrix with_nan = graded;
   with_nan(3, 3) = std::nan("");
   CHECK_FALSE(svd.compute(with_nan));
+  // Far from 1, where squared norms and their products would overflow or
+  // underflow: the singular values scale with the matrix (by a power of
+  // two, exactly), to the same precision.
+  REQUIRE(svd.compute(graded));
+  const Vector unscaled = svd.singular_values();
+  for (int exponent : {700, -700, 250, -250}) {
+    REQUIRE(svd.compute(std::ldexp(1.0, exponent) * graded));
+    for (int i = 0; i < P; ++i) {
+      const double expected = std::ldexp(unscaled[i], exponent);
+      CHECK(std::abs(svd.singular_values()[i] - expected) <= 1e-13 * expected);
+    }
+  }
 }
 
 TEST_CASE("the covariance from the normal equations is that of J_a's QR factor where it is taken, and refused where not") {

@@ -193,17 +193,28 @@ inline void round_robin_pair(Index round, Index k, Index m, Index& p, Index& q) 
 // time on a 25 x 25 factor.
 inline bool jacobi_singular_values(double* G, Index n, double* work, double* values) {
   for (Index j = 0; j < n; ++j) values[j] = 0.0;
-  for (Index k = 0; k < n * n; ++k)
+  double largest = 0.0;
+  for (Index k = 0; k < n * n; ++k) {
     if (!std::isfinite(G[k])) return false;
+    largest = std::max(largest, std::abs(G[k]));
+  }
+  // Scaled by a power of two (exactly) so that the largest entry is about
+  // 1 when it is far from it: the products of squared norms below then
+  // neither overflow nor underflow.
+  int exponent = 0;
+  if (largest > 0.0 && (largest > 0x1p+200 || largest < 0x1p-200)) {
+    std::frexp(largest, &exponent);
+    for (Index k = 0; k < n * n; ++k) G[k] = std::ldexp(G[k], -exponent);
+  }
   double* squared_norms = work;
   double* gammas = work + n;
   double* cosines = gammas + (n / 2 + 1);
   double* sines = cosines + (n / 2 + 1);
   const Index m = n + (n & 1);
   // A pair counts as orthogonal when |g_p . g_q| <= n u |g_p| |g_q|: the
-  // rounding level of the dot product itself. Compared squared, for
-  // columns of moderate norm (a column-scaled factor's are at most 1 and
-  // rotations keep the sum of their squares): no square root per pair.
+  // rounding level of the dot product itself; compared squared, with no
+  // square root per pair (G's entries are at most about 1 here, and
+  // rotations keep the sum of the squared norms).
   const double tolerance = static_cast<double>(n) * std::numeric_limits<double>::epsilon();
   const double squared_tolerance = tolerance * tolerance;
   constexpr int max_sweeps = 60;  // convergence is quadratic; ~6-10 sweeps in practice
@@ -253,7 +264,7 @@ inline bool jacobi_singular_values(double* G, Index n, double* work, double* val
   for (Index j = 0; j < n; ++j) {
     double s = 0.0;
     for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
-    values[j] = std::sqrt(s);
+    values[j] = std::ldexp(std::sqrt(s), exponent);
   }
   // Largest first, by insertion: n is a parameter count (tens), and
   // std::sort's instantiation would cost each user of the runtime more
