@@ -4,7 +4,8 @@
 // model, and with no compile-time trip counts for the compiler to unroll
 // (fixed-size loops and Eigen's fixed-size decompositions cost seconds of
 // compile time in every user of the runtime); at -O3 they vectorise as well
-// as the fixed-size code. The numerics are stated where each is used:
+// as the fixed-size code, and the Jacobi SVD's column loops are written on
+// Eigen's packets (it runs them most). The numerics are stated where each is used:
 // scaled_cholesky.hpp, jacobi_svd.hpp, covariance.hpp, normal_equations.hpp.
 #pragma once
 

@@ -34,9 +34,9 @@ void fold_rows_into_factor(IdentificationWorkspace<K>& ws, int filled, Parameter
   }
 }
 
-// R of the Jacobian whose measurement start + k's rows are scaled by
-// root_weight(start, k), called once the batch from `start` on is evaluated
-// (with its residuals, when `g_measured` is given).
+// R of the Jacobian whose rows of measurement k of each batch are scaled by
+// root_weight(k), called once the batch is evaluated (with its residuals,
+// when `g_measured` is given).
 template <GeneratedKinematics K, class RootWeight>
 void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                              IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R,
@@ -48,7 +48,7 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
     measure_batch_of<K>(q, start, filled, prepared, ws, g_measured != nullptr);
     if (g_measured) batch_residuals<K>(*g_measured, start, filled, ws);
     for (int k = 0; k < filled; ++k) {
-      const double root = root_weight(start, k);
+      const double root = root_weight(k);
       if (root == 1.0) continue;
       for (int e = 0; e < K::measurement_size * K::parameter_count; ++e) ws.J_batch(k, e) *= root;
     }
@@ -62,7 +62,7 @@ void fold_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const P
 template <GeneratedKinematics K>
 void evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q, const ParameterVector<K>& params,
                                  IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
-  detail::fold_information_factor<K>(q, params, ws, R, nullptr, [](Eigen::Index, int) { return 1.0; });
+  detail::fold_information_factor<K>(q, params, ws, R, nullptr, [](int) { return 1.0; });
 }
 
 // R with R^T R = J_a^T W J_a at the weights of `loss` on the measurements;
@@ -73,7 +73,7 @@ double evaluate_information_factor(const Eigen::Ref<const JointSamples<K>>& q,
                                    const ParameterVector<K>& params, const RobustLoss& loss,
                                    IdentificationWorkspace<K>& ws, ParameterMatrix<K>& R) {
   double weighted_squares = 0.0;
-  detail::fold_information_factor<K>(q, params, ws, R, &g_measured, [&](Eigen::Index, int k) {
+  detail::fold_information_factor<K>(q, params, ws, R, &g_measured, [&](int k) {
     const double s = ws.residual_squares(k, 0);
     const double w = loss(s).weight;
     weighted_squares += w * s;

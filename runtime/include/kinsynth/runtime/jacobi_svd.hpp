@@ -1,12 +1,12 @@
 // The singular values of a small square matrix by one-sided (Hestenes)
 // Jacobi rotations: columns are rotated in pairs until every pair is
 // orthogonal to working precision; then G V = U S, and the singular values
-// S are the column norms (V itself is not needed and not kept). It computes even the small
-// singular values of a column-scaled factor to high relative accuracy
-// (Demmel and Veselic, SIAM J. Matrix Anal. Appl. 13, 1992), which is what
-// the rank rule needs, with no blocked kernels: a few plain loops
-// (dense_kernels.hpp), where Eigen's SVD module costs a second of compile
-// time in every user of the runtime. Nothing is allocated.
+// S are the column norms (V itself is not needed and not kept). It computes
+// even the small singular values of a column-scaled factor to high relative
+// accuracy (Demmel and Veselic, SIAM J. Matrix Anal. Appl. 13, 1992), which
+// is what the rank rule needs, with no blocked kernels: a few loops over
+// columns (dense_kernels.hpp), where Eigen's SVD module costs a second of
+// compile time in every user of the runtime. Nothing is allocated.
 #pragma once
 
 #include <Eigen/Core>

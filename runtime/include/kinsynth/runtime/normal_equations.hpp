@@ -23,8 +23,8 @@ namespace detail {
 
 // Adds the first `filled` measurements of the batch to the lane sums of
 // J^T J (ws.gram_lanes) and, `with_gradient`, of J^T r (ws.gradient_lanes).
-// The unused
-// measurements are zeroed, so that the update keeps its fixed size.
+// The unused measurements are zeroed, so that the update keeps its fixed
+// size.
 //
 // The batch is held element by element, so that the fold runs with vectors
 // across measurements (gram_lanes.hpp). Plain loops rather than Eigen's rank
