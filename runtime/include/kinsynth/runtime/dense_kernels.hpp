@@ -244,7 +244,7 @@ inline bool jacobi_singular_values(double* G, Index n, double* work, double* val
         // smaller root of t^2 + 2 zeta t - 1 = 0, zeta = (beta - alpha) /
         // (2 gamma) (angle at most pi / 4), written with d = beta - alpha
         // as sign(d) 2 gamma / (|d| + sqrt(d^2 + 4 gamma^2)): one division
-        // and one square root fewer.
+        // fewer.
         const double d = beta - alpha, twice_gamma = 2.0 * gamma;
         const double magnitude = twice_gamma / (std::abs(d) + std::sqrt(d * d + twice_gamma * twice_gamma));
         const double t = d < 0.0 ? -magnitude : magnitude;
