@@ -7,6 +7,7 @@
 #include <fstream>
 #include <mutex>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include <console_bridge/console.h>
@@ -191,10 +192,18 @@ UrdfChain parse_urdf_chain(const std::string& xml, const std::string& source, co
     if (!urdf->getLink(*name))
       throw UrdfError(fmt::format("{}: no link '{}' in the URDF (links: {})", source, *name, link_list(all_names)));
 
-  // Walk from the tip towards the root until the base is met.
+  // Walk from the tip towards the root until the base is met. urdfdom lets
+  // a joint name one link as its parent and its child; the walk would then
+  // go round that link for ever, so a link met twice is refused.
   std::vector<UrdfJoint> reversed;
+  std::set<std::string> walked;
   urdf::LinkConstSharedPtr link = urdf->getLink(chain.tip);
   while (link->name != chain.base) {
+    if (!walked.insert(link->name).second)
+      throw UrdfError(fmt::format("{}: joint '{}' closes a loop: link '{}' is its own ancestor, and a serial chain "
+                                  "has no loop",
+                                  source, link->parent_joint ? link->parent_joint->name : std::string("?"),
+                                  link->name));
     if (!link->parent_joint)
       throw UrdfError(fmt::format("{}: link '{}' is not on the way from the root to link '{}', so there is no chain "
                                   "from '{}' to '{}'",

@@ -99,6 +99,7 @@ TEST_CASE("bad URDFs and chains are refused, naming the joint or link") {
   CHECK(contains(error_of("bad/missing_link.urdf"), "missing_link.urdf: not a valid URDF"));
   CHECK(contains(error_of("bad/missing_link.urdf"), "link2"));
   CHECK(contains(error_of("bad/loop.urdf"), "loop.urdf: not a valid URDF"));
+  CHECK(contains(error_of("bad/self_parent.urdf"), "self_parent.urdf: joint 'j2' closes a loop: link 'a'"));
   CHECK(contains(error_of("bad/unknown_type.urdf"), "j1"));
   CHECK(contains(error_of("bad/mimic.urdf"), "joint 'finger_joint' mimics joint 'j1'"));
   CHECK(contains(error_of("bad/floating.urdf"), "joint 'free_base' is floating"));
