@@ -262,11 +262,7 @@ inline bool jacobi_singular_values(double* G, Index n, double* work, double* val
     }
     if (!rotated) break;
   }
-  for (Index j = 0; j < n; ++j) {
-    double s = 0.0;
-    for (Index i = 0; i < n; ++i) s += G[i + j * n] * G[i + j * n];
-    values[j] = std::ldexp(std::sqrt(s), exponent);
-  }
+  for (Index j = 0; j < n; ++j) values[j] = std::ldexp(std::sqrt(detail::dot(G + j * n, G + j * n, n)), exponent);
   // Largest first, by insertion: n is a parameter count (tens), and
   // std::sort's instantiation would cost each user of the runtime more
   // compile time than this sort takes to run.
