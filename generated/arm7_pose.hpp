@@ -393,26 +393,32 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 }
 
 // The batch evaluation: the same outputs for `count` poses, as many at a
-// time as a native vector holds (support::Lanes<T>; one where the compiler
-// has no vector extensions), each value a vector of theirs; the outputs
-// laid out as `layout` says.
-template <unsigned Outputs, class T>
+// time as a vector V holds (by default the native one, support::Lanes<T>;
+// T itself where the compiler has no vector extensions), each value a
+// vector of theirs; the outputs laid out as `layout` says.
+template <unsigned Outputs, class T, class V = typename support::Lanes<T>::type>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  using V = typename support::Lanes<T>::type;
-  constexpr int lanes = support::Lanes<T>::count;
+  constexpr int lanes = sizeof(V) / sizeof(T);
   for (int start = 0; start < count; start += lanes) {
     // The vector's poses: all its lanes but at the end of the batch.
     const int poses = count - start < lanes ? count - start : lanes;
     // The joint values of the lanes' poses.
-    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
-    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
-    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
-    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
-    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
-    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
-    const V joint_value_6 = support::gather<V>(q + start * dof + 6, dof, poses);
+    V joint_value_0;
+    support::gather(joint_value_0, q + start * dof, dof, poses);
+    V joint_value_1;
+    support::gather(joint_value_1, q + start * dof + 1, dof, poses);
+    V joint_value_2;
+    support::gather(joint_value_2, q + start * dof + 2, dof, poses);
+    V joint_value_3;
+    support::gather(joint_value_3, q + start * dof + 3, dof, poses);
+    V joint_value_4;
+    support::gather(joint_value_4, q + start * dof + 4, dof, poses);
+    V joint_value_5;
+    support::gather(joint_value_5, q + start * dof + 5, dof, poses);
+    V joint_value_6;
+    support::gather(joint_value_6, q + start * dof + 6, dof, poses);
     // Sines and cosines of the joint angles.
     const V joint_angle[7] = {
         joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_2 + prep.dq3, joint_value_3 + prep.dq4,
@@ -684,7 +690,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     const V lever38_2 = tool_2 - p36_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        support::LaneWriter<T, 9, lanes> to{rotation, start, poses, layout};
         to.put(0, R38_00, R37_01, R38_02, R38_10);
         to.put(4, R37_11, R38_12, R38_20, R37_21);
         to.put(8, R38_22);
@@ -692,14 +698,14 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{position, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{flange, start, poses, layout};
         to.put(0, p36_0, p36_1);
         to.put(2, p36_2);
       }
@@ -727,10 +733,10 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_pose_q_18 = R23_02 * lever24_1 - R23_12 * lever24_0;
         const V J_pose_q_19 = R28_02 * lever29_1 - R28_12 * lever29_0;
         const V J_pose_q_20 = R32_02 * lever33_1 - R32_12 * lever33_0;
-        const V J_pose_q_21 = support::broadcast<V>(prep.s_Ry0);
-        const V J_pose_q_28 = support::broadcast<V>(prep.R5_12);
-        const V J_pose_q_35 = support::broadcast<V>(prep.R5_22);
-        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        const V J_pose_q_21 = V{} + prep.s_Ry0;
+        const V J_pose_q_28 = V{} + prep.R5_12;
+        const V J_pose_q_35 = V{} + prep.R5_22;
+        support::LaneWriter<T, 6 * dof, lanes> to{J_pose_q, start, poses, layout};
         to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
         to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
         to.put(8, J_pose_q_8, J_pose_q_9, J_pose_q_10, J_pose_q_11);
@@ -746,7 +752,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        support::LaneWriter<T, measurement_size, lanes> to{g, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
         const V end_rotation[9] = {R38_00, R37_01, R38_02, R38_10, R37_11, R38_12, R38_20, R37_21, R38_22};
@@ -755,10 +761,10 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        const V J_g_params_0 = support::broadcast<V>(T(1.0));
-        const V J_g_params_1 = support::broadcast<V>(T(0.0));
-        const V J_g_params_2 = support::broadcast<V>(T(0.0));
-        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_0 = V{} + T(1.0);
+        const V J_g_params_1 = V{} + T(0.0);
+        const V J_g_params_2 = V{} + T(0.0);
+        const V J_g_params_3 = V{} + T(0.0);
         const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
         const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
         const V J_g_params_8 = R6_10 * lever10_2 - R6_20 * lever10_1;
@@ -775,9 +781,9 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_29 = R32_12 * lever33_2 - R32_22 * lever33_1;
         const V J_g_params_32 = R33_10 * lever37_2 - R33_20 * lever37_1;
         const V J_g_params_33 = R37_11 * lever38_2 - R37_21 * lever38_1;
-        const V J_g_params_34 = support::broadcast<V>(T(0.0));
-        const V J_g_params_35 = support::broadcast<V>(T(1.0));
-        const V J_g_params_36 = support::broadcast<V>(T(0.0));
+        const V J_g_params_34 = V{} + T(0.0);
+        const V J_g_params_35 = V{} + T(1.0);
+        const V J_g_params_36 = V{} + T(0.0);
         const V J_g_params_37 = -lever4_2;
         const V J_g_params_38 = lever5_0 * prep.s_Rx0;
         const V J_g_params_39 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
@@ -795,9 +801,9 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_63 = R32_22 * lever33_0 - R32_02 * lever33_2;
         const V J_g_params_66 = R33_20 * lever37_0 - R33_00 * lever37_2;
         const V J_g_params_67 = R37_21 * lever38_0 - R37_01 * lever38_2;
-        const V J_g_params_68 = support::broadcast<V>(T(0.0));
-        const V J_g_params_69 = support::broadcast<V>(T(0.0));
-        const V J_g_params_70 = support::broadcast<V>(T(1.0));
+        const V J_g_params_68 = V{} + T(0.0);
+        const V J_g_params_69 = V{} + T(0.0);
+        const V J_g_params_70 = V{} + T(1.0);
         const V J_g_params_72 = -lever5_0 * prep.c_Rx0;
         const V J_g_params_73 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_g_params_76 = R6_00 * lever10_1 - R6_10 * lever10_0;
@@ -814,67 +820,67 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_97 = R32_02 * lever33_1 - R32_12 * lever33_0;
         const V J_g_params_100 = R33_00 * lever37_1 - R33_10 * lever37_0;
         const V J_g_params_101 = R37_01 * lever38_1 - R37_11 * lever38_0;
-        const V J_g_params_102 = support::broadcast<V>(T(0.0));
-        const V J_g_params_103 = support::broadcast<V>(T(0.0));
-        const V J_g_params_104 = support::broadcast<V>(T(0.0));
-        const V J_g_params_105 = support::broadcast<V>(T(1.0));
-        const V J_g_params_106 = support::broadcast<V>(T(0.0));
-        const V J_g_params_107 = support::broadcast<V>(prep.s_Ry0);
-        const V J_g_params_108 = support::broadcast<V>(T(0.0));
-        const V J_g_params_109 = support::broadcast<V>(T(0.0));
-        const V J_g_params_112 = support::broadcast<V>(T(0.0));
-        const V J_g_params_113 = support::broadcast<V>(T(0.0));
-        const V J_g_params_116 = support::broadcast<V>(T(0.0));
-        const V J_g_params_117 = support::broadcast<V>(T(0.0));
-        const V J_g_params_120 = support::broadcast<V>(T(0.0));
-        const V J_g_params_121 = support::broadcast<V>(T(0.0));
-        const V J_g_params_124 = support::broadcast<V>(T(0.0));
-        const V J_g_params_125 = support::broadcast<V>(T(0.0));
-        const V J_g_params_128 = support::broadcast<V>(T(0.0));
-        const V J_g_params_129 = support::broadcast<V>(T(0.0));
-        const V J_g_params_132 = support::broadcast<V>(T(0.0));
-        const V J_g_params_133 = support::broadcast<V>(T(0.0));
-        const V J_g_params_136 = support::broadcast<V>(T(0.0));
-        const V J_g_params_137 = support::broadcast<V>(T(0.0));
-        const V J_g_params_138 = support::broadcast<V>(T(0.0));
-        const V J_g_params_139 = support::broadcast<V>(T(0.0));
-        const V J_g_params_140 = support::broadcast<V>(prep.c_Rx0);
-        const V J_g_params_141 = support::broadcast<V>(prep.R5_12);
-        const V J_g_params_142 = support::broadcast<V>(T(0.0));
-        const V J_g_params_143 = support::broadcast<V>(T(0.0));
-        const V J_g_params_146 = support::broadcast<V>(T(0.0));
-        const V J_g_params_147 = support::broadcast<V>(T(0.0));
-        const V J_g_params_150 = support::broadcast<V>(T(0.0));
-        const V J_g_params_151 = support::broadcast<V>(T(0.0));
-        const V J_g_params_154 = support::broadcast<V>(T(0.0));
-        const V J_g_params_155 = support::broadcast<V>(T(0.0));
-        const V J_g_params_158 = support::broadcast<V>(T(0.0));
-        const V J_g_params_159 = support::broadcast<V>(T(0.0));
-        const V J_g_params_162 = support::broadcast<V>(T(0.0));
-        const V J_g_params_163 = support::broadcast<V>(T(0.0));
-        const V J_g_params_166 = support::broadcast<V>(T(0.0));
-        const V J_g_params_167 = support::broadcast<V>(T(0.0));
-        const V J_g_params_170 = support::broadcast<V>(T(0.0));
-        const V J_g_params_171 = support::broadcast<V>(T(0.0));
-        const V J_g_params_172 = support::broadcast<V>(T(0.0));
-        const V J_g_params_173 = support::broadcast<V>(T(0.0));
-        const V J_g_params_174 = support::broadcast<V>(prep.s_Rx0);
-        const V J_g_params_175 = support::broadcast<V>(prep.R5_22);
-        const V J_g_params_176 = support::broadcast<V>(T(0.0));
-        const V J_g_params_177 = support::broadcast<V>(T(0.0));
-        const V J_g_params_180 = support::broadcast<V>(T(0.0));
-        const V J_g_params_181 = support::broadcast<V>(T(0.0));
-        const V J_g_params_184 = support::broadcast<V>(T(0.0));
-        const V J_g_params_185 = support::broadcast<V>(T(0.0));
-        const V J_g_params_188 = support::broadcast<V>(T(0.0));
-        const V J_g_params_189 = support::broadcast<V>(T(0.0));
-        const V J_g_params_192 = support::broadcast<V>(T(0.0));
-        const V J_g_params_193 = support::broadcast<V>(T(0.0));
-        const V J_g_params_196 = support::broadcast<V>(T(0.0));
-        const V J_g_params_197 = support::broadcast<V>(T(0.0));
-        const V J_g_params_200 = support::broadcast<V>(T(0.0));
-        const V J_g_params_201 = support::broadcast<V>(T(0.0));
-        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        const V J_g_params_102 = V{} + T(0.0);
+        const V J_g_params_103 = V{} + T(0.0);
+        const V J_g_params_104 = V{} + T(0.0);
+        const V J_g_params_105 = V{} + T(1.0);
+        const V J_g_params_106 = V{} + T(0.0);
+        const V J_g_params_107 = V{} + prep.s_Ry0;
+        const V J_g_params_108 = V{} + T(0.0);
+        const V J_g_params_109 = V{} + T(0.0);
+        const V J_g_params_112 = V{} + T(0.0);
+        const V J_g_params_113 = V{} + T(0.0);
+        const V J_g_params_116 = V{} + T(0.0);
+        const V J_g_params_117 = V{} + T(0.0);
+        const V J_g_params_120 = V{} + T(0.0);
+        const V J_g_params_121 = V{} + T(0.0);
+        const V J_g_params_124 = V{} + T(0.0);
+        const V J_g_params_125 = V{} + T(0.0);
+        const V J_g_params_128 = V{} + T(0.0);
+        const V J_g_params_129 = V{} + T(0.0);
+        const V J_g_params_132 = V{} + T(0.0);
+        const V J_g_params_133 = V{} + T(0.0);
+        const V J_g_params_136 = V{} + T(0.0);
+        const V J_g_params_137 = V{} + T(0.0);
+        const V J_g_params_138 = V{} + T(0.0);
+        const V J_g_params_139 = V{} + T(0.0);
+        const V J_g_params_140 = V{} + prep.c_Rx0;
+        const V J_g_params_141 = V{} + prep.R5_12;
+        const V J_g_params_142 = V{} + T(0.0);
+        const V J_g_params_143 = V{} + T(0.0);
+        const V J_g_params_146 = V{} + T(0.0);
+        const V J_g_params_147 = V{} + T(0.0);
+        const V J_g_params_150 = V{} + T(0.0);
+        const V J_g_params_151 = V{} + T(0.0);
+        const V J_g_params_154 = V{} + T(0.0);
+        const V J_g_params_155 = V{} + T(0.0);
+        const V J_g_params_158 = V{} + T(0.0);
+        const V J_g_params_159 = V{} + T(0.0);
+        const V J_g_params_162 = V{} + T(0.0);
+        const V J_g_params_163 = V{} + T(0.0);
+        const V J_g_params_166 = V{} + T(0.0);
+        const V J_g_params_167 = V{} + T(0.0);
+        const V J_g_params_170 = V{} + T(0.0);
+        const V J_g_params_171 = V{} + T(0.0);
+        const V J_g_params_172 = V{} + T(0.0);
+        const V J_g_params_173 = V{} + T(0.0);
+        const V J_g_params_174 = V{} + prep.s_Rx0;
+        const V J_g_params_175 = V{} + prep.R5_22;
+        const V J_g_params_176 = V{} + T(0.0);
+        const V J_g_params_177 = V{} + T(0.0);
+        const V J_g_params_180 = V{} + T(0.0);
+        const V J_g_params_181 = V{} + T(0.0);
+        const V J_g_params_184 = V{} + T(0.0);
+        const V J_g_params_185 = V{} + T(0.0);
+        const V J_g_params_188 = V{} + T(0.0);
+        const V J_g_params_189 = V{} + T(0.0);
+        const V J_g_params_192 = V{} + T(0.0);
+        const V J_g_params_193 = V{} + T(0.0);
+        const V J_g_params_196 = V{} + T(0.0);
+        const V J_g_params_197 = V{} + T(0.0);
+        const V J_g_params_200 = V{} + T(0.0);
+        const V J_g_params_201 = V{} + T(0.0);
+        support::LaneWriter<T, measurement_size * parameter_count, lanes> to{J_g_params, start, poses, layout};
         to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
         to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
         to.put(8, J_g_params_8, J_g_params_9, R11_00, R11_01);
@@ -929,6 +935,34 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       }
     }
   }
+}
+
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+// Doubles four poses at a time, compiled for AVX2 in a build for SSE2
+// (support::wide_double): the same values as the two-lane code, bit for bit.
+template <unsigned Outputs>
+KINSYNTH_SUPPORT_WIDE_TARGET void evaluate_batch_wide(int count, const double* q, const Prepared<double>& prep,
+                                                      double* rotation, double* position, double* flange,
+                                                      double* J_pose_q, double* g, double* J_g_params,
+                                                      support::BatchLayout layout) noexcept {
+  evaluate_batch<Outputs, double, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
+                                                        J_g_params, layout);
+}
+#endif
+
+// evaluate_batch on the widest vectors this processor runs.
+template <unsigned Outputs, class T>
+void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
+                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+  if constexpr (std::is_same_v<T, double>) {
+    if (support::wide_lanes_available()) {
+      evaluate_batch_wide<Outputs>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
+      return;
+    }
+  }
+#endif
+  evaluate_batch<Outputs, T>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
 }
 
 template <class T>
@@ -1033,7 +1067,7 @@ template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
                               support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -1042,7 +1076,7 @@ template <class T, class P>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
                        support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -1051,7 +1085,7 @@ void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
                           support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -1059,7 +1093,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -1068,10 +1102,10 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
+    detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
+    detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
                                                      layout);
   }
 }

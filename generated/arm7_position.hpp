@@ -348,26 +348,32 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 }
 
 // The batch evaluation: the same outputs for `count` poses, as many at a
-// time as a native vector holds (support::Lanes<T>; one where the compiler
-// has no vector extensions), each value a vector of theirs; the outputs
-// laid out as `layout` says.
-template <unsigned Outputs, class T>
+// time as a vector V holds (by default the native one, support::Lanes<T>;
+// T itself where the compiler has no vector extensions), each value a
+// vector of theirs; the outputs laid out as `layout` says.
+template <unsigned Outputs, class T, class V = typename support::Lanes<T>::type>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  using V = typename support::Lanes<T>::type;
-  constexpr int lanes = support::Lanes<T>::count;
+  constexpr int lanes = sizeof(V) / sizeof(T);
   for (int start = 0; start < count; start += lanes) {
     // The vector's poses: all its lanes but at the end of the batch.
     const int poses = count - start < lanes ? count - start : lanes;
     // The joint values of the lanes' poses.
-    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
-    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
-    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
-    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
-    const V joint_value_4 = support::gather<V>(q + start * dof + 4, dof, poses);
-    const V joint_value_5 = support::gather<V>(q + start * dof + 5, dof, poses);
-    const V joint_value_6 = support::gather<V>(q + start * dof + 6, dof, poses);
+    V joint_value_0;
+    support::gather(joint_value_0, q + start * dof, dof, poses);
+    V joint_value_1;
+    support::gather(joint_value_1, q + start * dof + 1, dof, poses);
+    V joint_value_2;
+    support::gather(joint_value_2, q + start * dof + 2, dof, poses);
+    V joint_value_3;
+    support::gather(joint_value_3, q + start * dof + 3, dof, poses);
+    V joint_value_4;
+    support::gather(joint_value_4, q + start * dof + 4, dof, poses);
+    V joint_value_5;
+    support::gather(joint_value_5, q + start * dof + 5, dof, poses);
+    V joint_value_6;
+    support::gather(joint_value_6, q + start * dof + 6, dof, poses);
     // Sines and cosines of the joint angles.
     const V joint_angle[7] = {
         joint_value_0 + prep.dq1,
@@ -610,7 +616,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V rotation_2 = -R29_01;
         const V rotation_5 = -R29_11;
         const V rotation_8 = -R29_21;
-        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        support::LaneWriter<T, 9, lanes> to{rotation, start, poses, layout};
         to.put(0, R32_00, R32_01, rotation_2, R32_10);
         to.put(4, R32_11, rotation_5, R32_20, R32_21);
         to.put(8, rotation_8);
@@ -618,14 +624,14 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{position, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{flange, start, poses, layout};
         to.put(0, p35_0, p35_1);
         to.put(2, p35_2);
       }
@@ -653,13 +659,13 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_pose_q_18 = R23_02 * lever24_1 - R23_12 * lever24_0;
         const V J_pose_q_19 = R28_02 * lever29_1 - R28_12 * lever29_0;
         const V J_pose_q_20 = R29_11 * lever32_0 - R29_01 * lever32_1;
-        const V J_pose_q_21 = support::broadcast<V>(prep.s_Ry0);
+        const V J_pose_q_21 = V{} + prep.s_Ry0;
         const V J_pose_q_27 = -R29_01;
-        const V J_pose_q_28 = support::broadcast<V>(prep.R5_12);
+        const V J_pose_q_28 = V{} + prep.R5_12;
         const V J_pose_q_34 = -R29_11;
-        const V J_pose_q_35 = support::broadcast<V>(prep.R5_22);
+        const V J_pose_q_35 = V{} + prep.R5_22;
         const V J_pose_q_41 = -R29_21;
-        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        support::LaneWriter<T, 6 * dof, lanes> to{J_pose_q, start, poses, layout};
         to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
         to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, J_pose_q_7);
         to.put(8, J_pose_q_8, J_pose_q_9, J_pose_q_10, J_pose_q_11);
@@ -675,17 +681,17 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        support::LaneWriter<T, measurement_size, lanes> to{g, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        const V J_g_params_0 = support::broadcast<V>(T(1.0));
-        const V J_g_params_1 = support::broadcast<V>(T(0.0));
-        const V J_g_params_2 = support::broadcast<V>(T(0.0));
-        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_0 = V{} + T(1.0);
+        const V J_g_params_1 = V{} + T(0.0);
+        const V J_g_params_2 = V{} + T(0.0);
+        const V J_g_params_3 = V{} + T(0.0);
         const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
         const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
         const V J_g_params_8 = R6_10 * lever10_2 - R6_20 * lever10_1;
@@ -698,9 +704,9 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_21 = R23_12 * lever24_2 - R23_22 * lever24_1;
         const V J_g_params_24 = R24_10 * lever28_2 - R24_20 * lever28_1;
         const V J_g_params_25 = R28_12 * lever29_2 - R28_22 * lever29_1;
-        const V J_g_params_29 = support::broadcast<V>(T(0.0));
-        const V J_g_params_30 = support::broadcast<V>(T(1.0));
-        const V J_g_params_31 = support::broadcast<V>(T(0.0));
+        const V J_g_params_29 = V{} + T(0.0);
+        const V J_g_params_30 = V{} + T(1.0);
+        const V J_g_params_31 = V{} + T(0.0);
         const V J_g_params_32 = -lever4_2;
         const V J_g_params_33 = lever5_0 * prep.s_Rx0;
         const V J_g_params_34 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
@@ -714,9 +720,9 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_50 = R23_22 * lever24_0 - R23_02 * lever24_2;
         const V J_g_params_53 = R24_20 * lever28_0 - R24_00 * lever28_2;
         const V J_g_params_54 = R28_22 * lever29_0 - R28_02 * lever29_2;
-        const V J_g_params_58 = support::broadcast<V>(T(0.0));
-        const V J_g_params_59 = support::broadcast<V>(T(0.0));
-        const V J_g_params_60 = support::broadcast<V>(T(1.0));
+        const V J_g_params_58 = V{} + T(0.0);
+        const V J_g_params_59 = V{} + T(0.0);
+        const V J_g_params_60 = V{} + T(1.0);
         const V J_g_params_62 = -lever5_0 * prep.c_Rx0;
         const V J_g_params_63 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_g_params_66 = R6_00 * lever10_1 - R6_10 * lever10_0;
@@ -729,7 +735,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_79 = R23_02 * lever24_1 - R23_12 * lever24_0;
         const V J_g_params_82 = R24_00 * lever28_1 - R24_10 * lever28_0;
         const V J_g_params_83 = R28_02 * lever29_1 - R28_12 * lever29_0;
-        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        support::LaneWriter<T, measurement_size * parameter_count, lanes> to{J_g_params, start, poses, layout};
         to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
         to.put(4, J_g_params_4, J_g_params_5, R6_00, R6_01);
         to.put(8, J_g_params_8, J_g_params_9, R11_00, R11_01);
@@ -756,6 +762,34 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       }
     }
   }
+}
+
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+// Doubles four poses at a time, compiled for AVX2 in a build for SSE2
+// (support::wide_double): the same values as the two-lane code, bit for bit.
+template <unsigned Outputs>
+KINSYNTH_SUPPORT_WIDE_TARGET void evaluate_batch_wide(int count, const double* q, const Prepared<double>& prep,
+                                                      double* rotation, double* position, double* flange,
+                                                      double* J_pose_q, double* g, double* J_g_params,
+                                                      support::BatchLayout layout) noexcept {
+  evaluate_batch<Outputs, double, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
+                                                        J_g_params, layout);
+}
+#endif
+
+// evaluate_batch on the widest vectors this processor runs.
+template <unsigned Outputs, class T>
+void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
+                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+  if constexpr (std::is_same_v<T, double>) {
+    if (support::wide_lanes_available()) {
+      evaluate_batch_wide<Outputs>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
+      return;
+    }
+  }
+#endif
+  evaluate_batch<Outputs, T>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
 }
 
 template <class T>
@@ -860,7 +894,7 @@ template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
                               support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -869,7 +903,7 @@ template <class T, class P>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
                        support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -878,7 +912,7 @@ void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
                           support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -886,7 +920,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -895,10 +929,10 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
+    detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
+    detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
                                                      layout);
   }
 }

@@ -212,21 +212,22 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 }
 
 // The batch evaluation: the same outputs for `count` poses, as many at a
-// time as a native vector holds (support::Lanes<T>; one where the compiler
-// has no vector extensions), each value a vector of theirs; the outputs
-// laid out as `layout` says.
-template <unsigned Outputs, class T>
+// time as a vector V holds (by default the native one, support::Lanes<T>;
+// T itself where the compiler has no vector extensions), each value a
+// vector of theirs; the outputs laid out as `layout` says.
+template <unsigned Outputs, class T, class V = typename support::Lanes<T>::type>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  using V = typename support::Lanes<T>::type;
-  constexpr int lanes = support::Lanes<T>::count;
+  constexpr int lanes = sizeof(V) / sizeof(T);
   for (int start = 0; start < count; start += lanes) {
     // The vector's poses: all its lanes but at the end of the batch.
     const int poses = count - start < lanes ? count - start : lanes;
     // The joint values of the lanes' poses.
-    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
-    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
+    V joint_value_0;
+    support::gather(joint_value_0, q + start * dof, dof, poses);
+    V joint_value_1;
+    support::gather(joint_value_1, q + start * dof + 1, dof, poses);
     // Sines and cosines of the joint angles.
     const V joint_angle[2] = {joint_value_0 + prep.dq1, joint_value_1 + prep.dq2};
     V joint_sine[2], joint_cosine[2];
@@ -314,7 +315,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     const V lever10_2 = p12_2 - p7_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        support::LaneWriter<T, 9, lanes> to{rotation, start, poses, layout};
         to.put(0, R14_00, R13_01, R14_02, R14_10);
         to.put(4, R13_11, R14_12, R14_20, R13_21);
         to.put(8, R14_22);
@@ -322,14 +323,14 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{position, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{flange, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
       }
@@ -342,10 +343,10 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_pose_q_3 = R9_22 * lever10_0 - R9_02 * lever10_2;
         const V J_pose_q_4 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_pose_q_5 = R9_02 * lever10_1 - R9_12 * lever10_0;
-        const V J_pose_q_6 = support::broadcast<V>(prep.s_Ry0);
-        const V J_pose_q_8 = support::broadcast<V>(prep.R5_12);
-        const V J_pose_q_10 = support::broadcast<V>(prep.R5_22);
-        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        const V J_pose_q_6 = V{} + prep.s_Ry0;
+        const V J_pose_q_8 = V{} + prep.R5_12;
+        const V J_pose_q_10 = V{} + prep.R5_22;
+        support::LaneWriter<T, 6 * dof, lanes> to{J_pose_q, start, poses, layout};
         to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
         to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, R9_02);
         to.put(8, J_pose_q_8, R9_12, J_pose_q_10, R9_22);
@@ -353,7 +354,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        support::LaneWriter<T, measurement_size, lanes> to{g, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
         const V end_rotation[9] = {R14_00, R13_01, R14_02, R14_10, R13_11, R14_12, R14_20, R13_21, R14_22};
@@ -362,66 +363,66 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        const V J_g_params_0 = support::broadcast<V>(T(1.0));
-        const V J_g_params_1 = support::broadcast<V>(T(0.0));
-        const V J_g_params_2 = support::broadcast<V>(T(0.0));
-        const V J_g_params_3 = support::broadcast<V>(T(0.0));
+        const V J_g_params_0 = V{} + T(1.0);
+        const V J_g_params_1 = V{} + T(0.0);
+        const V J_g_params_2 = V{} + T(0.0);
+        const V J_g_params_3 = V{} + T(0.0);
         const V J_g_params_4 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
         const V J_g_params_5 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
         const V J_g_params_7 = R6_10 * lever8_2 - R6_20 * lever8_1;
         const V J_g_params_8 = R8_11 * lever9_2 - R8_21 * lever9_1;
         const V J_g_params_9 = R9_12 * lever10_2 - R9_22 * lever10_1;
-        const V J_g_params_12 = support::broadcast<V>(T(0.0));
-        const V J_g_params_13 = support::broadcast<V>(T(0.0));
-        const V J_g_params_14 = support::broadcast<V>(T(0.0));
-        const V J_g_params_15 = support::broadcast<V>(T(1.0));
-        const V J_g_params_16 = support::broadcast<V>(T(0.0));
+        const V J_g_params_12 = V{} + T(0.0);
+        const V J_g_params_13 = V{} + T(0.0);
+        const V J_g_params_14 = V{} + T(0.0);
+        const V J_g_params_15 = V{} + T(1.0);
+        const V J_g_params_16 = V{} + T(0.0);
         const V J_g_params_17 = -lever4_2;
         const V J_g_params_18 = lever5_0 * prep.s_Rx0;
         const V J_g_params_19 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
         const V J_g_params_21 = R6_20 * lever8_0 - R6_00 * lever8_2;
         const V J_g_params_22 = R8_21 * lever9_0 - R8_01 * lever9_2;
         const V J_g_params_23 = R9_22 * lever10_0 - R9_02 * lever10_2;
-        const V J_g_params_26 = support::broadcast<V>(T(0.0));
-        const V J_g_params_27 = support::broadcast<V>(T(0.0));
-        const V J_g_params_28 = support::broadcast<V>(T(0.0));
-        const V J_g_params_29 = support::broadcast<V>(T(0.0));
-        const V J_g_params_30 = support::broadcast<V>(T(1.0));
+        const V J_g_params_26 = V{} + T(0.0);
+        const V J_g_params_27 = V{} + T(0.0);
+        const V J_g_params_28 = V{} + T(0.0);
+        const V J_g_params_29 = V{} + T(0.0);
+        const V J_g_params_30 = V{} + T(1.0);
         const V J_g_params_32 = -lever5_0 * prep.c_Rx0;
         const V J_g_params_33 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_g_params_35 = R6_00 * lever8_1 - R6_10 * lever8_0;
         const V J_g_params_36 = R8_01 * lever9_1 - R8_11 * lever9_0;
         const V J_g_params_37 = R9_02 * lever10_1 - R9_12 * lever10_0;
-        const V J_g_params_40 = support::broadcast<V>(T(0.0));
-        const V J_g_params_41 = support::broadcast<V>(T(0.0));
-        const V J_g_params_42 = support::broadcast<V>(T(0.0));
-        const V J_g_params_43 = support::broadcast<V>(T(0.0));
-        const V J_g_params_44 = support::broadcast<V>(T(0.0));
-        const V J_g_params_45 = support::broadcast<V>(T(1.0));
-        const V J_g_params_46 = support::broadcast<V>(T(0.0));
-        const V J_g_params_47 = support::broadcast<V>(prep.s_Ry0);
-        const V J_g_params_48 = support::broadcast<V>(T(0.0));
-        const V J_g_params_52 = support::broadcast<V>(T(0.0));
-        const V J_g_params_53 = support::broadcast<V>(T(0.0));
-        const V J_g_params_56 = support::broadcast<V>(T(0.0));
-        const V J_g_params_57 = support::broadcast<V>(T(0.0));
-        const V J_g_params_58 = support::broadcast<V>(T(0.0));
-        const V J_g_params_59 = support::broadcast<V>(T(0.0));
-        const V J_g_params_60 = support::broadcast<V>(prep.c_Rx0);
-        const V J_g_params_61 = support::broadcast<V>(prep.R5_12);
-        const V J_g_params_62 = support::broadcast<V>(T(0.0));
-        const V J_g_params_66 = support::broadcast<V>(T(0.0));
-        const V J_g_params_67 = support::broadcast<V>(T(0.0));
-        const V J_g_params_70 = support::broadcast<V>(T(0.0));
-        const V J_g_params_71 = support::broadcast<V>(T(0.0));
-        const V J_g_params_72 = support::broadcast<V>(T(0.0));
-        const V J_g_params_73 = support::broadcast<V>(T(0.0));
-        const V J_g_params_74 = support::broadcast<V>(prep.s_Rx0);
-        const V J_g_params_75 = support::broadcast<V>(prep.R5_22);
-        const V J_g_params_76 = support::broadcast<V>(T(0.0));
-        const V J_g_params_80 = support::broadcast<V>(T(0.0));
-        const V J_g_params_81 = support::broadcast<V>(T(0.0));
-        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        const V J_g_params_40 = V{} + T(0.0);
+        const V J_g_params_41 = V{} + T(0.0);
+        const V J_g_params_42 = V{} + T(0.0);
+        const V J_g_params_43 = V{} + T(0.0);
+        const V J_g_params_44 = V{} + T(0.0);
+        const V J_g_params_45 = V{} + T(1.0);
+        const V J_g_params_46 = V{} + T(0.0);
+        const V J_g_params_47 = V{} + prep.s_Ry0;
+        const V J_g_params_48 = V{} + T(0.0);
+        const V J_g_params_52 = V{} + T(0.0);
+        const V J_g_params_53 = V{} + T(0.0);
+        const V J_g_params_56 = V{} + T(0.0);
+        const V J_g_params_57 = V{} + T(0.0);
+        const V J_g_params_58 = V{} + T(0.0);
+        const V J_g_params_59 = V{} + T(0.0);
+        const V J_g_params_60 = V{} + prep.c_Rx0;
+        const V J_g_params_61 = V{} + prep.R5_12;
+        const V J_g_params_62 = V{} + T(0.0);
+        const V J_g_params_66 = V{} + T(0.0);
+        const V J_g_params_67 = V{} + T(0.0);
+        const V J_g_params_70 = V{} + T(0.0);
+        const V J_g_params_71 = V{} + T(0.0);
+        const V J_g_params_72 = V{} + T(0.0);
+        const V J_g_params_73 = V{} + T(0.0);
+        const V J_g_params_74 = V{} + prep.s_Rx0;
+        const V J_g_params_75 = V{} + prep.R5_22;
+        const V J_g_params_76 = V{} + T(0.0);
+        const V J_g_params_80 = V{} + T(0.0);
+        const V J_g_params_81 = V{} + T(0.0);
+        support::LaneWriter<T, measurement_size * parameter_count, lanes> to{J_g_params, start, poses, layout};
         to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
         to.put(4, J_g_params_4, J_g_params_5, R6_00, J_g_params_7);
         to.put(8, J_g_params_8, J_g_params_9, R10_00, R10_01);
@@ -446,6 +447,34 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       }
     }
   }
+}
+
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+// Doubles four poses at a time, compiled for AVX2 in a build for SSE2
+// (support::wide_double): the same values as the two-lane code, bit for bit.
+template <unsigned Outputs>
+KINSYNTH_SUPPORT_WIDE_TARGET void evaluate_batch_wide(int count, const double* q, const Prepared<double>& prep,
+                                                      double* rotation, double* position, double* flange,
+                                                      double* J_pose_q, double* g, double* J_g_params,
+                                                      support::BatchLayout layout) noexcept {
+  evaluate_batch<Outputs, double, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
+                                                        J_g_params, layout);
+}
+#endif
+
+// evaluate_batch on the widest vectors this processor runs.
+template <unsigned Outputs, class T>
+void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
+                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+  if constexpr (std::is_same_v<T, double>) {
+    if (support::wide_lanes_available()) {
+      evaluate_batch_wide<Outputs>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
+      return;
+    }
+  }
+#endif
+  evaluate_batch<Outputs, T>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
 }
 
 template <class T>
@@ -550,7 +579,7 @@ template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
                               support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -559,7 +588,7 @@ template <class T, class P>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
                        support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -568,7 +597,7 @@ void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
                           support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -576,7 +605,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -585,10 +614,10 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
+    detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
+    detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
                                                      layout);
   }
 }

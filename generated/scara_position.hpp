@@ -225,23 +225,26 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 }
 
 // The batch evaluation: the same outputs for `count` poses, as many at a
-// time as a native vector holds (support::Lanes<T>; one where the compiler
-// has no vector extensions), each value a vector of theirs; the outputs
-// laid out as `layout` says.
-template <unsigned Outputs, class T>
+// time as a vector V holds (by default the native one, support::Lanes<T>;
+// T itself where the compiler has no vector extensions), each value a
+// vector of theirs; the outputs laid out as `layout` says.
+template <unsigned Outputs, class T, class V = typename support::Lanes<T>::type>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
                     T* g, T* J_g_params, support::BatchLayout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
-  using V = typename support::Lanes<T>::type;
-  constexpr int lanes = support::Lanes<T>::count;
+  constexpr int lanes = sizeof(V) / sizeof(T);
   for (int start = 0; start < count; start += lanes) {
     // The vector's poses: all its lanes but at the end of the batch.
     const int poses = count - start < lanes ? count - start : lanes;
     // The joint values of the lanes' poses.
-    const V joint_value_0 = support::gather<V>(q + start * dof, dof, poses);
-    const V joint_value_1 = support::gather<V>(q + start * dof + 1, dof, poses);
-    const V joint_value_2 = support::gather<V>(q + start * dof + 2, dof, poses);
-    const V joint_value_3 = support::gather<V>(q + start * dof + 3, dof, poses);
+    V joint_value_0;
+    support::gather(joint_value_0, q + start * dof, dof, poses);
+    V joint_value_1;
+    support::gather(joint_value_1, q + start * dof + 1, dof, poses);
+    V joint_value_2;
+    support::gather(joint_value_2, q + start * dof + 2, dof, poses);
+    V joint_value_3;
+    support::gather(joint_value_3, q + start * dof + 3, dof, poses);
     // Sines and cosines of the joint angles.
     const V joint_angle[3] = {joint_value_0 + prep.dq1, joint_value_1 + prep.dq2, joint_value_3};
     V joint_sine[3], joint_cosine[3];
@@ -362,7 +365,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     const V lever15_2 = tool_2 - p14_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::LaneWriter<T, 9> to{rotation, start, poses, layout};
+        support::LaneWriter<T, 9, lanes> to{rotation, start, poses, layout};
         to.put(0, R15_00, R15_01, R13_02, R15_10);
         to.put(4, R15_11, R13_12, R15_20, R15_21);
         to.put(8, R13_22);
@@ -370,14 +373,14 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::LaneWriter<T, 3> to{position, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{position, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::LaneWriter<T, 3> to{flange, start, poses, layout};
+        support::LaneWriter<T, 3, lanes> to{flange, start, poses, layout};
         to.put(0, p17_0, p17_1);
         to.put(2, p17_2);
       }
@@ -393,13 +396,13 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_pose_q_8 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_pose_q_9 = R9_02 * lever10_1 - R9_12 * lever10_0;
         const V J_pose_q_11 = R13_02 * lever15_1 - R13_12 * lever15_0;
-        const V J_pose_q_12 = support::broadcast<V>(prep.s_Ry0);
-        const V J_pose_q_14 = support::broadcast<V>(T(0.0));
-        const V J_pose_q_16 = support::broadcast<V>(prep.R5_12);
-        const V J_pose_q_18 = support::broadcast<V>(T(0.0));
-        const V J_pose_q_20 = support::broadcast<V>(prep.R5_22);
-        const V J_pose_q_22 = support::broadcast<V>(T(0.0));
-        support::LaneWriter<T, 6 * dof> to{J_pose_q, start, poses, layout};
+        const V J_pose_q_12 = V{} + prep.s_Ry0;
+        const V J_pose_q_14 = V{} + T(0.0);
+        const V J_pose_q_16 = V{} + prep.R5_12;
+        const V J_pose_q_18 = V{} + T(0.0);
+        const V J_pose_q_20 = V{} + prep.R5_22;
+        const V J_pose_q_22 = V{} + T(0.0);
+        support::LaneWriter<T, 6 * dof, lanes> to{J_pose_q, start, poses, layout};
         to.put(0, J_pose_q_0, J_pose_q_1, R13_02, J_pose_q_3);
         to.put(4, J_pose_q_4, J_pose_q_5, R13_12, J_pose_q_7);
         to.put(8, J_pose_q_8, J_pose_q_9, R13_22, J_pose_q_11);
@@ -410,16 +413,16 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::LaneWriter<T, measurement_size> to{g, start, poses, layout};
+        support::LaneWriter<T, measurement_size, lanes> to{g, start, poses, layout};
         to.put(0, tool_0, tool_1);
         to.put(2, tool_2);
       }
     }
     if constexpr ((Outputs & support::identification) != 0u) {
       if (J_g_params != nullptr) {
-        const V J_g_params_0 = support::broadcast<V>(T(1.0));
-        const V J_g_params_1 = support::broadcast<V>(T(0.0));
-        const V J_g_params_2 = support::broadcast<V>(T(0.0));
+        const V J_g_params_0 = V{} + T(1.0);
+        const V J_g_params_1 = V{} + T(0.0);
+        const V J_g_params_2 = V{} + T(0.0);
         const V J_g_params_3 = lever5_2 * prep.c_Rx0 - lever5_1 * prep.s_Rx0;
         const V J_g_params_4 = lever6_2 * prep.R5_12 - lever6_1 * prep.R5_22;
         const V J_g_params_6 = R6_10 * lever8_2 - R6_20 * lever8_1;
@@ -427,8 +430,8 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_8 = R9_12 * lever10_2 - R9_22 * lever10_1;
         const V J_g_params_10 = R10_10 * lever12_2 - R10_20 * lever12_1;
         const V J_g_params_11 = R12_11 * lever13_2 - R12_21 * lever13_1;
-        const V J_g_params_15 = support::broadcast<V>(T(0.0));
-        const V J_g_params_16 = support::broadcast<V>(T(1.0));
+        const V J_g_params_15 = V{} + T(0.0);
+        const V J_g_params_16 = V{} + T(1.0);
         const V J_g_params_17 = -lever4_2;
         const V J_g_params_18 = lever5_0 * prep.s_Rx0;
         const V J_g_params_19 = lever6_0 * prep.R5_22 - lever6_2 * prep.s_Ry0;
@@ -437,8 +440,8 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_23 = R9_22 * lever10_0 - R9_02 * lever10_2;
         const V J_g_params_25 = R10_20 * lever12_0 - R10_00 * lever12_2;
         const V J_g_params_26 = R12_21 * lever13_0 - R12_01 * lever13_2;
-        const V J_g_params_30 = support::broadcast<V>(T(0.0));
-        const V J_g_params_31 = support::broadcast<V>(T(0.0));
+        const V J_g_params_30 = V{} + T(0.0);
+        const V J_g_params_31 = V{} + T(0.0);
         const V J_g_params_33 = -lever5_0 * prep.c_Rx0;
         const V J_g_params_34 = lever6_1 * prep.s_Ry0 - lever6_0 * prep.R5_12;
         const V J_g_params_36 = R6_00 * lever8_1 - R6_10 * lever8_0;
@@ -446,7 +449,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_38 = R9_02 * lever10_1 - R9_12 * lever10_0;
         const V J_g_params_40 = R10_00 * lever12_1 - R10_10 * lever12_0;
         const V J_g_params_41 = R12_01 * lever13_1 - R12_11 * lever13_0;
-        support::LaneWriter<T, measurement_size * parameter_count> to{J_g_params, start, poses, layout};
+        support::LaneWriter<T, measurement_size * parameter_count, lanes> to{J_g_params, start, poses, layout};
         to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
         to.put(4, J_g_params_4, R6_00, J_g_params_6, J_g_params_7);
         to.put(8, J_g_params_8, R10_00, J_g_params_10, J_g_params_11);
@@ -462,6 +465,34 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
       }
     }
   }
+}
+
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+// Doubles four poses at a time, compiled for AVX2 in a build for SSE2
+// (support::wide_double): the same values as the two-lane code, bit for bit.
+template <unsigned Outputs>
+KINSYNTH_SUPPORT_WIDE_TARGET void evaluate_batch_wide(int count, const double* q, const Prepared<double>& prep,
+                                                      double* rotation, double* position, double* flange,
+                                                      double* J_pose_q, double* g, double* J_g_params,
+                                                      support::BatchLayout layout) noexcept {
+  evaluate_batch<Outputs, double, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
+                                                        J_g_params, layout);
+}
+#endif
+
+// evaluate_batch on the widest vectors this processor runs.
+template <unsigned Outputs, class T>
+void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
+                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+  if constexpr (std::is_same_v<T, double>) {
+    if (support::wide_lanes_available()) {
+      evaluate_batch_wide<Outputs>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
+      return;
+    }
+  }
+#endif
+  evaluate_batch<Outputs, T>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
 }
 
 template <class T>
@@ -566,7 +597,7 @@ template <class T, class P>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
                               support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -575,7 +606,7 @@ template <class T, class P>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
                        support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
+  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
                                                    nullptr, layout);
 }
 
@@ -584,7 +615,7 @@ void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
                           support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -592,7 +623,7 @@ void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* ro
                                    support::BatchLayout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::evaluate_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
 }
 
 template <class T, class P>
@@ -601,10 +632,10 @@ void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::evaluate_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
+    detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::evaluate_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
+    detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
                                                      layout);
   }
 }

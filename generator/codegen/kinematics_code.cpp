@@ -478,12 +478,12 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
         if (!(GiNaC::is_a<GiNaC::symbol>(a.value) && varying)) {
           operand = array + "_" + element;
           declared += statement("        ", "const V " + operand + " = ",
-                                varying ? value : "support::broadcast<V>(" + value + ")");
+                                varying ? value : "V{} + " + value);
         }
         (array == output ? operands : rotation_operands).push_back(operand);
       }
       output_body += "      if (" + output + " != nullptr) {\n" + declared;
-      output_body += "        support::LaneWriter<T, " + elements_per_pose.at(output) + "> to{" + output +
+      output_body += "        support::LaneWriter<T, " + elements_per_pose.at(output) + ", lanes> to{" + output +
                      ", start, poses, layout};\n";
       for (std::size_t e = 0; e < operands.size();) {
         const std::size_t group = operands.size() - e >= 4 ? 4 : operands.size() - e >= 2 ? 2 : 1;
@@ -505,7 +505,7 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
   for (std::size_t j = 0; j < chain_.joints.size(); ++j) {
     const std::string name = "joint_value_" + std::to_string(j);
     if (!mentions(trig_body + compute_body + output_body, name)) continue;
-    gather += "    const V " + name + " = support::gather<V>(q + start * dof" +
+    gather += "    V " + name + ";\n    support::gather(" + name + ", q + start * dof" +
               (j == 0 ? std::string() : " + " + std::to_string(j)) + ", dof, poses);\n";
   }
   std::string text = (gather.empty() ? "" : "    // The joint values of the lanes' poses.\n" + gather) + trig_body +

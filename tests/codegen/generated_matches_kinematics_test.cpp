@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -383,6 +384,62 @@ TEST_CASE("batch outputs element by element are the pose-by-pose ones, transpose
   check_transposed(R_f, R_f_e, 9);
   check_transposed(flange, flange_e, 3);
 }
+
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+// In a build for SSE2 on a processor with AVX2, the batch entry points take
+// four poses at a time in code compiled for AVX2 (evaluate_batch_wide),
+// without fused multiply-adds: the same operations in the same order per
+// lane as the two-lane code, so the same values in every bit, signs of zero
+// included. Every output combination, both layouts, a batch of whole
+// vectors and some left over, and one shorter than a vector.
+template <unsigned Outputs>
+int wide_differences(int count, const std::vector<double>& q, const gen::Prepared<double>& prep, int leading) {
+  const int m = gen::measurement_size, p = gen::parameter_count, n = gen::dof;
+  const int poses = leading == 0 ? count : leading;
+  const kinsynth::support::BatchLayout layout{leading};
+  std::vector<double> out[2][6];
+  for (auto& path : out) {
+    path[0].assign(static_cast<std::size_t>(9 * poses), 0.0);
+    path[1].assign(static_cast<std::size_t>(3 * poses), 0.0);
+    path[2].assign(static_cast<std::size_t>(3 * poses), 0.0);
+    path[3].assign(static_cast<std::size_t>(6 * n * poses), 0.0);
+    path[4].assign(static_cast<std::size_t>(m * poses), 0.0);
+    path[5].assign(static_cast<std::size_t>(m * p * poses), 0.0);
+  }
+  gen::detail::evaluate_batch<Outputs, double>(count, q.data(), prep, out[0][0].data(), out[0][1].data(),
+                                               out[0][2].data(), out[0][3].data(), out[0][4].data(),
+                                               out[0][5].data(), layout);
+  gen::detail::evaluate_batch_wide<Outputs>(count, q.data(), prep, out[1][0].data(), out[1][1].data(),
+                                            out[1][2].data(), out[1][3].data(), out[1][4].data(), out[1][5].data(),
+                                            layout);
+  int differing = 0;
+  for (int k = 0; k < 6; ++k)
+    for (std::size_t i = 0; i < out[0][k].size(); ++i)
+      if (std::memcmp(&out[0][k][i], &out[1][k][i], sizeof(double)) != 0) ++differing;
+  return differing;
+}
+
+TEST_CASE("the four-lane batch path gives the two-lane path's values bit for bit") {
+  if (!kinsynth::support::wide_lanes_available()) {
+    WARN_MESSAGE(false, "this processor has no AVX2: the four-lane batch path is not run here");
+    return;
+  }
+  const std::vector<Point> points = random_points();
+  std::vector<double> q;
+  for (int i = 0; i < 19; ++i)
+    for (int j = 0; j < gen::dof; ++j) q.push_back(points[static_cast<std::size_t>(i)].q[j]);
+  const gen::Prepared<double> prep = gen::prepare(points[0].free_params.data());
+  namespace support = kinsynth::support;
+  for (int count : {19, 3})
+    for (int leading : {0, 21}) {
+      CAPTURE(count);
+      CAPTURE(leading);
+      CHECK(wide_differences<support::pose_outputs>(count, q, prep, leading) == 0);
+      CHECK(wide_differences<support::pose | support::joint_jacobian>(count, q, prep, leading) == 0);
+      CHECK(wide_differences<support::measurement | support::identification>(count, q, prep, leading) == 0);
+    }
+}
+#endif
 
 // Relative difference, with values below 1 compared absolutely.
 double relative_difference(const double* a, const double* b, int size) {

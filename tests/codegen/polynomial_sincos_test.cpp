@@ -52,16 +52,15 @@ TEST_CASE("polynomial sincos at the quadrant boundaries and exact values") {
 }
 
 // The lanes of `angles` (a multiple of 8 of them) through support::sincos_lanes,
-// 8 at a time, in the batch functions' vectors of T.
-template <class T>
+// 8 at a time, in vectors V of T (by default the batch functions' native ones).
+template <class T, class V = typename kinsynth::support::Lanes<T>::type>
 void sincos_in_lanes(const std::vector<T>& angles, std::vector<T>& s, std::vector<T>& c) {
-  using V = typename kinsynth::support::Lanes<T>::type;
-  constexpr int lanes = kinsynth::support::Lanes<T>::count, vectors = 8 / lanes;
+  constexpr int lanes = sizeof(V) / sizeof(T), vectors = 8 / lanes;
   s.resize(angles.size());
   c.resize(angles.size());
   for (std::size_t i = 0; i < angles.size(); i += 8) {
     V x[vectors], sines[vectors], cosines[vectors];
-    for (int v = 0; v < vectors; ++v) x[v] = kinsynth::support::gather<V>(angles.data() + i + v * lanes, 1, lanes);
+    for (int v = 0; v < vectors; ++v) kinsynth::support::gather(x[v], angles.data() + i + v * lanes, 1, lanes);
     kinsynth::support::sincos_lanes(x, sines, cosines);
     for (int k = 0; k < 8; ++k) {
       s[i + k] = kinsynth::support::lane(sines[k / lanes], k % lanes);
@@ -103,6 +102,18 @@ TEST_CASE("the vector loops give the scalar polynomial's values bit for bit") {
     }
   }
   CHECK(differing == 0);
+#if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
+  // The batch functions' four-lane path (AVX2 in a build for SSE2), where
+  // this processor runs it.
+  if (kinsynth::support::wide_lanes_available()) {
+    std::vector<double> s_wide, c_wide;
+    sincos_in_lanes<double, kinsynth::support::wide_double>(angles, s_wide, c_wide);
+    int wide_differing = 0;
+    for (std::size_t i = 0; i < angles.size(); ++i)
+      if (!same(s_wide[i], s8[i]) || !same(c_wide[i], c8[i])) ++wide_differing;
+    CHECK(wide_differing == 0);
+  }
+#endif
 
   std::vector<float> float_angles(angles.begin(), angles.end()), s_float, c_float;
   sincos_in_lanes(float_angles, s_float, c_float);

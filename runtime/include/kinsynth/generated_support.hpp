@@ -79,7 +79,7 @@ namespace detail {
 // and leaves n in the sum's low mantissa bits: `shifted`), Cody-Waite with
 // a two-part pi/2; then the minimax polynomials of fdlibm's kernels on r.
 template <class V>
-constexpr void reduce_quarter_turns(const V& x, V& shifted, V& r) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void reduce_quarter_turns(const V& x, V& shifted, V& r) noexcept {
   constexpr double two_over_pi = 0.63661977236758134308;
   constexpr double pi_over_2_high = 1.57079632673412561417e+00;  // 33 bits: n * high is exact
   constexpr double pi_over_2_low = 6.07710050650619224932e-11;
@@ -94,17 +94,22 @@ constexpr void reduce_quarter_turns(const V& x, V& shifted, V& r) noexcept {
 // PUMA-560's batch FK + joint Jacobian took 0.96 of the time it took with
 // Horner's (SSE2), its batch FK 0.92-0.96 (SSE2, AVX2), with the same
 // accuracy (1 ulp from std::sin and std::cos over |x| < 100).
+//
+// These parts give their results through references and are always
+// inlined: a vector of 4 doubles returned by value from a function compiled
+// without AVX changes the ABI (which GCC warns of), and the batch functions
+// use them on such vectors in code compiled for AVX2 (wide_double below).
 template <class V>
-constexpr V sin_kernel(const V& r) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void sin_kernel(const V& r, V& sin_r) noexcept {
   const V z = r * r;
   const V z2 = z * z;
   const V s12 = -1.66666666666666324348e-01 + z * 8.33333333332248946124e-03;
   const V s34 = -1.98412698298579493134e-04 + z * 2.75573137070700676789e-06;
   const V s56 = -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10;
-  return r + (r * z) * (s12 + z2 * s34 + (z2 * z2) * s56);
+  sin_r = r + (r * z) * (s12 + z2 * s34 + (z2 * z2) * s56);
 }
 template <class V>
-constexpr V cos_kernel(const V& r) noexcept {
+KINSYNTH_SUPPORT_INLINE constexpr void cos_kernel(const V& r, V& cos_r) noexcept {
   const V z = r * r;
   const V z2 = z * z;
   const V c12 = 4.16666666666666019037e-02 + z * -1.38888888888741095749e-03;
@@ -112,7 +117,7 @@ constexpr V cos_kernel(const V& r) noexcept {
   const V c56 = 2.08757232129817482790e-09 + z * -1.13596475577881948265e-11;
   const V half_z = 0.5 * z;
   const V w = 1.0 - half_z;
-  return w + (((1.0 - w) - half_z) + z2 * (c12 + z2 * c34 + (z2 * z2) * c56));
+  cos_r = w + (((1.0 - w) - half_z) + z2 * (c12 + z2 * c34 + (z2 * z2) * c56));
 }
 }  // namespace detail
 
@@ -125,8 +130,9 @@ constexpr void sincos(double x, double& s, double& c) noexcept {
   double shifted = 0.0, r = 0.0;
   detail::reduce_quarter_turns(x, shifted, r);
   const int n = static_cast<int>(shifted - shifter);
-  const double sin_r = detail::sin_kernel(r);
-  const double cos_r = detail::cos_kernel(r);
+  double sin_r = 0.0, cos_r = 0.0;
+  detail::sin_kernel(r, sin_r);
+  detail::cos_kernel(r, cos_r);
   // The quadrant n mod 4 swaps and negates the two.
   const bool swap = (n & 1) != 0;
   const double s_abs = swap ? cos_r : sin_r;
@@ -169,28 +175,33 @@ struct Lanes<float> {
 };
 
 namespace detail {
-// sincos lane by lane on a native vector of doubles: the same values bit
-// for bit (a test checks it), without the conversions to and from int. n's
-// bits come from `shifted`, and the quadrant swaps and negates by bit
-// masks. The compiler's vectorisation of the scalar loop converted n lane
-// by lane and widened its masks; this took 0.83-0.97 of the time of each
-// PUMA-560 function with SSE2 and 0.91-0.98 with AVX2 (one program, both
-// versions interleaved).
-KINSYNTH_SUPPORT_INLINE void sincos_vector(const double_vector& x, double_vector& s, double_vector& c) noexcept {
-  double_vector shifted, r;
+// sincos lane by lane on a vector of doubles V (Bits: a vector of as many
+// 64-bit integers): the same values bit for bit (a test checks it),
+// without the conversions to and from int. n's bits come from `shifted`,
+// and the quadrant swaps and negates by bit masks. The compiler's
+// vectorisation of the scalar loop converted n lane by lane and widened its
+// masks; this took 0.83-0.97 of the time of each PUMA-560 function with
+// SSE2 and 0.91-0.98 with AVX2 (one program, both versions interleaved).
+template <class V, class Bits>
+KINSYNTH_SUPPORT_INLINE void sincos_bits(const V& x, V& s, V& c) noexcept {
+  V shifted, r, sin_r, cos_r;
   reduce_quarter_turns(x, shifted, r);
-  const double_vector sin_r = sin_kernel(r), cos_r = cos_kernel(r);
-  double_vector_bits n, sin_bits, cos_bits;
+  sin_kernel(r, sin_r);
+  cos_kernel(r, cos_r);
+  Bits n, sin_bits, cos_bits;
   __builtin_memcpy(&n, &shifted, sizeof n);
   __builtin_memcpy(&sin_bits, &sin_r, sizeof sin_bits);
   __builtin_memcpy(&cos_bits, &cos_r, sizeof cos_bits);
-  const double_vector_bits swap = -(n & 1u);  // all ones where n is odd
-  double_vector_bits s_bits = (cos_bits & swap) | (sin_bits & ~swap);
-  double_vector_bits c_bits = (sin_bits & swap) | (cos_bits & ~swap);
+  const Bits swap = -(n & 1u);  // all ones where n is odd
+  Bits s_bits = (cos_bits & swap) | (sin_bits & ~swap);
+  Bits c_bits = (sin_bits & swap) | (cos_bits & ~swap);
   s_bits ^= (n & 2u) << 62;         // the sign bit where n mod 4 is 2 or 3
   c_bits ^= ((n + 1u) & 2u) << 62;  // ... where it is 1 or 2
   __builtin_memcpy(&s, &s_bits, sizeof s);
   __builtin_memcpy(&c, &c_bits, sizeof c);
+}
+KINSYNTH_SUPPORT_INLINE void sincos_vector(const double_vector& x, double_vector& s, double_vector& c) noexcept {
+  sincos_bits<double_vector, double_vector_bits>(x, s, c);
 }
 // For floats, in doubles as the scalar sincos<float> computes them (the
 // same values bit for bit): as one vector of 4 doubles with AVX, else as
@@ -300,6 +311,42 @@ void sincos_lanes(const V (&x)[N], V (&s)[N], V (&c)[N]) noexcept {
   }
 }
 
+// Four lanes of doubles where the build targets plain x86-64 (SSE2, two
+// lanes) and the processor running it has AVX2: the batch functions of a
+// header then take the poses four at a time (`evaluate_batch_wide`), in code
+// compiled for AVX2 within the same build. The processor is asked once per
+// batch call (a load and a test). The wide code has no fused multiply-adds
+// (target "avx2", not "fma"): each lane computes what the two-lane code
+// computes, operation by operation, so a batch gives the same values bit
+// for bit on either path, and on any machine (a test checks it). On the
+// PUMA-560's batch FK + joint Jacobian this took 42-43 ns per pose to
+// 21.7-22.2 ns (GCC 12, one program). A build for AVX or later (-march=
+// x86-64-v3) has four lanes natively and no second path; define
+// KINSYNTH_SUPPORT_NO_DISPATCH to keep the two-lane code alone.
+#if defined(KINSYNTH_SUPPORT_LANES) && defined(__x86_64__) && !defined(__AVX__) && \
+    !defined(KINSYNTH_SUPPORT_NO_DISPATCH)
+#define KINSYNTH_SUPPORT_WIDE_DISPATCH 1
+// What a function of the wide path is compiled for; `flatten` inlines what
+// it calls, so that the batch body is compiled for AVX2 too.
+#define KINSYNTH_SUPPORT_WIDE_TARGET __attribute__((target("avx2"), flatten, noinline))
+typedef double wide_double __attribute__((vector_size(32)));
+namespace detail {
+typedef unsigned long long wide_double_bits __attribute__((vector_size(32)));
+}  // namespace detail
+
+// Whether this processor runs the wide path (and its system saves the AVX
+// registers, which the compiler's check includes).
+inline bool wide_lanes_available() noexcept { return __builtin_cpu_supports("avx2"); }
+
+// sincos_lanes on four lanes, itself compiled for AVX2: Clang's `flatten`
+// inlines only the calls made directly in the function it marks.
+template <int N>
+__attribute__((target("avx2"))) void sincos_lanes(const wide_double (&x)[N], wide_double (&s)[N],
+                                                  wide_double (&c)[N]) noexcept {
+  for (int j = 0; j < N; ++j) detail::sincos_bits<wide_double, detail::wide_double_bits>(x[j], s[j], c[j]);
+}
+#endif
+
 // How a generated `prepare` takes the sines and cosines of parameter
 // angles: from the library (found by argument-dependent lookup, so that an
 // automatic-differentiation scalar works), or from the polynomial above,
@@ -379,33 +426,25 @@ KINSYNTH_SUPPORT_INLINE auto lane(const V& v, int l) noexcept {
   }
 }
 
-// first[0], first[stride], ... (one per lane) as a lane vector V of T: a
+// first[0], first[stride], ... (one per lane) into a lane vector v of T: a
 // joint's values in consecutive poses of a batch, of which `poses` are
-// left (zeros in the lanes past the last).
+// left (zeros in the lanes past the last). (Into a reference, not returned,
+// for the reason the polynomial's parts above give.)
 template <class V, class T>
-KINSYNTH_SUPPORT_INLINE V gather(const T* first, int stride, int poses) noexcept {
+KINSYNTH_SUPPORT_INLINE void gather(V& v, const T* first, int stride, int poses) noexcept {
   if constexpr (std::is_floating_point_v<V>) {
     (void)stride;
     (void)poses;
-    return *first;
+    v = *first;
   } else {
-    V v = {};
-    if (poses >= Lanes<T>::count) {
-      for (int l = 0; l < Lanes<T>::count; ++l) v[l] = first[l * stride];
+    constexpr int lanes = sizeof(V) / sizeof(T);
+    v = V{};
+    if (poses >= lanes) {
+      for (int l = 0; l < lanes; ++l) v[l] = first[l * stride];
     } else {
       for (int l = 0; l < poses; ++l) v[l] = first[l * stride];
     }
-    return v;
   }
-}
-
-// x in every lane.
-template <class V, class T>
-KINSYNTH_SUPPORT_INLINE V broadcast(T x) noexcept {
-  if constexpr (std::is_floating_point_v<V>)
-    return x;
-  else
-    return V{} + x;
 }
 
 // Writes one output (Elements values per pose) of the poses start ..
@@ -419,14 +458,15 @@ KINSYNTH_SUPPORT_INLINE V broadcast(T x) noexcept {
 // then transposed, took the PUMA-560's batch FK + joint Jacobian from 55-72
 // to 47-55 ns per pose (SSE2, one program, both versions interleaved).
 //
-// The last poses of a batch, fewer than a vector (poses < Lanes<T>::count),
+// Count is the poses per vector: Lanes<T>::count, or 4 on the wide path.
+// The last poses of a batch, fewer than a vector (poses < Count),
 // are written whole to a table of the writer's own and copied from it to
 // the output when the writer goes out of scope, so that the stores above
 // need no other case (with one, a TU that uses every PUMA-560 function took
 // 1.2 times as long to compile).
-template <class T, int Elements>
+template <class T, int Elements, int Count = Lanes<T>::count>
 class LaneWriter {
-  static constexpr int lanes = Lanes<T>::count;
+  static constexpr int lanes = Count;
 
  public:
   LaneWriter(T* output, int start, int poses, BatchLayout layout) noexcept
