@@ -215,9 +215,9 @@ void evaluate(const T* q, const Prepared<T>& prep, T* rotation, T* position, T* 
 // time as a vector V holds (by default the native one, support::Lanes<T>;
 // T itself where the compiler has no vector extensions), each value a
 // vector of theirs; the outputs laid out as `layout` says.
-template <unsigned Outputs, class T, class V = typename support::Lanes<T>::type>
+template <unsigned Outputs, class T, class Layout, class V = typename support::Lanes<T>::type>
 void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
-                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+                    T* g, T* J_g_params, Layout layout) noexcept {
   static_assert(std::is_floating_point_v<T>, "the batch entry points are for float and double");
   constexpr int lanes = sizeof(V) / sizeof(T);
   for (int start = 0; start < count; start += lanes) {
@@ -315,7 +315,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     const V lever10_2 = p12_2 - p7_2;
     if constexpr ((Outputs & (support::pose | support::flange)) != 0u) {
       if (rotation != nullptr) {
-        support::LaneWriter<T, 9, lanes> to{rotation, start, poses, layout};
+        support::LaneWriter<T, 9, lanes, Layout> to{rotation, start, poses, layout};
         to.put(0, R14_00, R13_01, R14_02, R14_10);
         to.put(4, R13_11, R14_12, R14_20, R13_21);
         to.put(8, R14_22);
@@ -323,14 +323,14 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::pose) != 0u) {
       if (position != nullptr) {
-        support::LaneWriter<T, 3, lanes> to{position, start, poses, layout};
+        support::LaneWriter<T, 3, lanes, Layout> to{position, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
       }
     }
     if constexpr ((Outputs & support::flange) != 0u) {
       if (flange != nullptr) {
-        support::LaneWriter<T, 3, lanes> to{flange, start, poses, layout};
+        support::LaneWriter<T, 3, lanes, Layout> to{flange, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
       }
@@ -346,7 +346,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_pose_q_6 = V{} + prep.s_Ry0;
         const V J_pose_q_8 = V{} + prep.R5_12;
         const V J_pose_q_10 = V{} + prep.R5_22;
-        support::LaneWriter<T, 6 * dof, lanes> to{J_pose_q, start, poses, layout};
+        support::LaneWriter<T, 6 * dof, lanes, Layout> to{J_pose_q, start, poses, layout};
         to.put(0, J_pose_q_0, J_pose_q_1, J_pose_q_2, J_pose_q_3);
         to.put(4, J_pose_q_4, J_pose_q_5, J_pose_q_6, R9_02);
         to.put(8, J_pose_q_8, R9_12, J_pose_q_10, R9_22);
@@ -354,7 +354,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
     if constexpr ((Outputs & support::measurement) != 0u) {
       if (g != nullptr) {
-        support::LaneWriter<T, measurement_size, lanes> to{g, start, poses, layout};
+        support::LaneWriter<T, measurement_size, lanes, Layout> to{g, start, poses, layout};
         to.put(0, p12_0, p12_1);
         to.put(2, p12_2);
         const V end_rotation[9] = {R14_00, R13_01, R14_02, R14_10, R13_11, R14_12, R14_20, R13_21, R14_22};
@@ -422,7 +422,7 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
         const V J_g_params_76 = V{} + T(0.0);
         const V J_g_params_80 = V{} + T(0.0);
         const V J_g_params_81 = V{} + T(0.0);
-        support::LaneWriter<T, measurement_size * parameter_count, lanes> to{J_g_params, start, poses, layout};
+        support::LaneWriter<T, measurement_size * parameter_count, lanes, Layout> to{J_g_params, start, poses, layout};
         to.put(0, J_g_params_0, J_g_params_1, J_g_params_2, J_g_params_3);
         to.put(4, J_g_params_4, J_g_params_5, R6_00, J_g_params_7);
         to.put(8, J_g_params_8, J_g_params_9, R10_00, R10_01);
@@ -452,20 +452,20 @@ void evaluate_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
 #if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
 // Doubles four poses at a time, compiled for AVX2 in a build for SSE2
 // (support::wide_double): the same values as the two-lane code, bit for bit.
-template <unsigned Outputs>
+template <unsigned Outputs, class Layout>
 KINSYNTH_SUPPORT_WIDE_TARGET void evaluate_batch_wide(int count, const double* q, const Prepared<double>& prep,
                                                       double* rotation, double* position, double* flange,
                                                       double* J_pose_q, double* g, double* J_g_params,
-                                                      support::BatchLayout layout) noexcept {
-  evaluate_batch<Outputs, double, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
-                                                        J_g_params, layout);
+                                                      Layout layout) noexcept {
+  evaluate_batch<Outputs, double, Layout, support::wide_double>(count, q, prep, rotation, position, flange, J_pose_q, g,
+                                                                J_g_params, layout);
 }
 #endif
 
 // evaluate_batch on the widest vectors this processor runs.
-template <unsigned Outputs, class T>
+template <unsigned Outputs, class T, class Layout>
 void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation, T* position, T* flange, T* J_pose_q,
-                    T* g, T* J_g_params, support::BatchLayout layout) noexcept {
+                    T* g, T* J_g_params, Layout layout) noexcept {
 #if defined(KINSYNTH_SUPPORT_WIDE_DISPATCH)
   if constexpr (std::is_same_v<T, double>) {
     if (support::wide_lanes_available()) {
@@ -474,7 +474,7 @@ void dispatch_batch(int count, const T* q, const Prepared<T>& prep, T* rotation,
     }
   }
 #endif
-  evaluate_batch<Outputs, T>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
+  evaluate_batch<Outputs, T, Layout>(count, q, prep, rotation, position, flange, J_pose_q, g, J_g_params, layout);
 }
 
 template <class T>
@@ -575,50 +575,53 @@ void measure(const T* q, const P& params, T* g, T* J_g_params) noexcept {
 // parameter_count); with support::element_major(leading), element e of
 // pose i goes to output[e * leading + i] instead. nullptr skips an optional
 // output as above.
-template <class T, class P>
+template <class T, class P, class Layout = support::PoseMajor>
 void forward_kinematics_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                              support::BatchLayout layout = support::pose_major) noexcept {
+                              Layout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, position, nullptr, nullptr, nullptr,
-                                                   nullptr, layout);
+  detail::dispatch_batch<support::pose_outputs, T, Layout>(count, q, prep, rotation, position, nullptr, nullptr,
+                                                           nullptr, nullptr, layout);
 }
 
 // flange_pose for `count` poses (rotation 9 and position 3 per pose).
-template <class T, class P>
+template <class T, class P, class Layout = support::PoseMajor>
 void flange_pose_batch(int count, const T* q, const P& params, T* rotation, T* position,
-                       support::BatchLayout layout = support::pose_major) noexcept {
+                       Layout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
-  detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, rotation, nullptr, position, nullptr, nullptr,
-                                                   nullptr, layout);
+  detail::dispatch_batch<support::pose_outputs, T, Layout>(count, q, prep, rotation, nullptr, position, nullptr,
+                                                           nullptr, nullptr, layout);
 }
 
-template <class T, class P>
+template <class T, class P, class Layout = support::PoseMajor>
 void joint_jacobian_batch(int count, const T* q, const P& params, T* J_pose_q,
-                          support::BatchLayout layout = support::pose_major) noexcept {
+                          Layout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T, Layout>(count, q, prep, nullptr, nullptr, nullptr, J_pose_q, nullptr, nullptr,
+                                             layout);
 }
 
-template <class T, class P>
+template <class T, class P, class Layout = support::PoseMajor>
 void pose_and_joint_jacobian_batch(int count, const T* q, const P& params, T* rotation, T* position, T* J_pose_q,
-                                   support::BatchLayout layout = support::pose_major) noexcept {
+                                   Layout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   constexpr unsigned outputs = support::pose | support::joint_jacobian;
-  detail::dispatch_batch<outputs, T>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr, layout);
+  detail::dispatch_batch<outputs, T, Layout>(count, q, prep, rotation, position, nullptr, J_pose_q, nullptr, nullptr,
+                                             layout);
 }
 
-template <class T, class P>
+template <class T, class P, class Layout = support::PoseMajor>
 void measure_batch(int count, const T* q, const P& params, T* g, T* J_g_params,
-                   support::BatchLayout layout = support::pose_major) noexcept {
+                   Layout layout = support::pose_major) noexcept {
   const auto& prep = detail::prepared<T>(params);
   if (J_g_params != nullptr) {
     constexpr unsigned outputs = support::measurement | support::identification;
-    detail::dispatch_batch<outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params, layout);
+    detail::dispatch_batch<outputs, T, Layout>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, J_g_params,
+                                               layout);
   } else {
     // g alone comes from the pose's evaluation.
-    detail::dispatch_batch<support::pose_outputs, T>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g, nullptr,
-                                                     layout);
+    detail::dispatch_batch<support::pose_outputs, T, Layout>(count, q, prep, nullptr, nullptr, nullptr, nullptr, g,
+                                                             nullptr, layout);
   }
 }
 

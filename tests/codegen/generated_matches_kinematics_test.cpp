@@ -350,7 +350,7 @@ TEST_CASE("batch outputs element by element are the pose-by-pose ones, transpose
     CHECK(wrong == 0);
   };
   const auto by_element = [&](int elements) { return std::vector<double>(elements * leading, untouched); };
-  const kinsynth::support::BatchLayout layout = kinsynth::support::element_major(leading);
+  const kinsynth::support::ElementMajor layout = kinsynth::support::element_major(leading);
 
   std::vector<double> g(m * count), J(m * p * count), g_e = by_element(m), J_e = by_element(m * p);
   gen::measure_batch(count, q.data(), params, g.data(), J.data());
@@ -392,11 +392,11 @@ TEST_CASE("batch outputs element by element are the pose-by-pose ones, transpose
 // lane as the two-lane code, so the same values in every bit, signs of zero
 // included. Every output combination, both layouts, a batch of whole
 // vectors and some left over, and one shorter than a vector.
-template <unsigned Outputs>
-int wide_differences(int count, const std::vector<double>& q, const gen::Prepared<double>& prep, int leading) {
+template <unsigned Outputs, class Layout>
+int wide_differences(int count, const std::vector<double>& q, const gen::Prepared<double>& prep, Layout layout) {
   const int m = gen::measurement_size, p = gen::parameter_count, n = gen::dof;
-  const int poses = leading == 0 ? count : leading;
-  const kinsynth::support::BatchLayout layout{leading};
+  int poses = count;
+  if constexpr (Layout::by_element) poses = layout.leading;
   std::vector<double> out[2][6];
   for (auto& path : out) {
     path[0].assign(static_cast<std::size_t>(9 * poses), 0.0);
@@ -406,9 +406,9 @@ int wide_differences(int count, const std::vector<double>& q, const gen::Prepare
     path[4].assign(static_cast<std::size_t>(m * poses), 0.0);
     path[5].assign(static_cast<std::size_t>(m * p * poses), 0.0);
   }
-  gen::detail::evaluate_batch<Outputs, double>(count, q.data(), prep, out[0][0].data(), out[0][1].data(),
-                                               out[0][2].data(), out[0][3].data(), out[0][4].data(),
-                                               out[0][5].data(), layout);
+  gen::detail::evaluate_batch<Outputs, double, Layout>(count, q.data(), prep, out[0][0].data(), out[0][1].data(),
+                                                       out[0][2].data(), out[0][3].data(), out[0][4].data(),
+                                                       out[0][5].data(), layout);
   gen::detail::evaluate_batch_wide<Outputs>(count, q.data(), prep, out[1][0].data(), out[1][1].data(),
                                             out[1][2].data(), out[1][3].data(), out[1][4].data(), out[1][5].data(),
                                             layout);
@@ -430,14 +430,16 @@ TEST_CASE("the four-lane batch path gives the two-lane path's values bit for bit
     for (int j = 0; j < gen::dof; ++j) q.push_back(points[static_cast<std::size_t>(i)].q[j]);
   const gen::Prepared<double> prep = gen::prepare(points[0].free_params.data());
   namespace support = kinsynth::support;
-  for (int count : {19, 3})
-    for (int leading : {0, 21}) {
-      CAPTURE(count);
-      CAPTURE(leading);
-      CHECK(wide_differences<support::pose_outputs>(count, q, prep, leading) == 0);
-      CHECK(wide_differences<support::pose | support::joint_jacobian>(count, q, prep, leading) == 0);
-      CHECK(wide_differences<support::measurement | support::identification>(count, q, prep, leading) == 0);
-    }
+  const auto check_layout = [&](int count, auto layout) {
+    CHECK(wide_differences<support::pose_outputs>(count, q, prep, layout) == 0);
+    CHECK(wide_differences<support::pose | support::joint_jacobian>(count, q, prep, layout) == 0);
+    CHECK(wide_differences<support::measurement | support::identification>(count, q, prep, layout) == 0);
+  };
+  for (int count : {19, 3}) {
+    CAPTURE(count);
+    check_layout(count, support::pose_major);
+    check_layout(count, support::element_major(21));
+  }
 }
 #endif
 

@@ -368,19 +368,27 @@ struct PolynomialSinCos {
 };
 
 // Where a batch function writes element e (of N) of pose i of an output:
-// pose by pose, output[i * N + e], as the single-pose functions do (the
-// default); or element by element, output[e * leading + i] with leading >=
-// count, as the batch code holds its values, for a caller that is itself
-// vectorised across poses (the runtime's fold of J^T J).
-struct BatchLayout {
-  int leading = 0;  // 0: pose by pose
-
-  constexpr int index(int pose, int element, int elements) const noexcept {
-    return leading == 0 ? pose * elements + element : element * leading + pose;
-  }
+// pose by pose, output[i * N + e], as the single-pose functions do
+// (pose_major, the default); or element by element, output[e * leading + i]
+// with leading >= count, as the batch code holds its values, for a caller
+// that is itself vectorised across poses (element_major(leading), the
+// runtime's fold of J^T J). Two types, not one value: a batch function is
+// compiled for the layout its caller names and holds the stores of that
+// one only (with both, chosen at run time, a TU that uses every PUMA-560
+// function took 1.3 times as long to compile).
+struct PoseMajor {
+  static constexpr bool by_element = false;
+  constexpr int index(int pose, int element, int elements) const noexcept { return pose * elements + element; }
 };
-inline constexpr BatchLayout pose_major{};
-constexpr BatchLayout element_major(int leading) noexcept { return BatchLayout{leading}; }
+struct ElementMajor {
+  static constexpr bool by_element = true;
+  int leading;
+  constexpr int index(int pose, int element, int /*elements*/) const noexcept { return element * leading + pose; }
+};
+template <class Layout>
+inline constexpr bool is_batch_layout = std::is_same_v<Layout, PoseMajor> || std::is_same_v<Layout, ElementMajor>;
+inline constexpr PoseMajor pose_major{};
+constexpr ElementMajor element_major(int leading) noexcept { return ElementMajor{leading}; }
 
 // The rotation vector (axis times angle, angle in [0, pi]) of a row-major
 // rotation matrix. Near pi the axis comes from the symmetric part, where
@@ -464,21 +472,21 @@ KINSYNTH_SUPPORT_INLINE void gather(V& v, const T* first, int stride, int poses)
 // the output when the writer goes out of scope, so that the stores above
 // need no other case (with one, a TU that uses every PUMA-560 function took
 // 1.2 times as long to compile).
-template <class T, int Elements, int Count = Lanes<T>::count>
+template <class T, int Elements, int Count, class Layout>
 class LaneWriter {
   static constexpr int lanes = Count;
+  static_assert(is_batch_layout<Layout>, "a batch layout is support::pose_major or support::element_major(leading)");
 
  public:
-  LaneWriter(T* output, int start, int poses, BatchLayout layout) noexcept
-      : output_(output), start_(start), poses_(poses), layout_(layout) {
+  LaneWriter(T* output, int start, int poses, Layout layout) noexcept
+      : output_(output), start_(start), poses_(poses), layout_(layout), to_layout_(layout) {
     if (poses < lanes) {
       to_ = staged_;
       first_ = 0;
-      to_layout_ = pose_major;
+      if constexpr (Layout::by_element) to_layout_.leading = lanes;  // the table is one vector wide
     } else {
       to_ = output;
       first_ = start;
-      to_layout_ = layout;
     }
   }
   LaneWriter(const LaneWriter&) = delete;
@@ -489,22 +497,23 @@ class LaneWriter {
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a) noexcept {
-    if (to_layout_.leading != 0) return store(to_ + e * to_layout_.leading + first_, a);
-    T* pose = to_ + first_ * Elements + e;
-    for (int l = 0; l < lanes; ++l) pose[l * Elements] = lane(a, l);
+    if constexpr (Layout::by_element) {
+      store(to_ + e * to_layout_.leading + first_, a);
+    } else {
+      T* pose = to_ + first_ * Elements + e;
+      for (int l = 0; l < lanes; ++l) pose[l * Elements] = lane(a, l);
+    }
   }
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b) noexcept {
-    if (to_layout_.leading != 0) {
+    if constexpr (Layout::by_element) {
       store(to_ + e * to_layout_.leading + first_, a);
       store(to_ + (e + 1) * to_layout_.leading + first_, b);
-      return;
-    }
-    T* pose = to_ + first_ * Elements + e;
-    if constexpr (lanes == 2) {
-      store_pairs(pose, a, b);
+    } else if constexpr (lanes == 2) {
+      store_pairs(to_ + first_ * Elements + e, a, b);
     } else if constexpr (lanes == 4) {
+      T* pose = to_ + first_ * Elements + e;
       const V poses_01 = __builtin_shufflevector(a, b, 0, 4, 1, 5);  // a0 b0 a1 b1
       const V poses_23 = __builtin_shufflevector(a, b, 2, 6, 3, 7);  // a2 b2 a3 b3
       store_half(pose, poses_01, 0);
@@ -512,6 +521,7 @@ class LaneWriter {
       store_half(pose + 2 * Elements, poses_23, 0);
       store_half(pose + 3 * Elements, poses_23, 2);
     } else {
+      T* pose = to_ + first_ * Elements + e;
       for (int l = 0; l < lanes; ++l) {
         pose[l * Elements] = lane(a, l);
         pose[l * Elements + 1] = lane(b, l);
@@ -521,18 +531,17 @@ class LaneWriter {
 
   template <class V>
   KINSYNTH_SUPPORT_INLINE void put(int e, const V& a, const V& b, const V& c, const V& d) noexcept {
-    if (to_layout_.leading != 0) {
+    if constexpr (Layout::by_element) {
       store(to_ + e * to_layout_.leading + first_, a);
       store(to_ + (e + 1) * to_layout_.leading + first_, b);
       store(to_ + (e + 2) * to_layout_.leading + first_, c);
       store(to_ + (e + 3) * to_layout_.leading + first_, d);
-      return;
-    }
-    T* pose = to_ + first_ * Elements + e;
-    if constexpr (lanes == 2) {
+    } else if constexpr (lanes == 2) {
+      T* pose = to_ + first_ * Elements + e;
       store_pairs(pose, a, b);
       store_pairs(pose + 2, c, d);
     } else if constexpr (lanes == 4) {
+      T* pose = to_ + first_ * Elements + e;
       const V t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
       const V t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
       const V t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
@@ -546,6 +555,7 @@ class LaneWriter {
       store(pose + 2 * Elements, pose_2);
       store(pose + 3 * Elements, pose_3);
     } else {
+      T* pose = to_ + first_ * Elements + e;
       for (int l = 0; l < lanes; ++l) {
         pose[l * Elements] = lane(a, l);
         pose[l * Elements + 1] = lane(b, l);
@@ -576,7 +586,8 @@ class LaneWriter {
   void
   place_staged() const noexcept {
     for (int l = 0; l < poses_; ++l)
-      for (int e = 0; e < Elements; ++e) output_[layout_.index(start_ + l, e, Elements)] = staged_[l * Elements + e];
+      for (int e = 0; e < Elements; ++e)
+        output_[layout_.index(start_ + l, e, Elements)] = staged_[to_layout_.index(l, e, Elements)];
   }
   template <class V>
   KINSYNTH_SUPPORT_INLINE static void store(T* to, const V& v) noexcept {
@@ -602,10 +613,10 @@ class LaneWriter {
   T* output_;
   int start_;
   int poses_;
-  BatchLayout layout_;
-  T* to_;                  // output_, or staged_ for the last poses
-  int first_;              // the first pose's place in to_
-  BatchLayout to_layout_;  // layout_, or pose by pose in staged_
+  Layout layout_;
+  Layout to_layout_;  // layout_, or in staged_ the same one a vector wide
+  T* to_;             // output_, or staged_ for the last poses
+  int first_;         // the first pose's place in to_
   T staged_[lanes * Elements];
 };
 
