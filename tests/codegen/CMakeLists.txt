@@ -77,6 +77,17 @@ foreach(name puma560_pose stanford_position)
   list(APPEND codegen_test_targets ${target})
 endforeach()
 
+# In a build for SSE2 on a processor with AVX2, the double batch functions
+# take the four-lane path compiled for AVX2 (support::wide_lanes_available);
+# KINSYNTH_SUPPORT_NO_DISPATCH keeps them on the two-lane code, which a
+# processor without AVX2 runs: the PUMA-560's pose header built so too.
+set(target test_codegen_puma560_pose_two_lanes)
+kinsynth_codegen_accuracy_target(${target} ${robots_dir}/puma560.kin pose puma560_pose
+  "kinsynth_kinematics;kinsynth_parse")
+target_compile_definitions(${target} PRIVATE KINSYNTH_SUPPORT_NO_DISPATCH)
+add_dependencies(${target} test_codegen_puma560_pose)
+list(APPEND codegen_test_targets ${target})
+
 # With AVX the support header holds a frame's columns as four-double
 # vectors and builds the joint Jacobian with one vector cross product per
 # joint, where the default x86-64 target (SSE2) uses two lanes and a scalar.
@@ -202,7 +213,9 @@ endif()
 # Everything above in one target: make kinsynth_codegen_tests.
 add_custom_target(kinsynth_codegen_tests DEPENDS ${codegen_test_targets})
 
-# Generated headers in C++17 consumers; the runtime's C++20 requirement stated.
+# Generated headers in C++17 consumers (GCC, and Clang where there is one);
+# the runtime's C++20 requirement stated.
 add_test(NAME codegen_cxx17_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cxx17_consumer.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/generated
-                 ${PROJECT_SOURCE_DIR}/runtime/include "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
+                 ${PROJECT_SOURCE_DIR}/runtime/include "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+                 "${KINSYNTH_CLANGXX}")

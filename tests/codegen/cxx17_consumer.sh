@@ -1,19 +1,42 @@
 #!/usr/bin/env bash
 # The standard each part needs, as a consumer meets it: a generated header
 # (with the support header of runtime/include) compiles warning-free as
-# C++17; the runtime (concepts) stops a C++17 build
-# with a message that states C++20.
+# C++17, its entry points instantiated in float and double, with the
+# compiler of the build and with Clang where there is one (a fifth
+# argument); the runtime (concepts) stops a C++17 build with a message that
+# states C++20.
 set -euo pipefail
 cxx=$1
 generated=$2
 runtime=$3
 eigen=$4
+compilers=("$cxx")
+if [ $# -ge 5 ] && [ -n "$5" ]; then compilers+=("$5"); fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 for header in "$generated"/*.hpp; do
-  printf '#include "%s"\nint main() { return 0; }\n' "$(basename "$header")" > consumer.cpp
-  "$cxx" -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$generated" -I"$runtime" consumer.cpp
+  name=$(basename "$header" .hpp)
+  cat > consumer.cpp <<CONSUMER
+#include "$name.hpp"
+template <class K, class T>
+void instantiate() {
+  T q[K::dof] = {}, params[K::parameter_count] = {}, rotation[9], position[3], J_q[6 * K::dof];
+  T g[K::measurement_size], J[K::measurement_size * K::parameter_count];
+  K::forward_kinematics(q, params, rotation, position);
+  K::measure(q, params, g, J);
+  K::pose_and_joint_jacobian(q, params, rotation, position, J_q);
+  K::pose_and_joint_jacobian_batch(1, q, params, rotation, position, J_q);
+  K::measure_batch(1, q, params, g, J, kinsynth::support::element_major(1));
+}
+int main() {
+  instantiate<kinsynth::generated::$name::Kinematics, double>();
+  instantiate<kinsynth::generated::$name::Kinematics, float>();
+}
+CONSUMER
+  for compiler in "${compilers[@]}"; do
+    "$compiler" -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$generated" -I"$runtime" consumer.cpp
+  done
 done
 printf '#include "kinsynth/runtime/runtime.hpp"\nint main() { return 0; }\n' > runtime_consumer.cpp
 if "$cxx" -std=c++17 -fsyntax-only -I"$runtime" -I"$eigen" runtime_consumer.cpp 2> error.txt; then

@@ -264,7 +264,9 @@ KINSYNTH_SUPPORT_INLINE constexpr void sincos_all(const T (&x)[N], T (&s)[N], T 
       double angle[padded] = {}, sine[padded] = {}, cosine[padded] = {};
       for (int j = 0; j < N; ++j) angle[j] = x[j];
       for (int j = 0; j < padded; j += lanes) {
-        V angles, sines, cosines;
+        // (Initialised: C++17 allows no uninitialised variable in a
+        // constexpr function, which Clang reports; the stores overwrite it.)
+        V angles{}, sines{}, cosines{};
         __builtin_memcpy(&angles, angle + j, sizeof angles);
         detail::sincos_vector(angles, sines, cosines);
         __builtin_memcpy(sine + j, &sines, sizeof sines);
