@@ -321,10 +321,11 @@ void sincos_lanes(const V (&x)[N], V (&s)[N], V (&c)[N]) noexcept {
 // (target "avx2", not "fma"): each lane computes what the two-lane code
 // computes, operation by operation, so a batch gives the same values bit
 // for bit on either path, and on any machine (a test checks it). On the
-// PUMA-560's batch FK + joint Jacobian this took 42-43 ns per pose to
-// 21.7-22.2 ns (GCC 12, one program). A build for AVX or later (-march=
-// x86-64-v3) has four lanes natively and no second path; define
-// KINSYNTH_SUPPORT_NO_DISPATCH to keep the two-lane code alone.
+// PUMA-560's batch FK + joint Jacobian this took 41-43 ns per pose to
+// 21-22 ns (GCC 12, bench). With FMA too it took 19 ns, but its results
+// would differ in the last bits from machine to machine. A build for AVX or
+// later (-march=x86-64-v3) has four lanes natively and no second path;
+// define KINSYNTH_SUPPORT_NO_DISPATCH to keep the two-lane code alone.
 #if defined(KINSYNTH_SUPPORT_LANES) && defined(__x86_64__) && !defined(__AVX__) && \
     !defined(KINSYNTH_SUPPORT_NO_DISPATCH)
 #define KINSYNTH_SUPPORT_WIDE_DISPATCH 1
