@@ -87,9 +87,16 @@ void run(const GenerateOptions& o) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw CommandError("cannot create directory '" + dir.string() + "': " + error.message());
+  // What the code measures, said with the file: --measure defaults to pose,
+  // and a model file does not record the rig it was synthesised for.
+  const bool pose = observed_quantity(spec.kind) == Measurement::Pose;
+  const std::string measured = std::string(" for ") + o.rig.measure + " measurements (" +
+                               (pose ? "6 values per pose: the tool point and the rotation vector"
+                                     : "3 values per pose: the tool point") +
+                               "), " + std::to_string(model.free_parameters().size()) + " parameters";
   for (const GeneratedFile& f : files) {
     write_generated_file(dir / f.name, f.contents, o.force, generated_marker);
-    std::cout << "wrote " << (dir / f.name).string() << "\n";
+    std::cout << "wrote " << (dir / f.name).string() << measured << "\n";
   }
 }
 

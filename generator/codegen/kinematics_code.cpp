@@ -483,8 +483,8 @@ std::string KinematicsCode::batch_body(OperationCount* count, unsigned mask) con
         (array == output ? operands : rotation_operands).push_back(operand);
       }
       output_body += "      if (" + output + " != nullptr) {\n" + declared;
-      output_body += "        support::LaneWriter<T, " + elements_per_pose.at(output) + ", lanes, Layout> to{" + output +
-                     ", start, poses, layout};\n";
+      output_body += "        support::LaneWriter<T, " + elements_per_pose.at(output) + ", lanes, Layout> to{" +
+                     output + ", start, poses, layout};\n";
       for (std::size_t e = 0; e < operands.size();) {
         const std::size_t group = operands.size() - e >= 4 ? 4 : operands.size() - e >= 2 ? 2 : 1;
         std::string call = "to.put(" + std::to_string(e);

@@ -91,6 +91,35 @@ TEST_CASE("a relative rig's header names the rig and the instrument's frame") {
   CHECK(absolute.find("instrument") == std::string::npos);
 }
 
+
+// A model file does not record the rig it was synthesised for, and
+// --measure defaults to pose: the command says what it wrote for, with the
+// header's own measurement size and parameter count.
+TEST_CASE("generate says which measurements and how many parameters the header is for") {
+  const fs::path out = scratch("announced");
+  const std::string model = std::string(KINSYNTH_ROBOTS_DIR) + "/puma560.kin";
+  const auto header_constant = [](const std::string& header, const std::string& name) {
+    const auto at = header.find("inline constexpr int " + name + " = ");
+    REQUIRE(at != std::string::npos);
+    return std::stoi(header.substr(at + name.size() + 24));
+  };
+  const testing::CommandResult position = generate(model, "position", "announced_position", out);
+  REQUIRE(position.exit_status == 0);
+  const std::string position_header = read_file(out / "announced_position.hpp");
+  CHECK(header_constant(position_header, "measurement_size") == 3);
+  CHECK(position.output.find("for position measurements (3 values per pose: the tool point), " +
+                             std::to_string(header_constant(position_header, "parameter_count")) +
+                             " parameters") != std::string::npos);
+  const testing::CommandResult by_default =
+      run_command(shell_quote(KINSYNTH_EXECUTABLE) + " generate " + shell_quote(model) +
+                  " --name announced_pose --out " + shell_quote(out.string()));
+  REQUIRE(by_default.exit_status == 0);
+  const std::string pose_header = read_file(out / "announced_pose.hpp");
+  CHECK(header_constant(pose_header, "measurement_size") == 6);
+  CHECK(by_default.output.find("for pose measurements (6 values per pose: the tool point and the rotation vector), " +
+                               std::to_string(header_constant(pose_header, "parameter_count")) +
+                               " parameters") != std::string::npos);
+}
 TEST_CASE("a file kinsynth did not write is not overwritten without --force") {
   const fs::path dir = scratch("overwrite");
   const fs::path target = dir / "puma560.hpp";
