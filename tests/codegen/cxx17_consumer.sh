@@ -12,6 +12,7 @@ runtime=$3
 eigen=$4
 compilers=("$cxx")
 if [ $# -ge 5 ] && [ -n "$5" ]; then compilers+=("$5"); fi
+here=$(cd "$(dirname "$0")" && pwd)  # instantiate_entry_points.hpp
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -19,23 +20,14 @@ for header in "$generated"/*.hpp; do
   name=$(basename "$header" .hpp)
   cat > consumer.cpp <<CONSUMER
 #include "$name.hpp"
-template <class K, class T>
-void instantiate() {
-  T q[K::dof] = {}, params[K::parameter_count] = {}, rotation[9], position[3], J_q[6 * K::dof];
-  T g[K::measurement_size], J[K::measurement_size * K::parameter_count];
-  K::forward_kinematics(q, params, rotation, position);
-  K::measure(q, params, g, J);
-  K::pose_and_joint_jacobian(q, params, rotation, position, J_q);
-  K::pose_and_joint_jacobian_batch(1, q, params, rotation, position, J_q);
-  K::measure_batch(1, q, params, g, J, kinsynth::support::element_major(1));
-}
+#include "instantiate_entry_points.hpp"
 int main() {
-  instantiate<kinsynth::generated::$name::Kinematics, double>();
-  instantiate<kinsynth::generated::$name::Kinematics, float>();
+  instantiate_entry_points<kinsynth::generated::$name::Kinematics, double>();
+  instantiate_entry_points<kinsynth::generated::$name::Kinematics, float>();
 }
 CONSUMER
   for compiler in "${compilers[@]}"; do
-    "$compiler" -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$generated" -I"$runtime" consumer.cpp
+    "$compiler" -std=c++17 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$generated" -I"$runtime" -I"$here" consumer.cpp
   done
 done
 printf '#include "kinsynth/runtime/runtime.hpp"\nint main() { return 0; }\n' > runtime_consumer.cpp

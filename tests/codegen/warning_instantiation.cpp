@@ -8,25 +8,13 @@
 #include "puma560_position.hpp"
 #include "stanford_pose.hpp"
 
-template <class K, class T>
-void instantiate() {
-  T q[K::dof] = {}, params[K::parameter_count] = {}, rotation[9], position[3], J_q[6 * K::dof];
-  T g[K::measurement_size], J[K::measurement_size * K::parameter_count];
-  K::forward_kinematics(q, params, rotation, position);
-  K::joint_jacobian(q, params, J_q);
-  K::measure(q, params, g, J);
-  K::pose_and_joint_jacobian(q, params, rotation, position, J_q);
-  K::forward_kinematics_batch(1, q, params, rotation, position);
-  K::joint_jacobian_batch(1, q, params, J_q);
-  K::measure_batch(1, q, params, g, J);
-  K::pose_and_joint_jacobian_batch(1, q, params, rotation, position, J_q);
-}
+#include "instantiate_entry_points.hpp"
 
 int main() {
-  instantiate<kinsynth::generated::arm7_pose::Kinematics, float>();
-  instantiate<kinsynth::generated::arm7_pose::Kinematics, double>();
-  instantiate<kinsynth::generated::puma560_position::Kinematics, float>();
-  instantiate<kinsynth::generated::puma560_position::Kinematics, double>();
-  instantiate<kinsynth::generated::stanford_pose::Kinematics, double>();
-  instantiate<kinsynth::generated::mixed_chain_pose::Kinematics, float>();
+  instantiate_entry_points<kinsynth::generated::arm7_pose::Kinematics, float>();
+  instantiate_entry_points<kinsynth::generated::arm7_pose::Kinematics, double>();
+  instantiate_entry_points<kinsynth::generated::puma560_position::Kinematics, float>();
+  instantiate_entry_points<kinsynth::generated::puma560_position::Kinematics, double>();
+  instantiate_entry_points<kinsynth::generated::stanford_pose::Kinematics, double>();
+  instantiate_entry_points<kinsynth::generated::mixed_chain_pose::Kinematics, float>();
 }
